@@ -1,0 +1,168 @@
+//! The semidirect "cotangent" group `G ⋉ g*` of any Lie group `G` (`eq:group_mul`).
+//!
+//! Elements are pairs `(Q, P)`, `Q ∈ G`, `P ∈ g*` (a configuration and a momentum), with the
+//! right coadjoint action (since `Ad*_{Q₁Q₂} = Ad*_{Q₂} Ad*_{Q₁}`):
+//!
+//! ```text
+//! (Q₁, P₁)(Q₂, P₂) = (Q₁Q₂, Ad*_{Q₂} P₁ + P₂)           (eq:group_mul, corrected index)
+//! (Q, P)⁻¹         = (Q⁻¹, -Ad*_{Q⁻¹} P)
+//! ```
+//!
+//! Its Lie algebra is `g ⋉ g*`, coordinates `(ξ, η) ∈ ℝ²ᴺ` (`M = 2N`), with
+//!
+//! ```text
+//! Ad_(Q,P)(ξ, η) = (Ad_Q ξ, Ad*_{Q⁻¹}(η + ad*_ξ P))
+//! ad_(ζ,μ)(ξ, η) = ([ζ, ξ], ad*_ξ μ - ad*_ζ η)
+//! exp(ξ, η)      = (exp ξ, J_l(ξ)ᵀ η)        log(Q, P) = (ξ, J_l(ξ)⁻ᵀ P), ξ = log Q
+//! ```
+//!
+//! (`exp`: the one-parameter subgroup solves `Ṗ = ad*_ξ P + η`, `P(0) = 0`, so
+//! `P(1) = ∫₀¹ exp(s ad_ξ)ᵀ ds η = J_l(ξ)ᵀ η`.) The right-invariant error of the paper,
+//! `(Q, P)(Q_d, P_d)⁻¹` (`eq:err_def`), is [`Cotangent::right_error`].
+
+use crate::algebra::{Momentum, Twist};
+use crate::group::{LieGroup, LieJacobians};
+use crate::scalar::Real;
+use crate::se3::SE3;
+use crate::so3::SO3;
+use nalgebra::{SMatrix, SVector};
+
+/// An element `(Q, P)` of `G ⋉ g*`; `M` must equal `2N` (checked at compile time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cotangent<G: LieGroup<N>, const N: usize, const M: usize> {
+    /// The configuration `Q ∈ G`.
+    pub q: G,
+    /// The momentum `P ∈ g*`.
+    pub p: Momentum<G::Scalar, N>,
+}
+
+/// `SE(3) ⋉ se(3)* ≅ SE(3) × ℝ⁶`, the phase space of the submersible.
+pub type SE3Cotangent<S> = Cotangent<SE3<S>, 6, 12>;
+/// `SO(3) ⋉ so(3)* ≅ SO(3) × ℝ³`, the phase space of a free rigid body.
+pub type SO3Cotangent<S> = Cotangent<SO3<S>, 3, 6>;
+
+impl<G: LieGroup<N>, const N: usize, const M: usize> Cotangent<G, N, M> {
+    const DIMENSIONS_AGREE: () = assert!(M == 2 * N, "Cotangent<G, N, M> needs M = 2N");
+
+    /// `(Q, P)`.
+    #[inline]
+    pub fn new(q: G, p: Momentum<G::Scalar, N>) -> Self {
+        let () = Self::DIMENSIONS_AGREE;
+        Self { q, p }
+    }
+
+    /// The right-invariant error `(Q_E, P_E) = (Q, P)(Q_d, P_d)⁻¹ = (Q Q_d⁻¹, Ad*_{Q_d⁻¹}(P - P_d))`
+    /// (`eq:err_def`, corrected), computed in the simplified form.
+    #[inline]
+    pub fn right_error(&self, desired: &Self) -> Self {
+        let qdi = desired.q.inverse();
+        Self::new(self.q.compose(&qdi), qdi.coadjoint(&(self.p - desired.p)))
+    }
+
+    /// Splits `(ξ, η) ∈ ℝ²ᴺ` into its `g` and `g*` parts.
+    #[inline]
+    pub fn split(u: &Twist<G::Scalar, M>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+        (
+            Twist::from_fn(|i| u.get(i)),
+            Momentum::from_fn(|i| u.get(i + N)),
+        )
+    }
+
+    /// Joins `ξ ∈ g` and `η ∈ g*` into `(ξ, η) ∈ ℝ²ᴺ`.
+    #[inline]
+    pub fn join(xi: &Twist<G::Scalar, N>, eta: &Momentum<G::Scalar, N>) -> Twist<G::Scalar, M> {
+        Twist::from_fn(|i| if i < N { xi.get(i) } else { eta.get(i - N) })
+    }
+}
+
+fn block2<S: crate::Scalar, const N: usize, const M: usize>(
+    a: &SMatrix<S, N, N>,
+    b: &SMatrix<S, N, N>,
+    c: &SMatrix<S, N, N>,
+    d: &SMatrix<S, N, N>,
+) -> SMatrix<S, M, M> {
+    SMatrix::from_fn(|r, col| match (r < N, col < N) {
+        (true, true) => a[(r, col)],
+        (true, false) => b[(r, col - N)],
+        (false, true) => c[(r - N, col)],
+        (false, false) => d[(r - N, col - N)],
+    })
+}
+
+impl<G: LieGroup<N>, const N: usize, const M: usize> LieGroup<M> for Cotangent<G, N, M>
+where
+    G: LieJacobians<N>,
+{
+    type Scalar = G::Scalar;
+    /// `(ξ^∧, η)`: the matrix of the `g` part and the `g*` part.
+    type Algebra = (G::Algebra, Momentum<G::Scalar, N>);
+
+    fn identity() -> Self {
+        Self::new(G::identity(), Momentum::zero())
+    }
+    /// `(Q₁, P₁)(Q₂, P₂) = (Q₁Q₂, Ad*_{Q₂} P₁ + P₂)` (`eq:group_mul`).
+    fn compose(&self, o: &Self) -> Self {
+        Self::new(self.q.compose(&o.q), o.q.coadjoint(&self.p) + o.p)
+    }
+    /// `(Q, P)⁻¹ = (Q⁻¹, -Ad*_{Q⁻¹} P)`.
+    fn inverse(&self) -> Self {
+        let qi = self.q.inverse();
+        Self::new(qi, -qi.coadjoint(&self.p))
+    }
+    fn hat(u: &Twist<G::Scalar, M>) -> Self::Algebra {
+        let (xi, eta) = Self::split(u);
+        (G::hat(&xi), eta)
+    }
+    fn vee(a: &Self::Algebra) -> Twist<G::Scalar, M> {
+        Self::join(&G::vee(&a.0), &a.1)
+    }
+    /// `[[Ad_Q, 0], [Ad*_{Q⁻¹} C_P, Ad*_{Q⁻¹}]]`, `C_P ξ = ad*_ξ P`.
+    fn adjoint_matrix(&self) -> SMatrix<G::Scalar, M, M> {
+        let a = self.q.adjoint_matrix();
+        let ci = self.q.inverse().coadjoint_matrix();
+        let c = ci * G::coad_by_momentum_matrix(&self.p);
+        block2(&a, &SMatrix::zeros(), &c, &ci)
+    }
+    fn adjoint(&self, u: &Twist<G::Scalar, M>) -> Twist<G::Scalar, M> {
+        let (xi, eta) = Self::split(u);
+        let qi = self.q.inverse();
+        Self::join(
+            &self.q.adjoint(&xi),
+            &qi.coadjoint(&(eta + G::coad(&xi, &self.p))),
+        )
+    }
+    /// `[[ad_ζ, 0], [C_μ, -ad*_ζ]]`.
+    fn ad_matrix(u: &Twist<G::Scalar, M>) -> SMatrix<G::Scalar, M, M> {
+        let (zeta, mu) = Self::split(u);
+        block2(
+            &G::ad_matrix(&zeta),
+            &SMatrix::zeros(),
+            &G::coad_by_momentum_matrix(&mu),
+            &(-G::coad_matrix(&zeta)),
+        )
+    }
+    fn bracket(a: &Twist<G::Scalar, M>, b: &Twist<G::Scalar, M>) -> Twist<G::Scalar, M> {
+        let (zeta, mu) = Self::split(a);
+        let (xi, eta) = Self::split(b);
+        Self::join(
+            &G::bracket(&zeta, &xi),
+            &(G::coad(&xi, &mu) - G::coad(&zeta, &eta)),
+        )
+    }
+
+    fn exp(u: &Twist<G::Scalar, M>) -> Self
+    where
+        G::Scalar: Real,
+    {
+        let (xi, eta) = Self::split(u);
+        Self::new(G::exp(&xi), Momentum(G::left_jacobian(&xi).tr_mul(&eta.0)))
+    }
+    fn log(&self) -> Twist<G::Scalar, M>
+    where
+        G::Scalar: Real,
+    {
+        let xi = self.q.log();
+        let eta: SVector<G::Scalar, N> = G::left_jacobian_inverse(&xi).tr_mul(&self.p.0);
+        Self::join(&xi, &Momentum(eta))
+    }
+}

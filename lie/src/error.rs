@@ -1,0 +1,56 @@
+//! Typed errors of the validating constructors.
+
+use core::fmt;
+
+/// Why a value was refused as a group element.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LieError {
+    /// An entry is NaN or infinite.
+    NonFinite,
+    /// `RᵀR - I` has an entry of magnitude `deviation`, above `tolerance`.
+    NotOrthonormal {
+        /// Largest `|(RᵀR - I)ᵢⱼ|`.
+        deviation: f64,
+        /// The accepted bound ([`Real::ORTHONORMAL_TOL`](crate::Real::ORTHONORMAL_TOL)).
+        tolerance: f64,
+    },
+    /// `det R ≤ 0`: a reflection or a singular matrix, not a rotation.
+    NotRightHanded {
+        /// The determinant.
+        determinant: f64,
+    },
+    /// The quaternion is zero (or too close to it to normalise).
+    ZeroQuaternion,
+    /// The last row of a homogeneous 4x4 matrix is not `(0, 0, 0, 1)`.
+    NotHomogeneous,
+}
+
+impl fmt::Display for LieError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFinite => write!(f, "matrix or quaternion has a non-finite entry"),
+            Self::NotOrthonormal {
+                deviation,
+                tolerance,
+            } => write!(
+                f,
+                "matrix is not orthonormal: max |RᵀR - I| = {deviation:e} > tolerance {tolerance:e}"
+            ),
+            Self::NotRightHanded { determinant } => {
+                write!(
+                    f,
+                    "matrix is not a rotation: det = {determinant} (must be > 0)"
+                )
+            }
+            Self::ZeroQuaternion => write!(f, "quaternion is zero"),
+            Self::NotHomogeneous => {
+                write!(
+                    f,
+                    "last row of a homogeneous transform must be (0, 0, 0, 1)"
+                )
+            }
+        }
+    }
+}
+
+impl core::error::Error for LieError {}

@@ -1,0 +1,129 @@
+//! The Lie-group traits.
+//!
+//! Operation names follow Solà, Deray, Atchuthan, "A micro Lie theory for state estimation in
+//! robotics" (2018): `compose`, `inverse`, `exp`, `log`, `hat` (`∧`), `vee` (`∨`), `Ad`, `ad`,
+//! `rplus` (`⊕`), `rminus` (`⊖`), right/left Jacobians. Dual maps follow the paper:
+//! `Ad*_X = (Ad_X)ᵀ`, `ad*_u = (ad_u)ᵀ`, so `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩`.
+
+use crate::algebra::{Momentum, Twist};
+use crate::scalar::{Real, Scalar};
+use nalgebra::SMatrix;
+
+/// A matrix Lie group of dimension `N`, generic over its scalar.
+///
+/// Everything except [`exp`](Self::exp), [`log`](Self::log) and what is built on them is
+/// branch-free and needs only a [`Scalar`], so it can be traced symbolically or evaluated exactly.
+pub trait LieGroup<const N: usize>: Copy + core::fmt::Debug {
+    /// The scalar type.
+    type Scalar: Scalar;
+    /// The Lie algebra as matrices (the image of [`hat`](Self::hat)).
+    type Algebra: Copy + core::fmt::Debug;
+
+    /// The identity `E`.
+    fn identity() -> Self;
+    /// The product `X Y`.
+    fn compose(&self, other: &Self) -> Self;
+    /// The inverse `X⁻¹`.
+    fn inverse(&self) -> Self;
+
+    /// `u^∧`: coordinates to the matrix Lie algebra.
+    fn hat(u: &Twist<Self::Scalar, N>) -> Self::Algebra;
+    /// `A^∨`: the inverse of [`hat`](Self::hat).
+    fn vee(a: &Self::Algebra) -> Twist<Self::Scalar, N>;
+
+    /// `Ad_X` as an `N × N` matrix: `X u^∧ X⁻¹ = (Ad_X u)^∧`.
+    fn adjoint_matrix(&self) -> SMatrix<Self::Scalar, N, N>;
+    /// `Ad_X u`.
+    fn adjoint(&self, u: &Twist<Self::Scalar, N>) -> Twist<Self::Scalar, N> {
+        Twist(self.adjoint_matrix() * u.0)
+    }
+    /// `Ad*_X = (Ad_X)ᵀ` as a matrix.
+    fn coadjoint_matrix(&self) -> SMatrix<Self::Scalar, N, N> {
+        self.adjoint_matrix().transpose()
+    }
+    /// `Ad*_X P = (Ad_X)ᵀ P`. Note `Ad*_{XY} = Ad*_Y Ad*_X` (a right action).
+    fn coadjoint(&self, p: &Momentum<Self::Scalar, N>) -> Momentum<Self::Scalar, N> {
+        Momentum(self.coadjoint_matrix() * p.0)
+    }
+
+    /// `ad_u` as a matrix: `ad_u v = [u, v]`.
+    fn ad_matrix(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N>;
+    /// The bracket `[u, v] = ad_u v`.
+    fn bracket(u: &Twist<Self::Scalar, N>, v: &Twist<Self::Scalar, N>) -> Twist<Self::Scalar, N> {
+        Twist(Self::ad_matrix(u) * v.0)
+    }
+    /// `ad*_u = (ad_u)ᵀ` as a matrix.
+    fn coad_matrix(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N> {
+        Self::ad_matrix(u).transpose()
+    }
+    /// `ad*_u P = (ad_u)ᵀ P`; Lie–Poisson dynamics read `Ṗ = ad*_U P + W` (`eq:se3_dynamics`).
+    fn coad(
+        u: &Twist<Self::Scalar, N>,
+        p: &Momentum<Self::Scalar, N>,
+    ) -> Momentum<Self::Scalar, N> {
+        Momentum(Self::coad_matrix(u) * p.0)
+    }
+    /// The linear map `u ↦ ad*_u P` as a matrix (column `i` is `ad*_{eᵢ} P`). It is
+    /// antisymmetric: `vᵀ (ad*_u P) = -uᵀ (ad*_v P)`.
+    fn coad_by_momentum_matrix(p: &Momentum<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N> {
+        let mut m = SMatrix::<Self::Scalar, N, N>::zeros();
+        for i in 0..N {
+            m.set_column(i, &Self::coad(&Twist::basis(i), p).0);
+        }
+        m
+    }
+
+    /// The exponential map `exp(u) = exp(u^∧)`.
+    fn exp(u: &Twist<Self::Scalar, N>) -> Self
+    where
+        Self::Scalar: Real;
+    /// The logarithm, the inverse of [`exp`](Self::exp) on its injectivity domain (for rotations,
+    /// angles in `[0, π]`).
+    fn log(&self) -> Twist<Self::Scalar, N>
+    where
+        Self::Scalar: Real;
+
+    /// `X ⊕ u = X exp(u)` (right plus).
+    fn rplus(&self, u: &Twist<Self::Scalar, N>) -> Self
+    where
+        Self::Scalar: Real,
+    {
+        self.compose(&Self::exp(u))
+    }
+    /// `Y ⊖ X = log(X⁻¹ Y)` (right minus), called on `Y`.
+    fn rminus(&self, x: &Self) -> Twist<Self::Scalar, N>
+    where
+        Self::Scalar: Real,
+    {
+        x.inverse().compose(self).log()
+    }
+}
+
+/// Groups with closed-form Jacobians of `exp` (Solà's `J_r`, `J_l`).
+///
+/// `exp(u + δ) ≈ exp(u) exp(J_r(u) δ) ≈ exp(J_l(u) δ) exp(u)`; `J_l(u) = Σₖ ad_uᵏ/(k+1)!`,
+/// `J_r(u) = J_l(-u)`.
+pub trait LieJacobians<const N: usize>: LieGroup<N> {
+    /// The left Jacobian `J_l(u)`.
+    fn left_jacobian(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real;
+    /// `J_l(u)⁻¹` in closed form.
+    fn left_jacobian_inverse(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real;
+    /// The right Jacobian `J_r(u) = J_l(-u)`.
+    fn right_jacobian(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real,
+    {
+        Self::left_jacobian(&-*u)
+    }
+    /// `J_r(u)⁻¹ = J_l(-u)⁻¹`.
+    fn right_jacobian_inverse(u: &Twist<Self::Scalar, N>) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real,
+    {
+        Self::left_jacobian_inverse(&-*u)
+    }
+}

@@ -1,0 +1,43 @@
+//! # kirchhoff-lie
+//!
+//! Lie groups for geometric control, generic over the scalar: SO(3), SE(3), and the semidirect
+//! cotangent group `G ⋉ g*` of any of them, the phase space on which the right-invariant
+//! tracking error of Hampsey, van Goor, Banavar and Mahony (IFAC 2026) is defined.
+//!
+//! * [`Scalar`] / [`Real`]: the scalar traits (`f64`, `f32`, [`Dual`], and downstream exact and
+//!   symbolic scalars). Group operations used by controllers are branch-free and need only
+//!   [`Scalar`].
+//! * [`LieGroup`], [`LieJacobians`]: the group interface (compose, inverse, exp, log, hat, vee,
+//!   Ad, ad, Ad\*, ad\*, Jacobians), named after Solà et al., "A micro Lie theory".
+//! * [`Twist`] and [`Momentum`]/[`Wrench`]: algebra and dual-algebra elements, distinct types
+//!   with the pairing [`Momentum::pair`].
+//! * [`SO3`], [`SE3`], [`Cotangent`] ([`SE3Cotangent`], [`SO3Cotangent`]).
+//!
+//! Conventions (rotation first): `u = (ω, v)`, `P = (π, p)`,
+//! `Ad_(R,x) = [[R, 0], [x^× R, R]]`, `ad_(ω,v) = [[ω^×, 0], [v^×, ω^×]]`,
+//! `Ad* = Adᵀ`, `ad* = adᵀ`.
+//!
+//! `#![no_std]`, no allocation.
+#![no_std]
+#![forbid(unsafe_code)]
+
+pub mod algebra;
+pub mod convert;
+pub mod cotangent;
+pub mod dual;
+pub mod error;
+pub mod group;
+pub mod scalar;
+pub mod se3;
+pub mod series;
+pub mod so3;
+
+pub use algebra::{Momentum, Twist, Wrench, skew, skew_part_vee, unskew};
+pub use cotangent::{Cotangent, SE3Cotangent, SO3Cotangent};
+pub use dual::Dual;
+pub use error::LieError;
+pub use group::{LieGroup, LieJacobians};
+pub use nalgebra;
+pub use scalar::{Real, Scalar};
+pub use se3::SE3;
+pub use so3::SO3;

@@ -1,0 +1,184 @@
+//! SE(3), rigid motions `(R, x)`, with twists ordered `u = (ω, v)` (rotation first).
+//!
+//! ```text
+//! hat(ω, v) = [[ω^×, v], [0, 0]]     Ad_(R,x) = [[R, 0], [x^× R, R]]     ad_(ω,v) = [[ω^×, 0], [v^×, ω^×]]
+//! Ad*_(R,x) = [[Rᵀ, -Rᵀx^×], [0, Rᵀ]]                                     ad*_(ω,v) = [[-ω^×, -v^×], [0, -ω^×]]
+//! exp(ω, v) = (exp ω, J_l(ω) v),      log(R, x) = (ω, J_l(ω)⁻¹ x),  ω = log R.
+//! ```
+
+use crate::algebra::{Momentum, Twist, skew};
+use crate::group::{LieGroup, LieJacobians};
+use crate::scalar::{Real, Scalar};
+use crate::series;
+use crate::so3::SO3;
+use nalgebra::{Matrix3, Matrix4, Matrix6, Vector3};
+
+/// A rigid motion `(R, x) ∈ SE(3)`: `p ↦ R p + x`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE3<S: Scalar> {
+    /// The rotation `R`.
+    pub rotation: SO3<S>,
+    /// The translation `x`.
+    pub translation: Vector3<S>,
+}
+
+impl<S: Scalar> SE3<S> {
+    /// `(R, x)`.
+    #[inline]
+    pub fn new(rotation: SO3<S>, translation: Vector3<S>) -> Self {
+        Self {
+            rotation,
+            translation,
+        }
+    }
+    /// The action on points, `R p + x`.
+    #[inline]
+    pub fn act(&self, p: &Vector3<S>) -> Vector3<S> {
+        self.rotation.act(p) + self.translation
+    }
+    /// The homogeneous matrix `[[R, x], [0, 1]]`.
+    pub fn to_homogeneous(&self) -> Matrix4<S> {
+        let mut m = Matrix4::identity();
+        m.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(self.rotation.matrix());
+        m.fixed_view_mut::<3, 1>(0, 3).copy_from(&self.translation);
+        m
+    }
+}
+
+fn blocks<S: Scalar>(a: &Matrix3<S>, b: &Matrix3<S>, c: &Matrix3<S>, d: &Matrix3<S>) -> Matrix6<S> {
+    let mut m = Matrix6::zeros();
+    m.fixed_view_mut::<3, 3>(0, 0).copy_from(a);
+    m.fixed_view_mut::<3, 3>(0, 3).copy_from(b);
+    m.fixed_view_mut::<3, 3>(3, 0).copy_from(c);
+    m.fixed_view_mut::<3, 3>(3, 3).copy_from(d);
+    m
+}
+
+impl<S: Scalar> LieGroup<6> for SE3<S> {
+    type Scalar = S;
+    type Algebra = Matrix4<S>;
+
+    #[inline]
+    fn identity() -> Self {
+        Self::new(SO3::identity(), Vector3::zeros())
+    }
+    #[inline]
+    fn compose(&self, o: &Self) -> Self {
+        Self::new(self.rotation.compose(&o.rotation), self.act(&o.translation))
+    }
+    #[inline]
+    fn inverse(&self) -> Self {
+        let ri = self.rotation.inverse();
+        Self::new(ri, -ri.act(&self.translation))
+    }
+    fn hat(u: &Twist<S, 6>) -> Matrix4<S> {
+        let (w, v) = u.split();
+        let mut m = Matrix4::zeros();
+        m.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(&w));
+        m.fixed_view_mut::<3, 1>(0, 3).copy_from(&v);
+        m
+    }
+    fn vee(a: &Matrix4<S>) -> Twist<S, 6> {
+        Twist::join(
+            Vector3::new(a[(2, 1)], a[(0, 2)], a[(1, 0)]),
+            Vector3::new(a[(0, 3)], a[(1, 3)], a[(2, 3)]),
+        )
+    }
+    fn adjoint_matrix(&self) -> Matrix6<S> {
+        let r = self.rotation.matrix();
+        blocks(r, &Matrix3::zeros(), &(skew(&self.translation) * r), r)
+    }
+    /// `Ad_(R,x)(ω, v) = (Rω, x × Rω + Rv)`.
+    #[inline]
+    fn adjoint(&self, u: &Twist<S, 6>) -> Twist<S, 6> {
+        let (w, v) = u.split();
+        let rw = self.rotation.act(&w);
+        Twist::join(rw, self.translation.cross(&rw) + self.rotation.act(&v))
+    }
+    /// `Ad*_(R,x)(π, p) = (Rᵀ(π - x × p), Rᵀp)`.
+    #[inline]
+    fn coadjoint(&self, p: &Momentum<S, 6>) -> Momentum<S, 6> {
+        let (pi, p) = p.split();
+        let r = self.rotation.matrix();
+        Momentum::join(r.tr_mul(&(pi - self.translation.cross(&p))), r.tr_mul(&p))
+    }
+    fn ad_matrix(u: &Twist<S, 6>) -> Matrix6<S> {
+        let (w, v) = u.split();
+        let (wx, vx) = (skew(&w), skew(&v));
+        blocks(&wx, &Matrix3::zeros(), &vx, &wx)
+    }
+    /// `[(ω₁, v₁), (ω₂, v₂)] = (ω₁ × ω₂, ω₁ × v₂ - ω₂ × v₁)`.
+    #[inline]
+    fn bracket(a: &Twist<S, 6>, b: &Twist<S, 6>) -> Twist<S, 6> {
+        let (w1, v1) = a.split();
+        let (w2, v2) = b.split();
+        Twist::join(w1.cross(&w2), w1.cross(&v2) - w2.cross(&v1))
+    }
+    /// `ad*_(ω,v)(π, p) = (-ω × π - v × p, -ω × p) = (π × ω + p × v, p × ω)`.
+    #[inline]
+    fn coad(u: &Twist<S, 6>, m: &Momentum<S, 6>) -> Momentum<S, 6> {
+        let (w, v) = u.split();
+        let (pi, p) = m.split();
+        Momentum::join(pi.cross(&w) + p.cross(&v), p.cross(&w))
+    }
+
+    fn exp(u: &Twist<S, 6>) -> Self
+    where
+        S: Real,
+    {
+        let (w, v) = u.split();
+        let jl = SO3::left_jacobian(&Twist(w));
+        Self::new(SO3::exp(&Twist(w)), jl * v)
+    }
+
+    fn log(&self) -> Twist<S, 6>
+    where
+        S: Real,
+    {
+        let w = self.rotation.log();
+        Twist::join(w.0, SO3::left_jacobian_inverse(&w) * self.translation)
+    }
+}
+
+impl<S: Real> SE3<S> {
+    /// The coupling block `Q(ω, v)` of the SE(3) left Jacobian (Barfoot and Furgale 2014, with our
+    /// rotation-first ordering): `J_l(ω, v) = [[J_l(ω), 0], [Q(ω, v), J_l(ω)]]`.
+    pub fn jacobian_coupling(u: &Twist<S, 6>) -> Matrix3<S> {
+        let (w, v) = u.split();
+        let t2 = w.dot(&w);
+        let (wx, vx) = (skew(&w), skew(&v));
+        let wv = wx * vx;
+        let vw = vx * wx;
+        let wvw = wv * wx;
+        let wwv = wx * wv;
+        let vww = vw * wx;
+        let wvww = wvw * wx;
+        let wwvw = wwv * wx;
+        vx * S::half()
+            + (wv + vw + wvw) * series::theta_minus_sin_by_cube(t2)
+            + (wwv + vww - wvw * S::from_i32(3)) * series::cos_taylor2_by_quartic(t2)
+            + (wvww + wwvw) * series::sin_taylor_by_quintic(t2)
+    }
+}
+
+impl<S: Scalar> LieJacobians<6> for SE3<S> {
+    fn left_jacobian(u: &Twist<S, 6>) -> Matrix6<S>
+    where
+        S: Real,
+    {
+        let (w, _) = u.split();
+        let j = SO3::left_jacobian(&Twist(w));
+        blocks(&j, &Matrix3::zeros(), &Self::jacobian_coupling(u), &j)
+    }
+    /// `J_l⁻¹ = [[J⁻¹, 0], [-J⁻¹ Q J⁻¹, J⁻¹]]`.
+    fn left_jacobian_inverse(u: &Twist<S, 6>) -> Matrix6<S>
+    where
+        S: Real,
+    {
+        let (w, _) = u.split();
+        let ji = SO3::left_jacobian_inverse(&Twist(w));
+        let q = Self::jacobian_coupling(u);
+        blocks(&ji, &Matrix3::zeros(), &(-(ji * q * ji)), &ji)
+    }
+}

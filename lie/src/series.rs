@@ -1,0 +1,184 @@
+//! Coefficient functions of exp, log and the Jacobians, stable at every angle.
+//!
+//! Each takes `θ²` (not `θ`), so that near zero no square root is taken and dual numbers keep a
+//! finite derivative at the identity. Below a switch point a Taylor series in `θ²` is used, above
+//! it the closed form. Two kinds of switch point:
+//!
+//! * functions whose closed form is accurate for every `θ > 0` (`sin θ / θ`) switch at
+//!   [`Real::EPS_ROOT`]`[n]` for a series truncated after order `n`, where the first neglected
+//!   term is below machine epsilon;
+//! * functions whose closed form cancels (`(θ - sin θ)/θ³` loses `log₁₀(6/θ²)` digits) switch at
+//!   [`CANCELLATION_SWITCH`] `= 1`, with enough terms that the series is exact to `f64` round-off
+//!   up to there; above it the closed form loses at most about 3 bits.
+//!
+//! `(1 - cos θ)/θ²` is never computed by subtraction: it is `½ (sin(θ/2)/(θ/2))²`.
+
+use crate::scalar::Real;
+
+/// Angle below which the cancelling coefficient functions use their series.
+pub const CANCELLATION_SWITCH: f64 = 1.0;
+
+const fn inv_factorial(n: u32) -> f64 {
+    let mut f = 1.0;
+    let mut i = 2;
+    while i <= n {
+        f *= i as f64;
+        i += 1;
+    }
+    1.0 / f
+}
+
+/// `(θ - sin θ)/θ³ = Σₖ (-1)ᵏ θ²ᵏ/(2k+3)!`.
+const C_SERIES: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut k = 0;
+    while k < 10 {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        c[k] = s * inv_factorial(2 * k as u32 + 3);
+        k += 1;
+    }
+    c
+};
+
+/// `(cos θ - 1 + θ²/2)/θ⁴ = Σₖ (-1)ᵏ θ²ᵏ/(2k+4)!`.
+const D_SERIES: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut k = 0;
+    while k < 10 {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        c[k] = s * inv_factorial(2 * k as u32 + 4);
+        k += 1;
+    }
+    c
+};
+
+/// `(2θ - 3 sin θ + θ cos θ)/(2θ⁵) = Σⱼ (-1)ʲ (j+1) θ²ʲ/(2j+5)!`.
+const F_SERIES: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut k = 0;
+    while k < 10 {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        c[k] = s * (k as f64 + 1.0) * inv_factorial(2 * k as u32 + 5);
+        k += 1;
+    }
+    c
+};
+
+/// `(1 - (θ/2) cot(θ/2))/θ² = Σₙ |B₂ₙ| θ²⁽ⁿ⁻¹⁾/(2n)!` (`n ≥ 1`, Bernoulli numbers `B₂ₙ`);
+/// radius of convergence `2π`, terms shrink by about `(θ/2π)²`.
+const E_SERIES: [f64; 13] = {
+    // |B_2n| for n = 1..=13 as (numerator, denominator).
+    const B: [(f64, f64); 13] = [
+        (1.0, 6.0),
+        (1.0, 30.0),
+        (1.0, 42.0),
+        (1.0, 30.0),
+        (5.0, 66.0),
+        (691.0, 2730.0),
+        (7.0, 6.0),
+        (3617.0, 510.0),
+        (43867.0, 798.0),
+        (174611.0, 330.0),
+        (854513.0, 138.0),
+        (236364091.0, 2730.0),
+        (8553103.0, 6.0),
+    ];
+    let mut c = [0.0; 13];
+    let mut n = 0;
+    while n < 13 {
+        c[n] = B[n].0 / B[n].1 * inv_factorial(2 * (n as u32 + 1));
+        n += 1;
+    }
+    c
+};
+
+/// `Σ cᵢ xⁱ` by Horner's rule.
+#[inline]
+fn horner<S: Real>(x: S, c: &[f64]) -> S {
+    c.iter()
+        .rev()
+        .fold(S::zero(), |acc, &ci| acc * x + S::from_f64(ci))
+}
+
+#[inline]
+fn below<S: Real>(theta_sq: S, switch: f64) -> bool {
+    theta_sq < S::from_f64(switch * switch)
+}
+
+/// `sin θ / θ`; series `1 - θ²/6 + θ⁴/120` below `EPS_ROOT[5]`.
+#[inline]
+pub fn sinc<S: Real>(theta_sq: S) -> S {
+    if below(theta_sq, S::EPS_ROOT[5]) {
+        S::one() - theta_sq * (S::one() - theta_sq / S::from_i32(20)) / S::from_i32(6)
+    } else {
+        let t = theta_sq.sqrt();
+        t.sin() / t
+    }
+}
+
+/// `(1 - cos θ)/θ² = ½ (sin(θ/2)/(θ/2))²`, without cancellation.
+#[inline]
+pub fn one_minus_cos_by_sq<S: Real>(theta_sq: S) -> S {
+    let s = sinc(theta_sq / S::from_i32(4));
+    S::half() * s * s
+}
+
+/// `(θ - sin θ)/θ³` (the `ω^×²` coefficient of the SO(3) left Jacobian).
+#[inline]
+pub fn theta_minus_sin_by_cube<S: Real>(theta_sq: S) -> S {
+    if below(theta_sq, CANCELLATION_SWITCH) {
+        horner(theta_sq, &C_SERIES)
+    } else {
+        let t = theta_sq.sqrt();
+        (t - t.sin()) / (theta_sq * t)
+    }
+}
+
+/// `(cos θ - 1 + θ²/2)/θ⁴` (a coefficient of the SE(3) Jacobian's coupling block).
+#[inline]
+pub fn cos_taylor2_by_quartic<S: Real>(theta_sq: S) -> S {
+    if below(theta_sq, CANCELLATION_SWITCH) {
+        horner(theta_sq, &D_SERIES)
+    } else {
+        let h = (theta_sq.sqrt() * S::half()).sin();
+        (S::half() * theta_sq - S::two() * h * h) / (theta_sq * theta_sq)
+    }
+}
+
+/// `(2θ - 3 sin θ + θ cos θ)/(2θ⁵)` (a coefficient of the SE(3) Jacobian's coupling block).
+#[inline]
+pub fn sin_taylor_by_quintic<S: Real>(theta_sq: S) -> S {
+    if below(theta_sq, CANCELLATION_SWITCH) {
+        horner(theta_sq, &F_SERIES)
+    } else {
+        let t = theta_sq.sqrt();
+        (S::two() * t - S::from_i32(3) * t.sin() + t * t.cos())
+            / (S::two() * theta_sq * theta_sq * t)
+    }
+}
+
+/// `(1 - (θ/2) cot(θ/2))/θ²` (the `ω^×²` coefficient of the inverse left Jacobian); finite for
+/// `θ < 2π`.
+#[inline]
+pub fn inv_jacobian_coeff<S: Real>(theta_sq: S) -> S {
+    if below(theta_sq, CANCELLATION_SWITCH) {
+        horner(theta_sq, &E_SERIES)
+    } else {
+        let t = theta_sq.sqrt();
+        let h = t * S::half();
+        (S::one() - h * h.cos() / h.sin()) / theta_sq
+    }
+}
+
+/// `2 atan(n / w) / n` for `w ≥ 0` (the SO(3) log from a quaternion `(w, v)`, `n = |v|`); series in
+/// `n²/w²` below `EPS_ROOT[3]`. At `w = 0` (angle exactly π) this is `π / n`.
+#[inline]
+pub fn two_atan_by<S: Real>(n_sq: S, w: S) -> S {
+    if n_sq < S::from_f64(S::EPS_ROOT[3] * S::EPS_ROOT[3]) * w * w {
+        let r = n_sq / (w * w);
+        S::two() / w * (S::one() - r / S::from_i32(3))
+    } else {
+        let n = n_sq.sqrt();
+        S::two() * n.atan2(w) / n
+    }
+}

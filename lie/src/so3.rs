@@ -1,0 +1,323 @@
+//! SO(3), the rotation group, stored as a rotation matrix.
+//!
+//! `exp(ω) = I + (sin θ/θ) ω^× + ((1 - cos θ)/θ²) ω^×²`, `θ = |ω|`; `log` goes through the unit
+//! quaternion (largest-pivot conversion, `w ≥ 0` folded) and `θ = 2 atan2(|v|, w)`, accurate up to
+//! and at `θ = π`. `Ad_R = R`, `ad_ω = ω^×`, `Ad*_R = Rᵀ`, `ad*_ω = -ω^×`.
+
+use crate::algebra::{Momentum, Twist, skew};
+use crate::error::LieError;
+use crate::group::{LieGroup, LieJacobians};
+use crate::scalar::{Real, Scalar};
+use crate::series;
+use nalgebra::{Matrix3, Quaternion, Vector3};
+
+/// A rotation `R ∈ SO(3)`. Built only by constructors that guarantee (or check) `RᵀR = I`,
+/// `det R = 1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SO3<S: Scalar> {
+    m: Matrix3<S>,
+}
+
+impl<S: Scalar> SO3<S> {
+    /// Wraps a matrix the caller knows to be a rotation (no check). Prefer
+    /// [`from_matrix`](Self::from_matrix) for data.
+    #[inline]
+    pub fn from_matrix_unchecked(m: Matrix3<S>) -> Self {
+        Self { m }
+    }
+
+    /// The rotation matrix.
+    #[inline]
+    pub fn matrix(&self) -> &Matrix3<S> {
+        &self.m
+    }
+
+    /// The rotation of a unit quaternion `(w, x, y, z)`, assumed unit (no check, branch-free:
+    /// this is the form traced by the code generator).
+    #[inline]
+    pub fn from_unit_quaternion_unchecked(q: &Quaternion<S>) -> Self {
+        let (w, x, y, z) = (q.coords[3], q.coords[0], q.coords[1], q.coords[2]);
+        let two = S::two();
+        let (xx, yy, zz) = (x * x, y * y, z * z);
+        let (xy, xz, yz) = (x * y, x * z, y * z);
+        let (wx, wy, wz) = (w * x, w * y, w * z);
+        let one = S::one();
+        Self::from_matrix_unchecked(Matrix3::new(
+            one - two * (yy + zz),
+            two * (xy - wz),
+            two * (xz + wy),
+            two * (xy + wz),
+            one - two * (xx + zz),
+            two * (yz - wx),
+            two * (xz - wy),
+            two * (yz + wx),
+            one - two * (xx + yy),
+        ))
+    }
+
+    /// `R = ((w² - |v|²) I + 2 v vᵀ + 2 w v^×) / |q|²` for any nonzero quaternion `q = (w, v)`:
+    /// exactly orthogonal in exact arithmetic, for every `q ≠ 0` (no square root).
+    #[inline]
+    fn from_quaternion_scaled(q: &Quaternion<S>) -> Self {
+        let (w, v) = (
+            q.coords[3],
+            Vector3::new(q.coords[0], q.coords[1], q.coords[2]),
+        );
+        let n2 = w * w + v.dot(&v);
+        let m = Matrix3::identity() * (w * w - v.dot(&v))
+            + (v * v.transpose()) * S::two()
+            + skew(&v) * (S::two() * w);
+        Self::from_matrix_unchecked(m / n2)
+    }
+
+    /// The Cayley transform `R = (I - a^×)⁻¹ (I + a^×) = I + 2 (a^× + a^×²)/(1 + |a|²)`:
+    /// exactly orthogonal for every `a` in any field, so it gives exact rational rotations.
+    /// It is the rotation by `2 atan |a|` about `a`.
+    #[inline]
+    pub fn cayley(a: &Vector3<S>) -> Self {
+        let k = skew(a);
+        let c = S::two() / (S::one() + a.dot(a));
+        Self::from_matrix_unchecked(Matrix3::identity() + (k + k * k) * c)
+    }
+
+    /// The action on points, `R p`.
+    #[inline]
+    pub fn act(&self, p: &Vector3<S>) -> Vector3<S> {
+        self.m * p
+    }
+}
+
+/// `det A = a₀ · (a₁ × a₂)` (columns), for any scalar.
+#[inline]
+pub(crate) fn det3<S: Scalar>(a: &Matrix3<S>) -> S {
+    a.column(0).dot(&a.column(1).cross(&a.column(2)))
+}
+
+impl<S: Real> SO3<S> {
+    /// A rotation from a matrix, checked: finite entries, `|RᵀR - I|ᵢⱼ ≤`
+    /// [`Real::ORTHONORMAL_TOL`] and `det R > 0`. The matrix is stored as given.
+    pub fn from_matrix(m: Matrix3<S>) -> Result<Self, LieError> {
+        if !m.iter().all(|x| x.is_finite()) {
+            return Err(LieError::NonFinite);
+        }
+        let e = m.transpose() * m - Matrix3::identity();
+        let deviation = e.iter().fold(0.0_f64, |a, x| a.max(x.to_f64().abs()));
+        if deviation > S::ORTHONORMAL_TOL {
+            return Err(LieError::NotOrthonormal {
+                deviation,
+                tolerance: S::ORTHONORMAL_TOL,
+            });
+        }
+        let det = det3(&m);
+        if det <= S::zero() {
+            return Err(LieError::NotRightHanded {
+                determinant: det.to_f64(),
+            });
+        }
+        Ok(Self::from_matrix_unchecked(m))
+    }
+
+    /// The nearest rotation to a matrix that drifted (the orthogonal polar factor, by Newton's
+    /// iteration `R ← (R + R⁻ᵀ)/2`). Refuses non-finite input and `det ≤ 0`.
+    pub fn from_matrix_normalized(m: Matrix3<S>) -> Result<Self, LieError> {
+        if !m.iter().all(|x| x.is_finite()) {
+            return Err(LieError::NonFinite);
+        }
+        let mut r = m;
+        for _ in 0..64 {
+            let det = det3(&r);
+            if !det.is_finite() || det <= S::zero() {
+                return Err(LieError::NotRightHanded {
+                    determinant: det.to_f64(),
+                });
+            }
+            // R⁻ᵀ = cof(R) / det R
+            let c0 = r.column(1).cross(&r.column(2));
+            let c1 = r.column(2).cross(&r.column(0));
+            let c2 = r.column(0).cross(&r.column(1));
+            let inv_t = Matrix3::from_columns(&[c0, c1, c2]) / det;
+            let next = (r + inv_t) * S::half();
+            let step = (next - r)
+                .iter()
+                .fold(0.0_f64, |a, x| a.max(x.to_f64().abs()));
+            r = next;
+            if step <= 4.0 * S::EPSILON {
+                break;
+            }
+        }
+        Ok(Self::from_matrix_unchecked(r))
+    }
+
+    /// The rotation of a quaternion `(w, x, y, z)`, normalised (any nonzero finite quaternion).
+    pub fn from_quaternion(q: &Quaternion<S>) -> Result<Self, LieError> {
+        if !q.coords.iter().all(|x| x.is_finite()) {
+            return Err(LieError::NonFinite);
+        }
+        if q.coords.dot(&q.coords) <= S::from_f64(S::EPSILON) {
+            return Err(LieError::ZeroQuaternion);
+        }
+        Ok(Self::from_quaternion_scaled(q))
+    }
+
+    /// The unit quaternion `(w, x, y, z)` with `w ≥ 0`, by the largest-pivot (Shepperd) method:
+    /// the pivot is the largest of `1 + tr R, 1 + 2Rᵢᵢ - tr R`, so no division by a small number.
+    pub fn to_quaternion(&self) -> Quaternion<S> {
+        let m = &self.m;
+        let (m00, m11, m22) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
+        let tr = m00 + m11 + m22;
+        let quarter = S::ratio(1, 4);
+        let q = if tr >= m00 && tr >= m11 && tr >= m22 {
+            let s = (S::one() + tr).sqrt() * S::two(); // s = 4w
+            Quaternion::new(
+                quarter * s,
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(1, 0)] - m[(0, 1)]) / s,
+            )
+        } else if m00 >= m11 && m00 >= m22 {
+            let s = (S::one() + m00 - m11 - m22).sqrt() * S::two(); // s = 4x
+            Quaternion::new(
+                (m[(2, 1)] - m[(1, 2)]) / s,
+                quarter * s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+            )
+        } else if m11 >= m22 {
+            let s = (S::one() + m11 - m00 - m22).sqrt() * S::two(); // s = 4y
+            Quaternion::new(
+                (m[(0, 2)] - m[(2, 0)]) / s,
+                (m[(0, 1)] + m[(1, 0)]) / s,
+                quarter * s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+            )
+        } else {
+            let s = (S::one() + m22 - m00 - m11).sqrt() * S::two(); // s = 4z
+            Quaternion::new(
+                (m[(1, 0)] - m[(0, 1)]) / s,
+                (m[(0, 2)] + m[(2, 0)]) / s,
+                (m[(1, 2)] + m[(2, 1)]) / s,
+                quarter * s,
+            )
+        };
+        let n = q.coords.dot(&q.coords).sqrt();
+        if q.coords[3] < S::zero() {
+            Quaternion::from(-q.coords / n)
+        } else {
+            Quaternion::from(q.coords / n)
+        }
+    }
+
+    /// The rotation by `angle` about the `x` axis.
+    pub fn rot_x(angle: S) -> Self {
+        Self::exp(&Twist(Vector3::new(angle, S::zero(), S::zero())))
+    }
+    /// The rotation by `angle` about the `y` axis.
+    pub fn rot_y(angle: S) -> Self {
+        Self::exp(&Twist(Vector3::new(S::zero(), angle, S::zero())))
+    }
+    /// The rotation by `angle` about the `z` axis.
+    pub fn rot_z(angle: S) -> Self {
+        Self::exp(&Twist(Vector3::new(S::zero(), S::zero(), angle)))
+    }
+
+    /// `exp(ω^×)` as the pair of coefficients `(sin θ/θ, (1 - cos θ)/θ²)`.
+    #[inline]
+    fn exp_coefficients(theta_sq: S) -> (S, S) {
+        (
+            series::sinc(theta_sq),
+            series::one_minus_cos_by_sq(theta_sq),
+        )
+    }
+}
+
+impl<S: Scalar> LieGroup<3> for SO3<S> {
+    type Scalar = S;
+    type Algebra = Matrix3<S>;
+
+    #[inline]
+    fn identity() -> Self {
+        Self::from_matrix_unchecked(Matrix3::identity())
+    }
+    #[inline]
+    fn compose(&self, other: &Self) -> Self {
+        Self::from_matrix_unchecked(self.m * other.m)
+    }
+    #[inline]
+    fn inverse(&self) -> Self {
+        Self::from_matrix_unchecked(self.m.transpose())
+    }
+    #[inline]
+    fn hat(u: &Twist<S, 3>) -> Matrix3<S> {
+        skew(&u.0)
+    }
+    #[inline]
+    fn vee(a: &Matrix3<S>) -> Twist<S, 3> {
+        Twist(crate::algebra::unskew(a))
+    }
+    #[inline]
+    fn adjoint_matrix(&self) -> Matrix3<S> {
+        self.m
+    }
+    #[inline]
+    fn adjoint(&self, u: &Twist<S, 3>) -> Twist<S, 3> {
+        Twist(self.m * u.0)
+    }
+    #[inline]
+    fn coadjoint(&self, p: &Momentum<S, 3>) -> Momentum<S, 3> {
+        Momentum(self.m.tr_mul(&p.0))
+    }
+    #[inline]
+    fn ad_matrix(u: &Twist<S, 3>) -> Matrix3<S> {
+        skew(&u.0)
+    }
+    #[inline]
+    fn bracket(u: &Twist<S, 3>, v: &Twist<S, 3>) -> Twist<S, 3> {
+        Twist(u.0.cross(&v.0))
+    }
+    #[inline]
+    fn coad(u: &Twist<S, 3>, p: &Momentum<S, 3>) -> Momentum<S, 3> {
+        Momentum(p.0.cross(&u.0))
+    }
+
+    fn exp(u: &Twist<S, 3>) -> Self
+    where
+        S: Real,
+    {
+        let w = &u.0;
+        let (a, b) = Self::exp_coefficients(w.dot(w));
+        let k = skew(w);
+        Self::from_matrix_unchecked(Matrix3::identity() + k * a + k * k * b)
+    }
+
+    fn log(&self) -> Twist<S, 3>
+    where
+        S: Real,
+    {
+        let q = self.to_quaternion();
+        let v = Vector3::new(q.coords[0], q.coords[1], q.coords[2]);
+        Twist(v * series::two_atan_by(v.dot(&v), q.coords[3]))
+    }
+}
+
+impl<S: Scalar> LieJacobians<3> for SO3<S> {
+    /// `J_l(ω) = I + ((1 - cos θ)/θ²) ω^× + ((θ - sin θ)/θ³) ω^×²`.
+    fn left_jacobian(u: &Twist<S, 3>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let t2 = u.0.dot(&u.0);
+        let k = skew(&u.0);
+        Matrix3::identity()
+            + k * series::one_minus_cos_by_sq(t2)
+            + k * k * series::theta_minus_sin_by_cube(t2)
+    }
+    /// `J_l(ω)⁻¹ = I - ½ ω^× + ((1 - (θ/2) cot(θ/2))/θ²) ω^×²`.
+    fn left_jacobian_inverse(u: &Twist<S, 3>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let t2 = u.0.dot(&u.0);
+        let k = skew(&u.0);
+        Matrix3::identity() - k * S::half() + k * k * series::inv_jacobian_coeff(t2)
+    }
+}

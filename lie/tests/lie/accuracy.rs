@@ -1,0 +1,229 @@
+//! exp and log against a reference matrix exponential; the coefficient functions at and across
+//! their switch points.
+
+use super::common::*;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::series::{self, CANCELLATION_SWITCH};
+use kirchhoff_lie::{LieGroup, Real, SE3, SO3, Twist};
+use proptest::prelude::*;
+use std::f64::consts::PI;
+
+/// Taylor series of `f` given its coefficients' generator, summed to convergence in f64:
+/// the definitions the closed forms are checked against.
+fn series_ref(theta_sq: f64, coeff: impl Fn(u32) -> f64) -> f64 {
+    let mut sum = 0.0;
+    let mut pow = 1.0;
+    for k in 0..80 {
+        let term = coeff(k) * pow;
+        sum += term;
+        if term.abs() < 1e-30 * sum.abs() {
+            break;
+        }
+        pow *= theta_sq;
+    }
+    sum
+}
+
+fn inv_fact(n: u32) -> f64 {
+    (1..=n).fold(1.0, |a, k| a / k as f64)
+}
+
+fn sign(k: u32) -> f64 {
+    if k.is_multiple_of(2) { 1.0 } else { -1.0 }
+}
+
+/// Each coefficient function against its series definition, relative error.
+fn check_coefficients(t: f64, tol: f64) {
+    let t2 = t * t;
+    let cases: [(&str, f64, f64); 5] = [
+        (
+            "sinc",
+            series::sinc(t2),
+            series_ref(t2, |k| sign(k) * inv_fact(2 * k + 1)),
+        ),
+        (
+            "(1-cos)/θ²",
+            series::one_minus_cos_by_sq(t2),
+            series_ref(t2, |k| sign(k) * inv_fact(2 * k + 2)),
+        ),
+        (
+            "(θ-sin)/θ³",
+            series::theta_minus_sin_by_cube(t2),
+            series_ref(t2, |k| sign(k) * inv_fact(2 * k + 3)),
+        ),
+        (
+            "(cos-1+θ²/2)/θ⁴",
+            series::cos_taylor2_by_quartic(t2),
+            series_ref(t2, |k| sign(k) * inv_fact(2 * k + 4)),
+        ),
+        (
+            "(2θ-3sin+θcos)/2θ⁵",
+            series::sin_taylor_by_quintic(t2),
+            series_ref(t2, |k| sign(k) * (k as f64 + 1.0) * inv_fact(2 * k + 5)),
+        ),
+    ];
+    for (name, got, want) in cases {
+        let rel = (got - want).abs() / want.abs();
+        assert!(
+            rel <= tol,
+            "{name} at θ = {t:e}: relative error {rel:e} > {tol:e}"
+        );
+    }
+}
+
+#[test]
+fn eps_roots_are_the_stated_powers() {
+    for n in 0..8 {
+        let p = 1.0 / (n as f64 + 1.0);
+        let (a, b) = (<f64 as Real>::EPS_ROOT[n], libm::pow(f64::EPSILON, p));
+        assert!(
+            (a - b).abs() <= 4.0 * f64::EPSILON * b,
+            "f64 EPS_ROOT[{n}] = {a} != {b}"
+        );
+        let (a, b) = (
+            <f32 as Real>::EPS_ROOT[n],
+            libm::pow(f32::EPSILON as f64, p),
+        );
+        assert!(
+            (a - b).abs() <= 4.0 * f64::EPSILON * b,
+            "f32 EPS_ROOT[{n}] = {a} != {b}"
+        );
+    }
+}
+
+#[test]
+fn coefficient_functions_across_switch_points() {
+    // Both sides of every switch point, and a sweep from 1e-12 to 3.
+    let switches = [<f64 as Real>::EPS_ROOT[5], CANCELLATION_SWITCH];
+    for s in switches {
+        for f in [1.0 - 1e-3, 1.0 - 1e-9, 1.0 + 1e-9, 1.0 + 1e-3] {
+            // above the cancellation switch the closed forms lose up to ~5 bits: stated bound 4e-14
+            check_coefficients(
+                s * f,
+                if s * f > CANCELLATION_SWITCH {
+                    4e-14
+                } else {
+                    4e-16
+                },
+            );
+        }
+    }
+    let mut t = 1e-12;
+    while t < 3.0 {
+        check_coefficients(
+            t,
+            if t > CANCELLATION_SWITCH {
+                4e-14
+            } else {
+                4e-16
+            },
+        );
+        t *= 1.7;
+    }
+}
+
+#[test]
+fn one_minus_cos_never_vanishes() {
+    // The naive (1 - cos θ)/θ² is exactly 0 in f64 for 1e-10 < θ < 1.5e-8, in f32 up to 3e-4.
+    for t in [1e-10, 1e-9, 1e-8, 1.4e-8] {
+        let v: f64 = series::one_minus_cos_by_sq(t * t);
+        assert!((v - 0.5).abs() < 1e-15);
+    }
+    for t in [1e-6f32, 1e-4, 2.9e-4] {
+        let v: f32 = series::one_minus_cos_by_sq(t * t);
+        assert!((v - 0.5).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn inverse_jacobian_coefficient_against_cot() {
+    // (1 - (θ/2)cot(θ/2))/θ² against the cot formula (itself accurate to ~12ε/θ² relative) on
+    // both sides of the switch and up to π, and against its leading Taylor terms (Bernoulli
+    // numbers written out) below.
+    let cot_form = |t: f64| (1.0 - (t / 2.0) / (t / 2.0).tan()) / (t * t);
+    let s = CANCELLATION_SWITCH;
+    for t in [
+        0.5,
+        s * (1.0 - 1e-3),
+        s * (1.0 - 1e-9),
+        s * (1.0 + 1e-9),
+        s * (1.0 + 1e-3),
+        1.5,
+        2.0,
+        3.0,
+        PI,
+    ] {
+        let got: f64 = series::inv_jacobian_coeff(t * t);
+        let bound = 16.0 * f64::EPSILON / (t * t) + 4.0 * f64::EPSILON;
+        assert!((got - cot_form(t)).abs() <= bound * got, "θ = {t}");
+    }
+    let taylor = |t2: f64| 1.0 / 12.0 + t2 / 720.0 + t2 * t2 / 30240.0 + t2 * t2 * t2 / 1209600.0;
+    for t in [1e-12, 1e-6, 1e-3, 1e-2] {
+        let got: f64 = series::inv_jacobian_coeff(t * t);
+        assert!(
+            (got - taylor(t * t)).abs() <= 2.0 * f64::EPSILON * got,
+            "θ = {t}"
+        );
+    }
+}
+
+proptest! {
+    /// exp agrees with the reference matrix exponential of the hat matrix within 1e-14.
+    #[test]
+    fn so3_exp_matches_expm(w in rotation_vector(angle::<f64>())) {
+        let u = Twist(Vector3::from(w));
+        let want = expm(&SO3::hat(&u));
+        let got = *SO3::exp(&u).matrix();
+        let t = u.0.norm();
+        // the reference itself accumulates ~eps·θ² through squaring above 2π
+        let tol = 1e-14 * (1.0 + (t / PI).powi(2));
+        prop_assert!(max_diff(&mat(&got), &mat(&want)) < tol, "θ = {t}");
+    }
+
+    /// log agrees with the rotation vector that built the reference matrix, for angles up to π−1e-9.
+    #[test]
+    fn so3_log_matches_expm(w in rotation_vector(angle_injective::<f64>())) {
+        let u = Twist(Vector3::from(w));
+        let r = SO3::from_matrix(expm(&SO3::hat(&u))).unwrap();
+        prop_assert!(max_diff(&vecf(&r.log().0), &w) < 1e-14 * (1.0 + u.0.norm()), "θ = {}", u.0.norm());
+    }
+
+    #[test]
+    fn se3_exp_log_match_expm(u in se3_twist(angle_injective::<f64>())) {
+        let u = twist::<f64, 6>(&u);
+        let want = expm(&SE3::hat(&u));
+        let got = SE3::exp(&u).to_homogeneous();
+        prop_assert!(max_diff(&mat(&got), &mat(&want)) < 1e-14 * (1.0 + max_abs(&mat(&want))));
+        let x = SE3::try_from(want).unwrap();
+        prop_assert!(max_diff(&vecf(&x.log().0), &vecf(&u.0)) < 1e-14 * (1.0 + max_abs(&vecf(&u.0))));
+    }
+
+    /// At exactly π about an oblique axis: exp(log R) = R, and the angle is π.
+    #[test]
+    fn log_at_exactly_pi(a in unit_vector()) {
+        // R = 2 a aᵀ - I is the rotation by exactly π about a.
+        let r = SO3::from_matrix(a * a.transpose() * 2.0 - Matrix3::identity()).unwrap();
+        let w = r.log();
+        prop_assert!((w.0.norm() - PI).abs() < 1e-15 * 4.0);
+        prop_assert!(max_diff(&mat(SO3::exp(&w).matrix()), &mat(r.matrix())) < 1e-15 * 4.0);
+        // the axis is ±a
+        prop_assert!((w.0.normalize().dot(&a).abs() - 1.0).abs() < 1e-15 * 4.0);
+    }
+
+    /// Compositions whose quaternion product has w < 0: log still returns angles in [0, π] and
+    /// exp(log) recovers the product.
+    #[test]
+    fn compositions_with_negative_w(a in unit_vector(), d in vector::<3>(0.3), t in 1.7..3.1f64, s in 1.7..3.1f64) {
+        // nearly parallel axes and t + s > π: the product of the w ≥ 0 quaternions has w < 0
+        let b = (a + Vector3::from(d)).normalize();
+        let (x, y) = (SO3::exp(&Twist(a * t)), SO3::exp(&Twist(b * s)));
+        let (qx, qy) = (x.to_quaternion(), y.to_quaternion());
+        let qxy = qx * qy;
+        prop_assume!(qxy.w < -1e-3);
+        let xy = x.compose(&y);
+        let w = xy.log();
+        prop_assert!(w.0.norm() <= PI + 1e-15);
+        prop_assert!(max_diff(&mat(SO3::exp(&w).matrix()), &mat(xy.matrix())) < 1e-14);
+        prop_assert!(xy.to_quaternion().w >= 0.0);
+    }
+}

@@ -1,0 +1,119 @@
+//! Validating constructors, typed errors and conversions to and from nalgebra.
+
+use super::common::*;
+use kirchhoff_lie::nalgebra::{
+    Isometry3, Matrix3, Matrix4, Quaternion, Rotation3, Translation3, UnitQuaternion, Vector3,
+};
+use kirchhoff_lie::{LieError, LieGroup, Real, SE3, SO3, Twist};
+use proptest::prelude::*;
+
+#[test]
+fn non_orthonormal_matrices_are_refused() {
+    let mut m = Matrix3::identity();
+    m[(0, 1)] = 1e-6;
+    match SO3::from_matrix(m) {
+        Err(LieError::NotOrthonormal {
+            deviation,
+            tolerance,
+        }) => {
+            assert!(deviation > tolerance);
+            assert_eq!(tolerance, <f64 as Real>::ORTHONORMAL_TOL);
+        }
+        other => panic!("expected NotOrthonormal, got {other:?}"),
+    }
+    m[(0, 1)] = 1e-10;
+    assert!(SO3::from_matrix(m).is_ok());
+    assert_eq!(
+        SO3::from_matrix(Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0))).unwrap_err(),
+        LieError::NotRightHanded { determinant: -1.0 }
+    );
+    let mut n = Matrix3::identity();
+    n[(2, 2)] = f64::NAN;
+    assert_eq!(SO3::from_matrix(n).unwrap_err(), LieError::NonFinite);
+    assert_eq!(
+        SO3::from_matrix_normalized(n).unwrap_err(),
+        LieError::NonFinite
+    );
+    assert!(matches!(
+        SO3::from_matrix_normalized(-Matrix3::<f64>::identity()),
+        Err(LieError::NotRightHanded { .. })
+    ));
+    assert_eq!(
+        SO3::<f64>::from_quaternion(&Quaternion::new(0.0, 0.0, 0.0, 0.0)).unwrap_err(),
+        LieError::ZeroQuaternion
+    );
+    assert_eq!(
+        SO3::<f64>::from_quaternion(&Quaternion::new(f64::INFINITY, 0.0, 0.0, 0.0)).unwrap_err(),
+        LieError::NonFinite
+    );
+    let mut h = Matrix4::identity();
+    h[(3, 0)] = 1.0;
+    assert_eq!(SE3::try_from(h).unwrap_err(), LieError::NotHomogeneous);
+    // Errors print a message naming the problem.
+    let msg = SO3::from_matrix(Matrix3::identity() * 2.0)
+        .unwrap_err()
+        .to_string();
+    assert!(msg.contains("not orthonormal"), "{msg}");
+}
+
+proptest! {
+    /// Drifted matrices are projected back: orthonormal to round-off, and close to the original.
+    #[test]
+    fn normalising_constructor(r in any_so3::<f64>(), noise in vector::<9>(1e-4)) {
+        let m = r.matrix() + Matrix3::from_row_slice(&noise);
+        let n = SO3::from_matrix_normalized(m).unwrap();
+        let e = n.matrix().transpose() * n.matrix() - Matrix3::identity();
+        prop_assert!(e.abs().max() < 1e-15 * 8.0);
+        prop_assert!((n.matrix() - r.matrix()).abs().max() < 1e-3);
+        prop_assert!(SO3::from_matrix(*n.matrix()).is_ok());
+    }
+
+    /// Quaternion round trip (largest pivot), w ≥ 0, and agreement with nalgebra.
+    #[test]
+    fn quaternion_round_trip(r in any_so3::<f64>()) {
+        let q = r.to_quaternion();
+        prop_assert!(q.w >= 0.0);
+        prop_assert!((q.norm() - 1.0).abs() < 1e-15 * 4.0);
+        let back = SO3::from_quaternion(&q).unwrap();
+        prop_assert!(max_diff(&mat(back.matrix()), &mat(r.matrix())) < 1e-15 * 8.0);
+        let unit = SO3::from_unit_quaternion_unchecked(&q);
+        prop_assert!(max_diff(&mat(unit.matrix()), &mat(r.matrix())) < 1e-15 * 8.0);
+        let nq = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r.matrix()));
+        prop_assert!((nq.quaternion().coords.dot(&q.coords).abs() - 1.0).abs() < 1e-14);
+    }
+
+    /// Cayley rotations are orthonormal and rotate by 2 atan |a|.
+    #[test]
+    fn cayley_transform(a in vector::<3>(3.0)) {
+        let a = Vector3::from(a);
+        let r = SO3::cayley(&a);
+        prop_assert!(SO3::from_matrix(*r.matrix()).is_ok());
+        prop_assert!((r.log().0.norm() - 2.0 * a.norm().atan()).abs() < 1e-14);
+    }
+
+    /// Conversions to and from nalgebra, and our products against nalgebra's.
+    #[test]
+    fn nalgebra_conversions(x in any_se3::<f64>(), y in any_se3::<f64>(), p in vector::<3>(3.0)) {
+        let p = Vector3::from(p);
+        let (ix, iy): (Isometry3<f64>, Isometry3<f64>) = (x.into(), y.into());
+        let xy: Isometry3<f64> = x.compose(&y).into();
+        prop_assert!(((ix * iy).to_homogeneous() - xy.to_homogeneous()).abs().max() < 1e-13);
+        prop_assert!(((ix * kirchhoff_lie::nalgebra::Point3::from(p)).coords - x.act(&p)).abs().max() < 1e-13);
+        let back = SE3::try_from(ix).unwrap();
+        prop_assert!(max_diff(&back.coords(), &x.coords()) < 1e-14);
+        let m: Matrix4<f64> = x.into();
+        prop_assert!(max_diff(&SE3::try_from(m).unwrap().coords(), &x.coords()) == 0.0);
+        let rot: Rotation3<f64> = x.rotation.into();
+        prop_assert!(SO3::try_from(rot).unwrap() == x.rotation);
+        let uq: UnitQuaternion<f64> = x.rotation.into();
+        prop_assert!((uq.to_rotation_matrix().into_inner() - x.rotation.matrix()).abs().max() < 1e-14);
+        let from_uq = SO3::try_from(uq).unwrap();
+        prop_assert!(max_diff(&from_uq.coords(), &x.rotation.coords()) < 1e-14);
+        // nalgebra's own exp/ln of unit quaternions agree with SO(3) exp/log
+        let w = x.rotation.log();
+        let nq = UnitQuaternion::from_scaled_axis(w.0);
+        prop_assert!((nq.to_rotation_matrix().into_inner() - SO3::exp(&w).matrix()).abs().max() < 1e-14);
+        let _ = Translation3::from(p);
+        let _: Twist<f64, 3> = w;
+    }
+}
