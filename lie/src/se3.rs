@@ -127,9 +127,20 @@ impl<S: Scalar> LieGroup<6> for SE3<S> {
     where
         S: Real,
     {
+        // R = I + A k + B k², V = J_l(ω) = I + B k + C k², coefficients shared
         let (w, v) = u.split();
-        let jl = SO3::left_jacobian(&Twist(w));
-        Self::new(SO3::exp(&Twist(w)), jl * v)
+        let t2 = w.dot(&w);
+        let (a, b, c) = (
+            series::sinc(t2),
+            series::one_minus_cos_by_sq(t2),
+            series::theta_minus_sin_by_cube(t2),
+        );
+        let k = skew(&w);
+        let kk = k * k;
+        let r = Matrix3::identity() + k * a + kk * b;
+        let kv = w.cross(&v);
+        let translation = v + kv * b + w.cross(&kv) * c;
+        Self::new(SO3::from_matrix_unchecked(r), translation)
     }
 
     fn log(&self) -> Twist<S, 6>

@@ -209,15 +209,18 @@ impl<S: Real> SO3<S> {
 
     /// The rotation by `angle` about the `x` axis.
     pub fn rot_x(angle: S) -> Self {
-        Self::exp(&Twist(Vector3::new(angle, S::zero(), S::zero())))
+        let (c, s, o, z) = (angle.cos(), angle.sin(), S::one(), S::zero());
+        Self::from_matrix_unchecked(Matrix3::new(o, z, z, z, c, -s, z, s, c))
     }
     /// The rotation by `angle` about the `y` axis.
     pub fn rot_y(angle: S) -> Self {
-        Self::exp(&Twist(Vector3::new(S::zero(), angle, S::zero())))
+        let (c, s, o, z) = (angle.cos(), angle.sin(), S::one(), S::zero());
+        Self::from_matrix_unchecked(Matrix3::new(c, z, s, z, o, z, -s, z, c))
     }
     /// The rotation by `angle` about the `z` axis.
     pub fn rot_z(angle: S) -> Self {
-        Self::exp(&Twist(Vector3::new(S::zero(), S::zero(), angle)))
+        let (c, s, o, z) = (angle.cos(), angle.sin(), S::one(), S::zero());
+        Self::from_matrix_unchecked(Matrix3::new(c, -s, z, s, c, z, z, z, o))
     }
 
     /// `exp(ω^×)` as the pair of coefficients `(sin θ/θ, (1 - cos θ)/θ²)`.
@@ -319,5 +322,22 @@ impl<S: Scalar> LieJacobians<3> for SO3<S> {
         let t2 = u.0.dot(&u.0);
         let k = skew(&u.0);
         Matrix3::identity() - k * S::half() + k * k * series::inv_jacobian_coeff(t2)
+    }
+}
+
+impl<S: Scalar> SO3<S> {
+    /// One Newton step of the polar decomposition, `R ← (R + R⁻ᵀ)/2` with `R⁻ᵀ = cof(R)/det R`:
+    /// removes round-off drift quadratically (a matrix `δ` from orthonormal becomes `O(δ²)`).
+    /// Branch-free; for a rotation that drifted by many ulps, use
+    /// [`from_matrix_normalized`](Self::from_matrix_normalized).
+    #[inline]
+    pub fn renormalized(&self) -> Self {
+        let r = &self.m;
+        let c0 = r.column(1).cross(&r.column(2));
+        let c1 = r.column(2).cross(&r.column(0));
+        let c2 = r.column(0).cross(&r.column(1));
+        let det = r.column(0).dot(&c0);
+        let inv_t = Matrix3::from_columns(&[c0, c1, c2]) / det;
+        Self::from_matrix_unchecked((r + inv_t) * S::half())
     }
 }

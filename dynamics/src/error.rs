@@ -1,0 +1,167 @@
+//! The equivariant (right-invariant) tracking error on `SE(3) ⋉ ℝ⁶` and its Lie–Poisson error
+//! system (section `sec:lie_group_error`).
+//!
+//! ```text
+//! (Q_E, P_E) = (Q, P)(Q_d, P_d)⁻¹ = (Q Q_d⁻¹, Ad*_{Q_d⁻¹}(P - P_d))      (eq:err_def, corrected)
+//! U_E = Ad_{Q_d}(U - U_d),   P_E = 𝕀̄ U_E,   𝕀̄ = Ad*_{Q_d⁻¹} 𝕀 Ad_{Q_d⁻¹}   (eq:binert_definition)
+//! H_E = ½ P_Eᵀ U_E                                                      (eq:error_hamiltonian)
+//! W_E = ad*_{U_E} Ad*_{Q_d⁻¹} P_d + Ad*_{Q_d⁻¹}(W - W_d)                 (eq:P_E_dot)
+//! Q̇_E = Q_E U_E^∧,   Ṗ_E = ad*_{U_E} P_E + W_E                           (eq:err_dynamics)
+//! ```
+//!
+//! Everything here is generic over the group and branch-free. [`se3`] has the paper's component
+//! forms (`eq:err_states`, the corrected `eq:err_inputs`), kept to be checked against these.
+
+use crate::inertia::Inertia;
+use kirchhoff_lie::nalgebra::SMatrix;
+use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Twist, Wrench};
+
+/// A desired trajectory sample: `(Q_d, P_d)` and the feed-forward wrench `W_d` that makes it a
+/// solution of the dynamics.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Desired<G: LieGroup<N>, const N: usize> {
+    /// `Q_d`.
+    pub q: G,
+    /// `P_d`.
+    pub p: Momentum<G::Scalar, N>,
+    /// `W_d = Ṗ_d - ad*_{U_d} P_d`.
+    pub w: Wrench<G::Scalar, N>,
+}
+
+impl<G: LieGroup<N>, const N: usize> Desired<G, N> {
+    /// `(Q_d, P_d)` as an element of the cotangent group.
+    pub fn state<const M: usize>(&self) -> Cotangent<G, N, M> {
+        Cotangent::new(self.q, self.p)
+    }
+}
+
+/// The error state `(Q_E, P_E)` with the error velocity `U_E`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ErrorState<G: LieGroup<N>, const N: usize, const M: usize> {
+    /// `(Q_E, P_E)`.
+    pub xi: Cotangent<G, N, M>,
+    /// `U_E = Ad_{Q_d}(U - U_d)` (with `U - U_d = 𝕀⁻¹(P - P_d)`).
+    pub u: Twist<G::Scalar, N>,
+}
+
+/// The equivariant error (`eq:err_def`) and `U_E`.
+#[inline]
+pub fn equivariant_error<G: LieGroup<N>, const N: usize, const M: usize>(
+    x: &Cotangent<G, N, M>,
+    d: &Desired<G, N>,
+    inertia: &Inertia<G::Scalar, N>,
+) -> ErrorState<G, N, M> {
+    let dp = x.p - d.p;
+    let qdi = d.q.inverse();
+    let xi = Cotangent::new(x.q.compose(&qdi), qdi.coadjoint(&dp));
+    ErrorState { xi, u: d.q.adjoint(&inertia.velocity(&dp)) }
+}
+
+/// `𝕀̄ = Ad*_{Q_d⁻¹} 𝕀 Ad_{Q_d⁻¹}` (`eq:binert_definition`), the time-varying error inertia.
+pub fn error_inertia<G: LieGroup<N>, const N: usize>(
+    q_d: &G,
+    inertia: &Inertia<G::Scalar, N>,
+) -> SMatrix<G::Scalar, N, N> {
+    let qdi = q_d.inverse();
+    qdi.coadjoint_matrix() * inertia.matrix() * qdi.adjoint_matrix()
+}
+
+/// `H_E = ½ P_Eᵀ U_E` (`eq:error_hamiltonian`).
+#[inline]
+pub fn error_hamiltonian<G: LieGroup<N>, const N: usize, const M: usize>(e: &ErrorState<G, N, M>) -> G::Scalar {
+    e.xi.p.pair(&e.u) * <G::Scalar as kirchhoff_lie::Scalar>::half()
+}
+
+/// The error input `W_E = ad*_{U_E} Ad*_{Q_d⁻¹} P_d + Ad*_{Q_d⁻¹}(W - W_d)` (`eq:P_E_dot`; the
+/// component form `eq:err_inputs` as printed omits a term, see [`se3::error_input`]).
+#[inline]
+pub fn error_input<G: LieGroup<N>, const N: usize, const M: usize>(
+    e: &ErrorState<G, N, M>,
+    d: &Desired<G, N>,
+    w: &Wrench<G::Scalar, N>,
+) -> Wrench<G::Scalar, N> {
+    let qdi = d.q.inverse();
+    G::coad(&e.u, &qdi.coadjoint(&d.p)) + qdi.coadjoint(&(*w - d.w))
+}
+
+/// The error dynamics (`eq:err_dynamics`): `(U_E, Ṗ_E)` with `Q̇_E = Q_E U_E^∧`,
+/// `Ṗ_E = ad*_{U_E} P_E + W_E`.
+#[inline]
+pub fn error_dynamics<G: LieGroup<N>, const N: usize, const M: usize>(
+    e: &ErrorState<G, N, M>,
+    w_e: &Wrench<G::Scalar, N>,
+) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+    (e.u, G::coad(&e.u, &e.xi.p) + *w_e)
+}
+
+/// The paper's SE(3) component forms.
+pub mod se3 {
+    use super::Desired;
+    use crate::inertia::Inertia;
+    use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+    use kirchhoff_lie::{SE3, SE3Cotangent, Scalar, Wrench};
+
+    /// `eq:err_states`: `R_E = R R_dᵀ`, `x_E = x - R_E x_d`, `π_E = R_d(π - π_d) + x_d × R_d(p - p_d)`,
+    /// `p_E = R_d(p - p_d)`. Returns `(R_E, x_E, π_E, p_E)`.
+    pub fn error_states<S: Scalar>(
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+    ) -> (Matrix3<S>, Vector3<S>, Vector3<S>, Vector3<S>) {
+        let (r, xx) = (x.q.rotation.matrix(), x.q.translation);
+        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
+        let re = r * rd.transpose();
+        let (pi, p) = x.p.split();
+        let (pid, pd) = d.p.split();
+        let rdp = rd * (p - pd);
+        (re, xx - re * xd, rd * (pi - pid) + xd.cross(&rdp), rdp)
+    }
+
+    /// `(ω_E, v_E)` of `eq:err_inputs`: `ω_E = R_d(ω - ω_d)`, `v_E = x_d × ω_E + R_d(v - v_d)`.
+    pub fn error_velocity<S: Scalar>(
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+        inertia: &Inertia<S, 6>,
+    ) -> (Vector3<S>, Vector3<S>) {
+        let (w, v) = inertia.velocity(&x.p).split();
+        let (wd, vd) = inertia.velocity(&d.p).split();
+        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
+        let we = rd * (w - wd);
+        (we, xd.cross(&we) + rd * (v - vd))
+    }
+
+    /// The corrected `eq:err_inputs`:
+    /// `τ_E = -ω_E × R_d π_d - (R_d(v - v_d)) × R_d p_d + R_d(τ - τ_d) + x_d × f_E`,
+    /// `f_E = -ω_E × R_d p_d + R_d(f - f_d)`. The printed form omits `x_d × f_E`.
+    pub fn error_input<S: Scalar>(
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+        inertia: &Inertia<S, 6>,
+        w: &Wrench<S, 6>,
+    ) -> Wrench<S, 6> {
+        let (we, _) = error_velocity(x, d, inertia);
+        let (_, v) = inertia.velocity(&x.p).split();
+        let (_, vd) = inertia.velocity(&d.p).split();
+        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
+        let (pid, pd) = d.p.split();
+        let (tau, f) = w.split();
+        let (taud, fd) = d.w.split();
+        let rpd = rd * pd;
+        let fe = -we.cross(&rpd) + rd * (f - fd);
+        let te = -we.cross(&(rd * pid)) - (rd * (v - vd)).cross(&rpd) + rd * (tau - taud) + xd.cross(&fe);
+        Wrench::join(te, fe)
+    }
+
+    /// `eq:err_inputs` exactly as printed (without `x_d × f_E`): kept only to show that it does
+    /// not give `Ṗ_E = ad*_{U_E} P_E + W_E` (see the errata tests).
+    pub fn error_input_as_printed<S: Scalar>(
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+        inertia: &Inertia<S, 6>,
+        w: &Wrench<S, 6>,
+    ) -> Wrench<S, 6> {
+        let corrected = error_input(x, d, inertia, w);
+        let (te, fe) = corrected.split();
+        Wrench::join(te - d.q.translation.cross(&fe), fe)
+    }
+
+}

@@ -1,0 +1,92 @@
+//! Controller gains, validated once at construction (the theorem of `sec:tracking_control`).
+//!
+//! * `K^R_p`: symmetric, eigenvalues with `λᵢ + λⱼ > 0` for `i ≠ j` (then the Hessian of
+//!   `tr(K^R_p (I - R_E))` at `R_E = I`, which is `tr(K^R_p) I - K^R_p`, is positive definite);
+//! * `K^R_d`, `K^x_p`, `K^x_d`: symmetric positive definite.
+
+use crate::validation::{ParameterError, finite_symmetric, sorted_eigenvalues};
+use kirchhoff_lie::Scalar;
+use kirchhoff_lie::nalgebra::Matrix3;
+
+/// Checks `K^R_p` (symmetric, `λᵢ + λⱼ > 0`, `i ≠ j`).
+pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
+    finite_symmetric(k, "K^R_p")?;
+    let l = sorted_eigenvalues(k);
+    // the smallest pairwise sum is that of the two smallest eigenvalues
+    if l[0] + l[1] <= 1e-12 * (1.0 + k.abs().max()) {
+        return Err(ParameterError::RotationGainEigenvalues { lambda: (l[0], l[1]) });
+    }
+    Ok(())
+}
+
+/// Checks a symmetric positive-definite gain.
+pub fn check_positive_definite(k: &Matrix3<f64>, gain: &'static str) -> Result<(), ParameterError> {
+    finite_symmetric(k, gain)?;
+    let l = sorted_eigenvalues(k)[0];
+    if l <= 1e-12 * (1.0 + k.abs().max()) {
+        return Err(ParameterError::GainNotPositiveDefinite { gain, min_eigenvalue: l });
+    }
+    Ok(())
+}
+
+/// The four gains of the SE(3) tracking controller (`eq:tau_input`, `eq:f_input`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE3Gains<S: Scalar> {
+    /// `K^R_p`, attitude stiffness.
+    pub k_rp: Matrix3<S>,
+    /// `K^R_d`, attitude damping.
+    pub k_rd: Matrix3<S>,
+    /// `K^x_p`, position stiffness.
+    pub k_xp: Matrix3<S>,
+    /// `K^x_d`, position damping.
+    pub k_xd: Matrix3<S>,
+}
+
+impl SE3Gains<f64> {
+    /// Validated gains.
+    pub fn new(
+        k_rp: Matrix3<f64>,
+        k_rd: Matrix3<f64>,
+        k_xp: Matrix3<f64>,
+        k_xd: Matrix3<f64>,
+    ) -> Result<Self, ParameterError> {
+        check_rotation_stiffness(&k_rp)?;
+        check_positive_definite(&k_rd, "K^R_d")?;
+        check_positive_definite(&k_xp, "K^x_p")?;
+        check_positive_definite(&k_xd, "K^x_d")?;
+        Ok(Self { k_rp, k_rd, k_xp, k_xd })
+    }
+
+    /// The gains in another scalar type.
+    pub fn cast<T: Scalar>(&self) -> SE3Gains<T> {
+        SE3Gains {
+            k_rp: self.k_rp.map(T::from_f64),
+            k_rd: self.k_rd.map(T::from_f64),
+            k_xp: self.k_xp.map(T::from_f64),
+            k_xd: self.k_xd.map(T::from_f64),
+        }
+    }
+}
+
+/// The two gains of the SO(3) attitude tracker.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SO3Gains<S: Scalar> {
+    /// `K^R_p`.
+    pub k_rp: Matrix3<S>,
+    /// `K^R_d`.
+    pub k_rd: Matrix3<S>,
+}
+
+impl SO3Gains<f64> {
+    /// Validated gains.
+    pub fn new(k_rp: Matrix3<f64>, k_rd: Matrix3<f64>) -> Result<Self, ParameterError> {
+        check_rotation_stiffness(&k_rp)?;
+        check_positive_definite(&k_rd, "K^R_d")?;
+        Ok(Self { k_rp, k_rd })
+    }
+
+    /// The gains in another scalar type.
+    pub fn cast<T: Scalar>(&self) -> SO3Gains<T> {
+        SO3Gains { k_rp: self.k_rp.map(T::from_f64), k_rd: self.k_rd.map(T::from_f64) }
+    }
+}

@@ -1,0 +1,89 @@
+//! The coupled inertia `𝕀 = [[J, D], [Dᵀ, M]]` of a rigid body with added mass.
+//!
+//! `π = J ω + D v`, `p = Dᵀ ω + M v`; the kinetic energy is `h(P) = ½ Pᵀ 𝕀⁻¹ P`
+//! (section `sec:dynamics_sub` of the paper).
+
+use crate::validation::{ParameterError, asymmetry, sorted_eigenvalues};
+use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, SMatrix};
+use kirchhoff_lie::{Momentum, Scalar, Twist};
+
+/// A symmetric positive-definite inertia on an `N`-dimensional algebra, with its inverse.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertia<S: Scalar, const N: usize> {
+    m: SMatrix<S, N, N>,
+    inv: SMatrix<S, N, N>,
+}
+
+impl<const N: usize> Inertia<f64, N> {
+    /// Validates `m` (finite, symmetric to `1e-12` relative, positive definite) and inverts it.
+    pub fn new(m: SMatrix<f64, N, N>) -> Result<Self, ParameterError> {
+        if !m.iter().all(|x| x.is_finite()) {
+            return Err(ParameterError::NonFinite { what: "inertia" });
+        }
+        let s = asymmetry(&m);
+        if s > 1e-12 * m.abs().max() {
+            return Err(ParameterError::InertiaNotSymmetric { asymmetry: s });
+        }
+        let m = (m + m.transpose()) * 0.5;
+        let lmin = sorted_eigenvalues(&m)[0];
+        // positive definite, and not so ill-conditioned that the inverse is meaningless
+        if lmin <= 1e-12 * m.abs().max() {
+            return Err(ParameterError::InertiaNotPositiveDefinite { min_eigenvalue: lmin });
+        }
+        let inv = m
+            .cholesky()
+            .ok_or(ParameterError::InertiaNotPositiveDefinite { min_eigenvalue: lmin })?
+            .inverse();
+        Ok(Self { m, inv: (inv + inv.transpose()) * 0.5 })
+    }
+
+    /// The inertia in another scalar type (exact for rationals, constants for symbolic scalars).
+    pub fn cast<T: Scalar>(&self) -> Inertia<T, N> {
+        Inertia { m: self.m.map(T::from_f64), inv: self.inv.map(T::from_f64) }
+    }
+}
+
+impl Inertia<f64, 6> {
+    /// `[[J, D], [Dᵀ, M]]` from its blocks, validated.
+    pub fn from_blocks(j: Matrix3<f64>, d: Matrix3<f64>, m: Matrix3<f64>) -> Result<Self, ParameterError> {
+        let mut i = Matrix6::zeros();
+        i.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
+        i.fixed_view_mut::<3, 3>(0, 3).copy_from(&d);
+        i.fixed_view_mut::<3, 3>(3, 0).copy_from(&d.transpose());
+        i.fixed_view_mut::<3, 3>(3, 3).copy_from(&m);
+        Self::new(i)
+    }
+}
+
+impl<S: Scalar, const N: usize> Inertia<S, N> {
+    /// An inertia and its inverse given by the caller (no check): for symbolic tracing, where
+    /// `𝕀⁻¹` is an input.
+    pub fn from_parts_unchecked(m: SMatrix<S, N, N>, inv: SMatrix<S, N, N>) -> Self {
+        Self { m, inv }
+    }
+    /// `𝕀`.
+    #[inline]
+    pub fn matrix(&self) -> &SMatrix<S, N, N> {
+        &self.m
+    }
+    /// `𝕀⁻¹`.
+    #[inline]
+    pub fn inverse(&self) -> &SMatrix<S, N, N> {
+        &self.inv
+    }
+    /// `U = 𝕀⁻¹ P`.
+    #[inline]
+    pub fn velocity(&self, p: &Momentum<S, N>) -> Twist<S, N> {
+        Twist(self.inv * p.0)
+    }
+    /// `P = 𝕀 U`.
+    #[inline]
+    pub fn momentum(&self, u: &Twist<S, N>) -> Momentum<S, N> {
+        Momentum(self.m * u.0)
+    }
+    /// The kinetic energy `h(P) = ½ Pᵀ 𝕀⁻¹ P`.
+    #[inline]
+    pub fn energy(&self, p: &Momentum<S, N>) -> S {
+        p.pair(&self.velocity(p)) * S::half()
+    }
+}

@@ -1,0 +1,138 @@
+//! Lie–Poisson mechanics on the phase space `G ⋉ g*`, and the Kirchhoff equations on SE(3).
+//!
+//! ```text
+//! Q̇ = Q U^∧,   Ṗ = ad*_U P + W,   U = 𝕀⁻¹ P                              (eq:se3_dynamics)
+//! Ṙ = R ω^×,  ẋ = R v,  π̇ = -ω × π - v × p + τ,  ṗ = -ω × p + f        (SE(3) components)
+//! ```
+//!
+//! [`LiePoisson`] is the ideal model for any group (branch-free: it can be traced). [`Kirchhoff`]
+//! adds optional terms to the SE(3) model that the paper's controller does not know about, to
+//! study robustness: Wu's linear and quadratic damping, a constant current (entering the damping
+//! through the relative velocity) and a constant disturbance wrench given in the inertial frame.
+
+use crate::inertia::Inertia;
+use kirchhoff_lie::nalgebra::Vector3;
+use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, SE3, SE3Cotangent, Scalar, Twist, Wrench};
+use core::marker::PhantomData;
+
+/// A mechanical system with a wrench input: the left-trivialised velocity `U` (so `Q̇ = Q U^∧`)
+/// and the momentum rate `Ṗ` at a state `(Q, P)` under input `W`.
+pub trait Plant<G: LieGroup<N>, const N: usize, const M: usize> {
+    /// `(U, Ṗ)` at `x = (Q, P)` under the body-frame wrench `w`.
+    fn rates(&self, x: &Cotangent<G, N, M>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
+    /// The inertia the system's kinetic energy is defined by.
+    fn inertia(&self) -> &Inertia<G::Scalar, N>;
+}
+
+/// The ideal Lie–Poisson system `Ṗ = ad*_U P + W` on any group (`eq:se3_dynamics` for SE(3)).
+#[derive(Clone, Copy, Debug)]
+pub struct LiePoisson<G: LieGroup<N>, const N: usize> {
+    /// The inertia.
+    pub inertia: Inertia<G::Scalar, N>,
+    group: PhantomData<G>,
+}
+
+impl<G: LieGroup<N>, const N: usize> LiePoisson<G, N> {
+    /// The ideal system with inertia `𝕀`.
+    pub fn new(inertia: Inertia<G::Scalar, N>) -> Self {
+        Self { inertia, group: PhantomData }
+    }
+    /// `(U, Ṗ) = (𝕀⁻¹P, ad*_U P + W)`.
+    #[inline]
+    pub fn lie_poisson(&self, p: &Momentum<G::Scalar, N>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+        let u = self.inertia.velocity(p);
+        (u, G::coad(&u, p) + *w)
+    }
+}
+
+impl<G: LieGroup<N>, const N: usize, const M: usize> Plant<G, N, M> for LiePoisson<G, N> {
+    #[inline]
+    fn rates(&self, x: &Cotangent<G, N, M>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+        self.lie_poisson(&x.p, w)
+    }
+    fn inertia(&self) -> &Inertia<G::Scalar, N> {
+        &self.inertia
+    }
+}
+
+/// Optional model terms beyond the ideal fluid (all zero by default). Coefficients are ordered
+/// rotation first, like twists: `(K_p, M_q, N_r, X_u, Y_v, Z_w)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModelTerms<S: Scalar> {
+    /// Linear damping `D_l`, wrench `-D_l ⊙ U_r` (N s/m and N m s).
+    pub linear_damping: [S; 6],
+    /// Quadratic damping `D_q`, wrench `-D_q ⊙ |U_r| ⊙ U_r` (N s²/m² and N m s²).
+    pub quadratic_damping: [S; 6],
+    /// A constant current in the inertial frame (m/s): damping acts on `U_r = (ω, v - Rᵀ v_c)`.
+    pub current: Vector3<S>,
+    /// A constant disturbance force in the inertial frame, applied at the body origin (N).
+    pub disturbance_force: Vector3<S>,
+    /// A constant disturbance torque in the inertial frame (N m).
+    pub disturbance_torque: Vector3<S>,
+}
+
+impl<S: Scalar> Default for ModelTerms<S> {
+    fn default() -> Self {
+        Self {
+            linear_damping: [S::zero(); 6],
+            quadratic_damping: [S::zero(); 6],
+            current: Vector3::zeros(),
+            disturbance_force: Vector3::zeros(),
+            disturbance_torque: Vector3::zeros(),
+        }
+    }
+}
+
+impl<S: Real> ModelTerms<S> {
+    /// Whether every term is zero (the paper's ideal-fluid model).
+    pub fn is_zero(&self) -> bool {
+        let z = S::zero();
+        self.linear_damping.iter().chain(&self.quadratic_damping).all(|c| *c == z)
+            && self.current == Vector3::zeros()
+            && self.disturbance_force == Vector3::zeros()
+            && self.disturbance_torque == Vector3::zeros()
+    }
+
+    /// The body-frame wrench of the extra terms at state `(Q, P)` with velocity `u`.
+    pub fn wrench(&self, q: &SE3<S>, u: &Twist<S, 6>) -> Wrench<S, 6> {
+        let r = q.rotation.matrix();
+        let (w, v) = u.split();
+        let ur = Twist::<S, 6>::join(w, v - r.tr_mul(&self.current));
+        let damping = Wrench::<S, 6>::from_fn(|i| {
+            let c = ur.get(i);
+            -(self.linear_damping[i] + self.quadratic_damping[i] * c.abs()) * c
+        });
+        damping + Wrench::join(r.tr_mul(&self.disturbance_torque), r.tr_mul(&self.disturbance_force))
+    }
+}
+
+/// The Kirchhoff equations of a rigid body in an ideal fluid (`eq:se3_dynamics`), with optional
+/// [`ModelTerms`].
+#[derive(Clone, Copy, Debug)]
+pub struct Kirchhoff<S: Scalar> {
+    /// The ideal part.
+    pub ideal: LiePoisson<SE3<S>, 6>,
+    /// Extra terms; `None` is the paper's ideal fluid.
+    pub terms: Option<ModelTerms<S>>,
+}
+
+impl<S: Real> Kirchhoff<S> {
+    /// The ideal-fluid model with inertia `𝕀`.
+    pub fn ideal(inertia: Inertia<S, 6>) -> Self {
+        Self { ideal: LiePoisson::new(inertia), terms: None }
+    }
+}
+
+impl<S: Real> Plant<SE3<S>, 6, 12> for Kirchhoff<S> {
+    #[inline]
+    fn rates(&self, x: &SE3Cotangent<S>, w: &Wrench<S, 6>) -> (Twist<S, 6>, Momentum<S, 6>) {
+        let (u, pdot) = self.ideal.lie_poisson(&x.p, w);
+        match &self.terms {
+            None => (u, pdot),
+            Some(terms) => (u, pdot + terms.wrench(&x.q, &u)),
+        }
+    }
+    fn inertia(&self) -> &Inertia<S, 6> {
+        &self.ideal.inertia
+    }
+}

@@ -1,0 +1,257 @@
+//! The paper's simulation study (`sec:simulation`) with every parameter in one place.
+//!
+//! The paper gives the vehicle, the helix radius (2 m) and the perturbation
+//! `x₀' = x₀ + (1.0, 1.5, 0.8)`, `R₀' = R₀ exp((1.5, 4.5, 0.6)^×)`; the rest is chosen here and
+//! written to the run's manifest. Defaults ([`Scenario::paper`]): helix rate 0.2 rad/s, vertical
+//! rate 0.05 m/s, heading along the tangent; the vehicle starts at rest; the gains below; RKMK4 at
+//! 1 kHz for 30 s; ideal fluid (no damping, current or disturbance).
+
+use crate::controller::Tracker;
+use crate::gains::SE3Gains;
+use crate::inertia::Inertia;
+use crate::model::{Kirchhoff, LiePoisson, ModelTerms};
+use crate::sim::{ClosedLoop, Sample, StepSettings, simulate};
+use crate::trajectory::{Helix, Trajectory};
+use crate::validation::ParameterError;
+use crate::vehicle;
+use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
+use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
+
+type M3 = [[f64; 3]; 3];
+
+fn mat(a: &M3) -> Matrix3<f64> {
+    Matrix3::from_fn(|r, c| a[r][c])
+}
+fn diag(a: f64, b: f64, c: f64) -> M3 {
+    [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]]
+}
+
+/// The vehicle's inertia blocks, row-major.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct VehicleParams {
+    /// `J` (kg m²).
+    pub j: M3,
+    /// `D` (kg m).
+    pub d: M3,
+    /// `M` (kg).
+    pub m: M3,
+}
+
+/// The controller gains, row-major.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct GainParams {
+    /// `K^R_p`.
+    pub k_rp: M3,
+    /// `K^R_d`.
+    pub k_rd: M3,
+    /// `K^x_p`.
+    pub k_xp: M3,
+    /// `K^x_d`.
+    pub k_xd: M3,
+}
+
+/// The helix.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct HelixParams {
+    /// Radius (m).
+    pub radius: f64,
+    /// Angular rate (rad/s).
+    pub rate: f64,
+    /// Rate of `x_d3` (m/s; z is down).
+    pub climb_rate: f64,
+    /// Heading offset (rad); π/2 points surge along the tangent.
+    pub heading_offset: f64,
+}
+
+/// The initial perturbation from the desired state at `t = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct Perturbation {
+    /// Added to `x_d(0)` (m).
+    pub position: [f64; 3],
+    /// `R₀ = R_d(0) exp(rotation^×)` (rad).
+    pub rotation: [f64; 3],
+    /// The initial body momentum `(π, p)`; zero is at rest.
+    pub momentum: [f64; 6],
+}
+
+/// Integration settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct IntegratorParams {
+    /// The method; only `"rkmk4"` (fixed-step Runge–Kutta–Munthe-Kaas, order 4).
+    pub method: Method,
+    /// Step (s).
+    pub step: f64,
+    /// Horizon (s).
+    pub horizon: f64,
+    /// Record every n-th step.
+    pub output_every: usize,
+}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(rename_all = "lowercase"))]
+pub enum Method {
+    /// RKMK4 with the exact inverse dexp.
+    Rkmk4,
+}
+
+/// Extra model terms (all zero: the paper's ideal fluid).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct ModelTermParams {
+    /// Linear damping, rotation first.
+    pub linear_damping: [f64; 6],
+    /// Quadratic damping, rotation first.
+    pub quadratic_damping: [f64; 6],
+    /// Inertial current (m/s).
+    pub current: [f64; 3],
+    /// Inertial disturbance force (N).
+    pub disturbance_force: [f64; 3],
+    /// Inertial disturbance torque (N m).
+    pub disturbance_torque: [f64; 3],
+}
+
+/// Every parameter of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+pub struct Scenario {
+    /// The vehicle.
+    pub vehicle: VehicleParams,
+    /// The gains.
+    pub gains: GainParams,
+    /// The reference helix.
+    pub helix: HelixParams,
+    /// The initial condition.
+    pub perturbation: Perturbation,
+    /// The integrator.
+    pub integrator: IntegratorParams,
+    /// Extra model terms.
+    pub model_terms: ModelTermParams,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self::paper()
+    }
+}
+
+impl Scenario {
+    /// The paper's study with this project's choices for what the paper leaves open.
+    pub fn paper() -> Self {
+        let d = vehicle::D_VECTOR[2];
+        Self {
+            vehicle: VehicleParams {
+                j: diag(vehicle::J, vehicle::J, vehicle::J),
+                d: [[0.0, -d, 0.0], [d, 0.0, 0.0], [0.0, 0.0, 0.0]],
+                m: diag(vehicle::M[0], vehicle::M[1], vehicle::M[2]),
+            },
+            gains: GainParams {
+                k_rp: diag(800.0, 800.0, 800.0),
+                k_rd: diag(40.0, 40.0, 40.0),
+                k_xp: diag(80.0, 80.0, 80.0),
+                k_xd: diag(80.0, 80.0, 80.0),
+            },
+            helix: HelixParams { radius: 2.0, rate: 0.2, climb_rate: 0.05, heading_offset: core::f64::consts::FRAC_PI_2 },
+            perturbation: Perturbation { position: [1.0, 1.5, 0.8], rotation: [1.5, 4.5, 0.6], momentum: [0.0; 6] },
+            integrator: IntegratorParams { method: Method::Rkmk4, step: 1e-3, horizon: 30.0, output_every: 10 },
+            model_terms: ModelTermParams {
+                linear_damping: [0.0; 6],
+                quadratic_damping: [0.0; 6],
+                current: [0.0; 3],
+                disturbance_force: [0.0; 3],
+                disturbance_torque: [0.0; 3],
+            },
+        }
+    }
+
+    /// Validates every parameter and builds the run.
+    pub fn build(&self) -> Result<Run, ParameterError> {
+        let v = &self.vehicle;
+        let inertia = Inertia::from_blocks(mat(&v.j), mat(&v.d), mat(&v.m))?;
+        let g = &self.gains;
+        let gains = SE3Gains::new(mat(&g.k_rp), mat(&g.k_rd), mat(&g.k_xp), mat(&g.k_xd))?;
+        let h = &self.helix;
+        for (what, value) in [("helix.radius", h.radius), ("helix.rate", h.rate), ("helix.climb_rate", h.climb_rate), ("helix.heading_offset", h.heading_offset)] {
+            if !value.is_finite() {
+                return Err(ParameterError::NonFinite { what });
+            }
+        }
+        let i = &self.integrator;
+        let settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
+        let p = &self.perturbation;
+        let t = &self.model_terms;
+        let all = p.position.iter().chain(&p.rotation).chain(&p.momentum).chain(&t.linear_damping).chain(&t.quadratic_damping).chain(&t.current).chain(&t.disturbance_force).chain(&t.disturbance_torque);
+        if !all.clone().all(|x| x.is_finite()) {
+            return Err(ParameterError::NonFinite { what: "perturbation or model_terms" });
+        }
+        for (what, c) in [("model_terms.linear_damping", &t.linear_damping), ("model_terms.quadratic_damping", &t.quadratic_damping)] {
+            if let Some(&neg) = c.iter().find(|x| **x < 0.0) {
+                return Err(ParameterError::OutOfRange { what, value: neg, requirement: "non-negative" });
+            }
+        }
+        let helix = Helix::new(h.radius, h.rate, h.climb_rate, h.heading_offset, &inertia);
+        let d0 = helix.desired(0.0);
+        let q0 = SE3::new(
+            d0.q.rotation.compose(&SO3::exp(&Twist(Vector3::from(p.rotation)))),
+            d0.q.translation + Vector3::from(p.position),
+        );
+        let x0 = SE3Cotangent::new(q0, Momentum::from_fn(|k| p.momentum[k]));
+        let terms = ModelTerms {
+            linear_damping: t.linear_damping,
+            quadratic_damping: t.quadratic_damping,
+            current: Vector3::from(t.current),
+            disturbance_force: Vector3::from(t.disturbance_force),
+            disturbance_torque: Vector3::from(t.disturbance_torque),
+        };
+        Ok(Run {
+            plant: Kirchhoff { ideal: LiePoisson::new(inertia), terms: (!terms.is_zero()).then_some(terms) },
+            tracker: Tracker { inertia, gains },
+            helix,
+            x0,
+            settings,
+        })
+    }
+}
+
+/// A validated, ready-to-run scenario.
+#[derive(Clone, Copy, Debug)]
+pub struct Run {
+    /// The simulated vehicle.
+    pub plant: Kirchhoff<f64>,
+    /// The controller (designed for the ideal model).
+    pub tracker: Tracker<f64, 6, SE3Gains<f64>>,
+    /// The reference.
+    pub helix: Helix,
+    /// The initial state.
+    pub x0: SE3Cotangent<f64>,
+    /// The integration settings.
+    pub settings: StepSettings,
+}
+
+/// One output sample of the SE(3) scenario.
+pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
+
+impl Run {
+    /// Simulates, calling `record` at every output sample; returns the final state.
+    pub fn simulate(&self, record: impl FnMut(&SE3Sample)) -> SE3Cotangent<f64> {
+        let cl = ClosedLoop { plant: &self.plant, tracker: &self.tracker, trajectory: &self.helix };
+        simulate(&cl, self.x0, &self.settings, record)
+    }
+
+    /// Simulates and keeps every output sample.
+    pub fn samples(&self) -> Vec<SE3Sample> {
+        let mut v = Vec::with_capacity(self.settings.steps() / self.settings.output_every + 1);
+        self.simulate(|s| v.push(*s));
+        v
+    }
+
+    /// The full 6x6 inertia.
+    pub fn inertia_matrix(&self) -> Matrix6<f64> {
+        *self.tracker.inertia.matrix()
+    }
+}

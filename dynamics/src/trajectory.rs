@@ -1,0 +1,143 @@
+//! Desired trajectories `(Q_d, P_d)` with their feed-forward `W_d` (math notes, section 4).
+//!
+//! A desired trajectory must satisfy the dynamics. From a smooth pose curve `(R_d(t), x_d(t))`:
+//!
+//! ```text
+//! U_d = ((R_dᵀ Ṙ_d)^∨, R_dᵀ ẋ_d),   P_d = 𝕀 U_d,   W_d = Ṗ_d - ad*_{U_d} P_d.
+//! ```
+//!
+//! [`CurveTrajectory`] does this for any [`PoseCurve`], taking the derivatives with (nested) dual
+//! numbers, so a curve is written once as a generic function of time. [`Helix`] is the paper's
+//! reference, in closed form. [`trajectory_residual`] checks that any trajectory satisfies the
+//! dynamics.
+
+use crate::error::Desired;
+use crate::inertia::Inertia;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE3, SO3, Twist, Wrench, unskew};
+
+/// A desired trajectory on a group: `(Q_d, P_d, W_d)` at time `t`.
+pub trait Trajectory<G: LieGroup<N>, const N: usize> {
+    /// The desired state and feed-forward at `t`.
+    fn desired(&self, t: G::Scalar) -> Desired<G, N>;
+}
+
+/// A smooth curve of poses, written once for every real scalar so that it can be differentiated
+/// with dual numbers.
+pub trait PoseCurve {
+    /// `(R_d(t), x_d(t))`.
+    fn pose<T: Real>(&self, t: T) -> SE3<T>;
+}
+
+/// The body twist `U = (Q⁻¹ Q̇)^∨` of a curve at `t`, from one dual-number evaluation.
+pub fn body_twist<C: PoseCurve, T: Real>(curve: &C, t: T) -> Twist<T, 6> {
+    let q = curve.pose(Dual::variable(t));
+    let r = q.rotation.matrix();
+    let (re, rdot): (Matrix3<T>, Matrix3<T>) = (r.map(|v| v.re), r.map(|v| v.du));
+    let (xdot,): (Vector3<T>,) = (q.translation.map(|v| v.du),);
+    Twist::join(unskew(&re.tr_mul(&rdot)), re.tr_mul(&xdot))
+}
+
+/// A helix of radius `r` about the vertical axis, angular rate `Ω`, vertical rate `c`, with the
+/// attitude turning with the tangent: `R_d = R_z(Ω t + ψ₀)`,
+/// `x_d = (r cos Ω t, r sin Ω t, c t)`. With `ψ₀ = π/2` (the default heading offset) the
+/// body `x` axis (surge) points along the horizontal tangent; then `U_d = (0, 0, Ω, rΩ, 0, c)`
+/// is constant, `Ṗ_d = 0` and `W_d = -ad*_{U_d} P_d`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Helix {
+    /// Radius `r` (m).
+    pub radius: f64,
+    /// Angular rate `Ω` (rad/s).
+    pub rate: f64,
+    /// Rate of the third coordinate `c` (m/s). In the z-down frame of the BlueROV2 preset a
+    /// negative value climbs.
+    pub climb_rate: f64,
+    /// Heading offset `ψ₀` (rad).
+    pub heading_offset: f64,
+    /// The constant `P_d = 𝕀 U_d` and `W_d = -ad*_{U_d} P_d`.
+    p_d: Momentum<f64, 6>,
+    w_d: Wrench<f64, 6>,
+    /// `(cos ψ₀, sin ψ₀)`.
+    heading: (f64, f64),
+}
+
+impl Helix {
+    /// The helix for a body with inertia `𝕀` (which fixes `P_d` and `W_d`).
+    pub fn new(radius: f64, rate: f64, climb_rate: f64, heading_offset: f64, inertia: &Inertia<f64, 6>) -> Self {
+        let heading = (heading_offset.cos(), heading_offset.sin());
+        let mut h = Self { radius, rate, climb_rate, heading_offset, p_d: Momentum::zero(), w_d: Momentum::zero(), heading };
+        let u = h.body_twist();
+        h.p_d = inertia.momentum(&u);
+        h.w_d = -SE3::coad(&u, &h.p_d);
+        h
+    }
+
+    /// The constant body twist `U_d = (0, 0, Ω, rΩ sin ψ₀, rΩ cos ψ₀, c)`.
+    pub fn body_twist(&self) -> Twist<f64, 6> {
+        let (r, w, c, psi) = (self.radius, self.rate, self.climb_rate, self.heading_offset);
+        // v_d = R_z(-(Ωt + ψ₀)) (-rΩ sin Ωt, rΩ cos Ωt, c) = (rΩ sin ψ₀, rΩ cos ψ₀, c)
+        Twist::join(Vector3::new(0.0, 0.0, w), Vector3::new(r * w * psi.sin(), r * w * psi.cos(), c))
+    }
+}
+
+impl PoseCurve for Helix {
+    fn pose<T: Real>(&self, t: T) -> SE3<T> {
+        let f = T::from_f64;
+        let a = f(self.rate) * t;
+        let (c, s) = (a.cos(), a.sin());
+        // R_z(a + ψ₀) by the angle-addition formulas: one sine and one cosine per sample
+        let (c0, s0) = (f(self.heading.0), f(self.heading.1));
+        let (ch, sh) = (c * c0 - s * s0, s * c0 + c * s0);
+        let (o, z) = (T::one(), T::zero());
+        let r = Matrix3::new(ch, -sh, z, sh, ch, z, z, z, o);
+        let x = Vector3::new(f(self.radius) * c, f(self.radius) * s, f(self.climb_rate) * t);
+        SE3::new(SO3::from_matrix_unchecked(r), x)
+    }
+}
+
+impl Trajectory<SE3<f64>, 6> for Helix {
+    #[inline]
+    fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
+        Desired { q: self.pose(t), p: self.p_d, w: self.w_d }
+    }
+}
+
+/// The trajectory of a [`PoseCurve`] for a body with inertia `𝕀`; derivatives by dual numbers
+/// (`Ṗ_d = 𝕀 U̇_d` by a second, nested, dual evaluation).
+#[derive(Clone, Copy, Debug)]
+pub struct CurveTrajectory<C> {
+    /// The pose curve.
+    pub curve: C,
+    /// The inertia.
+    pub inertia: Inertia<f64, 6>,
+}
+
+impl<C: PoseCurve> Trajectory<SE3<f64>, 6> for CurveTrajectory<C> {
+    fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
+        let ud = body_twist(&self.curve, Dual::variable(t));
+        let u = Twist::<f64, 6>::from_fn(|i| ud.get(i).re);
+        let udot = Twist::<f64, 6>::from_fn(|i| ud.get(i).du);
+        let p = self.inertia.momentum(&u);
+        let pdot = self.inertia.momentum(&udot);
+        Desired { q: self.curve.pose(t), p, w: pdot - SE3::coad(&u, &p) }
+    }
+}
+
+/// How far a trajectory is from satisfying the dynamics at `t`, by central differences of step
+/// `h` (error `O(h²)`): the kinematic residual `|(Q_d⁻¹ Q̇_d)^∨ - 𝕀⁻¹ P_d|` and the dynamic
+/// residual `|Ṗ_d - ad*_{U_d} P_d - W_d|`.
+pub fn trajectory_residual<T: Trajectory<G, N>, G: LieGroup<N, Scalar = f64>, const N: usize>(
+    traj: &T,
+    inertia: &Inertia<f64, N>,
+    t: f64,
+    h: f64,
+) -> (f64, f64) {
+    let (a, d, b) = (traj.desired(t - h), traj.desired(t), traj.desired(t + h));
+    let u_fd = a.q.inverse().compose(&b.q).log() * (0.5 / h);
+    // log(Q(t-h)⁻¹ Q(t+h))/2h approximates the body twist at t to O(h²)
+    let u = inertia.velocity(&d.p);
+    let kin = (u_fd - u).0.abs().max();
+    let pdot = (b.p - a.p) * (0.5 / h);
+    let dynr = (pdot - G::coad(&u, &d.p) - d.w).0.abs().max();
+    (kin, dynr)
+}

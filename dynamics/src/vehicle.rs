@@ -1,0 +1,42 @@
+//! The BlueROV2 Heavy preset.
+//!
+//! Numbers from Wu, *6-DoF Modelling and Control of a Remotely Operated Vehicle* (Flinders
+//! University, 2018), as used by the paper (section `sec:simulation`):
+//! `J = 0.28 I₃` (rigid 0.16 + added 0.12), `D = (0, 0, 0.23)^×` (`m S(r_g)`, `m = 11.5 kg`,
+//! centre of gravity 2 cm below the origin), `M = diag(17, 24.2, 26.07)` (`m + (5.5, 12.7, 14.57)`).
+//!
+//! Frame convention: Wu's body frame, `x` forward, `y` starboard, `z` down; the inertial frame
+//! is likewise `z` down, so `D`'s sign is as printed. (In a `z`-up frame `D` flips sign.)
+
+use crate::inertia::Inertia;
+use crate::model::ModelTerms;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::skew;
+
+/// `J = 0.28 I₃`.
+pub const J: f64 = 0.28;
+/// The coupling `D = d^×` with `d = (0, 0, 0.23)`.
+pub const D_VECTOR: [f64; 3] = [0.0, 0.0, 0.23];
+/// `M = diag(17, 24.2, 26.07)`.
+pub const M: [f64; 3] = [17.0, 24.2, 26.07];
+
+/// Wu's linear damping, rotation first: `(K_p, M_q, N_r, X_u, Y_v, Z_w)`.
+pub const LINEAR_DAMPING: [f64; 6] = [0.07, 0.07, 0.07, 4.03, 6.22, 5.18];
+/// Wu's quadratic damping, rotation first.
+pub const QUADRATIC_DAMPING: [f64; 6] = [1.55, 1.55, 1.55, 18.18, 21.66, 36.99];
+
+/// Wrench bounds implied by eight T200 thrusters at about ±40 N with Wu's allocation, rotation
+/// first: roll, pitch, yaw (N m), surge, sway, heave (N).
+pub const WRENCH_LIMITS: [f64; 6] = [44.5, 28.8, 30.2, 113.0, 113.0, 160.0];
+
+/// The paper's inertia `[[J, D], [Dᵀ, M]]`.
+pub fn inertia() -> Inertia<f64, 6> {
+    let d = skew(&Vector3::from(D_VECTOR));
+    Inertia::from_blocks(Matrix3::identity() * J, d, Matrix3::from_diagonal(&Vector3::from(M)))
+        .expect("the BlueROV2 Heavy inertia is symmetric positive definite")
+}
+
+/// Wu's damping as optional model terms (the paper omits them).
+pub fn damping() -> ModelTerms<f64> {
+    ModelTerms { linear_damping: LINEAR_DAMPING, quadratic_damping: QUADRATIC_DAMPING, ..ModelTerms::default() }
+}
