@@ -47,7 +47,10 @@ impl<S: Scalar> TrackingGains<SE3<S>, 6> for SE3Gains<S> {
     }
     fn potential_gradient(&self, q: &SE3<S>) -> Momentum<S, 6> {
         let r = q.rotation.matrix();
-        Momentum::join(skew_part_vee(&(self.k_rp * r)), r.tr_mul(&(self.k_xp * q.translation)))
+        Momentum::join(
+            skew_part_vee(&(self.k_rp * r)),
+            r.tr_mul(&(self.k_xp * q.translation)),
+        )
     }
     fn damping(&self, u: &Twist<S, 6>) -> Wrench<S, 6> {
         let (w, v) = u.split();
@@ -89,7 +92,11 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// The coordinate-free tracking law (math notes, section 3); for SE(3) it equals
     /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`]).
     #[inline]
-    pub fn control<G, const M: usize>(&self, x: &Cotangent<G, N, M>, d: &Desired<G, N>) -> ControlOutput<G, N, M>
+    pub fn control<G, const M: usize>(
+        &self,
+        x: &Cotangent<G, N, M>,
+        d: &Desired<G, N>,
+    ) -> ControlOutput<G, N, M>
     where
         G: LieGroup<N, Scalar = S>,
         K: TrackingGains<G, N>,
@@ -101,7 +108,10 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
             - G::coad(&e.u, &qdi.coadjoint(&d.p))
             - self.gains.damping(&e.u)
             - self.gains.potential_gradient(&e.xi.q);
-        ControlOutput { wrench: d.w + d.q.coadjoint(&inner), error: e }
+        ControlOutput {
+            wrench: d.w + d.q.coadjoint(&inner),
+            error: e,
+        }
     }
 
     /// `L_E = H_E + Φ(Q_E)` (the corrected Lyapunov function of the theorem's proof).

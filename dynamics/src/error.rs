@@ -54,7 +54,10 @@ pub fn equivariant_error<G: LieGroup<N>, const N: usize, const M: usize>(
     let dp = x.p - d.p;
     let qdi = d.q.inverse();
     let xi = Cotangent::new(x.q.compose(&qdi), qdi.coadjoint(&dp));
-    ErrorState { xi, u: d.q.adjoint(&inertia.velocity(&dp)) }
+    ErrorState {
+        xi,
+        u: d.q.adjoint(&inertia.velocity(&dp)),
+    }
 }
 
 /// `𝕀̄ = Ad*_{Q_d⁻¹} 𝕀 Ad_{Q_d⁻¹}` (`eq:binert_definition`), the time-varying error inertia.
@@ -68,7 +71,9 @@ pub fn error_inertia<G: LieGroup<N>, const N: usize>(
 
 /// `H_E = ½ P_Eᵀ U_E` (`eq:error_hamiltonian`).
 #[inline]
-pub fn error_hamiltonian<G: LieGroup<N>, const N: usize, const M: usize>(e: &ErrorState<G, N, M>) -> G::Scalar {
+pub fn error_hamiltonian<G: LieGroup<N>, const N: usize, const M: usize>(
+    e: &ErrorState<G, N, M>,
+) -> G::Scalar {
     e.xi.p.pair(&e.u) * <G::Scalar as kirchhoff_lie::Scalar>::half()
 }
 
@@ -147,7 +152,9 @@ pub mod se3 {
         let (taud, fd) = d.w.split();
         let rpd = rd * pd;
         let fe = -we.cross(&rpd) + rd * (f - fd);
-        let te = -we.cross(&(rd * pid)) - (rd * (v - vd)).cross(&rpd) + rd * (tau - taud) + xd.cross(&fe);
+        let te = -we.cross(&(rd * pid)) - (rd * (v - vd)).cross(&rpd)
+            + rd * (tau - taud)
+            + xd.cross(&fe);
         Wrench::join(te, fe)
     }
 
@@ -163,5 +170,4 @@ pub mod se3 {
         let (te, fe) = corrected.split();
         Wrench::join(te - d.q.translation.cross(&fe), fe)
     }
-
 }

@@ -14,7 +14,9 @@ pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> 
     let l = sorted_eigenvalues(k);
     // the smallest pairwise sum is that of the two smallest eigenvalues
     if l[0] + l[1] <= 1e-12 * (1.0 + k.abs().max()) {
-        return Err(ParameterError::RotationGainEigenvalues { lambda: (l[0], l[1]) });
+        return Err(ParameterError::RotationGainEigenvalues {
+            lambda: (l[0], l[1]),
+        });
     }
     Ok(())
 }
@@ -24,7 +26,10 @@ pub fn check_positive_definite(k: &Matrix3<f64>, gain: &'static str) -> Result<(
     finite_symmetric(k, gain)?;
     let l = sorted_eigenvalues(k)[0];
     if l <= 1e-12 * (1.0 + k.abs().max()) {
-        return Err(ParameterError::GainNotPositiveDefinite { gain, min_eigenvalue: l });
+        return Err(ParameterError::GainNotPositiveDefinite {
+            gain,
+            min_eigenvalue: l,
+        });
     }
     Ok(())
 }
@@ -54,7 +59,12 @@ impl SE3Gains<f64> {
         check_positive_definite(&k_rd, "K^R_d")?;
         check_positive_definite(&k_xp, "K^x_p")?;
         check_positive_definite(&k_xd, "K^x_d")?;
-        Ok(Self { k_rp, k_rd, k_xp, k_xd })
+        Ok(Self {
+            k_rp,
+            k_rd,
+            k_xp,
+            k_xd,
+        })
     }
 
     /// The gains in another scalar type.
@@ -87,6 +97,9 @@ impl SO3Gains<f64> {
 
     /// The gains in another scalar type.
     pub fn cast<T: Scalar>(&self) -> SO3Gains<T> {
-        SO3Gains { k_rp: self.k_rp.map(T::from_f64), k_rd: self.k_rd.map(T::from_f64) }
+        SO3Gains {
+            k_rp: self.k_rp.map(T::from_f64),
+            k_rd: self.k_rd.map(T::from_f64),
+        }
     }
 }

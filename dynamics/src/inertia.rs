@@ -28,24 +28,38 @@ impl<const N: usize> Inertia<f64, N> {
         let lmin = sorted_eigenvalues(&m)[0];
         // positive definite, and not so ill-conditioned that the inverse is meaningless
         if lmin <= 1e-12 * m.abs().max() {
-            return Err(ParameterError::InertiaNotPositiveDefinite { min_eigenvalue: lmin });
+            return Err(ParameterError::InertiaNotPositiveDefinite {
+                min_eigenvalue: lmin,
+            });
         }
         let inv = m
             .cholesky()
-            .ok_or(ParameterError::InertiaNotPositiveDefinite { min_eigenvalue: lmin })?
+            .ok_or(ParameterError::InertiaNotPositiveDefinite {
+                min_eigenvalue: lmin,
+            })?
             .inverse();
-        Ok(Self { m, inv: (inv + inv.transpose()) * 0.5 })
+        Ok(Self {
+            m,
+            inv: (inv + inv.transpose()) * 0.5,
+        })
     }
 
     /// The inertia in another scalar type (exact for rationals, constants for symbolic scalars).
     pub fn cast<T: Scalar>(&self) -> Inertia<T, N> {
-        Inertia { m: self.m.map(T::from_f64), inv: self.inv.map(T::from_f64) }
+        Inertia {
+            m: self.m.map(T::from_f64),
+            inv: self.inv.map(T::from_f64),
+        }
     }
 }
 
 impl Inertia<f64, 6> {
     /// `[[J, D], [Dᵀ, M]]` from its blocks, validated.
-    pub fn from_blocks(j: Matrix3<f64>, d: Matrix3<f64>, m: Matrix3<f64>) -> Result<Self, ParameterError> {
+    pub fn from_blocks(
+        j: Matrix3<f64>,
+        d: Matrix3<f64>,
+        m: Matrix3<f64>,
+    ) -> Result<Self, ParameterError> {
         let mut i = Matrix6::zeros();
         i.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
         i.fixed_view_mut::<3, 3>(0, 3).copy_from(&d);

@@ -14,7 +14,11 @@ use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist};
 /// A vector field on the phase space: `(U, Ṗ)` at `(t, Q, P)` with `Q̇ = Q U^∧`.
 pub trait PhaseFlow<G: LieGroup<N>, const N: usize, const M: usize> {
     /// `(U, Ṗ)` at time `t` and state `x`.
-    fn rates(&self, t: G::Scalar, x: &Cotangent<G, N, M>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
+    fn rates(
+        &self,
+        t: G::Scalar,
+        x: &Cotangent<G, N, M>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
 }
 
 /// Projects a configuration back onto its group after round-off drift.
@@ -36,7 +40,10 @@ impl<S: Scalar> Renormalize for kirchhoff_lie::SE3<S> {
 
 /// `J_r(Ω)⁻¹ u = u + ½[Ω, u] + (1/12)[Ω, [Ω, u]] + O(|Ω|⁴ |u|)`.
 #[inline]
-pub fn dexp_inv<G: LieGroup<N>, const N: usize>(omega: &Twist<G::Scalar, N>, u: &Twist<G::Scalar, N>) -> Twist<G::Scalar, N> {
+pub fn dexp_inv<G: LieGroup<N>, const N: usize>(
+    omega: &Twist<G::Scalar, N>,
+    u: &Twist<G::Scalar, N>,
+) -> Twist<G::Scalar, N> {
     let a = G::bracket(omega, u);
     let b = G::bracket(omega, &a);
     *u + a * <G::Scalar as Scalar>::half() + b * <G::Scalar as Scalar>::ratio(1, 12)

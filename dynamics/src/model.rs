@@ -11,15 +11,21 @@
 //! through the relative velocity) and a constant disturbance wrench given in the inertial frame.
 
 use crate::inertia::Inertia;
-use kirchhoff_lie::nalgebra::Vector3;
-use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, SE3, SE3Cotangent, Scalar, Twist, Wrench};
 use core::marker::PhantomData;
+use kirchhoff_lie::nalgebra::Vector3;
+use kirchhoff_lie::{
+    Cotangent, LieGroup, Momentum, Real, SE3, SE3Cotangent, Scalar, Twist, Wrench,
+};
 
 /// A mechanical system with a wrench input: the left-trivialised velocity `U` (so `Q̇ = Q U^∧`)
 /// and the momentum rate `Ṗ` at a state `(Q, P)` under input `W`.
 pub trait Plant<G: LieGroup<N>, const N: usize, const M: usize> {
     /// `(U, Ṗ)` at `x = (Q, P)` under the body-frame wrench `w`.
-    fn rates(&self, x: &Cotangent<G, N, M>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
+    fn rates(
+        &self,
+        x: &Cotangent<G, N, M>,
+        w: &Wrench<G::Scalar, N>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
     /// The inertia the system's kinetic energy is defined by.
     fn inertia(&self) -> &Inertia<G::Scalar, N>;
 }
@@ -35,11 +41,18 @@ pub struct LiePoisson<G: LieGroup<N>, const N: usize> {
 impl<G: LieGroup<N>, const N: usize> LiePoisson<G, N> {
     /// The ideal system with inertia `𝕀`.
     pub fn new(inertia: Inertia<G::Scalar, N>) -> Self {
-        Self { inertia, group: PhantomData }
+        Self {
+            inertia,
+            group: PhantomData,
+        }
     }
     /// `(U, Ṗ) = (𝕀⁻¹P, ad*_U P + W)`.
     #[inline]
-    pub fn lie_poisson(&self, p: &Momentum<G::Scalar, N>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+    pub fn lie_poisson(
+        &self,
+        p: &Momentum<G::Scalar, N>,
+        w: &Wrench<G::Scalar, N>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         let u = self.inertia.velocity(p);
         (u, G::coad(&u, p) + *w)
     }
@@ -47,7 +60,11 @@ impl<G: LieGroup<N>, const N: usize> LiePoisson<G, N> {
 
 impl<G: LieGroup<N>, const N: usize, const M: usize> Plant<G, N, M> for LiePoisson<G, N> {
     #[inline]
-    fn rates(&self, x: &Cotangent<G, N, M>, w: &Wrench<G::Scalar, N>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+    fn rates(
+        &self,
+        x: &Cotangent<G, N, M>,
+        w: &Wrench<G::Scalar, N>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         self.lie_poisson(&x.p, w)
     }
     fn inertia(&self) -> &Inertia<G::Scalar, N> {
@@ -87,7 +104,10 @@ impl<S: Real> ModelTerms<S> {
     /// Whether every term is zero (the paper's ideal-fluid model).
     pub fn is_zero(&self) -> bool {
         let z = S::zero();
-        self.linear_damping.iter().chain(&self.quadratic_damping).all(|c| *c == z)
+        self.linear_damping
+            .iter()
+            .chain(&self.quadratic_damping)
+            .all(|c| *c == z)
             && self.current == Vector3::zeros()
             && self.disturbance_force == Vector3::zeros()
             && self.disturbance_torque == Vector3::zeros()
@@ -102,7 +122,11 @@ impl<S: Real> ModelTerms<S> {
             let c = ur.get(i);
             -(self.linear_damping[i] + self.quadratic_damping[i] * c.abs()) * c
         });
-        damping + Wrench::join(r.tr_mul(&self.disturbance_torque), r.tr_mul(&self.disturbance_force))
+        damping
+            + Wrench::join(
+                r.tr_mul(&self.disturbance_torque),
+                r.tr_mul(&self.disturbance_force),
+            )
     }
 }
 
@@ -119,7 +143,10 @@ pub struct Kirchhoff<S: Scalar> {
 impl<S: Real> Kirchhoff<S> {
     /// The ideal-fluid model with inertia `𝕀`.
     pub fn ideal(inertia: Inertia<S, 6>) -> Self {
-        Self { ideal: LiePoisson::new(inertia), terms: None }
+        Self {
+            ideal: LiePoisson::new(inertia),
+            terms: None,
+        }
     }
 }
 

@@ -3,8 +3,16 @@
 //! The paper gives the vehicle, the helix radius (2 m) and the perturbation
 //! `x₀' = x₀ + (1.0, 1.5, 0.8)`, `R₀' = R₀ exp((1.5, 4.5, 0.6)^×)`; the rest is chosen here and
 //! written to the run's manifest. Defaults ([`Scenario::paper`]): helix rate 0.2 rad/s, vertical
-//! rate 0.05 m/s, heading along the tangent; the vehicle starts at rest; the gains below; RKMK4 at
-//! 1 kHz for 30 s; ideal fluid (no damping, current or disturbance).
+//! rate 0.05 m/s, heading along the tangent; the vehicle starts at rest; RKMK4 at 1 kHz for 30 s;
+//! ideal fluid (no damping, current or disturbance); gains `K^R_p = 400 I`, `K^R_d = 20 I`,
+//! `K^x_p = 20 I`, `K^x_d = 40 I`.
+//!
+//! Why such a large `K^R_p`: the error is measured in the inertial frame, so a rotational error
+//! about the inertial origin moves the vehicle's mass on a lever arm `|x_d| ≥ 2 m`; its effective
+//! inertia is about `J + M |x_d|² ≈ 70 kg m²`, not `J = 0.28`. The lever arm also makes the loop
+//! stiff: an explicit step needs roughly `h < 2.8 J/(K^x_d |x_d|²)` (about 4 ms here at 30 s).
+//! The initial wrench exceeds the thrusters' limits (the perturbation is a 4.8 rad rotation);
+//! the summary reports it.
 
 use crate::controller::Tracker;
 use crate::gains::SE3Gains;
@@ -28,7 +36,11 @@ fn diag(a: f64, b: f64, c: f64) -> M3 {
 
 /// The vehicle's inertia blocks, row-major.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct VehicleParams {
     /// `J` (kg m²).
     pub j: M3,
@@ -40,7 +52,11 @@ pub struct VehicleParams {
 
 /// The controller gains, row-major.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct GainParams {
     /// `K^R_p`.
     pub k_rp: M3,
@@ -54,7 +70,11 @@ pub struct GainParams {
 
 /// The helix.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct HelixParams {
     /// Radius (m).
     pub radius: f64,
@@ -68,7 +88,11 @@ pub struct HelixParams {
 
 /// The initial perturbation from the desired state at `t = 0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct Perturbation {
     /// Added to `x_d(0)` (m).
     pub position: [f64; 3],
@@ -80,7 +104,11 @@ pub struct Perturbation {
 
 /// Integration settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct IntegratorParams {
     /// The method; only `"rkmk4"` (fixed-step Runge–Kutta–Munthe-Kaas, order 4).
     pub method: Method,
@@ -94,7 +122,11 @@ pub struct IntegratorParams {
 
 /// Integration method.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(rename_all = "lowercase"))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "lowercase")
+)]
 pub enum Method {
     /// RKMK4 with the exact inverse dexp.
     Rkmk4,
@@ -102,7 +134,11 @@ pub enum Method {
 
 /// Extra model terms (all zero: the paper's ideal fluid).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct ModelTermParams {
     /// Linear damping, rotation first.
     pub linear_damping: [f64; 6],
@@ -118,7 +154,11 @@ pub struct ModelTermParams {
 
 /// Every parameter of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize), serde(deny_unknown_fields))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct Scenario {
     /// The vehicle.
     pub vehicle: VehicleParams,
@@ -151,14 +191,28 @@ impl Scenario {
                 m: diag(vehicle::M[0], vehicle::M[1], vehicle::M[2]),
             },
             gains: GainParams {
-                k_rp: diag(800.0, 800.0, 800.0),
-                k_rd: diag(40.0, 40.0, 40.0),
-                k_xp: diag(80.0, 80.0, 80.0),
-                k_xd: diag(80.0, 80.0, 80.0),
+                k_rp: diag(400.0, 400.0, 400.0),
+                k_rd: diag(20.0, 20.0, 20.0),
+                k_xp: diag(20.0, 20.0, 20.0),
+                k_xd: diag(40.0, 40.0, 40.0),
             },
-            helix: HelixParams { radius: 2.0, rate: 0.2, climb_rate: 0.05, heading_offset: core::f64::consts::FRAC_PI_2 },
-            perturbation: Perturbation { position: [1.0, 1.5, 0.8], rotation: [1.5, 4.5, 0.6], momentum: [0.0; 6] },
-            integrator: IntegratorParams { method: Method::Rkmk4, step: 1e-3, horizon: 30.0, output_every: 10 },
+            helix: HelixParams {
+                radius: 2.0,
+                rate: 0.2,
+                climb_rate: 0.05,
+                heading_offset: core::f64::consts::FRAC_PI_2,
+            },
+            perturbation: Perturbation {
+                position: [1.0, 1.5, 0.8],
+                rotation: [1.5, 4.5, 0.6],
+                momentum: [0.0; 6],
+            },
+            integrator: IntegratorParams {
+                method: Method::Rkmk4,
+                step: 1e-3,
+                horizon: 30.0,
+                output_every: 10,
+            },
             model_terms: ModelTermParams {
                 linear_damping: [0.0; 6],
                 quadratic_damping: [0.0; 6],
@@ -176,7 +230,12 @@ impl Scenario {
         let g = &self.gains;
         let gains = SE3Gains::new(mat(&g.k_rp), mat(&g.k_rd), mat(&g.k_xp), mat(&g.k_xd))?;
         let h = &self.helix;
-        for (what, value) in [("helix.radius", h.radius), ("helix.rate", h.rate), ("helix.climb_rate", h.climb_rate), ("helix.heading_offset", h.heading_offset)] {
+        for (what, value) in [
+            ("helix.radius", h.radius),
+            ("helix.rate", h.rate),
+            ("helix.climb_rate", h.climb_rate),
+            ("helix.heading_offset", h.heading_offset),
+        ] {
             if !value.is_finite() {
                 return Err(ParameterError::NonFinite { what });
             }
@@ -185,19 +244,38 @@ impl Scenario {
         let settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
         let p = &self.perturbation;
         let t = &self.model_terms;
-        let all = p.position.iter().chain(&p.rotation).chain(&p.momentum).chain(&t.linear_damping).chain(&t.quadratic_damping).chain(&t.current).chain(&t.disturbance_force).chain(&t.disturbance_torque);
+        let all = p
+            .position
+            .iter()
+            .chain(&p.rotation)
+            .chain(&p.momentum)
+            .chain(&t.linear_damping)
+            .chain(&t.quadratic_damping)
+            .chain(&t.current)
+            .chain(&t.disturbance_force)
+            .chain(&t.disturbance_torque);
         if !all.clone().all(|x| x.is_finite()) {
-            return Err(ParameterError::NonFinite { what: "perturbation or model_terms" });
+            return Err(ParameterError::NonFinite {
+                what: "perturbation or model_terms",
+            });
         }
-        for (what, c) in [("model_terms.linear_damping", &t.linear_damping), ("model_terms.quadratic_damping", &t.quadratic_damping)] {
+        for (what, c) in [
+            ("model_terms.linear_damping", &t.linear_damping),
+            ("model_terms.quadratic_damping", &t.quadratic_damping),
+        ] {
             if let Some(&neg) = c.iter().find(|x| **x < 0.0) {
-                return Err(ParameterError::OutOfRange { what, value: neg, requirement: "non-negative" });
+                return Err(ParameterError::OutOfRange {
+                    what,
+                    value: neg,
+                    requirement: "non-negative",
+                });
             }
         }
         let helix = Helix::new(h.radius, h.rate, h.climb_rate, h.heading_offset, &inertia);
         let d0 = helix.desired(0.0);
         let q0 = SE3::new(
-            d0.q.rotation.compose(&SO3::exp(&Twist(Vector3::from(p.rotation)))),
+            d0.q.rotation
+                .compose(&SO3::exp(&Twist(Vector3::from(p.rotation)))),
             d0.q.translation + Vector3::from(p.position),
         );
         let x0 = SE3Cotangent::new(q0, Momentum::from_fn(|k| p.momentum[k]));
@@ -209,7 +287,10 @@ impl Scenario {
             disturbance_torque: Vector3::from(t.disturbance_torque),
         };
         Ok(Run {
-            plant: Kirchhoff { ideal: LiePoisson::new(inertia), terms: (!terms.is_zero()).then_some(terms) },
+            plant: Kirchhoff {
+                ideal: LiePoisson::new(inertia),
+                terms: (!terms.is_zero()).then_some(terms),
+            },
             tracker: Tracker { inertia, gains },
             helix,
             x0,
@@ -239,7 +320,11 @@ pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
 impl Run {
     /// Simulates, calling `record` at every output sample; returns the final state.
     pub fn simulate(&self, record: impl FnMut(&SE3Sample)) -> SE3Cotangent<f64> {
-        let cl = ClosedLoop { plant: &self.plant, tracker: &self.tracker, trajectory: &self.helix };
+        let cl = ClosedLoop {
+            plant: &self.plant,
+            tracker: &self.tracker,
+            trajectory: &self.helix,
+        };
         simulate(&cl, self.x0, &self.settings, record)
     }
 
@@ -255,3 +340,14 @@ impl Run {
         *self.tracker.inertia.matrix()
     }
 }
+
+macro_rules! default_from_paper {
+    ($($t:ident => $f:ident),*) => {$(
+        impl Default for $t {
+            fn default() -> Self {
+                Scenario::paper().$f
+            }
+        }
+    )*};
+}
+default_from_paper!(VehicleParams => vehicle, GainParams => gains, HelixParams => helix, Perturbation => perturbation, IntegratorParams => integrator, ModelTermParams => model_terms);

@@ -18,7 +18,8 @@ pub struct ClosedLoop<'a, P, K, T, S: Scalar, const N: usize> {
     pub trajectory: &'a T,
 }
 
-impl<G, P, K, T, const N: usize, const M: usize> PhaseFlow<G, N, M> for ClosedLoop<'_, P, K, T, G::Scalar, N>
+impl<G, P, K, T, const N: usize, const M: usize> PhaseFlow<G, N, M>
+    for ClosedLoop<'_, P, K, T, G::Scalar, N>
 where
     G: LieGroup<N>,
     P: Plant<G, N, M>,
@@ -26,7 +27,11 @@ where
     T: Trajectory<G, N>,
 {
     #[inline]
-    fn rates(&self, t: G::Scalar, x: &Cotangent<G, N, M>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+    fn rates(
+        &self,
+        t: G::Scalar,
+        x: &Cotangent<G, N, M>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         let d = self.trajectory.desired(t);
         let w = self.tracker.control(x, &d).wrench;
         self.plant.rates(x, &w)
@@ -65,7 +70,11 @@ impl StepSettings {
     /// Validated settings.
     pub fn new(step: f64, horizon: f64, output_every: usize) -> Result<Self, ParameterError> {
         if !(step.is_finite() && step > 0.0) {
-            return Err(ParameterError::OutOfRange { what: "step", value: step, requirement: "positive and finite" });
+            return Err(ParameterError::OutOfRange {
+                what: "step",
+                value: step,
+                requirement: "positive and finite",
+            });
         }
         if !(horizon.is_finite() && horizon >= step) {
             return Err(ParameterError::OutOfRange {
@@ -75,9 +84,17 @@ impl StepSettings {
             });
         }
         if output_every == 0 {
-            return Err(ParameterError::OutOfRange { what: "output_every", value: 0.0, requirement: "at least 1" });
+            return Err(ParameterError::OutOfRange {
+                what: "output_every",
+                value: 0.0,
+                requirement: "at least 1",
+            });
         }
-        Ok(Self { step, horizon, output_every })
+        Ok(Self {
+            step,
+            horizon,
+            output_every,
+        })
     }
     /// Number of steps.
     pub fn steps(&self) -> usize {

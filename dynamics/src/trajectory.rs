@@ -63,9 +63,23 @@ pub struct Helix {
 
 impl Helix {
     /// The helix for a body with inertia `𝕀` (which fixes `P_d` and `W_d`).
-    pub fn new(radius: f64, rate: f64, climb_rate: f64, heading_offset: f64, inertia: &Inertia<f64, 6>) -> Self {
+    pub fn new(
+        radius: f64,
+        rate: f64,
+        climb_rate: f64,
+        heading_offset: f64,
+        inertia: &Inertia<f64, 6>,
+    ) -> Self {
         let heading = (heading_offset.cos(), heading_offset.sin());
-        let mut h = Self { radius, rate, climb_rate, heading_offset, p_d: Momentum::zero(), w_d: Momentum::zero(), heading };
+        let mut h = Self {
+            radius,
+            rate,
+            climb_rate,
+            heading_offset,
+            p_d: Momentum::zero(),
+            w_d: Momentum::zero(),
+            heading,
+        };
         let u = h.body_twist();
         h.p_d = inertia.momentum(&u);
         h.w_d = -SE3::coad(&u, &h.p_d);
@@ -76,7 +90,10 @@ impl Helix {
     pub fn body_twist(&self) -> Twist<f64, 6> {
         let (r, w, c, psi) = (self.radius, self.rate, self.climb_rate, self.heading_offset);
         // v_d = R_z(-(Ωt + ψ₀)) (-rΩ sin Ωt, rΩ cos Ωt, c) = (rΩ sin ψ₀, rΩ cos ψ₀, c)
-        Twist::join(Vector3::new(0.0, 0.0, w), Vector3::new(r * w * psi.sin(), r * w * psi.cos(), c))
+        Twist::join(
+            Vector3::new(0.0, 0.0, w),
+            Vector3::new(r * w * psi.sin(), r * w * psi.cos(), c),
+        )
     }
 }
 
@@ -90,7 +107,11 @@ impl PoseCurve for Helix {
         let (ch, sh) = (c * c0 - s * s0, s * c0 + c * s0);
         let (o, z) = (T::one(), T::zero());
         let r = Matrix3::new(ch, -sh, z, sh, ch, z, z, z, o);
-        let x = Vector3::new(f(self.radius) * c, f(self.radius) * s, f(self.climb_rate) * t);
+        let x = Vector3::new(
+            f(self.radius) * c,
+            f(self.radius) * s,
+            f(self.climb_rate) * t,
+        );
         SE3::new(SO3::from_matrix_unchecked(r), x)
     }
 }
@@ -98,7 +119,11 @@ impl PoseCurve for Helix {
 impl Trajectory<SE3<f64>, 6> for Helix {
     #[inline]
     fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
-        Desired { q: self.pose(t), p: self.p_d, w: self.w_d }
+        Desired {
+            q: self.pose(t),
+            p: self.p_d,
+            w: self.w_d,
+        }
     }
 }
 
@@ -119,7 +144,11 @@ impl<C: PoseCurve> Trajectory<SE3<f64>, 6> for CurveTrajectory<C> {
         let udot = Twist::<f64, 6>::from_fn(|i| ud.get(i).du);
         let p = self.inertia.momentum(&u);
         let pdot = self.inertia.momentum(&udot);
-        Desired { q: self.curve.pose(t), p, w: pdot - SE3::coad(&u, &p) }
+        Desired {
+            q: self.curve.pose(t),
+            p,
+            w: pdot - SE3::coad(&u, &p),
+        }
     }
 }
 

@@ -64,9 +64,15 @@ impl fmt::Display for ParameterError {
                 "inertia is not positive definite (smallest eigenvalue {min_eigenvalue:e})"
             ),
             Self::GainNotSymmetric { gain, asymmetry } => {
-                write!(f, "gain {gain} is not symmetric (max |K - Kᵀ| = {asymmetry:e})")
+                write!(
+                    f,
+                    "gain {gain} is not symmetric (max |K - Kᵀ| = {asymmetry:e})"
+                )
             }
-            Self::GainNotPositiveDefinite { gain, min_eigenvalue } => write!(
+            Self::GainNotPositiveDefinite {
+                gain,
+                min_eigenvalue,
+            } => write!(
                 f,
                 "gain {gain} must be positive definite (smallest eigenvalue {min_eigenvalue:e})"
             ),
@@ -78,7 +84,11 @@ impl fmt::Display for ParameterError {
                 lambda.1,
                 lambda.0 + lambda.1
             ),
-            Self::OutOfRange { what, value, requirement } => {
+            Self::OutOfRange {
+                what,
+                value,
+                requirement,
+            } => {
                 write!(f, "{what} = {value} is invalid: it must be {requirement}")
             }
         }
@@ -113,7 +123,10 @@ pub(crate) fn finite_symmetric<const N: usize>(
     }
     let s = asymmetry(a);
     if s > 1e-12 * (1.0 + a.abs().max()) {
-        return Err(ParameterError::GainNotSymmetric { gain: what, asymmetry: s });
+        return Err(ParameterError::GainNotSymmetric {
+            gain: what,
+            asymmetry: s,
+        });
     }
     Ok(())
 }

@@ -32,11 +32,19 @@ pub const WRENCH_LIMITS: [f64; 6] = [44.5, 28.8, 30.2, 113.0, 113.0, 160.0];
 /// The paper's inertia `[[J, D], [Dᵀ, M]]`.
 pub fn inertia() -> Inertia<f64, 6> {
     let d = skew(&Vector3::from(D_VECTOR));
-    Inertia::from_blocks(Matrix3::identity() * J, d, Matrix3::from_diagonal(&Vector3::from(M)))
-        .expect("the BlueROV2 Heavy inertia is symmetric positive definite")
+    Inertia::from_blocks(
+        Matrix3::identity() * J,
+        d,
+        Matrix3::from_diagonal(&Vector3::from(M)),
+    )
+    .expect("the BlueROV2 Heavy inertia is symmetric positive definite")
 }
 
 /// Wu's damping as optional model terms (the paper omits them).
 pub fn damping() -> ModelTerms<f64> {
-    ModelTerms { linear_damping: LINEAR_DAMPING, quadratic_damping: QUADRATIC_DAMPING, ..ModelTerms::default() }
+    ModelTerms {
+        linear_damping: LINEAR_DAMPING,
+        quadratic_damping: QUADRATIC_DAMPING,
+        ..ModelTerms::default()
+    }
 }

@@ -1,0 +1,200 @@
+//! Command-line flags and config files, merged over the default scenario (flags win).
+
+use clap::Args;
+use kirchhoff_dynamics::scenario::Scenario;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// Every flag of a run. Matrices take 3 numbers (a diagonal) or 9 (row-major).
+#[derive(Args, Clone, Debug, Default)]
+pub struct RunArgs {
+    /// A TOML scenario, or the `manifest.json` of an earlier run.
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "out/bluerov2-helix")]
+    pub out: PathBuf,
+    /// Skip the PNG/SVG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+    /// Integration step (s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
+    /// Simulated time (s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub horizon: Option<f64>,
+    /// Write every n-th step.
+    #[arg(long)]
+    pub output_every: Option<usize>,
+    /// Rotational inertia J (kg m²).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub j: Option<Vec<f64>>,
+    /// Coupling D (kg m), 9 numbers.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub d: Option<Vec<f64>>,
+    /// Mass with added mass M (kg).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub m: Option<Vec<f64>>,
+    /// Gain K^R_p.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_rp: Option<Vec<f64>>,
+    /// Gain K^R_d.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_rd: Option<Vec<f64>>,
+    /// Gain K^x_p.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_xp: Option<Vec<f64>>,
+    /// Gain K^x_d.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_xd: Option<Vec<f64>>,
+    /// Helix radius (m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub radius: Option<f64>,
+    /// Helix angular rate (rad/s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub rate: Option<f64>,
+    /// Helix vertical rate (m/s, z down).
+    #[arg(long, allow_hyphen_values = true)]
+    pub climb_rate: Option<f64>,
+    /// Heading offset (rad).
+    #[arg(long, allow_hyphen_values = true)]
+    pub heading_offset: Option<f64>,
+    /// Initial position offset x, y, z (m).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb_position: Option<Vec<f64>>,
+    /// Initial rotation offset (rotation vector, rad), applied on the right.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb_rotation: Option<Vec<f64>>,
+    /// Initial body momentum π, p (6 numbers).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub initial_momentum: Option<Vec<f64>>,
+    /// Linear damping (6 numbers, rotation first).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub linear_damping: Option<Vec<f64>>,
+    /// Quadratic damping (6 numbers, rotation first).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub quadratic_damping: Option<Vec<f64>>,
+    /// Use Wu's BlueROV2 damping (unknown to the controller).
+    #[arg(long)]
+    pub wu_damping: bool,
+    /// Inertial current (m/s).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub current: Option<Vec<f64>>,
+    /// Inertial disturbance force (N).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub disturbance_force: Option<Vec<f64>>,
+    /// Inertial disturbance torque (N m).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub disturbance_torque: Option<Vec<f64>>,
+}
+
+/// What a run writes as `manifest.json`: everything needed to repeat it.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    /// The program and version that wrote it.
+    pub generator: String,
+    /// Every parameter.
+    pub scenario: Scenario,
+    /// Files written.
+    pub files: Vec<String>,
+}
+
+fn matrix(what: &str, v: &[f64]) -> Result<[[f64; 3]; 3], String> {
+    match v.len() {
+        3 => Ok([[v[0], 0.0, 0.0], [0.0, v[1], 0.0], [0.0, 0.0, v[2]]]),
+        9 => Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]),
+        n => Err(format!(
+            "--{what} takes 3 numbers (a diagonal) or 9 (row-major), got {n}"
+        )),
+    }
+}
+
+fn array<const N: usize>(what: &str, v: &[f64]) -> Result<[f64; N], String> {
+    v.try_into()
+        .map_err(|_| format!("--{what} takes {N} numbers, got {}", v.len()))
+}
+
+/// Loads the config (if any) and applies the flags.
+pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
+    let mut s = match &args.config {
+        None => Scenario::paper(),
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            if path.extension().is_some_and(|e| e == "json") {
+                serde_json::from_str::<Manifest>(&text)
+                    .map_err(|e| format!("{}: {e}", path.display()))?
+                    .scenario
+            } else {
+                toml::from_str::<Scenario>(&text).map_err(|e| format!("{}: {e}", path.display()))?
+            }
+        }
+    };
+    let a = args;
+    let set_m = |dst: &mut [[f64; 3]; 3], what: &str, v: &Option<Vec<f64>>| -> Result<(), String> {
+        if let Some(v) = v {
+            *dst = matrix(what, v)?;
+        }
+        Ok(())
+    };
+    set_m(&mut s.vehicle.j, "j", &a.j)?;
+    set_m(&mut s.vehicle.d, "d", &a.d)?;
+    set_m(&mut s.vehicle.m, "m", &a.m)?;
+    set_m(&mut s.gains.k_rp, "k-rp", &a.k_rp)?;
+    set_m(&mut s.gains.k_rd, "k-rd", &a.k_rd)?;
+    set_m(&mut s.gains.k_xp, "k-xp", &a.k_xp)?;
+    set_m(&mut s.gains.k_xd, "k-xd", &a.k_xd)?;
+    let h = &mut s.helix;
+    for (dst, v) in [
+        (&mut h.radius, a.radius),
+        (&mut h.rate, a.rate),
+        (&mut h.climb_rate, a.climb_rate),
+        (&mut h.heading_offset, a.heading_offset),
+    ] {
+        if let Some(v) = v {
+            *dst = v;
+        }
+    }
+    let i = &mut s.integrator;
+    if let Some(v) = a.step {
+        i.step = v;
+    }
+    if let Some(v) = a.horizon {
+        i.horizon = v;
+    }
+    if let Some(v) = a.output_every {
+        i.output_every = v;
+    }
+    let p = &mut s.perturbation;
+    if let Some(v) = &a.perturb_position {
+        p.position = array("perturb-position", v)?;
+    }
+    if let Some(v) = &a.perturb_rotation {
+        p.rotation = array("perturb-rotation", v)?;
+    }
+    if let Some(v) = &a.initial_momentum {
+        p.momentum = array("initial-momentum", v)?;
+    }
+    let t = &mut s.model_terms;
+    if a.wu_damping {
+        t.linear_damping = kirchhoff_dynamics::vehicle::LINEAR_DAMPING;
+        t.quadratic_damping = kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING;
+    }
+    if let Some(v) = &a.linear_damping {
+        t.linear_damping = array("linear-damping", v)?;
+    }
+    if let Some(v) = &a.quadratic_damping {
+        t.quadratic_damping = array("quadratic-damping", v)?;
+    }
+    if let Some(v) = &a.current {
+        t.current = array("current", v)?;
+    }
+    if let Some(v) = &a.disturbance_force {
+        t.disturbance_force = array("disturbance-force", v)?;
+    }
+    if let Some(v) = &a.disturbance_torque {
+        t.disturbance_torque = array("disturbance-torque", v)?;
+    }
+    Ok(s)
+}

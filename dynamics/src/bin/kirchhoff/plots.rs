@@ -1,0 +1,283 @@
+//! PNG and SVG plots with an embedded font (DejaVu Sans, `dynamics/assets/`), so they render on
+//! a machine without system fonts.
+
+use kirchhoff_dynamics::scenario::SE3Sample;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+
+const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+const SIZE: (u32, u32) = (1000, 700);
+
+type Res = Result<(), String>;
+/// Reads one component of a sample.
+type Component<'a> = &'a dyn Fn(&SE3Sample, usize) -> f64;
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("plotting failed: {e:?}")
+}
+
+/// Draws every plot as PNG and SVG; returns the file names.
+pub fn all(out: &Path, samples: &[SE3Sample], limits: &[f64; 6]) -> Result<Vec<String>, String> {
+    // registering twice (several runs in one process) is harmless
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let mut files = Vec::new();
+    macro_rules! both {
+        ($name:literal, $f:ident) => {{
+            let p = out.join(concat!($name, ".png"));
+            let root = BitMapBackend::new(&p, SIZE).into_drawing_area();
+            root.fill(&WHITE).map_err(err)?;
+            $f(&root, samples, limits)?;
+            root.present().map_err(err)?;
+            let p = out.join(concat!($name, ".svg"));
+            let root = SVGBackend::new(&p, SIZE).into_drawing_area();
+            root.fill(&WHITE).map_err(err)?;
+            $f(&root, samples, limits)?;
+            root.present().map_err(err)?;
+            files.push(concat!($name, ".png").to_string());
+            files.push(concat!($name, ".svg").to_string());
+        }};
+    }
+    both!("lyapunov", lyapunov);
+    both!("trajectory3d", trajectory3d);
+    both!("momenta", momenta);
+    both!("inputs", inputs);
+    Ok(files)
+}
+
+fn time_range(s: &[SE3Sample]) -> std::ops::Range<f64> {
+    0.0..s.last().map_or(1.0, |l| l.t.max(1e-9))
+}
+
+fn lyapunov<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[SE3Sample],
+    _: &[f64; 6],
+) -> Res {
+    let pts: Vec<(f64, f64)> = s
+        .iter()
+        .map(|x| (x.t, x.lyapunov.max(1e-300).log10()))
+        .collect();
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let mut c = ChartBuilder::on(root)
+        .caption("Lyapunov function log10 L_E(t)", ("sans-serif", 26))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(time_range(s), (lo.floor() - 0.5)..(hi.ceil() + 0.5))
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("t (s)")
+        .y_desc("log10 L")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    c.draw_series(LineSeries::new(pts, BLUE.stroke_width(2)))
+        .map_err(err)?;
+    Ok(())
+}
+
+fn bounds(v: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (lo, hi) = v.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let pad = 0.05 * (hi - lo).max(1e-9);
+    (lo - pad)..(hi + pad)
+}
+
+fn trajectory3d<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[SE3Sample],
+    _: &[f64; 6],
+) -> Res {
+    let coord = |k: usize| {
+        s.iter()
+            .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
+    };
+    let (xr, yr, zr) = (bounds(coord(0)), bounds(coord(1)), bounds(coord(2)));
+    let span = [xr.end - xr.start, yr.end - yr.start, zr.end - zr.start]
+        .into_iter()
+        .fold(0.0, f64::max);
+    let mut c = ChartBuilder::on(root)
+        .caption(
+            "Position: desired (red) and actual (blue, dashed), with attitude frames",
+            ("sans-serif", 22),
+        )
+        .margin(10)
+        .build_cartesian_3d(xr, zr, yr)
+        .map_err(err)?;
+    c.with_projection(|mut p| {
+        p.yaw = 0.6;
+        p.pitch = 0.35;
+        p.scale = 0.85;
+        p.into_matrix()
+    });
+    c.configure_axes()
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(err)?;
+    let p3 = |v: &kirchhoff_lie::nalgebra::Vector3<f64>| (v[0], v[2], v[1]);
+    c.draw_series(LineSeries::new(
+        s.iter().map(|x| p3(&x.desired.q.translation)),
+        RED.stroke_width(2),
+    ))
+    .map_err(err)?;
+    c.draw_series(DashedLineSeries::new(
+        s.iter().map(|x| p3(&x.x.q.translation)),
+        8,
+        6,
+        BLUE.stroke_width(2),
+    ))
+    .map_err(err)?;
+    let every = (s.len() / 12).max(1);
+    let len = 0.06 * span;
+    let colors = [
+        RGBColor(230, 120, 0),
+        RGBColor(0, 150, 60),
+        RGBColor(130, 0, 160),
+    ];
+    for x in s.iter().step_by(every) {
+        for q in [&x.desired.q, &x.x.q] {
+            for (k, col) in colors.iter().enumerate() {
+                let a = q.translation;
+                let b = a + q.rotation.matrix().column(k) * len;
+                c.draw_series(LineSeries::new([p3(&a), p3(&b)], col.stroke_width(2)))
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+fn component_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    s: &[SE3Sample],
+    title: &str,
+    actual: impl Fn(&SE3Sample, usize) -> f64,
+    desired: Option<Component<'_>>,
+    limits: Option<[f64; 3]>,
+) -> Res {
+    let mut vals: Vec<f64> = s
+        .iter()
+        .flat_map(|x| (0..3).map(|k| actual(x, k)).collect::<Vec<_>>())
+        .collect();
+    if let Some(d) = desired {
+        vals.extend(
+            s.iter()
+                .flat_map(|x| (0..3).map(|k| d(x, k)).collect::<Vec<_>>()),
+        );
+    }
+    if let Some(l) = limits {
+        vals.extend(l.iter().flat_map(|v| [*v, -*v]));
+    }
+    let mut c = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 20))
+        .margin(8)
+        .x_label_area_size(35)
+        .y_label_area_size(55)
+        .build_cartesian_2d(time_range(s), bounds(vals.into_iter()))
+        .map_err(err)?;
+    c.configure_mesh()
+        .label_style(("sans-serif", 14))
+        .x_desc("t (s)")
+        .draw()
+        .map_err(err)?;
+    const COLORS: [RGBColor; 3] = [
+        RGBColor(200, 30, 30),
+        RGBColor(30, 140, 30),
+        RGBColor(30, 30, 200),
+    ];
+    for (k, col) in COLORS.iter().enumerate() {
+        if let Some(d) = desired {
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t, d(x, k))),
+                RED.mix(0.8).stroke_width(2),
+            ))
+            .map_err(err)?;
+            c.draw_series(DashedLineSeries::new(
+                s.iter().map(|x| (x.t, actual(x, k))),
+                6,
+                4,
+                BLUE.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("component {}", k + 1));
+        } else {
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t, actual(x, k))),
+                col.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("component {}", k + 1))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
+        }
+        if let Some(l) = limits {
+            for sign in [1.0, -1.0] {
+                c.draw_series(DashedLineSeries::new(
+                    [(0.0, sign * l[k]), (time_range(s).end, sign * l[k])],
+                    10,
+                    6,
+                    col.stroke_width(1),
+                ))
+                .map_err(err)?;
+            }
+        }
+    }
+    if desired.is_none() {
+        c.configure_series_labels()
+            .label_font(("sans-serif", 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn momenta<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[SE3Sample],
+    _: &[f64; 6],
+) -> Res {
+    let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    component_panel(
+        &a,
+        s,
+        "angular momentum: π_d (red), π (blue, dashed)",
+        |x, k| x.x.p.get(k),
+        Some(&|x: &SE3Sample, k| x.desired.p.get(k)),
+        None,
+    )?;
+    component_panel(
+        &b,
+        s,
+        "linear momentum: p_d (red), p (blue, dashed)",
+        |x, k| x.x.p.get(k + 3),
+        Some(&|x: &SE3Sample, k| x.desired.p.get(k + 3)),
+        None,
+    )
+}
+
+fn inputs<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[SE3Sample],
+    limits: &[f64; 6],
+) -> Res {
+    let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    component_panel(
+        &a,
+        s,
+        "torque τ (N m), limits dashed",
+        |x, k| x.wrench.get(k),
+        None,
+        Some([limits[0], limits[1], limits[2]]),
+    )?;
+    component_panel(
+        &b,
+        s,
+        "force f (N), limits dashed",
+        |x, k| x.wrench.get(k + 3),
+        None,
+        Some([limits[3], limits[4], limits[5]]),
+    )
+}

@@ -1,0 +1,12 @@
+//! The kirchhoff-dynamics test suite (one binary).
+
+mod dynamics {
+    pub mod cli;
+    pub mod common;
+    pub mod controller;
+    pub mod error;
+    pub mod integrator;
+    pub mod model;
+    pub mod scenario;
+    pub mod trajectory;
+}

@@ -1,0 +1,100 @@
+//! RKMK4: exact for constant twists, fourth order, and the rotation stays orthonormal over an
+//! hour of simulated time.
+
+use super::common::*;
+use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
+use kirchhoff_dynamics::model::{Kirchhoff, Plant};
+use kirchhoff_lie::nalgebra::Matrix3;
+use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, SO3Cotangent, Twist};
+
+/// `Q̇ = Q U^∧` with a constant `U` and `P` held.
+struct ConstantTwist(Twist<f64, 6>);
+impl PhaseFlow<SE3<f64>, 6, 12> for ConstantTwist {
+    fn rates(&self, _t: f64, _x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
+        (self.0, Momentum::zero())
+    }
+}
+
+struct Free(Kirchhoff<f64>);
+impl PhaseFlow<SE3<f64>, 6, 12> for Free {
+    fn rates(&self, _t: f64, x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
+        self.0.rates(x, &Momentum::zero())
+    }
+}
+
+/// A torque-free asymmetric rigid body on SO(3) (tumbling, never a constant twist).
+struct Tumble(Matrix3<f64>);
+impl PhaseFlow<SO3<f64>, 3, 6> for Tumble {
+    fn rates(&self, _t: f64, x: &SO3Cotangent<f64>) -> (Twist<f64, 3>, Momentum<f64, 3>) {
+        let u = Twist(self.0 * x.p.0);
+        (u, SO3::coad(&u, &x.p))
+    }
+}
+
+#[test]
+fn constant_twist_motion_is_exact() {
+    let u = Twist::from_fn(|i| [0.9, -1.3, 0.4, 1.0, -0.5, 2.0][i]);
+    let flow = ConstantTwist(u);
+    let q0 = SE3::exp(&Twist::from_fn(|i| [0.2, 0.1, -0.3, 1.0, 2.0, 3.0][i]));
+    let mut x = SE3Cotangent::new(q0, Momentum::zero());
+    let (h, n) = (0.01, 1000);
+    for k in 0..n {
+        x = rkmk4_step(&flow, k as f64 * h, &x, h);
+    }
+    let exact = q0.compose(&SE3::exp(&(u * (h * n as f64))));
+    assert_close(&se3_coords(&x.q), &se3_coords(&exact), 1e-12, "Q(10 s)");
+}
+
+#[test]
+fn fourth_order_convergence() {
+    let inertia = bluerov();
+    let flow = Free(Kirchhoff::ideal(inertia));
+    let x0 = SE3Cotangent::new(
+        SE3::identity(),
+        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
+    );
+    let run = |h: f64| {
+        let mut x = x0;
+        let n = (2.0 / h).round() as usize;
+        for k in 0..n {
+            x = rkmk4_step(&flow, k as f64 * h, &x, h);
+        }
+        x
+    };
+    let reference = run(1e-4);
+    let err = |h: f64| {
+        let x = run(h);
+        let dq = x.q.inverse().compose(&reference.q).log().0.norm();
+        dq + (x.p - reference.p).0.norm()
+    };
+    let (e1, e2) = (err(0.04), err(0.02));
+    let order = (e1 / e2).log2();
+    assert!(
+        (3.6..4.6).contains(&order),
+        "observed order {order} (errors {e1:e}, {e2:e})"
+    );
+}
+
+#[test]
+fn rotation_stays_orthonormal_for_an_hour() {
+    let flow = Tumble(Matrix3::from_diagonal(
+        &kirchhoff_lie::nalgebra::Vector3::new(1.0 / 0.2, 1.0 / 0.3, 1.0 / 0.5),
+    ));
+    let mut x = SO3Cotangent::new(
+        SO3::identity(),
+        Momentum(kirchhoff_lie::nalgebra::Vector3::new(0.3, 0.05, 0.4)),
+    );
+    let h = 0.01;
+    let mut worst = 0.0f64;
+    for k in 0..360_000 {
+        x = rkmk4_step(&flow, k as f64 * h, &x, h);
+        if k % 1000 == 0 {
+            let r = x.q.matrix();
+            worst = worst.max((r.transpose() * r - Matrix3::identity()).abs().max());
+        }
+    }
+    let r = x.q.matrix();
+    worst = worst.max((r.transpose() * r - Matrix3::identity()).abs().max());
+    assert!(worst < 1e-12, "|RᵀR - I| reached {worst:e}");
+    assert!((r.determinant() - 1.0).abs() < 1e-12);
+}
