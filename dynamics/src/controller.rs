@@ -29,6 +29,20 @@ pub trait TrackingGains<G: LieGroup<N>, const N: usize> {
     fn potential_gradient(&self, q_e: &G) -> Momentum<G::Scalar, N>;
     /// `K_d U_E`, a symmetric positive-definite map from twists to wrenches.
     fn damping(&self, u_e: &Twist<G::Scalar, N>) -> Wrench<G::Scalar, N>;
+
+    /// `Ad*_{Q_d}(K_d U_E + ∇Φ(Q_E))`, the shaped wrench in the body frame, for
+    /// `Q_E = Q Q_d⁻¹`. The default applies the definition; a group may use `Q` itself where
+    /// `Q_d` and `Q_E` combine (for SE(3), `R_dᵀ R_Eᵀ = Rᵀ`).
+    fn shaped_wrench(
+        &self,
+        q: &G,
+        q_d: &G,
+        q_e: &G,
+        u_e: &Twist<G::Scalar, N>,
+    ) -> Wrench<G::Scalar, N> {
+        let _ = q;
+        q_d.coadjoint(&(self.damping(u_e) + self.potential_gradient(q_e)))
+    }
 }
 
 /// `½ tr(K (I - R)) = ¼ Σᵢⱼ Kᵢⱼ (AᵀA)ᵢⱼ`, `A = I - R`, for symmetric `K`: a sum of squares, with
@@ -55,6 +69,23 @@ impl<S: Scalar> TrackingGains<SE3<S>, 6> for SE3Gains<S> {
     fn damping(&self, u: &Twist<S, 6>) -> Wrench<S, 6> {
         let (w, v) = u.split();
         Wrench::join(self.k_rd * w, self.k_xd * v)
+    }
+    /// `Ad*_{Q_d}(a, b) = (R_dᵀ a - (R_dᵀ x_d) × f, f)`, `f = R_dᵀ b`, with
+    /// `a = K^R_d ω_E + ℙ(K^R_p R_E)^∨`, `b = K^x_d v_E + R_Eᵀ K^x_p x_E`, and
+    /// `f = R_dᵀ K^x_d v_E + Rᵀ K^x_p x_E` by `R_dᵀ R_Eᵀ = Rᵀ` (the form of `eq:f_input`).
+    fn shaped_wrench(
+        &self,
+        q: &SE3<S>,
+        q_d: &SE3<S>,
+        q_e: &SE3<S>,
+        u_e: &Twist<S, 6>,
+    ) -> Wrench<S, 6> {
+        let (w, v) = u_e.split();
+        let rd = q_d.rotation.matrix();
+        let a = self.k_rd * w + skew_part_vee(&(self.k_rp * q_e.rotation.matrix()));
+        let f = rd.tr_mul(&(self.k_xd * v))
+            + q.rotation.matrix().tr_mul(&(self.k_xp * q_e.translation));
+        Wrench::join(rd.tr_mul(&a) - rd.tr_mul(&q_d.translation).cross(&f), f)
     }
 }
 
@@ -91,6 +122,11 @@ pub struct ControlOutput<G: LieGroup<N>, const N: usize, const M: usize> {
 impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// The coordinate-free tracking law (math notes, section 3); for SE(3) it equals
     /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`]).
+    ///
+    /// Evaluated as `W = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` with
+    /// `ΔP = P - P_d`, `ΔU = 𝕀⁻¹ ΔP`, `U_d = 𝕀⁻¹ P_d`: the same law, since
+    /// `Ad*_Q ad*_{Ad_Q u} Ad*_{Q⁻¹} = ad*_u` turns the two conjugated `ad*` terms into body-frame
+    /// ones (fewer operations, and no `Ad*_{Q_d⁻¹}` round trip).
     #[inline]
     pub fn control<G, const M: usize>(
         &self,
@@ -102,16 +138,34 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
         K: TrackingGains<G, N>,
     {
         let e = equivariant_error(x, d, &self.inertia);
+        let dp = x.p - d.p;
+        let du = self.inertia.velocity(&dp);
+        let ud = self.inertia.velocity(&d.p);
+        let shaped = self.gains.shaped_wrench(&x.q, &d.q, &e.xi.q, &e.u);
+        let wrench = d.w - G::coad(&ud, &dp) - G::coad(&du, &d.p) - shaped;
+        ControlOutput { wrench, error: e }
+    }
+
+    /// The law exactly as written in the math notes (section 3), with the conjugations:
+    /// `W = W_d + Ad*_{Q_d}[-ad*_{W̃} P_E - ad*_{U_E} Ad*_{Q_d⁻¹} P_d - K_d U_E - ∇Φ(Q_E)]`,
+    /// `W̃ = Ad_{Q_d} U_d`. Kept as the reference [`control`](Self::control) is tested against.
+    pub fn control_as_derived<G, const M: usize>(
+        &self,
+        x: &Cotangent<G, N, M>,
+        d: &Desired<G, N>,
+    ) -> Wrench<S, N>
+    where
+        G: LieGroup<N, Scalar = S>,
+        K: TrackingGains<G, N>,
+    {
+        let e = equivariant_error(x, d, &self.inertia);
         let qdi = d.q.inverse();
         let w_tilde = d.q.adjoint(&self.inertia.velocity(&d.p));
         let inner = -G::coad(&w_tilde, &e.xi.p)
             - G::coad(&e.u, &qdi.coadjoint(&d.p))
             - self.gains.damping(&e.u)
             - self.gains.potential_gradient(&e.xi.q);
-        ControlOutput {
-            wrench: d.w + d.q.coadjoint(&inner),
-            error: e,
-        }
+        d.w + d.q.coadjoint(&inner)
     }
 
     /// `L_E = H_E + Φ(Q_E)` (the corrected Lyapunov function of the theorem's proof).

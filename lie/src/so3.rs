@@ -37,21 +37,21 @@ impl<S: Scalar> SO3<S> {
     #[inline]
     pub fn from_unit_quaternion_unchecked(q: &Quaternion<S>) -> Self {
         let (w, x, y, z) = (q.coords[3], q.coords[0], q.coords[1], q.coords[2]);
-        let two = S::two();
-        let (xx, yy, zz) = (x * x, y * y, z * z);
-        let (xy, xz, yz) = (x * y, x * z, y * z);
-        let (wx, wy, wz) = (w * x, w * y, w * z);
+        let (x2, y2, z2) = (x + x, y + y, z + z);
+        let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+        let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+        let (wx, wy, wz) = (w * x2, w * y2, w * z2);
         let one = S::one();
         Self::from_matrix_unchecked(Matrix3::new(
-            one - two * (yy + zz),
-            two * (xy - wz),
-            two * (xz + wy),
-            two * (xy + wz),
-            one - two * (xx + zz),
-            two * (yz - wx),
-            two * (xz - wy),
-            two * (yz + wx),
-            one - two * (xx + yy),
+            one - (yy + zz),
+            xy - wz,
+            xz + wy,
+            xy + wz,
+            one - (xx + zz),
+            yz - wx,
+            xz - wy,
+            yz + wx,
+            one - (xx + yy),
         ))
     }
 

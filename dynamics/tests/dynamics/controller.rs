@@ -19,6 +19,8 @@ proptest! {
         let w = tracker.control(&x, &d).wrench;
         let c = se3_component_law(&x, &d, &inertia, &g);
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &c.0.iter().copied().collect::<Vec<_>>(), 1e-12, "τ, f");
+        let r = tracker.control_as_derived(&x, &d);
+        assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &r.0.iter().copied().collect::<Vec<_>>(), 1e-12, "as derived");
     }
 
     /// Along the closed loop, `dL_E/dt = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E`, with `dL/dt` taken by

@@ -29,7 +29,10 @@ proptest! {
         let inertia = bluerov();
         let e = equivariant_error(&x, &d, &inertia);
         let ibar = error_inertia(&d.q, &inertia);
-        assert_close(&(ibar * e.u.0).iter().copied().collect::<Vec<_>>(), &e.xi.p.0.iter().copied().collect::<Vec<_>>(), 1e-12, "P_E = Ī U_E");
+        // Ī has entries of order M |x_d|²: scale the tolerance by |Ī| |U_E|
+        let scale = ibar.abs().max() * e.u.0.abs().max();
+        let dev = (ibar * e.u.0 - e.xi.p.0).abs().max();
+        prop_assert!(dev <= 1e-14 * 16.0 * (1.0 + scale), "P_E = Ī U_E: {dev:e} vs scale {scale:e}");
         let ibar_inv = ibar.try_inverse().unwrap();
         let h = 0.5 * e.xi.p.0.dot(&(ibar_inv * e.xi.p.0));
         prop_assert!((h - error_hamiltonian(&e)).abs() < 1e-10 * (1.0 + h));

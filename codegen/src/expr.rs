@@ -1,0 +1,378 @@
+//! A symbolic scalar: a handle into a hash-consed expression DAG.
+//!
+//! [`Expr`] implements [`kirchhoff_lie::Scalar`], so the generic Lie-group, error, controller and
+//! model code runs on it unchanged and records what it computes. Every node is built through
+//! [`Graph`]'s constructors, which simplify as they go — constant folding, identities with 0 and
+//! 1, negation folded into subtraction and products, `x - x = 0`, `x / x = 1` — and hash-cons
+//! (an operation on the same operands is the same node), which is common-subexpression
+//! elimination by construction. Commutative operands are ordered, so `a b` and `b a` meet.
+//!
+//! The graph is thread-local: trace inside [`Graph::trace`], which starts a fresh one.
+
+use kirchhoff_lie::Scalar;
+use num_traits::{One, Zero};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::fmt;
+use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A node of the expression graph.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A constant (bit pattern of an `f64`, so that the node can be hashed).
+    Const(u64),
+    /// Input number `i`.
+    Input(u32),
+    /// `a + b`.
+    Add(Expr, Expr),
+    /// `a - b`.
+    Sub(Expr, Expr),
+    /// `a * b`.
+    Mul(Expr, Expr),
+    /// `a / b`.
+    Div(Expr, Expr),
+    /// `-a`.
+    Neg(Expr),
+}
+
+/// A symbolic scalar: an index into the thread's current [`Graph`].
+#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Expr(pub u32);
+
+impl fmt::Debug for Expr {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "t{}", self.0)
+    }
+}
+
+/// The expression DAG: nodes in creation order (operands before users) and the hash-cons table.
+#[derive(Default, Debug)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    table: HashMap<Node, Expr>,
+    inputs: Vec<String>,
+}
+
+thread_local! {
+    static GRAPH: RefCell<Graph> = RefCell::new(Graph::default());
+}
+
+impl Graph {
+    /// Runs `f` on a fresh graph and returns its result with the graph.
+    pub fn trace<R>(f: impl FnOnce() -> R) -> (R, Graph) {
+        GRAPH.with(|g| *g.borrow_mut() = Graph::default());
+        let r = f();
+        let g = GRAPH.with(|g| std::mem::take(&mut *g.borrow_mut()));
+        (r, g)
+    }
+
+    /// A new named input.
+    pub fn input(name: impl Into<String>) -> Expr {
+        GRAPH.with(|g| {
+            let mut g = g.borrow_mut();
+            let i = g.inputs.len() as u32;
+            g.inputs.push(name.into());
+            g.intern(Node::Input(i))
+        })
+    }
+
+    /// `n` inputs named `name[0]`, ..., `name[n-1]`.
+    pub fn inputs<const N: usize>(name: &str) -> [Expr; N] {
+        std::array::from_fn(|i| Self::input(format!("{name}[{i}]")))
+    }
+
+    /// The nodes, operands first.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// The input names, in order.
+    pub fn input_names(&self) -> &[String] {
+        &self.inputs
+    }
+
+    /// The node behind `e`.
+    pub fn node(&self, e: Expr) -> Node {
+        self.nodes[e.0 as usize]
+    }
+
+    fn intern(&mut self, n: Node) -> Expr {
+        if let Some(e) = self.table.get(&n) {
+            return *e;
+        }
+        let e = Expr(self.nodes.len() as u32);
+        self.nodes.push(n);
+        self.table.insert(n, e);
+        e
+    }
+
+    fn constant_of(&self, e: Expr) -> Option<f64> {
+        match self.nodes[e.0 as usize] {
+            Node::Const(b) => Some(f64::from_bits(b)),
+            _ => None,
+        }
+    }
+
+    fn neg_of(&self, e: Expr) -> Option<Expr> {
+        match self.nodes[e.0 as usize] {
+            Node::Neg(a) => Some(a),
+            _ => None,
+        }
+    }
+
+    fn constant(&mut self, c: f64) -> Expr {
+        // one zero: -0.0 and 0.0 are the same constant in generated code
+        let c = if c == 0.0 { 0.0 } else { c };
+        self.intern(Node::Const(c.to_bits()))
+    }
+
+    fn neg(&mut self, a: Expr) -> Expr {
+        if let Some(c) = self.constant_of(a) {
+            return self.constant(-c);
+        }
+        if let Some(x) = self.neg_of(a) {
+            return x;
+        }
+        if let Node::Sub(x, y) = self.node(a) {
+            return self.sub(y, x);
+        }
+        self.intern(Node::Neg(a))
+    }
+
+    fn add(&mut self, a: Expr, b: Expr) -> Expr {
+        match (self.constant_of(a), self.constant_of(b)) {
+            (Some(x), Some(y)) => return self.constant(x + y),
+            (Some(0.0), _) => return b,
+            (_, Some(0.0)) => return a,
+            _ => {}
+        }
+        match (self.neg_of(a), self.neg_of(b)) {
+            (Some(x), Some(y)) => {
+                let s = self.add(x, y);
+                return self.neg(s);
+            }
+            (_, Some(y)) => return self.sub(a, y),
+            (Some(x), _) => return self.sub(b, x),
+            _ => {}
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        self.intern(Node::Add(a, b))
+    }
+
+    fn sub(&mut self, a: Expr, b: Expr) -> Expr {
+        if a == b {
+            return self.constant(0.0);
+        }
+        match (self.constant_of(a), self.constant_of(b)) {
+            (Some(x), Some(y)) => return self.constant(x - y),
+            (Some(0.0), _) => return self.neg(b),
+            (_, Some(0.0)) => return a,
+            _ => {}
+        }
+        if let Some(y) = self.neg_of(b) {
+            return self.add(a, y);
+        }
+        if let Some(x) = self.neg_of(a) {
+            let s = self.add(x, b);
+            return self.neg(s);
+        }
+        self.intern(Node::Sub(a, b))
+    }
+
+    fn mul(&mut self, a: Expr, b: Expr) -> Expr {
+        match (self.constant_of(a), self.constant_of(b)) {
+            (Some(x), Some(y)) => return self.constant(x * y),
+            (Some(0.0), _) | (_, Some(0.0)) => return self.constant(0.0),
+            (Some(1.0), _) => return b,
+            (_, Some(1.0)) => return a,
+            (Some(-1.0), _) => return self.neg(b),
+            (_, Some(-1.0)) => return self.neg(a),
+            _ => {}
+        }
+        match (self.neg_of(a), self.neg_of(b)) {
+            (Some(x), Some(y)) => return self.mul(x, y),
+            (Some(x), None) => {
+                let m = self.mul(x, b);
+                return self.neg(m);
+            }
+            (None, Some(y)) => {
+                let m = self.mul(a, y);
+                return self.neg(m);
+            }
+            _ => {}
+        }
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        self.intern(Node::Mul(a, b))
+    }
+
+    fn div(&mut self, a: Expr, b: Expr) -> Expr {
+        if a == b {
+            return self.constant(1.0);
+        }
+        match (self.constant_of(a), self.constant_of(b)) {
+            (Some(x), Some(y)) if y != 0.0 => return self.constant(x / y),
+            (Some(0.0), _) => return self.constant(0.0),
+            (_, Some(1.0)) => return a,
+            (_, Some(-1.0)) => return self.neg(a),
+            // division by a constant power of two is an exact multiplication
+            (_, Some(y))
+                if y != 0.0
+                    && (1.0 / y) * y == 1.0
+                    && (1.0 / y).to_bits() & 0x000f_ffff_ffff_ffff == 0 =>
+            {
+                let r = self.constant(1.0 / y);
+                return self.mul(a, r);
+            }
+            _ => {}
+        }
+        if let Some(x) = self.neg_of(a) {
+            let d = self.div(x, b);
+            return self.neg(d);
+        }
+        self.intern(Node::Div(a, b))
+    }
+
+    /// `∂e/∂x` for an input `x`, symbolically (forward accumulation with memoisation, through
+    /// the same simplifying constructors). Returns the derivative expression.
+    pub fn derivative(e: Expr, x: Expr) -> Expr {
+        GRAPH.with(|g| {
+            let mut g = g.borrow_mut();
+            let mut memo: HashMap<Expr, Expr> = HashMap::new();
+            g.diff(e, x, &mut memo)
+        })
+    }
+
+    fn diff(&mut self, e: Expr, x: Expr, memo: &mut HashMap<Expr, Expr>) -> Expr {
+        if let Some(d) = memo.get(&e) {
+            return *d;
+        }
+        let d = match self.node(e) {
+            Node::Const(_) => self.constant(0.0),
+            Node::Input(_) => self.constant(if e == x { 1.0 } else { 0.0 }),
+            Node::Add(a, b) => {
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                self.add(da, db)
+            }
+            Node::Sub(a, b) => {
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                self.sub(da, db)
+            }
+            Node::Mul(a, b) => {
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                let (l, r) = (self.mul(da, b), self.mul(a, db));
+                self.add(l, r)
+            }
+            Node::Div(a, b) => {
+                // (a/b)' = (a' - (a/b) b') / b
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                let m = self.mul(e, db);
+                let n = self.sub(da, m);
+                self.div(n, b)
+            }
+            Node::Neg(a) => {
+                let da = self.diff(a, x, memo);
+                self.neg(da)
+            }
+        };
+        memo.insert(e, d);
+        d
+    }
+
+    /// Evaluates expressions at given input values (for tests: the trace computes what the
+    /// generic code computes).
+    pub fn evaluate(&self, outputs: &[Expr], inputs: &[f64]) -> Vec<f64> {
+        let mut v = vec![0.0; self.nodes.len()];
+        let upto = outputs.iter().map(|e| e.0 as usize + 1).max().unwrap_or(0);
+        for (i, n) in self.nodes.iter().enumerate().take(upto) {
+            v[i] = match *n {
+                Node::Const(b) => f64::from_bits(b),
+                Node::Input(k) => inputs[k as usize],
+                Node::Add(a, b) => v[a.0 as usize] + v[b.0 as usize],
+                Node::Sub(a, b) => v[a.0 as usize] - v[b.0 as usize],
+                Node::Mul(a, b) => v[a.0 as usize] * v[b.0 as usize],
+                Node::Div(a, b) => v[a.0 as usize] / v[b.0 as usize],
+                Node::Neg(a) => -v[a.0 as usize],
+            };
+        }
+        outputs.iter().map(|e| v[e.0 as usize]).collect()
+    }
+}
+
+fn with<R>(f: impl FnOnce(&mut Graph) -> R) -> R {
+    GRAPH.with(|g| f(&mut g.borrow_mut()))
+}
+
+impl Expr {
+    /// A constant.
+    pub fn constant(c: f64) -> Self {
+        with(|g| g.constant(c))
+    }
+    /// The constant value, if this is a constant.
+    pub fn as_constant(self) -> Option<f64> {
+        with(|g| g.constant_of(self))
+    }
+}
+
+impl Add for Expr {
+    type Output = Expr;
+    fn add(self, o: Expr) -> Expr {
+        with(|g| g.add(self, o))
+    }
+}
+impl Sub for Expr {
+    type Output = Expr;
+    fn sub(self, o: Expr) -> Expr {
+        with(|g| g.sub(self, o))
+    }
+}
+impl Mul for Expr {
+    type Output = Expr;
+    fn mul(self, o: Expr) -> Expr {
+        with(|g| g.mul(self, o))
+    }
+}
+impl Div for Expr {
+    type Output = Expr;
+    fn div(self, o: Expr) -> Expr {
+        with(|g| g.div(self, o))
+    }
+}
+impl Neg for Expr {
+    type Output = Expr;
+    fn neg(self) -> Expr {
+        with(|g| g.neg(self))
+    }
+}
+macro_rules! assign {
+    ($($tr:ident $f:ident $op:tt),*) => {$(
+        impl $tr for Expr {
+            fn $f(&mut self, o: Expr) {
+                *self = *self $op o;
+            }
+        }
+    )*};
+}
+assign!(AddAssign add_assign +, SubAssign sub_assign -, MulAssign mul_assign *, DivAssign div_assign /);
+
+impl Zero for Expr {
+    fn zero() -> Self {
+        Expr::constant(0.0)
+    }
+    fn is_zero(&self) -> bool {
+        self.as_constant() == Some(0.0)
+    }
+}
+impl One for Expr {
+    fn one() -> Self {
+        Expr::constant(1.0)
+    }
+}
+
+impl Scalar for Expr {
+    fn from_i32(n: i32) -> Self {
+        Expr::constant(n as f64)
+    }
+    fn from_f64(x: f64) -> Self {
+        Expr::constant(x)
+    }
+}

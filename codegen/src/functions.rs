@@ -1,0 +1,387 @@
+//! The functions the generator emits, traced from the generic code of `kirchhoff-dynamics`.
+//!
+//! Each is the generic controller, Lyapunov function or closed-loop vector field run over
+//! [`Expr`]; Jacobians come from the same code run over `Dual<Expr>` once per direction
+//! (forward-mode differentiation traced symbolically; the primal parts hash-cons to the same
+//! nodes, so nothing is computed twice). The rotation argument is perturbed on the right,
+//! `R exp(δθ^×) ≈ R (I + δθ^×)`, so Jacobian columns are `(δθ, x, π, p)`.
+
+use crate::expr::{Expr, Graph};
+use kirchhoff_dynamics::controller::Tracker;
+use kirchhoff_dynamics::error::{Desired, equivariant_error};
+use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::model::LiePoisson;
+use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
+use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3, Scalar, skew};
+
+/// The shape of an argument or output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A scalar.
+    Scalar,
+    /// `[T; n]`.
+    Vector(usize),
+    /// `[[T; c]; r]` (row-major).
+    Matrix(usize, usize),
+}
+
+impl Shape {
+    /// Number of entries.
+    pub fn len(self) -> usize {
+        match self {
+            Shape::Scalar => 1,
+            Shape::Vector(n) => n,
+            Shape::Matrix(r, c) => r * c,
+        }
+    }
+    /// Whether the shape has no entries.
+    pub fn is_empty(self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// A function argument.
+#[derive(Clone, Debug)]
+pub struct Arg {
+    /// Rust name.
+    pub name: &'static str,
+    /// Shape.
+    pub shape: Shape,
+    /// What it is.
+    pub doc: &'static str,
+}
+
+/// A traced function: arguments (graph inputs in order), outputs, and the graph.
+#[derive(Debug)]
+pub struct Traced {
+    /// Rust name.
+    pub name: &'static str,
+    /// Doc comment (what it computes, with the paper's equation labels).
+    pub doc: String,
+    /// Arguments; their entries are the graph's inputs, in order.
+    pub args: Vec<Arg>,
+    /// Outputs (returned as a tuple if more than one).
+    pub outputs: Vec<(Shape, Vec<Expr>)>,
+    /// The expression graph.
+    pub graph: Graph,
+}
+
+const STATE: [(&str, Shape, &str); 4] = [
+    (
+        "q",
+        Shape::Vector(4),
+        "attitude `R` as a unit quaternion, order `x, y, z, w`",
+    ),
+    ("x", Shape::Vector(3), "position `x` (inertial)"),
+    ("pi", Shape::Vector(3), "angular momentum `π` (body)"),
+    ("p", Shape::Vector(3), "linear momentum `p` (body)"),
+];
+const DESIRED: [(&str, Shape, &str); 4] = [
+    (
+        "q_d",
+        Shape::Vector(4),
+        "desired attitude `R_d`, unit quaternion `x, y, z, w`",
+    ),
+    ("x_d", Shape::Vector(3), "desired position `x_d`"),
+    ("pi_d", Shape::Vector(3), "desired angular momentum `π_d`"),
+    ("p_d", Shape::Vector(3), "desired linear momentum `p_d`"),
+];
+const FEED_FORWARD: [(&str, Shape, &str); 2] = [
+    ("tau_d", Shape::Vector(3), "feed-forward torque `τ_d`"),
+    ("f_d", Shape::Vector(3), "feed-forward force `f_d`"),
+];
+const INERTIA: (&str, Shape, &str) = (
+    "i_inv",
+    Shape::Matrix(6, 6),
+    "inverse inertia `𝕀⁻¹` (6x6, rotation first)",
+);
+const K_RP: (&str, Shape, &str) = ("k_rp", Shape::Vector(3), "diagonal of `K^R_p`");
+const K_RD: (&str, Shape, &str) = ("k_rd", Shape::Matrix(3, 3), "`K^R_d`");
+const K_XP: (&str, Shape, &str) = ("k_xp", Shape::Matrix(3, 3), "`K^x_p`");
+const K_XD: (&str, Shape, &str) = ("k_xd", Shape::Matrix(3, 3), "`K^x_d`");
+
+/// Argument values of the SE(3) functions, over any scalar.
+struct Values<S: Scalar> {
+    x: SE3Cotangent<S>,
+    d: Desired<SE3<S>, 6>,
+    tracker: Tracker<S, 6, SE3Gains<S>>,
+}
+
+fn inputs_of(args: &[(&'static str, Shape, &'static str)]) -> (Vec<Arg>, Vec<Vec<Expr>>) {
+    let mut out = Vec::new();
+    let mut vals = Vec::new();
+    for (name, shape, doc) in args {
+        out.push(Arg {
+            name,
+            shape: *shape,
+            doc,
+        });
+        let v: Vec<Expr> = match shape {
+            Shape::Scalar => vec![Graph::input(name.to_string())],
+            Shape::Vector(n) => (0..*n)
+                .map(|i| Graph::input(format!("{name}_{i}")))
+                .collect(),
+            Shape::Matrix(r, c) => (0..r * c)
+                .map(|k| Graph::input(format!("{name}_{}_{}", k / c, k % c)))
+                .collect(),
+        };
+        vals.push(v);
+    }
+    (out, vals)
+}
+
+fn quaternion<S: Scalar>(q: &[S]) -> SO3<S> {
+    SO3::from_unit_quaternion_unchecked(&Quaternion::new(q[3], q[0], q[1], q[2]))
+}
+fn v3<S: Scalar>(v: &[S]) -> Vector3<S> {
+    Vector3::new(v[0], v[1], v[2])
+}
+fn m3<S: Scalar>(v: &[S]) -> Matrix3<S> {
+    Matrix3::from_row_slice(v)
+}
+fn mom<S: Scalar>(a: &[S], b: &[S]) -> Momentum<S, 6> {
+    Momentum::join(v3(a), v3(b))
+}
+
+/// Builds the typed values from the argument values, looked up by name (absent feed-forward and
+/// gains are zero).
+fn values<S: Scalar>(args: &[Arg], a: &[Vec<S>]) -> Values<S> {
+    let get = |name: &str| {
+        args.iter()
+            .position(|x| x.name == name)
+            .map(|i| a[i].as_slice())
+    };
+    let zeros = vec![S::zero(); 36];
+    let arg = |name: &str| get(name).unwrap_or(&zeros);
+    let x = SE3Cotangent::new(
+        SE3::new(quaternion(arg("q")), v3(arg("x"))),
+        mom(arg("pi"), arg("p")),
+    );
+    let d = Desired {
+        q: SE3::new(quaternion(arg("q_d")), v3(arg("x_d"))),
+        p: mom(arg("pi_d"), arg("p_d")),
+        w: mom(arg("tau_d"), arg("f_d")),
+    };
+    let inv = Matrix6::from_row_slice(arg("i_inv"));
+    // the controller, the error and the Lyapunov function read only 𝕀⁻¹
+    let inertia = Inertia::from_parts_unchecked(Matrix6::zeros(), inv);
+    let gains = SE3Gains {
+        k_rp: Matrix3::from_diagonal(&v3(arg("k_rp"))),
+        k_rd: m3(&arg("k_rd")[..9]),
+        k_xp: m3(&arg("k_xp")[..9]),
+        k_xd: m3(&arg("k_xd")[..9]),
+    };
+    Values {
+        x,
+        d,
+        tracker: Tracker { inertia, gains },
+    }
+}
+
+/// Lifts the values to dual numbers with the state perturbed along coordinate `j` of
+/// `(δθ, x, π, p)`: `R (I + ε e_j^×)`, `x + ε e_{j-3}`, ...
+fn perturbed(args: &[Arg], a: &[Vec<Expr>], j: usize) -> Values<Dual<Expr>> {
+    let lifted: Vec<Vec<Dual<Expr>>> = a
+        .iter()
+        .map(|v| v.iter().map(|e| Dual::constant(*e)).collect())
+        .collect();
+    let mut v = values(args, &lifted);
+    if j < 3 {
+        let mut e = Vector3::zeros();
+        e[j] = Dual::new(Expr::constant(0.0), Expr::constant(1.0));
+        let r = v.x.q.rotation.matrix() * (Matrix3::identity() + skew(&e));
+        v.x.q.rotation = SO3::from_matrix_unchecked(r);
+    } else if j < 6 {
+        v.x.q.translation[j - 3].du = Expr::constant(1.0);
+    } else {
+        v.x.p.0[j - 6].du = Expr::constant(1.0);
+    }
+    v
+}
+
+fn control<S: Scalar>(v: &Values<S>) -> Vec<S> {
+    v.tracker
+        .control(&v.x, &v.d)
+        .wrench
+        .0
+        .iter()
+        .copied()
+        .collect()
+}
+
+fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
+    let e = equivariant_error(&v.x, &v.d, &v.tracker.inertia);
+    vec![v.tracker.lyapunov(&e)]
+}
+
+/// `(ω, R v, π̇, ṗ)`: the closed-loop vector field of the ideal model in the coordinates
+/// `(δθ, x, π, p)` (body-frame rotation rate, inertial velocity, momentum rates).
+fn closed_loop<S: Scalar>(v: &Values<S>) -> Vec<S> {
+    let w = v.tracker.control(&v.x, &v.d).wrench;
+    let plant = LiePoisson::<SE3<S>, 6>::new(v.tracker.inertia);
+    let (u, pdot) = plant.lie_poisson(&v.x.p, &w);
+    let (om, vel) = u.split();
+    let xdot = v.x.q.rotation.act(&vel);
+    om.iter()
+        .chain(xdot.iter())
+        .chain(pdot.0.iter())
+        .copied()
+        .collect()
+}
+
+type Body = (
+    fn(&Values<Expr>) -> Vec<Expr>,
+    fn(&Values<Dual<Expr>>) -> Vec<Dual<Expr>>,
+);
+
+fn trace(
+    name: &'static str,
+    doc: &str,
+    spec: &[(&'static str, Shape, &'static str)],
+    body: Body,
+    jacobian: bool,
+) -> Traced {
+    let ((args, outputs), graph) = Graph::trace(|| {
+        let (args, vals) = inputs_of(spec);
+        let f = body.0(&values(&args, &vals));
+        let n = f.len();
+        let shape = if n == 1 {
+            Shape::Scalar
+        } else {
+            Shape::Vector(n)
+        };
+        let mut outputs = vec![(shape, f)];
+        if jacobian {
+            let cols: Vec<Vec<Dual<Expr>>> = (0..12)
+                .map(|j| body.1(&perturbed(&args, &vals, j)))
+                .collect();
+            let jac: Vec<Expr> = (0..n)
+                .flat_map(|r| cols.iter().map(move |c| c[r].du))
+                .collect();
+            let shape = if n == 1 {
+                Shape::Vector(12)
+            } else {
+                Shape::Matrix(n, 12)
+            };
+            outputs.push((shape, jac));
+        }
+        (args, outputs)
+    });
+    Traced {
+        name,
+        doc: doc.to_string(),
+        args,
+        outputs,
+        graph,
+    }
+}
+
+fn spec(
+    ff: bool,
+    gains: &[(&'static str, Shape, &'static str)],
+) -> Vec<(&'static str, Shape, &'static str)> {
+    let mut s: Vec<_> = STATE.iter().chain(DESIRED.iter()).copied().collect();
+    if ff {
+        s.extend(FEED_FORWARD);
+    }
+    s.push(INERTIA);
+    s.extend_from_slice(gains);
+    s
+}
+
+/// Every generated function.
+pub fn all() -> Vec<Traced> {
+    let all_gains = [K_RP, K_RD, K_XP, K_XD];
+    let pot_gains = [K_RP, K_XP];
+    vec![
+        trace(
+            "control_law",
+            "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of \
+             the math notes, section 3) of the equivariant error (`eq:err_def`).",
+            &spec(true, &all_gains),
+            (control::<Expr>, control::<Dual<Expr>>),
+            false,
+        ),
+        trace(
+            "control_law_jacobian",
+            "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with \
+             respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`.",
+            &spec(true, &all_gains),
+            (control::<Expr>, control::<Dual<Expr>>),
+            true,
+        ),
+        trace(
+            "lyapunov",
+            "The Lyapunov function `L_E = H_E + ½ tr(K^R_p (I - R_E)) + ½ x_Eᵀ K^x_p x_E` (the theorem's \
+             proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of \
+             squares.",
+            &spec(false, &pot_gains),
+            (lyapunov::<Expr>, lyapunov::<Dual<Expr>>),
+            false,
+        ),
+        trace(
+            "lyapunov_gradient",
+            "The Lyapunov function `L_E` and its gradient with respect to `(δθ, x, π, p)` (right \
+             perturbation of `R`).",
+            &spec(false, &pot_gains),
+            (lyapunov::<Expr>, lyapunov::<Dual<Expr>>),
+            true,
+        ),
+        trace(
+            "closed_loop",
+            "The closed-loop vector field `(ω, R v, π̇, ṗ)` of the ideal model (`eq:se3_dynamics`) under \
+             the tracking law, at frozen desired state.",
+            &spec(true, &all_gains),
+            (closed_loop::<Expr>, closed_loop::<Dual<Expr>>),
+            false,
+        ),
+        trace(
+            "closed_loop_jacobian",
+            "The closed-loop vector field `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian with respect to \
+             `(δθ, x, π, p)`: for implicit integration and linear stability analysis.",
+            &spec(true, &all_gains),
+            (closed_loop::<Expr>, closed_loop::<Dual<Expr>>),
+            true,
+        ),
+    ]
+}
+
+/// The flat argument values of the SE(3) functions at a state, desired sample and controller,
+/// in the order of [`Traced::args`] (for tests and benchmarks).
+pub fn flatten(
+    x: &SE3Cotangent<f64>,
+    d: &Desired<SE3<f64>, 6>,
+    tracker: &Tracker<f64, 6, SE3Gains<f64>>,
+    args: &[Arg],
+) -> Vec<f64> {
+    let q = x.q.rotation.to_quaternion();
+    let qd = d.q.rotation.to_quaternion();
+    let g = &tracker.gains;
+    let mut out = Vec::new();
+    let row = |m: &Matrix3<f64>| (0..9).map(|k| m[(k / 3, k % 3)]).collect::<Vec<_>>();
+    for a in args {
+        let v: Vec<f64> = match a.name {
+            "q" => q.coords.iter().copied().collect(),
+            "x" => x.q.translation.iter().copied().collect(),
+            "pi" => x.p.split().0.iter().copied().collect(),
+            "p" => x.p.split().1.iter().copied().collect(),
+            "q_d" => qd.coords.iter().copied().collect(),
+            "x_d" => d.q.translation.iter().copied().collect(),
+            "pi_d" => d.p.split().0.iter().copied().collect(),
+            "p_d" => d.p.split().1.iter().copied().collect(),
+            "tau_d" => d.w.split().0.iter().copied().collect(),
+            "f_d" => d.w.split().1.iter().copied().collect(),
+            "i_inv" => (0..36)
+                .map(|k| tracker.inertia.inverse()[(k / 6, k % 6)])
+                .collect(),
+            "k_rp" => g.k_rp.diagonal().iter().copied().collect(),
+            "k_rd" => row(&g.k_rd),
+            "k_xp" => row(&g.k_xp),
+            "k_xd" => row(&g.k_xd),
+            other => panic!("unknown argument {other}"),
+        };
+        out.extend(v);
+    }
+    out
+}

@@ -1,0 +1,28 @@
+//! # kirchhoff-codegen
+//!
+//! Generates unrolled, allocation-free Rust for the controller, its Jacobian, the Lyapunov
+//! function and the closed-loop vector field, by running the generic code of
+//! `kirchhoff-dynamics` over a symbolic scalar:
+//!
+//! * [`expr`]: the symbolic scalar, a hash-consed DAG with simplification on construction
+//!   (constant folding, identities, negation folding), symbolic differentiation;
+//! * [`functions`]: what is traced (the benchmark signature of the issue tracker: quaternions,
+//!   positions, momenta, feed-forward, `𝕀⁻¹`, gains), Jacobians by `Dual<Expr>`;
+//! * [`emit`]: dead-code elimination, shared subexpressions bound once, operation counts, Rust
+//!   emission through `quote`, `syn` and `prettyplease`.
+//!
+//! `cargo run -p kirchhoff-codegen -- ops` prints the counts; `-- export --scalar f32 --out DIR`
+//! writes standalone files. The crate `kirchhoff-generated` runs this at build time.
+
+pub mod emit;
+pub mod expr;
+pub mod functions;
+
+pub use emit::{OpCount, Precision};
+pub use expr::{Expr, Graph};
+pub use functions::Traced;
+
+/// The generated source for the given precisions.
+pub fn generate(precisions: &[Precision]) -> Result<String, syn::Error> {
+    emit::file(&functions::all(), precisions)
+}

@@ -1,0 +1,88 @@
+//! `kirchhoff-codegen`: `ops` prints every generated function's operation count; `export` writes
+//! standalone `.rs` files for an embedded project.
+
+use clap::{Parser, Subcommand, ValueEnum};
+use kirchhoff_codegen::{Precision, emit, functions};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "kirchhoff-codegen",
+    version,
+    about = "Generate allocation-free controller and Jacobian code"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Scalar {
+    F32,
+    F64,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the operation count of every generated function.
+    Ops,
+    /// Write `kirchhoff_generated_<scalar>.rs` (no dependencies, `no_std`) into a directory.
+    Export {
+        /// The scalar type.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: Scalar,
+        /// The output directory (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    match Cli::parse().command {
+        Command::Ops => {
+            println!(
+                "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}",
+                "function", "total", "add", "mul", "div", "neg", "calls"
+            );
+            for t in functions::all() {
+                let (_, c) = emit::function(&t, Precision::F64);
+                println!(
+                    "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}",
+                    t.name,
+                    c.total(),
+                    c.add,
+                    c.mul,
+                    c.div,
+                    c.neg,
+                    c.call
+                );
+            }
+            ExitCode::SUCCESS
+        }
+        Command::Export { scalar, out } => {
+            let p = match scalar {
+                Scalar::F32 => Precision::F32,
+                Scalar::F64 => Precision::F64,
+            };
+            let code = match kirchhoff_codegen::generate(&[p]) {
+                Ok(c) => c,
+                Err(e) => {
+                    eprintln!("error: generated code does not parse: {e}");
+                    return ExitCode::FAILURE;
+                }
+            };
+            let path = out.join(format!("kirchhoff_generated_{}.rs", p.name()));
+            let header = "//! Kirchhoff's generated controller code: `no_std`, no allocation, no dependencies.\n\
+                          //! Include with `mod kirchhoff_generated;` and call `kirchhoff_generated::<scalar>::control_law`.\n";
+            if let Err(e) = std::fs::create_dir_all(&out)
+                .and_then(|()| std::fs::write(&path, format!("{header}{code}")))
+            {
+                eprintln!("error: cannot write {}: {e}", path.display());
+                return ExitCode::FAILURE;
+            }
+            println!("wrote {}", path.display());
+            ExitCode::SUCCESS
+        }
+    }
+}

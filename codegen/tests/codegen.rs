@@ -1,0 +1,117 @@
+//! The symbolic engine: simplification rules, hash-consing, symbolic derivatives against dual
+//! numbers, traced functions evaluate to what the generic code computes, operation counts.
+
+use kirchhoff_codegen::emit::count;
+use kirchhoff_codegen::functions::{all, flatten};
+use kirchhoff_codegen::{Expr, Graph, Precision};
+use kirchhoff_dynamics::scenario::{Run, SE3Sample, Scenario};
+use std::sync::OnceLock;
+use kirchhoff_dynamics::trajectory::Trajectory;
+use kirchhoff_lie::{Dual, Scalar};
+use proptest::prelude::*;
+
+#[test]
+fn simplification_rules() {
+    let ((), _) = Graph::trace(|| {
+        let [a, b] = Graph::inputs::<2>("v");
+        let (zero, one) = (Expr::constant(0.0), Expr::constant(1.0));
+        assert_eq!(a + zero, a);
+        assert_eq!(zero + a, a);
+        assert_eq!(a * one, a);
+        assert_eq!(a * zero, zero);
+        assert_eq!(a - a, zero);
+        assert_eq!(a / a, one);
+        assert_eq!(-(-a), a);
+        assert_eq!(a + (-b), a - b);
+        assert_eq!(a - (-b), a + b);
+        assert_eq!((-a) * (-b), a * b);
+        assert_eq!(a * b, b * a, "commutative operands are ordered");
+        assert_eq!(a + b, b + a);
+        assert_eq!(-(a - b), b - a);
+        assert_eq!(Expr::constant(2.0) * Expr::constant(3.0), Expr::constant(6.0));
+        assert_eq!((a / Expr::constant(4.0)), a * Expr::constant(0.25), "exact reciprocal of a power of two");
+        assert_ne!((a / Expr::constant(3.0)), a * Expr::constant(1.0 / 3.0), "1/3 is not exact: keep the division");
+        assert_eq!(Expr::ratio(1, 2), Expr::constant(0.5));
+        // hash-consing: the same expression twice is one node
+        let e1 = a * b + a;
+        let e2 = b * a + a;
+        assert_eq!(e1, e2);
+    });
+}
+
+#[test]
+fn symbolic_derivative_equals_dual_numbers() {
+    // f(a, b) = (a b + 3) / (a - b)² - a³
+    fn f<S: Scalar>(a: S, b: S) -> S {
+        let d = a - b;
+        (a * b + S::from_i32(3)) / (d * d) - a * a * a
+    }
+    let ((fa, fb, fe), g) = Graph::trace(|| {
+        let [a, b] = Graph::inputs::<2>("v");
+        let e = f(a, b);
+        (Graph::derivative(e, a), Graph::derivative(e, b), e)
+    });
+    for (a, b) in [(0.3, -1.2), (2.0, 0.5), (-1.5, 4.0)] {
+        let v = g.evaluate(&[fe, fa, fb], &[a, b]);
+        assert!((v[0] - f(a, b)).abs() < 1e-12);
+        let da = f(Dual::variable(a), Dual::constant(b)).du;
+        let db = f(Dual::constant(a), Dual::variable(b)).du;
+        assert!((v[1] - da).abs() < 1e-12 * (1.0 + da.abs()), "{} vs {da}", v[1]);
+        assert!((v[2] - db).abs() < 1e-12 * (1.0 + db.abs()));
+    }
+}
+
+proptest! {
+    /// The traced control law, evaluated by the graph interpreter, equals the generic law at
+    /// states of the paper's scenario and desired samples of its helix.
+    #[test]
+    fn traced_control_law_evaluates_to_the_generic_law(t in 0.0..30.0f64, k in 0usize..3000) {
+        static SAMPLES: OnceLock<(Run, Vec<SE3Sample>)> = OnceLock::new();
+        let (run, samples) = SAMPLES.get_or_init(|| {
+            let run = Scenario::paper().build().unwrap();
+            let s = run.samples();
+            (run, s)
+        });
+        let s = &samples[k % samples.len()];
+        let d = run.helix.desired(t);
+        let f = all().into_iter().find(|f| f.name == "control_law").unwrap();
+        let inputs = flatten(&s.x, &d, &run.tracker, &f.args);
+        let got = f.graph.evaluate(&f.outputs[0].1, &inputs);
+        let want = run.tracker.control(&s.x, &d).wrench;
+        for i in 0..6 {
+            prop_assert!((got[i] - want.get(i)).abs() <= 1e-12 * (1.0 + want.0.abs().max()));
+        }
+    }
+}
+
+#[test]
+fn operation_counts() {
+    // Best published generators need 519-607 operations for u and 1884-2540 for u with its
+    // Jacobian on this function; the project's targets are 450 and 1500.
+    let counts: Vec<(&str, usize)> = all()
+        .iter()
+        .map(|f| {
+            let roots: Vec<Expr> = f.outputs.iter().flat_map(|(_, v)| v.iter().copied()).collect();
+            (f.name, count(&f.graph, &roots).total())
+        })
+        .collect();
+    let get = |n: &str| counts.iter().find(|(m, _)| *m == n).unwrap().1;
+    assert!(get("control_law") < 519, "control_law needs {} operations", get("control_law"));
+    assert!(get("control_law_jacobian") < 1884, "control_law_jacobian needs {}", get("control_law_jacobian"));
+    for (n, c) in &counts {
+        assert!(*c > 0, "{n}");
+    }
+}
+
+#[test]
+fn generated_source_is_formatted_rust_with_both_precisions() {
+    let code = kirchhoff_codegen::generate(&[Precision::F64, Precision::F32]).unwrap();
+    let file: syn::File = syn::parse_str(&code).expect("parses");
+    assert_eq!(file.items.len(), 2);
+    assert!(code.contains("pub mod f64") && code.contains("pub mod f32"));
+    for f in all() {
+        assert_eq!(code.matches(&format!("pub fn {}(", f.name)).count(), 2, "{}", f.name);
+    }
+    assert!(code.contains("Operations:"));
+    assert!(code.contains("eq:tau_input"));
+}

@@ -1,0 +1,20 @@
+//! # kirchhoff-generated
+//!
+//! Unrolled, allocation-free Rust for embedded targets, produced at build time by
+//! `kirchhoff-codegen` from the same generic code the rest of Kirchhoff runs (so it cannot drift
+//! from it). `#![no_std]`, no `alloc`, no dependencies, no indexing, no possible panic: plain
+//! arrays in, plain arrays out. [`f64`](mod@f64) and [`f32`](mod@f32) have the same functions:
+//!
+//! | function | computes |
+//! | --- | --- |
+//! | `control_law` | `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) |
+//! | `control_law_jacobian` | `u` and `∂u/∂(δθ, x, π, p)`, 6x12, `R exp(δθ^×)` |
+//! | `lyapunov`, `lyapunov_gradient` | `L_E` and its gradient |
+//! | `closed_loop`, `closed_loop_jacobian` | `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian |
+//!
+//! Each function's documentation states its operation count. To read the code,
+//! `cargo run -p kirchhoff-codegen -- export --scalar f64 --out DIR` writes the same source.
+#![no_std]
+#![forbid(unsafe_code)]
+
+include!(concat!(env!("OUT_DIR"), "/generated.rs"));

@@ -1,0 +1,11 @@
+//! The generated code is what the generic code computes: values to a few ulps, Jacobians against
+//! dual numbers and finite differences, the paper's scenario with the generated controller in
+//! the loop, f32 against f64, and no allocation, no `std`.
+
+mod generated {
+    pub mod allocations;
+    pub mod common;
+    pub mod equivalence;
+    pub mod scenario;
+    pub mod standalone;
+}

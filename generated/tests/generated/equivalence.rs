@@ -1,0 +1,156 @@
+//! Generated equals generic; Jacobians equal dual-number and finite-difference Jacobians.
+#![allow(clippy::needless_range_loop)] // columns of a Jacobian are indexed by direction
+
+use super::common::*;
+use kirchhoff_dynamics::controller::Tracker;
+use kirchhoff_dynamics::error::{Desired, equivariant_error};
+use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::model::LiePoisson;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, skew};
+use proptest::prelude::*;
+
+type G = SE3<Dual<f64>>;
+
+fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<G, 6> {
+    let c = |v: f64| Dual::constant(v);
+    Desired {
+        q: SE3::new(
+            SO3::from_matrix_unchecked(d.q.rotation.matrix().map(c)),
+            d.q.translation.map(c),
+        ),
+        p: Momentum(d.p.0.map(c)),
+        w: Momentum(d.w.0.map(c)),
+    }
+}
+
+/// The state perturbed along coordinate `j` of `(δθ, x, π, p)`.
+fn perturb(x: &SE3Cotangent<f64>, j: usize) -> SE3Cotangent<Dual<f64>> {
+    let c = |v: f64| Dual::constant(v);
+    let mut r = x.q.rotation.matrix().map(c);
+    let mut t = x.q.translation.map(c);
+    let mut p = x.p.0.map(c);
+    if j < 3 {
+        let mut e = Vector3::zeros();
+        e[j] = Dual::new(0.0, 1.0);
+        r *= Matrix3::identity() + skew(&e);
+    } else if j < 6 {
+        t[j - 3].du = 1.0;
+    } else {
+        p[j - 6].du = 1.0;
+    }
+    SE3Cotangent::new(SE3::new(SO3::from_matrix_unchecked(r), t), Momentum(p))
+}
+
+fn dual_tracker(t: &Tracker<f64, 6, SE3Gains<f64>>) -> Tracker<Dual<f64>, 6, SE3Gains<Dual<f64>>> {
+    Tracker {
+        inertia: t.inertia.cast(),
+        gains: t.gains.cast(),
+    }
+}
+
+/// `(ω, R v, π̇, ṗ)` of the ideal closed loop, generic.
+fn closed_loop<S: Scalar>(
+    x: &SE3Cotangent<S>,
+    d: &Desired<SE3<S>, 6>,
+    t: &Tracker<S, 6, SE3Gains<S>>,
+) -> Vec<S> {
+    let w = t.control(x, d).wrench;
+    let (u, pdot) = LiePoisson::<SE3<S>, 6>::new(t.inertia).lie_poisson(&x.p, &w);
+    let (om, v) = u.split();
+    om.iter()
+        .copied()
+        .chain(x.q.rotation.act(&v).iter().copied())
+        .chain(pdot.0.iter().copied())
+        .collect()
+}
+
+/// The state moved by `h` along coordinate `j` (rotation by `R exp(h e_j^×)`).
+fn moved(x: &SE3Cotangent<f64>, j: usize, h: f64) -> SE3Cotangent<f64> {
+    let mut y = *x;
+    if j < 3 {
+        let mut e = Vector3::zeros();
+        e[j] = h;
+        y.q.rotation = x.q.rotation.compose(&SO3::exp(&Twist(e)));
+    } else if j < 6 {
+        y.q.translation[j - 3] += h;
+    } else {
+        y.p.0[j - 6] += h;
+    }
+    y
+}
+
+proptest! {
+    #[test]
+    fn control_law_equals_generic(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let generated = a.control_law();
+        let generic = t.control(&x, &d).wrench;
+        close(&generated, generic.0.as_slice(), 1e-13).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn jacobians_equal_dual_numbers_and_finite_differences(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let (u, jac) = kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        close(&u, &a.control_law(), 1e-14).map_err(TestCaseError::fail)?;
+        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
+        let h = 1e-6;
+        for j in 0..12 {
+            let w = dt.control(&perturb(&x, j), &dd).wrench;
+            let col: Vec<f64> = (0..6).map(|r| jac[r][j]).collect();
+            let dual: Vec<f64> = w.0.iter().map(|v| v.du).collect();
+            close(&col, &dual, 1e-12).map_err(|e| TestCaseError::fail(format!("column {j} vs dual: {e}")))?;
+            let (up, um) = (t.control(&moved(&x, j, h), &d).wrench, t.control(&moved(&x, j, -h), &d).wrench);
+            let fd: Vec<f64> = (0..6).map(|r| (up.get(r) - um.get(r)) / (2.0 * h)).collect();
+            close(&col, &fd, 1e-6).map_err(|e| TestCaseError::fail(format!("column {j} vs finite differences: {e}")))?;
+        }
+    }
+
+    #[test]
+    fn lyapunov_and_gradient(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let l = kirchhoff_generated::f64::lyapunov(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp);
+        let generic = t.lyapunov(&equivariant_error(&x, &d, &t.inertia));
+        prop_assert!((l - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
+        let (l2, grad) = kirchhoff_generated::f64::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp);
+        prop_assert_eq!(l, l2);
+        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
+        let dual: Vec<f64> = (0..12).map(|j| dt.lyapunov(&equivariant_error(&perturb(&x, j), &dd, &dt.inertia)).du).collect();
+        close(&grad, &dual, 1e-12).map_err(TestCaseError::fail)?;
+    }
+
+    #[test]
+    fn closed_loop_and_jacobian(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let (f, jac) = kirchhoff_generated::f64::closed_loop_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        let f1 = kirchhoff_generated::f64::closed_loop(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        close(&f, &f1, 1e-14).map_err(TestCaseError::fail)?;
+        close(&f, &closed_loop(&x, &d, &t), 1e-13).map_err(TestCaseError::fail)?;
+        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
+        for j in 0..12 {
+            let col: Vec<f64> = (0..12).map(|r| jac[r][j]).collect();
+            let dual: Vec<f64> = closed_loop(&perturb(&x, j), &dd, &dt).iter().map(|v| v.du).collect();
+            close(&col, &dual, 1e-12).map_err(|e| TestCaseError::fail(format!("column {j}: {e}")))?;
+        }
+    }
+
+    /// The f32 variant agrees with f64 to a tolerance of 2e-5 relative to the wrench scale
+    /// (a few hundred f32 ulps) at random states.
+    #[test]
+    fn f32_matches_f64(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let u64 = a.control_law();
+        let c = |v: &[f64]| v.iter().map(|x| *x as f32).collect::<Vec<_>>();
+        let v3 = |v: &[f64; 3]| [v[0] as f32, v[1] as f32, v[2] as f32];
+        let v4 = |v: &[f64; 4]| [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32];
+        let m3 = |m: &[[f64; 3]; 3]| m.map(|r| r.map(|x| x as f32));
+        let m6 = a.i_inv.map(|r| r.map(|x| x as f32));
+        let u32 = kirchhoff_generated::f32::control_law(&v4(&a.q), &v3(&a.x), &v3(&a.pi), &v3(&a.p), &v4(&a.q_d), &v3(&a.x_d), &v3(&a.pi_d), &v3(&a.p_d), &v3(&a.tau_d), &v3(&a.f_d), &m6, &v3(&a.k_rp), &m3(&a.k_rd), &m3(&a.k_xp), &m3(&a.k_xd));
+        let _ = c(&u64);
+        let scale = 1.0 + u64.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for k in 0..6 {
+            prop_assert!((u32[k] as f64 - u64[k]).abs() <= 2e-5 * scale, "component {k}: {} vs {}", u32[k], u64[k]);
+        }
+    }
+}
