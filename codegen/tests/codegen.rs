@@ -5,10 +5,10 @@ use kirchhoff_codegen::emit::count;
 use kirchhoff_codegen::functions::{all, flatten};
 use kirchhoff_codegen::{Expr, Graph, Precision};
 use kirchhoff_dynamics::scenario::{Run, SE3Sample, Scenario};
-use std::sync::OnceLock;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::{Dual, Scalar};
 use proptest::prelude::*;
+use std::sync::OnceLock;
 
 #[test]
 fn simplification_rules() {
@@ -28,9 +28,20 @@ fn simplification_rules() {
         assert_eq!(a * b, b * a, "commutative operands are ordered");
         assert_eq!(a + b, b + a);
         assert_eq!(-(a - b), b - a);
-        assert_eq!(Expr::constant(2.0) * Expr::constant(3.0), Expr::constant(6.0));
-        assert_eq!((a / Expr::constant(4.0)), a * Expr::constant(0.25), "exact reciprocal of a power of two");
-        assert_ne!((a / Expr::constant(3.0)), a * Expr::constant(1.0 / 3.0), "1/3 is not exact: keep the division");
+        assert_eq!(
+            Expr::constant(2.0) * Expr::constant(3.0),
+            Expr::constant(6.0)
+        );
+        assert_eq!(
+            (a / Expr::constant(4.0)),
+            a * Expr::constant(0.25),
+            "exact reciprocal of a power of two"
+        );
+        assert_ne!(
+            (a / Expr::constant(3.0)),
+            a * Expr::constant(1.0 / 3.0),
+            "1/3 is not exact: keep the division"
+        );
         assert_eq!(Expr::ratio(1, 2), Expr::constant(0.5));
         // hash-consing: the same expression twice is one node
         let e1 = a * b + a;
@@ -56,7 +67,11 @@ fn symbolic_derivative_equals_dual_numbers() {
         assert!((v[0] - f(a, b)).abs() < 1e-12);
         let da = f(Dual::variable(a), Dual::constant(b)).du;
         let db = f(Dual::constant(a), Dual::variable(b)).du;
-        assert!((v[1] - da).abs() < 1e-12 * (1.0 + da.abs()), "{} vs {da}", v[1]);
+        assert!(
+            (v[1] - da).abs() < 1e-12 * (1.0 + da.abs()),
+            "{} vs {da}",
+            v[1]
+        );
         assert!((v[2] - db).abs() < 1e-12 * (1.0 + db.abs()));
     }
 }
@@ -78,8 +93,8 @@ proptest! {
         let inputs = flatten(&s.x, &d, &run.tracker, &f.args);
         let got = f.graph.evaluate(&f.outputs[0].1, &inputs);
         let want = run.tracker.control(&s.x, &d).wrench;
-        for i in 0..6 {
-            prop_assert!((got[i] - want.get(i)).abs() <= 1e-12 * (1.0 + want.0.abs().max()));
+        for (i, g) in got.iter().enumerate() {
+            prop_assert!((g - want.get(i)).abs() <= 1e-12 * (1.0 + want.0.abs().max()));
         }
     }
 }
@@ -91,13 +106,25 @@ fn operation_counts() {
     let counts: Vec<(&str, usize)> = all()
         .iter()
         .map(|f| {
-            let roots: Vec<Expr> = f.outputs.iter().flat_map(|(_, v)| v.iter().copied()).collect();
+            let roots: Vec<Expr> = f
+                .outputs
+                .iter()
+                .flat_map(|(_, v)| v.iter().copied())
+                .collect();
             (f.name, count(&f.graph, &roots).total())
         })
         .collect();
     let get = |n: &str| counts.iter().find(|(m, _)| *m == n).unwrap().1;
-    assert!(get("control_law") < 519, "control_law needs {} operations", get("control_law"));
-    assert!(get("control_law_jacobian") < 1884, "control_law_jacobian needs {}", get("control_law_jacobian"));
+    assert!(
+        get("control_law") < 519,
+        "control_law needs {} operations",
+        get("control_law")
+    );
+    assert!(
+        get("control_law_jacobian") < 1884,
+        "control_law_jacobian needs {}",
+        get("control_law_jacobian")
+    );
     for (n, c) in &counts {
         assert!(*c > 0, "{n}");
     }
@@ -110,7 +137,12 @@ fn generated_source_is_formatted_rust_with_both_precisions() {
     assert_eq!(file.items.len(), 2);
     assert!(code.contains("pub mod f64") && code.contains("pub mod f32"));
     for f in all() {
-        assert_eq!(code.matches(&format!("pub fn {}(", f.name)).count(), 2, "{}", f.name);
+        assert_eq!(
+            code.matches(&format!("pub fn {}(", f.name)).count(),
+            2,
+            "{}",
+            f.name
+        );
     }
     assert!(code.contains("Operations:"));
     assert!(code.contains("eq:tau_input"));

@@ -1,0 +1,237 @@
+//! Exact verification: random rational points on the manifold, identities evaluated over [`Q`],
+//! and the Schwartz–Zippel bound from [`Deg`].
+//!
+//! A point draws every parameter independently and uniformly from
+//! `S = {k / 64 : k ∈ ℤ, |k| ≤ 4096}` (`|S| = 8193`): rotations `R = cay(a)` (the Cayley
+//! transform is exactly orthogonal), translations, momenta, wrenches, gains (symmetric) and the
+//! inertia `𝕀 = Aᵀ D A` (`A` unit upper triangular, `D` diagonal), whose inverse is computed
+//! without approximation. Time derivatives are taken with dual numbers over `Q`:
+//! `R (I + ε ω^×)` is exactly orthogonal when `ε² = 0`.
+//!
+//! Each residual is a rational function `N/M` of the parameters. If it is not identically zero,
+//! `N` is a nonzero polynomial of degree at most `D` (computed by running the same code over
+//! [`Deg`]), which vanishes at a uniform random point of `Sⁿ` with probability at most `D/|S|`
+//! (Schwartz–Zippel). An identity that holds exactly at [`POINTS`] independent points is
+//! therefore false with probability at most `(D/|S|)^POINTS`.
+
+use crate::degree::Deg;
+use crate::rational::Q;
+use kirchhoff_dynamics::error::Desired;
+use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
+use kirchhoff_lie::{
+    Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, Wrench, skew,
+};
+
+/// Number of independent random points per identity.
+pub const POINTS: usize = 16;
+/// Size of the sampling set `S`.
+pub const SAMPLE_SET: u64 = 2 * 4096 + 1;
+
+/// A deterministic generator (splitmix64): the points are random with respect to any identity,
+/// and the same in every run.
+pub struct Rng(u64);
+impl Rng {
+    /// A generator from a seed.
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// A uniform element of `S`.
+    pub fn sample(&mut self) -> Q {
+        let k = (self.next() % SAMPLE_SET) as i64 - 4096;
+        Q::new(k, 64)
+    }
+}
+
+/// Everything an identity is evaluated at.
+#[derive(Clone, Copy, Debug)]
+pub struct Point<S: Scalar> {
+    /// The state `(Q, P)`.
+    pub x: SE3Cotangent<S>,
+    /// The desired sample `(Q_d, P_d, W_d)`.
+    pub d: Desired<SE3<S>, 6>,
+    /// The inertia (with its exact inverse).
+    pub inertia: Inertia<S, 6>,
+    /// Symmetric gains (`K^R_p` not diagonal).
+    pub gains: SE3Gains<S>,
+    /// An input wrench.
+    pub w: Wrench<S, 6>,
+}
+
+fn sym3<S: Scalar>(next: &mut impl FnMut() -> S) -> Matrix3<S> {
+    let v: [S; 6] = std::array::from_fn(|_| next());
+    Matrix3::new(v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5])
+}
+
+fn pose<S: Scalar>(next: &mut impl FnMut() -> S) -> SE3<S> {
+    let a = Vector3::new(next(), next(), next());
+    SE3::new(SO3::cayley(&a), Vector3::new(next(), next(), next()))
+}
+
+/// `A⁻¹` of a unit upper-triangular matrix, by back substitution (no division).
+fn inverse_unit_upper<S: Scalar>(a: &Matrix6<S>) -> Matrix6<S> {
+    let mut inv = Matrix6::identity();
+    for j in 0..6 {
+        for i in (0..j).rev() {
+            let mut s = S::zero();
+            for k in i + 1..=j {
+                s += a[(i, k)] * inv[(k, j)];
+            }
+            inv[(i, j)] = -s;
+        }
+    }
+    inv
+}
+
+/// A point from a stream of parameters.
+pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
+    let x = SE3Cotangent::new(pose(next), Momentum::from_fn(|_| next()));
+    let d = Desired {
+        q: pose(next),
+        p: Momentum::from_fn(|_| next()),
+        w: Momentum::from_fn(|_| next()),
+    };
+    let mut a = Matrix6::identity();
+    for i in 0..6 {
+        for j in i + 1..6 {
+            a[(i, j)] = next();
+        }
+    }
+    let diag: [S; 6] = std::array::from_fn(|_| next());
+    let dm = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| diag[i]));
+    let dinv = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| S::one() / diag[i]));
+    let ai = inverse_unit_upper(&a);
+    let inertia = Inertia::from_parts_unchecked(a.transpose() * dm * a, ai * dinv * ai.transpose());
+    let gains = SE3Gains {
+        k_rp: sym3(next),
+        k_rd: sym3(next),
+        k_xp: sym3(next),
+        k_xd: sym3(next),
+    };
+    Point {
+        x,
+        d,
+        inertia,
+        gains,
+        w: Momentum::from_fn(|_| next()),
+    }
+}
+
+/// `S` as a dual constant.
+pub fn constant<S: Scalar>(v: S) -> Dual<S> {
+    Dual::constant(v)
+}
+
+/// `Q (I + ε U^∧)` for SE(3): exactly on the group to first order.
+pub fn lift_pose<S: Scalar>(q: &SE3<S>, u: &Twist<S, 6>) -> SE3<Dual<S>> {
+    let (w, v) = u.split();
+    let r = q.rotation.matrix();
+    let rd = r * skew(&w);
+    let xd = r * v;
+    SE3::new(
+        SO3::from_matrix_unchecked(Matrix3::from_fn(|i, j| Dual::new(r[(i, j)], rd[(i, j)]))),
+        Vector3::from_fn(|i, _| Dual::new(q.translation[i], xd[i])),
+    )
+}
+
+/// A vector of dual constants.
+pub fn constants<S: Scalar>(m: &Momentum<S, 6>) -> Momentum<Dual<S>, 6> {
+    Momentum::from_fn(|i| constant(m.get(i)))
+}
+
+impl<S: Scalar> Point<S> {
+    /// The state moving along the open-loop dynamics under `w`, and the desired sample along its
+    /// own dynamics: `(Q(I + εU^∧), P + ε(ad*_U P + W))`.
+    pub fn lifted(&self, w: &Wrench<S, 6>) -> (SE3Cotangent<Dual<S>>, Desired<SE3<Dual<S>>, 6>) {
+        let lift = |q: &SE3<S>, p: &Momentum<S, 6>, w: &Wrench<S, 6>| {
+            let u = self.inertia.velocity(p);
+            let pdot = SE3::coad(&u, p) + *w;
+            SE3Cotangent::new(
+                lift_pose(q, &u),
+                Momentum::from_fn(|i| Dual::new(p.get(i), pdot.get(i))),
+            )
+        };
+        let xd = lift(&self.d.q, &self.d.p, &self.d.w);
+        (
+            lift(&self.x.q, &self.x.p, w),
+            Desired {
+                q: xd.q,
+                p: xd.p,
+                w: constants(&self.d.w),
+            },
+        )
+    }
+
+    /// The inertia and gains as dual constants.
+    pub fn dual_parts(&self) -> (Inertia<Dual<S>, 6>, SE3Gains<Dual<S>>) {
+        let c = |m: &Matrix3<S>| m.map(constant);
+        (
+            Inertia::from_parts_unchecked(
+                self.inertia.matrix().map(constant),
+                self.inertia.inverse().map(constant),
+            ),
+            SE3Gains {
+                k_rp: c(&self.gains.k_rp),
+                k_rd: c(&self.gains.k_rd),
+                k_xp: c(&self.gains.k_xp),
+                k_xd: c(&self.gains.k_xd),
+            },
+        )
+    }
+}
+
+/// An identity `residual(point) = 0` that is checked exactly.
+pub trait Identity {
+    /// The residual entries (all zero when the identity holds).
+    fn residual<S: Scalar>(p: &Point<S>) -> Vec<S>;
+}
+
+/// What an exact check found.
+#[derive(Clone, Copy, Debug)]
+pub struct Verdict {
+    /// Points at which every residual entry was exactly zero.
+    pub zero_at: usize,
+    /// Points tried.
+    pub points: usize,
+    /// The degree bound `D`.
+    pub degree: u32,
+}
+
+impl Verdict {
+    /// The Schwartz–Zippel bound on the probability that a false identity passed:
+    /// `(D/|S|)^points` (as a base-10 exponent).
+    pub fn log10_false_positive(&self) -> f64 {
+        self.points as f64 * (self.degree as f64 / SAMPLE_SET as f64).log10()
+    }
+}
+
+/// Evaluates an identity exactly at [`POINTS`] random points (seeded by `seed`).
+pub fn check<I: Identity>(seed: u64) -> Verdict {
+    let degree = I::residual::<Deg>(&point(&mut Deg::var))
+        .iter()
+        .map(|d| d.num)
+        .max()
+        .unwrap_or(0);
+    let mut rng = Rng::new(seed);
+    let mut zero_at = 0;
+    for _ in 0..POINTS {
+        let ok = Q::scope(|| {
+            let p = point(&mut || rng.sample());
+            I::residual::<Q>(&p).iter().all(|r| r.is_exactly_zero())
+        });
+        zero_at += ok as usize;
+    }
+    Verdict {
+        zero_at,
+        points: POINTS,
+        degree,
+    }
+}

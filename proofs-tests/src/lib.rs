@@ -1,0 +1,35 @@
+//! # kirchhoff-proofs
+//!
+//! The reference suite for Hampsey, van Goor, Banavar and Mahony, *Tracking Control for a
+//! Dynamic Model of an Underwater Submersible* (IFAC 2026): every identity the controller's
+//! proof rests on and every correction to the printed equations, checked against the generic
+//! code of `kirchhoff-lie` and `kirchhoff-dynamics` (and the generated code).
+//!
+//! The tests (`tests/proofs.rs`, one binary, grouped by the paper's sections) are named after
+//! the equation labels they check.
+//!
+//! | identity | float property test (f64) | exact (ℚ, randomised proof) |
+//! | --- | --- | --- |
+//! | group axioms, SO(3), SE(3), `SE(3) ⋉ ℝ⁶` (`eq:group_mul`) | in `kirchhoff-lie` | `eq_group_mul_*` |
+//! | `Ad_{XY} = Ad_X Ad_Y`, `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩` | in `kirchhoff-lie` | `adjoint_identities` |
+//! | `eq:ad_ids` (time derivatives of `Ad_X`, `Ad*_{X⁻¹}`) | | `eq_ad_ids` |
+//! | `eq:trace_id` (corrected sign), `eq:so3_proj` | | `eq_trace_id` |
+//! | `eq:err_def` = `eq:err_states` | in `kirchhoff-dynamics` | `eq_err_def_equals_eq_err_states` |
+//! | `P_E = 𝕀̄ U_E` (`eq:error_hamiltonian`, `eq:binert_definition`) | `eq_error_hamiltonian` | `eq_binert_definition` |
+//! | `eq:P_E_dot`, `eq:err_dynamics` with the corrected `eq:err_inputs` | `eq_err_dynamics` | `eq_p_e_dot` |
+//! | coordinate-free law = `eq:tau_input`, `eq:f_input` | `eq_tau_input` | `eq_tau_input_exact` |
+//! | `eq:dot_H_id` | | `eq_dot_h_id` |
+//! | theorem: `L̇_E = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E` | `theorem_dissipation` (dual numbers), `theorem_monotone_along_simulations` | `theorem_exact` |
+//! | footnote: Hessian of `tr(K^R_p(I - R_E))` PD iff `λᵢ + λⱼ > 0` | `footnote_hessian` (faer) | |
+//! | generated code = generic code | `generated_equals_generic` | |
+//!
+//! The exact checks evaluate each identity at [`exact::POINTS`] random rational points drawn
+//! from a set of [`exact::SAMPLE_SET`] values per parameter; [`exact`] explains why passing is
+//! a randomised proof, and each test prints its degree bound and the resulting probability bound.
+//! `docs/errata.md` lists the printed equations that fail, each with a test that finds an exact
+//! counterexample to the printed form and proves the corrected one.
+
+pub mod degree;
+pub mod exact;
+pub mod rational;
+pub mod strategies;
