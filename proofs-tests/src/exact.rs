@@ -4,8 +4,8 @@
 //! A point draws every parameter independently and uniformly from
 //! `S = {k / 64 : k ∈ ℤ, |k| ≤ 4096}` (`|S| = 8193`): rotations `R = cay(a)` (the Cayley
 //! transform is exactly orthogonal), translations, momenta, wrenches, gains (symmetric) and the
-//! inertia `𝕀 = Aᵀ D A` (`A` unit upper triangular, `D` diagonal), whose inverse is computed
-//! without approximation. Time derivatives are taken with dual numbers over `Q`:
+//! inertia `𝕀 = Aᵀ D A` (`A` unit upper triangular, `D = diag(1 + tᵢ²)`), whose inverse is
+//! computed without approximation; no sampled point divides by zero. Time derivatives are taken with dual numbers over `Q`:
 //! `R (I + ε ω^×)` is exactly orthogonal when `ε² = 0`.
 //!
 //! Each residual is a rational function `N/M` of the parameters. If it is not identically zero,
@@ -24,8 +24,17 @@ use kirchhoff_lie::{
     Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, Wrench, skew,
 };
 
-/// Number of independent random points per identity.
+/// Number of independent random points per identity by default; `KIRCHHOFF_EXACT_POINTS`
+/// raises it for a deep run (as `PROPTEST_CASES` does for the float tests).
 pub const POINTS: usize = 16;
+
+/// The number of points to use: [`POINTS`], or `KIRCHHOFF_EXACT_POINTS` if set and larger.
+pub fn points() -> usize {
+    std::env::var("KIRCHHOFF_EXACT_POINTS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .map_or(POINTS, |n: usize| n.max(POINTS))
+}
 /// Size of the sampling set `S`.
 pub const SAMPLE_SET: u64 = 2 * 4096 + 1;
 
@@ -56,6 +65,8 @@ impl Rng {
 pub struct Point<S: Scalar> {
     /// The state `(Q, P)`.
     pub x: SE3Cotangent<S>,
+    /// A second, independent element of the cotangent group (for the group axioms).
+    pub y: SE3Cotangent<S>,
     /// The desired sample `(Q_d, P_d, W_d)`.
     pub d: Desired<SE3<S>, 6>,
     /// The inertia (with its exact inverse).
@@ -94,6 +105,7 @@ fn inverse_unit_upper<S: Scalar>(a: &Matrix6<S>) -> Matrix6<S> {
 /// A point from a stream of parameters.
 pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
     let x = SE3Cotangent::new(pose(next), Momentum::from_fn(|_| next()));
+    let y = SE3Cotangent::new(pose(next), Momentum::from_fn(|_| next()));
     let d = Desired {
         q: pose(next),
         p: Momentum::from_fn(|_| next()),
@@ -105,7 +117,11 @@ pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
             a[(i, j)] = next();
         }
     }
-    let diag: [S; 6] = std::array::from_fn(|_| next());
+    // D = diag(1 + tᵢ²): never singular, so no sampled point divides by zero
+    let diag: [S; 6] = std::array::from_fn(|_| {
+        let t = next();
+        S::one() + t * t
+    });
     let dm = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| diag[i]));
     let dinv = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| S::one() / diag[i]));
     let ai = inverse_unit_upper(&a);
@@ -118,6 +134,7 @@ pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
     };
     Point {
         x,
+        y,
         d,
         inertia,
         gains,
@@ -213,8 +230,9 @@ impl Verdict {
     }
 }
 
-/// Evaluates an identity exactly at [`POINTS`] random points (seeded by `seed`).
+/// Evaluates an identity exactly at [`points`] random points (seeded by `seed`).
 pub fn check<I: Identity>(seed: u64) -> Verdict {
+    Deg::reset();
     let degree = I::residual::<Deg>(&point(&mut Deg::var))
         .iter()
         .map(|d| d.num)
@@ -222,7 +240,8 @@ pub fn check<I: Identity>(seed: u64) -> Verdict {
         .unwrap_or(0);
     let mut rng = Rng::new(seed);
     let mut zero_at = 0;
-    for _ in 0..POINTS {
+    let points = points();
+    for _ in 0..points {
         let ok = Q::scope(|| {
             let p = point(&mut || rng.sample());
             I::residual::<Q>(&p).iter().all(|r| r.is_exactly_zero())
@@ -234,4 +253,30 @@ pub fn check<I: Identity>(seed: u64) -> Verdict {
         points: POINTS,
         degree,
     }
+}
+
+/// Coordinates of an SE(3) element: `R` (row-major) and `x`.
+pub fn se3_coords<S: Scalar>(q: &SE3<S>) -> Vec<S> {
+    let r = q.rotation.matrix();
+    (0..9)
+        .map(|k| r[(k / 3, k % 3)])
+        .chain(q.translation.iter().copied())
+        .collect()
+}
+
+/// Coordinates of a cotangent-group element: `R`, `x`, `P`.
+pub fn cot_coords<S: Scalar>(x: &SE3Cotangent<S>) -> Vec<S> {
+    let mut c = se3_coords(&x.q);
+    c.extend(x.p.0.iter().copied());
+    c
+}
+
+/// Entrywise `a - b`.
+pub fn diff<S: Scalar>(a: &[S], b: &[S]) -> Vec<S> {
+    a.iter().zip(b).map(|(x, y)| *x - *y).collect()
+}
+
+/// The derivative parts of dual numbers.
+pub fn du<S: Scalar>(v: &[Dual<S>]) -> Vec<S> {
+    v.iter().map(|d| d.du).collect()
 }

@@ -1,0 +1,167 @@
+//! Section `sec:simulation`: along simulated closed-loop trajectories `L_E` is non-increasing
+//! (and the printed `L_E` is not); the generated code equals the generic code; the spectrum of
+//! the linearised closed loop along the default helix.
+
+use kirchhoff_dynamics::controller::Tracker;
+use kirchhoff_dynamics::error::equivariant_error;
+use kirchhoff_dynamics::scenario::Scenario;
+use kirchhoff_dynamics::trajectory::Trajectory;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::{SE3Cotangent, Twist};
+use kirchhoff_proofs::strategies::{desired, gains, state};
+use proptest::prelude::*;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
+
+    /// From random perturbations with random gains (3 s at 1 kHz), `L_E` never increases by
+    /// more than the integrator's error (relative `1e-9`, RKMK4 at this step).
+    #[test]
+    fn theorem_monotone_along_simulations(dx in proptest::array::uniform3(-2.0..2.0f64), dr in proptest::array::uniform3(-2.0..2.0f64), g in gains()) {
+        let mut s = Scenario::paper();
+        let m = |k: &Matrix3<f64>| -> [[f64; 3]; 3] { std::array::from_fn(|i| std::array::from_fn(|j| k[(i, j)])) };
+        s.gains.k_rp = m(&(g.k_rp * 20.0));
+        s.gains.k_rd = m(&g.k_rd);
+        s.gains.k_xp = m(&g.k_xp);
+        s.gains.k_xd = m(&g.k_xd);
+        s.perturbation.position = dx;
+        s.perturbation.rotation = dr;
+        s.integrator.horizon = 3.0;
+        s.integrator.output_every = 1;
+        let samples = s.build().unwrap().samples();
+        let l0 = samples[0].lyapunov;
+        for w in samples.windows(2) {
+            prop_assert!(w[1].lyapunov <= w[0].lyapunov + 1e-9 * l0, "L rose at t = {}: {:e} -> {:e}", w[1].t, w[0].lyapunov, w[1].lyapunov);
+        }
+    }
+
+    /// Generated code equals generic code (the full comparison is in `kirchhoff-generated`).
+    #[test]
+    fn generated_equals_generic(x in state(), d in desired(), g in gains()) {
+        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let g = kirchhoff_dynamics::gains::SE3Gains { k_rp: Matrix3::from_diagonal(&g.k_rp.diagonal()), ..g };
+        let t = Tracker { inertia, gains: g };
+        let (a, b) = args(&x, &d, &t);
+        let u = kirchhoff_generated::f64::control_law(&a.0, &a.1, &a.2, &a.3, &b.0, &b.1, &b.2, &b.3, &b.4, &b.5, &b.6, &b.7, &b.8, &b.9, &b.10);
+        let w = t.control(&x, &d).wrench;
+        for (k, uk) in u.iter().enumerate() {
+            prop_assert!((uk - w.get(k)).abs() <= 1e-12 * (1.0 + w.0.abs().max()));
+        }
+    }
+}
+
+type M3 = [[f64; 3]; 3];
+#[allow(clippy::type_complexity)]
+fn args(
+    x: &SE3Cotangent<f64>,
+    d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
+    t: &Tracker<f64, 6, kirchhoff_dynamics::gains::SE3Gains<f64>>,
+) -> (
+    ([f64; 4], [f64; 3], [f64; 3], [f64; 3]),
+    (
+        [f64; 4],
+        [f64; 3],
+        [f64; 3],
+        [f64; 3],
+        [f64; 3],
+        [f64; 3],
+        [[f64; 6]; 6],
+        [f64; 3],
+        M3,
+        M3,
+        M3,
+    ),
+) {
+    let q = |r: &kirchhoff_lie::SO3<f64>| {
+        let c = r.to_quaternion().coords;
+        [c[0], c[1], c[2], c[3]]
+    };
+    let v = |v: Vector3<f64>| [v.x, v.y, v.z];
+    let m =
+        |k: &Matrix3<f64>| -> M3 { std::array::from_fn(|i| std::array::from_fn(|j| k[(i, j)])) };
+    let (pi, p) = x.p.split();
+    let (pid, pd) = d.p.split();
+    let (taud, fd) = d.w.split();
+    let inv = t.inertia.inverse();
+    (
+        (q(&x.q.rotation), v(x.q.translation), v(pi), v(p)),
+        (
+            q(&d.q.rotation),
+            v(d.q.translation),
+            v(pid),
+            v(pd),
+            v(taud),
+            v(fd),
+            std::array::from_fn(|i| std::array::from_fn(|j| inv[(i, j)])),
+            v(t.gains.k_rp.diagonal()),
+            m(&t.gains.k_rd),
+            m(&t.gains.k_xp),
+            m(&t.gains.k_xd),
+        ),
+    )
+}
+
+/// The printed `L_E` (no halves on the potential) increases along a closed loop: lightly damped
+/// gains, so that potential and kinetic energy exchange (`dL_printed/dt = -dissipation +
+/// ⟨∇Φ, U_E⟩` has no sign), while the corrected `L_E` falls at every step.
+#[test]
+fn printed_lyapunov_is_not_monotone() {
+    let mut s = Scenario::paper();
+    let diag = |k: f64| [[k, 0.0, 0.0], [0.0, k, 0.0], [0.0, 0.0, k]];
+    s.gains.k_rd = diag(2.0);
+    s.gains.k_xd = diag(4.0);
+    s.integrator.horizon = 5.0;
+    s.integrator.output_every = 1;
+    let run = s.build().unwrap();
+    let samples = run.samples();
+    let printed: Vec<f64> = samples
+        .iter()
+        .map(|s| {
+            let e = equivariant_error(&s.x, &s.desired, &run.tracker.inertia);
+            let h = kirchhoff_dynamics::error::error_hamiltonian(&e);
+            h + 2.0 * (s.lyapunov - h)
+        })
+        .collect();
+    let rises = printed
+        .windows(2)
+        .filter(|w| w[1] > w[0] && w[0] > 1e-20)
+        .count();
+    println!("printed L_E rises at {rises} of {} samples", printed.len());
+    assert!(rises > 0);
+    assert!(
+        samples.windows(2).all(|w| w[1].lyapunov <= w[0].lyapunov),
+        "the corrected L_E must not rise"
+    );
+}
+
+/// Analysis, not a proof: the 12x12 Jacobian of the closed loop at the equilibrium
+/// (`Q = Q_d`, `P = P_d`) of the default helix, frozen at several times (from the generated
+/// code), and its eigenvalues (faer). The theorem is about the time-varying system; a frozen-time
+/// spectrum only suggests the local decay rate. Printed with `--nocapture`.
+#[test]
+fn closed_loop_spectrum_along_the_default_helix() {
+    let run = Scenario::paper().build().unwrap();
+    let mut slowest = f64::INFINITY;
+    for t in [0.0, 10.0, 20.0, 30.0] {
+        let d = run.helix.desired(t);
+        let x = d.state::<12>();
+        let (a, b) = args(&x, &d, &run.tracker);
+        let (_, j) = kirchhoff_generated::f64::closed_loop_jacobian(
+            &a.0, &a.1, &a.2, &a.3, &b.0, &b.1, &b.2, &b.3, &b.4, &b.5, &b.6, &b.7, &b.8, &b.9,
+            &b.10,
+        );
+        let m = faer::Mat::<f64>::from_fn(12, 12, |r, c| j[r][c]);
+        let eig = m.eigenvalues().expect("eigenvalues");
+        assert_eq!(eig.len(), 12);
+        let max_re = eig.iter().map(|e| e.re).fold(f64::MIN, f64::max);
+        let min_re = eig.iter().map(|e| e.re).fold(f64::MAX, f64::min);
+        println!("t = {t:4.1}: Re λ ∈ [{min_re:.3}, {max_re:.3}] (frozen-time linearisation)");
+        assert!(eig.iter().all(|e| e.re.is_finite() && e.im.is_finite()));
+        slowest = slowest.min(-max_re);
+    }
+    println!(
+        "slowest frozen-time decay rate: {slowest:.3} 1/s (e-folding time {:.2} s)",
+        1.0 / slowest
+    );
+    let _ = Twist::<f64, 6>::zero();
+}
