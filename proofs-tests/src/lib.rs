@@ -10,18 +10,22 @@
 //!
 //! | identity | float property test (f64) | exact (ℚ, randomised proof) |
 //! | --- | --- | --- |
-//! | group axioms, SO(3), SE(3), `SE(3) ⋉ ℝ⁶` (`eq:group_mul`) | in `kirchhoff-lie` | `eq_group_mul_*` |
-//! | `Ad_{XY} = Ad_X Ad_Y`, `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩` | in `kirchhoff-lie` | `adjoint_identities` |
-//! | `eq:ad_ids` (time derivatives of `Ad_X`, `Ad*_{X⁻¹}`) | | `eq_ad_ids` |
+//! | group axioms, SO(3), SE(3), `SE(3) ⋉ ℝ⁶` (`eq:group_mul`) | `float::eq_group_mul` (and every group and scalar in `kirchhoff-lie`) | `eq_group_mul_exact` |
+//! | `Ad_{XY} = Ad_X Ad_Y`, `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩`, cotangent `Ad` | `float::adjoint_identities_float` | `adjoint_identities` |
+//! | `eq:ad_ids` (time derivatives of `Ad_X`, `Ad*_{X⁻¹}`) | `float::adjoint_identities_float` (central differences) | `eq_ad_ids` |
 //! | `eq:trace_id` (corrected sign), `eq:so3_proj` | | `eq_trace_id` |
-//! | `eq:err_def` = `eq:err_states` | in `kirchhoff-dynamics` | `eq_err_def_equals_eq_err_states` |
+//! | `eq:se3_dynamics`: energy, Kirchhoff's integrals, components | in `kirchhoff-dynamics` (and Fossen's `m2c`) | `eq_se3_dynamics_conservation` |
+//! | `eq:err_def` = `eq:err_states` | `eq_err_states` | `eq_err_def_equals_eq_err_states` |
 //! | `P_E = 𝕀̄ U_E` (`eq:error_hamiltonian`, `eq:binert_definition`) | `eq_error_hamiltonian` | `eq_binert_definition` |
 //! | `eq:P_E_dot`, `eq:err_dynamics` with the corrected `eq:err_inputs` | `eq_err_dynamics` | `eq_p_e_dot` |
 //! | coordinate-free law = `eq:tau_input`, `eq:f_input` | `eq_tau_input` | `eq_tau_input_exact` |
 //! | `eq:dot_H_id` | | `eq_dot_h_id` |
+//! | `eq:dot_potential` (corrected factor) | | `eq_dot_potential` |
 //! | theorem: `L̇_E = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E` | `theorem_dissipation` (dual numbers), `theorem_monotone_along_simulations` | `theorem_exact` |
 //! | footnote: Hessian of `tr(K^R_p(I - R_E))` PD iff `λᵢ + λⱼ > 0` | `footnote_hessian` (faer) | |
 //! | generated code = generic code | `generated_equals_generic` | |
+//! | the printed `L_E` is not monotone | `printed_lyapunov_is_not_monotone` | `theorem_exact` (refutation) |
+//! | spectrum of the linearised closed loop along the helix (analysis, not proof) | `closed_loop_spectrum_along_the_default_helix` | |
 //!
 //! The exact checks evaluate each identity at [`exact::POINTS`] random rational points drawn
 //! from a set of [`exact::SAMPLE_SET`] values per parameter; [`exact`] explains why passing is

@@ -179,3 +179,16 @@ proptest! {
         let _: Wrench<f64, 6> = Momentum::zero();
     }
 }
+
+proptest! {
+    /// Float: `eq:err_def` equals `eq:err_states`.
+    #[test]
+    fn eq_err_states(x in state(), d in desired()) {
+        let e = x.right_error(&d.state());
+        let (re, xe, pie, pe) = se3::error_states(&x, &d);
+        prop_assert!((e.q.rotation.matrix() - re).abs().max() < 1e-13);
+        prop_assert!((e.q.translation - xe).abs().max() < 1e-12);
+        let (a, b) = e.p.split();
+        prop_assert!((a - pie).abs().max() < 1e-11 && (b - pe).abs().max() < 1e-12);
+    }
+}

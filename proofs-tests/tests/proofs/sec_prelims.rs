@@ -207,3 +207,51 @@ fn cotangent_group_inverse_is_the_right_coadjoint_one() {
     prove::<ErrorForm>("(Q,P)(Q_d,P_d)⁻¹ = right_error", 7);
     let _ = Momentum::<f64, 6>::zero();
 }
+
+mod float {
+    //! The same identities in f64 at random elements (proptest).
+    use kirchhoff_lie::nalgebra::Matrix6;
+    use kirchhoff_lie::{LieGroup, SE3, SE3Cotangent};
+    use kirchhoff_proofs::strategies::{momentum, pose, state};
+    use proptest::prelude::*;
+
+    fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
+        let s = 1.0 + b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * s)
+    }
+    fn coords(x: &SE3Cotangent<f64>) -> Vec<f64> {
+        x.q.rotation
+            .matrix()
+            .iter()
+            .chain(x.q.translation.iter())
+            .chain(x.p.0.iter())
+            .copied()
+            .collect()
+    }
+
+    proptest! {
+        /// `eq:group_mul`: the cotangent group's axioms, and SE(3)'s.
+        #[test]
+        fn eq_group_mul(a in state(), b in state(), c in state()) {
+            prop_assert!(close(&coords(&a.compose(&b).compose(&c)), &coords(&a.compose(&b.compose(&c))), 1e-12));
+            prop_assert!(close(&coords(&a.compose(&a.inverse())), &coords(&SE3Cotangent::identity()), 1e-12));
+            prop_assert!(close(&coords(&a.inverse().compose(&a)), &coords(&SE3Cotangent::identity()), 1e-12));
+            let (x, y, z) = (a.q, b.q, c.q);
+            let m = |q: &SE3<f64>| q.to_homogeneous().iter().copied().collect::<Vec<_>>();
+            prop_assert!(close(&m(&x.compose(&y).compose(&z)), &m(&x.compose(&y.compose(&z))), 1e-12));
+        }
+
+        /// Ad/Ad* identities and `eq:ad_ids` by a central difference of `Ad_{X exp(hU)}`.
+        #[test]
+        fn adjoint_identities_float(x in pose(), y in pose(), p in momentum(5.0), q in momentum(5.0)) {
+            let ad: Matrix6<f64> = x.compose(&y).adjoint_matrix();
+            prop_assert!(close(ad.as_slice(), (x.adjoint_matrix() * y.adjoint_matrix()).as_slice(), 1e-12));
+            let u = kirchhoff_lie::Twist(q.0);
+            prop_assert!((x.coadjoint(&p).pair(&u) - p.pair(&x.adjoint(&u))).abs() < 1e-11 * (1.0 + p.0.norm() * u.0.norm()));
+            let h = 1e-5;
+            let d = (x.rplus(&(u * h)).adjoint_matrix() - x.rplus(&(u * -h)).adjoint_matrix()) / (2.0 * h);
+            prop_assert!(close(d.as_slice(), (x.adjoint_matrix() * SE3::ad_matrix(&u)).as_slice(), 1e-6));
+            prop_assert!(close(d.as_slice(), (SE3::ad_matrix(&x.adjoint(&u)) * x.adjoint_matrix()).as_slice(), 1e-6));
+        }
+    }
+}
