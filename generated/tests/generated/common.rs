@@ -1,11 +1,14 @@
-//! Arguments of the generated functions from the generic types, random samples.
+//! Arguments of the generated functions from the generic types; strategies from the reference
+//! suite (`kirchhoff-proofs`).
+
+pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
 use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
+use kirchhoff_lie::{SE3, SE3Cotangent, SO3};
 use proptest::prelude::*;
 
 /// The benchmark signature's arguments.
@@ -79,49 +82,19 @@ impl Args {
     }
 }
 
-/// A random rotation.
-pub fn rotation() -> impl Strategy<Value = SO3<f64>> {
-    proptest::array::uniform3(-1.7..1.7f64).prop_map(|w| SO3::exp(&Twist(Vector3::from(w))))
-}
-
-/// A random state.
-pub fn state() -> impl Strategy<Value = SE3Cotangent<f64>> {
-    (
-        rotation(),
-        proptest::array::uniform3(-4.0..4.0f64),
-        proptest::array::uniform6(-10.0..10.0f64),
-    )
-        .prop_map(|(r, x, p)| {
-            SE3Cotangent::new(SE3::new(r, Vector3::from(x)), Momentum::from_fn(|i| p[i]))
-        })
-}
-
-/// A random desired sample.
-pub fn desired() -> impl Strategy<Value = Desired<SE3<f64>, 6>> {
-    (state(), proptest::array::uniform6(-20.0..20.0f64)).prop_map(|(s, w)| Desired {
-        q: s.q,
-        p: s.p,
-        w: Momentum::from_fn(|i| w[i]),
-    })
-}
-
-/// A random SPD matrix.
-pub fn spd() -> impl Strategy<Value = Matrix3<f64>> {
-    (proptest::array::uniform9(-1.0..1.0f64), 0.1..1.0f64).prop_map(|(a, c)| {
-        let a = Matrix3::from_row_slice(&a);
-        (a * a.transpose() + Matrix3::identity() * c) * 5.0
-    })
-}
-
 /// A random controller on the BlueROV2 (diagonal `K^R_p`, as in the benchmark signature).
 pub fn tracker() -> impl Strategy<Value = Tracker<f64, 6, SE3Gains<f64>>> {
-    (proptest::array::uniform3(0.5..10.0f64), spd(), spd(), spd()).prop_map(|(k, a, b, c)| {
-        Tracker {
+    (
+        proptest::array::uniform3(0.5..10.0f64),
+        spd(5.0),
+        spd(5.0),
+        spd(5.0),
+    )
+        .prop_map(|(k, a, b, c)| Tracker {
             inertia: vehicle::inertia(),
             gains: SE3Gains::new(Matrix3::from_diagonal(&Vector3::from(k)), a, b, c)
                 .expect("valid gains"),
-        }
-    })
+        })
 }
 
 /// `|a - b| ≤ tol · (1 + max|b|)`.
