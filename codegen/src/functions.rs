@@ -218,7 +218,7 @@ fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
 /// `(ω, R v, π̇, ṗ)`: the closed-loop vector field of the ideal model in the coordinates
 /// `(δθ, x, π, p)` (body-frame rotation rate, inertial velocity, momentum rates).
 fn closed_loop<S: Scalar>(v: &Values<S>) -> Vec<S> {
-    let w = v.tracker.control(&v.x, &v.d).wrench;
+    let w = v.tracker.wrench(&v.x, &v.d);
     let plant = LiePoisson::<SE3<S>, 6>::new(v.tracker.inertia);
     let (u, pdot) = plant.lie_poisson(&v.x.p, &w);
     let (om, vel) = u.split();

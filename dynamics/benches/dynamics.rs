@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("one evaluation");
     g.bench_function("controller (generic, f64)", |b| {
-        b.iter(|| run.tracker.control(black_box(&x), black_box(&d)).wrench)
+        b.iter(|| run.tracker.wrench(black_box(&x), black_box(&d)))
     });
     g.bench_function("component law eq:tau_input (f64)", |b| {
         b.iter(|| {

@@ -137,13 +137,31 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
         G: LieGroup<N, Scalar = S>,
         K: TrackingGains<G, N>,
     {
-        let e = equivariant_error(x, d, &self.inertia);
+        ControlOutput {
+            wrench: self.wrench(x, d),
+            error: equivariant_error(x, d, &self.inertia),
+        }
+    }
+
+    /// The wrench of [`control`](Self::control) alone, computing only what it needs (no `P_E`):
+    /// the closed loop's hot path.
+    #[inline]
+    pub fn wrench<G, const M: usize>(
+        &self,
+        x: &Cotangent<G, N, M>,
+        d: &Desired<G, N>,
+    ) -> Wrench<S, N>
+    where
+        G: LieGroup<N, Scalar = S>,
+        K: TrackingGains<G, N>,
+    {
+        let q_e = x.q.compose(&d.q.inverse());
         let dp = x.p - d.p;
         let du = self.inertia.velocity(&dp);
         let ud = self.inertia.velocity(&d.p);
-        let shaped = self.gains.shaped_wrench(&x.q, &d.q, &e.xi.q, &e.u);
-        let wrench = d.w - G::coad(&ud, &dp) - G::coad(&du, &d.p) - shaped;
-        ControlOutput { wrench, error: e }
+        let u_e = d.q.adjoint(&du);
+        let shaped = self.gains.shaped_wrench(&x.q, &d.q, &q_e, &u_e);
+        d.w - G::coad(&ud, &dp) - G::coad(&du, &d.p) - shaped
     }
 
     /// The law exactly as written in the math notes (section 3), with the conjugations:

@@ -33,7 +33,7 @@ where
         x: &Cotangent<G, N, M>,
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         let d = self.trajectory.desired(t);
-        let w = self.tracker.control(x, &d).wrench;
+        let w = self.tracker.wrench(x, &d);
         self.plant.rates(x, &w)
     }
 }

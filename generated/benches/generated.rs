@@ -73,7 +73,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.bench_function("generic nalgebra f64, prebuilt types", |b| {
-        b.iter(|| black_box(black_box(&t).control(black_box(&x), black_box(&d)).wrench))
+        b.iter(|| black_box(black_box(&t).wrench(black_box(&x), black_box(&d))))
     });
     g.bench_function("generic nalgebra f64, from the same arrays", |b| {
         b.iter(|| {
@@ -98,7 +98,7 @@ fn bench(c: &mut Criterion) {
                 k_xp: m(&kxp),
                 k_xd: m(&kxd),
             };
-            black_box(Tracker { inertia, gains }.control(&xs, &ds).wrench)
+            black_box(Tracker { inertia, gains }.wrench(&xs, &ds))
         })
     });
     g.finish();
