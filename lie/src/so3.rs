@@ -123,21 +123,16 @@ impl<S: Real> SO3<S> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);
         }
-        let mut r = m;
+        let mut r = Self::from_matrix_unchecked(m);
         for _ in 0..64 {
-            let det = det3(&r);
+            let det = det3(&r.m);
             if !det.is_finite() || det <= S::zero() {
                 return Err(LieError::NotRightHanded {
                     determinant: det.to_f64(),
                 });
             }
-            // R⁻ᵀ = cof(R) / det R
-            let c0 = r.column(1).cross(&r.column(2));
-            let c1 = r.column(2).cross(&r.column(0));
-            let c2 = r.column(0).cross(&r.column(1));
-            let inv_t = Matrix3::from_columns(&[c0, c1, c2]) / det;
-            let next = (r + inv_t) * S::half();
-            let step = (next - r)
+            let next = r.renormalized();
+            let step = (next.m - r.m)
                 .iter()
                 .fold(0.0_f64, |a, x| a.max(x.to_f64().abs()));
             r = next;
@@ -145,7 +140,7 @@ impl<S: Real> SO3<S> {
                 break;
             }
         }
-        Ok(Self::from_matrix_unchecked(r))
+        Ok(r)
     }
 
     /// The rotation of a quaternion `(w, x, y, z)`, normalised (any nonzero finite quaternion).
