@@ -187,17 +187,39 @@ fn perturbed(args: &[Arg], a: &[Vec<Expr>], j: usize) -> Values<Dual<Expr>> {
         .map(|v| v.iter().map(|e| Dual::constant(*e)).collect())
         .collect();
     let mut v = values(args, &lifted);
+    v.x = seed(&v.x, j);
+    v
+}
+
+/// Seeds direction `j` of `(δθ, x, π, p)` in a state of dual numbers (rotation perturbed on the
+/// right: `R (I + ε e_j^×)`, exactly orthogonal to first order).
+pub fn seed<S: Scalar>(x: &SE3Cotangent<Dual<S>>, j: usize) -> SE3Cotangent<Dual<S>> {
+    let mut y = *x;
+    let one = Dual::new(S::zero(), S::one());
     if j < 3 {
         let mut e = Vector3::zeros();
-        e[j] = Dual::new(Expr::constant(0.0), Expr::constant(1.0));
-        let r = v.x.q.rotation.matrix() * (Matrix3::identity() + skew(&e));
-        v.x.q.rotation = SO3::from_matrix_unchecked(r);
+        e[j] = one;
+        let r = y.q.rotation.matrix() * (Matrix3::identity() + skew(&e));
+        y.q.rotation = SO3::from_matrix_unchecked(r);
     } else if j < 6 {
-        v.x.q.translation[j - 3].du = Expr::constant(1.0);
-    } else {
-        v.x.p.0[j - 6].du = Expr::constant(1.0);
+        y.q.translation[j - 3].du = S::one();
+    } else if j < 12 {
+        y.p.0[j - 6].du = S::one();
     }
-    v
+    y
+}
+
+/// A state as dual constants, seeded along direction `j` of `(δθ, x, π, p)` (see [`seed`]).
+pub fn perturb<S: Scalar>(x: &SE3Cotangent<S>, j: usize) -> SE3Cotangent<Dual<S>> {
+    let c = |v: S| Dual::constant(v);
+    let lifted = SE3Cotangent::new(
+        SE3::new(
+            SO3::from_matrix_unchecked(x.q.rotation.matrix().map(c)),
+            x.q.translation.map(c),
+        ),
+        Momentum(x.p.0.map(c)),
+    );
+    seed(&lifted, j)
 }
 
 fn control<S: Scalar>(v: &Values<S>) -> Vec<S> {

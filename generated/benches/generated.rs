@@ -12,7 +12,7 @@ use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::scenario::Scenario;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
-use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3, skew};
+use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -143,21 +143,8 @@ fn bench(c: &mut Criterion) {
             let x = black_box(&x);
             let mut jac = [[0.0; 12]; 6];
             for j in 0..12 {
-                let mut r = x.q.rotation.matrix().map(c0);
-                let mut tr = x.q.translation.map(c0);
-                let mut pp = x.p.0.map(c0);
-                if j < 3 {
-                    let mut e = Vector3::zeros();
-                    e[j] = Dual::new(0.0, 1.0);
-                    r *= Matrix3::identity() + skew(&e);
-                } else if j < 6 {
-                    tr[j - 3].du = 1.0;
-                } else {
-                    pp[j - 6].du = 1.0;
-                }
-                let xs =
-                    SE3Cotangent::new(SE3::new(SO3::from_matrix_unchecked(r), tr), Momentum(pp));
-                let w = dt.control(&xs, black_box(&dd)).wrench;
+                let xs = kirchhoff_codegen::functions::perturb(x, j);
+                let w = dt.wrench(&xs, black_box(&dd));
                 for (k, row) in jac.iter_mut().enumerate() {
                     row[j] = w.0[k].du;
                 }

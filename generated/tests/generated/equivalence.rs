@@ -2,12 +2,13 @@
 #![allow(clippy::needless_range_loop)] // columns of a Jacobian are indexed by direction
 
 use super::common::*;
+use kirchhoff_codegen::functions::perturb;
 use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::model::LiePoisson;
-use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, skew};
+use kirchhoff_lie::nalgebra::Vector3;
+use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist};
 use proptest::prelude::*;
 
 type G = SE3<Dual<f64>>;
@@ -22,24 +23,6 @@ fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<G, 6> {
         p: Momentum(d.p.0.map(c)),
         w: Momentum(d.w.0.map(c)),
     }
-}
-
-/// The state perturbed along coordinate `j` of `(δθ, x, π, p)`.
-fn perturb(x: &SE3Cotangent<f64>, j: usize) -> SE3Cotangent<Dual<f64>> {
-    let c = |v: f64| Dual::constant(v);
-    let mut r = x.q.rotation.matrix().map(c);
-    let mut t = x.q.translation.map(c);
-    let mut p = x.p.0.map(c);
-    if j < 3 {
-        let mut e = Vector3::zeros();
-        e[j] = Dual::new(0.0, 1.0);
-        r *= Matrix3::identity() + skew(&e);
-    } else if j < 6 {
-        t[j - 3].du = 1.0;
-    } else {
-        p[j - 6].du = 1.0;
-    }
-    SE3Cotangent::new(SE3::new(SO3::from_matrix_unchecked(r), t), Momentum(p))
 }
 
 fn dual_tracker(t: &Tracker<f64, 6, SE3Gains<f64>>) -> Tracker<Dual<f64>, 6, SE3Gains<Dual<f64>>> {
