@@ -27,6 +27,12 @@ enum Scalar {
 enum Command {
     /// Print the operation count of every generated function.
     Ops,
+    /// Print the generated source (the code `kirchhoff-generated` compiles) to standard output.
+    Print {
+        /// The scalar type.
+        #[arg(long, value_enum, default_value = "f64")]
+        scalar: Scalar,
+    },
     /// Write `kirchhoff_generated_<scalar>.rs` (no dependencies, `no_std`) into a directory.
     Export {
         /// The scalar type.
@@ -36,6 +42,13 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+}
+
+fn precision(s: Scalar) -> Precision {
+    match s {
+        Scalar::F32 => Precision::F32,
+        Scalar::F64 => Precision::F64,
+    }
 }
 
 fn main() -> ExitCode {
@@ -60,11 +73,18 @@ fn main() -> ExitCode {
             }
             ExitCode::SUCCESS
         }
+        Command::Print { scalar } => match kirchhoff_codegen::generate(&[precision(scalar)]) {
+            Ok(code) => {
+                print!("{code}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: generated code does not parse: {e}");
+                ExitCode::FAILURE
+            }
+        },
         Command::Export { scalar, out } => {
-            let p = match scalar {
-                Scalar::F32 => Precision::F32,
-                Scalar::F64 => Precision::F64,
-            };
+            let p = precision(scalar);
             let code = match kirchhoff_codegen::generate(&[p]) {
                 Ok(c) => c,
                 Err(e) => {

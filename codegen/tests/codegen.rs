@@ -147,3 +147,50 @@ fn generated_source_is_formatted_rust_with_both_precisions() {
     assert!(code.contains("Operations:"));
     assert!(code.contains("eq:tau_input"));
 }
+
+/// The exported file compiles on its own in a `#![no_std]`, `#![forbid(unsafe_code)]` crate with
+/// warnings denied: an embedded project can copy it as it is.
+#[test]
+fn exported_file_compiles_standalone_without_std() {
+    let dir = std::env::temp_dir().join(format!("kirchhoff-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let exe = env!("CARGO_BIN_EXE_kirchhoff-codegen");
+    let out = std::process::Command::new(exe)
+        .args(["export", "--scalar", "f32", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::write(
+        dir.join("lib.rs"),
+        "#![no_std]\n#![forbid(unsafe_code)]\npub mod kirchhoff_generated_f32;\n",
+    )
+    .unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = std::process::Command::new(rustc)
+        .args([
+            "--edition",
+            "2024",
+            "--crate-type",
+            "lib",
+            "-D",
+            "warnings",
+            "--crate-name",
+            "embedded",
+        ])
+        .arg(dir.join("lib.rs"))
+        .arg("--out-dir")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
