@@ -9,7 +9,7 @@
 //!   term is below machine epsilon;
 //! * functions whose closed form cancels (`(θ - sin θ)/θ³` loses `log₁₀(6/θ²)` digits) switch at
 //!   [`CANCELLATION_SWITCH`] `= 1`, with enough terms that the series is exact to `f64` round-off
-//!   up to there; above it the closed form loses at most about 3 bits.
+//!   up to there; just above it the closed forms keep a relative error below 4e-14 (tested).
 //!
 //! `(1 - cos θ)/θ²` is never computed by subtraction: it is `½ (sin(θ/2)/(θ/2))²`.
 
