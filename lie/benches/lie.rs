@@ -31,6 +31,10 @@ fn bench(c: &mut Criterion) {
     g.finish();
 
     let mut g = c.benchmark_group("inverse");
+    g.bench_function("kirchhoff SO3", |b| b.iter(|| black_box(&r1).inverse()));
+    g.bench_function("nalgebra UnitQuaternion", |b| {
+        b.iter(|| black_box(q1).inverse())
+    });
     g.bench_function("kirchhoff SE3", |b| b.iter(|| black_box(&x1).inverse()));
     g.bench_function("nalgebra Isometry3", |b| b.iter(|| black_box(i1).inverse()));
     g.finish();
