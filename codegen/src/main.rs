@@ -75,7 +75,8 @@ fn main() -> ExitCode {
         }
         Command::Print { scalar } => match kirchhoff_codegen::generate(&[precision(scalar)]) {
             Ok(code) => {
-                print!("{code}");
+                // a closed pipe (`| head`) is not an error
+                let _ = std::io::Write::write_all(&mut std::io::stdout(), code.as_bytes());
                 ExitCode::SUCCESS
             }
             Err(e) => {
