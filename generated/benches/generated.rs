@@ -50,10 +50,10 @@ fn bench(c: &mut Criterion) {
         v3(fd),
     );
 
-    let mut g = c.benchmark_group("control law u");
-    g.bench_function("generated f64", |b| {
-        b.iter(|| {
-            black_box(kirchhoff_generated::f64::control_law(
+    // every argument of the benchmark signature through `black_box`, before each call
+    macro_rules! signature {
+        ($f:path) => {
+            $f(
                 black_box(&q),
                 black_box(&xx),
                 black_box(&pi),
@@ -69,8 +69,13 @@ fn bench(c: &mut Criterion) {
                 black_box(&krd),
                 black_box(&kxp),
                 black_box(&kxd),
-            ))
-        })
+            )
+        };
+    }
+
+    let mut g = c.benchmark_group("control law u");
+    g.bench_function("generated f64", |b| {
+        b.iter(|| black_box(signature!(kirchhoff_generated::f64::control_law)))
     });
     g.bench_function("generic nalgebra f64, prebuilt types", |b| {
         b.iter(|| black_box(black_box(&t).wrench(black_box(&x), black_box(&d))))
@@ -118,25 +123,7 @@ fn bench(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("control law u and 6x12 Jacobian");
     g.bench_function("generated f64", |b| {
-        b.iter(|| {
-            black_box(kirchhoff_generated::f64::control_law_jacobian(
-                black_box(&q),
-                black_box(&xx),
-                black_box(&pi),
-                black_box(&p),
-                black_box(&qd),
-                black_box(&xd),
-                black_box(&pid),
-                black_box(&pd),
-                black_box(&taud),
-                black_box(&fd),
-                black_box(&inv),
-                black_box(&krp),
-                black_box(&krd),
-                black_box(&kxp),
-                black_box(&kxd),
-            ))
-        })
+        b.iter(|| black_box(signature!(kirchhoff_generated::f64::control_law_jacobian)))
     });
     g.bench_function("generic nalgebra, 12 dual-number passes", |b| {
         b.iter(|| {

@@ -35,7 +35,7 @@ proptest! {
         let ed = equivariant_error(&lift_state(&x, &inertia, &out.wrench), &lift_desired(&d, &inertia), &dual.inertia);
         let ldot = dual.lyapunov(&ed).du;
         prop_assert!(diss >= 0.0);
-        prop_assert!((ldot + diss).abs() < 1e-9 * (1.0 + diss + tracker.lyapunov(&out.error)), "L̇ = {ldot}, -D = {}", -diss);
+        prop_assert!((ldot + diss).abs() < 1e-11 * (1.0 + diss + tracker.lyapunov(&out.error)), "L̇ = {ldot}, -D = {}", -diss);
     }
 
     /// `½ tr(K(I - R)) = ¼ tr(K (I-R)ᵀ(I-R))` for symmetric K.

@@ -103,8 +103,8 @@ proptest! {
         // stay away from π, where log is ill-conditioned for a finite-precision derivative
         let n = w.iter().map(|x| x * x).sum::<f64>().sqrt();
         let w = if n > 3.0 { w.map(|x| x * 3.0 / n) } else { w };
-        dual_right_jacobian::<SO3<f64>, SO3<Dual<f64>>, 3>(&w, &d3, 1e-9);
-        dual_right_jacobian::<SE3<f64>, SE3<Dual<f64>>, 6>(&u, &d6, 1e-8);
+        dual_right_jacobian::<SO3<f64>, SO3<Dual<f64>>, 3>(&w, &d3, 1e-12);
+        dual_right_jacobian::<SE3<f64>, SE3<Dual<f64>>, 6>(&u, &d6, 1e-12);
     }
 
     /// Angles from 1e-12 to 1e-2: closed forms accurate to 1e-15 relative.

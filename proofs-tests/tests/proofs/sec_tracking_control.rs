@@ -162,7 +162,7 @@ proptest! {
         let (ldot, diss) = along_closed_loop(&p, |e, t| t.lyapunov(e));
         prop_assert!(diss >= 0.0);
         let l = Tracker { inertia, gains: g }.lyapunov(&equivariant_error(&x, &d, &inertia));
-        prop_assert!((ldot + diss).abs() <= 1e-9 * (1.0 + l + diss), "L̇ = {ldot}, D = {diss}");
+        prop_assert!((ldot + diss).abs() <= 1e-11 * (1.0 + l + diss), "L̇ = {ldot}, D = {diss}");
     }
 
     /// Footnote of the theorem: the Hessian of `tr(K (I - R_E))` at `R_E = I`, by second-order
