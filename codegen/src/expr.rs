@@ -278,6 +278,34 @@ impl Graph {
         d
     }
 
+    /// Whether any of `roots` reaches any of the `inputs` in the DAG. Structural: `false` proves
+    /// that the roots do not depend on those inputs.
+    pub fn depends_on(&self, roots: &[Expr], inputs: &[Expr]) -> bool {
+        let mut seen = vec![false; self.nodes.len()];
+        let mut stack: Vec<Expr> = roots.to_vec();
+        while let Some(e) = stack.pop() {
+            let i = e.0 as usize;
+            if seen[i] {
+                continue;
+            }
+            seen[i] = true;
+            match self.nodes[i] {
+                Node::Const(_) => {}
+                Node::Input(_) => {
+                    if inputs.contains(&e) {
+                        return true;
+                    }
+                }
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+                Node::Neg(a) => stack.push(a),
+            }
+        }
+        false
+    }
+
     /// Evaluates expressions at given input values (for tests: the trace computes what the
     /// generic code computes).
     pub fn evaluate(&self, outputs: &[Expr], inputs: &[f64]) -> Vec<f64> {

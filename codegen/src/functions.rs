@@ -7,13 +7,13 @@
 //! `R exp(δθ^×) ≈ R (I + δθ^×)`, so Jacobian columns are `(δθ, x, π, p)`.
 
 use crate::expr::{Expr, Graph};
-use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::{Desired, equivariant_error};
+use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law};
+use kirchhoff_dynamics::error::{Desired, equivariant_error, se3};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
-use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3, Scalar, skew};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, skew};
 
 /// The shape of an argument or output.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,6 +104,8 @@ const K_XD: (&str, Shape, &str) = ("k_xd", Shape::Matrix(3, 3), "`K^x_d`");
 /// Argument values of the SE(3) functions, over any scalar.
 struct Values<S: Scalar> {
     x: SE3Cotangent<S>,
+    /// `Q_E = Q Q_d⁻¹`, from the quaternion product (see [`se3::error_pose`]).
+    q_e: SE3<S>,
     d: Desired<SE3<S>, 6>,
     tracker: Tracker<S, 6, SE3Gains<S>>,
 }
@@ -131,8 +133,8 @@ fn inputs_of(args: &[(&'static str, Shape, &'static str)]) -> (Vec<Arg>, Vec<Vec
     (out, vals)
 }
 
-fn quaternion<S: Scalar>(q: &[S]) -> SO3<S> {
-    SO3::from_unit_quaternion_unchecked(&Quaternion::new(q[3], q[0], q[1], q[2]))
+fn quaternion<S: Scalar>(q: &[S]) -> Quaternion<S> {
+    Quaternion::new(q[3], q[0], q[1], q[2])
 }
 fn v3<S: Scalar>(v: &[S]) -> Vector3<S> {
     Vector3::new(v[0], v[1], v[2])
@@ -154,12 +156,19 @@ fn values<S: Scalar>(args: &[Arg], a: &[Vec<S>]) -> Values<S> {
     };
     let zeros = vec![S::zero(); 36];
     let arg = |name: &str| get(name).unwrap_or(&zeros);
+    let rot = |q: &[S]| SO3::from_unit_quaternion_unchecked(&quaternion(q));
     let x = SE3Cotangent::new(
-        SE3::new(quaternion(arg("q")), v3(arg("x"))),
+        SE3::new(rot(arg("q")), v3(arg("x"))),
         mom(arg("pi"), arg("p")),
     );
+    let q_e = se3::error_pose(
+        &quaternion(arg("q")),
+        &v3(arg("x")),
+        &quaternion(arg("q_d")),
+        &v3(arg("x_d")),
+    );
     let d = Desired {
-        q: SE3::new(quaternion(arg("q_d")), v3(arg("x_d"))),
+        q: SE3::new(rot(arg("q_d")), v3(arg("x_d"))),
         p: mom(arg("pi_d"), arg("p_d")),
         w: mom(arg("tau_d"), arg("f_d")),
     };
@@ -174,13 +183,15 @@ fn values<S: Scalar>(args: &[Arg], a: &[Vec<S>]) -> Values<S> {
     };
     Values {
         x,
+        q_e,
         d,
         tracker: Tracker { inertia, gains },
     }
 }
 
 /// Lifts the values to dual numbers with the state perturbed along coordinate `j` of
-/// `(δθ, x, π, p)`: `R (I + ε e_j^×)`, `x + ε e_{j-3}`, ...
+/// `(δθ, x, π, p)` (see [`seed`]); the error pose is recomposed from the perturbed state,
+/// `Q_E = Q Q_d⁻¹`, so every path from `R` carries the perturbation.
 fn perturbed(args: &[Arg], a: &[Vec<Expr>], j: usize) -> Values<Dual<Expr>> {
     let lifted: Vec<Vec<Dual<Expr>>> = a
         .iter()
@@ -188,6 +199,7 @@ fn perturbed(args: &[Arg], a: &[Vec<Expr>], j: usize) -> Values<Dual<Expr>> {
         .collect();
     let mut v = values(args, &lifted);
     v.x = seed(&v.x, j);
+    v.q_e = v.x.q.compose(&v.d.q.inverse());
     v
 }
 
@@ -224,12 +236,36 @@ pub fn perturb<S: Scalar>(x: &SE3Cotangent<S>, j: usize) -> SE3Cotangent<Dual<S>
 
 fn control<S: Scalar>(v: &Values<S>) -> Vec<S> {
     v.tracker
-        .control(&v.x, &v.d)
-        .wrench
+        .wrench_with_error(&v.x, &v.d, &v.q_e)
         .0
         .iter()
         .copied()
         .collect()
+}
+
+/// The law in the form with body-frame gains ([`se3_body_frame_law`]), whose derivatives are
+/// cheap: the Jacobian of `u` is traced from it.
+fn control_body<S: Scalar>(v: &Values<S>) -> Vec<S> {
+    se3_body_frame_law(&v.x, &v.d, &v.tracker.inertia, &v.tracker.gains)
+        .0
+        .iter()
+        .copied()
+        .collect()
+}
+
+/// The values at the expansion point of an affine law: `x⁰ = R R_dᵀ x_d` (zero position error,
+/// `x_E = x - R b` in [`se3_body_frame_law`], the same nodes) and `P⁰ = P_d`.
+fn expansion_point(v: &Values<Expr>) -> Values<Expr> {
+    let b = v.d.q.rotation.matrix().tr_mul(&v.d.q.translation);
+    let mut v0 = Values {
+        x: v.x,
+        q_e: v.q_e,
+        d: v.d,
+        tracker: v.tracker,
+    };
+    v0.x.q.translation = v.x.q.rotation.matrix() * b;
+    v0.x.p = v.d.p;
+    v0
 }
 
 fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
@@ -240,9 +276,18 @@ fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
 /// `(ω, R v, π̇, ṗ)`: the closed-loop vector field of the ideal model in the coordinates
 /// `(δθ, x, π, p)` (body-frame rotation rate, inertial velocity, momentum rates).
 fn closed_loop<S: Scalar>(v: &Values<S>) -> Vec<S> {
-    let w = v.tracker.wrench(&v.x, &v.d);
+    vector_field(v, &v.tracker.wrench_with_error(&v.x, &v.d, &v.q_e))
+}
+
+/// [`closed_loop`] with the law in the form with body-frame gains (for the Jacobian).
+fn closed_loop_body<S: Scalar>(v: &Values<S>) -> Vec<S> {
+    let w = se3_body_frame_law(&v.x, &v.d, &v.tracker.inertia, &v.tracker.gains);
+    vector_field(v, &w)
+}
+
+fn vector_field<S: Scalar>(v: &Values<S>, w: &Momentum<S, 6>) -> Vec<S> {
     let plant = LiePoisson::<SE3<S>, 6>::new(v.tracker.inertia);
-    let (u, pdot) = plant.lie_poisson(&v.x.p, &w);
+    let (u, pdot) = plant.lie_poisson(&v.x.p, w);
     let (om, vel) = u.split();
     let xdot = v.x.q.rotation.act(&vel);
     om.iter()
@@ -252,32 +297,61 @@ fn closed_loop<S: Scalar>(v: &Values<S>) -> Vec<S> {
         .collect()
 }
 
-type Body = (
-    fn(&Values<Expr>) -> Vec<Expr>,
-    fn(&Values<Dual<Expr>>) -> Vec<Dual<Expr>>,
-);
+type ValueForm = fn(&Values<Expr>) -> Vec<Expr>;
+
+/// How a function is traced: its value, the form its Jacobian is traced from (the same
+/// function, possibly written differently: tests check they agree), and whether the value of the
+/// function-with-Jacobian is recomposed from the Jacobian.
+#[derive(Clone, Copy)]
+struct Forms {
+    value: ValueForm,
+    jacobian: fn(&Values<Dual<Expr>>) -> Vec<Dual<Expr>>,
+    /// Set if the value is affine in `(x, π, p)`: with the Jacobian at hand,
+    /// `f = f(x⁰, P⁰) + ∂f/∂(x, π, p) · (x - x⁰, P - P⁰)`, with `f(x⁰, P⁰)` from this form at the
+    /// [`expansion_point`], where most of it vanishes. Checked on the graph: those Jacobian
+    /// columns must not reach the inputs `x`, `π`, `p`.
+    affine: Option<ValueForm>,
+}
 
 fn trace(
     name: &'static str,
     doc: &str,
     spec: &[(&'static str, Shape, &'static str)],
-    body: Body,
+    forms: Forms,
     jacobian: bool,
 ) -> Traced {
-    let ((args, outputs), graph) = Graph::trace(|| {
+    let ((args, outputs, affine_columns), graph) = Graph::trace(|| {
         let (args, vals) = inputs_of(spec);
-        let f = body.0(&values(&args, &vals));
+        let v = values(&args, &vals);
+        let mut f = (forms.value)(&v);
         let n = f.len();
         let shape = if n == 1 {
             Shape::Scalar
         } else {
             Shape::Vector(n)
         };
-        let mut outputs = vec![(shape, f)];
+        let mut jac_out = None;
+        let mut affine_columns = Vec::new();
         if jacobian {
             let cols: Vec<Vec<Dual<Expr>>> = (0..12)
-                .map(|j| body.1(&perturbed(&args, &vals, j)))
+                .map(|j| (forms.jacobian)(&perturbed(&args, &vals, j)))
                 .collect();
+            if let Some(at) = forms.affine {
+                let v0 = expansion_point(&v);
+                let f0 = at(&v0);
+                let dz: Vec<Expr> = (0..3)
+                    .map(|i| v.x.q.translation[i] - v0.x.q.translation[i])
+                    .chain((0..6).map(|i| v.x.p.0[i] - v0.x.p.0[i]))
+                    .collect();
+                f = (0..n)
+                    .map(|r| {
+                        dz.iter()
+                            .enumerate()
+                            .fold(f0[r], |acc, (k, dzk)| acc + cols[3 + k][r].du * *dzk)
+                    })
+                    .collect();
+                affine_columns = cols[3..].iter().flatten().map(|c| c.du).collect();
+            }
             let jac: Vec<Expr> = (0..n)
                 .flat_map(|r| cols.iter().map(move |c| c[r].du))
                 .collect();
@@ -286,10 +360,28 @@ fn trace(
             } else {
                 Shape::Matrix(n, 12)
             };
-            outputs.push((shape, jac));
+            jac_out = Some((shape, jac));
         }
-        (args, outputs)
+        let mut outputs = vec![(shape, f)];
+        outputs.extend(jac_out);
+        (args, outputs, affine_columns)
     });
+    if !affine_columns.is_empty() {
+        let state: Vec<Expr> = (0..graph.input_names().len() as u32)
+            .map(Expr)
+            .filter(|e| {
+                let n = &graph.input_names()[e.0 as usize];
+                ["x_", "pi_", "p_"].iter().any(|p| {
+                    n.strip_prefix(p)
+                        .is_some_and(|k| k.parse::<usize>().is_ok())
+                })
+            })
+            .collect();
+        assert!(
+            !graph.depends_on(&affine_columns, &state),
+            "{name}: the Jacobian columns of (x, π, p) depend on them; the law is not affine"
+        );
+    }
     Traced {
         name,
         doc: doc.to_string(),
@@ -312,6 +404,22 @@ fn spec(
     s
 }
 
+const CONTROL: Forms = Forms {
+    value: control::<Expr>,
+    jacobian: control_body::<Dual<Expr>>,
+    affine: Some(control_body::<Expr>),
+};
+const LYAPUNOV: Forms = Forms {
+    value: lyapunov::<Expr>,
+    jacobian: lyapunov::<Dual<Expr>>,
+    affine: None,
+};
+const CLOSED_LOOP: Forms = Forms {
+    value: closed_loop::<Expr>,
+    jacobian: closed_loop_body::<Dual<Expr>>,
+    affine: None,
+};
+
 /// Every generated function.
 pub fn all() -> Vec<Traced> {
     let all_gains = [K_RP, K_RD, K_XP, K_XD];
@@ -322,7 +430,7 @@ pub fn all() -> Vec<Traced> {
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of \
              the math notes, section 3) of the equivariant error (`eq:err_def`).",
             &spec(true, &all_gains),
-            (control::<Expr>, control::<Dual<Expr>>),
+            CONTROL,
             false,
         ),
         trace(
@@ -330,7 +438,7 @@ pub fn all() -> Vec<Traced> {
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with \
              respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`.",
             &spec(true, &all_gains),
-            (control::<Expr>, control::<Dual<Expr>>),
+            CONTROL,
             true,
         ),
         trace(
@@ -339,7 +447,7 @@ pub fn all() -> Vec<Traced> {
              proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of \
              squares.",
             &spec(false, &pot_gains),
-            (lyapunov::<Expr>, lyapunov::<Dual<Expr>>),
+            LYAPUNOV,
             false,
         ),
         trace(
@@ -347,7 +455,7 @@ pub fn all() -> Vec<Traced> {
             "The Lyapunov function `L_E` and its gradient with respect to `(δθ, x, π, p)` (right \
              perturbation of `R`).",
             &spec(false, &pot_gains),
-            (lyapunov::<Expr>, lyapunov::<Dual<Expr>>),
+            LYAPUNOV,
             true,
         ),
         trace(
@@ -355,7 +463,7 @@ pub fn all() -> Vec<Traced> {
             "The closed-loop vector field `(ω, R v, π̇, ṗ)` of the ideal model (`eq:se3_dynamics`) under \
              the tracking law, at frozen desired state.",
             &spec(true, &all_gains),
-            (closed_loop::<Expr>, closed_loop::<Dual<Expr>>),
+            CLOSED_LOOP,
             false,
         ),
         trace(
@@ -363,7 +471,7 @@ pub fn all() -> Vec<Traced> {
             "The closed-loop vector field `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian with respect to \
              `(δθ, x, π, p)`: for implicit integration and linear stability analysis.",
             &spec(true, &all_gains),
-            (closed_loop::<Expr>, closed_loop::<Dual<Expr>>),
+            CLOSED_LOOP,
             true,
         ),
     ]

@@ -121,8 +121,8 @@ fn operation_counts() {
         get("control_law")
     );
     assert!(
-        get("control_law_jacobian") < 1884,
-        "control_law_jacobian needs {}",
+        get("control_law_jacobian") <= 1500,
+        "control_law_jacobian needs {} (target 1500)",
         get("control_law_jacobian")
     );
     for (n, c) in &counts {

@@ -29,20 +29,6 @@ pub trait TrackingGains<G: LieGroup<N>, const N: usize> {
     fn potential_gradient(&self, q_e: &G) -> Momentum<G::Scalar, N>;
     /// `K_d U_E`, a symmetric positive-definite map from twists to wrenches.
     fn damping(&self, u_e: &Twist<G::Scalar, N>) -> Wrench<G::Scalar, N>;
-
-    /// `Ad*_{Q_d}(K_d U_E + ∇Φ(Q_E))`, the shaped wrench in the body frame, for
-    /// `Q_E = Q Q_d⁻¹`. The default applies the definition; a group may use `Q` itself where
-    /// `Q_d` and `Q_E` combine (for SE(3), `R_dᵀ R_Eᵀ = Rᵀ`).
-    fn shaped_wrench(
-        &self,
-        q: &G,
-        q_d: &G,
-        q_e: &G,
-        u_e: &Twist<G::Scalar, N>,
-    ) -> Wrench<G::Scalar, N> {
-        let _ = q;
-        q_d.coadjoint(&(self.damping(u_e) + self.potential_gradient(q_e)))
-    }
 }
 
 /// `½ tr(K (I - R)) = ¼ Σᵢⱼ Kᵢⱼ (AᵀA)ᵢⱼ`, `A = I - R`, for symmetric `K`: a sum of squares, with
@@ -69,23 +55,6 @@ impl<S: Scalar> TrackingGains<SE3<S>, 6> for SE3Gains<S> {
     fn damping(&self, u: &Twist<S, 6>) -> Wrench<S, 6> {
         let (w, v) = u.split();
         Wrench::join(self.k_rd * w, self.k_xd * v)
-    }
-    /// `Ad*_{Q_d}(a, b) = (R_dᵀ a - (R_dᵀ x_d) × f, f)`, `f = R_dᵀ b`, with
-    /// `a = K^R_d ω_E + ℙ(K^R_p R_E)^∨`, `b = K^x_d v_E + R_Eᵀ K^x_p x_E`, and
-    /// `f = R_dᵀ K^x_d v_E + Rᵀ K^x_p x_E` by `R_dᵀ R_Eᵀ = Rᵀ` (the form of `eq:f_input`).
-    fn shaped_wrench(
-        &self,
-        q: &SE3<S>,
-        q_d: &SE3<S>,
-        q_e: &SE3<S>,
-        u_e: &Twist<S, 6>,
-    ) -> Wrench<S, 6> {
-        let (w, v) = u_e.split();
-        let rd = q_d.rotation.matrix();
-        let a = self.k_rd * w + skew_part_vee(&(self.k_rp * q_e.rotation.matrix()));
-        let f = rd.tr_mul(&(self.k_xd * v))
-            + q.rotation.matrix().tr_mul(&(self.k_xp * q_e.translation));
-        Wrench::join(rd.tr_mul(&a) - rd.tr_mul(&q_d.translation).cross(&f), f)
     }
 }
 
@@ -155,12 +124,30 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
         G: LieGroup<N, Scalar = S>,
         K: TrackingGains<G, N>,
     {
-        let q_e = x.q.compose(&d.q.inverse());
+        self.wrench_with_error(x, d, &x.q.compose(&d.q.inverse()))
+    }
+
+    /// [`wrench`](Self::wrench) with the error pose `Q_E = Q Q_d⁻¹` supplied by the caller, who
+    /// may form it more cheaply in another representation (for SE(3) from unit quaternions,
+    /// [`se3::error_pose`](crate::error::se3::error_pose); the code generator does). `Q` itself
+    /// is not read: the shaped wrench `Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` needs only `Q_d` and `Q_E`.
+    #[inline]
+    pub fn wrench_with_error<G, const M: usize>(
+        &self,
+        x: &Cotangent<G, N, M>,
+        d: &Desired<G, N>,
+        q_e: &G,
+    ) -> Wrench<S, N>
+    where
+        G: LieGroup<N, Scalar = S>,
+        K: TrackingGains<G, N>,
+    {
         let dp = x.p - d.p;
         let du = self.inertia.velocity(&dp);
         let ud = self.inertia.velocity(&d.p);
         let u_e = d.q.adjoint(&du);
-        let shaped = self.gains.shaped_wrench(&x.q, &d.q, &q_e, &u_e);
+        let shaped =
+            d.q.coadjoint(&(self.gains.damping(&u_e) + self.gains.potential_gradient(q_e)));
         d.w - G::coad(&ud, &dp) - G::coad(&du, &d.p) - shaped
     }
 
@@ -241,4 +228,38 @@ pub fn se3_component_law<S: Scalar>(
         + xd_body.cross(&(kxd_ve + kxp_xe));
     let f = fd + wt.cross(&pd) + wd.cross(&pt) - kxd_ve - kxp_xe;
     Wrench::join(tau, f)
+}
+
+/// The same law with the damping gains conjugated into the desired body frame,
+/// `K̃ = R_dᵀ K R_d`, and `b = R_dᵀ x_d`:
+///
+/// ```text
+/// f_s = K̃^x_d (b × ω̃ + ṽ) + Rᵀ K^x_p (x - R b),    τ_s = K̃^R_d ω̃ + ℙ(R_dᵀ K^R_p R)^∨ - b × f_s
+/// W   = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - (τ_s, f_s)
+/// ```
+///
+/// (`v_E = R_d(b × ω̃ + ṽ)`, `x_E = x - R b`, `R_dᵀ ℙ(M)^∨ = ℙ(R_dᵀ M R_d)^∨`). Costlier to
+/// evaluate than [`Tracker::wrench`] (two 3x3 congruences), but its derivatives are cheap: a
+/// momentum direction costs two 3x3 products instead of `Ad`, `K_d`, `Ad*`, and a rotation
+/// direction `R ↦ R(I + δθ^×)` permutes columns of `R`. The code generator traces the control
+/// law's Jacobian from this form.
+pub fn se3_body_frame_law<S: Scalar>(
+    x: &SE3Cotangent<S>,
+    d: &Desired<SE3<S>, 6>,
+    inertia: &Inertia<S, 6>,
+    g: &SE3Gains<S>,
+) -> Wrench<S, 6> {
+    let rd = d.q.rotation.matrix();
+    let r = x.q.rotation.matrix();
+    let b = rd.tr_mul(&d.q.translation);
+    let kr = rd.tr_mul(&(g.k_rd * rd));
+    let kx = rd.tr_mul(&(g.k_xd * rd));
+    let dp = x.p - d.p;
+    let du = inertia.velocity(&dp);
+    let ud = inertia.velocity(&d.p);
+    let (wt, vt) = du.split();
+    let x_e = x.q.translation - r * b;
+    let f = kx * (b.cross(&wt) + vt) + r.tr_mul(&(g.k_xp * x_e));
+    let tau = kr * wt + skew_part_vee(&rd.tr_mul(&(g.k_rp * r))) - b.cross(&f);
+    d.w - SE3::coad(&ud, &dp) - SE3::coad(&du, &d.p) - Wrench::join(tau, f)
 }

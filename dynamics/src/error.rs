@@ -103,8 +103,22 @@ pub fn error_dynamics<G: LieGroup<N>, const N: usize, const M: usize>(
 pub mod se3 {
     use super::Desired;
     use crate::inertia::Inertia;
-    use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-    use kirchhoff_lie::{SE3, SE3Cotangent, Scalar, Wrench};
+    use kirchhoff_lie::nalgebra::{Matrix3, Quaternion, Vector3};
+    use kirchhoff_lie::{SE3, SE3Cotangent, SO3, Scalar, Wrench};
+
+    /// The error pose `Q_E = Q Q_d⁻¹ = (R_E, x - R_E x_d)` (`eq:err_states`) from unit
+    /// quaternions `q`, `q_d` of `R`, `R_d`, with `R_E = R(q ⊗ q_d⁻¹)`: what
+    /// [`Tracker::wrench_with_error`](crate::controller::Tracker::wrench_with_error) takes.
+    #[inline]
+    pub fn error_pose<S: Scalar>(
+        q: &Quaternion<S>,
+        x: &Vector3<S>,
+        q_d: &Quaternion<S>,
+        x_d: &Vector3<S>,
+    ) -> SE3<S> {
+        let r_e = SO3::from_unit_quaternion_ratio_unchecked(q, q_d);
+        SE3::new(r_e, x - r_e.act(x_d))
+    }
 
     /// `eq:err_states`: `R_E = R R_dᵀ`, `x_E = x - R_E x_d`, `π_E = R_d(π - π_d) + x_d × R_d(p - p_d)`,
     /// `p_E = R_d(p - p_d)`. Returns `(R_E, x_E, π_E, p_E)`.

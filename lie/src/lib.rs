@@ -40,4 +40,4 @@ pub use group::{LieGroup, LieJacobians};
 pub use nalgebra;
 pub use scalar::{Real, Scalar};
 pub use se3::SE3;
-pub use so3::SO3;
+pub use so3::{SO3, quaternion_mul_conj};

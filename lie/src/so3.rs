@@ -18,6 +18,20 @@ pub struct SO3<S: Scalar> {
     m: Matrix3<S>,
 }
 
+/// The Hamilton product `a ⊗ b̄` of a quaternion and the conjugate of another (`b̄ = b⁻¹` for
+/// unit `b`), over any scalar.
+#[inline]
+pub fn quaternion_mul_conj<S: Scalar>(a: &Quaternion<S>, b: &Quaternion<S>) -> Quaternion<S> {
+    let (aw, ax, ay, az) = (a.coords[3], a.coords[0], a.coords[1], a.coords[2]);
+    let (bw, bx, by, bz) = (b.coords[3], b.coords[0], b.coords[1], b.coords[2]);
+    Quaternion::new(
+        aw * bw + ax * bx + ay * by + az * bz,
+        ax * bw - aw * bx - ay * bz + az * by,
+        ay * bw - aw * by - az * bx + ax * bz,
+        az * bw - aw * bz - ax * by + ay * bx,
+    )
+}
+
 impl<S: Scalar> SO3<S> {
     /// Wraps a matrix the caller knows to be a rotation (no check). Prefer
     /// [`from_matrix`](Self::from_matrix) for data.
@@ -42,17 +56,26 @@ impl<S: Scalar> SO3<S> {
         let (xy, xz, yz) = (x * y2, x * z2, y * z2);
         let (wx, wy, wz) = (w * x2, w * y2, w * z2);
         let one = S::one();
+        let t = one - xx;
         Self::from_matrix_unchecked(Matrix3::new(
             one - (yy + zz),
             xy - wz,
             xz + wy,
             xy + wz,
-            one - (xx + zz),
+            t - zz,
             yz - wx,
             xz - wy,
             yz + wx,
-            one - (xx + yy),
+            t - yy,
         ))
+    }
+
+    /// `R(q) R(q_d)ᵀ = R(q ⊗ q_d⁻¹)` for unit quaternions: the Hamilton product (28 operations)
+    /// and one conversion, instead of two conversions and a matrix product (91). This is how the
+    /// code generator forms the error rotation `R_E = R R_dᵀ` (`eq:err_states`).
+    #[inline]
+    pub fn from_unit_quaternion_ratio_unchecked(q: &Quaternion<S>, q_d: &Quaternion<S>) -> Self {
+        Self::from_unit_quaternion_unchecked(&quaternion_mul_conj(q, q_d))
     }
 
     /// `R = ((w² - |v|²) I + 2 v vᵀ + 2 w v^×) / |q|²` for any nonzero quaternion `q = (w, v)`:

@@ -2,8 +2,10 @@
 //! `eq:f_input`); `dL/dt = -dissipation ≤ 0` (`eq:dot_H_id`, the theorem); gain validation.
 
 use super::common::*;
-use kirchhoff_dynamics::controller::{Tracker, half_trace_potential, se3_component_law};
-use kirchhoff_dynamics::error::equivariant_error;
+use kirchhoff_dynamics::controller::{
+    Tracker, half_trace_potential, se3_body_frame_law, se3_component_law,
+};
+use kirchhoff_dynamics::error::{equivariant_error, se3};
 use kirchhoff_dynamics::gains::{SE3Gains, SO3Gains};
 use kirchhoff_dynamics::validation::ParameterError;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
@@ -21,6 +23,22 @@ proptest! {
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &c.0.iter().copied().collect::<Vec<_>>(), 1e-12, "τ, f");
         let r = tracker.control_as_derived(&x, &d);
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &r.0.iter().copied().collect::<Vec<_>>(), 1e-12, "as derived");
+        let b = se3_body_frame_law(&x, &d, &inertia, &g);
+        assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &b.0.iter().copied().collect::<Vec<_>>(), 1e-12, "body-frame gains");
+    }
+
+    /// `Q_E` from the quaternion product equals `Q Q_d⁻¹` from the matrices, and the law with it
+    /// supplied equals the law computing it.
+    #[test]
+    fn error_pose_from_quaternions(x in state(), d in desired(), g in gains()) {
+        let (q, qd) = (x.q.rotation.to_quaternion(), d.q.rotation.to_quaternion());
+        let e = se3::error_pose(&q, &x.q.translation, &qd, &d.q.translation);
+        let m = x.q.compose(&d.q.inverse());
+        assert_close(&se3_coords(&e), &se3_coords(&m), 1e-13, "Q_E");
+        let tracker = Tracker { inertia: bluerov(), gains: g };
+        let w = tracker.wrench(&x, &d);
+        let v = tracker.wrench_with_error(&x, &d, &e);
+        assert_close(w.0.as_slice(), v.0.as_slice(), 1e-12, "W with Q_E supplied");
     }
 
     /// Along the closed loop, `dL_E/dt = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E`, with `dL/dt` taken by

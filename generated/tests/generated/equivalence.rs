@@ -76,6 +76,8 @@ proptest! {
     fn jacobians_equal_dual_numbers_and_finite_differences(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
         let (u, jac) = kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        // the value here is recomposed from the Jacobian (u is affine in x, π, p)
+        close(&u, t.control(&x, &d).wrench.0.as_slice(), 1e-13).map_err(TestCaseError::fail)?;
         close(&u, &a.control_law(), 1e-14).map_err(TestCaseError::fail)?;
         let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
         let h = 1e-6;

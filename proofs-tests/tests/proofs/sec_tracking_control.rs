@@ -2,7 +2,7 @@
 //! `eq:dot_potential` (corrected), the theorem (`L̇_E = -dissipation`), and its footnote.
 
 use super::common::{prove, refute};
-use kirchhoff_dynamics::controller::{Tracker, se3_component_law};
+use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law, se3_component_law};
 use kirchhoff_dynamics::error::{equivariant_error, error_hamiltonian};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{Dual, LieGroup, SO3, Scalar, Twist, skew_part_vee};
@@ -18,7 +18,8 @@ fn tracker<S: Scalar>(p: &Point<S>) -> Tracker<S, 6, kirchhoff_dynamics::gains::
 }
 
 /// The coordinate-free law (math notes §3, both as derived and as evaluated) equals the paper's
-/// component form `eq:tau_input`, `eq:f_input`.
+/// component form `eq:tau_input`, `eq:f_input` and the form with body-frame gains (from which the
+/// generator traces the Jacobian).
 struct TauInput;
 impl Identity for TauInput {
     fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
@@ -33,6 +34,12 @@ impl Identity for TauInput {
         r.extend(diff(
             w.0.as_slice(),
             t.control_as_derived(&p.x, &p.d).0.as_slice(),
+        ));
+        r.extend(diff(
+            w.0.as_slice(),
+            se3_body_frame_law(&p.x, &p.d, &p.inertia, &p.gains)
+                .0
+                .as_slice(),
         ));
         r
     }
