@@ -1,10 +1,15 @@
 //! The functions the generator emits, traced from the generic code of `kirchhoff-dynamics`.
 //!
 //! Each is the generic controller, Lyapunov function or closed-loop vector field run over
-//! [`Expr`]; Jacobians come from the same code run over `Dual<Expr>` once per direction
+//! [`Expr`]; Jacobians come from generic code run over `Dual<Expr>` once per direction
 //! (forward-mode differentiation traced symbolically; the primal parts hash-cons to the same
 //! nodes, so nothing is computed twice). The rotation argument is perturbed on the right,
 //! `R exp(δθ^×) ≈ R (I + δθ^×)`, so Jacobian columns are `(δθ, x, π, p)`.
+//!
+//! A function may be traced in two tested-equal forms: the control law's value is
+//! [`Tracker::wrench_with_error`] with `Q_E` from the quaternion product (cheapest to evaluate),
+//! its Jacobian comes from [`se3_body_frame_law`] (cheapest to differentiate), and since the law
+//! is affine in `(x, π, p)` the value next to the Jacobian is recomposed from it.
 
 use crate::expr::{Expr, Graph};
 use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law};
@@ -404,6 +409,7 @@ fn spec(
     s
 }
 
+/// `u`: evaluated from the quaternion error, differentiated in the body-frame-gain form, affine.
 const CONTROL: Forms = Forms {
     value: control::<Expr>,
     jacobian: control_body::<Dual<Expr>>,
@@ -436,7 +442,9 @@ pub fn all() -> Vec<Traced> {
         trace(
             "control_law_jacobian",
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with \
-             respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`.",
+             respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`. The \
+             Jacobian is traced from the form with body-frame gains; `u` is affine in `(x, π, p)` \
+             and is recomposed from it about zero position and momentum error.",
             &spec(true, &all_gains),
             CONTROL,
             true,

@@ -6,8 +6,9 @@
 //!
 //! * [`expr`]: the symbolic scalar, a hash-consed DAG with simplification on construction
 //!   (constant folding, identities, negation folding), symbolic differentiation;
-//! * [`functions`]: what is traced (the benchmark signature of the issue tracker: quaternions,
-//!   positions, momenta, feed-forward, `𝕀⁻¹`, gains), Jacobians by `Dual<Expr>`;
+//! * [`functions`]: what is traced (the benchmark signature: quaternions, positions, momenta,
+//!   feed-forward, `𝕀⁻¹`, gains), Jacobians by `Dual<Expr>` (from the form of the law whose
+//!   derivatives are cheapest), values recomposed from the Jacobian where a function is affine;
 //! * [`emit`]: dead-code elimination, shared subexpressions bound once, operation counts, Rust
 //!   emission through `quote`, `syn` and `prettyplease`.
 //!

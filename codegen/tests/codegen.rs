@@ -102,7 +102,8 @@ proptest! {
 #[test]
 fn operation_counts() {
     // Best published generators need 519-607 operations for u and 1884-2540 for u with its
-    // Jacobian on this function; the project's targets are 450 and 1500.
+    // Jacobian on this function; the project's targets are 450 (not met: 470 is the count
+    // guarded here) and 1500.
     let counts: Vec<(&str, usize)> = all()
         .iter()
         .map(|f| {
@@ -116,7 +117,7 @@ fn operation_counts() {
         .collect();
     let get = |n: &str| counts.iter().find(|(m, _)| *m == n).unwrap().1;
     assert!(
-        get("control_law") < 519,
+        get("control_law") <= 470,
         "control_law needs {} operations",
         get("control_law")
     );
