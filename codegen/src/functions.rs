@@ -11,9 +11,10 @@
 //! its Jacobian comes from [`se3_body_frame_law`] (cheapest to differentiate), and since the law
 //! is affine in `(x, π, p)` the value next to the Jacobian is recomposed from it.
 
+use crate::emit::count;
 use crate::expr::{Expr, Graph};
 use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law};
-use kirchhoff_dynamics::error::{Desired, equivariant_error, se3};
+use kirchhoff_dynamics::error::{Desired, equivariant_error_with, se3};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
@@ -274,7 +275,7 @@ fn expansion_point(v: &Values<Expr>) -> Values<Expr> {
 }
 
 fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
-    let e = equivariant_error(&v.x, &v.d, &v.tracker.inertia);
+    let e = equivariant_error_with(&v.x, &v.d, &v.tracker.inertia, &v.q_e);
     vec![v.tracker.lyapunov(&e)]
 }
 
@@ -305,8 +306,10 @@ fn vector_field<S: Scalar>(v: &Values<S>, w: &Momentum<S, 6>) -> Vec<S> {
 type ValueForm = fn(&Values<Expr>) -> Vec<Expr>;
 
 /// How a function is traced: its value, the form its Jacobian is traced from (the same
-/// function, possibly written differently: tests check they agree), and whether the value of the
-/// function-with-Jacobian is recomposed from the Jacobian.
+/// function, possibly written differently: tests check they agree), and whether the value is
+/// affine in `(x, π, p)`. With a Jacobian, the value emitted is the cheapest (in total
+/// operations) of the value form, the primal part of the Jacobian form and the recomposition;
+/// the function's doc says which.
 #[derive(Clone, Copy)]
 struct Forms {
     value: ValueForm,
@@ -325,22 +328,20 @@ fn trace(
     forms: Forms,
     jacobian: bool,
 ) -> Traced {
-    let ((args, outputs, affine_columns), graph) = Graph::trace(|| {
+    let ((args, candidates, jac, affine), graph) = Graph::trace(|| {
         let (args, vals) = inputs_of(spec);
         let v = values(&args, &vals);
-        let mut f = (forms.value)(&v);
-        let n = f.len();
-        let shape = if n == 1 {
-            Shape::Scalar
-        } else {
-            Shape::Vector(n)
-        };
-        let mut jac_out = None;
-        let mut affine_columns = Vec::new();
+        // candidates for the value: the value form, and with a Jacobian also the primal part of
+        // the Jacobian form and (if affine) the recomposition; the cheapest total is emitted
+        let mut candidates = vec![(forms.value)(&v)];
+        let n = candidates[0].len();
+        let mut jac = None;
+        let mut affine = None;
         if jacobian {
             let cols: Vec<Vec<Dual<Expr>>> = (0..12)
                 .map(|j| (forms.jacobian)(&perturbed(&args, &vals, j)))
                 .collect();
+            candidates.push(cols[0].iter().map(|c| c.re).collect());
             if let Some(at) = forms.affine {
                 let v0 = expansion_point(&v);
                 let f0 = at(&v0);
@@ -348,48 +349,78 @@ fn trace(
                     .map(|i| v.x.q.translation[i] - v0.x.q.translation[i])
                     .chain((0..6).map(|i| v.x.p.0[i] - v0.x.p.0[i]))
                     .collect();
-                f = (0..n)
-                    .map(|r| {
-                        dz.iter()
-                            .enumerate()
-                            .fold(f0[r], |acc, (k, dzk)| acc + cols[3 + k][r].du * *dzk)
-                    })
+                candidates.push(
+                    (0..n)
+                        .map(|r| {
+                            dz.iter()
+                                .enumerate()
+                                .fold(f0[r], |acc, (k, dzk)| acc + cols[3 + k][r].du * *dzk)
+                        })
+                        .collect(),
+                );
+                let state: Vec<Expr> = ["x", "pi", "p"]
+                    .iter()
+                    .filter_map(|a| args.iter().position(|x| x.name == *a))
+                    .flat_map(|i| vals[i].iter().copied())
                     .collect();
-                affine_columns = cols[3..].iter().flatten().map(|c| c.du).collect();
+                let columns: Vec<Expr> = cols[3..].iter().flatten().map(|c| c.du).collect();
+                affine = Some((columns, state));
             }
-            let jac: Vec<Expr> = (0..n)
-                .flat_map(|r| cols.iter().map(move |c| c[r].du))
-                .collect();
-            let shape = if n == 1 {
-                Shape::Vector(12)
-            } else {
-                Shape::Matrix(n, 12)
-            };
-            jac_out = Some((shape, jac));
+            jac = Some(
+                (0..n)
+                    .flat_map(|r| cols.iter().map(move |c| c[r].du))
+                    .collect::<Vec<Expr>>(),
+            );
         }
-        let mut outputs = vec![(shape, f)];
-        outputs.extend(jac_out);
-        (args, outputs, affine_columns)
+        (args, candidates, jac, affine)
     });
-    if !affine_columns.is_empty() {
-        let state: Vec<Expr> = (0..graph.input_names().len() as u32)
-            .map(Expr)
-            .filter(|e| {
-                let n = &graph.input_names()[e.0 as usize];
-                ["x_", "pi_", "p_"].iter().any(|p| {
-                    n.strip_prefix(p)
-                        .is_some_and(|k| k.parse::<usize>().is_ok())
-                })
-            })
-            .collect();
+    if let Some((columns, state)) = &affine {
         assert!(
-            !graph.depends_on(&affine_columns, &state),
+            !graph.depends_on(columns, state),
             "{name}: the Jacobian columns of (x, π, p) depend on them; the law is not affine"
         );
     }
+    let total = |f: &Vec<Expr>| {
+        let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
+        count(&graph, &roots).total()
+    };
+    let (chosen, f) = candidates
+        .iter()
+        .enumerate()
+        .min_by_key(|(_, f)| total(f))
+        .map(|(i, f)| (i, f.clone()))
+        .unwrap_or_default();
+    let mut doc = doc.to_string();
+    if jacobian {
+        doc.push_str(match chosen {
+            0 => " The value is computed as in the value-only function.",
+            1 => " The value is the primal part of the form the Jacobian is traced from.",
+            _ => {
+                " The value is recomposed from the Jacobian about zero position and momentum \
+                 error: it is affine in `(x, π, p)`."
+            }
+        });
+    }
+    let n = f.len();
+    let mut outputs = vec![(
+        if n == 1 {
+            Shape::Scalar
+        } else {
+            Shape::Vector(n)
+        },
+        f,
+    )];
+    if let Some(jac) = jac {
+        let shape = if n == 1 {
+            Shape::Vector(12)
+        } else {
+            Shape::Matrix(n, 12)
+        };
+        outputs.push((shape, jac));
+    }
     Traced {
         name,
-        doc: doc.to_string(),
+        doc,
         args,
         outputs,
         graph,
@@ -442,9 +473,8 @@ pub fn all() -> Vec<Traced> {
         trace(
             "control_law_jacobian",
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with \
-             respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`. The \
-             Jacobian is traced from the form with body-frame gains; `u` is affine in `(x, π, p)` \
-             and is recomposed from it about zero position and momentum error.",
+             respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced \
+             from the form with body-frame gains.",
             &spec(true, &all_gains),
             CONTROL,
             true,

@@ -51,9 +51,21 @@ pub fn equivariant_error<G: LieGroup<N>, const N: usize, const M: usize>(
     d: &Desired<G, N>,
     inertia: &Inertia<G::Scalar, N>,
 ) -> ErrorState<G, N, M> {
+    equivariant_error_with(x, d, inertia, &x.q.compose(&d.q.inverse()))
+}
+
+/// [`equivariant_error`] with `Q_E = Q Q_d⁻¹` supplied by the caller (for SE(3) from unit
+/// quaternions, [`se3::error_pose`]); `Q` itself is not read.
+#[inline]
+pub fn equivariant_error_with<G: LieGroup<N>, const N: usize, const M: usize>(
+    x: &Cotangent<G, N, M>,
+    d: &Desired<G, N>,
+    inertia: &Inertia<G::Scalar, N>,
+    q_e: &G,
+) -> ErrorState<G, N, M> {
     let dp = x.p - d.p;
     let qdi = d.q.inverse();
-    let xi = Cotangent::new(x.q.compose(&qdi), qdi.coadjoint(&dp));
+    let xi = Cotangent::new(*q_e, qdi.coadjoint(&dp));
     ErrorState {
         xi,
         u: d.q.adjoint(&inertia.velocity(&dp)),

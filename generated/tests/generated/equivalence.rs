@@ -99,7 +99,8 @@ proptest! {
         let generic = t.lyapunov(&equivariant_error(&x, &d, &t.inertia));
         prop_assert!((l - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
         let (l2, grad) = kirchhoff_generated::f64::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp);
-        prop_assert_eq!(l, l2);
+        // the value next to the gradient may come from the other (tested-equal) form
+        prop_assert!((l2 - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
         let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
         let dual: Vec<f64> = (0..12).map(|j| dt.lyapunov(&equivariant_error(&perturb(&x, j), &dd, &dt.inertia)).du).collect();
         close(&grad, &dual, 1e-12).map_err(TestCaseError::fail)?;
