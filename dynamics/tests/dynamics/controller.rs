@@ -5,7 +5,7 @@ use super::common::*;
 use kirchhoff_dynamics::controller::{
     Tracker, half_trace_potential, se3_body_frame_law, se3_component_law,
 };
-use kirchhoff_dynamics::error::{equivariant_error, se3};
+use kirchhoff_dynamics::error::{equivariant_error, equivariant_error_with, se3};
 use kirchhoff_dynamics::gains::{SE3Gains, SO3Gains};
 use kirchhoff_dynamics::validation::ParameterError;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
@@ -39,6 +39,8 @@ proptest! {
         let w = tracker.wrench(&x, &d);
         let v = tracker.wrench_with_error(&x, &d, &e);
         assert_close(w.0.as_slice(), v.0.as_slice(), 1e-12, "W with Q_E supplied");
+        let (a, b) = (equivariant_error(&x, &d, &tracker.inertia), equivariant_error_with(&x, &d, &tracker.inertia, &e));
+        assert_close(&[tracker.lyapunov(&a)], &[tracker.lyapunov(&b)], 1e-12, "L_E with Q_E supplied");
     }
 
     /// Along the closed loop, `dL_E/dt = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E`, with `dL/dt` taken by
