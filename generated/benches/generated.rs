@@ -1,8 +1,9 @@
 //! `cargo bench -p kirchhoff-generated`: the generated `u` and `u + ∂u/∂(δθ, x, π, p)` against
-//! the generic nalgebra implementation (`Tracker::control`, and dual numbers for the
-//! Jacobian) in the same run. Every input is passed through `black_box` before each call and
-//! every output after it.
-#![allow(missing_docs)]
+//! the generic nalgebra implementation (`Tracker::wrench`, and dual numbers for the Jacobian) in
+//! the same run. Every input is passed through `black_box` before each call and every output
+//! after it; the two `u` functions on the benchmark signature sit behind the same kind of call
+//! boundary (`#[inline(never)]`), built with one codegen unit (the workspace's bench profile).
+#![allow(missing_docs, clippy::too_many_arguments)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kirchhoff_dynamics::controller::Tracker;
@@ -75,36 +76,13 @@ fn bench(c: &mut Criterion) {
 
     let mut g = c.benchmark_group("control law u");
     g.bench_function("generated f64", |b| {
-        b.iter(|| black_box(signature!(kirchhoff_generated::f64::control_law)))
+        b.iter(|| black_box(signature!(generated_control_law)))
     });
     g.bench_function("generic nalgebra f64, prebuilt types", |b| {
         b.iter(|| black_box(black_box(&t).wrench(black_box(&x), black_box(&d))))
     });
     g.bench_function("generic nalgebra f64, from the same arrays", |b| {
-        b.iter(|| {
-            let (q, qd) = (black_box(&q), black_box(&qd));
-            let v = |a: &[f64; 3]| Vector3::from(*black_box(a));
-            let m = |a: &[[f64; 3]; 3]| Matrix3::from_fn(|i, j| black_box(a)[i][j]);
-            let rot = |q: &[f64; 4]| {
-                SO3::from_unit_quaternion_unchecked(&Quaternion::new(q[3], q[0], q[1], q[2]))
-            };
-            let xs = SE3Cotangent::new(SE3::new(rot(q), v(&xx)), Momentum::join(v(&pi), v(&p)));
-            let ds = Desired {
-                q: SE3::new(rot(qd), v(&xd)),
-                p: Momentum::join(v(&pid), v(&pd)),
-                w: Momentum::join(v(&taud), v(&fd)),
-            };
-            let inv = black_box(&inv);
-            let inertia =
-                Inertia::from_parts_unchecked(Matrix6::zeros(), Matrix6::from_fn(|i, j| inv[i][j]));
-            let gains = SE3Gains {
-                k_rp: Matrix3::from_diagonal(&v(&krp)),
-                k_rd: m(&krd),
-                k_xp: m(&kxp),
-                k_xd: m(&kxd),
-            };
-            black_box(Tracker { inertia, gains }.wrench(&xs, &ds))
-        })
+        b.iter(|| black_box(signature!(generic_control_law)))
     });
     g.finish();
 
@@ -140,6 +118,73 @@ fn bench(c: &mut Criterion) {
         })
     });
     g.finish();
+}
+
+/// The generated `u` behind a call boundary, as [`generic_control_law`] is.
+#[inline(never)]
+fn generated_control_law(
+    q: &[f64; 4],
+    x: &[f64; 3],
+    pi: &[f64; 3],
+    p: &[f64; 3],
+    q_d: &[f64; 4],
+    x_d: &[f64; 3],
+    pi_d: &[f64; 3],
+    p_d: &[f64; 3],
+    tau_d: &[f64; 3],
+    f_d: &[f64; 3],
+    i_inv: &[[f64; 6]; 6],
+    k_rp: &[f64; 3],
+    k_rd: &[[f64; 3]; 3],
+    k_xp: &[[f64; 3]; 3],
+    k_xd: &[[f64; 3]; 3],
+) -> [f64; 6] {
+    kirchhoff_generated::f64::control_law(
+        q, x, pi, p, q_d, x_d, pi_d, p_d, tau_d, f_d, i_inv, k_rp, k_rd, k_xp, k_xd,
+    )
+}
+
+/// The generic law (`Tracker::wrench`) on the benchmark signature: the same arrays in, the
+/// nalgebra types built from them, `u` out.
+#[inline(never)]
+fn generic_control_law(
+    q: &[f64; 4],
+    x: &[f64; 3],
+    pi: &[f64; 3],
+    p: &[f64; 3],
+    q_d: &[f64; 4],
+    x_d: &[f64; 3],
+    pi_d: &[f64; 3],
+    p_d: &[f64; 3],
+    tau_d: &[f64; 3],
+    f_d: &[f64; 3],
+    i_inv: &[[f64; 6]; 6],
+    k_rp: &[f64; 3],
+    k_rd: &[[f64; 3]; 3],
+    k_xp: &[[f64; 3]; 3],
+    k_xd: &[[f64; 3]; 3],
+) -> [f64; 6] {
+    let v = |a: &[f64; 3]| Vector3::from(*a);
+    let m = |a: &[[f64; 3]; 3]| Matrix3::from_fn(|i, j| a[i][j]);
+    let rot = |q: &[f64; 4]| {
+        SO3::from_unit_quaternion_unchecked(&Quaternion::new(q[3], q[0], q[1], q[2]))
+    };
+    let xs = SE3Cotangent::new(SE3::new(rot(q), v(x)), Momentum::join(v(pi), v(p)));
+    let ds = Desired {
+        q: SE3::new(rot(q_d), v(x_d)),
+        p: Momentum::join(v(pi_d), v(p_d)),
+        w: Momentum::join(v(tau_d), v(f_d)),
+    };
+    let inertia =
+        Inertia::from_parts_unchecked(Matrix6::zeros(), Matrix6::from_fn(|i, j| i_inv[i][j]));
+    let gains = SE3Gains {
+        k_rp: Matrix3::from_diagonal(&v(k_rp)),
+        k_rd: m(k_rd),
+        k_xp: m(k_xp),
+        k_xd: m(k_xd),
+    };
+    let w = Tracker { inertia, gains }.wrench(&xs, &ds).0;
+    [w[0], w[1], w[2], w[3], w[4], w[5]]
 }
 
 criterion_group!(benches, bench);
