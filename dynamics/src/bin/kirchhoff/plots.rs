@@ -94,17 +94,19 @@ fn trajectory3d<DB: DrawingBackend>(
         s.iter()
             .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
     };
-    let (xr, yr, zr) = (bounds(coord(0)), bounds(coord(1)), bounds(coord(2)));
+    // the frame is z-down: the vertical axis shows height, -z
+    let (xr, yr) = (bounds(coord(0)), bounds(coord(1)));
+    let zr = bounds(coord(2).map(|z| -z));
     let span = [xr.end - xr.start, yr.end - yr.start, zr.end - zr.start]
         .into_iter()
         .fold(0.0, f64::max);
     let mut c = ChartBuilder::on(root)
         .caption(
-            "Position: desired (red) and actual (blue, dashed), with attitude frames",
+            "Position: desired (red) and actual (blue, dashed), attitude frames; up is -z",
             ("sans-serif", 22),
         )
         .margin(10)
-        .build_cartesian_3d(xr, zr, yr)
+        .build_cartesian_3d(xr.clone(), zr.clone(), yr.clone())
         .map_err(err)?;
     c.with_projection(|mut p| {
         p.yaw = 0.6;
@@ -116,7 +118,19 @@ fn trajectory3d<DB: DrawingBackend>(
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(err)?;
-    let p3 = |v: &kirchhoff_lie::nalgebra::Vector3<f64>| (v[0], v[2], v[1]);
+    // axis titles at the far end of each axis (plotters' 3D axes have no descriptions)
+    let (x1, y1, z1) = (xr.end, yr.end, zr.end);
+    let (x0, y0, z0) = (xr.start, yr.start, zr.start);
+    let title = ("sans-serif", 16).into_font().color(&BLACK);
+    for (text, at) in [
+        ("x [m]", (x1, z0, y0)),
+        ("y [m]", (x0, z0, y1)),
+        ("-z [m]", (x0, z1, y0)),
+    ] {
+        c.draw_series(std::iter::once(Text::new(text, at, title.clone())))
+            .map_err(err)?;
+    }
+    let p3 = |v: &kirchhoff_lie::nalgebra::Vector3<f64>| (v[0], -v[2], v[1]);
     c.draw_series(LineSeries::new(
         s.iter().map(|x| p3(&x.desired.q.translation)),
         RED.stroke_width(2),
