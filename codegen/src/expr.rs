@@ -6,6 +6,8 @@
 //! 1, negation folded into subtraction and products, `x - x = 0`, `x / x = 1` — and hash-cons
 //! (an operation on the same operands is the same node), which is common-subexpression
 //! elimination by construction. Commutative operands are ordered, so `a b` and `b a` meet.
+//! [`Graph::factor`] then factors common scalar factors out of sums where that saves operations
+//! (`f x ± f y → f (x ± y)` for products used only by the sum).
 //!
 //! The graph is thread-local: trace inside [`Graph::trace`], which starts a fresh one.
 
@@ -276,6 +278,181 @@ impl Graph {
         };
         memo.insert(e, d);
         d
+    }
+
+    /// Factors common scalar factors where it saves an operation: `f x ± f y → f (x ± y)` when
+    /// both products are used only by that sum (otherwise they are computed anyway and the
+    /// rewrite would add one). Rebuilds the graph through the simplifying constructors until no
+    /// rewrite applies; returns the new graph and the images of `roots`. Rounding changes at the
+    /// level of an ulp of the terms.
+    pub fn factor(&self, roots: &[Expr]) -> (Graph, Vec<Expr>) {
+        let (mut g, mut roots) = self.rebuild(roots, false);
+        loop {
+            let before = g.live_operations(&roots);
+            let (h, r) = g.rebuild(&roots, true);
+            if h.live_operations(&r) >= before {
+                return (g, roots);
+            }
+            (g, roots) = (h, r);
+        }
+    }
+
+    /// The number of operations reachable from `roots`.
+    fn live_operations(&self, roots: &[Expr]) -> usize {
+        let uses = self.uses(roots);
+        self.nodes
+            .iter()
+            .zip(&uses)
+            .filter(|(n, u)| **u > 0 && !matches!(n, Node::Const(_) | Node::Input(_)))
+            .count()
+    }
+
+    /// Use counts of the nodes reachable from `roots` (roots count once each).
+    fn uses(&self, roots: &[Expr]) -> Vec<u32> {
+        let mut uses = vec![0u32; self.nodes.len()];
+        for r in roots {
+            uses[r.0 as usize] += 1;
+        }
+        for i in (0..self.nodes.len()).rev() {
+            if uses[i] == 0 {
+                continue;
+            }
+            match self.nodes[i] {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
+                    uses[a.0 as usize] += 1;
+                    uses[b.0 as usize] += 1;
+                }
+                Node::Neg(a) => uses[a.0 as usize] += 1,
+                Node::Const(_) | Node::Input(_) => {}
+            }
+        }
+        uses
+    }
+
+    /// The live part of the graph rebuilt through the constructors, optionally factoring.
+    fn rebuild(&self, roots: &[Expr], factor: bool) -> (Graph, Vec<Expr>) {
+        let uses = self.uses(roots);
+        let mut g = Graph {
+            inputs: self.inputs.clone(),
+            ..Graph::default()
+        };
+        // inputs first, in order, so that input numbers are kept
+        for k in 0..self.inputs.len() {
+            g.intern(Node::Input(k as u32));
+        }
+        let mut map: Vec<Expr> = vec![Expr(0); self.nodes.len()];
+        let single_product = |e: Expr| match self.nodes[e.0 as usize] {
+            Node::Mul(x, y) if uses[e.0 as usize] == 1 => Some((x, y)),
+            _ => None,
+        };
+        for (i, n) in self.nodes.iter().enumerate() {
+            if uses[i] == 0 {
+                continue;
+            }
+            let m = |e: Expr| map[e.0 as usize];
+            map[i] = match *n {
+                Node::Const(b) => g.constant(f64::from_bits(b)),
+                Node::Input(k) => Expr(k),
+                Node::Add(a, b) | Node::Sub(a, b) if !factor => {
+                    if matches!(n, Node::Add(..)) {
+                        g.add(m(a), m(b))
+                    } else {
+                        g.sub(m(a), m(b))
+                    }
+                }
+                Node::Add(..) | Node::Sub(..) => {
+                    // the signed terms of the sum, opening single-use inner sums
+                    let mut terms = Vec::new();
+                    self.signed_terms(Expr(i as u32), true, &uses, true, &mut terms);
+                    // the factor shared by most single-use products among the terms
+                    let products: Vec<Option<(Expr, Expr)>> =
+                        terms.iter().map(|(_, e)| single_product(*e)).collect();
+                    let mut best: Option<(Expr, usize)> = None;
+                    for (x, y) in products.iter().flatten() {
+                        for f in [*x, *y] {
+                            let k = products
+                                .iter()
+                                .flatten()
+                                .filter(|(p, q)| *p == f || *q == f)
+                                .count();
+                            if k >= 2 && best.is_none_or(|(_, b)| k > b) {
+                                best = Some((f, k));
+                            }
+                        }
+                    }
+                    let mut acc: Option<Expr> = None;
+                    let mut push = |g: &mut Graph, plus: bool, e: Expr| {
+                        acc = Some(match (acc, plus) {
+                            (None, true) => e,
+                            (None, false) => g.neg(e),
+                            (Some(a), true) => g.add(a, e),
+                            (Some(a), false) => g.sub(a, e),
+                        });
+                    };
+                    match best {
+                        Some((f, _)) => {
+                            let mut inner: Option<Expr> = None;
+                            let mut first_sign = true;
+                            for ((plus, e), pr) in terms.iter().zip(&products) {
+                                match pr {
+                                    Some((p, q)) if *p == f || *q == f => {
+                                        let x = m(if *p == f { *q } else { *p });
+                                        inner = Some(match inner {
+                                            None => {
+                                                first_sign = *plus;
+                                                x
+                                            }
+                                            Some(a) if *plus == first_sign => g.add(a, x),
+                                            Some(a) => g.sub(a, x),
+                                        });
+                                    }
+                                    _ => push(&mut g, *plus, m(*e)),
+                                }
+                            }
+                            let fx = match inner {
+                                Some(x) => g.mul(m(f), x),
+                                None => m(f),
+                            };
+                            push(&mut g, first_sign, fx);
+                        }
+                        None => {
+                            for (plus, e) in &terms {
+                                push(&mut g, *plus, m(*e));
+                            }
+                        }
+                    }
+                    acc.unwrap_or_else(|| g.constant(0.0))
+                }
+                Node::Mul(a, b) => g.mul(m(a), m(b)),
+                Node::Div(a, b) => g.div(m(a), m(b)),
+                Node::Neg(a) => g.neg(m(a)),
+            };
+        }
+        let roots = roots.iter().map(|r| map[r.0 as usize]).collect();
+        (g, roots)
+    }
+
+    /// The signed terms of the sum at `e`, opening `Add`/`Sub` operands used only here.
+    fn signed_terms(
+        &self,
+        e: Expr,
+        plus: bool,
+        uses: &[u32],
+        root: bool,
+        out: &mut Vec<(bool, Expr)>,
+    ) {
+        let open = root || uses[e.0 as usize] == 1;
+        match self.nodes[e.0 as usize] {
+            Node::Add(a, b) if open => {
+                self.signed_terms(a, plus, uses, false, out);
+                self.signed_terms(b, plus, uses, false, out);
+            }
+            Node::Sub(a, b) if open => {
+                self.signed_terms(a, plus, uses, false, out);
+                self.signed_terms(b, !plus, uses, false, out);
+            }
+            _ => out.push((plus, e)),
+        }
     }
 
     /// Whether any of `roots` reaches any of the `inputs` in the DAG. Structural: `false` proves

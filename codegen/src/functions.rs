@@ -418,6 +418,18 @@ fn trace(
         };
         outputs.push((shape, jac));
     }
+    // factor common scalar factors (where a product is used only by the sum)
+    let roots: Vec<Expr> = outputs
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .collect();
+    let (graph, roots) = graph.factor(&roots);
+    let mut roots = roots.into_iter();
+    for (_, v) in &mut outputs {
+        for e in v.iter_mut() {
+            *e = roots.next().unwrap_or(*e);
+        }
+    }
     Traced {
         name,
         doc,

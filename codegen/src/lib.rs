@@ -5,7 +5,8 @@
 //! `kirchhoff-dynamics` over a symbolic scalar:
 //!
 //! * [`expr`]: the symbolic scalar, a hash-consed DAG with simplification on construction
-//!   (constant folding, identities, negation folding), symbolic differentiation;
+//!   (constant folding, identities, negation folding), factoring of common scalar factors,
+//!   symbolic differentiation;
 //! * [`functions`]: what is traced (the benchmark signature: quaternions, positions, momenta,
 //!   feed-forward, `𝕀⁻¹`, gains), Jacobians by `Dual<Expr>` (from the form of the law whose
 //!   derivatives are cheapest), values recomposed from the Jacobian where a function is affine;

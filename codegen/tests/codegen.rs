@@ -50,6 +50,32 @@ fn simplification_rules() {
     });
 }
 
+/// `a x + b y - a z + (c a) w`: the two single-use products with the factor `a` become one,
+/// `a (x - z) + b y + (c a) w` (7 operations instead of 8; `(c a) w` has the factors `c a` and
+/// `w`), the value unchanged; a product used elsewhere is not factored.
+#[test]
+fn factoring_saves_operations_and_keeps_the_value() {
+    let ((plain, shared), g) = Graph::trace(|| {
+        let [a, b, c, x, y, z, w] = Graph::inputs::<7>("v");
+        let plain = a * x + b * y - a * z + (c * a) * w;
+        let ax = a * x;
+        let shared = (ax + a * y, ax);
+        (plain, shared)
+    });
+    let (f, r) = g.factor(&[plain]);
+    assert_eq!(count(&g, &[plain]).total(), 8);
+    assert_eq!(count(&f, &r).total(), 7, "{:?}", count(&f, &r));
+    let v = [1.5, -2.0, 0.25, 3.0, -1.0, 0.5, 2.0];
+    let want = g.evaluate(&[plain], &v)[0];
+    assert!((f.evaluate(&r, &v)[0] - want).abs() <= 1e-15 * want.abs());
+    // `a x` is an output too: factoring `a x + a y` would add an operation
+    let (f, r) = g.factor(&[shared.0, shared.1]);
+    assert_eq!(
+        count(&f, &r).total(),
+        count(&g, &[shared.0, shared.1]).total()
+    );
+}
+
 #[test]
 fn symbolic_derivative_equals_dual_numbers() {
     // f(a, b) = (a b + 3) / (a - b)² - a³
