@@ -14,8 +14,8 @@
 //! | [`error`] | the equivariant error and its Lie–Poisson error system | `eq:err_def` … `eq:err_dynamics` |
 //! | [`gains`] | validated gains | the theorem |
 //! | [`controller`] | the tracking law (generic and SE(3) components), Lyapunov function | `eq:tau_input`, `eq:f_input` |
-//! | [`integrator`] | RKMK4 on `G × g*` | |
-//! | [`sim`] | closed loop and simulation driver | |
+//! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
+//! | [`sim`] | closed loop, fixed-step and error-controlled drivers | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
 #![forbid(unsafe_code)]
 

@@ -18,7 +18,10 @@ use crate::controller::Tracker;
 use crate::gains::SE3Gains;
 use crate::inertia::Inertia;
 use crate::model::{Kirchhoff, LiePoisson, ModelTerms};
-use crate::sim::{ClosedLoop, Sample, StepSettings, simulate};
+use crate::sim::{
+    AdaptiveSettings, AdaptiveStats, ClosedLoop, IntegrationError, Sample, StepSettings, simulate,
+    simulate_adaptive,
+};
 use crate::trajectory::{Helix, Trajectory};
 use crate::validation::ParameterError;
 use crate::vehicle;
@@ -128,7 +131,8 @@ pub struct IntegratorParams {
     serde(rename_all = "lowercase")
 )]
 pub enum Method {
-    /// RKMK4 with the exact inverse dexp.
+    /// RKMK4, fixed step (`dexp⁻¹` truncated to the terms that keep order 4). The
+    /// error-controlled RKMK 5(4) is [`Run::simulate_adaptive`] (library only for now).
     Rkmk4,
 }
 
@@ -326,6 +330,21 @@ impl Run {
             trajectory: &self.helix,
         };
         simulate(&cl, self.x0, &self.settings, record)
+    }
+
+    /// Simulates with the error-controlled RKMK 5(4) instead of the fixed step (the horizon and
+    /// output interval of `adaptive` apply), calling `record` at every output sample.
+    pub fn simulate_adaptive(
+        &self,
+        adaptive: &AdaptiveSettings,
+        record: impl FnMut(&SE3Sample),
+    ) -> Result<(SE3Cotangent<f64>, AdaptiveStats), IntegrationError> {
+        let cl = ClosedLoop {
+            plant: &self.plant,
+            tracker: &self.tracker,
+            trajectory: &self.helix,
+        };
+        simulate_adaptive(&cl, self.x0, adaptive, record)
     }
 
     /// Simulates and keeps every output sample.

@@ -1,8 +1,8 @@
-//! RKMK4: exact for constant twists, fourth order, and the rotation stays orthonormal over an
+//! RKMK4 and RKMK 5(4): exact for constant twists, orders 4 and 5, and the rotation stays orthonormal over an
 //! hour of simulated time.
 
 use super::common::*;
-use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
+use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step, rkmk45_step};
 use kirchhoff_dynamics::model::{Kirchhoff, Plant};
 use kirchhoff_lie::nalgebra::Matrix3;
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, SO3Cotangent, Twist};
@@ -97,4 +97,57 @@ fn rotation_stays_orthonormal_for_an_hour() {
     worst = worst.max((r.transpose() * r - Matrix3::identity()).abs().max());
     assert!(worst < 1e-12, "|RᵀR - I| reached {worst:e}");
     assert!((r.determinant() - 1.0).abs() < 1e-12);
+}
+
+/// RKMK 5(4): the solution converges with order 5, the error estimate is `O(h⁵)`, and the
+/// constant-twist motion is exact.
+#[test]
+fn dormand_prince_pair_orders() {
+    let inertia = bluerov();
+    let flow = Free(Kirchhoff::ideal(inertia));
+    let x0 = SE3Cotangent::new(
+        SE3::identity(),
+        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
+    );
+    let run = |h: f64| {
+        let mut x = x0;
+        for k in 0..(2.0 / h).round() as usize {
+            x = rkmk45_step(&flow, k as f64 * h, &x, h).0;
+        }
+        x
+    };
+    let reference = run(2e-3);
+    let err = |h: f64| {
+        let x = run(h);
+        x.q.inverse().compose(&reference.q).log().0.norm() + (x.p - reference.p).0.norm()
+    };
+    let (e1, e2) = (err(0.08), err(0.04));
+    let order = (e1 / e2).log2();
+    assert!(
+        (4.5..5.6).contains(&order),
+        "observed order {order} ({e1:e}, {e2:e})"
+    );
+    // the local error estimate of one step
+    let est = |h: f64| {
+        let (_, (de, dp)) = rkmk45_step(&flow, 0.0, &x0, h);
+        de.0.norm() + dp.0.norm()
+    };
+    let local = (est(0.1) / est(0.05)).log2();
+    assert!((4.5..5.6).contains(&local), "estimate scales as h^{local}");
+
+    let u = Twist::from_fn(|i| [0.9, -1.3, 0.4, 1.0, -0.5, 2.0][i]);
+    let q0 = SE3::exp(&Twist::from_fn(|i| [0.2, 0.1, -0.3, 1.0, 2.0, 3.0][i]));
+    let (x, (de, _)) = rkmk45_step(
+        &ConstantTwist(u),
+        0.0,
+        &SE3Cotangent::new(q0, Momentum::zero()),
+        0.7,
+    );
+    let exact = q0.compose(&SE3::exp(&(u * 0.7)));
+    assert_close(&se3_coords(&x.q), &se3_coords(&exact), 1e-13, "Q(0.7 s)");
+    assert!(
+        de.0.norm() < 1e-14,
+        "no error to estimate: {:e}",
+        de.0.norm()
+    );
 }

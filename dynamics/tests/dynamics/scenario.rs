@@ -52,3 +52,64 @@ fn with_damping_and_current_the_error_stays_bounded() {
     assert!(dx.is_finite() && dx < 0.5, "position error {dx}");
     assert!(dx > 1e-3, "an unmodelled current should leave an offset");
 }
+
+/// The error-controlled RKMK 5(4) run of the paper's scenario lands on the same output times as
+/// the fixed-step RKMK4 run (1 kHz), is closer than it to a run at 4 kHz, with fewer evaluations
+/// of the vector field, and keeps `L_E` non-increasing up to its local error.
+#[test]
+fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
+    use kirchhoff_dynamics::scenario::SE3Sample;
+    use kirchhoff_dynamics::sim::{AdaptiveSettings, IntegrationError, StepSettings};
+    let run = Scenario::paper().build().expect("valid");
+    let fixed = run.samples();
+    let (step, every, horizon) = (
+        run.settings.step,
+        run.settings.output_every,
+        run.settings.horizon,
+    );
+    let settings = AdaptiveSettings::new(1e-7, 1e-9, horizon, step * every as f64).unwrap();
+    let mut adaptive = Vec::new();
+    let (_, stats) = run
+        .simulate_adaptive(&settings, |s| adaptive.push(*s))
+        .expect("the scenario integrates");
+    let mut fine_run = run;
+    fine_run.settings = StepSettings::new(step / 4.0, horizon, every * 4).unwrap();
+    let fine = fine_run.samples();
+    assert_eq!(adaptive.len(), fixed.len());
+    assert_eq!(fine.len(), fixed.len());
+    let distance = |a: &[SE3Sample]| {
+        a.iter().zip(&fine).fold(0.0f64, |m, (a, f)| {
+            assert!((a.t - f.t).abs() < 1e-9, "sample times {} and {}", a.t, f.t);
+            m.max(a.x.q.inverse().compose(&f.x.q).log().0.norm() + (a.x.p - f.x.p).0.norm())
+        })
+    };
+    let (e_adaptive, e_fixed) = (distance(&adaptive), distance(&fixed));
+    assert!(
+        e_adaptive < 0.1 * e_fixed,
+        "adaptive {e_adaptive:e}, fixed {e_fixed:e}"
+    );
+    assert!(
+        stats.evaluations < 4 * run.settings.steps(),
+        "{stats:?} against {} evaluations",
+        4 * run.settings.steps()
+    );
+    let rise = adaptive
+        .windows(2)
+        .map(|w| w[1].lyapunov - w[0].lyapunov)
+        .fold(f64::MIN, f64::max);
+    // the exact flow has L̇ ≤ 0; a step may add its local error (of the tolerance, here far
+    // above round-off), so increases are allowed only at that level once L_E is tiny
+    assert!(
+        rise <= 1e-16 * adaptive[0].lyapunov,
+        "L_E rises by {rise:e}"
+    );
+    // settings and failures are typed errors
+    assert!(AdaptiveSettings::new(0.0, 1e-9, 1.0, 0.1).is_err());
+    assert!(AdaptiveSettings::new(1e-6, 1e-9, 1.0, 2.0).is_err());
+    let mut tight = settings;
+    tight.min_step = 1.0;
+    assert!(matches!(
+        run.simulate_adaptive(&tight, |_| {}),
+        Err(IntegrationError::StepTooSmall { .. })
+    ));
+}
