@@ -110,7 +110,7 @@ proptest! {
         static SAMPLES: OnceLock<(Run, Vec<SE3Sample>)> = OnceLock::new();
         let (run, samples) = SAMPLES.get_or_init(|| {
             let run = Scenario::paper().build().unwrap();
-            let s = run.samples();
+            let s = run.samples().expect("the scenario integrates");
             (run, s)
         });
         let s = &samples[k % samples.len()];

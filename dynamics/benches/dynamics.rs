@@ -1,10 +1,11 @@
-//! `cargo bench -p kirchhoff-dynamics`: the whole default scenario (30 s at 1 kHz, RKMK4), and
+//! `cargo bench -p kirchhoff-dynamics`: the whole default scenario (30 s at 1 kHz, RKMK4; and
+//! error-controlled, RKMK 5(4)), and
 //! one controller evaluation side by side with one evaluation of the vector field (the baseline).
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kirchhoff_dynamics::model::Plant;
-use kirchhoff_dynamics::scenario::Scenario;
+use kirchhoff_dynamics::scenario::{Method, Scenario};
 use kirchhoff_dynamics::trajectory::Trajectory;
 use std::hint::black_box;
 
@@ -42,6 +43,19 @@ fn bench(c: &mut Criterion) {
             })
         })
     });
+    let mut adaptive = Scenario::paper();
+    adaptive.integrator.method = Method::Rkmk45;
+    let adaptive = adaptive.build().expect("valid scenario");
+    g.bench_function(
+        "paper scenario, 30 s, RKMK 5(4) at rtol 1e-7, atol 1e-9",
+        |b| {
+            b.iter(|| {
+                adaptive.simulate(|s| {
+                    black_box(s);
+                })
+            })
+        },
+    );
     g.finish();
 }
 

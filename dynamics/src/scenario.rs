@@ -113,14 +113,19 @@ pub struct Perturbation {
     serde(deny_unknown_fields, default)
 )]
 pub struct IntegratorParams {
-    /// The method; only `"rkmk4"` (fixed-step Runge–Kutta–Munthe-Kaas, order 4).
+    /// The method: `"rkmk4"` (fixed step) or `"rkmk45"` (error-controlled).
     pub method: Method,
-    /// Step (s).
+    /// Step (s); for `rkmk45` the first step tried.
     pub step: f64,
     /// Horizon (s).
     pub horizon: f64,
-    /// Record every n-th step.
+    /// Record every n-th step (for `rkmk45`: every `step · output_every` seconds, the same
+    /// times).
     pub output_every: usize,
+    /// Relative tolerance of `rkmk45` (on the momenta).
+    pub rtol: f64,
+    /// Absolute tolerance of `rkmk45`.
+    pub atol: f64,
 }
 
 /// Integration method.
@@ -131,9 +136,11 @@ pub struct IntegratorParams {
     serde(rename_all = "lowercase")
 )]
 pub enum Method {
-    /// RKMK4, fixed step (`dexp⁻¹` truncated to the terms that keep order 4). The
-    /// error-controlled RKMK 5(4) is [`Run::simulate_adaptive`] (library only for now).
+    /// RKMK4, fixed step (`dexp⁻¹` truncated to the terms that keep order 4).
     Rkmk4,
+    /// RKMK with the Dormand–Prince 5(4) pair, error-controlled
+    /// ([`simulate_adaptive`]).
+    Rkmk45,
 }
 
 /// Extra model terms (all zero: the paper's ideal fluid).
@@ -216,6 +223,8 @@ impl Scenario {
                 step: 1e-3,
                 horizon: 30.0,
                 output_every: 10,
+                rtol: 1e-7,
+                atol: 1e-9,
             },
             model_terms: ModelTermParams {
                 linear_damping: [0.0; 6],
@@ -246,6 +255,19 @@ impl Scenario {
         }
         let i = &self.integrator;
         let settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
+        let adaptive = match i.method {
+            Method::Rkmk4 => None,
+            Method::Rkmk45 => {
+                let mut a = AdaptiveSettings::new(
+                    i.rtol,
+                    i.atol,
+                    i.horizon,
+                    i.step * i.output_every as f64,
+                )?;
+                a.initial_step = i.step;
+                Some(a)
+            }
+        };
         let p = &self.perturbation;
         let t = &self.model_terms;
         let all = p
@@ -299,6 +321,7 @@ impl Scenario {
             helix,
             x0,
             settings,
+            adaptive,
         })
     }
 }
@@ -314,26 +337,35 @@ pub struct Run {
     pub helix: Helix,
     /// The initial state.
     pub x0: SE3Cotangent<f64>,
-    /// The integration settings.
+    /// The integration settings (fixed step, and the output times of either method).
     pub settings: StepSettings,
+    /// Set for the error-controlled method.
+    pub adaptive: Option<AdaptiveSettings>,
 }
 
 /// One output sample of the SE(3) scenario.
 pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
 
 impl Run {
-    /// Simulates, calling `record` at every output sample; returns the final state.
-    pub fn simulate(&self, record: impl FnMut(&SE3Sample)) -> SE3Cotangent<f64> {
+    /// Simulates with the scenario's method, calling `record` at every output sample; returns
+    /// the final state (the fixed-step method cannot fail).
+    pub fn simulate(
+        &self,
+        record: impl FnMut(&SE3Sample),
+    ) -> Result<SE3Cotangent<f64>, IntegrationError> {
         let cl = ClosedLoop {
             plant: &self.plant,
             tracker: &self.tracker,
             trajectory: &self.helix,
         };
-        simulate(&cl, self.x0, &self.settings, record)
+        match &self.adaptive {
+            None => Ok(simulate(&cl, self.x0, &self.settings, record)),
+            Some(a) => simulate_adaptive(&cl, self.x0, a, record).map(|(x, _)| x),
+        }
     }
 
-    /// Simulates with the error-controlled RKMK 5(4) instead of the fixed step (the horizon and
-    /// output interval of `adaptive` apply), calling `record` at every output sample.
+    /// Simulates with the error-controlled RKMK 5(4) and the given settings, whatever the
+    /// scenario's method, calling `record` at every output sample.
     pub fn simulate_adaptive(
         &self,
         adaptive: &AdaptiveSettings,
@@ -348,10 +380,10 @@ impl Run {
     }
 
     /// Simulates and keeps every output sample.
-    pub fn samples(&self) -> Vec<SE3Sample> {
+    pub fn samples(&self) -> Result<Vec<SE3Sample>, IntegrationError> {
         let mut v = Vec::with_capacity(self.settings.steps() / self.settings.output_every + 1);
-        self.simulate(|s| v.push(*s));
-        v
+        self.simulate(|s| v.push(*s))?;
+        Ok(v)
     }
 
     /// The full 6x6 inertia.

@@ -140,3 +140,71 @@ fn default_config_round_trips() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// `--method rkmk45` writes the same sample times as the fixed step, records the method and its
+/// tolerances in the manifest, and the manifest replays the run exactly.
+#[test]
+fn error_controlled_run_and_replay() {
+    let out = scratch("rkmk45");
+    let o = bin()
+        .args([
+            "simulate",
+            "--method",
+            "rkmk45",
+            "--rtol",
+            "1e-8",
+            "--horizon",
+            "0.5",
+        ])
+        .args(["--no-plots", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let times: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap())
+        .collect();
+    assert_eq!(times.len(), 51);
+    assert_eq!(times[50].parse::<f64>().unwrap(), 0.5);
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(
+        manifest.contains("\"rkmk45\"") && manifest.contains("1e-8"),
+        "{manifest}"
+    );
+    let again = scratch("rkmk45-again");
+    let o = bin()
+        .arg("simulate")
+        .arg("--config")
+        .arg(out.join("manifest.json"))
+        .args(["--no-plots", "--out"])
+        .arg(&again)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        std::fs::read_to_string(again.join("trajectory.csv")).unwrap(),
+        csv
+    );
+    // impossible tolerances are a clear error, not a panic
+    let o = bin()
+        .args([
+            "simulate",
+            "--method",
+            "rkmk45",
+            "--rtol",
+            "0",
+            "--horizon",
+            "0.1",
+        ])
+        .args(["--no-plots", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("rtol"));
+    let _ = std::fs::remove_dir_all(&out);
+    let _ = std::fs::remove_dir_all(&again);
+}

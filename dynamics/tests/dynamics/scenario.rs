@@ -11,7 +11,7 @@ fn default_scenario_converges_monotonically() {
     let run = Scenario::paper()
         .build()
         .expect("the default scenario is valid");
-    let samples = run.samples();
+    let samples = run.samples().expect("the scenario integrates");
     let l0 = samples[0].lyapunov;
     assert!(l0 > 1.0);
     for w in samples.windows(2) {
@@ -47,7 +47,11 @@ fn with_damping_and_current_the_error_stays_bounded() {
     s.model_terms.quadratic_damping = kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING;
     s.model_terms.current = [0.1, 0.0, 0.0];
     let run = s.build().unwrap();
-    let last = *run.samples().last().unwrap();
+    let last = *run
+        .samples()
+        .expect("the scenario integrates")
+        .last()
+        .unwrap();
     let dx = (last.x.q.translation - last.desired.q.translation).norm();
     assert!(dx.is_finite() && dx < 0.5, "position error {dx}");
     assert!(dx > 1e-3, "an unmodelled current should leave an offset");
@@ -61,7 +65,7 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
     use kirchhoff_dynamics::scenario::SE3Sample;
     use kirchhoff_dynamics::sim::{AdaptiveSettings, IntegrationError, StepSettings};
     let run = Scenario::paper().build().expect("valid");
-    let fixed = run.samples();
+    let fixed = run.samples().expect("the scenario integrates");
     let (step, every, horizon) = (
         run.settings.step,
         run.settings.output_every,
@@ -74,7 +78,7 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
         .expect("the scenario integrates");
     let mut fine_run = run;
     fine_run.settings = StepSettings::new(step / 4.0, horizon, every * 4).unwrap();
-    let fine = fine_run.samples();
+    let fine = fine_run.samples().expect("the scenario integrates");
     assert_eq!(adaptive.len(), fixed.len());
     assert_eq!(fine.len(), fixed.len());
     let distance = |a: &[SE3Sample]| {

@@ -23,7 +23,7 @@ impl PhaseFlow<SE3<f64>, 6, 12> for Generated<'_> {
 #[test]
 fn scenario_with_the_generated_controller_matches_the_generic_one() {
     let run = Scenario::paper().build().unwrap();
-    let generic = run.samples();
+    let generic = run.samples().expect("the scenario integrates");
     let flow = Generated(&run);
     let h = run.settings.step;
     let mut x = run.x0;
@@ -51,7 +51,12 @@ fn scenario_with_the_generated_controller_matches_the_generic_one() {
 fn f32_law_along_the_paper_scenario() {
     let run = Scenario::paper().build().unwrap();
     let mut worst = 0.0f64;
-    for s in run.samples().iter().step_by(50) {
+    for s in run
+        .samples()
+        .expect("the scenario integrates")
+        .iter()
+        .step_by(50)
+    {
         let a = Args::new(&s.x, &s.desired, &run.tracker);
         let u64 = a.control_law();
         let v3 = |v: &[f64; 3]| v.map(|x| x as f32);

@@ -28,7 +28,7 @@ proptest! {
         s.perturbation.rotation = dr;
         s.integrator.horizon = 3.0;
         s.integrator.output_every = 1;
-        let samples = s.build().unwrap().samples();
+        let samples = s.build().unwrap().samples().expect("the scenario integrates");
         let l0 = samples[0].lyapunov;
         for w in samples.windows(2) {
             prop_assert!(w[1].lyapunov <= w[0].lyapunov + 1e-9 * l0, "L rose at t = {}: {:e} -> {:e}", w[1].t, w[0].lyapunov, w[1].lyapunov);
@@ -113,7 +113,7 @@ fn printed_lyapunov_is_not_monotone() {
     s.integrator.horizon = 5.0;
     s.integrator.output_every = 1;
     let run = s.build().unwrap();
-    let samples = run.samples();
+    let samples = run.samples().expect("the scenario integrates");
     let printed: Vec<f64> = samples
         .iter()
         .map(|s| {

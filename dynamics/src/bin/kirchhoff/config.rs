@@ -1,7 +1,7 @@
 //! Command-line flags and config files, merged over the default scenario (flags win).
 
 use clap::Args;
-use kirchhoff_dynamics::scenario::Scenario;
+use kirchhoff_dynamics::scenario::{Method, Scenario};
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
 
@@ -26,6 +26,15 @@ pub struct RunArgs {
     /// Write every n-th step.
     #[arg(long)]
     pub output_every: Option<usize>,
+    /// Integration method: rkmk4 (fixed step) or rkmk45 (error-controlled).
+    #[arg(long, value_parser = ["rkmk4", "rkmk45"])]
+    pub method: Option<String>,
+    /// Relative tolerance of rkmk45.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of rkmk45.
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
     /// Rotational inertia J (kg m²).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub j: Option<Vec<f64>>,
@@ -162,6 +171,19 @@ pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
     }
     if let Some(v) = a.horizon {
         i.horizon = v;
+    }
+    if let Some(v) = &a.method {
+        i.method = if v == "rkmk45" {
+            Method::Rkmk45
+        } else {
+            Method::Rkmk4
+        };
+    }
+    if let Some(v) = a.rtol {
+        i.rtol = v;
+    }
+    if let Some(v) = a.atol {
+        i.atol = v;
     }
     if let Some(v) = a.output_every {
         i.output_every = v;

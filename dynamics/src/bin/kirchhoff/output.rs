@@ -108,7 +108,9 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         .build()
         .map_err(|e| format!("invalid configuration: {e}"))?;
     let t0 = Instant::now();
-    let samples = run.samples();
+    let samples = run
+        .samples()
+        .map_err(|e| format!("the simulation stopped: {e}; loosen the tolerances or the gains"))?;
     let wall = t0.elapsed();
     if !samples.iter().all(|s| s.lyapunov.is_finite()) {
         return Err(
