@@ -1,4 +1,5 @@
-//! The closed loop and the simulation driver.
+//! The closed loop and the simulation drivers: fixed-step RKMK4 ([`simulate`]) and
+//! error-controlled RKMK 5(4) ([`simulate_adaptive`]).
 
 use crate::controller::{Tracker, TrackingGains};
 use crate::error::Desired;

@@ -117,3 +117,17 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
         Err(IntegrationError::StepTooSmall { .. })
     ));
 }
+
+/// A horizon that is not a multiple of the output interval ends with a sample at the horizon.
+#[test]
+fn adaptive_samples_end_at_the_horizon() {
+    let run = Scenario::paper().build().expect("valid");
+    let settings = kirchhoff_dynamics::sim::AdaptiveSettings::new(1e-6, 1e-8, 1.05, 0.1).unwrap();
+    let mut t = Vec::new();
+    let (_, stats) = run
+        .simulate_adaptive(&settings, |s| t.push(s.t))
+        .expect("integrates");
+    assert_eq!(t.len(), 12, "{t:?}");
+    assert!((t[10] - 1.0).abs() < 1e-12 && t[11] == 1.05, "{t:?}");
+    assert!(stats.accepted > 0 && stats.largest_step <= 0.1 + 1e-12);
+}
