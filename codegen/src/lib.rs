@@ -28,3 +28,26 @@ pub use functions::Traced;
 pub fn generate(precisions: &[Precision]) -> Result<String, syn::Error> {
     emit::file(&functions::all(), precisions)
 }
+
+/// The table `cargo run -p kirchhoff-codegen -- ops` prints: every generated function's
+/// operation count (f64), one line each. The README quotes it; a test keeps the two equal.
+pub fn ops_table() -> String {
+    let line = |name: &str, c: [String; 6]| {
+        format!(
+            "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}\n",
+            name, c[0], c[1], c[2], c[3], c[4], c[5]
+        )
+    };
+    let mut out = line(
+        "function",
+        ["total", "add", "mul", "div", "neg", "calls"].map(String::from),
+    );
+    for t in functions::all() {
+        let (_, c) = emit::function(&t, Precision::F64);
+        out.push_str(&line(
+            t.name,
+            [c.total(), c.add, c.mul, c.div, c.neg, c.call].map(|n| n.to_string()),
+        ));
+    }
+    out
+}

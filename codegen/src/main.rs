@@ -2,7 +2,7 @@
 //! standalone `.rs` files for an embedded project.
 
 use clap::{Parser, Subcommand, ValueEnum};
-use kirchhoff_codegen::{Precision, emit, functions};
+use kirchhoff_codegen::Precision;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -54,23 +54,7 @@ fn precision(s: Scalar) -> Precision {
 fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Ops => {
-            println!(
-                "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}",
-                "function", "total", "add", "mul", "div", "neg", "calls"
-            );
-            for t in functions::all() {
-                let (_, c) = emit::function(&t, Precision::F64);
-                println!(
-                    "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}",
-                    t.name,
-                    c.total(),
-                    c.add,
-                    c.mul,
-                    c.div,
-                    c.neg,
-                    c.call
-                );
-            }
+            print!("{}", kirchhoff_codegen::ops_table());
             ExitCode::SUCCESS
         }
         Command::Print { scalar } => match kirchhoff_codegen::generate(&[precision(scalar)]) {

@@ -157,6 +157,17 @@ fn operation_counts() {
     }
 }
 
+/// The README's table of operation counts is the one `ops` prints (it fails when stale).
+#[test]
+fn readme_quotes_the_current_operation_counts() {
+    let readme = include_str!("../../README.md");
+    let table = kirchhoff_codegen::ops_table();
+    assert!(
+        readme.contains(&table),
+        "README.md's ops table is stale; `cargo run -p kirchhoff-codegen -- ops` prints:\n{table}"
+    );
+}
+
 #[test]
 fn generated_source_is_formatted_rust_with_both_precisions() {
     let code = kirchhoff_codegen::generate(&[Precision::F64, Precision::F32]).unwrap();
