@@ -14,7 +14,7 @@
 use crate::emit::count;
 use crate::expr::{Expr, Graph};
 use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law};
-use kirchhoff_dynamics::error::{Desired, equivariant_error_with, se3};
+use kirchhoff_dynamics::error::{Desired, se3};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
@@ -275,8 +275,7 @@ fn expansion_point(v: &Values<Expr>) -> Values<Expr> {
 }
 
 fn lyapunov<S: Scalar>(v: &Values<S>) -> Vec<S> {
-    let e = equivariant_error_with(&v.x, &v.d, &v.tracker.inertia, &v.q_e);
-    vec![v.tracker.lyapunov(&e)]
+    vec![v.tracker.lyapunov_with_error(&v.x, &v.d, &v.q_e)]
 }
 
 /// `(ω, R v, π̇, ṗ)`: the closed-loop vector field of the ideal model in the coordinates

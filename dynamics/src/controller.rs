@@ -183,6 +183,24 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
         error_hamiltonian(e) + self.gains.potential(&e.xi.q)
     }
 
+    /// `L_E` from the state, with `Q_E = Q Q_d⁻¹` supplied: `H_E = ½⟨P_E, U_E⟩ = ½⟨ΔP, 𝕀⁻¹ΔP⟩`
+    /// since the pairing is invariant, `⟨Ad*_{Q_d⁻¹} ΔP, Ad_{Q_d} ΔU⟩ = ⟨ΔP, ΔU⟩`; equals
+    /// [`lyapunov`](Self::lyapunov) of the error state without transforming `ΔP` and `ΔU`.
+    #[inline]
+    pub fn lyapunov_with_error<G, const M: usize>(
+        &self,
+        x: &Cotangent<G, N, M>,
+        d: &Desired<G, N>,
+        q_e: &G,
+    ) -> S
+    where
+        G: LieGroup<N, Scalar = S>,
+        K: TrackingGains<G, N>,
+    {
+        let dp = x.p - d.p;
+        dp.pair(&self.inertia.velocity(&dp)) * S::half() + self.gains.potential(q_e)
+    }
+
     /// The dissipation `U_Eᵀ K_d U_E` (`ω_Eᵀ K^R_d ω_E + v_Eᵀ K^x_d v_E` for SE(3)), so that
     /// `L̇_E = -dissipation`.
     #[inline]

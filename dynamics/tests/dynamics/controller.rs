@@ -41,6 +41,7 @@ proptest! {
         assert_close(w.0.as_slice(), v.0.as_slice(), 1e-12, "W with Q_E supplied");
         let (a, b) = (equivariant_error(&x, &d, &tracker.inertia), equivariant_error_with(&x, &d, &tracker.inertia, &e));
         assert_close(&[tracker.lyapunov(&a)], &[tracker.lyapunov(&b)], 1e-12, "L_E with Q_E supplied");
+        assert_close(&[tracker.lyapunov(&a)], &[tracker.lyapunov_with_error(&x, &d, &e)], 1e-12, "L_E from ½⟨ΔP, 𝕀⁻¹ΔP⟩");
     }
 
     /// Along the closed loop, `dL_E/dt = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E`, with `dL/dt` taken by

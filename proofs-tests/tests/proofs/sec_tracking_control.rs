@@ -95,6 +95,22 @@ fn theorem_exact() {
     refute::<TheoremAsPrinted>("L_E", 23);
 }
 
+/// `L_E` from the state: `H_E = ½⟨P_E, U_E⟩ = ½⟨ΔP, 𝕀⁻¹ΔP⟩` (the pairing is `Ad`-invariant),
+/// the form the generated Lyapunov function evaluates.
+struct LyapunovFromState;
+impl Identity for LyapunovFromState {
+    fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
+        let t = tracker(p);
+        let e = equivariant_error(&p.x, &p.d, &p.inertia);
+        vec![t.lyapunov(&e) - t.lyapunov_with_error(&p.x, &p.d, &e.xi.q)]
+    }
+}
+
+#[test]
+fn lyapunov_from_the_state_exact() {
+    prove::<LyapunovFromState>("L_E = ½⟨ΔP, 𝕀⁻¹ΔP⟩ + Φ(Q_E)", 26);
+}
+
 /// `eq:dot_H_id`: `Ḣ_E = -ω_Eᵀ K^R_d ω_E - v_Eᵀ K^x_d v_E - ω_Eᵀ ℙ(K^R_p R_E)^∨ - v_Eᵀ R_Eᵀ K^x_p x_E`.
 struct DotHId;
 impl Identity for DotHId {
