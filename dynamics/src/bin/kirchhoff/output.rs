@@ -4,6 +4,7 @@
 use crate::config::{Manifest, RunArgs, scenario};
 use crate::plots;
 use kirchhoff_dynamics::scenario::SE3Sample;
+use kirchhoff_dynamics::sim::IntegrationError;
 use kirchhoff_dynamics::vehicle::WRENCH_LIMITS;
 use kirchhoff_lie::LieGroup;
 use std::fmt::Write as _;
@@ -62,6 +63,7 @@ pub struct Summary {
     pub orders: f64,
     pub monotone: bool,
     pub increases: usize,
+    pub largest_rise: f64,
     pub peak: [f64; 6],
 }
 
@@ -73,6 +75,10 @@ pub fn summarize(samples: &[SE3Sample]) -> Summary {
         .windows(2)
         .filter(|w| w[1].lyapunov > w[0].lyapunov)
         .count();
+    let largest_rise = samples
+        .windows(2)
+        .map(|w| w[1].lyapunov - w[0].lyapunov)
+        .fold(0.0f64, f64::max);
     let monotone = samples
         .windows(2)
         .all(|w| w[0].lyapunov <= ROUND_OFF || w[1].lyapunov <= w[0].lyapunov);
@@ -97,6 +103,7 @@ pub fn summarize(samples: &[SE3Sample]) -> Summary {
         orders: (l0 / last.lyapunov.max(f64::MIN_POSITIVE)).log10(),
         monotone,
         increases,
+        largest_rise,
         peak,
     }
 }
@@ -108,9 +115,21 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         .build()
         .map_err(|e| format!("invalid configuration: {e}"))?;
     let t0 = Instant::now();
-    let samples = run
-        .samples()
-        .map_err(|e| format!("the simulation stopped: {e}; loosen the tolerances or the gains"))?;
+    let mut samples = Vec::new();
+    let stopped = |e: IntegrationError| {
+        format!("the simulation stopped: {e}; loosen the tolerances or the gains")
+    };
+    let stats = match &run.adaptive {
+        Some(a) => Some(
+            run.simulate_adaptive(a, |s| samples.push(*s))
+                .map_err(stopped)?
+                .1,
+        ),
+        None => {
+            run.simulate(|s| samples.push(*s)).map_err(stopped)?;
+            None
+        }
+    };
     let wall = t0.elapsed();
     if !samples.iter().all(|s| s.lyapunov.is_finite()) {
         return Err(
@@ -165,9 +184,14 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     );
     let _ = writeln!(
         text,
-        "  L non-increasing      {} at every sample above round-off ({ROUND_OFF:e}); {} increases in all",
+        "  L non-increasing      {} at every sample above round-off ({ROUND_OFF:e}); {} increases in all{}",
         if s.monotone { "yes" } else { "NO" },
-        s.increases
+        s.increases,
+        if s.increases > 0 {
+            format!(", the largest {:.1e}", s.largest_rise)
+        } else {
+            String::new()
+        }
     );
     let names = ["tau1", "tau2", "tau3", "f1", "f2", "f3"];
     let _ = write!(text, "  peak |wrench| / limit ");
@@ -179,6 +203,19 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         );
     }
     let _ = writeln!(text);
+    let _ = match stats {
+        Some(st) => writeln!(
+            text,
+            "  integrator            RKMK 5(4), {} steps ({} rejected), {} evaluations, steps {:.1e}..{:.1e} s",
+            st.accepted, st.rejected, st.evaluations, st.smallest_step, st.largest_step
+        ),
+        None => writeln!(
+            text,
+            "  integrator            RKMK4, {} steps of {} s",
+            run.settings.steps(),
+            run.settings.step
+        ),
+    };
     let _ = writeln!(
         text,
         "  wall time (simulation) {:.1} ms",
