@@ -68,7 +68,9 @@ pub struct Summary {
 }
 
 /// Computes the summary from the samples.
-pub fn summarize(samples: &[SE3Sample]) -> Summary {
+/// Increases of `L` are ignored once it is below `floor` (round-off for the fixed step, the
+/// integration error for the error-controlled method).
+pub fn summarize(samples: &[SE3Sample], floor: f64) -> Summary {
     let last = samples.last().expect("a run has at least one sample");
     let l0 = samples[0].lyapunov;
     let increases = samples
@@ -81,7 +83,7 @@ pub fn summarize(samples: &[SE3Sample]) -> Summary {
         .fold(0.0f64, f64::max);
     let monotone = samples
         .windows(2)
-        .all(|w| w[0].lyapunov <= ROUND_OFF || w[1].lyapunov <= w[0].lyapunov);
+        .all(|w| w[0].lyapunov <= floor || w[1].lyapunov <= w[0].lyapunov);
     let mut peak = [0.0f64; 6];
     for s in samples {
         for (k, p) in peak.iter_mut().enumerate() {
@@ -164,7 +166,16 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
             .as_bytes(),
     )?;
 
-    let s = summarize(&samples);
+    // L is quadratic in the state error: a relative integration error rtol moves it by about
+    // rtol² L(0); below that, increases between samples are the integrator's, not the law's
+    let (floor, floor_name) = match &run.adaptive {
+        Some(a) => (
+            (a.rtol * a.rtol * samples[0].lyapunov).max(ROUND_OFF),
+            "the integration error",
+        ),
+        None => (ROUND_OFF, "round-off"),
+    };
+    let s = summarize(&samples, floor);
     let mut text = String::new();
     let _ = writeln!(
         text,
@@ -184,7 +195,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     );
     let _ = writeln!(
         text,
-        "  L non-increasing      {} at every sample above round-off ({ROUND_OFF:e}); {} increases in all{}",
+        "  L non-increasing      {} at every sample above {floor_name} ({floor:.0e}); {} increases in all{}",
         if s.monotone { "yes" } else { "NO" },
         s.increases,
         if s.increases > 0 {
