@@ -115,20 +115,62 @@ const DP_E: [(i32, i32); 7] = [
     (-1, 40),
 ];
 
-/// One step of RKMK with the Dormand–Prince 5(4) pair: the fifth-order solution and the
-/// estimate of its local error, `(ΔΩ, ΔP)` (fifth minus embedded fourth order, `O(h⁵)`), in the
-/// coordinates `Q_{n+1} = Qₙ exp(Ω)`. The truncated `dexp⁻¹` of [`dexp_inv`] keeps order 5 (the
-/// next Bernoulli term, of `Ω³`, vanishes). Seven evaluations of the vector field.
-#[allow(clippy::type_complexity)]
+/// Shampine's dense-output weights for the Dormand–Prince pair (Hairer, Nørsett & Wanner,
+/// *Solving ODEs I*, `dopri5`).
+const DP_D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+
+/// One RKMK 5(4) step (see [`rkmk45_step`]): the fifth-order solution, its error estimate and
+/// a continuous extension of order 4 over the step.
+#[derive(Clone, Copy, Debug)]
+pub struct DenseStep<G: LieGroup<N>, const N: usize, const M: usize> {
+    /// The state at the end of the step.
+    pub next: Cotangent<G, N, M>,
+    /// The local error estimate `(ΔΩ, ΔP)`: fifth minus embedded fourth order, `O(h⁵)`.
+    pub error: (Twist<G::Scalar, N>, Momentum<G::Scalar, N>),
+    start: Cotangent<G, N, M>,
+    omega: [Twist<G::Scalar, N>; 4],
+    p: [Momentum<G::Scalar, N>; 4],
+}
+
+impl<G: LieGroup<N> + Renormalize, const N: usize, const M: usize> DenseStep<G, N, M>
+where
+    G::Scalar: Real,
+{
+    /// The state at the fraction `θ ∈ [0, 1]` of the step: `Qₙ exp(Ω(θ))`, `P(θ)`, with
+    /// `y(θ) = yₙ + θ(r₂ + (1-θ)(r₃ + θ(r₄ + (1-θ) r₅)))` for `y = (Ω, P)` (Shampine's
+    /// interpolant, order 4, matching `y` and `ẏ` at both ends).
+    pub fn at(&self, theta: G::Scalar) -> Cotangent<G, N, M> {
+        let one = <G::Scalar as Scalar>::from_i32(1);
+        let rest = one - theta;
+        let w = &self.omega;
+        let omega = (w[0] + (w[1] + (w[2] + w[3] * rest) * theta) * rest) * theta;
+        let p = &self.p;
+        let dp = (p[0] + (p[1] + (p[2] + p[3] * rest) * theta) * rest) * theta;
+        Cotangent::new(
+            self.start.q.compose(&G::exp(&omega)).renormalized(),
+            self.start.p + dp,
+        )
+    }
+}
+
+/// One step of RKMK with the Dormand–Prince 5(4) pair: the fifth-order solution, the estimate
+/// of its local error in the coordinates `Q_{n+1} = Qₙ exp(Ω)`, and a continuous extension
+/// ([`DenseStep`]). The truncated `dexp⁻¹` of [`dexp_inv`] keeps order 5 (the next Bernoulli
+/// term, of `Ω³`, vanishes). Seven evaluations of the vector field.
 pub fn rkmk45_step<G, F, const N: usize, const M: usize>(
     flow: &F,
     t: G::Scalar,
     x: &Cotangent<G, N, M>,
     h: G::Scalar,
-) -> (
-    Cotangent<G, N, M>,
-    (Twist<G::Scalar, N>, Momentum<G::Scalar, N>),
-)
+) -> DenseStep<G, N, M>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
@@ -151,20 +193,30 @@ where
         l[i] = pdot;
     }
     let mut omega = Twist::zero();
-    let mut p = x.p;
-    let (mut de, mut dp) = (Twist::zero(), Momentum::zero());
+    let mut dp = Momentum::zero();
+    let (mut e_omega, mut e_p) = (Twist::zero(), Momentum::zero());
+    let (mut d_omega, mut d_p) = (Twist::zero(), Momentum::zero());
     for i in 0..7 {
         if let Some(b) = DP_A[6].get(i) {
             let b = r(*b) * h;
             omega += k[i] * b;
-            p += l[i] * b;
+            dp += l[i] * b;
         }
         let e = r(DP_E[i]) * h;
-        de += k[i] * e;
-        dp += l[i] * e;
+        e_omega += k[i] * e;
+        e_p += l[i] * e;
+        let d = <G::Scalar as Scalar>::from_f64(DP_D[i]) * h;
+        d_omega += k[i] * d;
+        d_p += l[i] * d;
     }
-    (
-        Cotangent::new(x.q.compose(&G::exp(&omega)).renormalized(), p),
-        (de, dp),
-    )
+    // Ω(0) = 0, Ω(1) = Ω, Ω'(0) = h k₁, Ω'(1) = h k₇ (k₇ is at the new state); the same for P
+    let r3w = k[0] * h - omega;
+    let r3p = l[0] * h - dp;
+    DenseStep {
+        next: Cotangent::new(x.q.compose(&G::exp(&omega)).renormalized(), x.p + dp),
+        error: (e_omega, e_p),
+        start: *x,
+        omega: [omega, r3w, omega - k[6] * h - r3w, d_omega],
+        p: [dp, r3p, dp - l[6] * h - r3p, d_p],
+    }
 }

@@ -164,8 +164,8 @@ pub struct AdaptiveSettings {
     pub atol: f64,
     /// Horizon (s), positive.
     pub horizon: f64,
-    /// Samples are recorded every `output_interval` seconds (steps are shortened to land on
-    /// them), positive and at most the horizon.
+    /// Samples are recorded every `output_interval` seconds (from the continuous extension of
+    /// the step that contains them), positive and at most the horizon.
     pub output_interval: f64,
     /// First step tried (s), positive.
     pub initial_step: f64,
@@ -265,7 +265,8 @@ impl std::error::Error for IntegrationError {}
 /// [`rkmk45_step`], calling `record` at `t = 0` and every
 /// `output_interval`. A step is accepted when the RMS over the components of
 /// `error_i / (atol + rtol·|P_i|)` (`atol` alone for the configuration increment) is at most 1;
-/// the next step is `h·min(5, max(0.2, 0.9·err^(-1/5)))`.
+/// the next step is `h·min(5, max(0.2, 0.9·err^(-1/5)))`. Samples between steps come from the
+/// step's continuous extension ([`DenseStep::at`](crate::integrator::DenseStep::at), order 4).
 pub fn simulate_adaptive<G, P, K, T, const N: usize, const M: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
     x0: Cotangent<G, N, M>,
@@ -286,27 +287,22 @@ where
     };
     let mut x = x0;
     let (mut t, mut h) = (0.0f64, s.initial_step);
-    let mut outputs = 1usize;
     record(&sample(closed_loop, G::Scalar::from_f64(0.0), &x));
     // the last output is at the horizon (the tolerance keeps 30 / 0.01 at 3000 samples)
     let outputs_total = (s.horizon / s.output_interval - 1e-9).ceil() as usize;
-    while outputs <= outputs_total {
-        let next = (outputs as f64 * s.output_interval).min(s.horizon);
-        let lands = h >= next - t;
-        // two near-equal steps rather than a long one and a sliver before an output
-        let step = if lands {
-            next - t
-        } else if h > 0.5 * (next - t) {
-            0.5 * (next - t)
-        } else {
-            h
-        };
-        let (y, (de, dp)) = rkmk45_step(
+    let output_time = |k: usize| (k as f64 * s.output_interval).min(s.horizon);
+    let mut next_output = 1usize;
+    while t < s.horizon {
+        let last = h >= s.horizon - t;
+        let step = if last { s.horizon - t } else { h };
+        let dense = rkmk45_step(
             closed_loop,
             G::Scalar::from_f64(t),
             &x,
             G::Scalar::from_f64(step),
         );
+        let (de, dp) = dense.error;
+        let y = dense.next;
         let mut sum = 0.0;
         for i in 0..N {
             sum += (de.0[i].to_f64() / s.atol).powi(2);
@@ -327,17 +323,22 @@ where
             stats.accepted += 1;
             stats.smallest_step = stats.smallest_step.min(step);
             stats.largest_step = stats.largest_step.max(step);
-            x = y;
-            if lands {
-                t = next;
-                record(&sample(closed_loop, G::Scalar::from_f64(t), &x));
-                outputs += 1;
-                // a step shortened to land on an output says little about the next one
-                h = h.max(step * factor);
-            } else {
-                t += step;
-                h = step * factor;
+            let end = if last { s.horizon } else { t + step };
+            // the outputs inside the step, from the continuous extension
+            while next_output <= outputs_total && output_time(next_output) <= end {
+                let to = output_time(next_output);
+                let at = if to >= end {
+                    y
+                } else {
+                    dense.at(G::Scalar::from_f64((to - t) / step))
+                };
+                record(&sample(closed_loop, G::Scalar::from_f64(to), &at));
+                next_output += 1;
             }
+            x = y;
+            t = end;
+            // a last step shortened to the horizon says little about the step size
+            h = if last { h } else { step * factor };
         } else {
             stats.rejected += 1;
             h = step * factor.min(1.0);

@@ -1,4 +1,5 @@
-//! RKMK4 and RKMK 5(4): exact for constant twists, orders 4 and 5, and the rotation stays orthonormal over an
+//! RKMK4 and RKMK 5(4): exact for constant twists, orders 4 and 5 (and 4 for the continuous
+//! extension), and the rotation stays orthonormal over an
 //! hour of simulated time.
 
 use super::common::*;
@@ -112,7 +113,7 @@ fn dormand_prince_pair_orders() {
     let run = |h: f64| {
         let mut x = x0;
         for k in 0..(2.0 / h).round() as usize {
-            x = rkmk45_step(&flow, k as f64 * h, &x, h).0;
+            x = rkmk45_step(&flow, k as f64 * h, &x, h).next;
         }
         x
     };
@@ -129,7 +130,7 @@ fn dormand_prince_pair_orders() {
     );
     // the local error estimate of one step
     let est = |h: f64| {
-        let (_, (de, dp)) = rkmk45_step(&flow, 0.0, &x0, h);
+        let (de, dp) = rkmk45_step(&flow, 0.0, &x0, h).error;
         de.0.norm() + dp.0.norm()
     };
     let local = (est(0.1) / est(0.05)).log2();
@@ -137,17 +138,59 @@ fn dormand_prince_pair_orders() {
 
     let u = Twist::from_fn(|i| [0.9, -1.3, 0.4, 1.0, -0.5, 2.0][i]);
     let q0 = SE3::exp(&Twist::from_fn(|i| [0.2, 0.1, -0.3, 1.0, 2.0, 3.0][i]));
-    let (x, (de, _)) = rkmk45_step(
+    let step = rkmk45_step(
         &ConstantTwist(u),
         0.0,
         &SE3Cotangent::new(q0, Momentum::zero()),
         0.7,
     );
+    let (x, de) = (step.next, step.error.0);
     let exact = q0.compose(&SE3::exp(&(u * 0.7)));
     assert_close(&se3_coords(&x.q), &se3_coords(&exact), 1e-13, "Q(0.7 s)");
     assert!(
         de.0.norm() < 1e-14,
         "no error to estimate: {:e}",
         de.0.norm()
+    );
+    // the continuous extension is exact too, at every fraction of the step
+    let mid = step.at(0.3);
+    let exact = q0.compose(&SE3::exp(&(u * 0.21)));
+    assert_close(&se3_coords(&mid.q), &se3_coords(&exact), 1e-13, "Q(0.21 s)");
+}
+
+/// The continuous extension of one RKMK 5(4) step: exact at both ends, and its error inside the
+/// step shrinks like `h⁵` (an interpolant of order 4).
+#[test]
+fn dense_output_order() {
+    let inertia = bluerov();
+    let flow = Free(Kirchhoff::ideal(inertia));
+    let x0 = SE3Cotangent::new(
+        SE3::identity(),
+        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
+    );
+    // the reference at t: many small steps
+    let reference = |t: f64| {
+        let n = 200;
+        let mut x = x0;
+        for k in 0..n {
+            x = rkmk45_step(&flow, k as f64 * t / n as f64, &x, t / n as f64).next;
+        }
+        x
+    };
+    let distance = |a: &SE3Cotangent<f64>, b: &SE3Cotangent<f64>| {
+        a.q.inverse().compose(&b.q).log().0.norm() + (a.p - b.p).0.norm()
+    };
+    let err = |h: f64| {
+        let s = rkmk45_step(&flow, 0.0, &x0, h);
+        assert!(distance(&s.at(0.0), &x0) < 1e-15);
+        assert!(distance(&s.at(1.0), &s.next) < 1e-14);
+        distance(&s.at(0.4), &reference(0.4 * h))
+    };
+    // pre-asymptotic above: the ratio is 67, 51, 39 for h = 0.2, 0.1, 0.05
+    let (e1, e2) = (err(0.025), err(0.0125));
+    let order = (e1 / e2).log2();
+    assert!(
+        (4.4..5.8).contains(&order),
+        "interpolation error scales as h^{order} ({e1:e}, {e2:e})"
     );
 }

@@ -129,5 +129,5 @@ fn adaptive_samples_end_at_the_horizon() {
         .expect("integrates");
     assert_eq!(t.len(), 12, "{t:?}");
     assert!((t[10] - 1.0).abs() < 1e-12 && t[11] == 1.05, "{t:?}");
-    assert!(stats.accepted > 0 && stats.largest_step <= 0.1 + 1e-12);
+    assert!(stats.accepted > 0);
 }
