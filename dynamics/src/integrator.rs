@@ -50,6 +50,24 @@ pub fn dexp_inv<G: LieGroup<N>, const N: usize>(
     *u + a * <G::Scalar as Scalar>::half() + b * <G::Scalar as Scalar>::ratio(1, 12)
 }
 
+/// One RKMK stage: `(J_r(Ω)⁻¹ U, Ṗ)` at `(t, Qₙ exp(Ω), P)`, the rates in the chart at `Qₙ`.
+#[inline]
+fn stage<G, F, const N: usize, const M: usize>(
+    flow: &F,
+    t: G::Scalar,
+    x: &Cotangent<G, N, M>,
+    omega: &Twist<G::Scalar, N>,
+    p: Momentum<G::Scalar, N>,
+) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>)
+where
+    G: LieGroup<N>,
+    G::Scalar: Real,
+    F: PhaseFlow<G, N, M>,
+{
+    let (u, pdot) = flow.rates(t, &Cotangent::new(x.q.compose(&G::exp(omega)), p));
+    (dexp_inv::<G, N>(omega, &u), pdot)
+}
+
 /// One RKMK4 step of size `h` from `(t, x)`.
 pub fn rkmk4_step<G, F, const N: usize, const M: usize>(
     flow: &F,
@@ -66,9 +84,7 @@ where
     let sixth = h / <G::Scalar as Scalar>::from_i32(6);
     let two = <G::Scalar as Scalar>::two();
     let stage = |omega: &Twist<G::Scalar, N>, p: Momentum<G::Scalar, N>, ts: G::Scalar| {
-        let xs = Cotangent::new(x.q.compose(&G::exp(omega)), p);
-        let (u, pdot) = flow.rates(ts, &xs);
-        (dexp_inv::<G, N>(omega, &u), pdot)
+        stage(flow, ts, x, omega, p)
     };
     let (k1, l1) = flow.rates(t, x);
     let (k2, l2) = stage(&(k1 * half), x.p + l1 * half, t + half);
@@ -187,10 +203,7 @@ where
             omega += k[j] * a;
             p += l[j] * a;
         }
-        let xs = Cotangent::new(x.q.compose(&G::exp(&omega)), p);
-        let (u, pdot) = flow.rates(t + r(DP_C[i]) * h, &xs);
-        k[i] = dexp_inv::<G, N>(&omega, &u);
-        l[i] = pdot;
+        (k[i], l[i]) = stage(flow, t + r(DP_C[i]) * h, x, &omega, p);
     }
     let mut omega = Twist::zero();
     let mut dp = Momentum::zero();

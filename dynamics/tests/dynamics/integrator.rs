@@ -23,6 +23,16 @@ impl PhaseFlow<SE3<f64>, 6, 12> for Free {
     }
 }
 
+/// The BlueROV2 coasting in an ideal fluid from a generic twist (never a constant twist).
+fn free_body() -> (Free, SE3Cotangent<f64>) {
+    let inertia = bluerov();
+    let x0 = SE3Cotangent::new(
+        SE3::identity(),
+        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
+    );
+    (Free(Kirchhoff::ideal(inertia)), x0)
+}
+
 /// A torque-free asymmetric rigid body on SO(3) (tumbling, never a constant twist).
 struct Tumble(Matrix3<f64>);
 impl PhaseFlow<SO3<f64>, 3, 6> for Tumble {
@@ -48,12 +58,7 @@ fn constant_twist_motion_is_exact() {
 
 #[test]
 fn fourth_order_convergence() {
-    let inertia = bluerov();
-    let flow = Free(Kirchhoff::ideal(inertia));
-    let x0 = SE3Cotangent::new(
-        SE3::identity(),
-        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
-    );
+    let (flow, x0) = free_body();
     let run = |h: f64| {
         let mut x = x0;
         let n = (2.0 / h).round() as usize;
@@ -104,12 +109,7 @@ fn rotation_stays_orthonormal_for_an_hour() {
 /// constant-twist motion is exact.
 #[test]
 fn dormand_prince_pair_orders() {
-    let inertia = bluerov();
-    let flow = Free(Kirchhoff::ideal(inertia));
-    let x0 = SE3Cotangent::new(
-        SE3::identity(),
-        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
-    );
+    let (flow, x0) = free_body();
     let run = |h: f64| {
         let mut x = x0;
         for k in 0..(2.0 / h).round() as usize {
@@ -162,12 +162,7 @@ fn dormand_prince_pair_orders() {
 /// step shrinks like `h⁵` (an interpolant of order 4).
 #[test]
 fn dense_output_order() {
-    let inertia = bluerov();
-    let flow = Free(Kirchhoff::ideal(inertia));
-    let x0 = SE3Cotangent::new(
-        SE3::identity(),
-        inertia.momentum(&Twist::from_fn(|i| [1.5, -1.0, 2.0, 0.5, 0.2, -0.3][i])),
-    );
+    let (flow, x0) = free_body();
     // the reference at t: many small steps
     let reference = |t: f64| {
         let n = 200;
