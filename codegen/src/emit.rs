@@ -65,30 +65,8 @@ struct Live {
 }
 
 fn liveness(g: &Graph, roots: &[Expr]) -> Live {
-    let n = g.nodes().len();
-    let mut uses = vec![0u32; n];
-    let mut live = vec![false; n];
-    for r in roots {
-        live[r.0 as usize] = true;
-        uses[r.0 as usize] += 1;
-    }
-    for i in (0..n).rev() {
-        if !live[i] {
-            continue;
-        }
-        let mut mark = |e: Expr| {
-            live[e.0 as usize] = true;
-            uses[e.0 as usize] += 1;
-        };
-        match g.nodes()[i] {
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
-                mark(a);
-                mark(b);
-            }
-            Node::Neg(a) => mark(a),
-            Node::Const(_) | Node::Input(_) => {}
-        }
-    }
+    let uses = g.uses(roots);
+    let live = uses.iter().map(|u| *u > 0).collect();
     Live { uses, live }
 }
 

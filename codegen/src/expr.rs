@@ -307,8 +307,8 @@ impl Graph {
             .count()
     }
 
-    /// Use counts of the nodes reachable from `roots` (roots count once each).
-    fn uses(&self, roots: &[Expr]) -> Vec<u32> {
+    /// Use counts of the nodes reachable from `roots` (roots count once each; zero means dead).
+    pub fn uses(&self, roots: &[Expr]) -> Vec<u32> {
         let mut uses = vec![0u32; self.nodes.len()];
         for r in roots {
             uses[r.0 as usize] += 1;

@@ -108,6 +108,7 @@ const K_XP: (&str, Shape, &str) = ("k_xp", Shape::Matrix(3, 3), "`K^x_p`");
 const K_XD: (&str, Shape, &str) = ("k_xd", Shape::Matrix(3, 3), "`K^x_d`");
 
 /// Argument values of the SE(3) functions, over any scalar.
+#[derive(Clone, Copy)]
 struct Values<S: Scalar> {
     x: SE3Cotangent<S>,
     /// `Q_E = Q Q_d⁻¹`, from the quaternion product (see [`se3::error_pose`]).
@@ -263,12 +264,7 @@ fn control_body<S: Scalar>(v: &Values<S>) -> Vec<S> {
 /// `x_E = x - R b` in [`se3_body_frame_law`], the same nodes) and `P⁰ = P_d`.
 fn expansion_point(v: &Values<Expr>) -> Values<Expr> {
     let b = v.d.q.rotation.matrix().tr_mul(&v.d.q.translation);
-    let mut v0 = Values {
-        x: v.x,
-        q_e: v.q_e,
-        d: v.d,
-        tracker: v.tracker,
-    };
+    let mut v0 = *v;
     v0.x.q.translation = v.x.q.rotation.matrix() * b;
     v0.x.p = v.d.p;
     v0

@@ -348,19 +348,20 @@ pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
 
 impl Run {
     /// Simulates with the scenario's method, calling `record` at every output sample; returns
-    /// the final state (the fixed-step method cannot fail).
+    /// the final state and, for the error-controlled method, its step statistics (the
+    /// fixed-step method cannot fail).
     pub fn simulate(
         &self,
         record: impl FnMut(&SE3Sample),
-    ) -> Result<SE3Cotangent<f64>, IntegrationError> {
-        let cl = ClosedLoop {
-            plant: &self.plant,
-            tracker: &self.tracker,
-            trajectory: &self.helix,
-        };
+    ) -> Result<(SE3Cotangent<f64>, Option<AdaptiveStats>), IntegrationError> {
         match &self.adaptive {
-            None => Ok(simulate(&cl, self.x0, &self.settings, record)),
-            Some(a) => simulate_adaptive(&cl, self.x0, a, record).map(|(x, _)| x),
+            None => Ok((
+                simulate(&self.closed_loop(), self.x0, &self.settings, record),
+                None,
+            )),
+            Some(a) => self
+                .simulate_adaptive(a, record)
+                .map(|(x, st)| (x, Some(st))),
         }
     }
 
@@ -371,12 +372,15 @@ impl Run {
         adaptive: &AdaptiveSettings,
         record: impl FnMut(&SE3Sample),
     ) -> Result<(SE3Cotangent<f64>, AdaptiveStats), IntegrationError> {
-        let cl = ClosedLoop {
+        simulate_adaptive(&self.closed_loop(), self.x0, adaptive, record)
+    }
+
+    fn closed_loop(&self) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, Helix, f64, 6> {
+        ClosedLoop {
             plant: &self.plant,
             tracker: &self.tracker,
             trajectory: &self.helix,
-        };
-        simulate_adaptive(&cl, self.x0, adaptive, record)
+        }
     }
 
     /// Simulates and keeps every output sample.

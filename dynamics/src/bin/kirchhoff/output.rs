@@ -4,7 +4,6 @@
 use crate::config::{Manifest, RunArgs, scenario};
 use crate::plots;
 use kirchhoff_dynamics::scenario::SE3Sample;
-use kirchhoff_dynamics::sim::IntegrationError;
 use kirchhoff_dynamics::vehicle::WRENCH_LIMITS;
 use kirchhoff_lie::LieGroup;
 use std::fmt::Write as _;
@@ -118,20 +117,9 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         .map_err(|e| format!("invalid configuration: {e}"))?;
     let t0 = Instant::now();
     let mut samples = Vec::new();
-    let stopped = |e: IntegrationError| {
-        format!("the simulation stopped: {e}; loosen the tolerances or the gains")
-    };
-    let stats = match &run.adaptive {
-        Some(a) => Some(
-            run.simulate_adaptive(a, |s| samples.push(*s))
-                .map_err(stopped)?
-                .1,
-        ),
-        None => {
-            run.simulate(|s| samples.push(*s)).map_err(stopped)?;
-            None
-        }
-    };
+    let (_, stats) = run
+        .simulate(|s| samples.push(*s))
+        .map_err(|e| format!("the simulation stopped: {e}; loosen the tolerances or the gains"))?;
     let wall = t0.elapsed();
     if !samples.iter().all(|s| s.lyapunov.is_finite()) {
         return Err(
