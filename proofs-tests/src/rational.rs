@@ -7,7 +7,7 @@
 use kirchhoff_lie::Scalar;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, ToPrimitive, Zero};
 use std::cell::RefCell;
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
@@ -49,6 +49,10 @@ impl Q {
             f(&a[self.0 as usize], &a[o.0 as usize])
         });
         Q::push(v)
+    }
+    /// The nearest `f64` (num-rational's conversion, correctly rounded).
+    pub fn to_f64(self) -> f64 {
+        ARENA.with(|a| a.borrow()[self.0 as usize].to_f64().unwrap_or(f64::NAN))
     }
     /// Whether the value is exactly zero.
     pub fn is_exactly_zero(self) -> bool {

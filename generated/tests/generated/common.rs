@@ -4,11 +4,13 @@
 pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::Desired;
+use kirchhoff_dynamics::error::{Desired, se3::error_pose};
 use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::vehicle;
-use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{SE3, SE3Cotangent, SO3};
+use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
+use kirchhoff_lie::{Momentum, SE3, SE3Cotangent, SO3, Scalar};
+use kirchhoff_proofs::rational::Q;
 use proptest::prelude::*;
 
 /// The benchmark signature's arguments.
@@ -80,6 +82,107 @@ impl Args {
             &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd,
         )
     }
+
+    /// `u` from the generated f32 code, the arguments rounded to f32.
+    pub fn control_law_f32(&self) -> [f32; 6] {
+        let v = |v: &[f64; 3]| v.map(|x| x as f32);
+        let q = |v: &[f64; 4]| v.map(|x| x as f32);
+        let m = |m: &[[f64; 3]; 3]| m.map(|r| r.map(|x| x as f32));
+        let a = self;
+        kirchhoff_generated::f32::control_law(
+            &q(&a.q),
+            &v(&a.x),
+            &v(&a.pi),
+            &v(&a.p),
+            &q(&a.q_d),
+            &v(&a.x_d),
+            &v(&a.pi_d),
+            &v(&a.p_d),
+            &v(&a.tau_d),
+            &v(&a.f_d),
+            &a.i_inv.map(|r| r.map(|x| x as f32)),
+            &v(&a.k_rp),
+            &m(&a.k_rd),
+            &m(&a.k_xp),
+            &m(&a.k_xd),
+        )
+    }
+
+    /// The arguments rounded to f32 (as f64 values): what [`Args::control_law_f32`] computes
+    /// with.
+    pub fn rounded_to_f32(&self) -> Self {
+        let r = |x: f64| x as f32 as f64;
+        let m = |m: [[f64; 3]; 3]| m.map(|row| row.map(r));
+        Self {
+            q: self.q.map(r),
+            x: self.x.map(r),
+            pi: self.pi.map(r),
+            p: self.p.map(r),
+            q_d: self.q_d.map(r),
+            x_d: self.x_d.map(r),
+            pi_d: self.pi_d.map(r),
+            p_d: self.p_d.map(r),
+            tau_d: self.tau_d.map(r),
+            f_d: self.f_d.map(r),
+            i_inv: self.i_inv.map(|row| row.map(r)),
+            k_rp: self.k_rp.map(r),
+            k_rd: m(self.k_rd),
+            k_xp: m(self.k_xp),
+            k_xd: m(self.k_xd),
+        }
+    }
+
+    /// `u` of these very arguments, computed exactly over the rationals by the generic
+    /// `Tracker::wrench_with_error` (with `Q_E` from `error::se3::error_pose`, as the
+    /// generator traces it) and rounded once to f64: the reference the floating-point
+    /// evaluations are measured against.
+    pub fn exact_control_law(&self) -> [f64; 6] {
+        Q::scope(|| {
+            let v = |v: &[f64; 3]| Vector3::from(v.map(Q::from_f64));
+            let quat = |q: &[f64; 4]| {
+                let [x, y, z, w] = q.map(Q::from_f64);
+                Quaternion::new(w, x, y, z)
+            };
+            let m = |m: &[[f64; 3]; 3]| Matrix3::from_fn(|i, j| Q::from_f64(m[i][j]));
+            let inv = Matrix6::from_fn(|i, j| Q::from_f64(self.i_inv[i][j]));
+            let tracker = Tracker {
+                // `wrench_with_error` reads only the inverse
+                inertia: Inertia::from_parts_unchecked(inv, inv),
+                gains: SE3Gains {
+                    k_rp: Matrix3::from_diagonal(&v(&self.k_rp)),
+                    k_rd: m(&self.k_rd),
+                    k_xp: m(&self.k_xp),
+                    k_xd: m(&self.k_xd),
+                },
+            };
+            let pose = |q: &[f64; 4], x: &[f64; 3]| {
+                SE3::new(SO3::from_unit_quaternion_unchecked(&quat(q)), v(x))
+            };
+            let x = SE3Cotangent::new(
+                pose(&self.q, &self.x),
+                Momentum::join(v(&self.pi), v(&self.p)),
+            );
+            let d = Desired {
+                q: pose(&self.q_d, &self.x_d),
+                p: Momentum::join(v(&self.pi_d), v(&self.p_d)),
+                w: Momentum::join(v(&self.tau_d), v(&self.f_d)),
+            };
+            let q_e = error_pose(&quat(&self.q), &v(&self.x), &quat(&self.q_d), &v(&self.x_d));
+            let w = tracker.wrench_with_error(&x, &d, &q_e);
+            std::array::from_fn(|i| w.0[i].to_f64())
+        })
+    }
+}
+
+/// `max|a - b| / (ε max|b|)`: the error of `a` in units of the last place of `b`'s largest
+/// component (`ε` the machine epsilon `a` was computed with).
+pub fn ulps_of_scale(a: &[f64], b: &[f64], eps: f64) -> f64 {
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let d = a
+        .iter()
+        .zip(b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    d / (eps * scale)
 }
 
 /// A random controller on the BlueROV2 (diagonal `K^R_p`, as in the benchmark signature).

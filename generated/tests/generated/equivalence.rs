@@ -122,21 +122,40 @@ proptest! {
     }
 
     /// The f32 variant agrees with f64 to a tolerance of 2e-5 relative to the wrench scale
-    /// (a few hundred f32 ulps) at random states.
+    /// (a few hundred f32 ulps) at random states: rounding the arguments to f32 included.
     #[test]
     fn f32_matches_f64(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
-        let u64 = a.control_law();
-        let c = |v: &[f64]| v.iter().map(|x| *x as f32).collect::<Vec<_>>();
-        let v3 = |v: &[f64; 3]| [v[0] as f32, v[1] as f32, v[2] as f32];
-        let v4 = |v: &[f64; 4]| [v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32];
-        let m3 = |m: &[[f64; 3]; 3]| m.map(|r| r.map(|x| x as f32));
-        let m6 = a.i_inv.map(|r| r.map(|x| x as f32));
-        let u32 = kirchhoff_generated::f32::control_law(&v4(&a.q), &v3(&a.x), &v3(&a.pi), &v3(&a.p), &v4(&a.q_d), &v3(&a.x_d), &v3(&a.pi_d), &v3(&a.p_d), &v3(&a.tau_d), &v3(&a.f_d), &m6, &v3(&a.k_rp), &m3(&a.k_rd), &m3(&a.k_xp), &m3(&a.k_xd));
-        let _ = c(&u64);
+        let (u64, u32) = (a.control_law(), a.control_law_f32());
         let scale = 1.0 + u64.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         for k in 0..6 {
             prop_assert!((u32[k] as f64 - u64[k]).abs() <= 2e-5 * scale, "component {k}: {} vs {}", u32[k], u64[k]);
         }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Accuracy, measured against `u` computed exactly over the rationals from the same
+    /// arguments (`Args::exact_control_law`), in units of `ε max|u|`. Bounds asserted, with the
+    /// worst seen in 16,000 random cases: generated f64 `u` 32 (seen 15); the value of
+    /// `control_law_jacobian` 64 (seen 34); generic `Tracker::control` 64 (seen 33); generated
+    /// f32 `u` 48 f32 ulps of the exact `u` of the f32-rounded arguments (seen 18). The generated
+    /// `u` is no less accurate than the generic code it is traced from.
+    #[test]
+    fn control_law_is_within_ulps_of_the_exact_value(x in state(), d in desired(), t in tracker()) {
+        let a = Args::new(&x, &d, &t);
+        let exact = a.exact_control_law();
+        let generated = ulps_of_scale(&a.control_law(), &exact, f64::EPSILON);
+        prop_assert!(generated <= 32.0, "generated u: {generated:.1} ulps");
+        let (u, _) = kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        let recomposed = ulps_of_scale(&u, &exact, f64::EPSILON);
+        prop_assert!(recomposed <= 64.0, "value of control_law_jacobian: {recomposed:.1} ulps");
+        let generic = ulps_of_scale(t.control(&x, &d).wrench.0.as_slice(), &exact, f64::EPSILON);
+        prop_assert!(generic <= 64.0, "generic u: {generic:.1} ulps");
+        let u32 = a.control_law_f32().map(f64::from);
+        let single = ulps_of_scale(&u32, &a.rounded_to_f32().exact_control_law(), f64::from(f32::EPSILON));
+        prop_assert!(single <= 48.0, "generated f32 u: {single:.1} f32 ulps");
     }
 }
