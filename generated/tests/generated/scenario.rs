@@ -59,26 +59,7 @@ fn f32_law_along_the_paper_scenario() {
     {
         let a = Args::new(&s.x, &s.desired, &run.tracker);
         let u64 = a.control_law();
-        let v3 = |v: &[f64; 3]| v.map(|x| x as f32);
-        let v4 = |v: &[f64; 4]| v.map(|x| x as f32);
-        let m3 = |m: &[[f64; 3]; 3]| m.map(|r| r.map(|x| x as f32));
-        let u32 = kirchhoff_generated::f32::control_law(
-            &v4(&a.q),
-            &v3(&a.x),
-            &v3(&a.pi),
-            &v3(&a.p),
-            &v4(&a.q_d),
-            &v3(&a.x_d),
-            &v3(&a.pi_d),
-            &v3(&a.p_d),
-            &v3(&a.tau_d),
-            &v3(&a.f_d),
-            &a.i_inv.map(|r| r.map(|x| x as f32)),
-            &v3(&a.k_rp),
-            &m3(&a.k_rd),
-            &m3(&a.k_xp),
-            &m3(&a.k_xd),
-        );
+        let u32 = a.control_law_f32();
         let scale = 1.0 + u64.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         for k in 0..6 {
             worst = worst.max((u32[k] as f64 - u64[k]).abs() / scale);
