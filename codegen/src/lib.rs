@@ -29,6 +29,25 @@ pub fn generate(precisions: &[Precision]) -> Result<String, syn::Error> {
     emit::file(&functions::all(), precisions)
 }
 
+/// The standalone file `cargo run -p kirchhoff-codegen -- export` writes for one precision
+/// (`no_std`, no dependencies): a header and [`generate`]'s source. The repository keeps the
+/// f64 export as `generated/export/kirchhoff_generated_f64.rs`, for review; a test fails when it
+/// is stale.
+pub fn export(precision: Precision) -> Result<String, syn::Error> {
+    let name = precision.name();
+    Ok(format!(
+        "//! Kirchhoff's generated controller code: `no_std`, no allocation, no dependencies.\n\
+         //! Include with `mod kirchhoff_generated_{name};` and call \
+         `kirchhoff_generated_{name}::{name}::control_law`.\n{}",
+        generate(&[precision])?
+    ))
+}
+
+/// The name of [`export`]'s file: `kirchhoff_generated_f64.rs` or `kirchhoff_generated_f32.rs`.
+pub fn export_file_name(precision: Precision) -> String {
+    format!("kirchhoff_generated_{}.rs", precision.name())
+}
+
 /// The table `cargo run -p kirchhoff-codegen -- ops` prints: every generated function's
 /// operation count (f64), one line each. The README quotes it; a test keeps the two equal.
 pub fn ops_table() -> String {

@@ -70,18 +70,15 @@ fn main() -> ExitCode {
         },
         Command::Export { scalar, out } => {
             let p = precision(scalar);
-            let code = match kirchhoff_codegen::generate(&[p]) {
+            let code = match kirchhoff_codegen::export(p) {
                 Ok(c) => c,
                 Err(e) => {
                     eprintln!("error: generated code does not parse: {e}");
                     return ExitCode::FAILURE;
                 }
             };
-            let path = out.join(format!("kirchhoff_generated_{}.rs", p.name()));
-            let header = "//! Kirchhoff's generated controller code: `no_std`, no allocation, no dependencies.\n\
-                          //! Include with `mod kirchhoff_generated;` and call `kirchhoff_generated::<scalar>::control_law`.\n";
-            if let Err(e) = std::fs::create_dir_all(&out)
-                .and_then(|()| std::fs::write(&path, format!("{header}{code}")))
+            let path = out.join(kirchhoff_codegen::export_file_name(p));
+            if let Err(e) = std::fs::create_dir_all(&out).and_then(|()| std::fs::write(&path, code))
             {
                 eprintln!("error: cannot write {}: {e}", path.display());
                 return ExitCode::FAILURE;

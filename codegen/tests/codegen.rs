@@ -168,6 +168,22 @@ fn readme_quotes_the_current_operation_counts() {
     );
 }
 
+/// The f64 export kept in the repository for review is what the generator writes now (it fails
+/// when it is stale, so a change to the generic code shows its effect on the generated code).
+#[test]
+fn checked_in_export_is_current() {
+    let name = kirchhoff_codegen::export_file_name(Precision::F64);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../generated/export")
+        .join(&name);
+    let kept = std::fs::read_to_string(&path).unwrap_or_default();
+    let now = kirchhoff_codegen::export(Precision::F64).unwrap();
+    assert!(
+        kept == now,
+        "generated/export/{name} is stale: run `cargo run -p kirchhoff-codegen -- export --scalar f64 --out generated/export`"
+    );
+}
+
 #[test]
 fn generated_source_is_formatted_rust_with_both_precisions() {
     let code = kirchhoff_codegen::generate(&[Precision::F64, Precision::F32]).unwrap();

@@ -12,8 +12,9 @@
 //! | `lyapunov`, `lyapunov_gradient` | `L_E` and its gradient |
 //! | `closed_loop`, `closed_loop_jacobian` | `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian |
 //!
-//! Each function's documentation states its operation count. To read the code,
-//! `cargo run -p kirchhoff-codegen -- export --scalar f64 --out DIR` writes the same source.
+//! Each function's documentation states its operation count. To read the code, see
+//! `generated/export/kirchhoff_generated_f64.rs` in the repository (kept current by a test), or
+//! run `cargo run -p kirchhoff-codegen -- export --scalar f64 --out DIR`, which writes it anew.
 #![no_std]
 #![forbid(unsafe_code)]
 
