@@ -25,7 +25,8 @@ use kirchhoff_lie::{
 pub trait TrackingGains<G: LieGroup<N>, const N: usize> {
     /// `Φ(Q_E)`, zero and minimal at the identity.
     fn potential(&self, q_e: &G) -> G::Scalar;
-    /// `∇Φ(Q_E) ∈ g*`, with `d/dt Φ(Q_E) = ⟨∇Φ, U_E⟩` when `Q̇_E = Q_E U_E^∧`.
+    /// `∇Φ(Q_E) ∈ g*`, with `d/dt Φ(Q_E) = ⟨∇Φ, U_E⟩` when `Q̇_E = Q_E U_E^∧` (for SE(3) this is
+    /// `eq:dot_potential`, with the printed trace term halved).
     fn potential_gradient(&self, q_e: &G) -> Momentum<G::Scalar, N>;
     /// `K_d U_E`, a symmetric positive-definite map from twists to wrenches.
     fn damping(&self, u_e: &Twist<G::Scalar, N>) -> Wrench<G::Scalar, N>;
@@ -202,7 +203,8 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     }
 
     /// The dissipation `U_Eᵀ K_d U_E` (`ω_Eᵀ K^R_d ω_E + v_Eᵀ K^x_d v_E` for SE(3)), so that
-    /// `L̇_E = -dissipation`.
+    /// `L̇_E = -dissipation`: along the closed loop `Ḣ_E = -U_Eᵀ K_d U_E - ⟨∇Φ(Q_E), U_E⟩`
+    /// (`eq:dot_H_id`), and `eq:dot_potential` cancels the coupling term.
     #[inline]
     pub fn dissipation<G, const M: usize>(&self, e: &ErrorState<G, N, M>) -> S
     where

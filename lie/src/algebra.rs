@@ -147,6 +147,9 @@ pub fn unskew<S: Scalar>(a: &Matrix3<S>) -> Vector3<S> {
 }
 
 /// `ℙ_so(3)(A)^∨ = ((A - Aᵀ)/2)^∨` (`eq:so3_proj`), computed without forming the projection.
+///
+/// It is the gradient of a trace: `tr(A v^×) = -2 ℙ_so(3)(A)^∨ · v` (`eq:trace_id`, whose printed
+/// sign is wrong, see `docs/errata.md`), which gives the rotational part of `∇Φ`.
 #[inline]
 pub fn skew_part_vee<S: Scalar>(a: &Matrix3<S>) -> Vector3<S> {
     let h = S::half();

@@ -31,7 +31,9 @@ pub trait LieGroup<const N: usize>: Copy + core::fmt::Debug {
     /// `A^∨`: the inverse of [`hat`](Self::hat).
     fn vee(a: &Self::Algebra) -> Twist<Self::Scalar, N>;
 
-    /// `Ad_X` as an `N × N` matrix: `X u^∧ X⁻¹ = (Ad_X u)^∧`.
+    /// `Ad_X` as an `N × N` matrix: `X u^∧ X⁻¹ = (Ad_X u)^∧`. Along `Ẋ = X U^∧`,
+    /// `d/dt Ad_X = Ad_X ad_U = ad_{Ad_X U} Ad_X` and
+    /// `d/dt Ad*_{X⁻¹} = -Ad*_{X⁻¹} ad*_U = -ad*_{Ad_X U} Ad*_{X⁻¹}` (`eq:ad_ids`).
     fn adjoint_matrix(&self) -> SMatrix<Self::Scalar, N, N>;
     /// `Ad_X u`.
     fn adjoint(&self, u: &Twist<Self::Scalar, N>) -> Twist<Self::Scalar, N> {

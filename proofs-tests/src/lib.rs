@@ -25,6 +25,7 @@
 //! | footnote: Hessian of `tr(K^R_p(I - R_E))` PD iff `λᵢ + λⱼ > 0` | `footnote_hessian` (faer) | |
 //! | generated code = generic code | `generated_equals_generic` | |
 //! | the printed `L_E` is not monotone | `printed_lyapunov_is_not_monotone` | `theorem_exact` (refutation) |
+//! | every equation label is cited in the code's documentation and in a test | `labels::every_equation_label_is_cited_in_the_code_and_in_a_test` | |
 //! | spectrum of the linearised closed loop along the helix (analysis, not proof) | `closed_loop_spectrum_along_the_default_helix` | |
 //!
 //! The exact checks evaluate each identity at [`exact::POINTS`] random rational points drawn

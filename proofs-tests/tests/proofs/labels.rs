@@ -1,0 +1,76 @@
+//! Every labelled equation of the paper is cited in the documentation of the code that implements
+//! it and in a test that checks it (by label, or by a test named after it: `eq:P_E_dot` →
+//! `eq_p_e_dot`).
+
+use std::path::{Path, PathBuf};
+
+/// The paper's equation labels (`\label{eq:…}` in the IFAC 2026 source), in order of appearance.
+const LABELS: [&str; 16] = [
+    "eq:ad_ids",
+    "eq:so3_proj",
+    "eq:trace_id",
+    "eq:se3_dynamics",
+    "eq:group_mul",
+    "eq:err_def",
+    "eq:err_states",
+    "eq:error_hamiltonian",
+    "eq:binert_definition",
+    "eq:err_inputs",
+    "eq:P_E_dot",
+    "eq:err_dynamics",
+    "eq:tau_input",
+    "eq:f_input",
+    "eq:dot_H_id",
+    "eq:dot_potential",
+];
+
+/// The text of every `.rs` file below `dirs` (relative to the workspace root), but this one.
+fn sources(dirs: &[&str]) -> String {
+    fn walk(dir: &Path, out: &mut String) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        paths.sort();
+        for p in paths {
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "rs") && !p.ends_with("proofs/labels.rs") {
+                out.push_str(&std::fs::read_to_string(&p).unwrap_or_default());
+            }
+        }
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut out = String::new();
+    for d in dirs {
+        walk(&root.join(d), &mut out);
+    }
+    assert!(!out.is_empty(), "no sources found below {dirs:?}");
+    out
+}
+
+#[test]
+fn every_equation_label_is_cited_in_the_code_and_in_a_test() {
+    let code = sources(&["lie/src", "dynamics/src", "codegen/src"]);
+    let tests = sources(&[
+        "lie/tests",
+        "dynamics/tests",
+        "codegen/tests",
+        "generated/tests",
+        "proofs-tests/tests",
+    ])
+    .to_lowercase();
+    let mut missing = Vec::new();
+    for label in LABELS {
+        if !code.contains(&format!("`{label}`")) {
+            missing.push(format!(
+                "{label}: not in the documentation of lie/, dynamics/ or codegen/"
+            ));
+        }
+        let test_name = label.replace(':', "_").to_lowercase();
+        if !tests.contains(&label.to_lowercase()) && !tests.contains(&test_name) {
+            missing.push(format!("{label}: no test cites it or is named after it"));
+        }
+    }
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
