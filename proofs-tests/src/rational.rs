@@ -50,7 +50,7 @@ impl Q {
         });
         Q::push(v)
     }
-    /// The nearest `f64` (num-rational's conversion, correctly rounded).
+    /// The value as an `f64` (num-rational's conversion: integer division, rounded once).
     pub fn to_f64(self) -> f64 {
         ARENA.with(|a| a.borrow()[self.0 as usize].to_f64().unwrap_or(f64::NAN))
     }
