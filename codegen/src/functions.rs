@@ -77,7 +77,7 @@ const STATE: [(&str, Shape, &str); 4] = [
     (
         "q",
         Shape::Vector(4),
-        "attitude `R` as a unit quaternion, order `x, y, z, w`",
+        "attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)",
     ),
     ("x", Shape::Vector(3), "position `x` (inertial)"),
     ("pi", Shape::Vector(3), "angular momentum `π` (body)"),
@@ -87,7 +87,7 @@ const DESIRED: [(&str, Shape, &str); 4] = [
     (
         "q_d",
         Shape::Vector(4),
-        "desired attitude `R_d`, unit quaternion `x, y, z, w`",
+        "desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)",
     ),
     ("x_d", Shape::Vector(3), "desired position `x_d`"),
     ("pi_d", Shape::Vector(3), "desired angular momentum `π_d`"),
@@ -100,12 +100,28 @@ const FEED_FORWARD: [(&str, Shape, &str); 2] = [
 const INERTIA: (&str, Shape, &str) = (
     "i_inv",
     Shape::Matrix(6, 6),
-    "inverse inertia `𝕀⁻¹` (6x6, rotation first)",
+    "inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)",
 );
-const K_RP: (&str, Shape, &str) = ("k_rp", Shape::Vector(3), "diagonal of `K^R_p`");
-const K_RD: (&str, Shape, &str) = ("k_rd", Shape::Matrix(3, 3), "`K^R_d`");
-const K_XP: (&str, Shape, &str) = ("k_xp", Shape::Matrix(3, 3), "`K^x_p`");
-const K_XD: (&str, Shape, &str) = ("k_xd", Shape::Matrix(3, 3), "`K^x_d`");
+const K_RP: (&str, Shape, &str) = (
+    "k_rp",
+    Shape::Vector(3),
+    "diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)",
+);
+const K_RD: (&str, Shape, &str) = (
+    "k_rd",
+    Shape::Matrix(3, 3),
+    "`K^R_d` (symmetric positive definite)",
+);
+const K_XP: (&str, Shape, &str) = (
+    "k_xp",
+    Shape::Matrix(3, 3),
+    "`K^x_p` (symmetric positive definite)",
+);
+const K_XD: (&str, Shape, &str) = (
+    "k_xd",
+    Shape::Matrix(3, 3),
+    "`K^x_d` (symmetric positive definite)",
+);
 
 /// Argument values of the SE(3) functions, over any scalar.
 #[derive(Clone, Copy)]

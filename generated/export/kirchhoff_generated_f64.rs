@@ -5,21 +5,21 @@ pub mod f64 {
     /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of the math notes, section 3) of the equivariant error (`eq:err_def`), with `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the inertial frame.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
     /// * `tau_d`: feed-forward torque `τ_d`
     /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_rd`: `K^R_d`
-    /// * `k_xp`: `K^x_p`
-    /// * `k_xd`: `K^x_d`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_rd`: `K^R_d` (symmetric positive definite)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
+    /// * `k_xd`: `K^x_d` (symmetric positive definite)
     ///
     /// Operations: 470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
@@ -190,21 +190,21 @@ pub mod f64 {
     /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced from the form with body-frame gains. The value is recomposed from the Jacobian about zero position and momentum error: it is affine in `(x, π, p)`.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
     /// * `tau_d`: feed-forward torque `τ_d`
     /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_rd`: `K^R_d`
-    /// * `k_xp`: `K^x_p`
-    /// * `k_xd`: `K^x_d`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_rd`: `K^R_d` (symmetric positive definite)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
+    /// * `k_xd`: `K^x_d` (symmetric positive definite)
     ///
     /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
     #[inline]
@@ -679,17 +679,17 @@ pub mod f64 {
     /// The Lyapunov function `L_E = H_E + ½ tr(K^R_p (I - R_E)) + ½ x_Eᵀ K^x_p x_E` (the theorem's proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of squares.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_xp`: `K^x_p`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
     ///
     /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
@@ -795,17 +795,17 @@ pub mod f64 {
     /// The Lyapunov function `L_E` and its gradient with respect to `(δθ, x, π, p)` (right perturbation of `R`). The value is the primal part of the form the Jacobian is traced from.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_xp`: `K^x_p`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
     ///
     /// Operations: 632 (297 additions and subtractions, 335 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
@@ -1048,21 +1048,21 @@ pub mod f64 {
     /// The closed-loop vector field `(ω, R v, π̇, ṗ)` of the ideal model (`eq:se3_dynamics`) under the tracking law, at frozen desired state.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
     /// * `tau_d`: feed-forward torque `τ_d`
     /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_rd`: `K^R_d`
-    /// * `k_xp`: `K^x_p`
-    /// * `k_xd`: `K^x_d`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_rd`: `K^R_d` (symmetric positive definite)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
+    /// * `k_xd`: `K^x_d` (symmetric positive definite)
     ///
     /// Operations: 610 (294 additions and subtractions, 316 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
@@ -1266,21 +1266,21 @@ pub mod f64 {
     /// The closed-loop vector field `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian with respect to `(δθ, x, π, p)`: for implicit integration and linear stability analysis. The value is the primal part of the form the Jacobian is traced from.
     ///
     /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w`
+    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
     /// * `x`: position `x` (inertial)
     /// * `pi`: angular momentum `π` (body)
     /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w`
+    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
     /// * `x_d`: desired position `x_d`
     /// * `pi_d`: desired angular momentum `π_d`
     /// * `p_d`: desired linear momentum `p_d`
     /// * `tau_d`: feed-forward torque `τ_d`
     /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first)
-    /// * `k_rp`: diagonal of `K^R_p`
-    /// * `k_rd`: `K^R_d`
-    /// * `k_xp`: `K^x_p`
-    /// * `k_xd`: `K^x_d`
+    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
+    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
+    /// * `k_rd`: `K^R_d` (symmetric positive definite)
+    /// * `k_xp`: `K^x_p` (symmetric positive definite)
+    /// * `k_xd`: `K^x_d` (symmetric positive definite)
     ///
     /// Operations: 1711 (820 additions and subtractions, 876 multiplications, 0 divisions, 15 negations, 0 function calls).
     #[inline]

@@ -73,11 +73,11 @@ proptest! {
     }
 
     /// `q` and `-q` are the same rotation: flipping the sign of either quaternion (an estimator
-    /// may deliver `w < 0`; the random rotations here come with `w ≥ 0`) changes no bit of `u` or of
-    /// its Jacobian,
-    /// since `R` and `R_E` are quadratic in the quaternions and negation is exact.
+    /// may deliver `w < 0`; the random rotations here come with `w ≥ 0`) changes no bit of any
+    /// generated function, since `R` and `R_E` are quadratic in the quaternions and negation is
+    /// exact.
     #[test]
-    fn control_law_is_the_same_for_either_sign_of_each_quaternion(x in state(), d in desired(), t in tracker(), flip in 1usize..4) {
+    fn every_function_is_the_same_for_either_sign_of_each_quaternion(x in state(), d in desired(), t in tracker(), flip in 1usize..4) {
         let a = Args::new(&x, &d, &t);
         let mut b = a;
         if flip & 1 == 1 {
@@ -86,9 +86,16 @@ proptest! {
         if flip & 2 == 2 {
             b.q_d = a.q_d.map(|c| -c);
         }
+        use kirchhoff_generated::f64 as g;
         prop_assert_eq!(a.control_law(), b.control_law());
-        let jac = |a: &Args| kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
-        prop_assert_eq!(jac(&a), jac(&b));
+        let all = |a: &Args| (
+            g::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
+            g::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
+            g::lyapunov(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
+            g::closed_loop_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
+            g::closed_loop(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
+        );
+        prop_assert_eq!(all(&a), all(&b));
     }
 
     #[test]
