@@ -165,10 +165,10 @@ proptest! {
 
     /// Accuracy, measured against `u` computed exactly over the rationals from the same
     /// arguments (`Args::exact_control_law`), in units of `ε max|u|`. Bounds asserted, with the
-    /// worst seen in 16,000 random cases: generated f64 `u` 32 (seen 15); the value of
+    /// worst seen in 20,400 random cases: generated f64 `u` 32 (seen 15); the value of
     /// `control_law_jacobian` 64 (seen 34); generic `Tracker::control` 64 (seen 33); generated
-    /// f32 `u` 48 f32 ulps of the exact `u` of the f32-rounded arguments (seen 18). The generated
-    /// `u` is no less accurate than the generic code it is traced from.
+    /// f32 `u` 48 f32 ulps of the exact `u` of the f32-rounded arguments (seen 18 in 8,000). The
+    /// generated `u` is no less accurate than the generic code it is traced from.
     #[test]
     fn control_law_is_within_ulps_of_the_exact_value(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
