@@ -83,6 +83,15 @@ impl Args {
         )
     }
 
+    /// `u` and its 6x12 Jacobian from the generated f64 code.
+    pub fn control_law_jacobian(&self) -> ([f64; 6], [[f64; 12]; 6]) {
+        let a = self;
+        kirchhoff_generated::f64::control_law_jacobian(
+            &a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv,
+            &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd,
+        )
+    }
+
     /// `u` from the generated f32 code, the arguments rounded to f32.
     pub fn control_law_f32(&self) -> [f32; 6] {
         let v = |v: &[f64; 3]| v.map(|x| x as f32);

@@ -89,7 +89,7 @@ proptest! {
         use kirchhoff_generated::f64 as g;
         prop_assert_eq!(a.control_law(), b.control_law());
         let all = |a: &Args| (
-            g::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
+            a.control_law_jacobian(),
             g::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
             g::lyapunov(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
             g::closed_loop_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
@@ -101,7 +101,7 @@ proptest! {
     #[test]
     fn jacobians_equal_dual_numbers_and_finite_differences(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
-        let (u, jac) = kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        let (u, jac) = a.control_law_jacobian();
         // the value here is recomposed from the Jacobian (u is affine in x, π, p)
         close(&u, t.control(&x, &d).wrench.0.as_slice(), 1e-13).map_err(TestCaseError::fail)?;
         close(&u, &a.control_law(), 1e-14).map_err(TestCaseError::fail)?;
@@ -175,7 +175,7 @@ proptest! {
         let exact = a.exact_control_law();
         let generated = ulps_of_scale(&a.control_law(), &exact, f64::EPSILON);
         prop_assert!(generated <= 32.0, "generated u: {generated:.1} ulps");
-        let (u, _) = kirchhoff_generated::f64::control_law_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        let (u, _) = a.control_law_jacobian();
         let recomposed = ulps_of_scale(&u, &exact, f64::EPSILON);
         prop_assert!(recomposed <= 64.0, "value of control_law_jacobian: {recomposed:.1} ulps");
         let generic = ulps_of_scale(t.control(&x, &d).wrench.0.as_slice(), &exact, f64::EPSILON);
