@@ -19,8 +19,16 @@ pub enum LieError {
         /// The determinant.
         determinant: f64,
     },
-    /// The quaternion is zero (or too close to it to normalise).
+    /// The quaternion is zero.
     ZeroQuaternion,
+    /// The matrix is too ill-conditioned for its nearest rotation to be determined in this
+    /// precision.
+    IllConditioned {
+        /// `‖X‖_F ‖X⁻¹‖_F`.
+        condition: f64,
+        /// The largest accepted, `1/(1024 ε)`.
+        limit: f64,
+    },
     /// The last row of a homogeneous 4x4 matrix is not `(0, 0, 0, 1)`.
     NotHomogeneous,
 }
@@ -43,6 +51,11 @@ impl fmt::Display for LieError {
                 )
             }
             Self::ZeroQuaternion => write!(f, "quaternion is zero"),
+            Self::IllConditioned { condition, limit } => write!(
+                f,
+                "matrix is too ill-conditioned for a nearest rotation: condition number \
+                 {condition:e} > {limit:e}"
+            ),
             Self::NotHomogeneous => {
                 write!(
                     f,

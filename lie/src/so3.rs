@@ -110,6 +110,20 @@ impl<S: Scalar> SO3<S> {
     }
 }
 
+/// The largest `|aᵢ|` (zero for none).
+fn max_abs<'a, S: Real + 'a>(a: impl Iterator<Item = &'a S>) -> S {
+    a.fold(S::zero(), |m, x| if x.abs() > m { x.abs() } else { m })
+}
+
+/// The cofactor matrix `det(A) A⁻ᵀ`, columns `a₁ × a₂`, `a₂ × a₀`, `a₀ × a₁`.
+#[inline]
+fn cofactor<S: Scalar>(r: &Matrix3<S>) -> Matrix3<S> {
+    let c0 = r.column(1).cross(&r.column(2));
+    let c1 = r.column(2).cross(&r.column(0));
+    let c2 = r.column(0).cross(&r.column(1));
+    Matrix3::from_columns(&[c0, c1, c2])
+}
+
 /// `det A = a₀ · (a₁ × a₂)` (columns), for any scalar.
 #[inline]
 pub(crate) fn det3<S: Scalar>(a: &Matrix3<S>) -> S {
@@ -140,41 +154,93 @@ impl<S: Real> SO3<S> {
         Ok(Self::from_matrix_unchecked(m))
     }
 
-    /// The nearest rotation to a matrix that drifted (the orthogonal polar factor, by Newton's
-    /// iteration `R ← (R + R⁻ᵀ)/2`). Refuses non-finite input and `det ≤ 0`.
+    /// The nearest rotation to a matrix (its orthogonal polar factor), by Higham's scaled Newton
+    /// iteration `X ← (γX + γ⁻¹X⁻ᵀ)/2`, `γ = (‖X⁻¹‖_F/‖X‖_F)^½`, on the matrix divided by its
+    /// largest entry (the polar factor is invariant under positive scaling, so any finite scale
+    /// works). For a matrix that drifted from a rotation this takes two or three iterations.
+    ///
+    /// Refuses non-finite input, `det ≤ 0` ([`LieError::NotRightHanded`]), a matrix whose
+    /// condition number `‖X‖_F‖X⁻¹‖_F` exceeds `1/(1024 ε)` ([`LieError::IllConditioned`]: its
+    /// polar factor is not determined in this precision), and, should the iteration not
+    /// converge, a result that fails [`from_matrix`](Self::from_matrix)'s check: it never
+    /// returns a matrix that is not a rotation.
+    ///
+    /// ```
+    /// use kirchhoff_lie::{LieGroup, SO3, Twist};
+    /// use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+    /// let r = SO3::exp(&Twist(Vector3::new(0.3, -1.2, 2.0)));
+    /// // a drifted, badly scaled copy
+    /// let m = (r.matrix() + Matrix3::repeat(1e-9)) * 1e150;
+    /// let n = SO3::from_matrix_normalized(m).unwrap();
+    /// assert!((n.matrix() - r.matrix()).abs().max() < 1e-8);
+    /// ```
     pub fn from_matrix_normalized(m: Matrix3<S>) -> Result<Self, LieError> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);
         }
-        let mut r = Self::from_matrix_unchecked(m);
-        for _ in 0..64 {
-            let det = det3(&r.m);
+        let scale = max_abs(m.iter());
+        if scale == S::zero() {
+            return Err(LieError::NotRightHanded { determinant: 0.0 });
+        }
+        let mut x = m / scale;
+        let frobenius = |a: &Matrix3<S>| a.iter().fold(S::zero(), |s, v| s + *v * *v).sqrt();
+        let limit = 1.0 / (1024.0 * S::EPSILON);
+        for k in 0..100 {
+            let det = det3(&x);
             if !det.is_finite() || det <= S::zero() {
                 return Err(LieError::NotRightHanded {
                     determinant: det.to_f64(),
                 });
             }
-            let next = r.renormalized();
-            let step = (next.m - r.m)
-                .iter()
-                .fold(0.0_f64, |a, x| a.max(x.to_f64().abs()));
-            r = next;
-            if step <= 4.0 * S::EPSILON {
+            let inv_t = cofactor(&x) / det;
+            let (nx, ni) = (frobenius(&x), frobenius(&inv_t));
+            if k == 0 && (nx * ni).to_f64() > limit {
+                return Err(LieError::IllConditioned {
+                    condition: (nx * ni).to_f64(),
+                    limit,
+                });
+            }
+            // scaled while far from orthogonal, plain Newton (quadratic) near it
+            let gamma = (ni / nx).sqrt();
+            let far = (gamma.to_f64() - 1.0).abs() > 1e-2;
+            let next = if far {
+                (x * gamma + inv_t / gamma) * S::half()
+            } else {
+                (x + inv_t) * S::half()
+            };
+            let step = max_abs((next - x).iter()).to_f64();
+            x = next;
+            if !far && step <= 4.0 * S::EPSILON {
                 break;
             }
         }
-        Ok(r)
+        // the result must pass the same check as data given as a rotation
+        Self::from_matrix(x)
     }
 
-    /// The rotation of a quaternion `(w, x, y, z)`, normalised (any nonzero finite quaternion).
+    /// The rotation of a quaternion `(w, x, y, z)`, normalised: any nonzero finite quaternion,
+    /// however large or small its norm (it is divided by its largest component first, so `|q|²`
+    /// neither overflows nor underflows).
+    ///
+    /// ```
+    /// use kirchhoff_lie::SO3;
+    /// use kirchhoff_lie::nalgebra::Quaternion;
+    /// let q = Quaternion::new(1.0, 2.0, -0.5, 0.25);
+    /// let r = SO3::from_quaternion(&(q * 1e200)).unwrap();
+    /// let s = SO3::from_quaternion(&(q * 1e-200)).unwrap();
+    /// assert!((r.matrix() - s.matrix()).abs().max() < 1e-15);
+    /// ```
     pub fn from_quaternion(q: &Quaternion<S>) -> Result<Self, LieError> {
         if !q.coords.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);
         }
-        if q.coords.dot(&q.coords) <= S::from_f64(S::EPSILON) {
+        let scale = max_abs(q.coords.iter());
+        if scale == S::zero() {
             return Err(LieError::ZeroQuaternion);
         }
-        Ok(Self::from_quaternion_scaled(q))
+        Ok(Self::from_quaternion_scaled(&Quaternion::from(
+            q.coords / scale,
+        )))
     }
 
     /// The unit quaternion `(w, x, y, z)` with `w ≥ 0`, by the largest-pivot (Shepperd) method:
@@ -351,11 +417,7 @@ impl<S: Scalar> SO3<S> {
     #[inline]
     pub fn renormalized(&self) -> Self {
         let r = &self.m;
-        let c0 = r.column(1).cross(&r.column(2));
-        let c1 = r.column(2).cross(&r.column(0));
-        let c2 = r.column(0).cross(&r.column(1));
-        let det = r.column(0).dot(&c0);
-        let inv_t = Matrix3::from_columns(&[c0, c1, c2]) / det;
+        let inv_t = cofactor(r) / det3(r);
         Self::from_matrix_unchecked((r + inv_t) * S::half())
     }
 }

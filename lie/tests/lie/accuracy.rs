@@ -227,3 +227,35 @@ proptest! {
         prop_assert!(xy.to_quaternion().w >= 0.0);
     }
 }
+
+/// `exp` of rotation vectors longer than π, up to 1e5 rad: within `8 |ω| ε` of a reference built
+/// by squaring `exp(ω/2^m)` (`|ω|/2^m ≤ 1`, an exact scaling). The bound grows with `|ω|`
+/// because rounding `ω` itself moves the rotation by about `|ω| ε`; it is below 1e-14 up to about
+/// 5 rad and 1.8e-10 at 1e5 rad.
+#[test]
+fn so3_exp_of_long_rotation_vectors() {
+    let mut rng = 0x2545F4914F6CDD1Du64;
+    let mut unit = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let mut worst = 0.0f64;
+    for k in 0..400 {
+        let theta = PI * 10f64.powf(k as f64 / 400.0 * (1e5f64 / PI).log10());
+        let a = Vector3::new(unit(), unit(), unit()).normalize();
+        let w = a * theta;
+        let m = theta.log2().ceil().max(0.0) as i32;
+        let mut reference = *SO3::exp(&Twist(w / 2f64.powi(m))).matrix();
+        for _ in 0..m {
+            reference = reference * reference;
+        }
+        let got = *SO3::exp(&Twist(w)).matrix();
+        let err = (got - reference).abs().max();
+        let bound = 8.0 * w.norm() * f64::EPSILON;
+        worst = worst.max(err / (w.norm() * f64::EPSILON));
+        assert!(err <= bound, "θ = {theta:e}: error {err:e} > {bound:e}");
+    }
+    eprintln!("exp at |ω| in [π, 1e5]: worst error {worst:.2} |ω| ε");
+}

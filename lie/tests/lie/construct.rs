@@ -117,3 +117,142 @@ proptest! {
         let _: Twist<f64, 3> = w;
     }
 }
+
+/// Any finite scale of a quaternion gives the same rotation: no overflow of `|q|²` above
+/// 1.3e154 and no refusal of small quaternions (down to subnormal components).
+#[test]
+fn quaternions_of_every_scale() {
+    let q = Quaternion::new(0.6, -0.3, 0.7, 0.25);
+    let reference = SO3::from_quaternion(&q).unwrap();
+    for scale in [
+        1e-300, 1e-160, 1.5e-8, 1e-8, 1.0, 1e154, 1.3e154, 1e200, 1e307,
+    ] {
+        let r = SO3::from_quaternion(&(q * scale))
+            .unwrap_or_else(|e| panic!("scale {scale:e} refused: {e}"));
+        assert!(
+            (r.matrix() - reference.matrix()).abs().max() < 1e-15 * 4.0,
+            "scale {scale:e}: {}",
+            r.matrix()
+        );
+    }
+    // subnormal components carry few digits of the axis, but still give a rotation
+    let r = SO3::from_quaternion(&(q * 1e-320)).unwrap();
+    assert!(
+        (r.matrix().transpose() * r.matrix() - Matrix3::identity())
+            .abs()
+            .max()
+            < 1e-15 * 4.0
+    );
+    // the nalgebra conversion goes through the same constructor
+    let iso = Isometry3::from_parts(
+        Translation3::new(1.0, 2.0, 3.0),
+        UnitQuaternion::new_unchecked(q * 1e200),
+    );
+    let x = SE3::try_from(iso).unwrap();
+    assert!((x.rotation.matrix() - reference.matrix()).abs().max() < 1e-15 * 4.0);
+    let r = SO3::from_quaternion(&Quaternion::new(f64::MAX, f64::MAX, 0.0, 0.0)).unwrap();
+    assert!(r.matrix().iter().all(|x| x.is_finite()));
+}
+
+/// The nearest rotation of badly scaled matrices is either a rotation or a typed error.
+#[test]
+fn normalising_badly_scaled_matrices() {
+    let r = SO3::exp(&Twist(Vector3::new(0.4, -1.1, 2.2)));
+    // uniform scales: the polar factor is R itself
+    for scale in [1e-300, 1e-150, 1e-20, 1e19, 1e20, 1e150, 1e300] {
+        let n = SO3::from_matrix_normalized(r.matrix() * scale)
+            .unwrap_or_else(|e| panic!("scale {scale:e} refused: {e}"));
+        assert!(
+            (n.matrix() - r.matrix()).abs().max() < 1e-15 * 8.0,
+            "scale {scale:e}"
+        );
+    }
+    // moderately ill-conditioned: D R has polar factor R (D R = R (Rᵀ D R), Rᵀ D R ≻ 0)
+    for d in [1e3, 1e6, 1e9] {
+        let m = Matrix3::from_diagonal(&Vector3::new(d, 1.0, 1.0)) * r.matrix();
+        let n = SO3::from_matrix_normalized(m).unwrap();
+        assert!(
+            (n.matrix() - r.matrix()).abs().max() < 1e-15 * d,
+            "diag({d:e}, 1, 1) R"
+        );
+    }
+    // past what f64 determines: refused, never a non-rotation
+    for d in [1e20, 1e30] {
+        for m in [
+            Matrix3::from_diagonal(&Vector3::new(d, 1.0, 1.0)) * r.matrix(),
+            Matrix3::from_diagonal(&Vector3::new(d, 1.0, 1.0)),
+        ] {
+            match SO3::from_matrix_normalized(m) {
+                Err(LieError::IllConditioned { condition, limit }) => assert!(condition > limit),
+                other => panic!("diag({d:e}, 1, 1): expected IllConditioned, got {other:?}"),
+            }
+        }
+    }
+    assert!(matches!(
+        SO3::from_matrix_normalized(Matrix3::<f64>::zeros()),
+        Err(LieError::NotRightHanded { .. })
+    ));
+}
+
+/// Values of every magnitude from subnormal to `f64::MAX`, either sign, and non-finite ones.
+fn extreme() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        (-320.0..308.0f64, any::<bool>()).prop_map(|(e, neg)| {
+            let v = 10f64.powf(e);
+            if neg { -v } else { v }
+        }),
+        -2.0..2.0f64,
+        Just(0.0),
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(f64::MAX),
+        Just(f64::MIN_POSITIVE),
+    ]
+}
+
+fn is_rotation(r: &SO3<f64>) -> bool {
+    let m = r.matrix();
+    m.iter().all(|x| x.is_finite())
+        && (m.transpose() * m - Matrix3::identity()).abs().max() <= <f64 as Real>::ORTHONORMAL_TOL
+        && m.determinant() > 0.0
+}
+
+proptest! {
+    /// Every checked constructor, fed extreme and non-finite values: no panic, and `Ok` only with
+    /// a rotation.
+    #[test]
+    fn checked_constructors_never_return_a_non_rotation(
+        q in proptest::array::uniform4(extreme()),
+        m in proptest::array::uniform9(extreme()),
+        r in any_so3::<f64>(),
+        scales in proptest::array::uniform3(extreme()),
+        t in proptest::array::uniform3(extreme()),
+    ) {
+        if let Ok(r) = SO3::from_quaternion(&Quaternion::new(q[0], q[1], q[2], q[3])) {
+            prop_assert!(is_rotation(&r), "from_quaternion({q:?}) = {}", r.matrix());
+        }
+        let m = Matrix3::from_row_slice(&m);
+        for m in [m, Matrix3::from_diagonal(&Vector3::from(scales)) * r.matrix()] {
+            if let Ok(r) = SO3::from_matrix(m) {
+                prop_assert!(is_rotation(&r));
+            }
+            if let Ok(n) = SO3::from_matrix_normalized(m) {
+                prop_assert!(is_rotation(&n), "from_matrix_normalized({m}) = {}", n.matrix());
+            }
+        }
+        let iso = Isometry3::from_parts(
+            Translation3::new(t[0], t[1], t[2]),
+            UnitQuaternion::new_unchecked(Quaternion::new(q[0], q[1], q[2], q[3])),
+        );
+        if let Ok(x) = SE3::try_from(iso) {
+            prop_assert!(is_rotation(&x.rotation) && x.translation.iter().all(|v| v.is_finite()));
+        }
+        let mut h = Matrix4::identity();
+        h.fixed_view_mut::<3, 3>(0, 0).copy_from(&m);
+        h.fixed_view_mut::<3, 1>(0, 3).copy_from(&Vector3::from(t));
+        if let Ok(x) = SE3::try_from(h) {
+            prop_assert!(is_rotation(&x.rotation));
+        }
+    }
+}
