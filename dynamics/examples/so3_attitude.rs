@@ -75,7 +75,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         last_l = s.lyapunov;
         let err = s.desired.q.inverse().compose(&s.x.q).log().0.norm();
         println!("{:5.1}  {:.3e}    {:.3e}", s.t, s.lyapunov, err);
-    });
+    })?;
     let err = reference
         .desired(20.0)
         .q

@@ -4,7 +4,7 @@
 //!   `tr(K^R_p (I - R_E))` at `R_E = I`, which is `tr(K^R_p) I - K^R_p`, is positive definite);
 //! * `K^R_d`, `K^x_p`, `K^x_d`: symmetric positive definite.
 
-use crate::validation::{ParameterError, finite_symmetric, sorted_eigenvalues};
+use crate::validation::{MAX_CONDITION, ParameterError, finite_symmetric, sorted_eigenvalues};
 use kirchhoff_lie::Scalar;
 use kirchhoff_lie::nalgebra::Matrix3;
 
@@ -12,10 +12,12 @@ use kirchhoff_lie::nalgebra::Matrix3;
 pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
     finite_symmetric(k, "K^R_p")?;
     let l = sorted_eigenvalues(k);
-    // the smallest pairwise sum is that of the two smallest eigenvalues
-    if l[0] + l[1] <= 1e-12 * (1.0 + k.abs().max()) {
+    // the smallest pairwise sum is that of the two smallest eigenvalues; relative to the
+    // largest, so that the check does not depend on the units
+    if l[0] + l[1] <= l[2].abs() / MAX_CONDITION {
         return Err(ParameterError::RotationGainEigenvalues {
             lambda: (l[0], l[1]),
+            max_eigenvalue: l[2],
         });
     }
     Ok(())
@@ -24,11 +26,12 @@ pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> 
 /// Checks a symmetric positive-definite gain.
 pub fn check_positive_definite(k: &Matrix3<f64>, gain: &'static str) -> Result<(), ParameterError> {
     finite_symmetric(k, gain)?;
-    let l = sorted_eigenvalues(k)[0];
-    if l <= 1e-12 * (1.0 + k.abs().max()) {
+    let l = sorted_eigenvalues(k);
+    if l[0] <= l[2] / MAX_CONDITION {
         return Err(ParameterError::GainNotPositiveDefinite {
             gain,
-            min_eigenvalue: l,
+            min_eigenvalue: l[0],
+            max_eigenvalue: l[2],
         });
     }
     Ok(())

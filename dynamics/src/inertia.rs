@@ -3,7 +3,7 @@
 //! `π = J ω + D v`, `p = Dᵀ ω + M v`; the kinetic energy is `h(P) = ½ Pᵀ 𝕀⁻¹ P`
 //! (section `sec:dynamics_sub` of the paper).
 
-use crate::validation::{ParameterError, asymmetry, sorted_eigenvalues};
+use crate::validation::{MAX_CONDITION, ParameterError, asymmetry, finite, sorted_eigenvalues};
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, SMatrix};
 use kirchhoff_lie::{Momentum, Scalar, Twist};
 
@@ -15,21 +15,27 @@ pub struct Inertia<S: Scalar, const N: usize> {
 }
 
 impl<const N: usize> Inertia<f64, N> {
-    /// Validates `m` (finite, symmetric to `1e-12` relative, positive definite) and inverts it.
+    /// Validates `m` (finite, symmetric to `1e-12` relative, positive definite with a condition
+    /// number at most [`MAX_CONDITION`], entries whose inverse is representable) and inverts it.
     pub fn new(m: SMatrix<f64, N, N>) -> Result<Self, ParameterError> {
-        if !m.iter().all(|x| x.is_finite()) {
-            return Err(ParameterError::NonFinite { what: "inertia" });
-        }
+        finite("inertia", m.transpose().as_slice())?;
+        let scale = m.abs().max();
         let s = asymmetry(&m);
-        if s > 1e-12 * m.abs().max() {
+        if s > 1e-12 * scale {
             return Err(ParameterError::InertiaNotSymmetric { asymmetry: s });
         }
         let m = (m + m.transpose()) * 0.5;
-        let lmin = sorted_eigenvalues(&m)[0];
-        // positive definite, and not so ill-conditioned that the inverse is meaningless
-        if lmin <= 1e-12 * m.abs().max() {
+        let l = sorted_eigenvalues(&m);
+        let (lmin, lmax) = (l[0], l[N - 1]);
+        if lmin <= 0.0 {
             return Err(ParameterError::InertiaNotPositiveDefinite {
                 min_eigenvalue: lmin,
+            });
+        }
+        if lmax > MAX_CONDITION * lmin {
+            return Err(ParameterError::InertiaIllConditioned {
+                min_eigenvalue: lmin,
+                max_eigenvalue: lmax,
             });
         }
         let inv = m
@@ -38,10 +44,13 @@ impl<const N: usize> Inertia<f64, N> {
                 min_eigenvalue: lmin,
             })?
             .inverse();
-        Ok(Self {
-            m,
-            inv: (inv + inv.transpose()) * 0.5,
-        })
+        let inv = (inv + inv.transpose()) * 0.5;
+        // the inverse must be finite and an inverse (not overflowed or flushed to zero)
+        let residual = (inv * m - SMatrix::<f64, N, N>::identity()).abs().max();
+        if residual.is_nan() || residual > 1e-8 {
+            return Err(ParameterError::InertiaNotInvertible { scale });
+        }
+        Ok(Self { m, inv })
     }
 
     /// The inertia in another scalar type (exact for rationals, constants for symbolic scalars).

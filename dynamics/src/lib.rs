@@ -17,8 +17,11 @@
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
+//! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![forbid(unsafe_code)]
 
+#[cfg(feature = "config")]
+pub mod config;
 pub mod controller;
 pub mod error;
 pub mod gains;

@@ -19,11 +19,11 @@ use crate::gains::SE3Gains;
 use crate::inertia::Inertia;
 use crate::model::{Kirchhoff, LiePoisson, ModelTerms};
 use crate::sim::{
-    AdaptiveSettings, AdaptiveStats, ClosedLoop, IntegrationError, Sample, StepSettings, simulate,
-    simulate_adaptive,
+    AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
+    StepSettings, simulate, simulate_adaptive,
 };
 use crate::trajectory::{Helix, Trajectory};
-use crate::validation::ParameterError;
+use crate::validation::{ParameterError, finite};
 use crate::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
@@ -126,6 +126,11 @@ pub struct IntegratorParams {
     pub rtol: f64,
     /// Absolute tolerance of `rkmk45`.
     pub atol: f64,
+    /// A run has diverged when `L_E` passes `divergence_growth · max(L_E(0),
+    /// divergence_floor)` ([`Divergence`]).
+    pub divergence_growth: f64,
+    /// See `divergence_growth` (J).
+    pub divergence_floor: f64,
 }
 
 /// Integration method.
@@ -225,6 +230,8 @@ impl Scenario {
                 output_every: 10,
                 rtol: 1e-7,
                 atol: 1e-9,
+                divergence_growth: 1e3,
+                divergence_floor: 1.0,
             },
             model_terms: ModelTermParams {
                 linear_damping: [0.0; 6],
@@ -249,41 +256,40 @@ impl Scenario {
             ("helix.climb_rate", h.climb_rate),
             ("helix.heading_offset", h.heading_offset),
         ] {
-            if !value.is_finite() {
-                return Err(ParameterError::NonFinite { what });
-            }
+            finite(what, &[value])?;
         }
         let i = &self.integrator;
-        let settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
+        let mut settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
+        let divergence = Divergence::new(i.divergence_growth, i.divergence_floor)?;
+        settings.divergence = divergence;
+        let adaptive =
+            AdaptiveSettings::new(i.rtol, i.atol, i.horizon, i.step * i.output_every as f64)
+                .and_then(|a| a.with_steps(i.step, (1e-12 * i.horizon).min(i.step)))
+                .map(|mut a| {
+                    a.divergence = divergence;
+                    a
+                });
         let adaptive = match i.method {
-            Method::Rkmk4 => None,
-            Method::Rkmk45 => {
-                let mut a = AdaptiveSettings::new(
-                    i.rtol,
-                    i.atol,
-                    i.horizon,
-                    i.step * i.output_every as f64,
-                )?;
-                a.initial_step = i.step;
-                Some(a)
+            // the tolerances are validated whatever the method, so that every manifest replays
+            Method::Rkmk4 => {
+                AdaptiveSettings::new(i.rtol, i.atol, 1.0, 1.0)?;
+                None
             }
+            Method::Rkmk45 => Some(adaptive?),
         };
         let p = &self.perturbation;
         let t = &self.model_terms;
-        let all = p
-            .position
-            .iter()
-            .chain(&p.rotation)
-            .chain(&p.momentum)
-            .chain(&t.linear_damping)
-            .chain(&t.quadratic_damping)
-            .chain(&t.current)
-            .chain(&t.disturbance_force)
-            .chain(&t.disturbance_torque);
-        if !all.clone().all(|x| x.is_finite()) {
-            return Err(ParameterError::NonFinite {
-                what: "perturbation or model_terms",
-            });
+        for (what, v) in [
+            ("perturbation.position", &p.position[..]),
+            ("perturbation.rotation", &p.rotation[..]),
+            ("perturbation.momentum", &p.momentum[..]),
+            ("model_terms.linear_damping", &t.linear_damping[..]),
+            ("model_terms.quadratic_damping", &t.quadratic_damping[..]),
+            ("model_terms.current", &t.current[..]),
+            ("model_terms.disturbance_force", &t.disturbance_force[..]),
+            ("model_terms.disturbance_torque", &t.disturbance_torque[..]),
+        ] {
+            finite(what, v)?;
         }
         for (what, c) in [
             ("model_terms.linear_damping", &t.linear_damping),
@@ -296,6 +302,19 @@ impl Scenario {
                     requirement: "non-negative",
                 });
             }
+        }
+        let damped = t
+            .linear_damping
+            .iter()
+            .chain(&t.quadratic_damping)
+            .any(|c| *c != 0.0);
+        if !damped && t.current.iter().any(|c| *c != 0.0) {
+            return Err(ParameterError::Inconsistent {
+                what: "model_terms.current",
+                reason: "a current acts on the vehicle only through the damping (in an ideal \
+                         fluid a uniform current exerts no force); set linear_damping or \
+                         quadratic_damping as well (for example --wu-damping)",
+            });
         }
         let helix = Helix::new(h.radius, h.rate, h.climb_rate, h.heading_offset, &inertia);
         let d0 = helix.desired(0.0);
@@ -347,16 +366,18 @@ pub struct Run {
 pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
 
 impl Run {
-    /// Simulates with the scenario's method, calling `record` at every output sample; returns
-    /// the final state and, for the error-controlled method, its step statistics (the
-    /// fixed-step method cannot fail).
-    pub fn simulate(
+    /// Simulates with the scenario's method, calling `record` at every output sample (return
+    /// `()`, or a [`ControlFlow`](core::ops::ControlFlow) to stop early); returns the state at
+    /// the horizon and, for the error-controlled method, its step statistics. Fails when the
+    /// run diverges ([`Divergence`]), the error control gives up, or `record` breaks; the
+    /// samples recorded until then are valid.
+    pub fn simulate<F: Flow>(
         &self,
-        record: impl FnMut(&SE3Sample),
+        record: impl FnMut(&SE3Sample) -> F,
     ) -> Result<(SE3Cotangent<f64>, Option<AdaptiveStats>), IntegrationError> {
         match &self.adaptive {
             None => Ok((
-                simulate(&self.closed_loop(), self.x0, &self.settings, record),
+                simulate(&self.closed_loop(), self.x0, &self.settings, record)?,
                 None,
             )),
             Some(a) => self
@@ -367,10 +388,10 @@ impl Run {
 
     /// Simulates with the error-controlled RKMK 5(4) and the given settings, whatever the
     /// scenario's method, calling `record` at every output sample.
-    pub fn simulate_adaptive(
+    pub fn simulate_adaptive<F: Flow>(
         &self,
         adaptive: &AdaptiveSettings,
-        record: impl FnMut(&SE3Sample),
+        record: impl FnMut(&SE3Sample) -> F,
     ) -> Result<(SE3Cotangent<f64>, AdaptiveStats), IntegrationError> {
         simulate_adaptive(&self.closed_loop(), self.x0, adaptive, record)
     }
@@ -385,9 +406,17 @@ impl Run {
 
     /// Simulates and keeps every output sample.
     pub fn samples(&self) -> Result<Vec<SE3Sample>, IntegrationError> {
-        let mut v = Vec::with_capacity(self.settings.steps() / self.settings.output_every + 1);
+        let mut v = Vec::with_capacity(self.expected_samples());
         self.simulate(|s| v.push(*s))?;
         Ok(v)
+    }
+
+    /// The number of samples a complete run records.
+    pub fn expected_samples(&self) -> usize {
+        match &self.adaptive {
+            None => self.settings.samples(),
+            Some(a) => a.samples(),
+        }
     }
 
     /// The full 6x6 inertia.

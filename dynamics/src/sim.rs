@@ -7,6 +7,7 @@ use crate::integrator::{PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
 use crate::model::Plant;
 use crate::trajectory::Trajectory;
 use crate::validation::ParameterError;
+use core::ops::ControlFlow;
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist, Wrench};
 
 /// Plant + tracker + desired trajectory: the closed-loop vector field.
@@ -56,19 +57,103 @@ pub struct Sample<G: LieGroup<N>, const N: usize, const M: usize> {
     pub dissipation: G::Scalar,
 }
 
-/// Fixed-step settings.
+/// What a recorder returns: `()` to go on, or a [`ControlFlow`] whose `Break` stops the run
+/// (the driver then returns [`IntegrationError::Stopped`]), for example when writing a sample
+/// failed.
+pub trait Flow {
+    /// Whether the run stops here.
+    fn stops(&self) -> bool;
+}
+
+impl Flow for () {
+    #[inline]
+    fn stops(&self) -> bool {
+        false
+    }
+}
+
+impl Flow for ControlFlow<()> {
+    #[inline]
+    fn stops(&self) -> bool {
+        self.is_break()
+    }
+}
+
+/// When a run counts as diverged: a non-finite state, or the Lyapunov function of a recorded
+/// sample above `growth · max(L_E(0), floor)`. On the ideal model the theorem gives
+/// `L_E(t) ≤ L_E(0)`, so the bound is far from any run the proof covers; with unmodelled terms
+/// (damping, current, disturbance) `L_E` may grow from a small start, which `floor` allows for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Divergence {
+    /// Growth factor over the start, greater than 1.
+    pub growth: f64,
+    /// Floor of the reference value (the units of `L_E`, J), positive.
+    pub floor: f64,
+}
+
+impl Default for Divergence {
+    /// `growth = 1e3`, `floor = 1` J.
+    fn default() -> Self {
+        Self {
+            growth: 1e3,
+            floor: 1.0,
+        }
+    }
+}
+
+impl Divergence {
+    /// Validated bounds.
+    pub fn new(growth: f64, floor: f64) -> Result<Self, ParameterError> {
+        if !(growth.is_finite() && growth > 1.0) {
+            return Err(ParameterError::OutOfRange {
+                what: "divergence growth",
+                value: growth,
+                requirement: "finite and greater than 1",
+            });
+        }
+        if !(floor.is_finite() && floor > 0.0) {
+            return Err(ParameterError::OutOfRange {
+                what: "divergence floor",
+                value: floor,
+                requirement: "positive and finite",
+            });
+        }
+        Ok(Self { growth, floor })
+    }
+
+    /// The bound on `L_E` for a run that starts at `l0`.
+    pub fn bound(&self, l0: f64) -> f64 {
+        self.growth * l0.max(self.floor)
+    }
+}
+
+/// The most steps a run may take (`2^53`: step counts and times stay exact in f64).
+pub const MAX_STEPS: f64 = 9_007_199_254_740_992.0;
+
+/// Fixed-step settings, validated by [`new`](Self::new).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepSettings {
-    /// Step size (s), positive.
-    pub step: f64,
-    /// Horizon (s), positive.
-    pub horizon: f64,
-    /// Record every `output_every`-th step (at least 1).
-    pub output_every: usize,
+    step: f64,
+    horizon: f64,
+    output_every: usize,
+    steps: usize,
+    shortened: bool,
+    /// When the run counts as diverged.
+    pub divergence: Divergence,
 }
 
 impl StepSettings {
-    /// Validated settings.
+    /// Validated settings: a positive step, a horizon of at least one step and at most
+    /// [`MAX_STEPS`] steps, `output_every ≥ 1`. The run takes `⌈horizon/step⌉` steps (the last
+    /// one shortened to end exactly at the horizon unless `horizon/step` is a whole number to
+    /// `1e-9`), records every `output_every`-th step, and always records the horizon.
+    ///
+    /// ```
+    /// use kirchhoff_dynamics::sim::StepSettings;
+    /// let s = StepSettings::new(0.0007, 0.001, 1).unwrap();
+    /// assert_eq!(s.steps(), 2); // 0.0007 s, then 0.0003 s
+    /// assert!(StepSettings::new(0.0, 1.0, 1).is_err());
+    /// ```
     pub fn new(step: f64, horizon: f64, output_every: usize) -> Result<Self, ParameterError> {
         if !(step.is_finite() && step > 0.0) {
             return Err(ParameterError::OutOfRange {
@@ -84,6 +169,14 @@ impl StepSettings {
                 requirement: "finite and at least one step",
             });
         }
+        let ratio = horizon / step;
+        if ratio > MAX_STEPS {
+            return Err(ParameterError::OutOfRange {
+                what: "horizon / step",
+                value: ratio,
+                requirement: "at most 2^53 steps",
+            });
+        }
         if output_every == 0 {
             return Err(ParameterError::OutOfRange {
                 what: "output_every",
@@ -91,44 +184,171 @@ impl StepSettings {
                 requirement: "at least 1",
             });
         }
+        let whole = ratio.round();
+        let shortened = (whole * step - horizon).abs() > 1e-9 * horizon;
+        let steps = if shortened { ratio.ceil() } else { whole } as usize;
         Ok(Self {
             step,
             horizon,
             output_every,
+            steps,
+            shortened,
+            divergence: Divergence::default(),
         })
+    }
+    /// The step (s).
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+    /// The horizon (s).
+    pub fn horizon(&self) -> f64 {
+        self.horizon
+    }
+    /// Every how many steps a sample is recorded.
+    pub fn output_every(&self) -> usize {
+        self.output_every
     }
     /// Number of steps.
     pub fn steps(&self) -> usize {
-        (self.horizon / self.step).round() as usize
+        self.steps
+    }
+    /// Number of recorded samples: `t = 0`, every `output_every`-th step, and the horizon.
+    pub fn samples(&self) -> usize {
+        1 + self.steps / self.output_every
+            + usize::from(!self.steps.is_multiple_of(self.output_every))
+    }
+    /// The time after `k` steps: `k · step`, and the horizon after the last.
+    pub fn time(&self, k: usize) -> f64 {
+        if k >= self.steps && self.shortened {
+            self.horizon
+        } else {
+            k as f64 * self.step
+        }
+    }
+    /// The length of step `k` (0-based): `step`, or what is left to the horizon for the last.
+    pub fn step_length(&self, k: usize) -> f64 {
+        if k + 1 == self.steps && self.shortened {
+            self.horizon - k as f64 * self.step
+        } else {
+            self.step
+        }
     }
 }
 
-/// Simulates the closed loop with RKMK4 from `x0`, calling `record` at `t = 0` and every
-/// `output_every` steps.
-pub fn simulate<G, P, K, T, const N: usize, const M: usize>(
+/// Simulates the closed loop with RKMK4 from `x0`, calling `record` at `t = 0`, every
+/// `output_every` steps and at the horizon; returns the state at the horizon.
+///
+/// Fails with [`IntegrationError::NonFinite`] when the momentum stops being finite (checked
+/// every step) or a recorded sample's `L_E` does, with [`IntegrationError::Diverged`] when a
+/// recorded `L_E` passes [`Divergence::bound`], and with [`IntegrationError::Stopped`] when
+/// `record` breaks. The sample at which `L_E` passed the bound has been recorded.
+pub fn simulate<G, P, K, T, F, const N: usize, const M: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
     x0: Cotangent<G, N, M>,
     settings: &StepSettings,
-    mut record: impl FnMut(&Sample<G, N, M>),
-) -> Cotangent<G, N, M>
+    mut record: impl FnMut(&Sample<G, N, M>) -> F,
+) -> Result<Cotangent<G, N, M>, IntegrationError>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
     P: Plant<G, N, M>,
     K: TrackingGains<G, N>,
     T: Trajectory<G, N>,
+    F: Flow,
 {
-    let h = G::Scalar::from_f64(settings.step);
-    let at = |k: usize| G::Scalar::from_f64(k as f64 * settings.step);
+    let s = settings;
+    let at = |k: usize| G::Scalar::from_f64(s.time(k));
     let mut x = x0;
-    record(&sample(closed_loop, at(0), &x));
-    for k in 0..settings.steps() {
-        x = rkmk4_step(closed_loop, at(k), &x, h);
-        if (k + 1) % settings.output_every == 0 {
-            record(&sample(closed_loop, at(k + 1), &x));
+    let watch = Watch::start(closed_loop, &x, &s.divergence, &mut record)?;
+    for k in 0..s.steps {
+        x = rkmk4_step(
+            closed_loop,
+            at(k),
+            &x,
+            G::Scalar::from_f64(s.step_length(k)),
+        );
+        let t_next = s.time(k + 1);
+        if !momentum_finite(&x) {
+            return Err(IntegrationError::NonFinite { t: t_next });
+        }
+        if (k + 1) % s.output_every == 0 || k + 1 == s.steps {
+            watch.record(closed_loop, t_next, &x, &mut record)?;
         }
     }
-    x
+    Ok(x)
+}
+
+fn momentum_finite<G: LieGroup<N>, const N: usize, const M: usize>(x: &Cotangent<G, N, M>) -> bool
+where
+    G::Scalar: Real,
+{
+    x.p.0.iter().all(|v| v.is_finite())
+}
+
+/// Records samples and watches for divergence.
+struct Watch {
+    bound: f64,
+}
+
+impl Watch {
+    fn start<G, P, K, T, F, const N: usize, const M: usize>(
+        closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
+        x0: &Cotangent<G, N, M>,
+        divergence: &Divergence,
+        record: &mut impl FnMut(&Sample<G, N, M>) -> F,
+    ) -> Result<Self, IntegrationError>
+    where
+        G: LieGroup<N>,
+        G::Scalar: Real,
+        K: TrackingGains<G, N>,
+        T: Trajectory<G, N>,
+        F: Flow,
+    {
+        let s0 = sample(closed_loop, G::Scalar::from_f64(0.0), x0);
+        let l0 = s0.lyapunov.to_f64();
+        if !l0.is_finite() || !momentum_finite(x0) {
+            return Err(IntegrationError::NonFinite { t: 0.0 });
+        }
+        if record(&s0).stops() {
+            return Err(IntegrationError::Stopped { t: 0.0 });
+        }
+        Ok(Self {
+            bound: divergence.bound(l0),
+        })
+    }
+
+    fn record<G, P, K, T, F, const N: usize, const M: usize>(
+        &self,
+        closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
+        t: f64,
+        x: &Cotangent<G, N, M>,
+        record: &mut impl FnMut(&Sample<G, N, M>) -> F,
+    ) -> Result<(), IntegrationError>
+    where
+        G: LieGroup<N>,
+        G::Scalar: Real,
+        K: TrackingGains<G, N>,
+        T: Trajectory<G, N>,
+        F: Flow,
+    {
+        let s = sample(closed_loop, G::Scalar::from_f64(t), x);
+        let l = s.lyapunov.to_f64();
+        if !l.is_finite() {
+            return Err(IntegrationError::NonFinite { t });
+        }
+        let stop = record(&s).stops();
+        if l > self.bound {
+            return Err(IntegrationError::Diverged {
+                t,
+                lyapunov: l,
+                bound: self.bound,
+            });
+        }
+        if stop {
+            return Err(IntegrationError::Stopped { t });
+        }
+        Ok(())
+    }
 }
 
 /// The recorded sample at `(t, x)`.
@@ -154,55 +374,42 @@ where
     }
 }
 
-/// Error-controlled settings for [`simulate_adaptive`].
+/// Error-controlled settings for [`simulate_adaptive`], validated by [`new`](Self::new) and
+/// [`with_steps`](Self::with_steps).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdaptiveSettings {
-    /// Relative tolerance on the momenta, positive.
-    pub rtol: f64,
-    /// Absolute tolerance on every component (rad and m for the configuration increment,
-    /// momentum units for `P`), positive.
-    pub atol: f64,
-    /// Horizon (s), positive.
-    pub horizon: f64,
-    /// Samples are recorded every `output_interval` seconds (from the continuous extension of
-    /// the step that contains them), positive and at most the horizon.
-    pub output_interval: f64,
-    /// First step tried (s), positive.
-    pub initial_step: f64,
-    /// Smallest step allowed before giving up (s), positive.
-    pub min_step: f64,
+    rtol: f64,
+    atol: f64,
+    horizon: f64,
+    output_interval: f64,
+    initial_step: f64,
+    min_step: f64,
+    /// When the run counts as diverged.
+    pub divergence: Divergence,
 }
 
 impl AdaptiveSettings {
-    /// Validated settings.
+    /// Validated settings: positive finite tolerances, horizon and output interval. Samples are
+    /// recorded every `output_interval` seconds and at the horizon (from the continuous
+    /// extension of the step that contains them). The first step tried is
+    /// `min(1e-3, output_interval)` and the smallest allowed `1e-12 · horizon`.
     pub fn new(
         rtol: f64,
         atol: f64,
         horizon: f64,
         output_interval: f64,
     ) -> Result<Self, ParameterError> {
-        let positive = |what: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(value)
-            } else {
-                Err(ParameterError::OutOfRange {
-                    what,
-                    value,
-                    requirement: "positive and finite",
-                })
-            }
-        };
         let (rtol, atol, horizon) = (
             positive("rtol", rtol)?,
             positive("atol", atol)?,
             positive("horizon", horizon)?,
         );
         let output_interval = positive("output_interval", output_interval)?;
-        if output_interval > horizon {
+        if horizon / output_interval > MAX_STEPS {
             return Err(ParameterError::OutOfRange {
-                what: "output_interval",
-                value: output_interval,
-                requirement: "at most the horizon",
+                what: "horizon / output_interval",
+                value: horizon / output_interval,
+                requirement: "at most 2^53 samples",
             });
         }
         Ok(Self {
@@ -210,8 +417,73 @@ impl AdaptiveSettings {
             atol,
             horizon,
             output_interval,
-            initial_step: (1e-3f64).min(output_interval),
+            initial_step: (1e-3f64).min(output_interval).min(horizon),
             min_step: 1e-12 * horizon,
+            divergence: Divergence::default(),
+        })
+    }
+
+    /// The same with the first step tried and the smallest step allowed:
+    /// `0 < min_step ≤ initial_step`, and `min_step ≥ 1e-15 · horizon` (smaller steps do not
+    /// advance the time in f64).
+    pub fn with_steps(mut self, initial_step: f64, min_step: f64) -> Result<Self, ParameterError> {
+        let initial_step = positive("initial_step", initial_step)?;
+        let min_step = positive("min_step", min_step)?;
+        if min_step > initial_step || min_step < 1e-15 * self.horizon {
+            return Err(ParameterError::OutOfRange {
+                what: "min_step",
+                value: min_step,
+                requirement: "at most initial_step and at least 1e-15 · horizon",
+            });
+        }
+        self.initial_step = initial_step;
+        self.min_step = min_step;
+        Ok(self)
+    }
+    /// Relative tolerance on the momenta.
+    pub fn rtol(&self) -> f64 {
+        self.rtol
+    }
+    /// Absolute tolerance on every component (rad and m for the configuration increment,
+    /// momentum units for `P`).
+    pub fn atol(&self) -> f64 {
+        self.atol
+    }
+    /// The horizon (s).
+    pub fn horizon(&self) -> f64 {
+        self.horizon
+    }
+    /// The interval between recorded samples (s).
+    pub fn output_interval(&self) -> f64 {
+        self.output_interval
+    }
+    /// The first step tried (s).
+    pub fn initial_step(&self) -> f64 {
+        self.initial_step
+    }
+    /// The smallest step allowed before giving up (s).
+    pub fn min_step(&self) -> f64 {
+        self.min_step
+    }
+    /// Number of recorded samples: `t = 0`, every output interval, and the horizon.
+    pub fn samples(&self) -> usize {
+        1 + self.outputs()
+    }
+    /// Number of samples after `t = 0` (the last at the horizon; the tolerance keeps 30 / 0.01
+    /// at 3000).
+    fn outputs(&self) -> usize {
+        (self.horizon / self.output_interval - 1e-9).ceil().max(1.0) as usize
+    }
+}
+
+fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParameterError::OutOfRange {
+            what,
+            value,
+            requirement: "positive and finite",
         })
     }
 }
@@ -231,30 +503,67 @@ pub struct AdaptiveStats {
     pub evaluations: usize,
 }
 
-/// Why an adaptive run stopped early.
+/// Why a run stopped before the horizon.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum IntegrationError {
-    /// The error estimate asked for a step below `min_step`.
+    /// The error estimate asked for a step below the smallest allowed.
     StepTooSmall {
         /// Time reached (s).
         t: f64,
         /// The step asked for (s).
         step: f64,
+        /// The smallest step allowed (s).
+        min_step: f64,
     },
-    /// The state or the error estimate stopped being finite.
+    /// The state stopped being finite.
     NonFinite {
-        /// Time reached (s).
+        /// Time of the first non-finite state (s).
         t: f64,
     },
+    /// `L_E` passed the divergence bound ([`Divergence`]).
+    Diverged {
+        /// Time of the sample (s).
+        t: f64,
+        /// `L_E` there.
+        lyapunov: f64,
+        /// The bound.
+        bound: f64,
+    },
+    /// The recorder asked to stop.
+    Stopped {
+        /// Time of the last sample recorded (s).
+        t: f64,
+    },
+}
+
+impl IntegrationError {
+    /// The time at which the run stopped (s).
+    pub fn time(&self) -> f64 {
+        match *self {
+            Self::StepTooSmall { t, .. }
+            | Self::NonFinite { t }
+            | Self::Diverged { t, .. }
+            | Self::Stopped { t } => t,
+        }
+    }
 }
 
 impl core::fmt::Display for IntegrationError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
-            Self::StepTooSmall { t, step } => {
-                write!(f, "step size {step:e} s below the minimum at t = {t} s")
-            }
+            Self::StepTooSmall { t, step, min_step } => write!(
+                f,
+                "at t = {t} s the error control asked for a step of {step:e} s, below the \
+                 smallest allowed {min_step:e} s: the solution is changing faster than the \
+                 tolerances can follow (it may be diverging), or the tolerances are below what \
+                 f64 arithmetic can meet"
+            ),
             Self::NonFinite { t } => write!(f, "the state is not finite at t = {t} s"),
+            Self::Diverged { t, lyapunov, bound } => write!(
+                f,
+                "diverged at t = {t} s: L_E = {lyapunov:e} passed the bound {bound:e}"
+            ),
+            Self::Stopped { t } => write!(f, "stopped by the recorder at t = {t} s"),
         }
     }
 }
@@ -262,16 +571,20 @@ impl core::fmt::Display for IntegrationError {
 impl std::error::Error for IntegrationError {}
 
 /// Simulates the closed loop with the error-controlled RKMK 5(4) of
-/// [`rkmk45_step`], calling `record` at `t = 0` and every
-/// `output_interval`. A step is accepted when the RMS over the components of
-/// `error_i / (atol + rtol·|P_i|)` (`atol` alone for the configuration increment) is at most 1;
-/// the next step is `h·min(5, max(0.2, 0.9·err^(-1/5)))`. Samples between steps come from the
-/// step's continuous extension ([`DenseStep::at`](crate::integrator::DenseStep::at), order 4).
-pub fn simulate_adaptive<G, P, K, T, const N: usize, const M: usize>(
+/// [`rkmk45_step`], calling `record` at `t = 0`, every `output_interval` and at the horizon. A
+/// step is accepted when the RMS over the components of `error_i / (atol + rtol·|P_i|)` (`atol`
+/// alone for the configuration increment) is at most 1; the next step is
+/// `h·min(5, max(0.2, 0.9·err^(-1/5)))`. A step whose stages or estimate are not finite (a first
+/// step far too large for a stiff loop) is retried five times shorter. Samples between steps
+/// come from the step's continuous extension
+/// ([`DenseStep::at`](crate::integrator::DenseStep::at), order 4).
+///
+/// Fails as [`simulate`] does, and with [`IntegrationError::StepTooSmall`].
+pub fn simulate_adaptive<G, P, K, T, F, const N: usize, const M: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
     x0: Cotangent<G, N, M>,
     settings: &AdaptiveSettings,
-    mut record: impl FnMut(&Sample<G, N, M>),
+    mut record: impl FnMut(&Sample<G, N, M>) -> F,
 ) -> Result<(Cotangent<G, N, M>, AdaptiveStats), IntegrationError>
 where
     G: LieGroup<N> + Renormalize,
@@ -279,6 +592,7 @@ where
     P: Plant<G, N, M>,
     K: TrackingGains<G, N>,
     T: Trajectory<G, N>,
+    F: Flow,
 {
     let s = settings;
     let mut stats = AdaptiveStats {
@@ -287,9 +601,8 @@ where
     };
     let mut x = x0;
     let (mut t, mut h) = (0.0f64, s.initial_step);
-    record(&sample(closed_loop, G::Scalar::from_f64(0.0), &x));
-    // the last output is at the horizon (the tolerance keeps 30 / 0.01 at 3000 samples)
-    let outputs_total = (s.horizon / s.output_interval - 1e-9).ceil() as usize;
+    let watch = Watch::start(closed_loop, &x, &s.divergence, &mut record)?;
+    let outputs_total = s.outputs();
     let output_time = |k: usize| (k as f64 * s.output_interval).min(s.horizon);
     let mut next_output = 1usize;
     while t < s.horizon {
@@ -311,15 +624,15 @@ where
         }
         stats.evaluations += 7;
         let err = (sum / (2 * N) as f64).sqrt();
-        if !err.is_finite() {
-            return Err(IntegrationError::NonFinite { t });
-        }
-        let factor = if err == 0.0 {
+        let finite = err.is_finite() && momentum_finite(&y);
+        let factor = if !finite {
+            0.2
+        } else if err == 0.0 {
             5.0
         } else {
             (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
         };
-        if err <= 1.0 {
+        if finite && err <= 1.0 {
             stats.accepted += 1;
             stats.smallest_step = stats.smallest_step.min(step);
             stats.largest_step = stats.largest_step.max(step);
@@ -332,7 +645,7 @@ where
                 } else {
                     dense.at(G::Scalar::from_f64((to - t) / step))
                 };
-                record(&sample(closed_loop, G::Scalar::from_f64(to), &at));
+                watch.record(closed_loop, to, &at, &mut record)?;
                 next_output += 1;
             }
             x = y;
@@ -344,7 +657,15 @@ where
             h = step * factor.min(1.0);
         }
         if h < s.min_step {
-            return Err(IntegrationError::StepTooSmall { t, step: h });
+            return Err(if finite {
+                IntegrationError::StepTooSmall {
+                    t,
+                    step: h,
+                    min_step: s.min_step,
+                }
+            } else {
+                IntegrationError::NonFinite { t }
+            });
         }
     }
     Ok((x, stats))

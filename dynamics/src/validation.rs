@@ -8,8 +8,12 @@ use core::fmt;
 pub enum ParameterError {
     /// A parameter has a NaN or infinite entry.
     NonFinite {
-        /// Which parameter.
+        /// Which parameter (`"perturbation.rotation"`, `"K^R_d"`, ...).
         what: &'static str,
+        /// The first offending entry (row-major for matrices), `None` for a number.
+        index: Option<usize>,
+        /// Its value.
+        value: f64,
     },
     /// The inertia `[[J, D], [Dᵀ, M]]` is not symmetric.
     InertiaNotSymmetric {
@@ -21,6 +25,20 @@ pub enum ParameterError {
         /// Smallest eigenvalue.
         min_eigenvalue: f64,
     },
+    /// The inertia is positive definite but so ill-conditioned (largest over smallest eigenvalue
+    /// above [`MAX_CONDITION`]) that its inverse is not meaningful in f64.
+    InertiaIllConditioned {
+        /// Smallest eigenvalue.
+        min_eigenvalue: f64,
+        /// Largest eigenvalue.
+        max_eigenvalue: f64,
+    },
+    /// The inertia's entries are so large or small that its inverse is not representable
+    /// (`𝕀⁻¹` overflows, underflows or fails `|𝕀⁻¹𝕀 - I| ≤ 1e-8`).
+    InertiaNotInvertible {
+        /// The largest `|𝕀ᵢⱼ|`.
+        scale: f64,
+    },
     /// A gain matrix is not symmetric.
     GainNotSymmetric {
         /// Which gain (`"K^R_d"`, ...).
@@ -28,18 +46,24 @@ pub enum ParameterError {
         /// Largest `|Kᵢⱼ - Kⱼᵢ|`.
         asymmetry: f64,
     },
-    /// A gain that must be positive definite is not.
+    /// A gain that must be positive definite is not, or is so ill-conditioned (largest over
+    /// smallest eigenvalue above [`MAX_CONDITION`]) that it is not numerically.
     GainNotPositiveDefinite {
         /// Which gain.
         gain: &'static str,
         /// Smallest eigenvalue.
         min_eigenvalue: f64,
+        /// Largest eigenvalue.
+        max_eigenvalue: f64,
     },
     /// `K^R_p` violates `λᵢ + λⱼ > 0` for `i ≠ j` (the Hessian of `tr(K^R_p (I - R_E))` at the
-    /// identity is then not positive definite).
+    /// identity is then not positive definite), or meets it only within [`MAX_CONDITION`] of its
+    /// largest eigenvalue.
     RotationGainEigenvalues {
         /// The two smallest eigenvalues, whose sum is not positive.
         lambda: (f64, f64),
+        /// The largest eigenvalue.
+        max_eigenvalue: f64,
     },
     /// A setting is out of range (a step that is not positive, ...).
     OutOfRange {
@@ -50,18 +74,46 @@ pub enum ParameterError {
         /// The condition it must satisfy.
         requirement: &'static str,
     },
+    /// A combination of parameters that has no effect or no meaning.
+    Inconsistent {
+        /// Which parameter.
+        what: &'static str,
+        /// Why, and what to do instead.
+        reason: &'static str,
+    },
 }
+
+/// The largest ratio of the largest to the smallest eigenvalue accepted for an inertia or a
+/// positive-definite gain (`1e12`: the inverse then keeps about four significant digits in f64).
+pub const MAX_CONDITION: f64 = 1e12;
 
 impl fmt::Display for ParameterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NonFinite { what } => write!(f, "{what} has a non-finite entry"),
+            Self::NonFinite { what, index, value } => match index {
+                Some(i) => write!(f, "{what}[{i}] = {value} is not finite"),
+                None => write!(f, "{what} = {value} is not finite"),
+            },
             Self::InertiaNotSymmetric { asymmetry } => {
                 write!(f, "inertia is not symmetric (max |I - Iᵀ| = {asymmetry:e})")
             }
             Self::InertiaNotPositiveDefinite { min_eigenvalue } => write!(
                 f,
-                "inertia is not positive definite (smallest eigenvalue {min_eigenvalue:e})"
+                "inertia is not positive definite (smallest eigenvalue {min_eigenvalue:.4e})"
+            ),
+            Self::InertiaIllConditioned {
+                min_eigenvalue,
+                max_eigenvalue,
+            } => write!(
+                f,
+                "inertia is too ill-conditioned: eigenvalues from {min_eigenvalue:.4e} to \
+                 {max_eigenvalue:.4e} (ratio {:.3e}, at most {MAX_CONDITION:e})",
+                max_eigenvalue / min_eigenvalue
+            ),
+            Self::InertiaNotInvertible { scale } => write!(
+                f,
+                "inertia entries of magnitude {scale:e} have no accurate inverse in f64 \
+                 (choose other units)"
             ),
             Self::GainNotSymmetric { gain, asymmetry } => {
                 write!(
@@ -72,14 +124,33 @@ impl fmt::Display for ParameterError {
             Self::GainNotPositiveDefinite {
                 gain,
                 min_eigenvalue,
+                max_eigenvalue,
+            } => {
+                if *min_eigenvalue > 0.0 {
+                    write!(
+                        f,
+                        "gain {gain} is too ill-conditioned to be positive definite in f64: \
+                         eigenvalues from {min_eigenvalue:.4e} to {max_eigenvalue:.4e} (ratio {:.3e}, \
+                         at most {MAX_CONDITION:e})",
+                        max_eigenvalue / min_eigenvalue
+                    )
+                } else {
+                    write!(
+                        f,
+                        "gain {gain} must be positive definite (smallest eigenvalue \
+                         {min_eigenvalue:.4e})"
+                    )
+                }
+            }
+            Self::RotationGainEigenvalues {
+                lambda,
+                max_eigenvalue,
             } => write!(
                 f,
-                "gain {gain} must be positive definite (smallest eigenvalue {min_eigenvalue:e})"
-            ),
-            Self::RotationGainEigenvalues { lambda } => write!(
-                f,
-                "gain K^R_p must satisfy λᵢ + λⱼ > 0 for i ≠ j; its two smallest eigenvalues are \
-                 {} and {} (sum {})",
+                "gain K^R_p must satisfy λᵢ + λⱼ > 0 for i ≠ j (by more than {:e} of its \
+                 largest eigenvalue {max_eigenvalue:.4e}); its two smallest eigenvalues are \
+                 {:.4e} and {:.4e} (sum {:.3e})",
+                1.0 / MAX_CONDITION,
                 lambda.0,
                 lambda.1,
                 lambda.0 + lambda.1
@@ -91,11 +162,25 @@ impl fmt::Display for ParameterError {
             } => {
                 write!(f, "{what} = {value} is invalid: it must be {requirement}")
             }
+            Self::Inconsistent { what, reason } => write!(f, "{what}: {reason}"),
         }
     }
 }
 
 impl std::error::Error for ParameterError {}
+
+/// Checks that every entry is finite, naming the first that is not (by index when there are
+/// several).
+pub(crate) fn finite(what: &'static str, values: &[f64]) -> Result<(), ParameterError> {
+    match values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        Some((i, &value)) => Err(ParameterError::NonFinite {
+            what,
+            index: (values.len() > 1).then_some(i),
+            value,
+        }),
+        None => Ok(()),
+    }
+}
 
 /// Largest `|Aᵢⱼ - Aⱼᵢ|`.
 pub(crate) fn asymmetry<const N: usize>(a: &nalgebra::SMatrix<f64, N, N>) -> f64 {
@@ -118,11 +203,10 @@ pub(crate) fn finite_symmetric<const N: usize>(
     a: &nalgebra::SMatrix<f64, N, N>,
     what: &'static str,
 ) -> Result<(), ParameterError> {
-    if !a.iter().all(|x| x.is_finite()) {
-        return Err(ParameterError::NonFinite { what });
-    }
+    // nalgebra stores column-major; report row-major indices
+    finite(what, a.transpose().as_slice())?;
     let s = asymmetry(a);
-    if s > 1e-12 * (1.0 + a.abs().max()) {
+    if s > 1e-12 * a.abs().max() {
         return Err(ParameterError::GainNotSymmetric {
             gain: what,
             asymmetry: s,

@@ -1,84 +1,187 @@
-//! The `kirchhoff` binary: outputs of a short run, and every error path exits non-zero and
-//! writes nothing.
+//! The `kirchhoff` binary, run as a user would: outputs of short runs, exit codes, and what a
+//! failed, diverged or concurrent run leaves behind.
 
+use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output, Stdio};
 
 fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_kirchhoff"))
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("kirchhoff-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+/// A scratch folder for one test, removed when the test ends (pass or fail).
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new(name: &str) -> Self {
+        let d = std::env::temp_dir().join(format!("kirchhoff-cli-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        Self(d)
+    }
+    fn join(&self, p: &str) -> PathBuf {
+        self.0.join(p)
+    }
+    /// Writes a file in the scratch folder and returns its path.
+    fn file(&self, name: &str, text: &str) -> PathBuf {
+        let p = self.join(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
 }
 
-fn fails_without_writing(args: &[&str], config: Option<(&str, &str)>, expect: &str) {
-    let out = scratch(&args.join("_").replace(['/', '.', ','], "-"));
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn run(cmd: &mut Command) -> Output {
+    cmd.output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Every file of a folder with its bytes, sorted by name.
+fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let e = e.unwrap();
+            (
+                e.file_name().to_string_lossy().into_owned(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// The names in a folder, hidden ones included.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+fn csv_times(dir: &Path) -> Vec<f64> {
+    std::fs::read_to_string(dir.join("trajectory.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect()
+}
+
+/// A run that must fail with `code` before writing anything, its stderr mentioning `expect`.
+fn fails_without_writing(args: &[&str], config: Option<(&str, &str)>, code: i32, expect: &str) {
+    let s = Scratch::new("fail");
+    let out = s.join("out");
     let mut cmd = bin();
     cmd.args(["simulate", "--out"]).arg(&out).args(args);
-    let cfg_path;
-    if let Some((ext, text)) = config {
-        cfg_path = std::env::temp_dir().join(format!(
-            "kirchhoff-cli-{}-{}.{ext}",
-            std::process::id(),
-            expect.replace(" ", "-")
-        ));
-        std::fs::write(&cfg_path, text).unwrap();
-        cmd.arg("--config").arg(&cfg_path);
+    if let Some((name, text)) = config {
+        cmd.arg("--config").arg(s.file(name, text));
     }
-    let o = cmd.output().unwrap();
-    let stderr = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "{args:?} should fail");
+    let o = run(&mut cmd);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
     assert!(
-        stderr.contains(expect),
-        "{args:?}: stderr {stderr:?} does not mention {expect:?}"
+        err.contains(expect),
+        "{args:?}: stderr {err:?} does not mention {expect:?}"
     );
-    assert!(
-        !Path::new(&out).exists(),
-        "{args:?} wrote {}",
-        out.display()
-    );
+    assert!(err.len() < 1000, "{args:?}: a {} byte message", err.len());
+    assert!(!out.exists(), "{args:?} wrote {}", out.display());
 }
 
 #[test]
 fn bad_configurations_fail_cleanly() {
-    fails_without_writing(&["--step", "0"], None, "step");
-    fails_without_writing(&["--step", "-0.001"], None, "step");
-    fails_without_writing(&["--horizon", "nan"], None, "horizon");
-    fails_without_writing(&["--k-rp", "1,1,-2"], None, "K^R_p");
-    fails_without_writing(&["--k-xd", "1,0,1"], None, "K^x_d");
-    fails_without_writing(&["--k-rd", "1,2"], None, "3 numbers");
-    fails_without_writing(&["--m", "17,24.2,-26"], None, "positive definite");
-    fails_without_writing(&["--d", "0,-5,0,5,0,0,0,0,0"], None, "positive definite");
+    fails_without_writing(&["--step", "0"], None, 2, "step");
+    fails_without_writing(&["--step", "-0.001"], None, 2, "step");
+    fails_without_writing(&["--horizon", "nan"], None, 2, "horizon");
+    fails_without_writing(&["--k-rp", "1,1,-2"], None, 2, "K^R_p");
+    fails_without_writing(&["--k-xd", "1,0,1"], None, 2, "K^x_d");
+    fails_without_writing(&["--k-rd", "1,2"], None, 2, "3 numbers");
+    fails_without_writing(&["--m", "17,24.2,-26"], None, 2, "positive definite");
+    fails_without_writing(&["--d", "0,-5,0,5,0,0,0,0,0"], None, 2, "positive definite");
+    let unknown = "[helix]\nradius = 2.0\nspeed = 3.0\n";
+    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "unknown field");
+    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "line 3");
+    let negative = "[integrator]\nstep = -1.0\n";
+    fails_without_writing(&[], Some(("s.toml", negative)), 2, "step");
+    fails_without_writing(&[], Some(("b.toml", "not toml at all [[[")), 2, "b.toml");
+}
+
+/// Item 8 of the reliability review: messages name what is wrong, at any scale.
+#[test]
+fn messages_say_what_is_wrong() {
+    // ill-conditioned, not indefinite
     fails_without_writing(
-        &[],
-        Some(("toml", "[helix]\nradius = 2.0\nspeed = 3.0\n")),
-        "unknown field",
+        &["--m", "1e12,1e12,1e12"],
+        None,
+        2,
+        "inertia is too ill-conditioned",
     );
-    fails_without_writing(&[], Some(("toml", "[integrator]\nstep = -1.0\n")), "step");
-    fails_without_writing(&[], Some(("toml", "not toml at all [[[")), "kirchhoff-cli");
+    // which entry is not finite
+    fails_without_writing(
+        &["--perturb-rotation", "1,nan,0"],
+        None,
+        2,
+        "perturbation.rotation[1] = NaN",
+    );
+    fails_without_writing(
+        &["--disturbance-force", "0,0,inf"],
+        None,
+        2,
+        "model_terms.disturbance_force[2] = inf",
+    );
+    // a one-line 2 MB file is refused by its size; a long value is quoted shortly
+    let big = format!("x = \"{}\"\n", "a".repeat(2 << 20));
+    fails_without_writing(&[], Some(("big.toml", &big)), 2, "more than the");
+    let long = format!("[helix]\nradius = {}\n", "1".repeat(5000));
+    fails_without_writing(&[], Some(("long.toml", &long)), 2, "line 2");
+    // the format is the extension's, in any case, and an unknown one is refused
+    fails_without_writing(&[], Some(("s.yaml", "")), 2, "unknown format");
+    fails_without_writing(&[], Some(("s.JSON", "{}")), 2, "JSON manifest");
+    fails_without_writing(&[], Some(("s.TOML", "[x]")), 2, "TOML scenario");
+}
+
+/// Gains are judged relative to their own scale: a tiny positive-definite gain is valid.
+#[test]
+fn tiny_gains_are_valid() {
+    let s = Scratch::new("tiny-gains");
+    let o = run(bin()
+        .args(["--k-rp", "1e-13,1e-13,1e-13", "--k-xd", "1e-13,1e-13,1e-13"])
+        .args(["--horizon", "0.05", "--no-plots", "--out"])
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
 }
 
 #[test]
 fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
-    let out = scratch("short");
-    let o = bin()
-        .args(["--horizon", "0.5", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let stdout = String::from_utf8_lossy(&o.stdout);
+    let s = Scratch::new("short");
+    let out = s.join("out");
+    let o = run(bin().args(["--horizon", "0.5", "--out"]).arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
     for word in [
         "final position error",
         "orders of magnitude",
-        "non-increasing",
+        "L non-increasing      yes",
+        "theorem               covers this plant",
         "peak",
         "wall time",
     ] {
-        assert!(stdout.contains(word), "summary lacks {word:?}: {stdout}");
+        assert!(text.contains(word), "summary lacks {word:?}: {text}");
     }
     for f in [
         "trajectory.csv",
@@ -92,6 +195,8 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
         let m = std::fs::metadata(out.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(m.len() > 100, "{f} is empty");
     }
+    // nothing but the outputs: no temporary folder is left beside them
+    assert_eq!(names(&s.0), [".out.lock", "out"]);
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -100,111 +205,409 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
     assert_eq!(header[10], "x1");
     assert_eq!(header[header.len() - 1], "L");
     assert_eq!(lines.count(), 51); // t = 0, 0.01, ..., 0.5
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(manifest.contains("\"status\": \"complete\""), "{manifest}");
     // the manifest repeats the run exactly
-    let again = scratch("again");
-    let o = bin()
+    let again = s.join("again");
+    let o = run(bin()
         .arg("simulate")
         .arg("--config")
         .arg(out.join("manifest.json"))
         .arg("--no-plots")
         .arg("--out")
-        .arg(&again)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        .arg(&again));
+    assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         std::fs::read_to_string(again.join("trajectory.csv")).unwrap(),
         csv
     );
-    let _ = std::fs::remove_dir_all(&out);
-    let _ = std::fs::remove_dir_all(&again);
+}
+
+/// Flags stand before or after the subcommand alike.
+#[test]
+fn flags_before_the_subcommand_apply() {
+    let s = Scratch::new("flags-first");
+    let mine = s.join("mine");
+    let o = run(bin()
+        .arg("--out")
+        .arg(&mine)
+        .args(["--horizon", "0.1", "--no-plots", "simulate"]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(csv_times(&mine).len(), 11);
+    assert_eq!(names(&mine), ["manifest.json", "trajectory.csv"]);
+    // default-config applies the scenario flags, and refuses those of a run
+    let o = run(bin().args(["--horizon", "5", "default-config"]));
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("horizon = 5.0"), "{}", stdout(&o));
+    let o = run(bin().arg("default-config").arg("--out").arg(&mine));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--out applies to simulate"));
 }
 
 #[test]
 fn default_config_round_trips() {
-    let o = bin().arg("default-config").output().unwrap();
+    let s = Scratch::new("default-config");
+    let o = run(bin().arg("default-config"));
     assert!(o.status.success());
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("[gains]") && text.contains("k_rp"));
-    let cfg =
-        std::env::temp_dir().join(format!("kirchhoff-cli-{}-default.toml", std::process::id()));
-    std::fs::write(&cfg, &text).unwrap();
-    let out = scratch("default-config");
-    let o = bin()
+    let cfg = s.file("default.toml", &text);
+    let o = run(bin()
         .args(["simulate", "--horizon", "0.05", "--no-plots", "--config"])
         .arg(&cfg)
         .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let _ = std::fs::remove_dir_all(&out);
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// "Final" is the state at the horizon, whatever the output interval and step.
+#[test]
+fn the_last_sample_is_at_the_horizon() {
+    let s = Scratch::new("horizon");
+    for (args, last, count) in [
+        (&["--horizon", "0.2", "--output-every", "301"][..], 0.2, 2),
+        (&["--horizon", "0.2", "--output-every", "7"][..], 0.2, 30),
+        (
+            &[
+                "--horizon",
+                "0.001",
+                "--step",
+                "0.0007",
+                "--output-every",
+                "1",
+            ][..],
+            0.001,
+            3,
+        ),
+        (&["--horizon", "0.001", "--step", "0.001"][..], 0.001, 2),
+    ] {
+        let out = s.join("out");
+        let o = run(bin().args(args).args(["--no-plots", "--out"]).arg(&out));
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let t = csv_times(&out);
+        assert_eq!(t.len(), count, "{args:?}: {t:?}");
+        assert_eq!(*t.last().unwrap(), last, "{args:?}");
+        assert!(
+            stdout(&o).contains(&format!("{count} samples, {last} s simulated")),
+            "{}",
+            stdout(&o)
+        );
+    }
+    // the final errors printed are those at the horizon, not the initial ones
+    let out = s.join("out");
+    let every = run(bin()
+        .args(["--horizon", "0.3", "--no-plots", "--out"])
+        .arg(&out));
+    let once = run(bin()
+        .args([
+            "--horizon",
+            "0.3",
+            "--output-every",
+            "1000",
+            "--no-plots",
+            "--out",
+        ])
+        .arg(&out));
+    let final_lines = |o: &Output| {
+        stdout(o)
+            .lines()
+            .filter(|l| l.contains("final"))
+            .map(String::from)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(final_lines(&every), final_lines(&once));
+    assert_eq!(final_lines(&every).len(), 3);
+}
+
+/// A finite blow-up is a divergence: exit 1, the time said, the samples up to it kept and
+/// marked incomplete.
+#[test]
+fn divergence_is_reported_and_keeps_what_was_computed() {
+    let s = Scratch::new("diverge");
+    let out = s.join("out");
+    // the paper's loop at the default 1 ms step goes unstable near 78 s (the inertial lever arm)
+    let o = run(bin().args(["--horizon", "78.38", "--out"]).arg(&out));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let (err, text) = (stderr(&o), stdout(&o));
+    assert!(err.contains("diverged at t = "), "{err}");
+    assert!(err.contains("smaller --step"), "{err}");
+    assert!(text.contains("STOPPED at t = "), "{text}");
+    assert!(text.contains("last (t = "), "{text}");
+    assert!(!text.contains("final"), "{text}");
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(manifest.contains("\"incomplete\""), "{manifest}");
+    let t = csv_times(&out);
+    assert!(t.len() > 7000 && *t.last().unwrap() > 70.0, "{}", t.len());
+    assert!(out.join("lyapunov.png").exists());
+    // a rise that starts below round-off is still a rise, and past the bound a divergence
+    let o = run(bin()
+        .args([
+            "--horizon",
+            "78",
+            "--output-every",
+            "1000",
+            "--no-plots",
+            "--out",
+        ])
+        .arg(&out));
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("L non-increasing      NO: rose between"),
+        "{text}"
+    );
+    assert!(!text.contains("yes"), "{text}");
+}
+
+/// Options that would be silently ignored are refused.
+#[test]
+fn ignored_options_are_refused() {
+    fails_without_writing(&["--current", "1,0,0"], None, 2, "only through the damping");
+    fails_without_writing(&["--rtol", "1e-3"], None, 2, "--method rkmk45");
+    fails_without_writing(&["--method", "rkmk45", "--rtol", "nan"], None, 2, "rtol");
+    fails_without_writing(
+        &[],
+        Some(("t.toml", "[integrator]\natol = -1.0\n")),
+        2,
+        "atol",
+    );
+    // a current with damping is accepted
+    let s = Scratch::new("current");
+    let o = run(bin()
+        .args(["--current", "0.1,0,0", "--wu-damping", "--horizon", "0.05"])
+        .args(["--no-plots", "--out"])
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("does not cover this plant"));
 }
 
 /// `--method rkmk45` writes the same sample times as the fixed step, records the method and its
 /// tolerances in the manifest, and the manifest replays the run exactly.
 #[test]
 fn error_controlled_run_and_replay() {
-    let out = scratch("rkmk45");
-    let o = bin()
-        .args([
-            "simulate",
-            "--method",
-            "rkmk45",
-            "--rtol",
-            "1e-8",
-            "--horizon",
-            "0.5",
-        ])
-        .args(["--no-plots", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let s = Scratch::new("rkmk45");
+    let out = s.join("out");
+    let o = run(bin()
+        .args(["simulate", "--method", "rkmk45", "--rtol", "1e-8"])
+        .args(["--horizon", "0.5", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
-    let times: Vec<&str> = csv
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').next().unwrap())
-        .collect();
+    let times = csv_times(&out);
     assert_eq!(times.len(), 51);
-    assert_eq!(times[50].parse::<f64>().unwrap(), 0.5);
+    assert_eq!(times[50], 0.5);
     let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
     assert!(
         manifest.contains("\"rkmk45\"") && manifest.contains("1e-8"),
         "{manifest}"
     );
-    let again = scratch("rkmk45-again");
-    let o = bin()
+    let again = s.join("again");
+    let o = run(bin()
         .arg("simulate")
         .arg("--config")
         .arg(out.join("manifest.json"))
         .args(["--no-plots", "--out"])
-        .arg(&again)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        .arg(&again));
+    assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         std::fs::read_to_string(again.join("trajectory.csv")).unwrap(),
         csv
     );
-    // impossible tolerances are a clear error, not a panic
-    let o = bin()
-        .args([
-            "simulate",
-            "--method",
-            "rkmk45",
-            "--rtol",
-            "0",
-            "--horizon",
-            "0.1",
-        ])
-        .args(["--no-plots", "--out"])
+    fails_without_writing(&["--method", "rkmk45", "--rtol", "0"], None, 2, "rtol");
+    // a first step far too large for the stiff loop is shortened, not fatal
+    let o = run(bin()
+        .args(["--method", "rkmk45", "--step", "1", "--output-every", "1"])
+        .args(["--horizon", "2", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("rejected"));
+}
+
+/// A closed or full stdout is an error with exit 3, not a panic; the results are written.
+#[test]
+fn closed_or_full_stdout_is_an_error() {
+    let s = Scratch::new("stdout");
+    let out = s.join("out");
+    let mut child = bin()
+        .args(["--horizon", "0.2", "--no-plots", "--out"])
         .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("cannot write to stdout"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(out.join("trajectory.csv").exists());
+    let full = File::options().write(true).open("/dev/full").unwrap();
+    let o = bin()
+        .args(["--horizon", "0.2", "--no-plots", "--out"])
+        .arg(&out)
+        .stdout(full)
         .output()
         .unwrap();
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("rtol"));
-    let _ = std::fs::remove_dir_all(&out);
-    let _ = std::fs::remove_dir_all(&again);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("No space left"), "{}", stderr(&o));
+}
+
+/// Runs whose output would be unreasonably large are refused before they start.
+#[test]
+fn oversized_runs_are_refused_before_starting() {
+    fails_without_writing(&["--horizon", "1e9"], None, 2, "--max-output-mb");
+    fails_without_writing(&["--step", "1e-308"], None, 2, "steps");
+    fails_without_writing(
+        &["--step", "1e-9", "--output-every", "1000000"],
+        None,
+        2,
+        "--max-steps",
+    );
+    // the limit can be raised
+    let s = Scratch::new("limits");
+    let o = run(bin()
+        .args([
+            "--horizon",
+            "0.1",
+            "--max-output-mb",
+            "0.01",
+            "--no-plots",
+            "--out",
+        ])
+        .arg(s.join("out")));
+    assert_eq!(o.status.code(), Some(2));
+    let o = run(bin()
+        .args([
+            "--horizon",
+            "0.1",
+            "--max-output-mb",
+            "1",
+            "--no-plots",
+            "--out",
+        ])
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// Runs `kirchhoff` under a file-size limit (KiB), with `SIGXFSZ` ignored so that writes past
+/// it fail with `EFBIG` as on a full disk.
+fn run_with_file_limit(kib: u32, args: &[&str], out: &Path) -> Output {
+    Command::new("bash")
+        .arg("-c")
+        .arg(format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_kirchhoff"))
+        .args(args)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+/// A failed write leaves the previous complete results as they were, and no temporary folder.
+#[test]
+fn failed_writes_leave_the_previous_results_intact() {
+    let s = Scratch::new("integrity");
+    let out = s.join("out");
+    let o = run(bin().args(["--horizon", "0.5", "--out"]).arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&out);
+    // the CSV does not fit
+    let o = run_with_file_limit(100, &["--horizon", "5", "--no-plots"], &out);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("trajectory.csv"), "{}", stderr(&o));
+    assert_eq!(snapshot(&out), before);
+    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    // the CSV fits, a plot does not: the error names the plot
+    let o = run_with_file_limit(100, &["--horizon", "0.4"], &out);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains(".png"), "{}", stderr(&o));
+    assert_eq!(snapshot(&out), before);
+    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    // a complete run without plots replaces the whole set: no old plots beside new data
+    let o = run(bin()
+        .args(["--horizon", "0.3", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(names(&out), ["manifest.json", "trajectory.csv"]);
+}
+
+/// One run at a time per output folder, and a folder that is not a kirchhoff output is never
+/// replaced.
+#[test]
+fn output_folders_are_locked_and_protected() {
+    let s = Scratch::new("lock");
+    let out = s.join("out");
+    let o = run(bin()
+        .args(["--horizon", "0.1", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&out);
+    // another run holds the lock
+    let lock = File::options()
+        .write(true)
+        .open(s.join(".out.lock"))
+        .unwrap();
+    lock.try_lock().unwrap();
+    let o = run(bin()
+        .args(["--horizon", "0.2", "--no-plots", "--out"])
+        .arg(&out));
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("another run is writing"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(snapshot(&out), before);
+    lock.unlock().unwrap();
+    let o = run(bin()
+        .args(["--horizon", "0.2", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    // a folder of the user's own is left alone
+    let theirs = s.join("theirs");
+    std::fs::create_dir(&theirs).unwrap();
+    std::fs::write(theirs.join("notes.txt"), "mine").unwrap();
+    let o = run(bin()
+        .args(["--horizon", "0.1", "--no-plots", "--out"])
+        .arg(&theirs));
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("refusing to replace"), "{}", stderr(&o));
+    assert_eq!(names(&theirs), ["notes.txt"]);
+}
+
+/// Concurrent runs into one folder: each ends complete or refused, and the folder always holds
+/// one run's CSV with that same run's manifest.
+#[test]
+fn concurrent_runs_never_mix_their_outputs() {
+    let s = Scratch::new("concurrent");
+    let out = s.join("out");
+    for round in 0..5 {
+        let horizons = ["0.3", "0.4"];
+        let children: Vec<_> = horizons
+            .iter()
+            .map(|h| {
+                bin()
+                    .args(["--horizon", h, "--no-plots", "--out"])
+                    .arg(&out)
+                    .stdout(Stdio::null())
+                    .stderr(Stdio::null())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        for mut c in children {
+            let code = c.wait().unwrap().code();
+            assert!(matches!(code, Some(0) | Some(4)), "round {round}: {code:?}");
+        }
+        let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+        let t = csv_times(&out);
+        let last = *t.last().unwrap();
+        assert!(
+            manifest.contains(&format!("\"horizon\": {last}")),
+            "round {round}: CSV ends at {last}, manifest {manifest}"
+        );
+    }
 }

@@ -93,7 +93,9 @@ fn gain_validation_both_sides_of_the_boundary() {
     assert!(SE3Gains::new(diag(2.0, 2.0, -1.9), i, i, i).is_ok());
     // λ = (2, 2, -2.1): 2 - 2.1 < 0: refused, naming the eigenvalues
     match SE3Gains::new(diag(2.0, 2.0, -2.1), i, i, i) {
-        Err(ParameterError::RotationGainEigenvalues { lambda }) => assert_eq!(lambda, (-2.1, 2.0)),
+        Err(ParameterError::RotationGainEigenvalues { lambda, .. }) => {
+            assert_eq!(lambda, (-2.1, 2.0))
+        }
         other => panic!("{other:?}"),
     }
     // exactly on the boundary λ₁ + λ₂ = 0: refused

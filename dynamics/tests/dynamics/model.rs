@@ -131,10 +131,19 @@ fn inertia_validation() {
     ));
     let mut nan = good;
     nan[(2, 2)] = f64::NAN;
-    assert_eq!(
-        Inertia::new(nan).unwrap_err(),
-        ParameterError::NonFinite { what: "inertia" }
+    let err = Inertia::new(nan).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            ParameterError::NonFinite {
+                what: "inertia",
+                index: Some(14),
+                value,
+            } if value.is_nan()
+        ),
+        "{err:?}"
     );
+    assert_eq!(err.to_string(), "inertia[14] = NaN is not finite");
     // a coupling so large that the matrix is indefinite although every block is fine
     let big_d = skew(&Vector3::new(0.0, 0.0, 5.0));
     let err = Inertia::from_blocks(

@@ -67,9 +67,9 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
     let run = Scenario::paper().build().expect("valid");
     let fixed = run.samples().expect("the scenario integrates");
     let (step, every, horizon) = (
-        run.settings.step,
-        run.settings.output_every,
-        run.settings.horizon,
+        run.settings.step(),
+        run.settings.output_every(),
+        run.settings.horizon(),
     );
     let settings = AdaptiveSettings::new(1e-7, 1e-9, horizon, step * every as f64).unwrap();
     let mut adaptive = Vec::new();
@@ -109,9 +109,12 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
     );
     // settings and failures are typed errors
     assert!(AdaptiveSettings::new(0.0, 1e-9, 1.0, 0.1).is_err());
-    assert!(AdaptiveSettings::new(1e-6, 1e-9, 1.0, 2.0).is_err());
-    let mut tight = settings;
-    tight.min_step = 1.0;
+    assert!(AdaptiveSettings::new(1e-6, 1e-9, 1.0, f64::NAN).is_err());
+    // an initial step of zero and a minimum of zero would never advance: refused
+    assert!(settings.with_steps(0.0, 0.0).is_err());
+    assert!(settings.with_steps(1e-3, 0.0).is_err());
+    assert!(settings.with_steps(1e-3, 1e-2).is_err());
+    let tight = settings.with_steps(1e-3, 1e-3).unwrap();
     assert!(matches!(
         run.simulate_adaptive(&tight, |_| {}),
         Err(IntegrationError::StepTooSmall { .. })

@@ -25,13 +25,13 @@ fn scenario_with_the_generated_controller_matches_the_generic_one() {
     let run = Scenario::paper().build().unwrap();
     let generic = run.samples().expect("the scenario integrates");
     let flow = Generated(&run);
-    let h = run.settings.step;
+    let h = run.settings.step();
     let mut x = run.x0;
     let mut worst = 0.0f64;
     let mut k_out = 0;
     for k in 0..run.settings.steps() {
         x = rkmk4_step(&flow, k as f64 * h, &x, h);
-        if (k + 1) % run.settings.output_every == 0 {
+        if (k + 1) % run.settings.output_every() == 0 {
             k_out += 1;
             let g = &generic[k_out].x;
             let dq = g.q.inverse().compose(&x.q).log().0.norm();

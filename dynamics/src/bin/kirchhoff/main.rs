@@ -3,7 +3,13 @@
 //!
 //! `cargo run --release` with no arguments runs the default scenario into
 //! `out/bluerov2-helix/`. `kirchhoff simulate --config FILE` reads a TOML scenario (or a
-//! `manifest.json` written by an earlier run); flags override both.
+//! `manifest.json` written by an earlier run); flags override both, before or after the
+//! subcommand.
+//!
+//! Exit codes: 0 the run reached its horizon and everything was written; 1 the run stopped early
+//! (diverged, or the integrator gave up) and what it computed was written, marked incomplete;
+//! 2 invalid arguments or configuration (nothing written); 3 the output could not be written
+//! (the previous results are intact); 4 another run is writing the same output folder.
 
 mod config;
 mod output;
@@ -11,13 +17,18 @@ mod plots;
 
 use clap::{Parser, Subcommand};
 use config::RunArgs;
+use std::io::Write as _;
 use std::process::ExitCode;
 
 #[derive(Parser)]
 #[command(
     name = "kirchhoff",
     version,
-    about = "Equivariant tracking control of a submersible on SE(3): the paper's simulation"
+    about = "Equivariant tracking control of a submersible on SE(3): the paper's simulation",
+    after_help = "Exit codes: 0 complete; 1 stopped early (diverged), partial results written and \
+                  marked incomplete; 2 invalid arguments or configuration, nothing written; 3 the \
+                  output could not be written, previous results intact; 4 another run is \
+                  writing the same output folder."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -29,34 +40,38 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Simulate a scenario (the default command).
-    Simulate(Box<RunArgs>),
-    /// Print the default scenario as TOML (a starting point for `--config`).
+    Simulate,
+    /// Print the scenario as TOML (the default, with any scenario flags applied): a starting
+    /// point for `--config`.
     DefaultConfig,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let args = match cli.command {
-        Some(Command::DefaultConfig) => {
-            match toml::to_string_pretty(&kirchhoff_dynamics::scenario::Scenario::paper()) {
-                Ok(s) => {
-                    print!("{s}");
-                    return ExitCode::SUCCESS;
-                }
-                Err(e) => {
-                    eprintln!("error: {e}");
-                    return ExitCode::FAILURE;
-                }
-            }
-        }
-        Some(Command::Simulate(a)) => *a,
-        None => cli.args,
+    let result = match cli.command {
+        Some(Command::DefaultConfig) => default_config(&cli.args),
+        Some(Command::Simulate) | None => output::run(&cli.args),
     };
-    match output::run(&args) {
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
-            ExitCode::from(2)
+            // stderr may be closed as well; there is nothing left to tell then
+            let _ = writeln!(std::io::stderr(), "error: {}", e.message);
+            ExitCode::from(e.code as u8)
         }
     }
+}
+
+fn default_config(args: &RunArgs) -> Result<(), output::RunError> {
+    use output::{Code, RunError};
+    if let Some(flag) = config::run_only_flags(args) {
+        return Err(RunError::new(
+            Code::Invalid,
+            format!("{flag} applies to simulate, not to default-config"),
+        ));
+    }
+    let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
+    let text = toml::to_string_pretty(&scenario)
+        .map_err(|e| RunError::new(Code::Invalid, e.to_string()))?;
+    output::print_stdout(&text)
 }

@@ -13,11 +13,11 @@ type Res = Result<(), String>;
 /// Reads one component of a sample.
 type Component<'a> = &'a dyn Fn(&SE3Sample, usize) -> f64;
 
-fn err<E: std::fmt::Debug>(e: E) -> String {
-    format!("plotting failed: {e:?}")
+fn err<E: std::fmt::Display>(e: E) -> String {
+    format!("plotting failed: {e}")
 }
 
-/// Draws every plot as PNG and SVG; returns the file names.
+/// Draws every plot as PNG and SVG; returns the file names, or an error naming the file.
 pub fn all(out: &Path, samples: &[SE3Sample], limits: &[f64; 6]) -> Result<Vec<String>, String> {
     // registering twice (several runs in one process) is harmless
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
@@ -25,15 +25,17 @@ pub fn all(out: &Path, samples: &[SE3Sample], limits: &[f64; 6]) -> Result<Vec<S
     macro_rules! both {
         ($name:literal, $f:ident) => {{
             let p = out.join(concat!($name, ".png"));
+            let named = |e: String| format!("{}: {e}", p.display());
             let root = BitMapBackend::new(&p, SIZE).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            $f(&root, samples, limits)?;
-            root.present().map_err(err)?;
+            root.fill(&WHITE).map_err(err).map_err(named)?;
+            $f(&root, samples, limits).map_err(named)?;
+            root.present().map_err(err).map_err(named)?;
             let p = out.join(concat!($name, ".svg"));
+            let named = |e: String| format!("{}: {e}", p.display());
             let root = SVGBackend::new(&p, SIZE).into_drawing_area();
-            root.fill(&WHITE).map_err(err)?;
-            $f(&root, samples, limits)?;
-            root.present().map_err(err)?;
+            root.fill(&WHITE).map_err(err).map_err(named)?;
+            $f(&root, samples, limits).map_err(named)?;
+            root.present().map_err(err).map_err(named)?;
             files.push(concat!($name, ".png").to_string());
             files.push(concat!($name, ".svg").to_string());
         }};
