@@ -11,7 +11,7 @@ use kirchhoff_lie::nalgebra::Matrix3;
 /// Checks `K^R_p` (symmetric, `λᵢ + λⱼ > 0`, `i ≠ j`).
 pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
     finite_symmetric(k, "K^R_p")?;
-    let l = sorted_eigenvalues(k);
+    let l = sorted_eigenvalues(k, "K^R_p")?;
     // the smallest pairwise sum is that of the two smallest eigenvalues; relative to the
     // largest, so that the check does not depend on the units
     if l[0] + l[1] <= l[2].abs() / MAX_CONDITION {
@@ -26,7 +26,7 @@ pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> 
 /// Checks a symmetric positive-definite gain.
 pub fn check_positive_definite(k: &Matrix3<f64>, gain: &'static str) -> Result<(), ParameterError> {
     finite_symmetric(k, gain)?;
-    let l = sorted_eigenvalues(k);
+    let l = sorted_eigenvalues(k, gain)?;
     if l[0] <= l[2] / MAX_CONDITION {
         return Err(ParameterError::GainNotPositiveDefinite {
             gain,

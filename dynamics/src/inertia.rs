@@ -3,7 +3,9 @@
 //! `π = J ω + D v`, `p = Dᵀ ω + M v`; the kinetic energy is `h(P) = ½ Pᵀ 𝕀⁻¹ P`
 //! (section `sec:dynamics_sub` of the paper).
 
-use crate::validation::{MAX_CONDITION, ParameterError, asymmetry, finite, sorted_eigenvalues};
+use crate::validation::{
+    MAX_CONDITION, ParameterError, asymmetry, finite, sorted_eigenvalues, symmetric_part,
+};
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, SMatrix};
 use kirchhoff_lie::{Momentum, Scalar, Twist};
 
@@ -24,8 +26,8 @@ impl<const N: usize> Inertia<f64, N> {
         if s > 1e-12 * scale {
             return Err(ParameterError::InertiaNotSymmetric { asymmetry: s });
         }
-        let m = (m + m.transpose()) * 0.5;
-        let l = sorted_eigenvalues(&m);
+        let m = symmetric_part(&m);
+        let l = sorted_eigenvalues(&m, "inertia")?;
         let (lmin, lmax) = (l[0], l[N - 1]);
         if lmin <= 0.0 {
             return Err(ParameterError::InertiaNotPositiveDefinite {
@@ -44,10 +46,11 @@ impl<const N: usize> Inertia<f64, N> {
                 min_eigenvalue: lmin,
             })?
             .inverse();
-        let inv = (inv + inv.transpose()) * 0.5;
-        // the inverse must be finite and an inverse (not overflowed or flushed to zero)
-        let residual = (inv * m - SMatrix::<f64, N, N>::identity()).abs().max();
-        if residual.is_nan() || residual > 1e-8 {
+        let inv = symmetric_part(&inv);
+        // the inverse must be finite and an inverse (not overflowed or flushed to zero); every
+        // entry is compared, so that a NaN fails
+        let residual = inv * m - SMatrix::<f64, N, N>::identity();
+        if !residual.iter().all(|r| r.abs() <= 1e-8) {
             return Err(ParameterError::InertiaNotInvertible { scale });
         }
         Ok(Self { m, inv })

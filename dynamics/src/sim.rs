@@ -392,7 +392,8 @@ impl AdaptiveSettings {
     /// Validated settings: positive finite tolerances, horizon and output interval. Samples are
     /// recorded every `output_interval` seconds and at the horizon (from the continuous
     /// extension of the step that contains them). The first step tried is
-    /// `min(1e-3, output_interval)` and the smallest allowed `1e-12 · horizon`.
+    /// `min(1e-3, output_interval, horizon)` and the smallest allowed `1e-12 · horizon` (or the
+    /// first step, if smaller).
     pub fn new(
         rtol: f64,
         atol: f64,
@@ -405,6 +406,14 @@ impl AdaptiveSettings {
             positive("horizon", horizon)?,
         );
         let output_interval = positive("output_interval", output_interval)?;
+        if horizon < 1e-290 {
+            // its smallest step, 1e-12 · horizon, must not underflow
+            return Err(ParameterError::OutOfRange {
+                what: "horizon",
+                value: horizon,
+                requirement: "at least 1e-290 s",
+            });
+        }
         if horizon / output_interval > MAX_STEPS {
             return Err(ParameterError::OutOfRange {
                 what: "horizon / output_interval",
@@ -412,13 +421,14 @@ impl AdaptiveSettings {
                 requirement: "at most 2^53 samples",
             });
         }
+        let initial_step = (1e-3f64).min(output_interval).min(horizon);
         Ok(Self {
             rtol,
             atol,
             horizon,
             output_interval,
-            initial_step: (1e-3f64).min(output_interval).min(horizon),
-            min_step: 1e-12 * horizon,
+            initial_step,
+            min_step: (1e-12 * horizon).min(initial_step),
             divergence: Divergence::default(),
         })
     }

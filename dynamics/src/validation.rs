@@ -184,18 +184,37 @@ pub(crate) fn finite(what: &'static str, values: &[f64]) -> Result<(), Parameter
 
 /// Largest `|Aᵢⱼ - Aⱼᵢ|`.
 pub(crate) fn asymmetry<const N: usize>(a: &nalgebra::SMatrix<f64, N, N>) -> f64 {
-    (a - a.transpose()).abs().max()
+    // halves first, so that entries near f64::MAX do not overflow
+    (a * 0.5 - a.transpose() * 0.5).abs().max() * 2.0
 }
 
-/// Eigenvalues of a symmetric matrix, ascending.
-pub(crate) fn sorted_eigenvalues<const N: usize>(a: &nalgebra::SMatrix<f64, N, N>) -> [f64; N] {
+/// Eigenvalues of a symmetric matrix, ascending; refused as [`ParameterError::OutOfRange`]
+/// when its entries are so large that they overflow in the computation.
+pub(crate) fn sorted_eigenvalues<const N: usize>(
+    a: &nalgebra::SMatrix<f64, N, N>,
+    what: &'static str,
+) -> Result<[f64; N], ParameterError> {
     let e = nalgebra::DMatrix::from_iterator(N, N, a.iter().copied()).symmetric_eigenvalues();
     let mut v = [0.0; N];
     for (i, x) in e.iter().enumerate() {
         v[i] = *x;
     }
+    if !v.iter().all(|x| x.is_finite()) {
+        return Err(ParameterError::OutOfRange {
+            what,
+            value: a.abs().max(),
+            requirement: "made of entries small enough that its eigenvalues are finite in f64",
+        });
+    }
     v.sort_by(f64::total_cmp);
-    v
+    Ok(v)
+}
+
+/// `(A + Aᵀ)/2` without overflow.
+pub(crate) fn symmetric_part<const N: usize>(
+    a: &nalgebra::SMatrix<f64, N, N>,
+) -> nalgebra::SMatrix<f64, N, N> {
+    a * 0.5 + a.transpose() * 0.5
 }
 
 /// Checks that a parameter is finite and symmetric.
