@@ -172,6 +172,8 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
     let out = s.join("out");
     let o = run(bin().args(["--horizon", "0.5", "--out"]).arg(&out));
     assert!(o.status.success(), "{}", stderr(&o));
+    // no progress bar or other noise on a stderr that is not a terminal
+    assert_eq!(stderr(&o), "");
     let text = stdout(&o);
     for word in [
         "final position error",

@@ -176,61 +176,100 @@ fn number() -> impl Strategy<Value = String> {
     })
 }
 
-/// A document of random tables, keys and values, some of them the scenario's own.
-fn toml_document() -> impl Strategy<Value = String> {
-    let table = prop_oneof![
-        Just("vehicle"),
-        Just("gains"),
-        Just("helix"),
-        Just("perturbation"),
-        Just("integrator"),
-        Just("model_terms"),
-        Just("other"),
-    ];
-    let key = prop_oneof![
-        Just("j"),
-        Just("m"),
-        Just("d"),
-        Just("k_rp"),
-        Just("k_xd"),
-        Just("radius"),
-        Just("rate"),
-        Just("rotation"),
-        Just("momentum"),
-        Just("step"),
-        Just("horizon"),
-        Just("output_every"),
-        Just("method"),
-        Just("rtol"),
-        Just("divergence_growth"),
-        Just("current"),
-        Just("linear_damping"),
-        Just("nonsense"),
-    ];
-    let value = prop_oneof![
+/// The scenario's fields: table, key and the shape of the value.
+const FIELDS: &[(&str, &str, Shape)] = &[
+    ("vehicle", "j", Shape::Matrix),
+    ("vehicle", "d", Shape::Matrix),
+    ("vehicle", "m", Shape::Matrix),
+    ("gains", "k_rp", Shape::Matrix),
+    ("gains", "k_rd", Shape::Matrix),
+    ("gains", "k_xp", Shape::Matrix),
+    ("gains", "k_xd", Shape::Matrix),
+    ("helix", "radius", Shape::Number),
+    ("helix", "rate", Shape::Number),
+    ("helix", "climb_rate", Shape::Number),
+    ("helix", "heading_offset", Shape::Number),
+    ("perturbation", "position", Shape::Vector(3)),
+    ("perturbation", "rotation", Shape::Vector(3)),
+    ("perturbation", "momentum", Shape::Vector(6)),
+    ("integrator", "method", Shape::Method),
+    ("integrator", "step", Shape::Number),
+    ("integrator", "horizon", Shape::Number),
+    ("integrator", "output_every", Shape::Count),
+    ("integrator", "rtol", Shape::Number),
+    ("integrator", "atol", Shape::Number),
+    ("integrator", "divergence_growth", Shape::Number),
+    ("integrator", "divergence_floor", Shape::Number),
+    ("model_terms", "linear_damping", Shape::Vector(6)),
+    ("model_terms", "quadratic_damping", Shape::Vector(6)),
+    ("model_terms", "current", Shape::Vector(3)),
+    ("model_terms", "disturbance_force", Shape::Vector(3)),
+    ("model_terms", "disturbance_torque", Shape::Vector(3)),
+    ("other", "nonsense", Shape::Number),
+];
+
+#[derive(Clone, Copy, Debug)]
+enum Shape {
+    Number,
+    Count,
+    Method,
+    Vector(usize),
+    Matrix,
+}
+
+/// A value of the given shape, or (one time in eight) of another one.
+fn value(shape: Shape) -> BoxedStrategy<String> {
+    let right = match shape {
+        Shape::Number => number().boxed(),
+        Shape::Count => prop_oneof![
+            (0u64..100_000).prop_map(|n| n.to_string()),
+            Just("-3".into())
+        ]
+        .boxed(),
+        Shape::Method => prop_oneof![
+            Just("\"rkmk4\"".to_string()),
+            Just("\"rkmk45\"".to_string()),
+            Just("\"rk4\"".to_string()),
+        ]
+        .boxed(),
+        Shape::Vector(n) => proptest::collection::vec(number(), n..=n)
+            .prop_map(|v| format!("[{}]", v.join(", ")))
+            .boxed(),
+        Shape::Matrix => proptest::collection::vec(proptest::collection::vec(number(), 3), 3)
+            .prop_map(|m| {
+                let rows: Vec<String> = m.iter().map(|r| format!("[{}]", r.join(", "))).collect();
+                format!("[{}]", rows.join(", "))
+            })
+            .boxed(),
+    };
+    let wrong = prop_oneof![
         number(),
-        proptest::collection::vec(number(), 0..10).prop_map(|v| format!("[{}]", v.join(", "))),
-        proptest::collection::vec(proptest::collection::vec(number(), 3), 3).prop_map(|m| format!(
-            "[{}]",
-            m.iter()
-                .map(|r| format!("[{}]", r.join(", ")))
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
-        Just("\"rkmk45\"".to_string()),
-        Just("\"rk4\"".to_string()),
         Just("true".to_string()),
-        (0u64..100_000).prop_map(|n| n.to_string()),
-        Just("-3".to_string()),
+        proptest::collection::vec(number(), 0..8).prop_map(|v| format!("[{}]", v.join(", "))),
     ];
-    proptest::collection::vec((table, proptest::collection::vec((key, value), 0..4)), 0..5)
-        .prop_map(|tables| {
+    prop_oneof![7 => right, 1 => wrong].boxed()
+}
+
+/// A scenario document: random fields of the scenario (each at most once) with values mostly of
+/// the right shape, now and then of a wrong one or an unknown table.
+fn toml_document() -> impl Strategy<Value = String> {
+    proptest::collection::btree_set(0..FIELDS.len(), 0..10)
+        .prop_flat_map(|picked| {
+            picked
+                .into_iter()
+                .map(|i| (Just(i), value(FIELDS[i].2)))
+                .collect::<Vec<_>>()
+        })
+        .prop_map(|entries| {
             let mut doc = String::new();
-            for (t, entries) in tables {
-                doc.push_str(&format!("[{t}]\n"));
-                for (k, v) in entries {
-                    doc.push_str(&format!("{k} = {v}\n"));
+            let mut table = "";
+            for (i, v) in entries {
+                let (t, k, _) = FIELDS[i];
+                if t != table {
+                    doc.push_str(&format!("[{t}]\n"));
+                    table = t;
                 }
+                doc.push_str(&format!("{k} = {v}\n"));
             }
             doc
         })
@@ -247,6 +286,32 @@ proptest! {
         let text = String::from_utf8_lossy(&bytes);
         for format in [Format::Toml, Format::Json] {
             if let Ok(s) = parse(&text, format) {
+                let _ = s.build();
+            }
+        }
+    }
+
+    /// The same random documents as JSON manifests: a typed error or a scenario.
+    #[test]
+    fn parser_survives_random_json_manifests(doc in toml_document(), status in 0..3usize) {
+        let Ok(value) = toml::from_str::<serde_json::Value>(&doc) else {
+            return Ok(());
+        };
+        let status = [
+            serde_json::json!("complete"),
+            serde_json::json!({"incomplete": {"t": 1.0, "reason": "x"}}),
+            serde_json::json!(17),
+        ][status]
+            .clone();
+        let manifest = serde_json::json!({
+            "generator": "kirchhoff test",
+            "status": status,
+            "scenario": value,
+            "files": [],
+        });
+        match parse(&manifest.to_string(), Format::Json) {
+            Err(e) => prop_assert!(e.to_string().len() < 600, "{e}"),
+            Ok(s) => {
                 let _ = s.build();
             }
         }

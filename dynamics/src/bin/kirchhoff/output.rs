@@ -187,6 +187,8 @@ pub struct Summary {
     pub rises: usize,
     /// The largest such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
     pub largest_rise: Option<(f64, f64, f64)>,
+    /// The first such rise: `(L_k, t_{k+1})`.
+    pub first_rise: Option<(f64, f64)>,
     /// Peak `|wrench|` per component.
     pub peak: [f64; 6],
 }
@@ -199,6 +201,7 @@ impl Summary {
             last: None,
             rises: 0,
             largest_rise: None,
+            first_rise: None,
             peak: [0.0; 6],
         }
     }
@@ -207,6 +210,9 @@ impl Summary {
             let (a, b) = (prev.lyapunov, s.lyapunov);
             if b - a > RISE_TOLERANCE * a.max(b) {
                 self.rises += 1;
+                if self.first_rise.is_none() {
+                    self.first_rise = Some((a, s.t));
+                }
                 if self.largest_rise.is_none_or(|(r, _, _)| b - a > r) {
                     self.largest_rise = Some((b - a, a, s.t));
                 }
@@ -662,9 +668,11 @@ fn summary_text(
         Some((rise, from, t)) => writeln!(
             text,
             "  L non-increasing      NO: rose between {} of the {pairs} consecutive sample pairs \
-             (beyond {RISE_TOLERANCE:.0e} of the larger value); the largest rise {rise:.1e} \
-             (from {from:.2e}, {}) at t = {t} s",
+             (beyond {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from \
+             {:.2e}; the largest rise {rise:.1e} (from {from:.2e}, {}) at t = {t} s",
             s.rises,
+            s.first_rise.map_or(0.0, |f| f.1),
+            s.first_rise.map_or(0.0, |f| f.0),
             relative(rise, from)
         ),
     };
@@ -709,7 +717,7 @@ fn summary_text(
     };
     let _ = writeln!(
         text,
-        "  wall time (simulation) {:.1} ms",
+        "  wall time             {:.1} ms (simulation, streaming the CSV)",
         wall.as_secs_f64() * 1e3
     );
     let _ = writeln!(
