@@ -38,6 +38,16 @@ impl<S: Scalar> Renormalize for kirchhoff_lie::SE3<S> {
         kirchhoff_lie::SE3::new(self.rotation.renormalized(), self.translation)
     }
 }
+impl<S: Scalar> Renormalize for kirchhoff_lie::SO2<S> {
+    fn renormalized(&self) -> Self {
+        self.renormalized()
+    }
+}
+impl<S: Scalar> Renormalize for kirchhoff_lie::SE2<S> {
+    fn renormalized(&self) -> Self {
+        kirchhoff_lie::SE2::new(self.rotation.renormalized(), self.translation)
+    }
+}
 
 /// `J_r(Ω)⁻¹ u = u + ½[Ω, u] + (1/12)[Ω, [Ω, u]] + O(|Ω|⁴ |u|)`.
 #[inline]

@@ -23,7 +23,9 @@
 use crate::algebra::{Momentum, Twist};
 use crate::group::{LieGroup, LieJacobians};
 use crate::scalar::Real;
+use crate::se2::SE2;
 use crate::se3::SE3;
+use crate::so2::SO2;
 use crate::so3::SO3;
 use nalgebra::{SMatrix, SVector};
 
@@ -40,6 +42,10 @@ pub struct Cotangent<G: LieGroup<N>, const N: usize, const M: usize> {
 pub type SE3Cotangent<S> = Cotangent<SE3<S>, 6, 12>;
 /// `SO(3) ⋉ so(3)* ≅ SO(3) × ℝ³`, the phase space of a free rigid body.
 pub type SO3Cotangent<S> = Cotangent<SO3<S>, 3, 6>;
+/// `SE(2) ⋉ se(2)* ≅ SE(2) × ℝ³`, the phase space of a planar vessel (surge, sway, yaw).
+pub type SE2Cotangent<S> = Cotangent<SE2<S>, 3, 6>;
+/// `SO(2) ⋉ so(2)* ≅ SO(2) × ℝ`, the phase space of a heading loop.
+pub type SO2Cotangent<S> = Cotangent<SO2<S>, 1, 2>;
 
 impl<G: LieGroup<N>, const N: usize, const M: usize> Cotangent<G, N, M> {
     const DIMENSIONS_AGREE: () = assert!(M == 2 * N, "Cotangent<G, N, M> needs M = 2N");

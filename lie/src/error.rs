@@ -21,6 +21,8 @@ pub enum LieError {
     },
     /// The quaternion is zero.
     ZeroQuaternion,
+    /// The complex number (of an SO(2) element) is zero.
+    ZeroComplex,
     /// The matrix is too ill-conditioned for its nearest rotation to be determined in this
     /// precision.
     IllConditioned {
@@ -51,6 +53,7 @@ impl fmt::Display for LieError {
                 )
             }
             Self::ZeroQuaternion => write!(f, "quaternion is zero"),
+            Self::ZeroComplex => write!(f, "complex number is zero"),
             Self::IllConditioned { condition, limit } => write!(
                 f,
                 "matrix is too ill-conditioned for a nearest rotation: condition number \

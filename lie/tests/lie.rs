@@ -7,4 +7,5 @@ mod lie {
     pub mod common;
     pub mod construct;
     pub mod jacobians;
+    pub mod kit;
 }

@@ -6,6 +6,7 @@ use kirchhoff_lie::nalgebra::{
 };
 use kirchhoff_lie::{LieError, LieGroup, Real, SE3, SO3, Twist};
 use proptest::prelude::*;
+use std::f64::consts::PI;
 
 #[test]
 fn non_orthonormal_matrices_are_refused() {
@@ -255,4 +256,64 @@ proptest! {
             prop_assert!(is_rotation(&x.rotation));
         }
     }
+}
+
+/// SO(2) and SE(2): checked constructors and nalgebra conversions.
+#[test]
+fn planar_constructors_and_conversions() {
+    use kirchhoff_lie::nalgebra::{Complex, Isometry2, Matrix2, Rotation2, UnitComplex, Vector2};
+    use kirchhoff_lie::{SE2, SO2};
+    let r = SO2::from_angle(2.5f64);
+    for scale in [1e-300, 1e-8, 1.0, 1e200, 1e307] {
+        let s = SO2::from_complex(r.re() * scale, r.im() * scale).unwrap();
+        assert!((s.angle() - 2.5).abs() < 1e-15 * 4.0, "scale {scale:e}");
+    }
+    assert_eq!(SO2::from_complex(0.0f64, 0.0), Err(LieError::ZeroComplex));
+    assert_eq!(SO2::from_complex(f64::NAN, 1.0), Err(LieError::NonFinite));
+    assert!(matches!(
+        SO2::from_matrix(Matrix2::new(1.0, 0.0, 0.0, -1.0)),
+        Err(LieError::NotRightHanded { .. })
+    ));
+    assert!(matches!(
+        SO2::from_matrix(Matrix2::new(1.0, 1e-6, 0.0, 1.0)),
+        Err(LieError::NotOrthonormal { .. })
+    ));
+    assert_eq!(SO2::from_matrix(r.matrix()).unwrap(), r);
+    // log at ±π is ±π (atan2's branch), and exp(log) is the rotation either way
+    let half_turn = SO2::from_complex(-1.0f64, 0.0).unwrap();
+    assert_eq!(half_turn.log().0[0], PI);
+    let below = SO2::from_complex(-1.0f64, -0.0).unwrap();
+    assert_eq!(below.log().0[0].abs(), PI);
+    // nalgebra round trips
+    let uc: UnitComplex<f64> = r.into();
+    assert!((uc.angle() - 2.5).abs() < 1e-15);
+    assert_eq!(SO2::try_from(uc).unwrap(), r);
+    let rot: Rotation2<f64> = r.into();
+    assert_eq!(SO2::try_from(rot).unwrap(), r);
+    let unnormalised = UnitComplex::new_unchecked(Complex::new(3e200, 4e200));
+    assert!((SO2::try_from(unnormalised).unwrap().re() - 0.6).abs() < 1e-15);
+    let x = SE2::new(r, Vector2::new(1.0, -2.0));
+    let iso: Isometry2<f64> = x.into();
+    let p = Vector2::new(0.3, 0.7);
+    assert!(
+        ((iso * kirchhoff_lie::nalgebra::Point2::from(p)).coords - x.act(&p))
+            .abs()
+            .max()
+            < 1e-15
+    );
+    assert_eq!(SE2::try_from(iso).unwrap(), x);
+    let h: Matrix3<f64> = x.into();
+    assert_eq!(SE2::try_from(h).unwrap(), x);
+    let mut bad = h;
+    bad[(2, 0)] = 1.0;
+    assert_eq!(SE2::try_from(bad), Err(LieError::NotHomogeneous));
+    let y = SE2::new(SO2::from_angle(-0.4), Vector2::new(0.5, 0.25));
+    let xy: Isometry2<f64> = x.compose(&y).into();
+    let (ix, iy): (Isometry2<f64>, Isometry2<f64>) = (x.into(), y.into());
+    assert!(
+        ((ix * iy).to_homogeneous() - xy.to_homogeneous())
+            .abs()
+            .max()
+            < 1e-15
+    );
 }
