@@ -13,7 +13,7 @@
 
 use crate::emit::count;
 use crate::expr::{Expr, Graph};
-use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law};
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker, se3_body_frame_law};
 use kirchhoff_dynamics::error::{Desired, se3};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
@@ -130,7 +130,7 @@ struct Values<S: Scalar> {
     /// `Q_E = Q Q_d⁻¹`, from the quaternion product (see [`se3::error_pose`]).
     q_e: SE3<S>,
     d: Desired<SE3<S>, 6>,
-    tracker: Tracker<S, 6, SE3Gains<S>>,
+    tracker: SE3Tracker<S>,
 }
 
 fn inputs_of(args: &[(&'static str, Shape, &'static str)]) -> (Vec<Arg>, Vec<Vec<Expr>>) {
@@ -545,7 +545,7 @@ pub fn all() -> Vec<Traced> {
 pub fn flatten(
     x: &SE3Cotangent<f64>,
     d: &Desired<SE3<f64>, 6>,
-    tracker: &Tracker<f64, 6, SE3Gains<f64>>,
+    tracker: &SE3Tracker<f64>,
     args: &[Arg],
 ) -> Vec<f64> {
     let q = x.q.rotation.to_quaternion();

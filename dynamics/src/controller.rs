@@ -71,25 +71,36 @@ impl<S: Scalar> TrackingGains<SO3<S>, 3> for SO3Gains<S> {
     }
 }
 
-/// The equivariant tracking controller on `G ⋉ g*` with inertia `𝕀` and gains `K`.
+/// The equivariant tracking controller on `G ⋉ g*` with inertia `𝕀` and gains `K`
+/// (a [`TrackingGains`] of `G`: the potential `Φ` and the damping `K_d`).
 #[derive(Clone, Copy, Debug)]
-pub struct Tracker<S: Scalar, const N: usize, K> {
+pub struct Tracker<G: LieGroup<N>, const N: usize, K> {
     /// The inertia of the model the controller is designed for.
-    pub inertia: Inertia<S, N>,
+    pub inertia: Inertia<G::Scalar, N>,
     /// The gains.
     pub gains: K,
 }
 
+/// The paper's tracker on SE(3) (the submersible).
+pub type SE3Tracker<S> = Tracker<SE3<S>, 6, SE3Gains<S>>;
+/// The attitude tracker on SO(3).
+pub type SO3Tracker<S> = Tracker<SO3<S>, 3, SO3Gains<S>>;
+
 /// What the tracker computes at one instant.
 #[derive(Clone, Copy, Debug)]
-pub struct ControlOutput<G: LieGroup<N>, const N: usize, const M: usize> {
+pub struct ControlOutput<G: LieGroup<N>, const N: usize> {
     /// The body-frame wrench `W = (τ, f)`.
     pub wrench: Wrench<G::Scalar, N>,
     /// The error state.
-    pub error: ErrorState<G, N, M>,
+    pub error: ErrorState<G, N>,
 }
 
-impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
+impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
+    /// The tracker for a model with inertia `𝕀` and gains `K`.
+    pub fn new(inertia: Inertia<G::Scalar, N>, gains: K) -> Self {
+        Self { inertia, gains }
+    }
+
     /// The coordinate-free tracking law (math notes, section 3); for SE(3) it equals
     /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`]).
     ///
@@ -98,15 +109,7 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// `Ad*_Q ad*_{Ad_Q u} Ad*_{Q⁻¹} = ad*_u` turns the two conjugated `ad*` terms into body-frame
     /// ones (fewer operations, and no `Ad*_{Q_d⁻¹}` round trip).
     #[inline]
-    pub fn control<G, const M: usize>(
-        &self,
-        x: &Cotangent<G, N, M>,
-        d: &Desired<G, N>,
-    ) -> ControlOutput<G, N, M>
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    pub fn control(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> ControlOutput<G, N> {
         ControlOutput {
             wrench: self.wrench(x, d),
             error: equivariant_error(x, d, &self.inertia),
@@ -116,15 +119,7 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// The wrench of [`control`](Self::control) alone, computing only what it needs (no `P_E`):
     /// the closed loop's hot path.
     #[inline]
-    pub fn wrench<G, const M: usize>(
-        &self,
-        x: &Cotangent<G, N, M>,
-        d: &Desired<G, N>,
-    ) -> Wrench<S, N>
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    pub fn wrench(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> Wrench<G::Scalar, N> {
         self.wrench_with_error(x, d, &x.q.compose(&d.q.inverse()))
     }
 
@@ -133,16 +128,12 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// [`se3::error_pose`](crate::error::se3::error_pose); the code generator does). `Q` itself
     /// is not read: the shaped wrench `Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` needs only `Q_d` and `Q_E`.
     #[inline]
-    pub fn wrench_with_error<G, const M: usize>(
+    pub fn wrench_with_error(
         &self,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
         d: &Desired<G, N>,
         q_e: &G,
-    ) -> Wrench<S, N>
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    ) -> Wrench<G::Scalar, N> {
         let dp = x.p - d.p;
         let du = self.inertia.velocity(&dp);
         let ud = self.inertia.velocity(&d.p);
@@ -155,15 +146,11 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// The law exactly as written in the math notes (section 3), with the conjugations:
     /// `W = W_d + Ad*_{Q_d}[-ad*_{W̃} P_E - ad*_{U_E} Ad*_{Q_d⁻¹} P_d - K_d U_E - ∇Φ(Q_E)]`,
     /// `W̃ = Ad_{Q_d} U_d`. Kept as the reference [`control`](Self::control) is tested against.
-    pub fn control_as_derived<G, const M: usize>(
+    pub fn control_as_derived(
         &self,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
         d: &Desired<G, N>,
-    ) -> Wrench<S, N>
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    ) -> Wrench<G::Scalar, N> {
         let e = equivariant_error(x, d, &self.inertia);
         let qdi = d.q.inverse();
         let w_tilde = d.q.adjoint(&self.inertia.velocity(&d.p));
@@ -176,11 +163,7 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
 
     /// `L_E = H_E + Φ(Q_E)` (the corrected Lyapunov function of the theorem's proof).
     #[inline]
-    pub fn lyapunov<G, const M: usize>(&self, e: &ErrorState<G, N, M>) -> S
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    pub fn lyapunov(&self, e: &ErrorState<G, N>) -> G::Scalar {
         error_hamiltonian(e) + self.gains.potential(&e.xi.q)
     }
 
@@ -188,29 +171,22 @@ impl<S: Scalar, const N: usize, K> Tracker<S, N, K> {
     /// since the pairing is invariant, `⟨Ad*_{Q_d⁻¹} ΔP, Ad_{Q_d} ΔU⟩ = ⟨ΔP, ΔU⟩`; equals
     /// [`lyapunov`](Self::lyapunov) of the error state without transforming `ΔP` and `ΔU`.
     #[inline]
-    pub fn lyapunov_with_error<G, const M: usize>(
+    pub fn lyapunov_with_error(
         &self,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
         d: &Desired<G, N>,
         q_e: &G,
-    ) -> S
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    ) -> G::Scalar {
         let dp = x.p - d.p;
-        dp.pair(&self.inertia.velocity(&dp)) * S::half() + self.gains.potential(q_e)
+        dp.pair(&self.inertia.velocity(&dp)) * <G::Scalar as Scalar>::half()
+            + self.gains.potential(q_e)
     }
 
     /// The dissipation `U_Eᵀ K_d U_E` (`ω_Eᵀ K^R_d ω_E + v_Eᵀ K^x_d v_E` for SE(3)), so that
     /// `L̇_E = -dissipation`: along the closed loop `Ḣ_E = -U_Eᵀ K_d U_E - ⟨∇Φ(Q_E), U_E⟩`
     /// (`eq:dot_H_id`), and `eq:dot_potential` cancels the coupling term.
     #[inline]
-    pub fn dissipation<G, const M: usize>(&self, e: &ErrorState<G, N, M>) -> S
-    where
-        G: LieGroup<N, Scalar = S>,
-        K: TrackingGains<G, N>,
-    {
+    pub fn dissipation(&self, e: &ErrorState<G, N>) -> G::Scalar {
         self.gains.damping(&e.u).pair(&e.u)
     }
 }

@@ -30,39 +30,39 @@ pub struct Desired<G: LieGroup<N>, const N: usize> {
 
 impl<G: LieGroup<N>, const N: usize> Desired<G, N> {
     /// `(Q_d, P_d)` as an element of the cotangent group.
-    pub fn state<const M: usize>(&self) -> Cotangent<G, N, M> {
+    pub fn state(&self) -> Cotangent<G, N> {
         Cotangent::new(self.q, self.p)
     }
 }
 
 /// The error state `(Q_E, P_E)` with the error velocity `U_E`.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ErrorState<G: LieGroup<N>, const N: usize, const M: usize> {
+pub struct ErrorState<G: LieGroup<N>, const N: usize> {
     /// `(Q_E, P_E)`.
-    pub xi: Cotangent<G, N, M>,
+    pub xi: Cotangent<G, N>,
     /// `U_E = Ad_{Q_d}(U - U_d)` (with `U - U_d = 𝕀⁻¹(P - P_d)`).
     pub u: Twist<G::Scalar, N>,
 }
 
 /// The equivariant error (`eq:err_def`) and `U_E`.
 #[inline]
-pub fn equivariant_error<G: LieGroup<N>, const N: usize, const M: usize>(
-    x: &Cotangent<G, N, M>,
+pub fn equivariant_error<G: LieGroup<N>, const N: usize>(
+    x: &Cotangent<G, N>,
     d: &Desired<G, N>,
     inertia: &Inertia<G::Scalar, N>,
-) -> ErrorState<G, N, M> {
+) -> ErrorState<G, N> {
     equivariant_error_with(x, d, inertia, &x.q.compose(&d.q.inverse()))
 }
 
 /// [`equivariant_error`] with `Q_E = Q Q_d⁻¹` supplied by the caller (for SE(3) from unit
 /// quaternions, [`se3::error_pose`]); `Q` itself is not read.
 #[inline]
-pub fn equivariant_error_with<G: LieGroup<N>, const N: usize, const M: usize>(
-    x: &Cotangent<G, N, M>,
+pub fn equivariant_error_with<G: LieGroup<N>, const N: usize>(
+    x: &Cotangent<G, N>,
     d: &Desired<G, N>,
     inertia: &Inertia<G::Scalar, N>,
     q_e: &G,
-) -> ErrorState<G, N, M> {
+) -> ErrorState<G, N> {
     let dp = x.p - d.p;
     let qdi = d.q.inverse();
     let xi = Cotangent::new(*q_e, qdi.coadjoint(&dp));
@@ -83,17 +83,15 @@ pub fn error_inertia<G: LieGroup<N>, const N: usize>(
 
 /// `H_E = ½ P_Eᵀ U_E` (`eq:error_hamiltonian`).
 #[inline]
-pub fn error_hamiltonian<G: LieGroup<N>, const N: usize, const M: usize>(
-    e: &ErrorState<G, N, M>,
-) -> G::Scalar {
+pub fn error_hamiltonian<G: LieGroup<N>, const N: usize>(e: &ErrorState<G, N>) -> G::Scalar {
     e.xi.p.pair(&e.u) * <G::Scalar as kirchhoff_lie::Scalar>::half()
 }
 
 /// The error input `W_E = ad*_{U_E} Ad*_{Q_d⁻¹} P_d + Ad*_{Q_d⁻¹}(W - W_d)` (`eq:P_E_dot`; the
 /// component form `eq:err_inputs` as printed omits a term, see [`se3::error_input`]).
 #[inline]
-pub fn error_input<G: LieGroup<N>, const N: usize, const M: usize>(
-    e: &ErrorState<G, N, M>,
+pub fn error_input<G: LieGroup<N>, const N: usize>(
+    e: &ErrorState<G, N>,
     d: &Desired<G, N>,
     w: &Wrench<G::Scalar, N>,
 ) -> Wrench<G::Scalar, N> {
@@ -104,8 +102,8 @@ pub fn error_input<G: LieGroup<N>, const N: usize, const M: usize>(
 /// The error dynamics (`eq:err_dynamics`): `(U_E, Ṗ_E)` with `Q̇_E = Q_E U_E^∧`,
 /// `Ṗ_E = ad*_{U_E} P_E + W_E`.
 #[inline]
-pub fn error_dynamics<G: LieGroup<N>, const N: usize, const M: usize>(
-    e: &ErrorState<G, N, M>,
+pub fn error_dynamics<G: LieGroup<N>, const N: usize>(
+    e: &ErrorState<G, N>,
     w_e: &Wrench<G::Scalar, N>,
 ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
     (e.u, G::coad(&e.u, &e.xi.p) + *w_e)

@@ -13,12 +13,12 @@
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist};
 
 /// A vector field on the phase space: `(U, Ṗ)` at `(t, Q, P)` with `Q̇ = Q U^∧`.
-pub trait PhaseFlow<G: LieGroup<N>, const N: usize, const M: usize> {
+pub trait PhaseFlow<G: LieGroup<N>, const N: usize> {
     /// `(U, Ṗ)` at time `t` and state `x`.
     fn rates(
         &self,
         t: G::Scalar,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
 }
 
@@ -62,33 +62,33 @@ pub fn dexp_inv<G: LieGroup<N>, const N: usize>(
 
 /// One RKMK stage: `(J_r(Ω)⁻¹ U, Ṗ)` at `(t, Qₙ exp(Ω), P)`, the rates in the chart at `Qₙ`.
 #[inline]
-fn stage<G, F, const N: usize, const M: usize>(
+fn stage<G, F, const N: usize>(
     flow: &F,
     t: G::Scalar,
-    x: &Cotangent<G, N, M>,
+    x: &Cotangent<G, N>,
     omega: &Twist<G::Scalar, N>,
     p: Momentum<G::Scalar, N>,
 ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>)
 where
     G: LieGroup<N>,
     G::Scalar: Real,
-    F: PhaseFlow<G, N, M>,
+    F: PhaseFlow<G, N>,
 {
     let (u, pdot) = flow.rates(t, &Cotangent::new(x.q.compose(&G::exp(omega)), p));
     (dexp_inv::<G, N>(omega, &u), pdot)
 }
 
 /// One RKMK4 step of size `h` from `(t, x)`.
-pub fn rkmk4_step<G, F, const N: usize, const M: usize>(
+pub fn rkmk4_step<G, F, const N: usize>(
     flow: &F,
     t: G::Scalar,
-    x: &Cotangent<G, N, M>,
+    x: &Cotangent<G, N>,
     h: G::Scalar,
-) -> Cotangent<G, N, M>
+) -> Cotangent<G, N>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
-    F: PhaseFlow<G, N, M>,
+    F: PhaseFlow<G, N>,
 {
     let half = h * <G::Scalar as Scalar>::half();
     let sixth = h / <G::Scalar as Scalar>::from_i32(6);
@@ -156,24 +156,24 @@ const DP_D: [f64; 7] = [
 /// One RKMK 5(4) step (see [`rkmk45_step`]): the fifth-order solution, its error estimate and
 /// a continuous extension of order 4 over the step.
 #[derive(Clone, Copy, Debug)]
-pub struct DenseStep<G: LieGroup<N>, const N: usize, const M: usize> {
+pub struct DenseStep<G: LieGroup<N>, const N: usize> {
     /// The state at the end of the step.
-    pub next: Cotangent<G, N, M>,
+    pub next: Cotangent<G, N>,
     /// The local error estimate `(ΔΩ, ΔP)`: fifth minus embedded fourth order, `O(h⁵)`.
     pub error: (Twist<G::Scalar, N>, Momentum<G::Scalar, N>),
-    start: Cotangent<G, N, M>,
+    start: Cotangent<G, N>,
     omega: [Twist<G::Scalar, N>; 4],
     p: [Momentum<G::Scalar, N>; 4],
 }
 
-impl<G: LieGroup<N> + Renormalize, const N: usize, const M: usize> DenseStep<G, N, M>
+impl<G: LieGroup<N> + Renormalize, const N: usize> DenseStep<G, N>
 where
     G::Scalar: Real,
 {
     /// The state at the fraction `θ ∈ [0, 1]` of the step: `Qₙ exp(Ω(θ))`, `P(θ)`, with
     /// `y(θ) = yₙ + θ(r₂ + (1-θ)(r₃ + θ(r₄ + (1-θ) r₅)))` for `y = (Ω, P)` (Shampine's
     /// interpolant, order 4, matching `y` and `ẏ` at both ends).
-    pub fn at(&self, theta: G::Scalar) -> Cotangent<G, N, M> {
+    pub fn at(&self, theta: G::Scalar) -> Cotangent<G, N> {
         let one = <G::Scalar as Scalar>::from_i32(1);
         let rest = one - theta;
         let w = &self.omega;
@@ -191,16 +191,16 @@ where
 /// of its local error in the coordinates `Q_{n+1} = Qₙ exp(Ω)`, and a continuous extension
 /// ([`DenseStep`]). The truncated `dexp⁻¹` of [`dexp_inv`] keeps order 5 (the next Bernoulli
 /// term, of `Ω³`, vanishes). Seven evaluations of the vector field.
-pub fn rkmk45_step<G, F, const N: usize, const M: usize>(
+pub fn rkmk45_step<G, F, const N: usize>(
     flow: &F,
     t: G::Scalar,
-    x: &Cotangent<G, N, M>,
+    x: &Cotangent<G, N>,
     h: G::Scalar,
-) -> DenseStep<G, N, M>
+) -> DenseStep<G, N>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
-    F: PhaseFlow<G, N, M>,
+    F: PhaseFlow<G, N>,
 {
     let r = |(n, d): (i32, i32)| <G::Scalar as Scalar>::ratio(n, d);
     let mut k = [Twist::<G::Scalar, N>::zero(); 7];

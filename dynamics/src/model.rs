@@ -19,11 +19,11 @@ use kirchhoff_lie::{
 
 /// A mechanical system with a wrench input: the left-trivialised velocity `U` (so `Q̇ = Q U^∧`)
 /// and the momentum rate `Ṗ` at a state `(Q, P)` under input `W`.
-pub trait Plant<G: LieGroup<N>, const N: usize, const M: usize> {
+pub trait Plant<G: LieGroup<N>, const N: usize> {
     /// `(U, Ṗ)` at `x = (Q, P)` under the body-frame wrench `w`.
     fn rates(
         &self,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
         w: &Wrench<G::Scalar, N>,
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
     /// The inertia the system's kinetic energy is defined by.
@@ -58,11 +58,11 @@ impl<G: LieGroup<N>, const N: usize> LiePoisson<G, N> {
     }
 }
 
-impl<G: LieGroup<N>, const N: usize, const M: usize> Plant<G, N, M> for LiePoisson<G, N> {
+impl<G: LieGroup<N>, const N: usize> Plant<G, N> for LiePoisson<G, N> {
     #[inline]
     fn rates(
         &self,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
         w: &Wrench<G::Scalar, N>,
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         self.lie_poisson(&x.p, w)
@@ -150,7 +150,7 @@ impl<S: Real> Kirchhoff<S> {
     }
 }
 
-impl<S: Real> Plant<SE3<S>, 6, 12> for Kirchhoff<S> {
+impl<S: Real> Plant<SE3<S>, 6> for Kirchhoff<S> {
     #[inline]
     fn rates(&self, x: &SE3Cotangent<S>, w: &Wrench<S, 6>) -> (Twist<S, 6>, Momentum<S, 6>) {
         let (u, pdot) = self.ideal.lie_poisson(&x.p, w);

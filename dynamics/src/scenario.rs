@@ -14,7 +14,7 @@
 //! The initial wrench exceeds the thrusters' limits (the perturbation is a 4.8 rad rotation);
 //! the summary reports it.
 
-use crate::controller::Tracker;
+use crate::controller::{SE3Tracker, Tracker};
 use crate::gains::SE3Gains;
 use crate::inertia::Inertia;
 use crate::model::{Kirchhoff, LiePoisson, ModelTerms};
@@ -351,7 +351,7 @@ pub struct Run {
     /// The simulated vehicle.
     pub plant: Kirchhoff<f64>,
     /// The controller (designed for the ideal model).
-    pub tracker: Tracker<f64, 6, SE3Gains<f64>>,
+    pub tracker: SE3Tracker<f64>,
     /// The reference.
     pub helix: Helix,
     /// The initial state.
@@ -363,7 +363,7 @@ pub struct Run {
 }
 
 /// One output sample of the SE(3) scenario.
-pub type SE3Sample = Sample<SE3<f64>, 6, 12>;
+pub type SE3Sample = Sample<SE3<f64>, 6>;
 
 impl Run {
     /// Simulates with the scenario's method, calling `record` at every output sample (return
@@ -396,7 +396,7 @@ impl Run {
         simulate_adaptive(&self.closed_loop(), self.x0, adaptive, record)
     }
 
-    fn closed_loop(&self) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, Helix, f64, 6> {
+    fn closed_loop(&self) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, Helix, SE3<f64>, 6> {
         ClosedLoop {
             plant: &self.plant,
             tracker: &self.tracker,

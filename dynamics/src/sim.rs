@@ -11,20 +11,19 @@ use core::ops::ControlFlow;
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist, Wrench};
 
 /// Plant + tracker + desired trajectory: the closed-loop vector field.
-pub struct ClosedLoop<'a, P, K, T, S: Scalar, const N: usize> {
+pub struct ClosedLoop<'a, P, K, T, G: LieGroup<N>, const N: usize> {
     /// The simulated system (may contain terms the controller does not model).
     pub plant: &'a P,
     /// The controller.
-    pub tracker: &'a Tracker<S, N, K>,
+    pub tracker: &'a Tracker<G, N, K>,
     /// The reference.
     pub trajectory: &'a T,
 }
 
-impl<G, P, K, T, const N: usize, const M: usize> PhaseFlow<G, N, M>
-    for ClosedLoop<'_, P, K, T, G::Scalar, N>
+impl<G, P, K, T, const N: usize> PhaseFlow<G, N> for ClosedLoop<'_, P, K, T, G, N>
 where
     G: LieGroup<N>,
-    P: Plant<G, N, M>,
+    P: Plant<G, N>,
     K: TrackingGains<G, N>,
     T: Trajectory<G, N>,
 {
@@ -32,7 +31,7 @@ where
     fn rates(
         &self,
         t: G::Scalar,
-        x: &Cotangent<G, N, M>,
+        x: &Cotangent<G, N>,
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
         let d = self.trajectory.desired(t);
         let w = self.tracker.wrench(x, &d);
@@ -42,11 +41,11 @@ where
 
 /// One recorded sample.
 #[derive(Clone, Copy, Debug)]
-pub struct Sample<G: LieGroup<N>, const N: usize, const M: usize> {
+pub struct Sample<G: LieGroup<N>, const N: usize> {
     /// Time.
     pub t: G::Scalar,
     /// The state `(Q, P)`.
-    pub x: Cotangent<G, N, M>,
+    pub x: Cotangent<G, N>,
     /// The desired state and feed-forward.
     pub desired: Desired<G, N>,
     /// The control wrench.
@@ -242,16 +241,16 @@ impl StepSettings {
 /// every step) or a recorded sample's `L_E` does, with [`IntegrationError::Diverged`] when a
 /// recorded `L_E` passes [`Divergence::bound`], and with [`IntegrationError::Stopped`] when
 /// `record` breaks. The sample at which `L_E` passed the bound has been recorded.
-pub fn simulate<G, P, K, T, F, const N: usize, const M: usize>(
-    closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
-    x0: Cotangent<G, N, M>,
+pub fn simulate<G, P, K, T, F, const N: usize>(
+    closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
+    x0: Cotangent<G, N>,
     settings: &StepSettings,
-    mut record: impl FnMut(&Sample<G, N, M>) -> F,
-) -> Result<Cotangent<G, N, M>, IntegrationError>
+    mut record: impl FnMut(&Sample<G, N>) -> F,
+) -> Result<Cotangent<G, N>, IntegrationError>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
-    P: Plant<G, N, M>,
+    P: Plant<G, N>,
     K: TrackingGains<G, N>,
     T: Trajectory<G, N>,
     F: Flow,
@@ -278,7 +277,7 @@ where
     Ok(x)
 }
 
-fn momentum_finite<G: LieGroup<N>, const N: usize, const M: usize>(x: &Cotangent<G, N, M>) -> bool
+fn momentum_finite<G: LieGroup<N>, const N: usize>(x: &Cotangent<G, N>) -> bool
 where
     G::Scalar: Real,
 {
@@ -291,11 +290,11 @@ struct Watch {
 }
 
 impl Watch {
-    fn start<G, P, K, T, F, const N: usize, const M: usize>(
-        closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
-        x0: &Cotangent<G, N, M>,
+    fn start<G, P, K, T, F, const N: usize>(
+        closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
+        x0: &Cotangent<G, N>,
         divergence: &Divergence,
-        record: &mut impl FnMut(&Sample<G, N, M>) -> F,
+        record: &mut impl FnMut(&Sample<G, N>) -> F,
     ) -> Result<Self, IntegrationError>
     where
         G: LieGroup<N>,
@@ -317,12 +316,12 @@ impl Watch {
         })
     }
 
-    fn record<G, P, K, T, F, const N: usize, const M: usize>(
+    fn record<G, P, K, T, F, const N: usize>(
         &self,
-        closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
+        closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
         t: f64,
-        x: &Cotangent<G, N, M>,
-        record: &mut impl FnMut(&Sample<G, N, M>) -> F,
+        x: &Cotangent<G, N>,
+        record: &mut impl FnMut(&Sample<G, N>) -> F,
     ) -> Result<(), IntegrationError>
     where
         G: LieGroup<N>,
@@ -352,11 +351,11 @@ impl Watch {
 }
 
 /// The recorded sample at `(t, x)`.
-fn sample<G, P, K, T, const N: usize, const M: usize>(
-    closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
+fn sample<G, P, K, T, const N: usize>(
+    closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
     t: G::Scalar,
-    x: &Cotangent<G, N, M>,
-) -> Sample<G, N, M>
+    x: &Cotangent<G, N>,
+) -> Sample<G, N>
 where
     G: LieGroup<N>,
     K: TrackingGains<G, N>,
@@ -590,16 +589,16 @@ impl std::error::Error for IntegrationError {}
 /// ([`DenseStep::at`](crate::integrator::DenseStep::at), order 4).
 ///
 /// Fails as [`simulate`] does, and with [`IntegrationError::StepTooSmall`].
-pub fn simulate_adaptive<G, P, K, T, F, const N: usize, const M: usize>(
-    closed_loop: &ClosedLoop<'_, P, K, T, G::Scalar, N>,
-    x0: Cotangent<G, N, M>,
+pub fn simulate_adaptive<G, P, K, T, F, const N: usize>(
+    closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
+    x0: Cotangent<G, N>,
     settings: &AdaptiveSettings,
-    mut record: impl FnMut(&Sample<G, N, M>) -> F,
-) -> Result<(Cotangent<G, N, M>, AdaptiveStats), IntegrationError>
+    mut record: impl FnMut(&Sample<G, N>) -> F,
+) -> Result<(Cotangent<G, N>, AdaptiveStats), IntegrationError>
 where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
-    P: Plant<G, N, M>,
+    P: Plant<G, N>,
     K: TrackingGains<G, N>,
     T: Trajectory<G, N>,
     F: Flow,

@@ -29,9 +29,11 @@ use crate::so2::SO2;
 use crate::so3::SO3;
 use nalgebra::{SMatrix, SVector};
 
-/// An element `(Q, P)` of `G ⋉ g*`; `M` must equal `2N` (checked at compile time).
+/// An element `(Q, P)` of `G ⋉ g*` for an `N`-dimensional group `G`. It is a Lie group of
+/// dimension `2N` (`LieGroup<2N>`, for `N` from 1 to 16, [`TwiceDim`]): its dimension is never
+/// written by hand.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Cotangent<G: LieGroup<N>, const N: usize, const M: usize> {
+pub struct Cotangent<G: LieGroup<N>, const N: usize> {
     /// The configuration `Q ∈ G`.
     pub q: G,
     /// The momentum `P ∈ g*`.
@@ -39,21 +41,31 @@ pub struct Cotangent<G: LieGroup<N>, const N: usize, const M: usize> {
 }
 
 /// `SE(3) ⋉ se(3)* ≅ SE(3) × ℝ⁶`, the phase space of the submersible.
-pub type SE3Cotangent<S> = Cotangent<SE3<S>, 6, 12>;
+pub type SE3Cotangent<S> = Cotangent<SE3<S>, 6>;
 /// `SO(3) ⋉ so(3)* ≅ SO(3) × ℝ³`, the phase space of a free rigid body.
-pub type SO3Cotangent<S> = Cotangent<SO3<S>, 3, 6>;
+pub type SO3Cotangent<S> = Cotangent<SO3<S>, 3>;
 /// `SE(2) ⋉ se(2)* ≅ SE(2) × ℝ³`, the phase space of a planar vessel (surge, sway, yaw).
-pub type SE2Cotangent<S> = Cotangent<SE2<S>, 3, 6>;
+pub type SE2Cotangent<S> = Cotangent<SE2<S>, 3>;
 /// `SO(2) ⋉ so(2)* ≅ SO(2) × ℝ`, the phase space of a heading loop.
-pub type SO2Cotangent<S> = Cotangent<SO2<S>, 1, 2>;
+pub type SO2Cotangent<S> = Cotangent<SO2<S>, 1>;
 
-impl<G: LieGroup<N>, const N: usize, const M: usize> Cotangent<G, N, M> {
-    const DIMENSIONS_AGREE: () = assert!(M == 2 * N, "Cotangent<G, N, M> needs M = 2N");
+/// `M = 2N`: `Dim<N>: TwiceDim<M>` holds for exactly one `M`, so the compiler infers the
+/// dimension of `G ⋉ g*` from that of `G` (implemented for `N` from 1 to 16).
+pub trait TwiceDim<const M: usize> {}
 
+/// The dimension `N` as a type, for [`TwiceDim`].
+pub struct Dim<const N: usize>;
+
+macro_rules! twice {
+    ($($n:literal => $m:literal),*) => {$(impl TwiceDim<$m> for Dim<$n> {})*};
+}
+twice!(1 => 2, 2 => 4, 3 => 6, 4 => 8, 5 => 10, 6 => 12, 7 => 14, 8 => 16, 9 => 18, 10 => 20,
+       11 => 22, 12 => 24, 13 => 26, 14 => 28, 15 => 30, 16 => 32);
+
+impl<G: LieGroup<N>, const N: usize> Cotangent<G, N> {
     /// `(Q, P)`.
     #[inline]
     pub fn new(q: G, p: Momentum<G::Scalar, N>) -> Self {
-        let () = Self::DIMENSIONS_AGREE;
         Self { q, p }
     }
 
@@ -67,7 +79,12 @@ impl<G: LieGroup<N>, const N: usize, const M: usize> Cotangent<G, N, M> {
 
     /// Splits `(ξ, η) ∈ ℝ²ᴺ` into its `g` and `g*` parts.
     #[inline]
-    pub fn split(u: &Twist<G::Scalar, M>) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>) {
+    pub fn split<const M: usize>(
+        u: &Twist<G::Scalar, M>,
+    ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>)
+    where
+        Dim<N>: TwiceDim<M>,
+    {
         (
             Twist::from_fn(|i| u.get(i)),
             Momentum::from_fn(|i| u.get(i + N)),
@@ -76,7 +93,13 @@ impl<G: LieGroup<N>, const N: usize, const M: usize> Cotangent<G, N, M> {
 
     /// Joins `ξ ∈ g` and `η ∈ g*` into `(ξ, η) ∈ ℝ²ᴺ`.
     #[inline]
-    pub fn join(xi: &Twist<G::Scalar, N>, eta: &Momentum<G::Scalar, N>) -> Twist<G::Scalar, M> {
+    pub fn join<const M: usize>(
+        xi: &Twist<G::Scalar, N>,
+        eta: &Momentum<G::Scalar, N>,
+    ) -> Twist<G::Scalar, M>
+    where
+        Dim<N>: TwiceDim<M>,
+    {
         Twist::from_fn(|i| if i < N { xi.get(i) } else { eta.get(i - N) })
     }
 }
@@ -95,9 +118,10 @@ fn block2<S: crate::Scalar, const N: usize, const M: usize>(
     })
 }
 
-impl<G: LieGroup<N>, const N: usize, const M: usize> LieGroup<M> for Cotangent<G, N, M>
+impl<G: LieGroup<N>, const N: usize, const M: usize> LieGroup<M> for Cotangent<G, N>
 where
     G: LieJacobians<N>,
+    Dim<N>: TwiceDim<M>,
 {
     type Scalar = G::Scalar;
     /// `(ξ^∧, η)`: the matrix of the `g` part and the `g*` part.

@@ -43,7 +43,9 @@ pub mod testing;
 pub struct AddingAGroup;
 
 pub use algebra::{Momentum, Twist, Wrench, skew, skew_part_vee, unskew};
-pub use cotangent::{Cotangent, SE2Cotangent, SE3Cotangent, SO2Cotangent, SO3Cotangent};
+pub use cotangent::{
+    Cotangent, Dim, SE2Cotangent, SE3Cotangent, SO2Cotangent, SO3Cotangent, TwiceDim,
+};
 pub use dual::Dual;
 pub use error::LieError;
 pub use group::{LieGroup, LieJacobians};

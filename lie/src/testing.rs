@@ -623,9 +623,10 @@ impl<S: Real> GroupUnderTest<6> for SE3<S> {
 
 /// The cotangent group of any tested group: elements `(Q, P)` with `Q` from `G` and random
 /// momenta, tangents `(ξ, η)` with `ξ` from `G`.
-impl<G, const N: usize, const M: usize> GroupUnderTest<M> for Cotangent<G, N, M>
+impl<G, const N: usize, const M: usize> GroupUnderTest<M> for Cotangent<G, N>
 where
     G: GroupUnderTest<N> + LieJacobians<N>,
+    crate::Dim<N>: crate::TwiceDim<M>,
     G::Scalar: Real,
 {
     fn elements() -> BoxedStrategy<Self> {

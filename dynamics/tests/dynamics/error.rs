@@ -19,7 +19,7 @@ proptest! {
         let (a, b) = e.p.split();
         assert_close(&a.iter().chain(b.iter()).copied().collect::<Vec<_>>(), &pie.iter().chain(pe.iter()).copied().collect::<Vec<_>>(), 1e-13, "P_E");
         // and it is the product with the inverse in the cotangent group
-        let e2 = x.compose(&d.state::<12>().inverse());
+        let e2 = x.compose(&d.state().inverse());
         assert_close(&e2.p.0.iter().copied().collect::<Vec<_>>(), &e.p.0.iter().copied().collect::<Vec<_>>(), 1e-13, "(Q,P)(Q_d,P_d)⁻¹");
     }
 

@@ -10,14 +10,14 @@ use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, SO3Cotangent, Tw
 
 /// `Q̇ = Q U^∧` with a constant `U` and `P` held.
 struct ConstantTwist(Twist<f64, 6>);
-impl PhaseFlow<SE3<f64>, 6, 12> for ConstantTwist {
+impl PhaseFlow<SE3<f64>, 6> for ConstantTwist {
     fn rates(&self, _t: f64, _x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
         (self.0, Momentum::zero())
     }
 }
 
 struct Free(Kirchhoff<f64>);
-impl PhaseFlow<SE3<f64>, 6, 12> for Free {
+impl PhaseFlow<SE3<f64>, 6> for Free {
     fn rates(&self, _t: f64, x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
         self.0.rates(x, &Momentum::zero())
     }
@@ -35,7 +35,7 @@ fn free_body() -> (Free, SE3Cotangent<f64>) {
 
 /// A torque-free asymmetric rigid body on SO(3) (tumbling, never a constant twist).
 struct Tumble(Matrix3<f64>);
-impl PhaseFlow<SO3<f64>, 3, 6> for Tumble {
+impl PhaseFlow<SO3<f64>, 3> for Tumble {
     fn rates(&self, _t: f64, x: &SO3Cotangent<f64>) -> (Twist<f64, 3>, Momentum<f64, 3>) {
         let u = Twist(self.0 * x.p.0);
         (u, SO3::coad(&u, &x.p))

@@ -89,7 +89,7 @@ proptest! {
 fn energy_is_conserved_along_a_simulated_free_motion() {
     use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
     struct Free(Kirchhoff<f64>);
-    impl PhaseFlow<SE3<f64>, 6, 12> for Free {
+    impl PhaseFlow<SE3<f64>, 6> for Free {
         fn rates(&self, _t: f64, x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
             self.0.rates(x, &Momentum::zero())
         }

@@ -3,7 +3,7 @@
 
 pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
-use kirchhoff_dynamics::controller::Tracker;
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::error::{Desired, se3::error_pose};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
@@ -46,11 +46,7 @@ fn quat(r: &SO3<f64>) -> [f64; 4] {
 
 impl Args {
     /// The arguments at a state, desired sample and controller.
-    pub fn new(
-        x: &SE3Cotangent<f64>,
-        d: &Desired<SE3<f64>, 6>,
-        t: &Tracker<f64, 6, SE3Gains<f64>>,
-    ) -> Self {
+    pub fn new(x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>, t: &SE3Tracker<f64>) -> Self {
         let (pi, p) = x.p.split();
         let (pi_d, p_d) = d.p.split();
         let (tau_d, f_d) = d.w.split();
@@ -195,7 +191,7 @@ pub fn ulps_of_scale(a: &[f64], b: &[f64], eps: f64) -> f64 {
 }
 
 /// A random controller on the BlueROV2 (diagonal `K^R_p`, as in the benchmark signature).
-pub fn tracker() -> impl Strategy<Value = Tracker<f64, 6, SE3Gains<f64>>> {
+pub fn tracker() -> impl Strategy<Value = SE3Tracker<f64>> {
     (
         proptest::array::uniform3(0.5..10.0f64),
         spd(5.0),

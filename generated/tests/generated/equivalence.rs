@@ -3,9 +3,8 @@
 
 use super::common::*;
 use kirchhoff_codegen::functions::perturb;
-use kirchhoff_dynamics::controller::Tracker;
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::error::{Desired, equivariant_error};
-use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::model::LiePoisson;
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist};
@@ -25,7 +24,7 @@ fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<G, 6> {
     }
 }
 
-fn dual_tracker(t: &Tracker<f64, 6, SE3Gains<f64>>) -> Tracker<Dual<f64>, 6, SE3Gains<Dual<f64>>> {
+fn dual_tracker(t: &SE3Tracker<f64>) -> SE3Tracker<Dual<f64>> {
     Tracker {
         inertia: t.inertia.cast(),
         gains: t.gains.cast(),
@@ -36,7 +35,7 @@ fn dual_tracker(t: &Tracker<f64, 6, SE3Gains<f64>>) -> Tracker<Dual<f64>, 6, SE3
 fn closed_loop<S: Scalar>(
     x: &SE3Cotangent<S>,
     d: &Desired<SE3<S>, 6>,
-    t: &Tracker<S, 6, SE3Gains<S>>,
+    t: &SE3Tracker<S>,
 ) -> Vec<S> {
     let w = t.control(x, d).wrench;
     let (u, pdot) = LiePoisson::<SE3<S>, 6>::new(t.inertia).lie_poisson(&x.p, &w);

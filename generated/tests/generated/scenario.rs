@@ -12,7 +12,7 @@ use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Twist};
 /// The closed loop with the generated f64 law.
 struct Generated<'a>(&'a Run);
 
-impl PhaseFlow<SE3<f64>, 6, 12> for Generated<'_> {
+impl PhaseFlow<SE3<f64>, 6> for Generated<'_> {
     fn rates(&self, t: f64, x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
         let d: Desired<SE3<f64>, 6> = self.0.helix.desired(t);
         let u = Args::new(x, &d, &self.0.tracker).control_law();

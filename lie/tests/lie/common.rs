@@ -22,7 +22,7 @@ impl<S: Real> Coords for SE3<S> {
         c
     }
 }
-impl<G: LieGroup<N> + Coords, const N: usize, const M: usize> Coords for Cotangent<G, N, M>
+impl<G: LieGroup<N> + Coords, const N: usize> Coords for Cotangent<G, N>
 where
     G::Scalar: Real,
 {

@@ -25,7 +25,7 @@ fn states<S: Scalar>(p: &Point<S>) -> Vec<S> {
 struct ErrDef;
 impl Identity for ErrDef {
     fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
-        let e = p.x.compose(&p.d.state::<12>().inverse());
+        let e = p.x.compose(&p.d.state().inverse());
         let mut c = se3_coords(&e.q);
         c.extend(e.p.0.iter().copied());
         diff(&c, &states(p))

@@ -16,7 +16,7 @@ struct GroupMul;
 impl Identity for GroupMul {
     fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
         let (a, b) = (p.x, p.y);
-        let c = p.d.state::<12>();
+        let c = p.d.state();
         let e = SE3Cotangent::<S>::identity();
         let mut r = diff(
             &cot_coords(&a.compose(&b).compose(&c)),
@@ -197,7 +197,7 @@ fn cotangent_group_inverse_is_the_right_coadjoint_one() {
     struct ErrorForm;
     impl Identity for ErrorForm {
         fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
-            let d = p.d.state::<12>();
+            let d = p.d.state();
             diff(
                 &cot_coords(&p.x.compose(&d.inverse())),
                 &cot_coords(&p.x.right_error(&d)),

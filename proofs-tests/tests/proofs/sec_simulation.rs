@@ -55,7 +55,7 @@ type M3 = [[f64; 3]; 3];
 fn args(
     x: &SE3Cotangent<f64>,
     d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
-    t: &Tracker<f64, 6, kirchhoff_dynamics::gains::SE3Gains<f64>>,
+    t: &kirchhoff_dynamics::controller::SE3Tracker<f64>,
 ) -> (
     ([f64; 4], [f64; 3], [f64; 3], [f64; 3]),
     (
@@ -144,7 +144,7 @@ fn closed_loop_spectrum_along_the_default_helix() {
     let mut slowest = f64::INFINITY;
     for t in [0.0, 10.0, 20.0, 30.0] {
         let d = run.helix.desired(t);
-        let x = d.state::<12>();
+        let x = d.state();
         let (a, b) = args(&x, &d, &run.tracker);
         let (_, j) = kirchhoff_generated::f64::closed_loop_jacobian(
             &a.0, &a.1, &a.2, &a.3, &b.0, &b.1, &b.2, &b.3, &b.4, &b.5, &b.6, &b.7, &b.8, &b.9,

@@ -10,7 +10,7 @@ use kirchhoff_proofs::exact::{Identity, Point, diff};
 use kirchhoff_proofs::strategies::{desired, gains, rotation, state};
 use proptest::prelude::*;
 
-fn tracker<S: Scalar>(p: &Point<S>) -> Tracker<S, 6, kirchhoff_dynamics::gains::SE3Gains<S>> {
+fn tracker<S: Scalar>(p: &Point<S>) -> kirchhoff_dynamics::controller::SE3Tracker<S> {
     Tracker {
         inertia: p.inertia,
         gains: p.gains,
@@ -54,8 +54,8 @@ fn eq_tau_input_exact() {
 fn along_closed_loop<S: Scalar>(
     p: &Point<S>,
     f: impl Fn(
-        &kirchhoff_dynamics::error::ErrorState<kirchhoff_lie::SE3<Dual<S>>, 6, 12>,
-        &Tracker<Dual<S>, 6, kirchhoff_dynamics::gains::SE3Gains<Dual<S>>>,
+        &kirchhoff_dynamics::error::ErrorState<kirchhoff_lie::SE3<Dual<S>>, 6>,
+        &kirchhoff_dynamics::controller::SE3Tracker<Dual<S>>,
     ) -> Dual<S>,
 ) -> (S, S) {
     let t = tracker(p);
