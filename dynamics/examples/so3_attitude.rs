@@ -8,43 +8,23 @@
 //! Run with `cargo run --release -p kirchhoff-dynamics --example so3_attitude`.
 
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SO3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
 use kirchhoff_dynamics::sim::{ClosedLoop, StepSettings, simulate};
-use kirchhoff_dynamics::trajectory::Trajectory;
+use kirchhoff_dynamics::trajectory::{Curve, CurveTrajectory, Trajectory};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SO3, SO3Cotangent, Twist, unskew};
+use kirchhoff_lie::{LieGroup, Momentum, Real, SO3, SO3Cotangent, Twist};
 
-/// `R_d(t) = R_z(0.5 t) R_x(0.4 sin 0.8t)`.
-fn attitude<T: Real>(t: T) -> SO3<T> {
-    let f = T::from_f64;
-    SO3::rot_z(f(0.5) * t).compose(&SO3::rot_x(f(0.4) * (f(0.8) * t).sin()))
-}
+/// `R_d(t) = R_z(0.5 t) R_x(0.4 sin 0.8t)`, written once for every scalar: its body rate,
+/// momentum and feed-forward come from dual numbers ([`CurveTrajectory`]).
+struct Wobble;
 
-/// `ω_d = (R_dᵀ Ṙ_d)^∨` by one dual-number evaluation.
-fn body_rate<T: Real>(t: T) -> Vector3<T> {
-    let r = attitude(Dual::variable(t));
-    let (re, du) = (r.matrix().map(|v| v.re), r.matrix().map(|v| v.du));
-    unskew(&re.tr_mul(&du))
-}
-
-struct Wobble {
-    inertia: Inertia<f64, 3>,
-}
-
-impl Trajectory<SO3<f64>, 3> for Wobble {
-    fn desired(&self, t: f64) -> Desired<SO3<f64>, 3> {
-        let w = body_rate(Dual::variable(t)); // value and derivative of ω_d
-        let (u, udot) = (Twist(w.map(|v| v.re)), Twist(w.map(|v| v.du)));
-        let p = self.inertia.momentum(&u);
-        // W_d = Ṗ_d - ad*_{U_d} P_d
-        Desired {
-            q: attitude(t),
-            p,
-            w: self.inertia.momentum(&udot) - SO3::coad(&u, &p),
-        }
+impl Curve<3> for Wobble {
+    type Group<T: Real> = SO3<T>;
+    fn at<T: Real>(&self, t: T) -> SO3<T> {
+        let f = T::from_f64;
+        SO3::rot_z(f(0.5) * t).compose(&SO3::rot_x(f(0.4) * (f(0.8) * t).sin()))
     }
 }
 
@@ -54,9 +34,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Matrix3::from_diagonal(&Vector3::new(6.0, 8.0, 10.0)),
         Matrix3::identity() * 4.0,
     )?;
-    let tracker = Tracker { inertia, gains };
+    let tracker = Tracker::new(inertia, gains);
     let plant = LiePoisson::<SO3<f64>, 3>::new(inertia);
-    let reference = Wobble { inertia };
+    let reference = CurveTrajectory::new(Wobble, inertia);
     let x0 = SO3Cotangent::new(
         SO3::exp(&Twist(Vector3::new(2.0, -1.0, 1.5))),
         Momentum::zero(),

@@ -1,20 +1,50 @@
-//! Desired trajectories `(Q_d, P_d)` with their feed-forward `W_d` (math notes, section 4).
+//! Desired trajectories `(Q_d, P_d)` with their feed-forward `W_d`, on any group.
 //!
-//! A desired trajectory must satisfy the dynamics. From a smooth pose curve `(R_d(t), x_d(t))`:
+//! A desired trajectory must satisfy the dynamics `Q̇_d = Q_d U_d^∧`, `Ṗ_d = ad*_{U_d} P_d + W_d`
+//! (`eq:se3_dynamics`). From a smooth curve `t ↦ Q_d(t)`:
 //!
 //! ```text
-//! U_d = ((R_dᵀ Ṙ_d)^∨, R_dᵀ ẋ_d),   P_d = 𝕀 U_d,   W_d = Ṗ_d - ad*_{U_d} P_d.
+//! U_d = (Q_d⁻¹ Q̇_d)^∨ = d/ds log(Q_d(t)⁻¹ Q_d(t + s)) at s = 0,
+//! P_d = 𝕀 U_d,   W_d = Ṗ_d - ad*_{U_d} P_d = 𝕀 U̇_d - ad*_{U_d} 𝕀 U_d.
 //! ```
 //!
-//! [`CurveTrajectory`] does this for any [`PoseCurve`], taking the derivatives with (nested) dual
-//! numbers, so a curve is written once as a generic function of time. [`Helix`] is the paper's
-//! reference, in closed form. [`trajectory_residual`] checks that any trajectory satisfies the
-//! dynamics.
+//! A [`Curve`] is written once as a generic function of time over any [`Real`] scalar;
+//! [`CurveTrajectory`] takes `U_d` from one dual-number evaluation and `U̇_d` from a nested one,
+//! for SO(2), SE(2), SO(3), SE(3) or a group of your own. [`Helix`] is the paper's reference
+//! (also a [`Curve`]), with its constant `P_d`, `W_d` in closed form. [`trajectory_residual`]
+//! checks that any trajectory satisfies the dynamics.
+//!
+//! ```
+//! use kirchhoff_dynamics::inertia::Inertia;
+//! use kirchhoff_dynamics::trajectory::{Curve, CurveTrajectory, Trajectory, trajectory_residual};
+//! use kirchhoff_lie::nalgebra::{Matrix3, Vector2};
+//! use kirchhoff_lie::{Real, SE2, SO2};
+//!
+//! /// A figure-eight for a planar vessel, heading along the path.
+//! struct Eight;
+//! impl Curve<3> for Eight {
+//!     type Group<T: Real> = SE2<T>;
+//!     fn at<T: Real>(&self, t: T) -> SE2<T> {
+//!         let f = T::from_f64;
+//!         let a = f(0.1) * t;
+//!         let p = Vector2::new(f(20.0) * a.sin(), f(10.0) * (a + a).sin());
+//!         let v = Vector2::new(f(2.0) * a.cos(), f(2.0) * (a + a).cos()); // ∝ velocity
+//!         SE2::new(SO2::from_angle(v[1].atan2(v[0])), p)
+//!     }
+//! }
+//! let inertia = Inertia::new(Matrix3::from_diagonal(&[40.0, 60.0, 80.0].into())).unwrap();
+//! let eight = CurveTrajectory::new(Eight, inertia);
+//! let d = eight.desired(3.0);
+//! // U_d, P_d and W_d satisfy the dynamics
+//! let (kinematic, dynamic) = trajectory_residual(&eight, &inertia, 3.0, 1e-4);
+//! assert!(kinematic < 1e-7 && dynamic < 1e-5, "{kinematic:e} {dynamic:e}");
+//! # let _ = d;
+//! ```
 
 use crate::error::Desired;
 use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE3, SO3, Twist, Wrench, unskew};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE3, SO3, Twist, Wrench};
 
 /// A desired trajectory on a group: `(Q_d, P_d, W_d)` at time `t`.
 pub trait Trajectory<G: LieGroup<N>, const N: usize> {
@@ -22,20 +52,23 @@ pub trait Trajectory<G: LieGroup<N>, const N: usize> {
     fn desired(&self, t: G::Scalar) -> Desired<G, N>;
 }
 
-/// A smooth curve of poses, written once for every real scalar so that it can be differentiated
-/// with dual numbers.
-pub trait PoseCurve {
-    /// `(R_d(t), x_d(t))`.
-    fn pose<T: Real>(&self, t: T) -> SE3<T>;
+/// A smooth curve `t ↦ Q_d(t)` on an `N`-dimensional group, written once for every real scalar
+/// so that it can be differentiated with dual numbers.
+pub trait Curve<const N: usize> {
+    /// The group, over each scalar (`SE3<T>`, `SO2<T>`, …).
+    type Group<T: Real>: LieGroup<N, Scalar = T>;
+    /// `Q_d(t)`.
+    fn at<T: Real>(&self, t: T) -> Self::Group<T>;
 }
 
-/// The body twist `U = (Q⁻¹ Q̇)^∨` of a curve at `t`, from one dual-number evaluation.
-pub fn body_twist<C: PoseCurve, T: Real>(curve: &C, t: T) -> Twist<T, 6> {
-    let q = curve.pose(Dual::variable(t));
-    let r = q.rotation.matrix();
-    let (re, rdot): (Matrix3<T>, Matrix3<T>) = (r.map(|v| v.re), r.map(|v| v.du));
-    let (xdot,): (Vector3<T>,) = (q.translation.map(|v| v.du),);
-    Twist::join(unskew(&re.tr_mul(&rdot)), re.tr_mul(&xdot))
+/// The body twist `U_d = (Q_d⁻¹ Q̇_d)^∨` of a curve at `t`: the derivative part of
+/// `log(Q_d(t)⁻¹ Q_d(t + ε))` for a dual `ε` (one dual evaluation of the curve; `log` near the
+/// identity passes derivatives exactly).
+pub fn body_twist<C: Curve<N>, T: Real, const N: usize>(curve: &C, t: T) -> Twist<T, N> {
+    let q0 = curve.at(Dual::constant(t));
+    let q = curve.at(Dual::variable(t));
+    let u = q0.inverse().compose(&q).log();
+    Twist::from_fn(|i| u.get(i).du)
 }
 
 /// A helix of radius `r` about the vertical axis, angular rate `Ω`, vertical rate `c`, with the
@@ -97,8 +130,9 @@ impl Helix {
     }
 }
 
-impl PoseCurve for Helix {
-    fn pose<T: Real>(&self, t: T) -> SE3<T> {
+impl Curve<6> for Helix {
+    type Group<T: Real> = SE3<T>;
+    fn at<T: Real>(&self, t: T) -> SE3<T> {
         let f = T::from_f64;
         let a = f(self.rate) * t;
         let (c, s) = (a.cos(), a.sin());
@@ -120,34 +154,41 @@ impl Trajectory<SE3<f64>, 6> for Helix {
     #[inline]
     fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
         Desired {
-            q: self.pose(t),
+            q: self.at(t),
             p: self.p_d,
             w: self.w_d,
         }
     }
 }
 
-/// The trajectory of a [`PoseCurve`] for a body with inertia `𝕀`; derivatives by dual numbers
-/// (`Ṗ_d = 𝕀 U̇_d` by a second, nested, dual evaluation).
+/// The trajectory of a [`Curve`] for a body with inertia `𝕀`: `U_d` by dual numbers,
+/// `Ṗ_d = 𝕀 U̇_d` by a second, nested, dual evaluation.
 #[derive(Clone, Copy, Debug)]
-pub struct CurveTrajectory<C> {
-    /// The pose curve.
+pub struct CurveTrajectory<C, const N: usize> {
+    /// The curve.
     pub curve: C,
     /// The inertia.
-    pub inertia: Inertia<f64, 6>,
+    pub inertia: Inertia<f64, N>,
 }
 
-impl<C: PoseCurve> Trajectory<SE3<f64>, 6> for CurveTrajectory<C> {
-    fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
+impl<C: Curve<N>, const N: usize> CurveTrajectory<C, N> {
+    /// The trajectory of `curve` for a body with inertia `𝕀`.
+    pub fn new(curve: C, inertia: Inertia<f64, N>) -> Self {
+        Self { curve, inertia }
+    }
+}
+
+impl<C: Curve<N>, const N: usize> Trajectory<C::Group<f64>, N> for CurveTrajectory<C, N> {
+    fn desired(&self, t: f64) -> Desired<C::Group<f64>, N> {
         let ud = body_twist(&self.curve, Dual::variable(t));
-        let u = Twist::<f64, 6>::from_fn(|i| ud.get(i).re);
-        let udot = Twist::<f64, 6>::from_fn(|i| ud.get(i).du);
+        let u = Twist::<f64, N>::from_fn(|i| ud.get(i).re);
+        let udot = Twist::<f64, N>::from_fn(|i| ud.get(i).du);
         let p = self.inertia.momentum(&u);
         let pdot = self.inertia.momentum(&udot);
         Desired {
-            q: self.curve.pose(t),
+            q: self.curve.at(t),
             p,
-            w: pdot - SE3::coad(&u, &p),
+            w: pdot - C::Group::<f64>::coad(&u, &p),
         }
     }
 }
