@@ -13,11 +13,12 @@
 
 use crate::emit::count;
 use crate::expr::{Expr, Graph};
-use kirchhoff_dynamics::controller::{SE3Tracker, Tracker, se3_body_frame_law};
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::error::{Desired, se3};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
+use kirchhoff_dynamics::reference::se3_body_frame_law;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
 use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, skew};
 

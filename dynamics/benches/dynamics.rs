@@ -21,7 +21,7 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("component law eq:tau_input (f64)", |b| {
         b.iter(|| {
-            kirchhoff_dynamics::controller::se3_component_law(
+            kirchhoff_dynamics::reference::se3_component_law(
                 black_box(&x),
                 black_box(&d),
                 &run.tracker.inertia,

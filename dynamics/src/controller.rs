@@ -16,9 +16,9 @@
 use crate::error::{Desired, ErrorState, equivariant_error, error_hamiltonian};
 use crate::gains::{SE3Gains, SO3Gains};
 use crate::inertia::Inertia;
-use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::nalgebra::Matrix3;
 use kirchhoff_lie::{
-    Cotangent, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, Wrench, skew_part_vee,
+    Cotangent, LieGroup, Momentum, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
 };
 
 /// The shaped potential energy `Φ` and damping `K_d` of a PD tracker on a group.
@@ -102,7 +102,7 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
     }
 
     /// The coordinate-free tracking law (math notes, section 3); for SE(3) it equals
-    /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`]).
+    /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`](crate::reference::se3_component_law)).
     ///
     /// Evaluated as `W = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` with
     /// `ΔP = P - P_d`, `ΔU = 𝕀⁻¹ ΔP`, `U_d = 𝕀⁻¹ P_d`: the same law, since
@@ -143,24 +143,6 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
         d.w - G::coad(&ud, &dp) - G::coad(&du, &d.p) - shaped
     }
 
-    /// The law exactly as written in the math notes (section 3), with the conjugations:
-    /// `W = W_d + Ad*_{Q_d}[-ad*_{W̃} P_E - ad*_{U_E} Ad*_{Q_d⁻¹} P_d - K_d U_E - ∇Φ(Q_E)]`,
-    /// `W̃ = Ad_{Q_d} U_d`. Kept as the reference [`control`](Self::control) is tested against.
-    pub fn control_as_derived(
-        &self,
-        x: &Cotangent<G, N>,
-        d: &Desired<G, N>,
-    ) -> Wrench<G::Scalar, N> {
-        let e = equivariant_error(x, d, &self.inertia);
-        let qdi = d.q.inverse();
-        let w_tilde = d.q.adjoint(&self.inertia.velocity(&d.p));
-        let inner = -G::coad(&w_tilde, &e.xi.p)
-            - G::coad(&e.u, &qdi.coadjoint(&d.p))
-            - self.gains.damping(&e.u)
-            - self.gains.potential_gradient(&e.xi.q);
-        d.w + d.q.coadjoint(&inner)
-    }
-
     /// `L_E = H_E + Φ(Q_E)` (the corrected Lyapunov function of the theorem's proof).
     #[inline]
     pub fn lyapunov(&self, e: &ErrorState<G, N>) -> G::Scalar {
@@ -189,73 +171,4 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
     pub fn dissipation(&self, e: &ErrorState<G, N>) -> G::Scalar {
         self.gains.damping(&e.u).pair(&e.u)
     }
-}
-
-/// The paper's SE(3) component form of the law (`eq:tau_input`, `eq:f_input`), with
-/// `ω̃ = ω - ω_d`, `π̃ = π - π_d`, `ṽ = v - v_d`, `p̃ = p - p_d`:
-///
-/// ```text
-/// τ = τ_d + ω̃ × π_d + ω_d × π̃ + ṽ × p_d + v_d × p̃ - R_dᵀ K^R_d ω_E - R_dᵀ ℙ(K^R_p R_E)^∨
-///       + (R_dᵀ x_d) × (R_dᵀ K^x_d v_E + Rᵀ K^x_p x_E)
-/// f = f_d + ω̃ × p_d + ω_d × p̃ - R_dᵀ K^x_d v_E - Rᵀ K^x_p x_E
-/// ```
-pub fn se3_component_law<S: Scalar>(
-    x: &SE3Cotangent<S>,
-    d: &Desired<SE3<S>, 6>,
-    inertia: &Inertia<S, 6>,
-    g: &SE3Gains<S>,
-) -> Wrench<S, 6> {
-    let (re, xe, _, _) = crate::error::se3::error_states(x, d);
-    let (we, ve) = crate::error::se3::error_velocity(x, d, inertia);
-    let (w, v) = inertia.velocity(&x.p).split();
-    let (wd, vd) = inertia.velocity(&d.p).split();
-    let (pi, p) = x.p.split();
-    let (pid, pd) = d.p.split();
-    let (taud, fd) = d.w.split();
-    let (wt, vt, pit, pt) = (w - wd, v - vd, pi - pid, p - pd);
-    let rd = d.q.rotation.matrix();
-    let r = x.q.rotation.matrix();
-    let xd_body: Vector3<S> = rd.tr_mul(&d.q.translation);
-    let kxd_ve = rd.tr_mul(&(g.k_xd * ve));
-    let kxp_xe = r.tr_mul(&(g.k_xp * xe));
-    let tau = taud + wt.cross(&pid) + wd.cross(&pit) + vt.cross(&pd) + vd.cross(&pt)
-        - rd.tr_mul(&(g.k_rd * we))
-        - rd.tr_mul(&skew_part_vee(&(g.k_rp * re)))
-        + xd_body.cross(&(kxd_ve + kxp_xe));
-    let f = fd + wt.cross(&pd) + wd.cross(&pt) - kxd_ve - kxp_xe;
-    Wrench::join(tau, f)
-}
-
-/// The same law with the damping gains conjugated into the desired body frame,
-/// `K̃ = R_dᵀ K R_d`, and `b = R_dᵀ x_d`:
-///
-/// ```text
-/// f_s = K̃^x_d (b × ω̃ + ṽ) + Rᵀ K^x_p (x - R b),    τ_s = K̃^R_d ω̃ + ℙ(R_dᵀ K^R_p R)^∨ - b × f_s
-/// W   = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - (τ_s, f_s)
-/// ```
-///
-/// (`v_E = R_d(b × ω̃ + ṽ)`, `x_E = x - R b`, `R_dᵀ ℙ(M)^∨ = ℙ(R_dᵀ M R_d)^∨`). Costlier to
-/// evaluate than [`Tracker::wrench`] (two 3x3 congruences), but its derivatives are cheap: a
-/// momentum direction costs two 3x3 products instead of `Ad`, `K_d`, `Ad*`, and a rotation
-/// direction `R ↦ R(I + δθ^×)` permutes columns of `R`. The code generator traces the control
-/// law's Jacobian from this form.
-pub fn se3_body_frame_law<S: Scalar>(
-    x: &SE3Cotangent<S>,
-    d: &Desired<SE3<S>, 6>,
-    inertia: &Inertia<S, 6>,
-    g: &SE3Gains<S>,
-) -> Wrench<S, 6> {
-    let rd = d.q.rotation.matrix();
-    let r = x.q.rotation.matrix();
-    let b = rd.tr_mul(&d.q.translation);
-    let kr = rd.tr_mul(&(g.k_rd * rd));
-    let kx = rd.tr_mul(&(g.k_xd * rd));
-    let dp = x.p - d.p;
-    let du = inertia.velocity(&dp);
-    let ud = inertia.velocity(&d.p);
-    let (wt, vt) = du.split();
-    let x_e = x.q.translation - r * b;
-    let f = kx * (b.cross(&wt) + vt) + r.tr_mul(&(g.k_xp * x_e));
-    let tau = kr * wt + skew_part_vee(&rd.tr_mul(&(g.k_rp * r))) - b.cross(&f);
-    d.w - SE3::coad(&ud, &dp) - SE3::coad(&du, &d.p) - Wrench::join(tau, f)
 }

@@ -9,8 +9,9 @@
 //! Q̇_E = Q_E U_E^∧,   Ṗ_E = ad*_{U_E} P_E + W_E                           (eq:err_dynamics)
 //! ```
 //!
-//! Everything here is generic over the group and branch-free. [`se3`] has the paper's component
-//! forms (`eq:err_states`, the corrected `eq:err_inputs`), kept to be checked against these.
+//! Everything here is generic over the group and branch-free. The paper's SE(3) component forms
+//! (`eq:err_states`, the corrected `eq:err_inputs`) are in [`reference`](crate::reference),
+//! checked against these.
 
 use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::SMatrix;
@@ -109,12 +110,10 @@ pub fn error_dynamics<G: LieGroup<N>, const N: usize>(
     (e.u, G::coad(&e.u, &e.xi.p) + *w_e)
 }
 
-/// The paper's SE(3) component forms.
+/// SE(3) specifics of the error.
 pub mod se3 {
-    use super::Desired;
-    use crate::inertia::Inertia;
-    use kirchhoff_lie::nalgebra::{Matrix3, Quaternion, Vector3};
-    use kirchhoff_lie::{SE3, SE3Cotangent, SO3, Scalar, Wrench};
+    use kirchhoff_lie::nalgebra::{Quaternion, Vector3};
+    use kirchhoff_lie::{SE3, SO3, Scalar};
 
     /// The error pose `Q_E = Q Q_d⁻¹ = (R_E, x - R_E x_d)` (`eq:err_states`) from unit
     /// quaternions `q`, `q_d` of `R`, `R_d`, with `R_E = R(q ⊗ q_d⁻¹)`: what
@@ -128,70 +127,5 @@ pub mod se3 {
     ) -> SE3<S> {
         let r_e = SO3::from_unit_quaternion_ratio_unchecked(q, q_d);
         SE3::new(r_e, x - r_e.act(x_d))
-    }
-
-    /// `eq:err_states`: `R_E = R R_dᵀ`, `x_E = x - R_E x_d`, `π_E = R_d(π - π_d) + x_d × R_d(p - p_d)`,
-    /// `p_E = R_d(p - p_d)`. Returns `(R_E, x_E, π_E, p_E)`.
-    pub fn error_states<S: Scalar>(
-        x: &SE3Cotangent<S>,
-        d: &Desired<SE3<S>, 6>,
-    ) -> (Matrix3<S>, Vector3<S>, Vector3<S>, Vector3<S>) {
-        let (r, xx) = (x.q.rotation.matrix(), x.q.translation);
-        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
-        let re = r * rd.transpose();
-        let (pi, p) = x.p.split();
-        let (pid, pd) = d.p.split();
-        let rdp = rd * (p - pd);
-        (re, xx - re * xd, rd * (pi - pid) + xd.cross(&rdp), rdp)
-    }
-
-    /// `(ω_E, v_E)` of `eq:err_inputs`: `ω_E = R_d(ω - ω_d)`, `v_E = x_d × ω_E + R_d(v - v_d)`.
-    pub fn error_velocity<S: Scalar>(
-        x: &SE3Cotangent<S>,
-        d: &Desired<SE3<S>, 6>,
-        inertia: &Inertia<S, 6>,
-    ) -> (Vector3<S>, Vector3<S>) {
-        let (w, v) = inertia.velocity(&x.p).split();
-        let (wd, vd) = inertia.velocity(&d.p).split();
-        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
-        let we = rd * (w - wd);
-        (we, xd.cross(&we) + rd * (v - vd))
-    }
-
-    /// The corrected `eq:err_inputs`:
-    /// `τ_E = -ω_E × R_d π_d - (R_d(v - v_d)) × R_d p_d + R_d(τ - τ_d) + x_d × f_E`,
-    /// `f_E = -ω_E × R_d p_d + R_d(f - f_d)`. The printed form omits `x_d × f_E`.
-    pub fn error_input<S: Scalar>(
-        x: &SE3Cotangent<S>,
-        d: &Desired<SE3<S>, 6>,
-        inertia: &Inertia<S, 6>,
-        w: &Wrench<S, 6>,
-    ) -> Wrench<S, 6> {
-        let (we, _) = error_velocity(x, d, inertia);
-        let (_, v) = inertia.velocity(&x.p).split();
-        let (_, vd) = inertia.velocity(&d.p).split();
-        let (rd, xd) = (d.q.rotation.matrix(), d.q.translation);
-        let (pid, pd) = d.p.split();
-        let (tau, f) = w.split();
-        let (taud, fd) = d.w.split();
-        let rpd = rd * pd;
-        let fe = -we.cross(&rpd) + rd * (f - fd);
-        let te = -we.cross(&(rd * pid)) - (rd * (v - vd)).cross(&rpd)
-            + rd * (tau - taud)
-            + xd.cross(&fe);
-        Wrench::join(te, fe)
-    }
-
-    /// `eq:err_inputs` exactly as printed (without `x_d × f_E`): kept only to show that it does
-    /// not give `Ṗ_E = ad*_{U_E} P_E + W_E` (see the errata tests).
-    pub fn error_input_as_printed<S: Scalar>(
-        x: &SE3Cotangent<S>,
-        d: &Desired<SE3<S>, 6>,
-        inertia: &Inertia<S, 6>,
-        w: &Wrench<S, 6>,
-    ) -> Wrench<S, 6> {
-        let corrected = error_input(x, d, inertia, w);
-        let (te, fe) = corrected.split();
-        Wrench::join(te - d.q.translation.cross(&fe), fe)
     }
 }

@@ -17,6 +17,7 @@
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
+//! | [`reference`] | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![forbid(unsafe_code)]
 
@@ -28,6 +29,7 @@ pub mod gains;
 pub mod inertia;
 pub mod integrator;
 pub mod model;
+pub mod reference;
 pub mod scenario;
 pub mod sim;
 pub mod trajectory;

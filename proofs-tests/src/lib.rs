@@ -36,5 +36,6 @@
 
 pub mod degree;
 pub mod exact;
+pub mod printed;
 pub mod rational;
 pub mod strategies;

@@ -2,11 +2,10 @@
 //! `eq:f_input`); `dL/dt = -dissipation ≤ 0` (`eq:dot_H_id`, the theorem); gain validation.
 
 use super::common::*;
-use kirchhoff_dynamics::controller::{
-    Tracker, half_trace_potential, se3_body_frame_law, se3_component_law,
-};
+use kirchhoff_dynamics::controller::{Tracker, half_trace_potential};
 use kirchhoff_dynamics::error::{equivariant_error, equivariant_error_with, se3};
 use kirchhoff_dynamics::gains::{SE3Gains, SO3Gains};
+use kirchhoff_dynamics::reference::{coordinate_free_law, se3_body_frame_law, se3_component_law};
 use kirchhoff_dynamics::validation::ParameterError;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{LieGroup, SO3, Twist};
@@ -21,7 +20,7 @@ proptest! {
         let w = tracker.control(&x, &d).wrench;
         let c = se3_component_law(&x, &d, &inertia, &g);
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &c.0.iter().copied().collect::<Vec<_>>(), 1e-12, "τ, f");
-        let r = tracker.control_as_derived(&x, &d);
+        let r = coordinate_free_law(&tracker, &x, &d);
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &r.0.iter().copied().collect::<Vec<_>>(), 1e-12, "as derived");
         let b = se3_body_frame_law(&x, &d, &inertia, &g);
         assert_close(&w.0.iter().copied().collect::<Vec<_>>(), &b.0.iter().copied().collect::<Vec<_>>(), 1e-12, "body-frame gains");

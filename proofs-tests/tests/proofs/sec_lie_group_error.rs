@@ -2,16 +2,14 @@
 //! `eq:binert_definition`, `eq:err_inputs` (corrected), `eq:P_E_dot`, `eq:err_dynamics`.
 
 use super::common::{prove, refute};
-use kirchhoff_dynamics::error::{
-    equivariant_error, error_dynamics, error_inertia, error_input, se3,
-};
+use kirchhoff_dynamics::error::{equivariant_error, error_dynamics, error_inertia, error_input};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Scalar, Wrench};
 use kirchhoff_proofs::exact::{Identity, Point, diff, du, se3_coords};
 use kirchhoff_proofs::strategies::{desired, momentum, state};
 use proptest::prelude::*;
 
 fn states<S: Scalar>(p: &Point<S>) -> Vec<S> {
-    let (re, xe, pie, pe) = se3::error_states(&p.x, &p.d);
+    let (re, xe, pie, pe) = kirchhoff_dynamics::reference::se3_error_states(&p.x, &p.d);
     re.transpose()
         .iter()
         .chain(xe.iter())
@@ -93,7 +91,9 @@ impl Identity for PEDot {
         ));
         r.extend(diff(
             w_e.0.as_slice(),
-            se3::error_input(&p.x, &p.d, &p.inertia, &p.w).0.as_slice(),
+            kirchhoff_dynamics::reference::se3_error_input(&p.x, &p.d, &p.inertia, &p.w)
+                .0
+                .as_slice(),
         ));
         r
     }
@@ -104,7 +104,7 @@ struct ErrInputsAsPrinted;
 impl Identity for ErrInputsAsPrinted {
     fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
         let e = equivariant_error(&p.x, &p.d, &p.inertia);
-        let w_e = se3::error_input_as_printed(&p.x, &p.d, &p.inertia, &p.w);
+        let w_e = kirchhoff_proofs::printed::error_input_as_printed(&p.x, &p.d, &p.inertia, &p.w);
         let (_, pdot) = error_dynamics(&e, &w_e);
         let (xl, dl) = p.lifted(&p.w);
         let (inertia, _) = p.dual_parts();
@@ -185,7 +185,7 @@ proptest! {
     #[test]
     fn eq_err_states(x in state(), d in desired()) {
         let e = x.right_error(&d.state());
-        let (re, xe, pie, pe) = se3::error_states(&x, &d);
+        let (re, xe, pie, pe) = kirchhoff_dynamics::reference::se3_error_states(&x, &d);
         prop_assert!((e.q.rotation.matrix() - re).abs().max() < 1e-13);
         prop_assert!((e.q.translation - xe).abs().max() < 1e-12);
         let (a, b) = e.p.split();

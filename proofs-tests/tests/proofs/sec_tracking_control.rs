@@ -2,8 +2,9 @@
 //! `eq:dot_potential` (corrected), the theorem (`L̇_E = -dissipation`), and its footnote.
 
 use super::common::{prove, refute};
-use kirchhoff_dynamics::controller::{Tracker, se3_body_frame_law, se3_component_law};
+use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::{equivariant_error, error_hamiltonian};
+use kirchhoff_dynamics::reference::{coordinate_free_law, se3_body_frame_law, se3_component_law};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{Dual, LieGroup, SO3, Scalar, Twist, skew_part_vee};
 use kirchhoff_proofs::exact::{Identity, Point, diff};
@@ -33,7 +34,7 @@ impl Identity for TauInput {
         );
         r.extend(diff(
             w.0.as_slice(),
-            t.control_as_derived(&p.x, &p.d).0.as_slice(),
+            coordinate_free_law(&t, &p.x, &p.d).0.as_slice(),
         ));
         r.extend(diff(
             w.0.as_slice(),
