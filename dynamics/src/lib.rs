@@ -1,21 +1,62 @@
 //! # kirchhoff-dynamics
 //!
-//! The submersible model, the equivariant error, the tracking controller and the simulator of
-//! Hampsey, van Goor, Banavar and Mahony, *Tracking Control for a Dynamic Model of an Underwater
-//! Submersible* (IFAC 2026), built on [`kirchhoff_lie`], with the corrections of the project's
-//! math notes (the errata are tested in `kirchhoff-proofs`).
+//! Mechanical systems on Lie groups and their energy-based tracking control, after Hampsey, van
+//! Goor, Banavar and Mahony, *Tracking Control for a Dynamic Model of an Underwater Submersible*
+//! (IFAC 2026): the Lie–Poisson model on any group (the Kirchhoff equations of a submersible on
+//! SE(3)), the equivariant error, the tracker, desired trajectories, Lie-group integrators and
+//! the paper's simulation. The math is in the repository's `docs/math.md`; the corrections of the
+//! printed equations in `docs/errata.md`, tested in `kirchhoff-proofs`.
+//!
+//! ## What to call
+//!
+//! A controller is a [`Tracker`](controller::Tracker) (an inertia and gains that give a
+//! potential and a damping, [`TrackingGains`](controller::TrackingGains)); at each instant it
+//! takes the state `(Q, P)` and a [`Desired`](error::Desired) sample `(Q_d, P_d, W_d)` and
+//! returns the wrench:
+//!
+//! ```
+//! use kirchhoff_dynamics::controller::SE3Tracker;
+//! use kirchhoff_dynamics::gains::SE3Gains;
+//! use kirchhoff_dynamics::trajectory::{Helix, Trajectory};
+//! use kirchhoff_dynamics::vehicle;
+//! use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+//! use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
+//!
+//! let inertia = vehicle::inertia(); // BlueROV2 Heavy, with added mass
+//! let k = |v: f64| Matrix3::identity() * v;
+//! let gains = SE3Gains::new(k(400.0), k(20.0), k(20.0), k(40.0)).unwrap();
+//! let tracker = SE3Tracker::new(inertia, gains);
+//! let helix = Helix::new(2.0, 0.2, 0.05, std::f64::consts::FRAC_PI_2, &inertia);
+//!
+//! let d = helix.desired(0.0);
+//! // the vehicle a little off the helix, at rest
+//! let q = d.q.compose(&SE3::new(SO3::exp(&Twist(Vector3::new(0.0, 0.0, 0.1))), Vector3::zeros()));
+//! let x = SE3Cotangent::new(q, Momentum::zero());
+//! let w = tracker.wrench(&x, &d); // body-frame (τ, f)
+//! let out = tracker.control(&x, &d); // the same wrench and the error state
+//! assert_eq!(w, out.wrench);
+//! // L_E > 0 away from the trajectory, and it does not increase: L̇_E = -dissipation ≤ 0
+//! assert!(tracker.lyapunov(&out.error) > 0.0 && tracker.dissipation(&out.error) >= 0.0);
+//! ```
+//!
+//! To simulate, put a plant ([`LiePoisson`](model::LiePoisson) on any group, or
+//! [`Kirchhoff`](model::Kirchhoff) with damping, current and disturbances), the tracker and a
+//! [`Trajectory`](trajectory::Trajectory) (for any group from a curve written once,
+//! [`CurveTrajectory`](trajectory::CurveTrajectory)) into a [`ClosedLoop`](sim::ClosedLoop) and
+//! call [`simulate`](sim::simulate) or [`simulate_adaptive`](sim::simulate_adaptive). The forms
+//! in [`reference`] equal these and are there to check them against.
 //!
 //! | module | what | paper |
 //! | --- | --- | --- |
-//! | [`inertia`] | `𝕀 = [[J, D], [Dᵀ, M]]`, validated SPD | `sec:dynamics_sub` |
-//! | [`model`] | Lie–Poisson / Kirchhoff equations, optional damping, current, disturbance | `eq:se3_dynamics` |
+//! | [`inertia`] | `𝕀`, validated symmetric positive definite; `[[J, D], [Dᵀ, M]]` on SE(3) | `sec:dynamics_sub` |
+//! | [`model`] | Lie–Poisson equations on any group; Kirchhoff's with damping, current, disturbance | `eq:se3_dynamics` |
 //! | [`vehicle`] | BlueROV2 Heavy preset | `sec:simulation` |
-//! | [`trajectory`] | desired trajectories, helix, pose curves, consistency check | |
+//! | [`trajectory`] | desired trajectories on any group, the helix, the consistency check | |
 //! | [`error`] | the equivariant error and its Lie–Poisson error system | `eq:err_def` … `eq:err_dynamics` |
 //! | [`gains`] | validated gains | the theorem |
-//! | [`controller`] | the tracking law (generic and SE(3) components), Lyapunov function | `eq:tau_input`, `eq:f_input` |
+//! | [`controller`] | the tracker on any group, the Lyapunov function | `eq:tau_input`, `eq:f_input` |
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
-//! | [`sim`] | closed loop, fixed-step and error-controlled drivers | |
+//! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
 //! | [`reference`] | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |

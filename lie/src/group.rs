@@ -44,6 +44,16 @@ pub trait LieGroup<const N: usize>: Copy + core::fmt::Debug {
         self.adjoint_matrix().transpose()
     }
     /// `Ad*_X P = (Ad_X)ᵀ P`. Note `Ad*_{XY} = Ad*_Y Ad*_X` (a right action).
+    ///
+    /// ```
+    /// use kirchhoff_lie::{LieGroup, Momentum, SE3, Twist};
+    /// use kirchhoff_lie::nalgebra::Vector6;
+    /// let x = SE3::<f64>::exp(&Twist(Vector6::new(0.3, -1.2, 2.0, 1.0, 0.5, -2.0)));
+    /// let u = Twist(Vector6::<f64>::new(0.1, 0.2, 0.3, -1.0, 0.0, 2.0));
+    /// let p = Momentum(Vector6::new(1.0, -2.0, 0.5, 3.0, 0.0, -1.0));
+    /// // the duality that defines Ad*: ⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩
+    /// assert!((x.coadjoint(&p).pair(&u) - p.pair(&x.adjoint(&u))).abs() < 1e-12);
+    /// ```
     fn coadjoint(&self, p: &Momentum<Self::Scalar, N>) -> Momentum<Self::Scalar, N> {
         Momentum(self.coadjoint_matrix() * p.0)
     }

@@ -5,6 +5,18 @@
 //! Ad*_(R,x) = [[Rᵀ, -Rᵀx^×], [0, Rᵀ]]                                     ad*_(ω,v) = [[-ω^×, -v^×], [0, -ω^×]]
 //! exp(ω, v) = (exp ω, J_l(ω) v),      log(R, x) = (ω, J_l(ω)⁻¹ x),  ω = log R.
 //! ```
+//!
+//! ```
+//! use kirchhoff_lie::{LieGroup, SE3, Twist};
+//! use kirchhoff_lie::nalgebra::Vector6;
+//! // a screw motion: a turn of 3 rad about an oblique axis while translating
+//! let u = Twist(Vector6::new(1.2, -2.4, 1.2, 0.5, 1.0, -0.3));
+//! let x = SE3::exp(&u);
+//! assert!((x.log().0 - u.0).abs().max() < 1e-14);
+//! // ⊕ and ⊖ (Solà): x ⊕ δ ⊖ x = δ
+//! let d = Twist(Vector6::new(1e-3, 0.0, -2e-3, 0.01, 0.0, 0.02));
+//! assert!((x.rplus(&d).rminus(&x).0 - d.0).abs().max() < 1e-15);
+//! ```
 
 use crate::algebra::{Momentum, Twist, skew};
 use crate::group::{LieGroup, LieJacobians};
