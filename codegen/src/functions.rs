@@ -489,7 +489,7 @@ pub fn all() -> Vec<Traced> {
         trace(
             "control_law",
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of \
-             the math notes, section 3) of the equivariant error (`eq:err_def`), with \
+             `docs/math.md`, section 6) of the equivariant error (`eq:err_def`), with \
              `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the \
              inertial frame.",
             &spec(true, &all_gains),

@@ -1,5 +1,5 @@
-//! The energy-based tracking controller, written once for any group (math notes, section 3), the
-//! paper's SE(3) component form (`eq:tau_input`, `eq:f_input`), and the Lyapunov function.
+//! The energy-based tracking controller, written once for any group (`docs/math.md`, section 6),
+//! its SE(3) gains (the paper's `eq:tau_input`, `eq:f_input`), and the Lyapunov function.
 //!
 //! With `W̃ = Ad_{Q_d} U_d` and `K_d` the damping,
 //!
@@ -14,11 +14,11 @@
 //! `∇Φ = (ℙ_so(3)(K^R_p R_E)^∨, R_Eᵀ K^x_p x_E)`.
 
 use crate::error::{Desired, ErrorState, equivariant_error, error_hamiltonian};
-use crate::gains::{SE3Gains, SO3Gains};
+use crate::gains::{SE2Gains, SE3Gains, SO3Gains};
 use crate::inertia::Inertia;
-use kirchhoff_lie::nalgebra::Matrix3;
+use kirchhoff_lie::nalgebra::{Matrix3, Vector2, Vector3};
 use kirchhoff_lie::{
-    Cotangent, LieGroup, Momentum, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
+    Cotangent, LieGroup, Momentum, SE2, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
 };
 
 /// The shaped potential energy `Φ` and damping `K_d` of a PD tracker on a group.
@@ -33,7 +33,7 @@ pub trait TrackingGains<G: LieGroup<N>, const N: usize> {
 }
 
 /// `½ tr(K (I - R)) = ¼ Σᵢⱼ Kᵢⱼ (AᵀA)ᵢⱼ`, `A = I - R`, for symmetric `K`: a sum of squares, with
-/// no cancellation near `R = I` (math notes, section 6).
+/// no cancellation near `R = I` (`docs/math.md`, section 6).
 #[inline]
 pub fn half_trace_potential<S: Scalar>(k: &Matrix3<S>, r: &Matrix3<S>) -> S {
     let a = Matrix3::identity() - r;
@@ -71,6 +71,26 @@ impl<S: Scalar> TrackingGains<SO3<S>, 3> for SO3Gains<S> {
     }
 }
 
+impl<S: Scalar> TrackingGains<SE2<S>, 3> for SE2Gains<S> {
+    /// `k^R_p ½((1 - cos ψ)² + sin² ψ) + ½ xᵀ K^x_p x` (`= k^R_p (1 - cos ψ) + …`).
+    fn potential(&self, q: &SE2<S>) -> S {
+        let (c, s) = (q.rotation.re(), q.rotation.im());
+        let a = S::one() - c;
+        let x = &q.translation;
+        (self.k_rp * (a * a + s * s) + x.dot(&(self.k_xp * x))) * S::half()
+    }
+    /// `(k^R_p sin ψ, Rᵀ K^x_p x)`.
+    fn potential_gradient(&self, q: &SE2<S>) -> Momentum<S, 3> {
+        let f = q.rotation.act_inverse(&(self.k_xp * q.translation));
+        Momentum(Vector3::new(self.k_rp * q.rotation.im(), f[0], f[1]))
+    }
+    /// `(k^R_d ω, K^x_d v)`.
+    fn damping(&self, u: &Twist<S, 3>) -> Wrench<S, 3> {
+        let v = self.k_xd * Vector2::new(u.0[1], u.0[2]);
+        Momentum(Vector3::new(self.k_rd * u.0[0], v[0], v[1]))
+    }
+}
+
 /// The equivariant tracking controller on `G ⋉ g*` with inertia `𝕀` and gains `K`
 /// (a [`TrackingGains`] of `G`: the potential `Φ` and the damping `K_d`).
 #[derive(Clone, Copy, Debug)]
@@ -85,6 +105,8 @@ pub struct Tracker<G: LieGroup<N>, const N: usize, K> {
 pub type SE3Tracker<S> = Tracker<SE3<S>, 6, SE3Gains<S>>;
 /// The attitude tracker on SO(3).
 pub type SO3Tracker<S> = Tracker<SO3<S>, 3, SO3Gains<S>>;
+/// The planar tracker on SE(2) (surface vessels).
+pub type SE2Tracker<S> = Tracker<SE2<S>, 3, SE2Gains<S>>;
 
 /// What the tracker computes at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -101,7 +123,7 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
         Self { inertia, gains }
     }
 
-    /// The coordinate-free tracking law (math notes, section 3); for SE(3) it equals
+    /// The coordinate-free tracking law (`docs/math.md`, section 6); for SE(3) it equals
     /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`](crate::reference::se3_component_law)).
     ///
     /// Evaluated as `W = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` with

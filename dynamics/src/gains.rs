@@ -4,9 +4,11 @@
 //!   `tr(K^R_p (I - R_E))` at `R_E = I`, which is `tr(K^R_p) I - K^R_p`, is positive definite);
 //! * `K^R_d`, `K^x_p`, `K^x_d`: symmetric positive definite.
 
-use crate::validation::{MAX_CONDITION, ParameterError, finite_symmetric, sorted_eigenvalues};
+use crate::validation::{
+    MAX_CONDITION, ParameterError, finite, finite_symmetric, sorted_eigenvalues,
+};
 use kirchhoff_lie::Scalar;
-use kirchhoff_lie::nalgebra::Matrix3;
+use kirchhoff_lie::nalgebra::{Matrix2, Matrix3, SMatrix};
 
 /// Checks `K^R_p` (symmetric, `λᵢ + λⱼ > 0`, `i ≠ j`).
 pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
@@ -23,15 +25,18 @@ pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> 
     Ok(())
 }
 
-/// Checks a symmetric positive-definite gain.
-pub fn check_positive_definite(k: &Matrix3<f64>, gain: &'static str) -> Result<(), ParameterError> {
+/// Checks a symmetric positive-definite gain (of any size).
+pub fn check_positive_definite<const N: usize>(
+    k: &SMatrix<f64, N, N>,
+    gain: &'static str,
+) -> Result<(), ParameterError> {
     finite_symmetric(k, gain)?;
     let l = sorted_eigenvalues(k, gain)?;
-    if l[0] <= l[2] / MAX_CONDITION {
+    if l[0] <= l[N - 1] / MAX_CONDITION {
         return Err(ParameterError::GainNotPositiveDefinite {
             gain,
             min_eigenvalue: l[0],
-            max_eigenvalue: l[2],
+            max_eigenvalue: l[N - 1],
         });
     }
     Ok(())
@@ -103,6 +108,77 @@ impl SO3Gains<f64> {
         SO3Gains {
             k_rp: self.k_rp.map(T::from_f64),
             k_rd: self.k_rd.map(T::from_f64),
+        }
+    }
+}
+
+/// Checks a positive scalar gain.
+fn check_positive(k: f64, gain: &'static str) -> Result<(), ParameterError> {
+    finite(gain, &[k])?;
+    if k <= 0.0 {
+        return Err(ParameterError::GainNotPositiveDefinite {
+            gain,
+            min_eigenvalue: k,
+            max_eigenvalue: k,
+        });
+    }
+    Ok(())
+}
+
+/// The four gains of the planar (SE(2)) tracker: heading stiffness and damping (scalars),
+/// position stiffness and damping (2x2, symmetric positive definite).
+///
+/// The potential is `Φ(R_E, x_E) = k^R_p (1 - cos ψ_E) + ½ x_Eᵀ K^x_p x_E` with the
+/// left-trivialised gradient `∇Φ = (k^R_p sin ψ_E, R_Eᵀ K^x_p x_E)` (`d/dt Φ = ⟨∇Φ, U_E⟩` when
+/// `ψ̇_E = ω_E`, `ẋ_E = R_E v_E`), the planar case of SE(3)'s; the damping is
+/// `K_d = diag(k^R_d, K^x_d)`. `1 - cos ψ` is evaluated as `½((1 - cos ψ)² + sin² ψ)`, a sum of
+/// squares that does not cancel near `ψ = 0` (the planar `¼ tr(K (I-R)ᵀ(I-R))`).
+///
+/// ```
+/// use kirchhoff_dynamics::gains::SE2Gains;
+/// use kirchhoff_lie::nalgebra::Matrix2;
+/// let g = SE2Gains::new(30.0, 10.0, Matrix2::identity() * 4.0, Matrix2::identity() * 8.0).unwrap();
+/// assert!(SE2Gains::new(-1.0, 10.0, g.k_xp, g.k_xd).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SE2Gains<S: Scalar> {
+    /// `k^R_p`, heading stiffness (N m).
+    pub k_rp: S,
+    /// `k^R_d`, heading damping (N m s).
+    pub k_rd: S,
+    /// `K^x_p`, position stiffness (N/m).
+    pub k_xp: Matrix2<S>,
+    /// `K^x_d`, position damping (N s/m).
+    pub k_xd: Matrix2<S>,
+}
+
+impl SE2Gains<f64> {
+    /// Validated gains.
+    pub fn new(
+        k_rp: f64,
+        k_rd: f64,
+        k_xp: Matrix2<f64>,
+        k_xd: Matrix2<f64>,
+    ) -> Result<Self, ParameterError> {
+        check_positive(k_rp, "k^R_p")?;
+        check_positive(k_rd, "k^R_d")?;
+        check_positive_definite(&k_xp, "K^x_p")?;
+        check_positive_definite(&k_xd, "K^x_d")?;
+        Ok(Self {
+            k_rp,
+            k_rd,
+            k_xp,
+            k_xd,
+        })
+    }
+
+    /// The gains in another scalar type.
+    pub fn cast<T: Scalar>(&self) -> SE2Gains<T> {
+        SE2Gains {
+            k_rp: T::from_f64(self.k_rp),
+            k_rd: T::from_f64(self.k_rd),
+            k_xp: self.k_xp.map(T::from_f64),
+            k_xd: self.k_xd.map(T::from_f64),
         }
     }
 }

@@ -22,7 +22,7 @@ use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{Cotangent, LieGroup, SE3, SE3Cotangent, Scalar, Wrench, skew_part_vee};
 
-/// The law as derived (`docs/math.md`, the tracking law), with the conjugations:
+/// The law as derived (`docs/math.md`, section 6), with the conjugations:
 /// `W = W_d + Ad*_{Q_d}[-ad*_{W̃} P_E - ad*_{U_E} Ad*_{Q_d⁻¹} P_d - K_d U_E - ∇Φ(Q_E)]`,
 /// `W̃ = Ad_{Q_d} U_d`, on any group. [`Tracker::wrench`] is tested against it.
 pub fn coordinate_free_law<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>>(

@@ -2,7 +2,7 @@
 //! Include with `mod kirchhoff_generated_f64;` and call `kirchhoff_generated_f64::f64::control_law`.
 /// The generated functions in `f64`: written by `kirchhoff-codegen` from the generic code of `kirchhoff-dynamics` (do not edit; regenerate).
 pub mod f64 {
-    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of the math notes, section 3) of the equivariant error (`eq:err_def`), with `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the inertial frame.
+    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of `docs/math.md`, section 6) of the equivariant error (`eq:err_def`), with `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the inertial frame.
     ///
     /// Arguments:
     /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)

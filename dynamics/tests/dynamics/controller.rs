@@ -12,7 +12,7 @@ use kirchhoff_lie::{LieGroup, SO3, Twist};
 use proptest::prelude::*;
 
 proptest! {
-    /// The coordinate-free law (math notes §3) equals `eq:tau_input`, `eq:f_input`.
+    /// The coordinate-free law (`docs/math.md` §6) equals `eq:tau_input`, `eq:f_input`.
     #[test]
     fn generic_law_equals_component_law(x in state(), d in desired(), g in gains()) {
         let inertia = bluerov();

@@ -34,7 +34,7 @@ fn swap(a: &Matrix6<f64>) -> Matrix6<f64> {
 }
 
 proptest! {
-    /// `eq:se3_dynamics` with zero input equals `-C(ν)ν` of Fossen's `m2c` (math notes §5).
+    /// `eq:se3_dynamics` with zero input equals `-C(ν)ν` of Fossen's `m2c` (`docs/math.md` §4).
     #[test]
     fn fossen_coriolis_cross_check(u in six(3.0)) {
         let inertia = bluerov();

@@ -4,24 +4,25 @@
 
 use std::path::{Path, PathBuf};
 
-/// The paper's equation labels (`\label{eq:…}` in the IFAC 2026 source), in order of appearance.
-const LABELS: [&str; 16] = [
-    "eq:ad_ids",
-    "eq:so3_proj",
-    "eq:trace_id",
-    "eq:se3_dynamics",
-    "eq:group_mul",
-    "eq:err_def",
-    "eq:err_states",
-    "eq:error_hamiltonian",
-    "eq:binert_definition",
-    "eq:err_inputs",
-    "eq:P_E_dot",
-    "eq:err_dynamics",
-    "eq:tau_input",
-    "eq:f_input",
-    "eq:dot_H_id",
-    "eq:dot_potential",
+/// The paper's equation labels (`\label{eq:…}` in the IFAC 2026 source), in order of appearance,
+/// with their printed numbers (the first numbered line, `d/dt Ad_X`, is unlabelled and is (1)).
+const LABELS: [(&str, u32); 16] = [
+    ("eq:ad_ids", 2),
+    ("eq:so3_proj", 3),
+    ("eq:trace_id", 4),
+    ("eq:se3_dynamics", 5),
+    ("eq:group_mul", 6),
+    ("eq:err_def", 7),
+    ("eq:err_states", 8),
+    ("eq:error_hamiltonian", 9),
+    ("eq:binert_definition", 10),
+    ("eq:err_inputs", 11),
+    ("eq:P_E_dot", 12),
+    ("eq:err_dynamics", 13),
+    ("eq:tau_input", 14),
+    ("eq:f_input", 15),
+    ("eq:dot_H_id", 16),
+    ("eq:dot_potential", 17),
 ];
 
 /// The text of every `.rs` file below `dirs` (relative to the workspace root), but this one.
@@ -61,7 +62,7 @@ fn every_equation_label_is_cited_in_the_code_and_in_a_test() {
     ])
     .to_lowercase();
     let mut missing = Vec::new();
-    for label in LABELS {
+    for (label, _) in LABELS {
         if !code.contains(&format!("`{label}`")) {
             missing.push(format!(
                 "{label}: not in the documentation of lie/, dynamics/ or codegen/"
@@ -73,4 +74,26 @@ fn every_equation_label_is_cited_in_the_code_and_in_a_test() {
         }
     }
     assert!(missing.is_empty(), "{}", missing.join("\n"));
+}
+
+/// `docs/math.md` gives every label with its printed number, in its label table.
+#[test]
+fn the_math_notes_give_every_label_with_its_printed_number() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let math = std::fs::read_to_string(root.join("docs/math.md")).expect("docs/math.md");
+    let table = &math[math
+        .find("## Labels and printed numbers")
+        .expect("the label table")..];
+    let mut missing = Vec::new();
+    for (label, number) in LABELS {
+        let row = format!("| `{label}` | ({number}) |");
+        if !table.contains(&row) {
+            missing.push(row);
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "docs/math.md lacks the rows\n{}",
+        missing.join("\n")
+    );
 }

@@ -18,7 +18,7 @@ fn tracker<S: Scalar>(p: &Point<S>) -> kirchhoff_dynamics::controller::SE3Tracke
     }
 }
 
-/// The coordinate-free law (math notes §3, both as derived and as evaluated) equals the paper's
+/// The coordinate-free law (`docs/math.md` §6, both as derived and as evaluated) equals the paper's
 /// component form `eq:tau_input`, `eq:f_input` and the form with body-frame gains (from which the
 /// generator traces the Jacobian).
 struct TauInput;
