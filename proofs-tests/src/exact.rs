@@ -19,9 +19,10 @@ use crate::rational::Q;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
-use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
+use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
 use kirchhoff_lie::{
-    Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist, Wrench, skew,
+    Cotangent, Dual, LieGroup, Momentum, SE2, SE3, SE3Cotangent, SO2, SO3, Scalar, Twist, Wrench,
+    skew,
 };
 
 /// Number of independent random points per identity by default; `KIRCHHOFF_EXACT_POINTS`
@@ -88,9 +89,9 @@ fn pose<S: Scalar>(next: &mut impl FnMut() -> S) -> SE3<S> {
 }
 
 /// `A⁻¹` of a unit upper-triangular matrix, by back substitution (no division).
-fn inverse_unit_upper<S: Scalar>(a: &Matrix6<S>) -> Matrix6<S> {
-    let mut inv = Matrix6::identity();
-    for j in 0..6 {
+fn inverse_unit_upper<S: Scalar, const N: usize>(a: &SMatrix<S, N, N>) -> SMatrix<S, N, N> {
+    let mut inv = SMatrix::<S, N, N>::identity();
+    for j in 0..N {
         for i in (0..j).rev() {
             let mut s = S::zero();
             for k in i + 1..=j {
@@ -102,6 +103,31 @@ fn inverse_unit_upper<S: Scalar>(a: &Matrix6<S>) -> Matrix6<S> {
     inv
 }
 
+/// A random symmetric positive-definite inertia `𝕀 = Aᵀ D A` (`A` unit upper triangular,
+/// `D = diag(1 + tᵢ²)`, never singular) with its exact inverse `A⁻¹ D⁻¹ A⁻ᵀ`.
+pub fn inertia<S: Scalar, const N: usize>(next: &mut impl FnMut() -> S) -> Inertia<S, N> {
+    let mut a = SMatrix::<S, N, N>::identity();
+    for i in 0..N {
+        for j in i + 1..N {
+            a[(i, j)] = next();
+        }
+    }
+    let diag: [S; N] = std::array::from_fn(|_| {
+        let t = next();
+        S::one() + t * t
+    });
+    let dm = SMatrix::<S, N, N>::from_fn(|i, j| if i == j { diag[i] } else { S::zero() });
+    let dinv = SMatrix::<S, N, N>::from_fn(|i, j| {
+        if i == j {
+            S::one() / diag[i]
+        } else {
+            S::zero()
+        }
+    });
+    let ai = inverse_unit_upper(&a);
+    Inertia::from_parts_unchecked(a.transpose() * dm * a, ai * dinv * ai.transpose())
+}
+
 /// A point from a stream of parameters.
 pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
     let x = SE3Cotangent::new(pose(next), Momentum::from_fn(|_| next()));
@@ -111,21 +137,7 @@ pub fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
         p: Momentum::from_fn(|_| next()),
         w: Momentum::from_fn(|_| next()),
     };
-    let mut a = Matrix6::identity();
-    for i in 0..6 {
-        for j in i + 1..6 {
-            a[(i, j)] = next();
-        }
-    }
-    // D = diag(1 + tᵢ²): never singular, so no sampled point divides by zero
-    let diag: [S; 6] = std::array::from_fn(|_| {
-        let t = next();
-        S::one() + t * t
-    });
-    let dm = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| diag[i]));
-    let dinv = Matrix6::from_diagonal(&nalgebra::Vector6::from_fn(|i, _| S::one() / diag[i]));
-    let ai = inverse_unit_upper(&a);
-    let inertia = Inertia::from_parts_unchecked(a.transpose() * dm * a, ai * dinv * ai.transpose());
+    let inertia = inertia(next);
     let gains = SE3Gains {
         k_rp: sym3(next),
         k_rd: sym3(next),
@@ -164,27 +176,68 @@ pub fn constants<S: Scalar>(m: &Momentum<S, 6>) -> Momentum<Dual<S>, 6> {
     Momentum::from_fn(|i| constant(m.get(i)))
 }
 
+/// A group whose elements can be moved to first order along a twist with dual numbers:
+/// `Q ↦ Q (I + ε U^∧)`, exactly on the group when `ε² = 0` (so it works over ℚ, where `exp`
+/// does not).
+pub trait Lift<const N: usize>: LieGroup<N> {
+    /// The same group over dual numbers.
+    type Dual: LieGroup<N, Scalar = Dual<Self::Scalar>>;
+    /// `Q (I + ε U^∧)`.
+    fn lift(&self, u: &Twist<Self::Scalar, N>) -> Self::Dual;
+}
+
+impl<S: Scalar> Lift<6> for SE3<S> {
+    type Dual = SE3<Dual<S>>;
+    fn lift(&self, u: &Twist<S, 6>) -> SE3<Dual<S>> {
+        lift_pose(self, u)
+    }
+}
+
+impl<S: Scalar> Lift<3> for SE2<S> {
+    type Dual = SE2<Dual<S>>;
+    /// `(z (1 + i ε ω), x + ε R v)` for `R = z = (cos, sin)`.
+    fn lift(&self, u: &Twist<S, 3>) -> SE2<Dual<S>> {
+        let (c, s, w) = (self.rotation.re(), self.rotation.im(), u.0[0]);
+        let v = self.rotation.act(&Vector2::new(u.0[1], u.0[2]));
+        SE2::new(
+            SO2::from_complex_unchecked(Dual::new(c, -s * w), Dual::new(s, c * w)),
+            Vector2::from_fn(|i, _| Dual::new(self.translation[i], v[i])),
+        )
+    }
+}
+
+/// The state moving along the ideal dynamics under `w`, and the desired sample along its own
+/// dynamics: `(Q(I + εU^∧), P + ε(ad*_U P + W))`, for any group that lifts.
+pub fn lifted<G: Lift<N>, const N: usize>(
+    x: &Cotangent<G, N>,
+    d: &Desired<G, N>,
+    w: &Wrench<G::Scalar, N>,
+    inertia: &Inertia<G::Scalar, N>,
+) -> (Cotangent<G::Dual, N>, Desired<G::Dual, N>) {
+    let lift = |q: &G, p: &Momentum<G::Scalar, N>, w: &Wrench<G::Scalar, N>| {
+        let u = inertia.velocity(p);
+        let pdot = G::coad(&u, p) + *w;
+        Cotangent::new(
+            q.lift(&u),
+            Momentum::from_fn(|i| Dual::new(p.get(i), pdot.get(i))),
+        )
+    };
+    let xd = lift(&d.q, &d.p, &d.w);
+    (
+        lift(&x.q, &x.p, w),
+        Desired {
+            q: xd.q,
+            p: xd.p,
+            w: Momentum::from_fn(|i| constant(d.w.get(i))),
+        },
+    )
+}
+
 impl<S: Scalar> Point<S> {
     /// The state moving along the open-loop dynamics under `w`, and the desired sample along its
-    /// own dynamics: `(Q(I + εU^∧), P + ε(ad*_U P + W))`.
+    /// own dynamics ([`lifted`]).
     pub fn lifted(&self, w: &Wrench<S, 6>) -> (SE3Cotangent<Dual<S>>, Desired<SE3<Dual<S>>, 6>) {
-        let lift = |q: &SE3<S>, p: &Momentum<S, 6>, w: &Wrench<S, 6>| {
-            let u = self.inertia.velocity(p);
-            let pdot = SE3::coad(&u, p) + *w;
-            SE3Cotangent::new(
-                lift_pose(q, &u),
-                Momentum::from_fn(|i| Dual::new(p.get(i), pdot.get(i))),
-            )
-        };
-        let xd = lift(&self.d.q, &self.d.p, &self.d.w);
-        (
-            lift(&self.x.q, &self.x.p, w),
-            Desired {
-                q: xd.q,
-                p: xd.p,
-                w: constants(&self.d.w),
-            },
-        )
+        lifted(&self.x, &self.d, w, &self.inertia)
     }
 
     /// The inertia and gains as dual constants.
@@ -205,10 +258,39 @@ impl<S: Scalar> Point<S> {
     }
 }
 
-/// An identity `residual(point) = 0` that is checked exactly.
+/// A kind of sample point for exact checks: how to draw one from a stream of parameters.
+pub trait Space {
+    /// The point, over any scalar.
+    type Point<S: Scalar>;
+    /// A point from a stream of parameters.
+    fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Self::Point<S>;
+}
+
+/// An identity `residual(point) = 0` on points of a [`Space`], checked exactly.
+pub trait IdentityOn<P: Space> {
+    /// The residual entries (all zero when the identity holds).
+    fn residual<S: Scalar>(p: &P::Point<S>) -> Vec<S>;
+}
+
+/// The SE(3) points ([`Point`]): the paper's submersible.
+pub struct Spatial;
+impl Space for Spatial {
+    type Point<S: Scalar> = Point<S>;
+    fn point<S: Scalar>(next: &mut impl FnMut() -> S) -> Point<S> {
+        point(next)
+    }
+}
+
+/// An identity on SE(3) points (shorthand for `IdentityOn<Spatial>`).
 pub trait Identity {
     /// The residual entries (all zero when the identity holds).
     fn residual<S: Scalar>(p: &Point<S>) -> Vec<S>;
+}
+
+impl<I: Identity> IdentityOn<Spatial> for I {
+    fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
+        <I as Identity>::residual(p)
+    }
 }
 
 /// What an exact check found.
@@ -230,10 +312,16 @@ impl Verdict {
     }
 }
 
-/// Evaluates an identity exactly at [`points`] random points (seeded by `seed`).
+/// Evaluates an SE(3) identity exactly at [`points`] random points (seeded by `seed`).
 pub fn check<I: Identity>(seed: u64) -> Verdict {
+    check_on::<Spatial, I>(seed)
+}
+
+/// Evaluates an identity on any [`Space`] exactly at [`points`] random points: the same
+/// machinery for every group.
+pub fn check_on<P: Space, I: IdentityOn<P>>(seed: u64) -> Verdict {
     Deg::reset();
-    let degree = I::residual::<Deg>(&point(&mut Deg::var))
+    let degree = I::residual::<Deg>(&P::point(&mut Deg::var))
         .iter()
         .map(|d| d.num)
         .max()
@@ -243,14 +331,14 @@ pub fn check<I: Identity>(seed: u64) -> Verdict {
     let points = points();
     for _ in 0..points {
         let ok = Q::scope(|| {
-            let p = point(&mut || rng.sample());
+            let p = P::point(&mut || rng.sample());
             I::residual::<Q>(&p).iter().all(|r| r.is_exactly_zero())
         });
         zero_at += ok as usize;
     }
     Verdict {
         zero_at,
-        points: POINTS,
+        points,
         degree,
     }
 }

@@ -36,6 +36,7 @@
 
 pub mod degree;
 pub mod exact;
+pub mod planar;
 pub mod printed;
 pub mod rational;
 pub mod strategies;

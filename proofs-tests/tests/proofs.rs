@@ -4,6 +4,7 @@
 mod proofs {
     pub mod common;
     pub mod labels;
+    pub mod planar;
     pub mod sec_dynamics;
     pub mod sec_lie_group_error;
     pub mod sec_prelims;
