@@ -14,7 +14,7 @@ use crate::inertia::Inertia;
 use core::marker::PhantomData;
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{
-    Cotangent, LieGroup, Momentum, Real, SE3, SE3Cotangent, Scalar, Twist, Wrench,
+    Cotangent, LieGroup, Momentum, Real, SE2, SE3, SE3Cotangent, Scalar, Twist, Wrench,
 };
 
 /// A mechanical system with a wrench input: the left-trivialised velocity `U` (so `Q̇ = Q U^∧`)
@@ -160,6 +160,64 @@ impl<S: Real> Plant<SE3<S>, 6> for Kirchhoff<S> {
         }
     }
     fn inertia(&self) -> &Inertia<S, 6> {
+        &self.ideal.inertia
+    }
+}
+
+/// Optional terms of a planar vessel on SE(2) (all zero: an ideal fluid): a linear damping
+/// matrix (vessel models identify coupled, non-symmetric ones), quadratic damping, a current and
+/// a disturbance, rotation first like twists.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanarTerms<S: Scalar> {
+    /// `D_l`, wrench `-D_l U_r` (`U_r` the velocity relative to the water). Its symmetric part
+    /// must be positive semidefinite for the damping to dissipate.
+    pub linear_damping: kirchhoff_lie::nalgebra::Matrix3<S>,
+    /// `D_q`, wrench `-D_q ⊙ |U_r| ⊙ U_r`.
+    pub quadratic_damping: [S; 3],
+    /// A constant current in the inertial frame (m/s): `U_r = (ω, v - Rᵀ v_c)`.
+    pub current: kirchhoff_lie::nalgebra::Vector2<S>,
+    /// A constant disturbance force in the inertial frame (N).
+    pub disturbance_force: kirchhoff_lie::nalgebra::Vector2<S>,
+    /// A constant disturbance moment about the vertical (N m).
+    pub disturbance_torque: S,
+}
+
+impl<S: Real> PlanarTerms<S> {
+    /// The body-frame wrench of the extra terms at configuration `q` with velocity `u`.
+    pub fn wrench(&self, q: &SE2<S>, u: &Twist<S, 3>) -> Wrench<S, 3> {
+        use kirchhoff_lie::nalgebra::Vector3;
+        let c = q.rotation.act_inverse(&self.current);
+        let ur = Twist(Vector3::new(u.0[0], u.0[1] - c[0], u.0[2] - c[1]));
+        let lin = self.linear_damping * ur.0;
+        let f = q.rotation.act_inverse(&self.disturbance_force);
+        Wrench::from_fn(|i| {
+            let r = ur.get(i);
+            -lin[i] - self.quadratic_damping[i] * r.abs() * r
+                + [self.disturbance_torque, f[0], f[1]][i]
+        })
+    }
+}
+
+/// A planar vessel: the Lie–Poisson equations on SE(2) (surge, sway and yaw with added mass,
+/// the Kirchhoff form of Fossen's 3-DOF model) with optional [`PlanarTerms`].
+#[derive(Clone, Copy, Debug)]
+pub struct PlanarVessel<S: Scalar> {
+    /// The ideal part.
+    pub ideal: LiePoisson<SE2<S>, 3>,
+    /// Extra terms; `None` is an ideal fluid.
+    pub terms: Option<PlanarTerms<S>>,
+}
+
+impl<S: Real> Plant<SE2<S>, 3> for PlanarVessel<S> {
+    #[inline]
+    fn rates(&self, x: &Cotangent<SE2<S>, 3>, w: &Wrench<S, 3>) -> (Twist<S, 3>, Momentum<S, 3>) {
+        let (u, pdot) = self.ideal.lie_poisson(&x.p, w);
+        match &self.terms {
+            None => (u, pdot),
+            Some(terms) => (u, pdot + terms.wrench(&x.q, &u)),
+        }
+    }
+    fn inertia(&self) -> &Inertia<S, 3> {
         &self.ideal.inertia
     }
 }

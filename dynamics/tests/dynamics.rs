@@ -7,6 +7,7 @@ mod dynamics {
     pub mod error;
     pub mod integrator;
     pub mod model;
+    pub mod planar;
     pub mod robustness;
     pub mod scenario;
     pub mod trajectory;

@@ -1,0 +1,7 @@
+//! Vehicle presets: the paper's BlueROV2 Heavy on SE(3) ([`bluerov2`], whose items are also
+//! here for brevity) and the CyberShip II model ship on SE(2) ([`cybership2`]).
+
+pub mod bluerov2;
+pub mod cybership2;
+
+pub use bluerov2::*;
