@@ -62,6 +62,11 @@
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![forbid(unsafe_code)]
 
+/// The repository's README, whose examples run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct Readme;
+
 #[cfg(feature = "config")]
 pub mod config;
 pub mod controller;
