@@ -513,6 +513,12 @@ fn edges<T>(s: [f64; 2], switches: Vec<f64>, make: impl Fn(f64) -> T) -> Vec<(T,
     v
 }
 
+/// Coordinates `c` followed by further values (a translation, a momentum).
+fn with<'a, S: Real + 'a>(mut c: Vec<f64>, more: impl Iterator<Item = &'a S>) -> Vec<f64> {
+    c.extend(more.map(|x| x.to_f64()));
+    c
+}
+
 /// An oblique fixed axis for the edge tangents.
 fn axis() -> Vector3<f64> {
     Vector3::new(0.48, -0.6, 0.64)
@@ -555,9 +561,7 @@ impl<S: Real> GroupUnderTest<3> for SE2<S> {
             .boxed()
     }
     fn coords(&self) -> Vec<f64> {
-        let mut c = self.rotation.coords();
-        c.extend(self.translation.iter().map(|x| x.to_f64()));
-        c
+        with(self.rotation.coords(), self.translation.iter())
     }
     fn edge_tangents() -> Vec<(Twist<S, 3>, bool)> {
         let v = Vector2::new(1.3, -0.7);
@@ -605,9 +609,7 @@ impl<S: Real> GroupUnderTest<6> for SE3<S> {
             .boxed()
     }
     fn coords(&self) -> Vec<f64> {
-        let mut c = self.rotation.coords();
-        c.extend(self.translation.iter().map(|x| x.to_f64()));
-        c
+        with(self.rotation.coords(), self.translation.iter())
     }
     fn edge_tangents() -> Vec<(Twist<S, 6>, bool)> {
         let a = axis();
@@ -650,9 +652,7 @@ where
             .boxed()
     }
     fn coords(&self) -> Vec<f64> {
-        let mut c = self.q.coords();
-        c.extend(self.p.0.iter().map(|x| x.to_f64()));
-        c
+        with(self.q.coords(), self.p.0.iter())
     }
     fn edge_tangents() -> Vec<(Twist<G::Scalar, M>, bool)> {
         let eta = Momentum::from_fn(|i| <G::Scalar as Scalar>::from_f64(0.7 - 0.3 * i as f64));
