@@ -89,7 +89,7 @@ pub fn error_hamiltonian<G: LieGroup<N>, const N: usize>(e: &ErrorState<G, N>) -
 }
 
 /// The error input `W_E = ad*_{U_E} Ad*_{Q_d⁻¹} P_d + Ad*_{Q_d⁻¹}(W - W_d)` (`eq:P_E_dot`; the
-/// component form `eq:err_inputs` as printed omits a term, see [`se3::error_input`]).
+/// component form `eq:err_inputs` as printed omits a term, see [`se3_error_input`](crate::reference::se3_error_input)).
 #[inline]
 pub fn error_input<G: LieGroup<N>, const N: usize>(
     e: &ErrorState<G, N>,

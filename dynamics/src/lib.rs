@@ -44,7 +44,7 @@
 //! [`Trajectory`](trajectory::Trajectory) (for any group from a curve written once,
 //! [`CurveTrajectory`](trajectory::CurveTrajectory)) into a [`ClosedLoop`](sim::ClosedLoop) and
 //! call [`simulate`](sim::simulate) or [`simulate_adaptive`](sim::simulate_adaptive). The forms
-//! in [`reference`] equal these and are there to check them against.
+//! in [`reference`](mod@reference) equal these and are there to check them against.
 //!
 //! | module | what | paper |
 //! | --- | --- | --- |
@@ -58,7 +58,7 @@
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
-//! | [`reference`] | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
+//! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![forbid(unsafe_code)]
 

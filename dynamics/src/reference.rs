@@ -11,7 +11,7 @@
 //! | [`coordinate_free_law`] | [`Tracker::wrench`] on any group | the law before simplification |
 //! | [`se3_component_law`] | [`Tracker::wrench`] on SE(3) | `eq:tau_input`, `eq:f_input` |
 //! | [`se3_body_frame_law`] | [`Tracker::wrench`] on SE(3) | (gains in the desired body frame) |
-//! | [`se3_error_states`] | [`equivariant_error`](crate::error::equivariant_error) | `eq:err_states` |
+//! | [`se3_error_states`] | [`equivariant_error`](crate::error::equivariant_error()) | `eq:err_states` |
 //! | [`se3_error_velocity`] | `U_E` of the error state | `eq:err_inputs` (velocities) |
 //! | [`se3_error_input`] | [`error_input`](crate::error::error_input) | `eq:err_inputs`, corrected |
 

@@ -15,7 +15,7 @@
 //!
 //! `J_l = Σₖ ad_uᵏ/(k+1)!` gives these blocks directly: `ad_u` is block lower triangular with
 //! diagonal `(0, ω J)` and `J² = -I`, so the series of `ω J` sum to `V` and `W`. Every
-//! coefficient is one of [`series`](crate::series)' stable forms, so exp, log and the Jacobians
+//! coefficient is one of the stable forms of [`series`], so exp, log and the Jacobians
 //! are accurate at `ω → 0` and up to `±π`.
 //!
 //! ```
