@@ -1,6 +1,9 @@
 //! Scenario files: TOML written by hand (`kirchhoff default-config` prints one) or the
 //! `manifest.json` of an earlier run, parsed into [`Scenario`] with typed errors.
 //!
+//! The schema is the library's own types (`Inertia`, `SE3Gains`, `Helix`, `ModelTerms`) with
+//! their serde forms; a file's tables are merged onto the default scenario, so any table or field
+//! may be left out, and the command line sets values at paths of the same schema ([`set`]).
 //! The format is chosen by the file's extension, `.toml` or `.json` in any case; anything else
 //! is refused rather than guessed. Files over [`MAX_CONFIG_BYTES`] are refused before parsing,
 //! and error messages quote at most [`MAX_QUOTE`] characters of the input.
@@ -9,8 +12,11 @@
 //! use kirchhoff_dynamics::config::{Format, parse};
 //! let s = parse("[helix]\nradius = 3.0\n", Format::Toml).unwrap();
 //! assert_eq!(s.helix.radius, 3.0);
-//! let e = parse("[helix]\nradius = \"big\"\n", Format::Toml).unwrap_err();
+//! // a syntax error is located by line; a value of the wrong type names its table
+//! let e = parse("[helix]\nradius = = 3\n", Format::Toml).unwrap_err();
 //! assert!(e.to_string().contains("line 2"), "{e}");
+//! let e = parse("[helix]\nradius = \"big\"\n", Format::Toml).unwrap_err();
+//! assert!(e.to_string().contains("[helix]"), "{e}");
 //! ```
 
 use crate::scenario::Scenario;
@@ -172,18 +178,110 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-/// Parses a scenario (TOML) or a manifest (JSON, whose scenario is returned).
+/// The default scenario as a TOML table: what a scenario file's tables are merged onto.
+pub fn default_table() -> toml::Table {
+    toml::Table::try_from(Scenario::paper()).expect("the default scenario serialises")
+}
+
+/// Merges `over` onto `base`, table by table (a value in `over` replaces the one in `base`).
+pub fn merge(base: &mut toml::Table, over: toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(&k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            (_, v) => {
+                base.insert(k, v);
+            }
+        }
+    }
+}
+
+/// Sets the value at a dotted path (`helix.radius`), creating tables on the way.
+pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<(), ConfigError> {
+    let parse_error = |message: String| ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message,
+    };
+    let mut keys = path.split('.').peekable();
+    let mut t = table;
+    while let Some(k) = keys.next() {
+        if k.is_empty() {
+            return Err(parse_error(format!(
+                "`{path}` is not a dotted path of the scenario"
+            )));
+        }
+        if keys.peek().is_none() {
+            t.insert(k.to_string(), value);
+            return Ok(());
+        }
+        let entry = t
+            .entry(k.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = match entry {
+            toml::Value::Table(inner) => inner,
+            _ => {
+                return Err(parse_error(format!(
+                    "`{k}` in `{path}` is a value, not a table"
+                )));
+            }
+        };
+    }
+    Err(parse_error(format!(
+        "`{path}` is not a dotted path of the scenario"
+    )))
+}
+
+/// The scenario of a merged table (every part of the schema is checked here: unknown keys,
+/// types, and the inertia, which is validated when read).
+pub fn scenario_of(table: toml::Table) -> Result<Scenario, ConfigError> {
+    let error = |message: String| ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message: shorten(&message),
+    };
+    // each table on its own first, so that an error names the table it is in
+    fn section<T: serde::de::DeserializeOwned>(
+        table: &toml::Table,
+        name: &str,
+    ) -> Result<(), String> {
+        match table.get(name) {
+            Some(v) => T::deserialize(v.clone())
+                .map(|_| ())
+                .map_err(|e| format!("[{name}]: {}", e.message())),
+            None => Ok(()),
+        }
+    }
+    use crate::scenario::{IntegratorParams, Perturbation};
+    section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
+        .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
+        .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
+        .and_then(|()| section::<Perturbation>(&table, "perturbation"))
+        .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
+        .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
+        .map_err(error)?;
+    Scenario::deserialize(toml::Value::Table(table)).map_err(|e| error(e.message().to_string()))
+}
+
+/// Parses a scenario (TOML, merged onto the default: any table or field may be left out) or a
+/// manifest (JSON, whose scenario is returned).
 pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
-    match format {
-        Format::Toml => toml::from_str::<Scenario>(text).map_err(|e| ConfigError::Parse {
+    parse_table(text, format).and_then(scenario_of)
+}
+
+/// The merged table of a scenario file, before it is read as a [`Scenario`] (so that further
+/// values can be [`set`] on it, as the command line does).
+pub fn parse_table(text: &str, format: Format) -> Result<toml::Table, ConfigError> {
+    let user = match format {
+        Format::Toml => toml::from_str::<toml::Table>(text).map_err(|e| ConfigError::Parse {
             path: None,
             format,
             at: e.span().map(|s| line_col(text, s.start)),
             message: shorten(e.message()),
-        }),
-        Format::Json => serde_json::from_str::<Manifest>(text)
-            .map(|m| m.scenario)
-            .map_err(|e| {
+        })?,
+        Format::Json => {
+            let m = serde_json::from_str::<Manifest>(text).map_err(|e| {
                 // serde_json's Display appends " at line L column C"; keep only the message
                 let full = e.to_string();
                 let message = match full.rfind(" at line ") {
@@ -196,12 +294,22 @@ pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
                     at: (e.line() > 0).then(|| (e.line(), e.column())),
                     message: shorten(message),
                 }
-            }),
-    }
+            })?;
+            toml::Table::try_from(m.scenario).expect("a scenario serialises")
+        }
+    };
+    let mut base = default_table();
+    merge(&mut base, user);
+    Ok(base)
 }
 
 /// Reads and parses a scenario file, its format chosen by [`Format::of_path`].
 pub fn load(path: &Path) -> Result<Scenario, ConfigError> {
+    load_table(path).and_then(scenario_of)
+}
+
+/// The merged table of a scenario file ([`parse_table`]).
+pub fn load_table(path: &Path) -> Result<toml::Table, ConfigError> {
     let format = Format::of_path(path)?;
     let io = |e: std::io::Error| ConfigError::Io {
         path: path.display().to_string(),
@@ -215,7 +323,7 @@ pub fn load(path: &Path) -> Result<Scenario, ConfigError> {
         });
     }
     let text = std::fs::read_to_string(path).map_err(io)?;
-    parse(&text, format).map_err(|e| match e {
+    parse_table(&text, format).map_err(|e| match e {
         ConfigError::Parse {
             format,
             at,

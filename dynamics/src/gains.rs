@@ -42,16 +42,29 @@ pub fn check_positive_definite<const N: usize>(
     Ok(())
 }
 
-/// The four gains of the SE(3) tracking controller (`eq:tau_input`, `eq:f_input`).
+/// The four gains of the SE(3) tracking controller (`eq:tau_input`, `eq:f_input`). In
+/// scenario files each is a list of rows.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        deny_unknown_fields,
+        bound = "S: serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct SE3Gains<S: Scalar> {
     /// `K^R_p`, attitude stiffness.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_rp: Matrix3<S>,
     /// `K^R_d`, attitude damping.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_rd: Matrix3<S>,
     /// `K^x_p`, position stiffness.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_xp: Matrix3<S>,
     /// `K^x_d`, position damping.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_xd: Matrix3<S>,
 }
 
@@ -141,14 +154,24 @@ fn check_positive(k: f64, gain: &'static str) -> Result<(), ParameterError> {
 /// assert!(SE2Gains::new(-1.0, 10.0, g.k_xp, g.k_xd).is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        deny_unknown_fields,
+        bound = "S: serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct SE2Gains<S: Scalar> {
     /// `k^R_p`, heading stiffness (N m).
     pub k_rp: S,
     /// `k^R_d`, heading damping (N m s).
     pub k_rd: S,
     /// `K^x_p`, position stiffness (N/m).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_xp: Matrix2<S>,
     /// `K^x_d`, position damping (N s/m).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub k_xd: Matrix2<S>,
 }
 

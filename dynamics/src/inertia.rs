@@ -113,3 +113,69 @@ impl<S: Scalar, const N: usize> Inertia<S, N> {
         p.pair(&self.velocity(p)) * S::half()
     }
 }
+
+/// Scenario-file forms of an inertia: on SE(3) its blocks `{ j, d, m }` (each a list of rows),
+/// on three-dimensional groups (SE(2), SO(3)) the matrix `{ matrix }`. Reading one validates it
+/// ([`Inertia::new`]).
+#[cfg(feature = "serde")]
+mod serde_forms {
+    use super::Inertia;
+    use kirchhoff_lie::nalgebra::Matrix3;
+    use serde::de::Error as _;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Blocks {
+        /// `J` (kg m²).
+        #[serde(with = "crate::serde_matrix::rows")]
+        j: Matrix3<f64>,
+        /// `D` (kg m).
+        #[serde(with = "crate::serde_matrix::rows")]
+        d: Matrix3<f64>,
+        /// `M` (kg).
+        #[serde(with = "crate::serde_matrix::rows")]
+        m: Matrix3<f64>,
+    }
+
+    impl Serialize for Inertia<f64, 6> {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let m = self.matrix();
+            Blocks {
+                j: m.fixed_view::<3, 3>(0, 0).into_owned(),
+                d: m.fixed_view::<3, 3>(0, 3).into_owned(),
+                m: m.fixed_view::<3, 3>(3, 3).into_owned(),
+            }
+            .serialize(s)
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Inertia<f64, 6> {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            let b = Blocks::deserialize(d)?;
+            Inertia::from_blocks(b.j, b.d, b.m).map_err(D::Error::custom)
+        }
+    }
+
+    #[derive(Serialize, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Full {
+        #[serde(with = "crate::serde_matrix::rows")]
+        matrix: Matrix3<f64>,
+    }
+
+    impl Serialize for Inertia<f64, 3> {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            Full {
+                matrix: *self.matrix(),
+            }
+            .serialize(s)
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Inertia<f64, 3> {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            Inertia::new(Full::deserialize(d)?.matrix).map_err(D::Error::custom)
+        }
+    }
+}

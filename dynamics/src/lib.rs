@@ -26,7 +26,8 @@
 //! let k = |v: f64| Matrix3::identity() * v;
 //! let gains = SE3Gains::new(k(400.0), k(20.0), k(20.0), k(40.0)).unwrap();
 //! let tracker = SE3Tracker::new(inertia, gains);
-//! let helix = Helix::new(2.0, 0.2, 0.05, std::f64::consts::FRAC_PI_2, &inertia);
+//! let helix = Helix { radius: 2.0, rate: 0.2, climb_rate: 0.05, heading_offset: 1.5708 }
+//!     .trajectory(&inertia);
 //!
 //! let d = helix.desired(0.0);
 //! // the vehicle a little off the helix, at rest
@@ -77,6 +78,8 @@ pub mod integrator;
 pub mod model;
 pub mod reference;
 pub mod scenario;
+#[cfg(feature = "serde")]
+pub mod serde_matrix;
 pub mod sim;
 pub mod trajectory;
 pub mod validation;

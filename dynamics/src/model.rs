@@ -75,16 +75,28 @@ impl<G: LieGroup<N>, const N: usize> Plant<G, N> for LiePoisson<G, N> {
 /// Optional model terms beyond the ideal fluid (all zero by default). Coefficients are ordered
 /// rotation first, like twists: `(K_p, M_q, N_r, X_u, Y_v, Z_w)`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        deny_unknown_fields,
+        default,
+        bound = "S: serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct ModelTerms<S: Scalar> {
     /// Linear damping `D_l`, wrench `-D_l ⊙ U_r` (N s/m and N m s).
     pub linear_damping: [S; 6],
     /// Quadratic damping `D_q`, wrench `-D_q ⊙ |U_r| ⊙ U_r` (N s²/m² and N m s²).
     pub quadratic_damping: [S; 6],
     /// A constant current in the inertial frame (m/s): damping acts on `U_r = (ω, v - Rᵀ v_c)`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub current: Vector3<S>,
     /// A constant disturbance force in the inertial frame, applied at the body origin (N).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub disturbance_force: Vector3<S>,
     /// A constant disturbance torque in the inertial frame (N m).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub disturbance_torque: Vector3<S>,
 }
 

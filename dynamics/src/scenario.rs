@@ -22,72 +22,11 @@ use crate::sim::{
     AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
     StepSettings, simulate, simulate_adaptive,
 };
-use crate::trajectory::{Helix, Trajectory};
+use crate::trajectory::{Helix, HelixTrajectory, Trajectory};
 use crate::validation::{ParameterError, finite};
 use crate::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
-
-type M3 = [[f64; 3]; 3];
-
-fn mat(a: &M3) -> Matrix3<f64> {
-    Matrix3::from_fn(|r, c| a[r][c])
-}
-fn diag(a: f64, b: f64, c: f64) -> M3 {
-    [[a, 0.0, 0.0], [0.0, b, 0.0], [0.0, 0.0, c]]
-}
-
-/// The vehicle's inertia blocks, row-major.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(deny_unknown_fields, default)
-)]
-pub struct VehicleParams {
-    /// `J` (kg m²).
-    pub j: M3,
-    /// `D` (kg m).
-    pub d: M3,
-    /// `M` (kg).
-    pub m: M3,
-}
-
-/// The controller gains, row-major.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(deny_unknown_fields, default)
-)]
-pub struct GainParams {
-    /// `K^R_p`.
-    pub k_rp: M3,
-    /// `K^R_d`.
-    pub k_rd: M3,
-    /// `K^x_p`.
-    pub k_xp: M3,
-    /// `K^x_d`.
-    pub k_xd: M3,
-}
-
-/// The helix.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(deny_unknown_fields, default)
-)]
-pub struct HelixParams {
-    /// Radius (m).
-    pub radius: f64,
-    /// Angular rate (rad/s).
-    pub rate: f64,
-    /// Rate of `x_d3` (m/s; z is down).
-    pub climb_rate: f64,
-    /// Heading offset (rad); π/2 points surge along the tangent.
-    pub heading_offset: f64,
-}
 
 /// The initial perturbation from the desired state at `t = 0`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -148,26 +87,6 @@ pub enum Method {
     Rkmk45,
 }
 
-/// Extra model terms (all zero: the paper's ideal fluid).
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(
-    feature = "serde",
-    derive(serde::Serialize, serde::Deserialize),
-    serde(deny_unknown_fields, default)
-)]
-pub struct ModelTermParams {
-    /// Linear damping, rotation first.
-    pub linear_damping: [f64; 6],
-    /// Quadratic damping, rotation first.
-    pub quadratic_damping: [f64; 6],
-    /// Inertial current (m/s).
-    pub current: [f64; 3],
-    /// Inertial disturbance force (N).
-    pub disturbance_force: [f64; 3],
-    /// Inertial disturbance torque (N m).
-    pub disturbance_torque: [f64; 3],
-}
-
 /// Every parameter of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
@@ -176,18 +95,18 @@ pub struct ModelTermParams {
     serde(deny_unknown_fields, default)
 )]
 pub struct Scenario {
-    /// The vehicle.
-    pub vehicle: VehicleParams,
-    /// The gains.
-    pub gains: GainParams,
+    /// The vehicle's inertia (validated when read).
+    pub vehicle: Inertia<f64, 6>,
+    /// The gains (validated by [`build`](Self::build)).
+    pub gains: SE3Gains<f64>,
     /// The reference helix.
-    pub helix: HelixParams,
+    pub helix: Helix,
     /// The initial condition.
     pub perturbation: Perturbation,
     /// The integrator.
     pub integrator: IntegratorParams,
-    /// Extra model terms.
-    pub model_terms: ModelTermParams,
+    /// Extra model terms (all zero: the paper's ideal fluid).
+    pub model_terms: ModelTerms<f64>,
 }
 
 impl Default for Scenario {
@@ -199,20 +118,16 @@ impl Default for Scenario {
 impl Scenario {
     /// The paper's study with this project's choices for what the paper leaves open.
     pub fn paper() -> Self {
-        let d = vehicle::D_VECTOR[2];
+        let k = |v: f64| Matrix3::identity() * v;
         Self {
-            vehicle: VehicleParams {
-                j: diag(vehicle::J, vehicle::J, vehicle::J),
-                d: [[0.0, -d, 0.0], [d, 0.0, 0.0], [0.0, 0.0, 0.0]],
-                m: diag(vehicle::M[0], vehicle::M[1], vehicle::M[2]),
+            vehicle: vehicle::inertia(),
+            gains: SE3Gains {
+                k_rp: k(400.0),
+                k_rd: k(20.0),
+                k_xp: k(20.0),
+                k_xd: k(40.0),
             },
-            gains: GainParams {
-                k_rp: diag(400.0, 400.0, 400.0),
-                k_rd: diag(20.0, 20.0, 20.0),
-                k_xp: diag(20.0, 20.0, 20.0),
-                k_xd: diag(40.0, 40.0, 40.0),
-            },
-            helix: HelixParams {
+            helix: Helix {
                 radius: 2.0,
                 rate: 0.2,
                 climb_rate: 0.05,
@@ -233,22 +148,16 @@ impl Scenario {
                 divergence_growth: 1e3,
                 divergence_floor: 1.0,
             },
-            model_terms: ModelTermParams {
-                linear_damping: [0.0; 6],
-                quadratic_damping: [0.0; 6],
-                current: [0.0; 3],
-                disturbance_force: [0.0; 3],
-                disturbance_torque: [0.0; 3],
-            },
+            model_terms: ModelTerms::default(),
         }
     }
 
     /// Validates every parameter and builds the run.
     pub fn build(&self) -> Result<Run, ParameterError> {
-        let v = &self.vehicle;
-        let inertia = Inertia::from_blocks(mat(&v.j), mat(&v.d), mat(&v.m))?;
+        // re-validated: fields may have been set after reading
+        let inertia = Inertia::new(*self.vehicle.matrix())?;
         let g = &self.gains;
-        let gains = SE3Gains::new(mat(&g.k_rp), mat(&g.k_rd), mat(&g.k_xp), mat(&g.k_xd))?;
+        let gains = SE3Gains::new(g.k_rp, g.k_rd, g.k_xp, g.k_xd)?;
         let h = &self.helix;
         for (what, value) in [
             ("helix.radius", h.radius),
@@ -285,9 +194,15 @@ impl Scenario {
             ("perturbation.momentum", &p.momentum[..]),
             ("model_terms.linear_damping", &t.linear_damping[..]),
             ("model_terms.quadratic_damping", &t.quadratic_damping[..]),
-            ("model_terms.current", &t.current[..]),
-            ("model_terms.disturbance_force", &t.disturbance_force[..]),
-            ("model_terms.disturbance_torque", &t.disturbance_torque[..]),
+            ("model_terms.current", t.current.as_slice()),
+            (
+                "model_terms.disturbance_force",
+                t.disturbance_force.as_slice(),
+            ),
+            (
+                "model_terms.disturbance_torque",
+                t.disturbance_torque.as_slice(),
+            ),
         ] {
             finite(what, v)?;
         }
@@ -316,7 +231,7 @@ impl Scenario {
                          quadratic_damping as well (for example --wu-damping)",
             });
         }
-        let helix = Helix::new(h.radius, h.rate, h.climb_rate, h.heading_offset, &inertia);
+        let helix = h.trajectory(&inertia);
         let d0 = helix.desired(0.0);
         let q0 = SE3::new(
             d0.q.rotation
@@ -324,13 +239,7 @@ impl Scenario {
             d0.q.translation + Vector3::from(p.position),
         );
         let x0 = SE3Cotangent::new(q0, Momentum::from_fn(|k| p.momentum[k]));
-        let terms = ModelTerms {
-            linear_damping: t.linear_damping,
-            quadratic_damping: t.quadratic_damping,
-            current: Vector3::from(t.current),
-            disturbance_force: Vector3::from(t.disturbance_force),
-            disturbance_torque: Vector3::from(t.disturbance_torque),
-        };
+        let terms = *t;
         Ok(Run {
             plant: Kirchhoff {
                 ideal: LiePoisson::new(inertia),
@@ -353,7 +262,7 @@ pub struct Run {
     /// The controller (designed for the ideal model).
     pub tracker: SE3Tracker<f64>,
     /// The reference.
-    pub helix: Helix,
+    pub helix: HelixTrajectory,
     /// The initial state.
     pub x0: SE3Cotangent<f64>,
     /// The integration settings (fixed step, and the output times of either method).
@@ -396,7 +305,9 @@ impl Run {
         simulate_adaptive(&self.closed_loop(), self.x0, adaptive, record)
     }
 
-    fn closed_loop(&self) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, Helix, SE3<f64>, 6> {
+    fn closed_loop(
+        &self,
+    ) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, HelixTrajectory, SE3<f64>, 6> {
         ClosedLoop {
             plant: &self.plant,
             tracker: &self.tracker,
@@ -434,4 +345,4 @@ macro_rules! default_from_paper {
         }
     )*};
 }
-default_from_paper!(VehicleParams => vehicle, GainParams => gains, HelixParams => helix, Perturbation => perturbation, IntegratorParams => integrator, ModelTermParams => model_terms);
+default_from_paper!(Perturbation => perturbation, IntegratorParams => integrator);

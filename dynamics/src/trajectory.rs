@@ -11,7 +11,7 @@
 //! A [`Curve`] is written once as a generic function of time over any [`Real`] scalar;
 //! [`CurveTrajectory`] takes `U_d` from one dual-number evaluation and `U̇_d` from a nested one,
 //! for SO(2), SE(2), SO(3), SE(3) or a group of your own. [`Helix`] is the paper's reference
-//! (also a [`Curve`]), with its constant `P_d`, `W_d` in closed form. [`trajectory_residual`]
+//! (a [`Curve`]); [`HelixTrajectory`] has its constant `P_d`, `W_d` in closed form. [`trajectory_residual`]
 //! checks that any trajectory satisfies the dynamics.
 //!
 //! ```
@@ -75,8 +75,13 @@ pub fn body_twist<C: Curve<N>, T: Real, const N: usize>(curve: &C, t: T) -> Twis
 /// attitude turning with the tangent: `R_d = R_z(Ω t + ψ₀)`,
 /// `x_d = (r cos Ω t, r sin Ω t, c t)`. With `ψ₀ = π/2` (the default heading offset) the
 /// body `x` axis (surge) points along the horizontal tangent; then `U_d = (0, 0, Ω, rΩ, 0, c)`
-/// is constant, `Ṗ_d = 0` and `W_d = -ad*_{U_d} P_d`.
+/// is constant, `Ṗ_d = 0` and `W_d = -ad*_{U_d} P_d` ([`HelixTrajectory`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct Helix {
     /// Radius `r` (m).
     pub radius: f64,
@@ -85,40 +90,11 @@ pub struct Helix {
     /// Rate of the third coordinate `c` (m/s). In the z-down frame of the BlueROV2 preset a
     /// negative value climbs.
     pub climb_rate: f64,
-    /// Heading offset `ψ₀` (rad).
+    /// Heading offset `ψ₀` (rad); `π/2` points surge along the tangent.
     pub heading_offset: f64,
-    /// The constant `P_d = 𝕀 U_d` and `W_d = -ad*_{U_d} P_d`.
-    p_d: Momentum<f64, 6>,
-    w_d: Wrench<f64, 6>,
-    /// `(cos ψ₀, sin ψ₀)`.
-    heading: (f64, f64),
 }
 
 impl Helix {
-    /// The helix for a body with inertia `𝕀` (which fixes `P_d` and `W_d`).
-    pub fn new(
-        radius: f64,
-        rate: f64,
-        climb_rate: f64,
-        heading_offset: f64,
-        inertia: &Inertia<f64, 6>,
-    ) -> Self {
-        let heading = (heading_offset.cos(), heading_offset.sin());
-        let mut h = Self {
-            radius,
-            rate,
-            climb_rate,
-            heading_offset,
-            p_d: Momentum::zero(),
-            w_d: Momentum::zero(),
-            heading,
-        };
-        let u = h.body_twist();
-        h.p_d = inertia.momentum(&u);
-        h.w_d = -SE3::coad(&u, &h.p_d);
-        h
-    }
-
     /// The constant body twist `U_d = (0, 0, Ω, rΩ sin ψ₀, rΩ cos ψ₀, c)`.
     pub fn body_twist(&self) -> Twist<f64, 6> {
         let (r, w, c, psi) = (self.radius, self.rate, self.climb_rate, self.heading_offset);
@@ -128,16 +104,25 @@ impl Helix {
             Vector3::new(r * w * psi.sin(), r * w * psi.cos(), c),
         )
     }
-}
 
-impl Curve<6> for Helix {
-    type Group<T: Real> = SE3<T>;
-    fn at<T: Real>(&self, t: T) -> SE3<T> {
+    /// The trajectory of this helix for a body with inertia `𝕀` (which fixes `P_d`, `W_d`).
+    pub fn trajectory(&self, inertia: &Inertia<f64, 6>) -> HelixTrajectory {
+        let u = self.body_twist();
+        let p_d = inertia.momentum(&u);
+        HelixTrajectory {
+            helix: *self,
+            p_d,
+            w_d: -SE3::coad(&u, &p_d),
+            heading: (self.heading_offset.cos(), self.heading_offset.sin()),
+        }
+    }
+
+    fn pose<T: Real>(&self, heading: (f64, f64), t: T) -> SE3<T> {
         let f = T::from_f64;
         let a = f(self.rate) * t;
         let (c, s) = (a.cos(), a.sin());
         // R_z(a + ψ₀) by the angle-addition formulas: one sine and one cosine per sample
-        let (c0, s0) = (f(self.heading.0), f(self.heading.1));
+        let (c0, s0) = (f(heading.0), f(heading.1));
         let (ch, sh) = (c * c0 - s * s0, s * c0 + c * s0);
         let (o, z) = (T::one(), T::zero());
         let r = Matrix3::new(ch, -sh, z, sh, ch, z, z, z, o);
@@ -150,7 +135,33 @@ impl Curve<6> for Helix {
     }
 }
 
-impl Trajectory<SE3<f64>, 6> for Helix {
+impl Curve<6> for Helix {
+    type Group<T: Real> = SE3<T>;
+    fn at<T: Real>(&self, t: T) -> SE3<T> {
+        self.pose((self.heading_offset.cos(), self.heading_offset.sin()), t)
+    }
+}
+
+/// A [`Helix`] for a given inertia: its constant `P_d = 𝕀 U_d` and `W_d = -ad*_{U_d} P_d`
+/// in closed form.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HelixTrajectory {
+    /// The curve.
+    pub helix: Helix,
+    p_d: Momentum<f64, 6>,
+    w_d: Wrench<f64, 6>,
+    /// `(cos ψ₀, sin ψ₀)`.
+    heading: (f64, f64),
+}
+
+impl Curve<6> for HelixTrajectory {
+    type Group<T: Real> = SE3<T>;
+    fn at<T: Real>(&self, t: T) -> SE3<T> {
+        self.helix.pose(self.heading, t)
+    }
+}
+
+impl Trajectory<SE3<f64>, 6> for HelixTrajectory {
     #[inline]
     fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
         Desired {

@@ -3,7 +3,7 @@
 
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
-use kirchhoff_dynamics::trajectory::Helix;
+use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory};
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
@@ -66,7 +66,14 @@ pub fn gains() -> impl Strategy<Value = SE3Gains<f64>> {
 }
 
 /// A helix for the BlueROV2 (radius, rate, vertical rate and heading random).
-pub fn helix() -> impl Strategy<Value = Helix> {
-    (0.5..4.0f64, -0.5..0.5f64, -0.2..0.2f64, -3.0..3.0f64)
-        .prop_map(|(r, w, c, h)| Helix::new(r, w, c, h, &vehicle::inertia()))
+pub fn helix() -> impl Strategy<Value = HelixTrajectory> {
+    (0.5..4.0f64, -0.5..0.5f64, -0.2..0.2f64, -3.0..3.0f64).prop_map(|(r, w, c, h)| {
+        Helix {
+            radius: r,
+            rate: w,
+            climb_rate: c,
+            heading_offset: h,
+        }
+        .trajectory(&vehicle::inertia())
+    })
 }

@@ -115,7 +115,28 @@ fn bad_configurations_fail_cleanly() {
     fails_without_writing(&["--d", "0,-5,0,5,0,0,0,0,0"], None, 2, "positive definite");
     let unknown = "[helix]\nradius = 2.0\nspeed = 3.0\n";
     fails_without_writing(&[], Some(("u.toml", unknown)), 2, "unknown field");
-    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "line 3");
+    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "[helix]");
+    // a syntax error is located by line
+    fails_without_writing(
+        &[],
+        Some(("l.toml", "[helix]\nradius = 2.0\nrate = = 1\n")),
+        2,
+        "line 3",
+    );
+    // any parameter by its path, and a mistyped path is refused
+    fails_without_writing(
+        &["--set", "helix.speed=3"],
+        None,
+        2,
+        "unknown field `speed`",
+    );
+    fails_without_writing(
+        &["--set", "gains.k_rp=[[1,0,0],[0,1,0],[0,0,-2]]"],
+        None,
+        2,
+        "K^R_p",
+    );
+    fails_without_writing(&["--set", "helix.radius"], None, 2, "PATH=VALUE");
     let negative = "[integrator]\nstep = -1.0\n";
     fails_without_writing(&[], Some(("s.toml", negative)), 2, "step");
     fails_without_writing(&[], Some(("b.toml", "not toml at all [[[")), 2, "b.toml");

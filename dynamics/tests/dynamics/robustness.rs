@@ -136,7 +136,7 @@ fn divergence_bound_is_the_stated_one() {
     // a bound just above L(0) stops the run at its first sample beyond it
     let mut s = Scenario::paper();
     s.integrator.horizon = 1.0;
-    s.model_terms.disturbance_force = [500.0, 0.0, 0.0];
+    s.model_terms.disturbance_force = kirchhoff_lie::nalgebra::Vector3::new(500.0, 0.0, 0.0);
     s.integrator.divergence_growth = 1.01;
     let run = s.build().unwrap();
     let mut last = 0.0;
@@ -356,8 +356,7 @@ proptest! {
         }
         let _ = SO3Gains::new(k[0], k[1]);
         let mut s = Scenario::paper();
-        s.vehicle.j = j.transpose().into();
-        s.gains.k_rp = k[0].transpose().into();
+        s.gains.k_rp = k[0];
         let _ = s.build();
     }
 

@@ -45,7 +45,7 @@ fn with_damping_and_current_the_error_stays_bounded() {
     let mut s = Scenario::paper();
     s.model_terms.linear_damping = kirchhoff_dynamics::vehicle::LINEAR_DAMPING;
     s.model_terms.quadratic_damping = kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING;
-    s.model_terms.current = [0.1, 0.0, 0.0];
+    s.model_terms.current = kirchhoff_lie::nalgebra::Vector3::new(0.1, 0.0, 0.0);
     let run = s.build().unwrap();
     let last = *run
         .samples()

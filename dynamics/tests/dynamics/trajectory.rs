@@ -5,7 +5,7 @@ use super::common::*;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::trajectory::{
-    Curve, CurveTrajectory, Helix, Trajectory, body_twist, trajectory_residual,
+    Curve, CurveTrajectory, Helix, HelixTrajectory, Trajectory, body_twist, trajectory_residual,
 };
 use kirchhoff_lie::nalgebra::{Matrix1, Matrix3, Vector2, Vector3};
 use kirchhoff_lie::{LieGroup, Real, SE2, SE3, SO2, SO3, Twist};
@@ -61,7 +61,7 @@ impl Curve<1> for Swing {
 }
 
 /// A helix whose feed-forward is wrong (zero): must fail the check.
-struct NoFeedForward(Helix);
+struct NoFeedForward(HelixTrajectory);
 impl Trajectory<SE3<f64>, 6> for NoFeedForward {
     fn desired(&self, t: f64) -> Desired<SE3<f64>, 6> {
         Desired {
@@ -71,8 +71,14 @@ impl Trajectory<SE3<f64>, 6> for NoFeedForward {
     }
 }
 
-fn helix() -> Helix {
-    Helix::new(2.0, 0.2, 0.05, std::f64::consts::FRAC_PI_2, &bluerov())
+fn helix() -> HelixTrajectory {
+    Helix {
+        radius: 2.0,
+        rate: 0.2,
+        climb_rate: 0.05,
+        heading_offset: std::f64::consts::FRAC_PI_2,
+    }
+    .trajectory(&bluerov())
 }
 
 proptest! {
@@ -112,7 +118,7 @@ proptest! {
 #[test]
 fn helix_twist_is_constant_and_surges_along_the_tangent() {
     let h = helix();
-    let u = h.body_twist();
+    let u = h.helix.body_twist();
     let expected = [0.0, 0.0, 0.2, 0.4, 0.0, 0.05];
     assert_close(
         &u.0.iter().copied().collect::<Vec<_>>(),
@@ -135,10 +141,10 @@ fn helix_twist_is_constant_and_surges_along_the_tangent() {
 fn body_twist_by_dual_numbers_is_exact() {
     let h = helix();
     for t in [0.0, 1.7, 42.0] {
-        let u = body_twist(&h, t);
+        let u = body_twist(&h.helix, t);
         assert_close(
             &u.0.iter().copied().collect::<Vec<_>>(),
-            &h.body_twist().0.iter().copied().collect::<Vec<_>>(),
+            &h.helix.body_twist().0.iter().copied().collect::<Vec<_>>(),
             1e-15,
             "helix U_d",
         );

@@ -19,11 +19,8 @@ proptest! {
     #[test]
     fn theorem_monotone_along_simulations(dx in proptest::array::uniform3(-2.0..2.0f64), dr in proptest::array::uniform3(-2.0..2.0f64), g in gains()) {
         let mut s = Scenario::paper();
-        let m = |k: &Matrix3<f64>| -> [[f64; 3]; 3] { std::array::from_fn(|i| std::array::from_fn(|j| k[(i, j)])) };
-        s.gains.k_rp = m(&(g.k_rp * 20.0));
-        s.gains.k_rd = m(&g.k_rd);
-        s.gains.k_xp = m(&g.k_xp);
-        s.gains.k_xd = m(&g.k_xd);
+        s.gains = g;
+        s.gains.k_rp = g.k_rp * 20.0;
         s.perturbation.position = dx;
         s.perturbation.rotation = dr;
         s.integrator.horizon = 3.0;
@@ -107,7 +104,7 @@ fn args(
 #[test]
 fn printed_lyapunov_is_not_monotone() {
     let mut s = Scenario::paper();
-    let diag = |k: f64| [[k, 0.0, 0.0], [0.0, k, 0.0], [0.0, 0.0, k]];
+    let diag = |k: f64| Matrix3::identity() * k;
     s.gains.k_rd = diag(2.0);
     s.gains.k_xd = diag(4.0);
     s.integrator.horizon = 5.0;

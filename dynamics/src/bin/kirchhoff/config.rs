@@ -5,6 +5,7 @@
 use clap::Args;
 use kirchhoff_dynamics::config;
 use kirchhoff_dynamics::scenario::{Method, Scenario};
+
 use std::path::PathBuf;
 
 /// The output folder when `--out` is not given.
@@ -105,24 +106,188 @@ pub struct RunArgs {
     /// Inertial disturbance force (N).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub disturbance_force: Option<Vec<f64>>,
+    /// Any parameter by its path in the scenario file, `PATH=VALUE` with a TOML value, for
+    /// example `--set helix.radius=3` or `--set gains.k_rp=[[400,0,0],[0,300,0],[0,0,200]]`
+    /// (repeatable; applied after the other flags).
+    #[arg(long, value_name = "PATH=VALUE", global = true)]
+    pub set: Vec<String>,
     /// Inertial disturbance torque (N m).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub disturbance_torque: Option<Vec<f64>>,
 }
 
-fn matrix(what: &str, v: &[f64]) -> Result<[[f64; 3]; 3], String> {
-    match v.len() {
-        3 => Ok([[v[0], 0.0, 0.0], [0.0, v[1], 0.0], [0.0, 0.0, v[2]]]),
-        9 => Ok([[v[0], v[1], v[2]], [v[3], v[4], v[5]], [v[6], v[7], v[8]]]),
-        n => Err(format!(
-            "--{what} takes 3 numbers (a diagonal) or 9 (row-major), got {n}"
-        )),
-    }
+/// A matrix flag's value: 3 numbers (a diagonal) or 9 (row-major), as TOML rows.
+fn matrix(flag: &str, v: &[f64]) -> Result<toml::Value, String> {
+    let rows: Vec<Vec<f64>> = match v.len() {
+        3 => (0..3)
+            .map(|i| (0..3).map(|j| if i == j { v[i] } else { 0.0 }).collect())
+            .collect(),
+        9 => v.chunks(3).map(<[f64]>::to_vec).collect(),
+        n => {
+            return Err(format!(
+                "--{flag} takes 3 numbers (a diagonal) or 9 (row-major), got {n}"
+            ));
+        }
+    };
+    Ok(toml::Value::try_from(rows).expect("rows of numbers"))
 }
 
-fn array<const N: usize>(what: &str, v: &[f64]) -> Result<[f64; N], String> {
-    v.try_into()
-        .map_err(|_| format!("--{what} takes {N} numbers, got {}", v.len()))
+/// A vector flag's value: exactly `n` numbers.
+fn vector(flag: &str, v: &[f64], n: usize) -> Result<toml::Value, String> {
+    if v.len() != n {
+        return Err(format!("--{flag} takes {n} numbers, got {}", v.len()));
+    }
+    Ok(toml::Value::try_from(v.to_vec()).expect("numbers"))
+}
+
+/// `--set PATH=VALUE`: a dotted path of the scenario and a TOML value.
+fn assignment(s: &str) -> Result<(String, toml::Value), String> {
+    let (path, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--set {s}: expected PATH=VALUE (for example helix.radius=3)"))?;
+    let doc = format!("v = {value}");
+    let v = toml::from_str::<toml::Table>(&doc)
+        .map_err(|e| {
+            format!(
+                "--set {path}: {value:?} is not a TOML value ({})",
+                e.message()
+            )
+        })?
+        .remove("v")
+        .expect("the key just written");
+    Ok((path.trim().to_string(), v))
+}
+
+/// Loads the config (if any) and applies the flags, each a value at a path of the one schema
+/// (the library's types); the result is read, and so checked, once.
+pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
+    let mut table = match &args.config {
+        None => config::default_table(),
+        Some(path) => config::load_table(path).map_err(|e| e.to_string())?,
+    };
+    let a = args;
+    let mut sets: Vec<(String, toml::Value)> = Vec::new();
+    let mut put = |path: &str, v: toml::Value| sets.push((path.to_string(), v));
+    let num = |v: f64| toml::Value::Float(v);
+    for (flag, path, v) in [
+        ("j", "vehicle.j", &a.j),
+        ("d", "vehicle.d", &a.d),
+        ("m", "vehicle.m", &a.m),
+        ("k-rp", "gains.k_rp", &a.k_rp),
+        ("k-rd", "gains.k_rd", &a.k_rd),
+        ("k-xp", "gains.k_xp", &a.k_xp),
+        ("k-xd", "gains.k_xd", &a.k_xd),
+    ] {
+        if let Some(v) = v {
+            put(path, matrix(flag, v)?);
+        }
+    }
+    for (path, v) in [
+        ("helix.radius", a.radius),
+        ("helix.rate", a.rate),
+        ("helix.climb_rate", a.climb_rate),
+        ("helix.heading_offset", a.heading_offset),
+        ("integrator.step", a.step),
+        ("integrator.horizon", a.horizon),
+        ("integrator.rtol", a.rtol),
+        ("integrator.atol", a.atol),
+    ] {
+        if let Some(v) = v {
+            put(path, num(v));
+        }
+    }
+    if let Some(v) = a.output_every {
+        put("integrator.output_every", toml::Value::Integer(v as i64));
+    }
+    if let Some(v) = &a.method {
+        put("integrator.method", toml::Value::String(v.clone()));
+    }
+    if a.wu_damping {
+        put(
+            "model_terms.linear_damping",
+            vector(
+                "wu-damping",
+                &kirchhoff_dynamics::vehicle::LINEAR_DAMPING,
+                6,
+            )?,
+        );
+        put(
+            "model_terms.quadratic_damping",
+            vector(
+                "wu-damping",
+                &kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING,
+                6,
+            )?,
+        );
+    }
+    for (flag, path, v, n) in [
+        (
+            "perturb-position",
+            "perturbation.position",
+            &a.perturb_position,
+            3,
+        ),
+        (
+            "perturb-rotation",
+            "perturbation.rotation",
+            &a.perturb_rotation,
+            3,
+        ),
+        (
+            "initial-momentum",
+            "perturbation.momentum",
+            &a.initial_momentum,
+            6,
+        ),
+        (
+            "linear-damping",
+            "model_terms.linear_damping",
+            &a.linear_damping,
+            6,
+        ),
+        (
+            "quadratic-damping",
+            "model_terms.quadratic_damping",
+            &a.quadratic_damping,
+            6,
+        ),
+        ("current", "model_terms.current", &a.current, 3),
+        (
+            "disturbance-force",
+            "model_terms.disturbance_force",
+            &a.disturbance_force,
+            3,
+        ),
+        (
+            "disturbance-torque",
+            "model_terms.disturbance_torque",
+            &a.disturbance_torque,
+            3,
+        ),
+    ] {
+        if let Some(v) = v {
+            put(path, vector(flag, v, n)?);
+        }
+    }
+    for s in &a.set {
+        let (path, v) = assignment(s)?;
+        put(&path, v);
+    }
+    for (path, v) in sets {
+        config::set(&mut table, &path, v).map_err(|e| e.to_string())?;
+    }
+    let s = config::scenario_of(table).map_err(|e| match &args.config {
+        Some(path) => format!("{} (with the flags): {e}", path.display()),
+        None => e.to_string(),
+    })?;
+    if s.integrator.method == Method::Rkmk4 && (a.rtol.is_some() || a.atol.is_some()) {
+        return Err(
+            "--rtol and --atol set the error control of --method rkmk45; the fixed-step rkmk4 \
+             does not use them"
+                .into(),
+        );
+    }
+    Ok(s)
 }
 
 /// The flags that only a run uses, refused by other subcommands.
@@ -134,98 +299,4 @@ pub fn run_only_flags(args: &RunArgs) -> Option<&'static str> {
     } else {
         None
     }
-}
-
-/// Loads the config (if any) and applies the flags.
-pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
-    let mut s = match &args.config {
-        None => Scenario::paper(),
-        Some(path) => config::load(path).map_err(|e| e.to_string())?,
-    };
-    let a = args;
-    let set_m = |dst: &mut [[f64; 3]; 3], what: &str, v: &Option<Vec<f64>>| -> Result<(), String> {
-        if let Some(v) = v {
-            *dst = matrix(what, v)?;
-        }
-        Ok(())
-    };
-    set_m(&mut s.vehicle.j, "j", &a.j)?;
-    set_m(&mut s.vehicle.d, "d", &a.d)?;
-    set_m(&mut s.vehicle.m, "m", &a.m)?;
-    set_m(&mut s.gains.k_rp, "k-rp", &a.k_rp)?;
-    set_m(&mut s.gains.k_rd, "k-rd", &a.k_rd)?;
-    set_m(&mut s.gains.k_xp, "k-xp", &a.k_xp)?;
-    set_m(&mut s.gains.k_xd, "k-xd", &a.k_xd)?;
-    let h = &mut s.helix;
-    for (dst, v) in [
-        (&mut h.radius, a.radius),
-        (&mut h.rate, a.rate),
-        (&mut h.climb_rate, a.climb_rate),
-        (&mut h.heading_offset, a.heading_offset),
-    ] {
-        if let Some(v) = v {
-            *dst = v;
-        }
-    }
-    let i = &mut s.integrator;
-    if let Some(v) = a.step {
-        i.step = v;
-    }
-    if let Some(v) = a.horizon {
-        i.horizon = v;
-    }
-    if let Some(v) = &a.method {
-        i.method = if v == "rkmk45" {
-            Method::Rkmk45
-        } else {
-            Method::Rkmk4
-        };
-    }
-    if let Some(v) = a.rtol {
-        i.rtol = v;
-    }
-    if let Some(v) = a.atol {
-        i.atol = v;
-    }
-    if i.method == Method::Rkmk4 && (a.rtol.is_some() || a.atol.is_some()) {
-        return Err(
-            "--rtol and --atol set the error control of --method rkmk45; the fixed-step rkmk4 \
-             does not use them"
-                .into(),
-        );
-    }
-    if let Some(v) = a.output_every {
-        i.output_every = v;
-    }
-    let p = &mut s.perturbation;
-    if let Some(v) = &a.perturb_position {
-        p.position = array("perturb-position", v)?;
-    }
-    if let Some(v) = &a.perturb_rotation {
-        p.rotation = array("perturb-rotation", v)?;
-    }
-    if let Some(v) = &a.initial_momentum {
-        p.momentum = array("initial-momentum", v)?;
-    }
-    let t = &mut s.model_terms;
-    if a.wu_damping {
-        t.linear_damping = kirchhoff_dynamics::vehicle::LINEAR_DAMPING;
-        t.quadratic_damping = kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING;
-    }
-    if let Some(v) = &a.linear_damping {
-        t.linear_damping = array("linear-damping", v)?;
-    }
-    if let Some(v) = &a.quadratic_damping {
-        t.quadratic_damping = array("quadratic-damping", v)?;
-    }
-    if let Some(v) = &a.current {
-        t.current = array("current", v)?;
-    }
-    if let Some(v) = &a.disturbance_force {
-        t.disturbance_force = array("disturbance-force", v)?;
-    }
-    if let Some(v) = &a.disturbance_torque {
-        t.disturbance_torque = array("disturbance-torque", v)?;
-    }
-    Ok(s)
 }

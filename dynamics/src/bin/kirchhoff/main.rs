@@ -71,7 +71,7 @@ fn default_config(args: &RunArgs) -> Result<(), output::RunError> {
         ));
     }
     let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
-    let text = toml::to_string_pretty(&scenario)
-        .map_err(|e| RunError::new(Code::Invalid, e.to_string()))?;
+    let text =
+        toml::to_string(&scenario).map_err(|e| RunError::new(Code::Invalid, e.to_string()))?;
     output::print_stdout(&text)
 }
