@@ -19,6 +19,7 @@
 //! assert!(e.to_string().contains("[helix]"), "{e}");
 //! ```
 
+use crate::planar::PlanarScenario;
 use crate::scenario::Scenario;
 use core::fmt;
 use serde::{Deserialize, Serialize};
@@ -72,6 +73,61 @@ pub enum Status {
     },
 }
 
+/// The scenarios the simulator knows, by name, with their group.
+pub const SCENARIOS: [(&str, &str); 2] = [(HELIX, "SE(3)"), ("cybership2-figure-eight", "SE(2)")];
+
+/// The paper's scenario, the default.
+pub const HELIX: &str = "bluerov2-helix";
+
+fn default_name() -> String {
+    HELIX.to_string()
+}
+
+/// A scenario of either kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+// one value per run: a copyable value is worth more than the 700 bytes a box would save
+#[allow(clippy::large_enum_variant)]
+pub enum AnyScenario {
+    /// `bluerov2-helix`: the paper's submersible on SE(3).
+    Helix(Scenario),
+    /// `cybership2-figure-eight`: a planar vessel on SE(2).
+    Planar(PlanarScenario),
+}
+
+impl AnyScenario {
+    /// The scenario's name (one of [`SCENARIOS`]).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Helix(_) => SCENARIOS[0].0,
+            Self::Planar(_) => SCENARIOS[1].0,
+        }
+    }
+    /// The group its vehicle moves on.
+    pub fn group(&self) -> &'static str {
+        match self {
+            Self::Helix(_) => SCENARIOS[0].1,
+            Self::Planar(_) => SCENARIOS[1].1,
+        }
+    }
+    /// The integrator's parameters.
+    pub fn integrator(&self) -> &crate::scenario::IntegratorParams {
+        match self {
+            Self::Helix(s) => &s.integrator,
+            Self::Planar(s) => &s.integrator,
+        }
+    }
+    /// The scenario as TOML (what `default-config` prints), with its name.
+    pub fn to_toml(&self) -> String {
+        // the struct itself, so that the tables keep the schema's order
+        let body = match self {
+            Self::Helix(s) => toml::to_string(s),
+            Self::Planar(s) => toml::to_string(s),
+        }
+        .expect("a scenario serialises");
+        format!("scenario = {:?}\n\n{body}", self.name())
+    }
+}
+
 /// What a run writes as `manifest.json`: everything needed to repeat it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -81,10 +137,35 @@ pub struct Manifest {
     /// Whether the run reached its horizon.
     #[serde(default)]
     pub status: Status,
-    /// Every parameter.
-    pub scenario: Scenario,
+    /// The scenario's name (one of [`SCENARIOS`]).
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// The group its vehicle moves on.
+    #[serde(default)]
+    pub group: String,
+    /// Every parameter, in the schema of the named scenario.
+    pub scenario: serde_json::Value,
     /// Files written.
     pub files: Vec<String>,
+}
+
+impl Manifest {
+    /// The manifest of a run of `scenario`.
+    pub fn new(scenario: &AnyScenario, status: Status, files: Vec<String>) -> Self {
+        let value = match scenario {
+            AnyScenario::Helix(s) => serde_json::to_value(s),
+            AnyScenario::Planar(s) => serde_json::to_value(s),
+        }
+        .expect("a scenario serialises");
+        Self {
+            generator: format!("kirchhoff {}", env!("CARGO_PKG_VERSION")),
+            status,
+            name: scenario.name().into(),
+            group: scenario.group().into(),
+            scenario: value,
+            files,
+        }
+    }
 }
 
 /// Why a scenario file was refused.
@@ -178,9 +259,27 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-/// The default scenario as a TOML table: what a scenario file's tables are merged onto.
-pub fn default_table() -> toml::Table {
-    toml::Table::try_from(Scenario::paper()).expect("the default scenario serialises")
+/// The default scenario of a name as a TOML table: what a scenario file's tables are merged
+/// onto.
+pub fn default_table(name: &str) -> Result<toml::Table, ConfigError> {
+    let t = match name {
+        HELIX => toml::Table::try_from(Scenario::paper()),
+        "cybership2-figure-eight" => toml::Table::try_from(PlanarScenario::cybership2()),
+        _ => return Err(unknown_scenario(name)),
+    };
+    Ok(t.expect("the default scenario serialises"))
+}
+
+fn unknown_scenario(name: &str) -> ConfigError {
+    ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message: shorten(&format!(
+            "unknown scenario {name:?}; the scenarios are {}",
+            SCENARIOS.map(|s| s.0).join(", ")
+        )),
+    }
 }
 
 /// Merges `over` onto `base`, table by table (a value in `over` replaces the one in `base`).
@@ -234,7 +333,7 @@ pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()
 
 /// The scenario of a merged table (every part of the schema is checked here: unknown keys,
 /// types, and the inertia, which is validated when read).
-pub fn scenario_of(table: toml::Table) -> Result<Scenario, ConfigError> {
+pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, ConfigError> {
     let error = |message: String| ConfigError::Parse {
         path: None,
         format: Format::Toml,
@@ -254,32 +353,83 @@ pub fn scenario_of(table: toml::Table) -> Result<Scenario, ConfigError> {
         }
     }
     use crate::scenario::{IntegratorParams, Perturbation};
-    section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
-        .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
-        .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
-        .and_then(|()| section::<Perturbation>(&table, "perturbation"))
-        .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
-        .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
-        .map_err(error)?;
-    Scenario::deserialize(toml::Value::Table(table)).map_err(|e| error(e.message().to_string()))
+    let whole = toml::Value::Table(table.clone());
+    match name {
+        HELIX => {
+            section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
+                .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
+                .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
+                .and_then(|()| section::<Perturbation>(&table, "perturbation"))
+                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
+                .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
+                .map_err(error)?;
+            Scenario::deserialize(whole)
+                .map(AnyScenario::Helix)
+                .map_err(|e| error(e.message().to_string()))
+        }
+        "cybership2-figure-eight" => {
+            use crate::planar::PlanarPerturbation;
+            section::<crate::inertia::Inertia<f64, 3>>(&table, "vessel")
+                .and_then(|()| section::<crate::gains::SE2Gains<f64>>(&table, "gains"))
+                .and_then(|()| section::<crate::trajectory::FigureEight>(&table, "figure_eight"))
+                .and_then(|()| section::<PlanarPerturbation>(&table, "perturbation"))
+                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
+                .and_then(|()| section::<crate::model::PlanarTerms<f64>>(&table, "model_terms"))
+                .map_err(error)?;
+            PlanarScenario::deserialize(whole)
+                .map(AnyScenario::Planar)
+                .map_err(|e| error(e.message().to_string()))
+        }
+        _ => Err(unknown_scenario(name)),
+    }
 }
 
-/// Parses a scenario (TOML, merged onto the default: any table or field may be left out) or a
-/// manifest (JSON, whose scenario is returned).
+/// Parses the paper's scenario (TOML, merged onto the default: any table or field may be left
+/// out) or a manifest of it (JSON).
 pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
-    parse_table(text, format).and_then(scenario_of)
-}
-
-/// The merged table of a scenario file, before it is read as a [`Scenario`] (so that further
-/// values can be [`set`] on it, as the command line does).
-pub fn parse_table(text: &str, format: Format) -> Result<toml::Table, ConfigError> {
-    let user = match format {
-        Format::Toml => toml::from_str::<toml::Table>(text).map_err(|e| ConfigError::Parse {
+    let (name, user) = parse_table(text, format)?;
+    let name = name.unwrap_or_else(default_name);
+    let mut table = default_table(&name)?;
+    merge(&mut table, user);
+    match scenario_of(&name, table)? {
+        AnyScenario::Helix(s) => Ok(s),
+        other => Err(ConfigError::Parse {
             path: None,
             format,
-            at: e.span().map(|s| line_col(text, s.start)),
-            message: shorten(e.message()),
-        })?,
+            at: None,
+            message: format!("a {} scenario, not {HELIX}", other.name()),
+        }),
+    }
+}
+
+/// The scenario name a file gives (a top-level `scenario = "…"` in TOML, `name` in a
+/// manifest), and its tables, not yet merged onto a default.
+pub fn parse_table(
+    text: &str,
+    format: Format,
+) -> Result<(Option<String>, toml::Table), ConfigError> {
+    match format {
+        Format::Toml => {
+            let mut user = toml::from_str::<toml::Table>(text).map_err(|e| ConfigError::Parse {
+                path: None,
+                format,
+                at: e.span().map(|s| line_col(text, s.start)),
+                message: shorten(e.message()),
+            })?;
+            let name = match user.remove("scenario") {
+                None => None,
+                Some(toml::Value::String(n)) => Some(n),
+                Some(_) => {
+                    return Err(ConfigError::Parse {
+                        path: None,
+                        format,
+                        at: None,
+                        message: "`scenario` must be a name, for example \"bluerov2-helix\"".into(),
+                    });
+                }
+            };
+            Ok((name, user))
+        }
         Format::Json => {
             let m = serde_json::from_str::<Manifest>(text).map_err(|e| {
                 // serde_json's Display appends " at line L column C"; keep only the message
@@ -295,22 +445,32 @@ pub fn parse_table(text: &str, format: Format) -> Result<toml::Table, ConfigErro
                     message: shorten(message),
                 }
             })?;
-            toml::Table::try_from(m.scenario).expect("a scenario serialises")
+            let table = toml::Table::try_from(&m.scenario).map_err(|e| ConfigError::Parse {
+                path: None,
+                format,
+                at: None,
+                message: shorten(&format!("the manifest's scenario: {e}")),
+            })?;
+            Ok((Some(m.name), table))
         }
-    };
-    let mut base = default_table();
-    merge(&mut base, user);
-    Ok(base)
+    }
 }
 
-/// Reads and parses a scenario file, its format chosen by [`Format::of_path`].
+/// Reads and parses a file of the paper's scenario, its format chosen by [`Format::of_path`].
 pub fn load(path: &Path) -> Result<Scenario, ConfigError> {
-    load_table(path).and_then(scenario_of)
+    let text = read(path)?;
+    parse(&text, Format::of_path(path)?).map_err(|e| with_path(e, path))
 }
 
-/// The merged table of a scenario file ([`parse_table`]).
-pub fn load_table(path: &Path) -> Result<toml::Table, ConfigError> {
+/// The scenario name and the tables of a file ([`parse_table`]).
+pub fn load_table(path: &Path) -> Result<(Option<String>, toml::Table), ConfigError> {
     let format = Format::of_path(path)?;
+    let text = read(path)?;
+    parse_table(&text, format).map_err(|e| with_path(e, path))
+}
+
+fn read(path: &Path) -> Result<String, ConfigError> {
+    Format::of_path(path)?;
     let io = |e: std::io::Error| ConfigError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
@@ -322,8 +482,11 @@ pub fn load_table(path: &Path) -> Result<toml::Table, ConfigError> {
             bytes,
         });
     }
-    let text = std::fs::read_to_string(path).map_err(io)?;
-    parse_table(&text, format).map_err(|e| match e {
+    std::fs::read_to_string(path).map_err(io)
+}
+
+fn with_path(e: ConfigError, path: &Path) -> ConfigError {
+    match e {
         ConfigError::Parse {
             format,
             at,
@@ -336,5 +499,5 @@ pub fn load_table(path: &Path) -> Result<toml::Table, ConfigError> {
             message,
         },
         e => e,
-    })
+    }
 }

@@ -59,6 +59,7 @@
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
 //! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
+//! | [`planar`] | the planar scenario: CyberShip II along a figure-eight on SE(2) | |
 //! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![forbid(unsafe_code)]
@@ -76,6 +77,7 @@ pub mod gains;
 pub mod inertia;
 pub mod integrator;
 pub mod model;
+pub mod planar;
 pub mod reference;
 pub mod scenario;
 #[cfg(feature = "serde")]

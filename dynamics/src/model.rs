@@ -180,21 +180,50 @@ impl<S: Real> Plant<SE3<S>, 6> for Kirchhoff<S> {
 /// matrix (vessel models identify coupled, non-symmetric ones), quadratic damping, a current and
 /// a disturbance, rotation first like twists.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        deny_unknown_fields,
+        bound = "S: serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct PlanarTerms<S: Scalar> {
     /// `D_l`, wrench `-D_l U_r` (`U_r` the velocity relative to the water). Its symmetric part
     /// must be positive semidefinite for the damping to dissipate.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::rows"))]
     pub linear_damping: kirchhoff_lie::nalgebra::Matrix3<S>,
     /// `D_q`, wrench `-D_q ⊙ |U_r| ⊙ U_r`.
     pub quadratic_damping: [S; 3],
     /// A constant current in the inertial frame (m/s): `U_r = (ω, v - Rᵀ v_c)`.
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub current: kirchhoff_lie::nalgebra::Vector2<S>,
     /// A constant disturbance force in the inertial frame (N).
+    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub disturbance_force: kirchhoff_lie::nalgebra::Vector2<S>,
     /// A constant disturbance moment about the vertical (N m).
     pub disturbance_torque: S,
 }
 
+impl<S: Scalar> Default for PlanarTerms<S> {
+    fn default() -> Self {
+        use kirchhoff_lie::nalgebra::{Matrix3, Vector2};
+        Self {
+            linear_damping: Matrix3::zeros(),
+            quadratic_damping: [S::zero(); 3],
+            current: Vector2::zeros(),
+            disturbance_force: Vector2::zeros(),
+            disturbance_torque: S::zero(),
+        }
+    }
+}
+
 impl<S: Real> PlanarTerms<S> {
+    /// Whether every term is zero (an ideal fluid).
+    pub fn is_zero(&self) -> bool {
+        *self == Self::default()
+    }
+
     /// The body-frame wrench of the extra terms at configuration `q` with velocity `u`.
     pub fn wrench(&self, q: &SE2<S>, u: &Twist<S, 3>) -> Wrench<S, 3> {
         use kirchhoff_lie::nalgebra::Vector3;

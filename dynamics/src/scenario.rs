@@ -20,7 +20,7 @@ use crate::inertia::Inertia;
 use crate::model::{Kirchhoff, LiePoisson, ModelTerms};
 use crate::sim::{
     AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
-    StepSettings, simulate, simulate_adaptive,
+    StepSettings, simulate_adaptive, simulate_with,
 };
 use crate::trajectory::{Helix, HelixTrajectory, Trajectory};
 use crate::validation::{ParameterError, finite};
@@ -70,6 +70,36 @@ pub struct IntegratorParams {
     pub divergence_growth: f64,
     /// See `divergence_growth` (J).
     pub divergence_floor: f64,
+}
+
+impl IntegratorParams {
+    /// The validated fixed-step settings (the output times of either method) and, for
+    /// `rkmk45`, the error-controlled ones. The tolerances are validated whatever the method,
+    /// so that every manifest replays.
+    pub fn settings(&self) -> Result<(StepSettings, Option<AdaptiveSettings>), ParameterError> {
+        let i = self;
+        let mut settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
+        let divergence = Divergence::new(i.divergence_growth, i.divergence_floor)?;
+        settings.divergence = divergence;
+        let adaptive = match i.method {
+            Method::Rkmk4 => {
+                AdaptiveSettings::new(i.rtol, i.atol, 1.0, 1.0)?;
+                None
+            }
+            Method::Rkmk45 => {
+                let mut a = AdaptiveSettings::new(
+                    i.rtol,
+                    i.atol,
+                    i.horizon,
+                    i.step * i.output_every as f64,
+                )?
+                .with_steps(i.step, (1e-12 * i.horizon).min(i.step))?;
+                a.divergence = divergence;
+                Some(a)
+            }
+        };
+        Ok((settings, adaptive))
+    }
 }
 
 /// Integration method.
@@ -167,25 +197,7 @@ impl Scenario {
         ] {
             finite(what, &[value])?;
         }
-        let i = &self.integrator;
-        let mut settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
-        let divergence = Divergence::new(i.divergence_growth, i.divergence_floor)?;
-        settings.divergence = divergence;
-        let adaptive =
-            AdaptiveSettings::new(i.rtol, i.atol, i.horizon, i.step * i.output_every as f64)
-                .and_then(|a| a.with_steps(i.step, (1e-12 * i.horizon).min(i.step)))
-                .map(|mut a| {
-                    a.divergence = divergence;
-                    a
-                });
-        let adaptive = match i.method {
-            // the tolerances are validated whatever the method, so that every manifest replays
-            Method::Rkmk4 => {
-                AdaptiveSettings::new(i.rtol, i.atol, 1.0, 1.0)?;
-                None
-            }
-            Method::Rkmk45 => Some(adaptive?),
-        };
+        let (settings, adaptive) = self.integrator.settings()?;
         let p = &self.perturbation;
         let t = &self.model_terms;
         for (what, v) in [
@@ -284,15 +296,13 @@ impl Run {
         &self,
         record: impl FnMut(&SE3Sample) -> F,
     ) -> Result<(SE3Cotangent<f64>, Option<AdaptiveStats>), IntegrationError> {
-        match &self.adaptive {
-            None => Ok((
-                simulate(&self.closed_loop(), self.x0, &self.settings, record)?,
-                None,
-            )),
-            Some(a) => self
-                .simulate_adaptive(a, record)
-                .map(|(x, st)| (x, Some(st))),
-        }
+        simulate_with(
+            &self.closed_loop(),
+            self.x0,
+            &self.settings,
+            self.adaptive.as_ref(),
+            record,
+        )
     }
 
     /// Simulates with the error-controlled RKMK 5(4) and the given settings, whatever the

@@ -277,6 +277,29 @@ where
     Ok(x)
 }
 
+/// Simulates with [`simulate`] or, given error-controlled settings, [`simulate_adaptive`];
+/// returns the state at the horizon and the error control's statistics, if any.
+pub fn simulate_with<G, P, K, T, F, const N: usize>(
+    closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
+    x0: Cotangent<G, N>,
+    settings: &StepSettings,
+    adaptive: Option<&AdaptiveSettings>,
+    record: impl FnMut(&Sample<G, N>) -> F,
+) -> Result<(Cotangent<G, N>, Option<AdaptiveStats>), IntegrationError>
+where
+    G: LieGroup<N> + Renormalize,
+    G::Scalar: Real,
+    P: Plant<G, N>,
+    K: TrackingGains<G, N>,
+    T: Trajectory<G, N>,
+    F: Flow,
+{
+    match adaptive {
+        None => Ok((simulate(closed_loop, x0, settings, record)?, None)),
+        Some(a) => simulate_adaptive(closed_loop, x0, a, record).map(|(x, stats)| (x, Some(stats))),
+    }
+}
+
 fn momentum_finite<G: LieGroup<N>, const N: usize>(x: &Cotangent<G, N>) -> bool
 where
     G::Scalar: Real,

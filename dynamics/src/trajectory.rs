@@ -43,8 +43,8 @@
 
 use crate::error::Desired;
 use crate::inertia::Inertia;
-use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
-use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE3, SO3, Twist, Wrench};
+use kirchhoff_lie::nalgebra::{Matrix3, Vector2, Vector3};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE2, SE3, SO2, SO3, Twist, Wrench};
 
 /// A desired trajectory on a group: `(Q_d, P_d, W_d)` at time `t`.
 pub trait Trajectory<G: LieGroup<N>, const N: usize> {
@@ -169,6 +169,37 @@ impl Trajectory<SE3<f64>, 6> for HelixTrajectory {
             p: self.p_d,
             w: self.w_d,
         }
+    }
+}
+
+/// A figure-eight (a lemniscate of Gerono) in the plane with the heading along the path:
+/// `x_d = (a sin Ωt, b sin 2Ωt)`, `ψ_d = atan2(2b cos 2Ωt, a cos Ωt)` (the direction of the
+/// velocity, which never vanishes). For a planar vessel on SE(2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct FigureEight {
+    /// Half length `a` (m).
+    pub half_length: f64,
+    /// Half width `b` (m).
+    pub half_width: f64,
+    /// Rate `Ω` (rad/s): one loop takes `2π/Ω`.
+    pub rate: f64,
+}
+
+impl Curve<3> for FigureEight {
+    type Group<T: Real> = SE2<T>;
+    fn at<T: Real>(&self, t: T) -> SE2<T> {
+        let f = T::from_f64;
+        let a = f(self.rate) * t;
+        let (s1, c1) = (a.sin(), a.cos());
+        let (s2, c2) = ((a + a).sin(), (a + a).cos());
+        let p = Vector2::new(f(self.half_length) * s1, f(self.half_width) * s2);
+        let v = (f(self.half_length) * c1, f(2.0 * self.half_width) * c2);
+        SE2::new(SO2::from_angle(v.1.atan2(v.0)), p)
     }
 }
 

@@ -634,3 +634,81 @@ fn concurrent_runs_never_mix_their_outputs() {
         );
     }
 }
+
+/// The planar vessel as a named scenario: its own CSV columns, a manifest that records the group
+/// and replays exactly, a path plot from above; options of the other scenario are refused.
+#[test]
+fn the_planar_scenario_runs_from_the_cli() {
+    let o = run(bin().arg("scenarios"));
+    assert!(o.status.success());
+    assert_eq!(stdout(&o), "bluerov2-helix\ncybership2-figure-eight\n");
+    let s = Scratch::new("planar");
+    let out = s.join("out");
+    let o = run(bin()
+        .args(["simulate", "--scenario", "cybership2-figure-eight", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("CyberShip II tracking a figure-eight"),
+        "{text}"
+    );
+    assert!(text.contains("L non-increasing      yes"), "{text}");
+    let i = text.find(" orders of magnitude").unwrap();
+    let j = text[..i].rfind('(').unwrap();
+    let orders: f64 = text[j + 1..i].parse().unwrap();
+    assert!(orders >= 15.0, "{text}");
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert_eq!(
+        header,
+        "t,psi,x1,x2,pi,p1,p2,psid,xd1,xd2,pid,pd1,pd2,tau,f1,f2,L"
+    );
+    assert_eq!(csv_times(&out).last(), Some(&160.0));
+    for f in [
+        "path.png",
+        "path.svg",
+        "lyapunov.png",
+        "inputs.png",
+        "momenta.png",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let manifest = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(
+        manifest.contains("\"name\": \"cybership2-figure-eight\"")
+            && manifest.contains("\"group\": \"SE(2)\""),
+        "{manifest}"
+    );
+    let again = s.join("again");
+    let o = run(bin()
+        .arg("--config")
+        .arg(out.join("manifest.json"))
+        .args(["--no-plots", "--out"])
+        .arg(&again));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read_to_string(again.join("trajectory.csv")).unwrap(),
+        csv
+    );
+    // its parameters by path; those of the other scenario refused
+    let o = run(bin()
+        .args([
+            "--scenario",
+            "cybership2-figure-eight",
+            "--set",
+            "figure_eight.rate=0.1",
+        ])
+        .args(["--horizon", "1", "--no-plots", "--out"])
+        .arg(&again));
+    assert!(o.status.success(), "{}", stderr(&o));
+    fails_without_writing(
+        &["--scenario", "cybership2-figure-eight", "--radius", "3"],
+        None,
+        2,
+        "--radius is a parameter of the bluerov2-helix scenario",
+    );
+    fails_without_writing(&["--scenario", "nope"], None, 2, "unknown scenario");
+    let o = run(bin().args(["--scenario", "cybership2-figure-eight", "default-config"]));
+    assert!(stdout(&o).starts_with("scenario = \"cybership2-figure-eight\""));
+}

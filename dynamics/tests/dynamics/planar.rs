@@ -6,10 +6,10 @@ use kirchhoff_dynamics::controller::SE2Tracker;
 use kirchhoff_dynamics::gains::SE2Gains;
 use kirchhoff_dynamics::model::{LiePoisson, PlanarTerms, PlanarVessel, Plant};
 use kirchhoff_dynamics::sim::{ClosedLoop, StepSettings, simulate};
-use kirchhoff_dynamics::trajectory::{Curve, CurveTrajectory, Trajectory};
+use kirchhoff_dynamics::trajectory::{CurveTrajectory, FigureEight, Trajectory};
 use kirchhoff_dynamics::vehicle::cybership2;
 use kirchhoff_lie::nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
-use kirchhoff_lie::{LieGroup, Momentum, Real, SE2, SE2Cotangent, SO2, Twist};
+use kirchhoff_lie::{LieGroup, Momentum, SE2, SE2Cotangent, SO2, Twist};
 use proptest::prelude::*;
 
 /// Fossen's 3-DOF Coriolis–centripetal matrix of a symmetric `M` (`m2c` for 3x3, `M₁₂ = M₁₃ = 0`)
@@ -47,19 +47,12 @@ proptest! {
     }
 }
 
-/// A figure-eight (lemniscate of Gerono, 4 m by 2 m) with the heading along the path.
-struct FigureEight;
-impl Curve<3> for FigureEight {
-    type Group<T: Real> = SE2<T>;
-    fn at<T: Real>(&self, t: T) -> SE2<T> {
-        let f = T::from_f64;
-        let a = f(0.05) * t;
-        let p = Vector2::new(f(2.0) * a.sin(), f(1.0) * (a + a).sin());
-        // the direction of the velocity (4a cos at, 4a cos 2at), never zero
-        let (vx, vy) = (a.cos(), (a + a).cos());
-        SE2::new(SO2::from_angle(vy.atan2(vx)), p)
-    }
-}
+/// The library's figure-eight, 4 m by 2 m, a loop in about 126 s.
+const EIGHT: FigureEight = FigureEight {
+    half_length: 2.0,
+    half_width: 1.0,
+    rate: 0.05,
+};
 
 fn gains() -> SE2Gains<f64> {
     SE2Gains::new(
@@ -83,7 +76,7 @@ fn planar_vessel_tracks_a_figure_eight() {
         ideal: LiePoisson::new(inertia),
         terms: None,
     };
-    let eight = CurveTrajectory::new(FigureEight, inertia);
+    let eight = CurveTrajectory::new(EIGHT, inertia);
     let d0 = eight.desired(0.0);
     let q0 =
         d0.q.compose(&SE2::new(SO2::from_angle(2.5), Vector2::new(1.0, -1.5)));
@@ -132,7 +125,7 @@ fn planar_vessel_with_damping_and_current_keeps_an_offset() {
             disturbance_torque: 0.0,
         }),
     };
-    let eight = CurveTrajectory::new(FigureEight, inertia);
+    let eight = CurveTrajectory::new(EIGHT, inertia);
     let x0 = SE2Cotangent::new(eight.desired(0.0).q, Momentum::zero());
     let cl = ClosedLoop {
         plant: &plant,

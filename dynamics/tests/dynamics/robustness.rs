@@ -329,12 +329,11 @@ proptest! {
                     prop_assert!(run.settings.steps() >= 1);
                     prop_assert!(is_valid_inertia(&run.tracker.inertia));
                     // the same scenario round-trips through JSON as a manifest
-                    let m = kirchhoff_dynamics::config::Manifest {
-                        generator: "kirchhoff test".into(),
-                        status: Default::default(),
-                        scenario: s,
-                        files: vec![],
-                    };
+                    let m = kirchhoff_dynamics::config::Manifest::new(
+                        &kirchhoff_dynamics::config::AnyScenario::Helix(s),
+                        Default::default(),
+                        vec![],
+                    );
                     let json = serde_json::to_string(&m).unwrap();
                     prop_assert_eq!(parse(&json, Format::Json).unwrap(), s);
                 }

@@ -4,7 +4,8 @@
 
 use clap::Args;
 use kirchhoff_dynamics::config;
-use kirchhoff_dynamics::scenario::{Method, Scenario};
+use kirchhoff_dynamics::config::AnyScenario;
+use kirchhoff_dynamics::scenario::Method;
 
 use std::path::PathBuf;
 
@@ -15,6 +16,10 @@ pub const DEFAULT_OUT: &str = "out/bluerov2-helix";
 #[derive(Args, Clone, Debug, Default)]
 #[command(next_help_heading = "Run")]
 pub struct RunArgs {
+    /// The scenario: bluerov2-helix (the paper's, the default) or cybership2-figure-eight
+    /// (`kirchhoff scenarios` lists them).
+    #[arg(long, value_name = "NAME", global = true)]
+    pub scenario: Option<String>,
     /// A TOML scenario (`.toml`), or the `manifest.json` of an earlier run (`.json`).
     #[arg(long, value_name = "FILE", global = true)]
     pub config: Option<PathBuf>,
@@ -160,33 +165,29 @@ fn assignment(s: &str) -> Result<(String, toml::Value), String> {
 
 /// Loads the config (if any) and applies the flags, each a value at a path of the one schema
 /// (the library's types); the result is read, and so checked, once.
-pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
-    let mut table = match &args.config {
-        None => config::default_table(),
+pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
+    let (file_name, user) = match &args.config {
+        None => (None, toml::Table::new()),
         Some(path) => config::load_table(path).map_err(|e| e.to_string())?,
     };
+    let name = match (&args.scenario, file_name) {
+        (Some(flag), Some(file)) if *flag != file => {
+            return Err(format!(
+                "--scenario {flag} disagrees with the configuration, which is a {file} scenario"
+            ));
+        }
+        (Some(flag), _) => flag.clone(),
+        (None, Some(file)) => file,
+        (None, None) => config::HELIX.to_string(),
+    };
+    let mut table = config::default_table(&name).map_err(|e| e.to_string())?;
+    config::merge(&mut table, user);
     let a = args;
     let mut sets: Vec<(String, toml::Value)> = Vec::new();
     let mut put = |path: &str, v: toml::Value| sets.push((path.to_string(), v));
     let num = |v: f64| toml::Value::Float(v);
-    for (flag, path, v) in [
-        ("j", "vehicle.j", &a.j),
-        ("d", "vehicle.d", &a.d),
-        ("m", "vehicle.m", &a.m),
-        ("k-rp", "gains.k_rp", &a.k_rp),
-        ("k-rd", "gains.k_rd", &a.k_rd),
-        ("k-xp", "gains.k_xp", &a.k_xp),
-        ("k-xd", "gains.k_xd", &a.k_xd),
-    ] {
-        if let Some(v) = v {
-            put(path, matrix(flag, v)?);
-        }
-    }
+    // flags of every scenario
     for (path, v) in [
-        ("helix.radius", a.radius),
-        ("helix.rate", a.rate),
-        ("helix.climb_rate", a.climb_rate),
-        ("helix.heading_offset", a.heading_offset),
         ("integrator.step", a.step),
         ("integrator.horizon", a.horizon),
         ("integrator.rtol", a.rtol),
@@ -202,7 +203,46 @@ pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
     if let Some(v) = &a.method {
         put("integrator.method", toml::Value::String(v.clone()));
     }
+    // flags of the SE(3) scenario
+    let helix = name == config::HELIX;
+    let only_helix = |flag: &str| -> Result<(), String> {
+        if helix {
+            Ok(())
+        } else {
+            Err(format!(
+                "--{flag} is a parameter of the {} scenario; set those of {name} with --set \
+                 (kirchhoff --scenario {name} default-config lists them)",
+                config::HELIX
+            ))
+        }
+    };
+    for (flag, path, v) in [
+        ("j", "vehicle.j", &a.j),
+        ("d", "vehicle.d", &a.d),
+        ("m", "vehicle.m", &a.m),
+        ("k-rp", "gains.k_rp", &a.k_rp),
+        ("k-rd", "gains.k_rd", &a.k_rd),
+        ("k-xp", "gains.k_xp", &a.k_xp),
+        ("k-xd", "gains.k_xd", &a.k_xd),
+    ] {
+        if let Some(v) = v {
+            only_helix(flag)?;
+            put(path, matrix(flag, v)?);
+        }
+    }
+    for (flag, path, v) in [
+        ("radius", "helix.radius", a.radius),
+        ("rate", "helix.rate", a.rate),
+        ("climb-rate", "helix.climb_rate", a.climb_rate),
+        ("heading-offset", "helix.heading_offset", a.heading_offset),
+    ] {
+        if let Some(v) = v {
+            only_helix(flag)?;
+            put(path, num(v));
+        }
+    }
     if a.wu_damping {
+        only_helix("wu-damping")?;
         put(
             "model_terms.linear_damping",
             vector(
@@ -266,6 +306,7 @@ pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
         ),
     ] {
         if let Some(v) = v {
+            only_helix(flag)?;
             put(path, vector(flag, v, n)?);
         }
     }
@@ -276,11 +317,11 @@ pub fn scenario(args: &RunArgs) -> Result<Scenario, String> {
     for (path, v) in sets {
         config::set(&mut table, &path, v).map_err(|e| e.to_string())?;
     }
-    let s = config::scenario_of(table).map_err(|e| match &args.config {
+    let s = config::scenario_of(&name, table).map_err(|e| match &args.config {
         Some(path) => format!("{} (with the flags): {e}", path.display()),
         None => e.to_string(),
     })?;
-    if s.integrator.method == Method::Rkmk4 && (a.rtol.is_some() || a.atol.is_some()) {
+    if s.integrator().method == Method::Rkmk4 && (a.rtol.is_some() || a.atol.is_some()) {
         return Err(
             "--rtol and --atol set the error control of --method rkmk45; the fixed-step rkmk4 \
              does not use them"

@@ -14,6 +14,8 @@
 mod config;
 mod output;
 mod plots;
+mod record;
+mod staging;
 
 use clap::{Parser, Subcommand};
 use config::RunArgs;
@@ -44,12 +46,20 @@ enum Command {
     /// Print the scenario as TOML (the default, with any scenario flags applied): a starting
     /// point for `--config`.
     DefaultConfig,
+    /// List the scenarios, one name per line.
+    Scenarios,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::DefaultConfig) => default_config(&cli.args),
+        Some(Command::Scenarios) => output::print_stdout(
+            &kirchhoff_dynamics::config::SCENARIOS
+                .iter()
+                .map(|(name, _)| format!("{name}\n"))
+                .collect::<String>(),
+        ),
         Some(Command::Simulate) | None => output::run(&cli.args),
     };
     match result {
@@ -71,7 +81,5 @@ fn default_config(args: &RunArgs) -> Result<(), output::RunError> {
         ));
     }
     let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
-    let text =
-        toml::to_string(&scenario).map_err(|e| RunError::new(Code::Invalid, e.to_string()))?;
-    output::print_stdout(&text)
+    output::print_stdout(&scenario.to_toml())
 }

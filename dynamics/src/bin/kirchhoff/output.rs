@@ -14,11 +14,10 @@
 
 use crate::config::{DEFAULT_OUT, RunArgs, scenario};
 use crate::plots;
-use kirchhoff_dynamics::config::{Manifest, Status};
-use kirchhoff_dynamics::scenario::{Run, SE3Sample};
-use kirchhoff_dynamics::sim::IntegrationError;
-use kirchhoff_dynamics::vehicle::WRENCH_LIMITS;
-use kirchhoff_lie::LieGroup;
+use crate::record::{MAX_FIELD, Record};
+use crate::staging::{Staging, io_err};
+use kirchhoff_dynamics::config::{AnyScenario, Manifest, Status};
+use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError};
 use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
@@ -66,10 +65,6 @@ pub fn print_stdout(text: &str) -> Result<(), RunError> {
         .map_err(|e| RunError::new(Code::Io, format!("cannot write to stdout: {e}")))
 }
 
-/// The number of CSV columns.
-const COLUMNS: usize = 1 + 9 + 3 + 3 + 3 + 9 + 3 + 3 + 3 + 3 + 3 + 1;
-/// The longest value `{:e}` prints for an f64 (`-2.2250738585072014e-308`), and a comma.
-const MAX_FIELD: usize = 25;
 /// At most this many samples are kept for the plots (decimated evenly; the rest stream to CSV).
 const PLOT_SAMPLES: usize = 4000;
 /// A progress bar appears on a terminal once a run has taken this long.
@@ -78,66 +73,15 @@ const PROGRESS_AFTER: Duration = Duration::from_secs(2);
 /// than this fraction of the larger.
 pub const RISE_TOLERANCE: f64 = 1e-12;
 
-/// The CSV header: `t, R11..R33, x1..x3, pi1..pi3, p1..p3, Rd11..Rd33, xd1..xd3, pid1..pid3,
-/// pd1..pd3, tau1..tau3, f1..f3, L` (`Rij` is row i, column j).
-pub fn header() -> String {
-    let mut h = vec!["t".to_string()];
-    let m = |p: &'static str| (1..=3).flat_map(move |i| (1..=3).map(move |j| format!("{p}{i}{j}")));
-    let v = |p: &'static str| (1..=3).map(move |i| format!("{p}{i}"));
-    h.extend(m("R"));
-    h.extend(v("x"));
-    h.extend(v("pi"));
-    h.extend(v("p"));
-    h.extend(m("Rd"));
-    h.extend(v("xd"));
-    h.extend(v("pid"));
-    h.extend(v("pd"));
-    h.extend(v("tau"));
-    h.extend(v("f"));
-    h.push("L".into());
-    debug_assert_eq!(h.len(), COLUMNS);
-    h.join(",")
-}
-
-/// Writes one CSV row.
-fn row(s: &SE3Sample, out: &mut impl Write) -> std::io::Result<()> {
-    let mut vals = [0.0; COLUMNS];
-    vals[0] = s.t;
-    let mut k = 1;
-    let mut put = |v: f64| {
-        vals[k] = v;
-        k += 1;
-    };
-    for (q, p) in [(&s.x.q, &s.x.p), (&s.desired.q, &s.desired.p)] {
-        let r = q.rotation.matrix();
-        for i in 0..3 {
-            for j in 0..3 {
-                put(r[(i, j)]);
-            }
-        }
-        q.translation.iter().for_each(|v| put(*v));
-        p.0.iter().for_each(|v| put(*v));
-    }
-    s.wrench.0.iter().for_each(|v| put(*v));
-    put(s.lyapunov);
-    for (i, v) in vals.iter().enumerate() {
-        if i > 0 {
-            out.write_all(b",")?;
-        }
-        write!(out, "{v:e}")?;
-    }
-    out.write_all(b"\n")
-}
-
 /// Keeps at most about [`PLOT_SAMPLES`] evenly spaced samples of a stream, and the last one.
-pub struct Decimator {
-    kept: Vec<SE3Sample>,
+pub struct Decimator<R> {
+    kept: Vec<R>,
     stride: usize,
     seen: usize,
-    last: Option<SE3Sample>,
+    last: Option<R>,
 }
 
-impl Decimator {
+impl<R: Record> Decimator<R> {
     fn new() -> Self {
         Self {
             kept: Vec::new(),
@@ -146,7 +90,7 @@ impl Decimator {
             last: None,
         }
     }
-    fn push(&mut self, s: &SE3Sample) {
+    fn push(&mut self, s: &R) {
         if self.seen.is_multiple_of(self.stride) {
             if self.kept.len() == PLOT_SAMPLES {
                 // keep every other one and double the stride
@@ -165,9 +109,9 @@ impl Decimator {
         self.last = Some(*s);
     }
     /// The kept samples, ending with the last one seen.
-    fn finish(mut self) -> Vec<SE3Sample> {
+    fn finish(mut self) -> Vec<R> {
         if let Some(l) = self.last
-            && self.kept.last().is_none_or(|k| k.t != l.t)
+            && self.kept.last().is_none_or(|k| k.t() != l.t())
         {
             self.kept.push(l);
         }
@@ -176,13 +120,13 @@ impl Decimator {
 }
 
 /// The summary's numbers, accumulated sample by sample.
-pub struct Summary {
+pub struct Summary<R> {
     /// Samples seen.
     pub samples: usize,
     /// The first sample.
-    pub first: Option<SE3Sample>,
+    pub first: Option<R>,
     /// The last sample.
-    pub last: Option<SE3Sample>,
+    pub last: Option<R>,
     /// Consecutive pairs where `L` rose by more than [`RISE_TOLERANCE`] of the larger.
     pub rises: usize,
     /// The largest such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
@@ -190,10 +134,10 @@ pub struct Summary {
     /// The first such rise: `(L_k, t_{k+1})`.
     pub first_rise: Option<(f64, f64)>,
     /// Peak `|wrench|` per component.
-    pub peak: [f64; 6],
+    pub peak: Vec<f64>,
 }
 
-impl Summary {
+impl<R: Record> Summary<R> {
     fn new() -> Self {
         Self {
             samples: 0,
@@ -202,201 +146,30 @@ impl Summary {
             rises: 0,
             largest_rise: None,
             first_rise: None,
-            peak: [0.0; 6],
+            peak: vec![0.0; R::WRENCH_NAMES.len()],
         }
     }
-    fn push(&mut self, s: &SE3Sample) {
+    fn push(&mut self, s: &R) {
         if let Some(prev) = &self.last {
-            let (a, b) = (prev.lyapunov, s.lyapunov);
+            let (a, b) = (prev.lyapunov(), s.lyapunov());
             if b - a > RISE_TOLERANCE * a.max(b) {
                 self.rises += 1;
                 if self.first_rise.is_none() {
-                    self.first_rise = Some((a, s.t));
+                    self.first_rise = Some((a, s.t()));
                 }
                 if self.largest_rise.is_none_or(|(r, _, _)| b - a > r) {
-                    self.largest_rise = Some((b - a, a, s.t));
+                    self.largest_rise = Some((b - a, a, s.t()));
                 }
             }
         }
-        for (k, p) in self.peak.iter_mut().enumerate() {
-            *p = p.max(s.wrench.get(k).abs());
+        for (p, w) in self.peak.iter_mut().zip(s.wrench()) {
+            *p = p.max(w.abs());
         }
         if self.first.is_none() {
             self.first = Some(*s);
         }
         self.last = Some(*s);
         self.samples += 1;
-    }
-}
-
-/// Position, attitude and momentum errors of a sample.
-pub fn errors(s: &SE3Sample) -> (f64, f64, f64) {
-    (
-        (s.x.q.translation - s.desired.q.translation).norm(),
-        s.desired
-            .q
-            .rotation
-            .inverse()
-            .compose(&s.x.q.rotation)
-            .log()
-            .0
-            .norm(),
-        (s.x.p - s.desired.p).0.norm(),
-    )
-}
-
-/// The output folder, written through a temporary folder beside it.
-struct Staging {
-    target: PathBuf,
-    temp: PathBuf,
-    /// Held for the whole run; the system releases it when the process ends.
-    _lock: File,
-    committed: bool,
-}
-
-fn io_err(what: &str, path: &Path, e: impl std::fmt::Display) -> RunError {
-    RunError::new(Code::Io, format!("cannot {what} {}: {e}", path.display()))
-}
-
-impl Staging {
-    /// Locks the folder, checks that it may be replaced, and creates the temporary folder.
-    fn prepare(target: &Path) -> Result<Self, RunError> {
-        let name = target
-            .file_name()
-            .and_then(|n| n.to_str())
-            .filter(|n| *n != "." && *n != "..")
-            .ok_or_else(|| {
-                RunError::new(
-                    Code::Invalid,
-                    format!("--out {} does not name a folder", target.display()),
-                )
-            })?
-            .to_string();
-        let parent = match target.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        std::fs::create_dir_all(&parent).map_err(|e| io_err("create", &parent, e))?;
-        let lock_path = parent.join(format!(".{name}.lock"));
-        let lock = File::options()
-            .create(true)
-            .truncate(false)
-            .write(true)
-            .open(&lock_path)
-            .map_err(|e| io_err("open the lock", &lock_path, e))?;
-        match lock.try_lock() {
-            Ok(()) => {}
-            Err(std::fs::TryLockError::WouldBlock) => {
-                return Err(RunError::new(
-                    Code::Busy,
-                    format!(
-                        "another run is writing {} (it holds {}); wait for it or choose another --out",
-                        target.display(),
-                        lock_path.display()
-                    ),
-                ));
-            }
-            Err(std::fs::TryLockError::Error(e)) => {
-                return Err(io_err("lock", &lock_path, e));
-            }
-        }
-        check_replaceable(target)?;
-        let temp = parent.join(format!(".{name}.tmp-{}", std::process::id()));
-        if temp.exists() {
-            std::fs::remove_dir_all(&temp).map_err(|e| io_err("remove", &temp, e))?;
-        }
-        std::fs::create_dir(&temp).map_err(|e| io_err("create", &temp, e))?;
-        Ok(Self {
-            target: target.to_path_buf(),
-            temp,
-            _lock: lock,
-            committed: false,
-        })
-    }
-
-    fn path(&self, file: &str) -> PathBuf {
-        self.temp.join(file)
-    }
-
-    /// Moves the complete temporary folder into place.
-    fn commit(mut self) -> Result<(), RunError> {
-        if self.target.exists() {
-            exchange(&self.temp, &self.target)
-                .map_err(|e| io_err("move the new results into", &self.target, e))?;
-            // the temporary path now holds the previous results
-            let _ = std::fs::remove_dir_all(&self.temp);
-        } else {
-            std::fs::rename(&self.temp, &self.target)
-                .map_err(|e| io_err("move the new results into", &self.target, e))?;
-        }
-        self.committed = true;
-        Ok(())
-    }
-}
-
-impl Drop for Staging {
-    fn drop(&mut self) {
-        if !self.committed {
-            let _ = std::fs::remove_dir_all(&self.temp);
-        }
-    }
-}
-
-/// Swaps two folders atomically (Linux `renameat2(RENAME_EXCHANGE)`); where the system cannot,
-/// moves the old one aside first (a crash in between leaves it as `.NAME.old-PID`).
-fn exchange(new: &Path, target: &Path) -> std::io::Result<()> {
-    #[cfg(target_os = "linux")]
-    {
-        use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, new, CWD, target, RenameFlags::EXCHANGE) {
-            Ok(()) => return Ok(()),
-            Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => {}
-            Err(e) => return Err(e.into()),
-        }
-    }
-    let old = new.with_extension("old");
-    std::fs::rename(target, &old)?;
-    if let Err(e) = std::fs::rename(new, target) {
-        let _ = std::fs::rename(&old, target);
-        return Err(e);
-    }
-    std::fs::rename(&old, new)
-}
-
-/// An existing output folder may be replaced only if it is empty or was written by kirchhoff.
-fn check_replaceable(target: &Path) -> Result<(), RunError> {
-    let Ok(meta) = std::fs::symlink_metadata(target) else {
-        return Ok(());
-    };
-    let refuse = |why: &str| {
-        Err(RunError::new(
-            Code::Invalid,
-            format!(
-                "refusing to replace {}: {why}; choose another --out or remove it",
-                target.display()
-            ),
-        ))
-    };
-    if !meta.is_dir() {
-        return refuse("it is not a folder");
-    }
-    let empty = std::fs::read_dir(target)
-        .map_err(|e| io_err("read", target, e))?
-        .next()
-        .is_none();
-    if empty {
-        return Ok(());
-    }
-    let manifest = std::fs::read_to_string(target.join("manifest.json")).unwrap_or_default();
-    match serde_json::from_str::<serde_json::Value>(&manifest) {
-        Ok(v)
-            if v["generator"]
-                .as_str()
-                .is_some_and(|g| g.starts_with("kirchhoff ")) =>
-        {
-            Ok(())
-        }
-        _ => refuse("it is not the output of a kirchhoff run (no kirchhoff manifest.json)"),
     }
 }
 
@@ -443,15 +216,21 @@ impl Progress {
     }
 }
 
+/// What the summary and the size check need to know of a built run.
+pub struct RunInfo {
+    /// Samples a complete run records.
+    pub expected_samples: usize,
+    /// Fixed steps, or `None` for the error-controlled method.
+    pub steps: Option<(usize, f64)>,
+    /// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the plant: the ideal
+    /// model, as the controller assumes.
+    pub covered: bool,
+}
+
 /// Refuses runs whose output would be unreasonably large before they start.
-fn check_size(run: &Run, args: &RunArgs) -> Result<(u64, u64), RunError> {
-    let rows = run.expected_samples() as u64;
-    let bytes = rows * (COLUMNS * MAX_FIELD) as u64;
-    let steps = match &run.adaptive {
-        None => run.settings.steps() as f64,
-        // the error control's steps are not known in advance
-        Some(_) => 0.0,
-    };
+fn check_size<R: Record>(info: &RunInfo, args: &RunArgs) -> Result<(), RunError> {
+    let rows = info.expected_samples as u64;
+    let bytes = rows * (R::header().len() * MAX_FIELD) as u64;
     if bytes as f64 > args.max_output_mb * 1e6 {
         return Err(RunError::new(
             Code::Invalid,
@@ -463,6 +242,8 @@ fn check_size(run: &Run, args: &RunArgs) -> Result<(u64, u64), RunError> {
             ),
         ));
     }
+    // the error control's steps are not known in advance
+    let steps = info.steps.map_or(0.0, |(n, _)| n as f64);
     if steps > args.max_steps {
         return Err(RunError::new(
             Code::Invalid,
@@ -472,16 +253,58 @@ fn check_size(run: &Run, args: &RunArgs) -> Result<(u64, u64), RunError> {
             ),
         ));
     }
-    Ok((rows, bytes))
+    Ok(())
 }
+
+type Outcome<X> = Result<(X, Option<AdaptiveStats>), IntegrationError>;
 
 /// Runs the simulation described by the flags.
 pub fn run(args: &RunArgs) -> Result<(), RunError> {
     let scenario = scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
-    let run = scenario
-        .build()
-        .map_err(|e| RunError::new(Code::Invalid, format!("invalid configuration: {e}")))?;
-    check_size(&run, args)?;
+    let invalid = |e: kirchhoff_dynamics::validation::ParameterError| {
+        RunError::new(Code::Invalid, format!("invalid configuration: {e}"))
+    };
+    match &scenario {
+        AnyScenario::Helix(s) => {
+            let run = s.build().map_err(invalid)?;
+            let info = RunInfo {
+                expected_samples: run.expected_samples(),
+                steps: run
+                    .adaptive
+                    .is_none()
+                    .then(|| (run.settings.steps(), run.settings.step())),
+                covered: run.plant.terms.is_none(),
+            };
+            execute(args, &scenario, &info, |record| {
+                run.simulate(record).map(|(_, st)| ((), st))
+            })
+        }
+        AnyScenario::Planar(s) => {
+            let run = s.build().map_err(invalid)?;
+            let info = RunInfo {
+                expected_samples: run.expected_samples(),
+                steps: run
+                    .adaptive
+                    .is_none()
+                    .then(|| (run.settings.steps(), run.settings.step())),
+                covered: run.plant.terms.is_none(),
+            };
+            execute(args, &scenario, &info, |record| {
+                run.simulate(record).map(|(_, st)| ((), st))
+            })
+        }
+    }
+}
+
+/// Streams a run of any vehicle into the staged output folder, then writes the plots, the
+/// manifest and the summary.
+fn execute<R: Record + plots::Plotted>(
+    args: &RunArgs,
+    scenario: &AnyScenario,
+    info: &RunInfo,
+    simulate: impl FnOnce(&mut dyn FnMut(&R) -> ControlFlow<()>) -> Outcome<()>,
+) -> Result<(), RunError> {
+    check_size::<R>(info, args)?;
     let out = args
         .out
         .clone()
@@ -491,20 +314,21 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
     let csv_path = staging.path("trajectory.csv");
     let file = File::create(&csv_path).map_err(|e| io_err("create", &csv_path, e))?;
     let mut csv = BufWriter::with_capacity(1 << 16, file);
-    writeln!(csv, "{}", header()).map_err(|e| io_err("write", &csv_path, e))?;
+    writeln!(csv, "{}", R::header().join(",")).map_err(|e| io_err("write", &csv_path, e))?;
     let mut write_error = None;
-    let mut summary = Summary::new();
-    let mut decimated = Decimator::new();
-    let mut progress = Progress::new(scenario.integrator.horizon);
+    let mut summary = Summary::<R>::new();
+    let mut decimated = Decimator::<R>::new();
+    let horizon = scenario.integrator().horizon;
+    let mut progress = Progress::new(horizon);
     let t0 = Instant::now();
-    let result = run.simulate(|s| {
-        if let Err(e) = row(s, &mut csv) {
+    let result = simulate(&mut |s: &R| {
+        if let Err(e) = s.row(&mut csv) {
             write_error = Some(e);
             return ControlFlow::Break(());
         }
         summary.push(s);
         decimated.push(s);
-        progress.update(s.t);
+        progress.update(s.t());
         ControlFlow::Continue(())
     });
     let wall = t0.elapsed();
@@ -525,30 +349,25 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
     let mut files = vec!["trajectory.csv".to_string(), "manifest.json".to_string()];
     let plotted = decimated.finish();
     if !args.no_plots && plotted.len() >= 2 {
-        files.extend(
-            plots::all(&staging.temp, &plotted, &WRENCH_LIMITS)
-                .map_err(|e| RunError::new(Code::Io, e))?,
-        );
+        files.extend(plots::all(&staging.temp, &plotted).map_err(|e| RunError::new(Code::Io, e))?);
     }
-    let manifest = Manifest {
-        generator: format!("kirchhoff {}", env!("CARGO_PKG_VERSION")),
-        status: match &stopped {
-            None => Status::Complete,
-            Some(e) => Status::Incomplete {
-                t: summary.last.map_or(0.0, |s| s.t),
-                reason: e.to_string(),
-            },
+    let status = match &stopped {
+        None => Status::Complete,
+        Some(e) => Status::Incomplete {
+            t: summary.last.map_or(0.0, |s| s.t()),
+            reason: e.to_string(),
         },
-        scenario,
-        files,
     };
+    let manifest = Manifest::new(scenario, status, files);
     let manifest_path = staging.path("manifest.json");
     let text = serde_json::to_string_pretty(&manifest)
         .map_err(|e| io_err("serialise", &manifest_path, e))?;
     std::fs::write(&manifest_path, text).map_err(|e| io_err("write", &manifest_path, e))?;
     staging.commit()?;
 
-    let text = summary_text(&run, &summary, &manifest, stats, stopped, wall, &out);
+    let text = summary_text(
+        info, &summary, &manifest, horizon, stats, stopped, wall, &out,
+    );
     print_stdout(&text).map_err(|e| {
         RunError::new(
             e.code,
@@ -567,9 +386,9 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
                 "the simulation stopped: {e}; the {} samples up to t = {} s are in {}, marked \
                  incomplete in its manifest{}",
                 summary.samples,
-                summary.last.map_or(0.0, |s| s.t),
+                summary.last.map_or(0.0, |s| s.t()),
                 out.display(),
-                if covered_by_theorem(&run) {
+                if info.covered {
                     ". The plant is the ideal one the theorem covers, so the exact closed loop \
                      cannot diverge: the integrator did; a smaller --step (or --method rkmk45) \
                      integrates it"
@@ -579,11 +398,6 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
             ),
         )),
     }
-}
-
-/// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the simulated plant.
-fn covered_by_theorem(run: &Run) -> bool {
-    run.plant.terms.is_none()
 }
 
 /// `rise` as a percentage of `from`, or as a multiple when it is more than ten times it.
@@ -605,28 +419,31 @@ fn number(v: f64) -> String {
     }
 }
 
-fn summary_text(
-    run: &Run,
-    s: &Summary,
+#[allow(clippy::too_many_arguments)]
+fn summary_text<R: Record>(
+    info: &RunInfo,
+    s: &Summary<R>,
     manifest: &Manifest,
-    stats: Option<kirchhoff_dynamics::sim::AdaptiveStats>,
+    horizon: f64,
+    stats: Option<AdaptiveStats>,
     stopped: Option<IntegrationError>,
     wall: Duration,
     out: &Path,
 ) -> String {
-    let horizon = manifest.scenario.integrator.horizon;
     let mut text = String::new();
-    let last_t = s.last.map_or(0.0, |l| l.t);
+    let last_t = s.last.map_or(0.0, |l| l.t());
     let _ = match &stopped {
         None => writeln!(
             text,
-            "Kirchhoff: BlueROV2 Heavy tracking a helix ({} samples, {} s simulated)",
-            s.samples, horizon
+            "Kirchhoff: {} ({} samples, {} s simulated)",
+            R::TITLE,
+            s.samples,
+            horizon
         ),
         Some(e) => writeln!(
             text,
-            "Kirchhoff: BlueROV2 Heavy tracking a helix: STOPPED at t = {} s of {horizon} s \
-             ({} samples): {e}",
+            "Kirchhoff: {}: STOPPED at t = {} s of {horizon} s ({} samples): {e}",
+            R::TITLE,
             e.time(),
             s.samples
         ),
@@ -637,11 +454,11 @@ fn summary_text(
         format!("last (t = {last_t} s)")
     };
     if let (Some(first), Some(last)) = (&s.first, &s.last) {
-        let (pos, att, mom) = errors(last);
+        let (pos, att, mom) = last.errors();
         let _ = writeln!(text, "  {which} position error  {pos:.3e} m");
         let _ = writeln!(text, "  {which} attitude error  {att:.3e} rad");
         let _ = writeln!(text, "  {which} momentum error  {mom:.3e}");
-        let (l0, l1) = (first.lyapunov, last.lyapunov);
+        let (l0, l1) = (first.lyapunov(), last.lyapunov());
         let change = if l1 <= l0 {
             format!(
                 "{:.1} orders of magnitude",
@@ -676,7 +493,7 @@ fn summary_text(
             relative(rise, from)
         ),
     };
-    let _ = if covered_by_theorem(run) {
+    let _ = if info.covered {
         writeln!(
             text,
             "  theorem               covers this plant (ideal fluid, as the controller assumes): \
@@ -689,30 +506,21 @@ fn summary_text(
              disturbance the controller does not model"
         )
     };
-    let names = ["tau1", "tau2", "tau3", "f1", "f2", "f3"];
     let _ = write!(text, "  peak |wrench| / limit ");
-    for k in 0..6 {
-        let _ = write!(
-            text,
-            " {}={}/{:.1}",
-            names[k],
-            number(s.peak[k]),
-            WRENCH_LIMITS[k]
-        );
+    for ((name, peak), limit) in R::WRENCH_NAMES.iter().zip(&s.peak).zip(R::limits()) {
+        let _ = write!(text, " {name}={}/{limit:.1}", number(*peak));
     }
     let _ = writeln!(text);
-    let _ = match (stats, &run.adaptive) {
+    let _ = match (stats, info.steps) {
         (Some(st), _) => writeln!(
             text,
             "  integrator            RKMK 5(4), {} steps ({} rejected), {} evaluations, steps {:.1e}..{:.1e} s",
             st.accepted, st.rejected, st.evaluations, st.smallest_step, st.largest_step
         ),
-        (None, Some(_)) => writeln!(text, "  integrator            RKMK 5(4)"),
-        (None, None) => writeln!(
+        (None, None) => writeln!(text, "  integrator            RKMK 5(4)"),
+        (None, Some((steps, step))) => writeln!(
             text,
-            "  integrator            RKMK4, {} steps of {} s",
-            run.settings.steps(),
-            run.settings.step()
+            "  integrator            RKMK4, {steps} steps of {step} s"
         ),
     };
     let _ = writeln!(

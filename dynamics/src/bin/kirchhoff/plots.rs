@@ -1,6 +1,8 @@
 //! PNG and SVG plots with an embedded font (DejaVu Sans, `dynamics/assets/`), so they render on
 //! a machine without system fonts.
 
+use crate::record::Record;
+use kirchhoff_dynamics::planar::SE2Sample;
 use kirchhoff_dynamics::scenario::SE3Sample;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -11,54 +13,76 @@ const SIZE: (u32, u32) = (1000, 700);
 
 type Res = Result<(), String>;
 /// Reads one component of a sample.
-type Component<'a> = &'a dyn Fn(&SE3Sample, usize) -> f64;
+type Component<'a, R> = &'a dyn Fn(&R, usize) -> f64;
+
+/// A recorded sample with a plot of its path: the 3D trajectory on SE(3), the path seen from
+/// above on SE(2).
+pub trait Plotted: Record {
+    /// The path plot's file stem.
+    const PATH_PLOT: &'static str;
+    /// Draws the path.
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res;
+}
+
+impl Plotted for SE3Sample {
+    const PATH_PLOT: &'static str = "trajectory3d";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        trajectory3d(root, s)
+    }
+}
+
+impl Plotted for SE2Sample {
+    const PATH_PLOT: &'static str = "path";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        top_down(root, s)
+    }
+}
 
 fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plotting failed: {e}")
 }
 
 /// Draws every plot as PNG and SVG; returns the file names, or an error naming the file.
-pub fn all(out: &Path, samples: &[SE3Sample], limits: &[f64; 6]) -> Result<Vec<String>, String> {
+pub fn all<R: Plotted>(out: &Path, samples: &[R]) -> Result<Vec<String>, String> {
     // registering twice (several runs in one process) is harmless
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let mut files = Vec::new();
     macro_rules! both {
-        ($name:literal, $f:ident) => {{
-            let p = out.join(concat!($name, ".png"));
-            let named = |e: String| format!("{}: {e}", p.display());
-            let root = BitMapBackend::new(&p, SIZE).into_drawing_area();
-            root.fill(&WHITE).map_err(err).map_err(named)?;
-            $f(&root, samples, limits).map_err(named)?;
-            root.present().map_err(err).map_err(named)?;
-            let p = out.join(concat!($name, ".svg"));
-            let named = |e: String| format!("{}: {e}", p.display());
-            let root = SVGBackend::new(&p, SIZE).into_drawing_area();
-            root.fill(&WHITE).map_err(err).map_err(named)?;
-            $f(&root, samples, limits).map_err(named)?;
-            root.present().map_err(err).map_err(named)?;
-            files.push(concat!($name, ".png").to_string());
-            files.push(concat!($name, ".svg").to_string());
+        ($name:expr, $f:expr) => {{
+            for ext in ["png", "svg"] {
+                let name = format!("{}.{ext}", $name);
+                let p = out.join(&name);
+                let named = |e: String| format!("{}: {e}", p.display());
+                if ext == "png" {
+                    let root = BitMapBackend::new(&p, SIZE).into_drawing_area();
+                    root.fill(&WHITE).map_err(err).map_err(named)?;
+                    $f(&root).map_err(named)?;
+                    root.present().map_err(err).map_err(named)?;
+                } else {
+                    let root = SVGBackend::new(&p, SIZE).into_drawing_area();
+                    root.fill(&WHITE).map_err(err).map_err(named)?;
+                    $f(&root).map_err(named)?;
+                    root.present().map_err(err).map_err(named)?;
+                }
+                files.push(name);
+            }
         }};
     }
-    both!("lyapunov", lyapunov);
-    both!("trajectory3d", trajectory3d);
-    both!("momenta", momenta);
-    both!("inputs", inputs);
+    both!("lyapunov", |r| lyapunov(r, samples));
+    both!(R::PATH_PLOT, |r| R::path(r, samples));
+    both!("momenta", |r| momenta(r, samples));
+    both!("inputs", |r| inputs(r, samples));
     Ok(files)
 }
 
-fn time_range(s: &[SE3Sample]) -> std::ops::Range<f64> {
-    0.0..s.last().map_or(1.0, |l| l.t.max(1e-9))
+fn time_range<R: Record>(s: &[R]) -> std::ops::Range<f64> {
+    0.0..s.last().map_or(1.0, |l| l.t().max(1e-9))
 }
 
-fn lyapunov<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    s: &[SE3Sample],
-    _: &[f64; 6],
-) -> Res {
+fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
     let pts: Vec<(f64, f64)> = s
         .iter()
-        .map(|x| (x.t, x.lyapunov.max(1e-300).log10()))
+        .map(|x| (x.t(), x.lyapunov().max(1e-300).log10()))
         .collect();
     let (lo, hi) = pts
         .iter()
@@ -87,11 +111,7 @@ fn bounds(v: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     (lo - pad)..(hi + pad)
 }
 
-fn trajectory3d<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    s: &[SE3Sample],
-    _: &[f64; 6],
-) -> Res {
+fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sample]) -> Res {
     let coord = |k: usize| {
         s.iter()
             .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
@@ -165,26 +185,86 @@ fn trajectory3d<DB: DrawingBackend>(
     Ok(())
 }
 
-fn component_panel<DB: DrawingBackend>(
+/// The planar path seen from above: desired (red) and actual (blue, dashed), with heading marks.
+fn top_down<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE2Sample]) -> Res {
+    let coord = |k: usize| {
+        s.iter()
+            .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
+    };
+    let (xr, yr) = (bounds(coord(0)), bounds(coord(1)));
+    // equal scales on both axes
+    let span = (xr.end - xr.start).max(yr.end - yr.start);
+    let (cx, cy) = ((xr.start + xr.end) / 2.0, (yr.start + yr.end) / 2.0);
+    let half = 0.5 * span * 1.05;
+    let mut c = ChartBuilder::on(root)
+        .caption(
+            "Path from above: desired (red) and actual (blue, dashed); marks show the heading",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(
+            (cx - half)..(cx + half),
+            (cy - half * 0.7)..(cy + half * 0.7),
+        )
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("x [m]")
+        .y_desc("y [m]")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    let p2 = |v: &kirchhoff_lie::nalgebra::Vector2<f64>| (v[0], v[1]);
+    c.draw_series(LineSeries::new(
+        s.iter().map(|x| p2(&x.desired.q.translation)),
+        RED.stroke_width(2),
+    ))
+    .map_err(err)?;
+    c.draw_series(DashedLineSeries::new(
+        s.iter().map(|x| p2(&x.x.q.translation)),
+        8,
+        6,
+        BLUE.stroke_width(2),
+    ))
+    .map_err(err)?;
+    let every = (s.len() / 24).max(1);
+    let len = 0.04 * span;
+    for x in s.iter().step_by(every) {
+        for (q, col) in [(&x.desired.q, RED), (&x.x.q, BLUE)] {
+            let a = q.translation;
+            let b = a + q
+                .rotation
+                .act(&kirchhoff_lie::nalgebra::Vector2::new(len, 0.0));
+            c.draw_series(LineSeries::new([p2(&a), p2(&b)], col.stroke_width(3)))
+                .map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// One panel of components `range` against time, with their desired values or limits.
+fn component_panel<DB: DrawingBackend, R: Record>(
     area: &DrawingArea<DB, Shift>,
-    s: &[SE3Sample],
+    s: &[R],
     title: &str,
-    actual: impl Fn(&SE3Sample, usize) -> f64,
-    desired: Option<Component<'_>>,
-    limits: Option<[f64; 3]>,
+    range: std::ops::Range<usize>,
+    actual: Component<'_, R>,
+    desired: Option<Component<'_, R>>,
+    limits: Option<&[f64]>,
 ) -> Res {
     let mut vals: Vec<f64> = s
         .iter()
-        .flat_map(|x| (0..3).map(|k| actual(x, k)).collect::<Vec<_>>())
+        .flat_map(|x| range.clone().map(|k| actual(x, k)).collect::<Vec<_>>())
         .collect();
     if let Some(d) = desired {
         vals.extend(
             s.iter()
-                .flat_map(|x| (0..3).map(|k| d(x, k)).collect::<Vec<_>>()),
+                .flat_map(|x| range.clone().map(|k| d(x, k)).collect::<Vec<_>>()),
         );
     }
     if let Some(l) = limits {
-        vals.extend(l.iter().flat_map(|v| [*v, -*v]));
+        vals.extend(range.clone().flat_map(|k| [l[k], -l[k]]));
     }
     let mut c = ChartBuilder::on(area)
         .caption(title, ("sans-serif", 20))
@@ -203,28 +283,29 @@ fn component_panel<DB: DrawingBackend>(
         RGBColor(30, 140, 30),
         RGBColor(30, 30, 200),
     ];
-    for (k, col) in COLORS.iter().enumerate() {
+    for (i, k) in range.clone().enumerate() {
+        let col = COLORS[i % 3];
         if let Some(d) = desired {
             c.draw_series(LineSeries::new(
-                s.iter().map(|x| (x.t, d(x, k))),
+                s.iter().map(|x| (x.t(), d(x, k))),
                 RED.mix(0.8).stroke_width(2),
             ))
             .map_err(err)?;
             c.draw_series(DashedLineSeries::new(
-                s.iter().map(|x| (x.t, actual(x, k))),
+                s.iter().map(|x| (x.t(), actual(x, k))),
                 6,
                 4,
                 BLUE.stroke_width(2),
             ))
             .map_err(err)?
-            .label(format!("component {}", k + 1));
+            .label(format!("component {}", i + 1));
         } else {
             c.draw_series(LineSeries::new(
-                s.iter().map(|x| (x.t, actual(x, k))),
+                s.iter().map(|x| (x.t(), actual(x, k))),
                 col.stroke_width(2),
             ))
             .map_err(err)?
-            .label(format!("component {}", k + 1))
+            .label(format!("component {}", i + 1))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
         }
         if let Some(l) = limits {
@@ -250,50 +331,51 @@ fn component_panel<DB: DrawingBackend>(
     Ok(())
 }
 
-fn momenta<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    s: &[SE3Sample],
-    _: &[f64; 6],
-) -> Res {
+fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
     let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    let n = R::WRENCH_NAMES.len();
+    let actual = |x: &R, k: usize| x.momenta().0[k];
+    let desired = |x: &R, k: usize| x.momenta().1[k];
     component_panel(
         &a,
         s,
         "angular momentum: π_d (red), π (blue, dashed)",
-        |x, k| x.x.p.get(k),
-        Some(&|x: &SE3Sample, k| x.desired.p.get(k)),
+        0..R::ROTATIONAL,
+        &actual,
+        Some(&desired),
         None,
     )?;
     component_panel(
         &b,
         s,
         "linear momentum: p_d (red), p (blue, dashed)",
-        |x, k| x.x.p.get(k + 3),
-        Some(&|x: &SE3Sample, k| x.desired.p.get(k + 3)),
+        R::ROTATIONAL..n,
+        &actual,
+        Some(&desired),
         None,
     )
 }
 
-fn inputs<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    s: &[SE3Sample],
-    limits: &[f64; 6],
-) -> Res {
+fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
     let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    let n = R::WRENCH_NAMES.len();
+    let w = |x: &R, k: usize| x.wrench()[k];
     component_panel(
         &a,
         s,
         "torque τ (N m), limits dashed",
-        |x, k| x.wrench.get(k),
+        0..R::ROTATIONAL,
+        &w,
         None,
-        Some([limits[0], limits[1], limits[2]]),
+        Some(R::limits()),
     )?;
     component_panel(
         &b,
         s,
         "force f (N), limits dashed",
-        |x, k| x.wrench.get(k + 3),
+        R::ROTATIONAL..n,
+        &w,
         None,
-        Some([limits[3], limits[4], limits[5]]),
+        Some(R::limits()),
     )
 }
