@@ -711,4 +711,20 @@ fn the_planar_scenario_runs_from_the_cli() {
     fails_without_writing(&["--scenario", "nope"], None, 2, "unknown scenario");
     let o = run(bin().args(["--scenario", "cybership2-figure-eight", "default-config"]));
     assert!(stdout(&o).starts_with("scenario = \"cybership2-figure-eight\""));
+    // without --out, each scenario writes to out/NAME (here below the scratch folder)
+    let o = run(bin()
+        .args([
+            "--scenario",
+            "cybership2-figure-eight",
+            "--horizon",
+            "0.5",
+            "--no-plots",
+        ])
+        .current_dir(&s.0));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        s.join("out/cybership2-figure-eight/trajectory.csv")
+            .exists()
+    );
+    assert!(!s.join("out/bluerov2-helix").exists());
 }

@@ -9,8 +9,8 @@ use kirchhoff_dynamics::scenario::Method;
 
 use std::path::PathBuf;
 
-/// The output folder when `--out` is not given.
-pub const DEFAULT_OUT: &str = "out/bluerov2-helix";
+/// The folder the outputs go to when `--out` is not given: `out/NAME` for scenario `NAME`.
+pub const DEFAULT_OUT_PARENT: &str = "out";
 
 /// Every flag of a run. Matrices take 3 numbers (a diagonal) or 9 (row-major).
 #[derive(Args, Clone, Debug, Default)]
@@ -23,8 +23,9 @@ pub struct RunArgs {
     /// A TOML scenario (`.toml`), or the `manifest.json` of an earlier run (`.json`).
     #[arg(long, value_name = "FILE", global = true)]
     pub config: Option<PathBuf>,
-    /// Output directory [default: out/bluerov2-helix]. It is replaced as a whole when the run
-    /// ends; an existing folder that is not a kirchhoff output is never replaced.
+    /// Output directory [default: out/NAME for scenario NAME, out/bluerov2-helix]. It is
+    /// replaced as a whole when the run ends; an existing folder that is not a kirchhoff output
+    /// is never replaced.
     #[arg(long, value_name = "DIR", global = true)]
     pub out: Option<PathBuf>,
     /// Skip the PNG/SVG plots.

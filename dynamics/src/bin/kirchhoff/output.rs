@@ -12,7 +12,7 @@
 //! - one run at a time per output folder: a second one is refused (exit 4) while the first holds
 //!   the lock `.NAME.lock` (released by the system when a run ends, however it ends).
 
-use crate::config::{DEFAULT_OUT, RunArgs, scenario};
+use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::plots;
 use crate::record::{MAX_FIELD, Record};
 use crate::staging::{Staging, io_err};
@@ -22,7 +22,7 @@ use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
 use std::ops::ControlFlow;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 /// The exit code of each kind of failure.
@@ -308,7 +308,7 @@ fn execute<R: Record + plots::Plotted>(
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from(DEFAULT_OUT));
+        .unwrap_or_else(|| Path::new(DEFAULT_OUT_PARENT).join(scenario.name()));
     let staging = Staging::prepare(&out)?;
 
     let csv_path = staging.path("trajectory.csv");
