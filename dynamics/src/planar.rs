@@ -13,7 +13,7 @@ use crate::controller::{SE2Tracker, Tracker};
 use crate::gains::SE2Gains;
 use crate::inertia::Inertia;
 use crate::model::{LiePoisson, PlanarTerms, PlanarVessel};
-use crate::scenario::{IntegratorParams, Method};
+use crate::scenario::IntegratorParams;
 use crate::sim::{
     AdaptiveSettings, AdaptiveStats, ClosedLoop, Flow, IntegrationError, Sample, StepSettings,
     simulate_with,
@@ -89,16 +89,7 @@ impl PlanarScenario {
                 heading: 2.5,
                 momentum: [0.0; 3],
             },
-            integrator: IntegratorParams {
-                method: Method::Rkmk4,
-                step: 0.01,
-                horizon: 160.0,
-                output_every: 10,
-                rtol: 1e-7,
-                atol: 1e-9,
-                divergence_growth: 1e3,
-                divergence_floor: 1.0,
-            },
+            integrator: IntegratorParams::rkmk4(0.01, 160.0, 10),
             model_terms: PlanarTerms::default(),
         }
     }

@@ -73,6 +73,21 @@ pub struct IntegratorParams {
 }
 
 impl IntegratorParams {
+    /// RKMK4 with the given step, horizon and output interval; the tolerances of `rkmk45`
+    /// (`rtol = 1e-7`, `atol = 1e-9`) and the divergence bound (`1e3`, `1 J`) at their defaults.
+    pub fn rkmk4(step: f64, horizon: f64, output_every: usize) -> Self {
+        Self {
+            method: Method::Rkmk4,
+            step,
+            horizon,
+            output_every,
+            rtol: 1e-7,
+            atol: 1e-9,
+            divergence_growth: 1e3,
+            divergence_floor: 1.0,
+        }
+    }
+
     /// The validated fixed-step settings (the output times of either method) and, for
     /// `rkmk45`, the error-controlled ones. The tolerances are validated whatever the method,
     /// so that every manifest replays.
@@ -168,16 +183,7 @@ impl Scenario {
                 rotation: [1.5, 4.5, 0.6],
                 momentum: [0.0; 6],
             },
-            integrator: IntegratorParams {
-                method: Method::Rkmk4,
-                step: 1e-3,
-                horizon: 30.0,
-                output_every: 10,
-                rtol: 1e-7,
-                atol: 1e-9,
-                divergence_growth: 1e3,
-                divergence_floor: 1.0,
-            },
+            integrator: IntegratorParams::rkmk4(1e-3, 30.0, 10),
             model_terms: ModelTerms::default(),
         }
     }

@@ -264,35 +264,26 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
     let invalid = |e: kirchhoff_dynamics::validation::ParameterError| {
         RunError::new(Code::Invalid, format!("invalid configuration: {e}"))
     };
+    // the same for either kind of run
+    macro_rules! launch {
+        ($built:expr) => {{
+            let run = $built.map_err(invalid)?;
+            let info = RunInfo {
+                expected_samples: run.expected_samples(),
+                steps: run
+                    .adaptive
+                    .is_none()
+                    .then(|| (run.settings.steps(), run.settings.step())),
+                covered: run.plant.terms.is_none(),
+            };
+            execute(args, &scenario, &info, |record| {
+                run.simulate(record).map(|(_, st)| ((), st))
+            })
+        }};
+    }
     match &scenario {
-        AnyScenario::Helix(s) => {
-            let run = s.build().map_err(invalid)?;
-            let info = RunInfo {
-                expected_samples: run.expected_samples(),
-                steps: run
-                    .adaptive
-                    .is_none()
-                    .then(|| (run.settings.steps(), run.settings.step())),
-                covered: run.plant.terms.is_none(),
-            };
-            execute(args, &scenario, &info, |record| {
-                run.simulate(record).map(|(_, st)| ((), st))
-            })
-        }
-        AnyScenario::Planar(s) => {
-            let run = s.build().map_err(invalid)?;
-            let info = RunInfo {
-                expected_samples: run.expected_samples(),
-                steps: run
-                    .adaptive
-                    .is_none()
-                    .then(|| (run.settings.steps(), run.settings.step())),
-                covered: run.plant.terms.is_none(),
-            };
-            execute(args, &scenario, &info, |record| {
-                run.simulate(record).map(|(_, st)| ((), st))
-            })
-        }
+        AnyScenario::Helix(s) => launch!(s.build()),
+        AnyScenario::Planar(s) => launch!(s.build()),
     }
 }
 
