@@ -55,61 +55,61 @@ pub struct RunArgs {
     /// Absolute tolerance of rkmk45.
     #[arg(long, allow_hyphen_values = true, global = true)]
     pub atol: Option<f64>,
-    /// Rotational inertia J (kg m²).
+    /// [bluerov2-helix] Rotational inertia J (kg m²).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub j: Option<Vec<f64>>,
-    /// Coupling D (kg m), 9 numbers.
+    /// [bluerov2-helix] Coupling D (kg m), 9 numbers.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub d: Option<Vec<f64>>,
-    /// Mass with added mass M (kg).
+    /// [bluerov2-helix] Mass with added mass M (kg).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub m: Option<Vec<f64>>,
-    /// Gain K^R_p.
+    /// [bluerov2-helix] Gain K^R_p.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub k_rp: Option<Vec<f64>>,
-    /// Gain K^R_d.
+    /// [bluerov2-helix] Gain K^R_d.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub k_rd: Option<Vec<f64>>,
-    /// Gain K^x_p.
+    /// [bluerov2-helix] Gain K^x_p.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub k_xp: Option<Vec<f64>>,
-    /// Gain K^x_d.
+    /// [bluerov2-helix] Gain K^x_d.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub k_xd: Option<Vec<f64>>,
-    /// Helix radius (m).
+    /// [bluerov2-helix] Helix radius (m).
     #[arg(long, allow_hyphen_values = true, global = true)]
     pub radius: Option<f64>,
-    /// Helix angular rate (rad/s).
+    /// [bluerov2-helix] Helix angular rate (rad/s).
     #[arg(long, allow_hyphen_values = true, global = true)]
     pub rate: Option<f64>,
-    /// Helix vertical rate (m/s, z down).
+    /// [bluerov2-helix] Helix vertical rate (m/s, z down).
     #[arg(long, allow_hyphen_values = true, global = true)]
     pub climb_rate: Option<f64>,
-    /// Heading offset (rad).
+    /// [bluerov2-helix] Heading offset (rad).
     #[arg(long, allow_hyphen_values = true, global = true)]
     pub heading_offset: Option<f64>,
-    /// Initial position offset x, y, z (m).
+    /// [bluerov2-helix] Initial position offset x, y, z (m).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub perturb_position: Option<Vec<f64>>,
-    /// Initial rotation offset (rotation vector, rad), applied on the right.
+    /// [bluerov2-helix] Initial rotation offset (rotation vector, rad), applied on the right.
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub perturb_rotation: Option<Vec<f64>>,
-    /// Initial body momentum π, p (6 numbers).
+    /// [bluerov2-helix] Initial body momentum π, p (6 numbers).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub initial_momentum: Option<Vec<f64>>,
-    /// Linear damping (6 numbers, rotation first).
+    /// [bluerov2-helix] Linear damping (6 numbers, rotation first).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub linear_damping: Option<Vec<f64>>,
-    /// Quadratic damping (6 numbers, rotation first).
+    /// [bluerov2-helix] Quadratic damping (6 numbers, rotation first).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub quadratic_damping: Option<Vec<f64>>,
-    /// Use Wu's BlueROV2 damping (unknown to the controller).
+    /// [bluerov2-helix] Use Wu's BlueROV2 damping (unknown to the controller).
     #[arg(long, global = true)]
     pub wu_damping: bool,
-    /// Inertial current (m/s).
+    /// [bluerov2-helix] Inertial current (m/s).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub current: Option<Vec<f64>>,
-    /// Inertial disturbance force (N).
+    /// [bluerov2-helix] Inertial disturbance force (N).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub disturbance_force: Option<Vec<f64>>,
     /// Any parameter by its path in the scenario file, `PATH=VALUE` with a TOML value, for
@@ -117,7 +117,7 @@ pub struct RunArgs {
     /// (repeatable; applied after the other flags).
     #[arg(long, value_name = "PATH=VALUE", global = true)]
     pub set: Vec<String>,
-    /// Inertial disturbance torque (N m).
+    /// [bluerov2-helix] Inertial disturbance torque (N m).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
     pub disturbance_torque: Option<Vec<f64>>,
 }

@@ -1,5 +1,6 @@
-//! `kirchhoff`: simulate the paper's BlueROV2 Heavy helix-tracking study (or any variation of it)
-//! and write a CSV trajectory, a JSON manifest, plots and a summary.
+//! `kirchhoff`: simulate the paper's BlueROV2 Heavy helix-tracking study (or any variation of it,
+//! or the planar CyberShip II scenario) and write a CSV trajectory, a JSON manifest, plots and a
+//! summary.
 //!
 //! `cargo run --release` with no arguments runs the default scenario into
 //! `out/bluerov2-helix/`. `kirchhoff simulate --config FILE` reads a TOML scenario (or a
@@ -26,7 +27,8 @@ use std::process::ExitCode;
 #[command(
     name = "kirchhoff",
     version,
-    about = "Equivariant tracking control of a submersible on SE(3): the paper's simulation",
+    about = "Equivariant tracking control on Lie groups: the paper's submersible on SE(3) \
+             (bluerov2-helix, the default) and a planar vessel on SE(2) (cybership2-figure-eight)",
     after_help = "Exit codes: 0 complete; 1 stopped early (diverged), partial results written and \
                   marked incomplete; 2 invalid arguments or configuration, nothing written; 3 the \
                   output could not be written, previous results intact; 4 another run is \
