@@ -9,12 +9,16 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_kirchhoff"))
 }
 
-/// A scratch folder for one test, removed when the test ends (pass or fail).
+/// A scratch folder for one test, removed when the test ends (pass or fail); its name is unique
+/// within the process, so that tests running in parallel never share one.
 struct Scratch(PathBuf);
 
 impl Scratch {
     fn new(name: &str) -> Self {
-        let d = std::env::temp_dir().join(format!("kirchhoff-cli-{}-{name}", std::process::id()));
+        static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let d =
+            std::env::temp_dir().join(format!("kirchhoff-cli-{}-{k}-{name}", std::process::id()));
         let _ = std::fs::remove_dir_all(&d);
         std::fs::create_dir_all(&d).unwrap();
         Self(d)
@@ -451,15 +455,15 @@ fn error_controlled_run_and_replay() {
 fn closed_or_full_stdout_is_an_error() {
     let s = Scratch::new("stdout");
     let out = s.join("out");
-    let mut child = bin()
+    // a pipe whose reading end is closed before the run starts: every write fails
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let o = bin()
         .args(["--horizon", "0.2", "--no-plots", "--out"])
         .arg(&out)
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
+        .stdout(writer)
+        .output()
         .unwrap();
-    drop(child.stdout.take());
-    let o = child.wait_with_output().unwrap();
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("cannot write to stdout"),
