@@ -59,12 +59,12 @@ impl OpCount {
 }
 
 /// The reachable part of a graph with use counts.
-struct Live {
-    uses: Vec<u32>,
-    live: Vec<bool>,
+pub(crate) struct Live {
+    pub(crate) uses: Vec<u32>,
+    pub(crate) live: Vec<bool>,
 }
 
-fn liveness(g: &Graph, roots: &[Expr]) -> Live {
+pub(crate) fn liveness(g: &Graph, roots: &[Expr]) -> Live {
     let uses = g.uses(roots);
     let live = uses.iter().map(|u| *u > 0).collect();
     Live { uses, live }
@@ -93,24 +93,70 @@ fn ident(s: &str) -> Ident {
     Ident::new(s, Span::call_site())
 }
 
-struct Printer<'a> {
-    g: &'a Graph,
-    live: Live,
-    precision: Precision,
+/// How expressions are written in one target language: the printer's precedence rules are the
+/// same for Rust and C, only the tokens differ.
+pub(crate) trait Syntax {
+    /// An expression in the language.
+    type Out: Clone;
+    /// A nonnegative literal.
+    fn literal(&self, c: f64) -> Self::Out;
+    /// A variable.
+    fn var(&self, name: &str) -> Self::Out;
+    /// `(a)`.
+    fn paren(&self, a: Self::Out) -> Self::Out;
+    /// `a op b`.
+    fn binary(&self, a: Self::Out, op: char, b: Self::Out) -> Self::Out;
+    /// `-a`.
+    fn neg(&self, a: Self::Out) -> Self::Out;
 }
 
-impl Printer<'_> {
-    fn bound(&self, e: Expr) -> bool {
+/// Rust tokens.
+struct RustSyntax(Precision);
+
+impl Syntax for RustSyntax {
+    type Out = TokenStream;
+    fn literal(&self, c: f64) -> TokenStream {
+        let lit = match self.0 {
+            Precision::F64 => Literal::f64_unsuffixed(c),
+            Precision::F32 => Literal::f32_unsuffixed(c as f32),
+        };
+        quote!(#lit)
+    }
+    fn var(&self, name: &str) -> TokenStream {
+        let id = ident(name);
+        quote!(#id)
+    }
+    fn paren(&self, a: TokenStream) -> TokenStream {
+        quote!((#a))
+    }
+    fn binary(&self, a: TokenStream, op: char, b: TokenStream) -> TokenStream {
+        match op {
+            '+' => quote!(#a + #b),
+            '-' => quote!(#a - #b),
+            '*' => quote!(#a * #b),
+            _ => quote!(#a / #b),
+        }
+    }
+    fn neg(&self, a: TokenStream) -> TokenStream {
+        quote!(-#a)
+    }
+}
+
+pub(crate) struct Printer<'a, L: Syntax> {
+    pub(crate) g: &'a Graph,
+    pub(crate) live: Live,
+    pub(crate) syntax: L,
+}
+
+impl<L: Syntax> Printer<'_, L> {
+    pub(crate) fn bound(&self, e: Expr) -> bool {
         let i = e.0 as usize;
         !matches!(self.g.nodes()[i], Node::Const(_) | Node::Input(_)) && self.live.uses[i] > 1
     }
 
-    fn literal(&self, c: f64) -> TokenStream {
-        let lit = match self.precision {
-            Precision::F64 => Literal::f64_unsuffixed(c.abs()),
-            Precision::F32 => Literal::f32_unsuffixed(c.abs() as f32),
-        };
-        if c < 0.0 { quote!(-#lit) } else { quote!(#lit) }
+    fn literal(&self, c: f64) -> L::Out {
+        let lit = self.syntax.literal(c.abs());
+        if c < 0.0 { self.syntax.neg(lit) } else { lit }
     }
 
     /// Precedence of a node as written: 1 for `+ -`, 2 for `* /`, 3 for unary minus, 4 atoms.
@@ -128,51 +174,33 @@ impl Printer<'_> {
     }
 
     /// `e` as an operand needing at least precedence `min` (strictly more when `strict`).
-    fn operand(&self, e: Expr, min: u8, strict: bool) -> TokenStream {
+    fn operand(&self, e: Expr, min: u8, strict: bool) -> L::Out {
         let t = self.term(e);
         let p = self.prec(e);
         if p < min || (strict && p == min) {
-            quote!((#t))
+            self.syntax.paren(t)
         } else {
             t
         }
     }
 
-    fn term(&self, e: Expr) -> TokenStream {
+    pub(crate) fn term(&self, e: Expr) -> L::Out {
         if self.bound(e) {
-            let id = ident(&format!("t{}", e.0));
-            return quote!(#id);
+            return self.syntax.var(&format!("t{}", e.0));
         }
         self.definition(e)
     }
 
-    fn definition(&self, e: Expr) -> TokenStream {
+    pub(crate) fn definition(&self, e: Expr) -> L::Out {
+        let s = &self.syntax;
         match self.g.node(e) {
             Node::Const(b) => self.literal(f64::from_bits(b)),
-            Node::Input(i) => {
-                let id = ident(&self.g.input_names()[i as usize]);
-                quote!(#id)
-            }
-            Node::Add(a, b) => {
-                let (a, b) = (self.operand(a, 1, false), self.operand(b, 1, false));
-                quote!(#a + #b)
-            }
-            Node::Sub(a, b) => {
-                let (a, b) = (self.operand(a, 1, false), self.operand(b, 1, true));
-                quote!(#a - #b)
-            }
-            Node::Mul(a, b) => {
-                let (a, b) = (self.operand(a, 2, false), self.operand(b, 2, false));
-                quote!(#a * #b)
-            }
-            Node::Div(a, b) => {
-                let (a, b) = (self.operand(a, 2, false), self.operand(b, 2, true));
-                quote!(#a / #b)
-            }
-            Node::Neg(a) => {
-                let a = self.operand(a, 3, false);
-                quote!(-#a)
-            }
+            Node::Input(i) => s.var(&self.g.input_names()[i as usize]),
+            Node::Add(a, b) => s.binary(self.operand(a, 1, false), '+', self.operand(b, 1, false)),
+            Node::Sub(a, b) => s.binary(self.operand(a, 1, false), '-', self.operand(b, 1, true)),
+            Node::Mul(a, b) => s.binary(self.operand(a, 2, false), '*', self.operand(b, 2, false)),
+            Node::Div(a, b) => s.binary(self.operand(a, 2, false), '/', self.operand(b, 2, true)),
+            Node::Neg(a) => s.neg(self.operand(a, 3, false)),
         }
     }
 }
@@ -253,7 +281,7 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     let printer = Printer {
         g: &t.graph,
         live,
-        precision,
+        syntax: RustSyntax(precision),
     };
     let mut lets = Vec::new();
     for (i, n) in t.graph.nodes().iter().enumerate() {

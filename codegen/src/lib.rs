@@ -11,12 +11,15 @@
 //!   feed-forward, `𝕀⁻¹`, gains), Jacobians by `Dual<Expr>` (from the form of the law whose
 //!   derivatives are cheapest), values recomposed from the Jacobian where a function is affine;
 //! * [`emit`]: dead-code elimination, shared subexpressions bound once, operation counts, Rust
-//!   emission through `quote`, `syn` and `prettyplease`.
+//!   emission through `quote`, `syn` and `prettyplease`;
+//! * [`emit_c`]: the same graphs as C99 (a header and a source), the same operations in the same
+//!   order as the Rust, for C and C++ firmware.
 //!
 //! `cargo run -p kirchhoff-codegen -- ops` prints the counts; `-- export --scalar f32 --out DIR`
 //! writes standalone files. The crate `kirchhoff-generated` runs this at build time.
 
 pub mod emit;
+pub mod emit_c;
 pub mod expr;
 pub mod functions;
 
@@ -45,7 +48,18 @@ pub fn export(precision: Precision) -> Result<String, syn::Error> {
 
 /// The name of [`export`]'s file: `kirchhoff_generated_f64.rs` or `kirchhoff_generated_f32.rs`.
 pub fn export_file_name(precision: Precision) -> String {
-    format!("kirchhoff_generated_{}.rs", precision.name())
+    format!("{}.rs", export_file_stem(precision))
+}
+
+/// The stem of the exported files: `kirchhoff_generated_f64`.
+pub fn export_file_stem(precision: Precision) -> String {
+    format!("kirchhoff_generated_{}", precision.name())
+}
+
+/// The C99 header and source of every generated function in one precision
+/// (`kirchhoff_generated_f64.h` and `.c`, [`export_file_stem`]); see [`emit_c`].
+pub fn export_c(precision: Precision) -> (String, String) {
+    emit_c::files(&functions::all(), precision)
 }
 
 /// The table `cargo run -p kirchhoff-codegen -- ops` prints: every generated function's

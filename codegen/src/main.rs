@@ -23,6 +23,12 @@ enum Scalar {
     F64,
 }
 
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Lang {
+    Rust,
+    C,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Print the operation count of every generated function.
@@ -33,11 +39,15 @@ enum Command {
         #[arg(long, value_enum, default_value = "f64")]
         scalar: Scalar,
     },
-    /// Write `kirchhoff_generated_<scalar>.rs` (no dependencies, `no_std`) into a directory.
+    /// Write `kirchhoff_generated_<scalar>.rs` (no dependencies, `no_std`), or with `--lang c`
+    /// the C99 header and source `kirchhoff_generated_<scalar>.h`/`.c`, into a directory.
     Export {
         /// The scalar type.
         #[arg(long, value_enum, default_value = "f64")]
         scalar: Scalar,
+        /// The language.
+        #[arg(long, value_enum, default_value = "rust")]
+        lang: Lang,
         /// The output directory (created if missing).
         #[arg(long)]
         out: PathBuf,
@@ -68,22 +78,34 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Command::Export { scalar, out } => {
+        Command::Export { scalar, lang, out } => {
             let p = precision(scalar);
-            let code = match kirchhoff_codegen::export(p) {
-                Ok(c) => c,
-                Err(e) => {
-                    eprintln!("error: generated code does not parse: {e}");
-                    return ExitCode::FAILURE;
+            let stem = kirchhoff_codegen::export_file_stem(p);
+            let files = match lang {
+                Lang::Rust => match kirchhoff_codegen::export(p) {
+                    Ok(c) => vec![(format!("{stem}.rs"), c)],
+                    Err(e) => {
+                        eprintln!("error: generated code does not parse: {e}");
+                        return ExitCode::FAILURE;
+                    }
+                },
+                Lang::C => {
+                    let (h, c) = kirchhoff_codegen::export_c(p);
+                    vec![(format!("{stem}.h"), h), (format!("{stem}.c"), c)]
                 }
             };
-            let path = out.join(kirchhoff_codegen::export_file_name(p));
-            if let Err(e) = std::fs::create_dir_all(&out).and_then(|()| std::fs::write(&path, code))
-            {
-                eprintln!("error: cannot write {}: {e}", path.display());
+            if let Err(e) = std::fs::create_dir_all(&out) {
+                eprintln!("error: cannot create {}: {e}", out.display());
                 return ExitCode::FAILURE;
             }
-            println!("wrote {}", path.display());
+            for (name, text) in files {
+                let path = out.join(name);
+                if let Err(e) = std::fs::write(&path, text) {
+                    eprintln!("error: cannot write {}: {e}", path.display());
+                    return ExitCode::FAILURE;
+                }
+                println!("wrote {}", path.display());
+            }
             ExitCode::SUCCESS
         }
     }

@@ -5,6 +5,7 @@
 
 mod generated {
     pub mod allocations;
+    pub mod c_backend;
     pub mod common;
     pub mod equivalence;
     pub mod scenario;
