@@ -19,7 +19,7 @@ use crate::sim::{
     simulate_with,
 };
 use crate::trajectory::{CurveTrajectory, FigureEight, Trajectory};
-use crate::validation::{ParameterError, finite};
+use crate::validation::{ParameterError, current_needs_damping, finite};
 use crate::vehicle::cybership2;
 use kirchhoff_lie::nalgebra::{Matrix2, Vector2};
 use kirchhoff_lie::{LieGroup, Momentum, SE2, SE2Cotangent, SO2};
@@ -135,18 +135,10 @@ impl PlanarScenario {
                 requirement: "non-negative",
             });
         }
-        let damped = t
-            .linear_damping
-            .iter()
-            .chain(&t.quadratic_damping)
-            .any(|c| *c != 0.0);
-        if !damped && t.current.iter().any(|c| *c != 0.0) {
-            return Err(ParameterError::Inconsistent {
-                what: "model_terms.current",
-                reason: "a current acts on the vessel only through the damping; set \
-                         linear_damping or quadratic_damping as well",
-            });
-        }
+        current_needs_damping(
+            t.linear_damping.iter().chain(&t.quadratic_damping),
+            t.current.as_slice(),
+        )?;
         let reference = CurveTrajectory::new(*e, inertia);
         let d0 = reference.desired(0.0);
         let q0 = d0.q.compose(&SE2::new(

@@ -23,7 +23,7 @@ use crate::sim::{
     StepSettings, simulate_adaptive, simulate_with,
 };
 use crate::trajectory::{Helix, HelixTrajectory, Trajectory};
-use crate::validation::{ParameterError, finite};
+use crate::validation::{ParameterError, current_needs_damping, finite};
 use crate::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
@@ -236,19 +236,10 @@ impl Scenario {
                 });
             }
         }
-        let damped = t
-            .linear_damping
-            .iter()
-            .chain(&t.quadratic_damping)
-            .any(|c| *c != 0.0);
-        if !damped && t.current.iter().any(|c| *c != 0.0) {
-            return Err(ParameterError::Inconsistent {
-                what: "model_terms.current",
-                reason: "a current acts on the vehicle only through the damping (in an ideal \
-                         fluid a uniform current exerts no force); set linear_damping or \
-                         quadratic_damping as well (for example --wu-damping)",
-            });
-        }
+        current_needs_damping(
+            t.linear_damping.iter().chain(&t.quadratic_damping),
+            t.current.as_slice(),
+        )?;
         let helix = h.trajectory(&inertia);
         let d0 = helix.desired(0.0);
         let q0 = SE3::new(

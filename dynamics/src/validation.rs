@@ -233,3 +233,21 @@ pub(crate) fn finite_symmetric<const N: usize>(
     }
     Ok(())
 }
+
+/// A current acts on a vehicle only through its damping (in an ideal fluid a uniform current
+/// exerts no force): refuses a nonzero `current` when every damping coefficient is zero.
+pub(crate) fn current_needs_damping<'a>(
+    damping: impl IntoIterator<Item = &'a f64>,
+    current: &[f64],
+) -> Result<(), ParameterError> {
+    let damped = damping.into_iter().any(|c| *c != 0.0);
+    if !damped && current.iter().any(|c| *c != 0.0) {
+        return Err(ParameterError::Inconsistent {
+            what: "model_terms.current",
+            reason: "a current acts on the vehicle only through the damping (in an ideal fluid a \
+                     uniform current exerts no force); set linear_damping or quadratic_damping \
+                     as well (for example --wu-damping)",
+        });
+    }
+    Ok(())
+}
