@@ -231,10 +231,10 @@ impl<S: Real> PlanarTerms<S> {
         let ur = Twist(Vector3::new(u.0[0], u.0[1] - c[0], u.0[2] - c[1]));
         let lin = self.linear_damping * ur.0;
         let f = q.rotation.act_inverse(&self.disturbance_force);
+        let disturbance = [self.disturbance_torque, f[0], f[1]];
         Wrench::from_fn(|i| {
             let r = ur.get(i);
-            -lin[i] - self.quadratic_damping[i] * r.abs() * r
-                + [self.disturbance_torque, f[0], f[1]][i]
+            -lin[i] - self.quadratic_damping[i] * r.abs() * r + disturbance[i]
         })
     }
 }

@@ -98,7 +98,7 @@ impl IntegratorParams {
         settings.divergence = divergence;
         let adaptive = match i.method {
             Method::Rkmk4 => {
-                AdaptiveSettings::new(i.rtol, i.atol, 1.0, 1.0)?;
+                AdaptiveSettings::check_tolerances(i.rtol, i.atol)?;
                 None
             }
             Method::Rkmk45 => {

@@ -422,11 +422,8 @@ impl AdaptiveSettings {
         horizon: f64,
         output_interval: f64,
     ) -> Result<Self, ParameterError> {
-        let (rtol, atol, horizon) = (
-            positive("rtol", rtol)?,
-            positive("atol", atol)?,
-            positive("horizon", horizon)?,
-        );
+        Self::check_tolerances(rtol, atol)?;
+        let horizon = positive("horizon", horizon)?;
         let output_interval = positive("output_interval", output_interval)?;
         if horizon < 1e-290 {
             // its smallest step, 1e-12 · horizon, must not underflow
@@ -453,6 +450,13 @@ impl AdaptiveSettings {
             min_step: (1e-12 * horizon).min(initial_step),
             divergence: Divergence::default(),
         })
+    }
+
+    /// Checks the tolerances alone (positive and finite), as [`new`](Self::new) does.
+    pub fn check_tolerances(rtol: f64, atol: f64) -> Result<(), ParameterError> {
+        positive("rtol", rtol)?;
+        positive("atol", atol)?;
+        Ok(())
     }
 
     /// The same with the first step tried and the smallest step allowed:

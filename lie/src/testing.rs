@@ -232,7 +232,6 @@ where
         tol,
         "exp(log X) = X",
     )?;
-    close(&v64(&G::exp(u).log().0), &v64(&u.0), tol, "log(exp u) = u")?;
     check_exp_log::<G, N>(u, true, "")
 }
 

@@ -162,8 +162,8 @@ impl<R: Record> Summary<R> {
                 }
             }
         }
-        for (p, w) in self.peak.iter_mut().zip(s.wrench()) {
-            *p = p.max(w.abs());
+        for (k, p) in self.peak.iter_mut().enumerate() {
+            *p = p.max(s.wrench(k).abs());
         }
         if self.first.is_none() {
             self.first = Some(*s);
@@ -312,8 +312,9 @@ fn execute<R: Record + plots::Plotted>(
     let horizon = scenario.integrator().horizon;
     let mut progress = Progress::new(horizon);
     let t0 = Instant::now();
+    let mut buf = Vec::new();
     let result = simulate(&mut |s: &R| {
-        if let Err(e) = s.row(&mut csv) {
+        if let Err(e) = s.row(&mut buf, &mut csv) {
             write_error = Some(e);
             return ControlFlow::Break(());
         }

@@ -334,8 +334,8 @@ fn component_panel<DB: DrawingBackend, R: Record>(
 fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
     let (a, b) = root.split_horizontally(SIZE.0 / 2);
     let n = R::WRENCH_NAMES.len();
-    let actual = |x: &R, k: usize| x.momenta().0[k];
-    let desired = |x: &R, k: usize| x.momenta().1[k];
+    let actual = |x: &R, k: usize| x.momenta(k).0;
+    let desired = |x: &R, k: usize| x.momenta(k).1;
     component_panel(
         &a,
         s,
@@ -359,7 +359,7 @@ fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]
 fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
     let (a, b) = root.split_horizontally(SIZE.0 / 2);
     let n = R::WRENCH_NAMES.len();
-    let w = |x: &R, k: usize| x.wrench()[k];
+    let w = |x: &R, k: usize| x.wrench(k);
     component_panel(
         &a,
         s,

@@ -23,22 +23,22 @@ pub trait Record: Copy {
     fn lyapunov(&self) -> f64;
     /// Position (m), attitude or heading (rad) and momentum errors.
     fn errors(&self) -> (f64, f64, f64);
-    /// The wrench's components, rotation first.
-    fn wrench(&self) -> Vec<f64>;
+    /// Component `k` of the wrench, rotation first.
+    fn wrench(&self, k: usize) -> f64;
     /// Their names (`tau1`, …, `f3`).
     const WRENCH_NAMES: &'static [&'static str];
     /// The actuators' limits on them.
     fn limits() -> &'static [f64];
     /// How many components are rotational (the plots put them in their own panel).
     const ROTATIONAL: usize;
-    /// The momentum and the desired momentum, rotation first.
-    fn momenta(&self) -> (Vec<f64>, Vec<f64>);
+    /// Component `k` of the momentum and of the desired momentum, rotation first.
+    fn momenta(&self, k: usize) -> (f64, f64);
 
-    /// Writes one CSV row.
-    fn row(&self, out: &mut impl Write) -> std::io::Result<()> {
-        let mut vals = Vec::with_capacity(48);
-        self.values(&mut vals);
-        for (i, v) in vals.iter().enumerate() {
+    /// Writes one CSV row, through `buf` (cleared first, so one buffer serves a whole run).
+    fn row(&self, buf: &mut Vec<f64>, out: &mut impl Write) -> std::io::Result<()> {
+        buf.clear();
+        self.values(buf);
+        for (i, v) in buf.iter().enumerate() {
             if i > 0 {
                 out.write_all(b",")?;
             }
@@ -105,19 +105,16 @@ impl Record for SE3Sample {
             (self.x.p - self.desired.p).0.norm(),
         )
     }
-    fn wrench(&self) -> Vec<f64> {
-        self.wrench.0.iter().copied().collect()
+    fn wrench(&self, k: usize) -> f64 {
+        self.wrench.get(k)
     }
     const WRENCH_NAMES: &'static [&'static str] = &["tau1", "tau2", "tau3", "f1", "f2", "f3"];
     fn limits() -> &'static [f64] {
         &kirchhoff_dynamics::vehicle::WRENCH_LIMITS
     }
     const ROTATIONAL: usize = 3;
-    fn momenta(&self) -> (Vec<f64>, Vec<f64>) {
-        (
-            self.x.p.0.iter().copied().collect(),
-            self.desired.p.0.iter().copied().collect(),
-        )
+    fn momenta(&self, k: usize) -> (f64, f64) {
+        (self.x.p.get(k), self.desired.p.get(k))
     }
 }
 
@@ -162,18 +159,15 @@ impl Record for SE2Sample {
             (self.x.p - self.desired.p).0.norm(),
         )
     }
-    fn wrench(&self) -> Vec<f64> {
-        self.wrench.0.iter().copied().collect()
+    fn wrench(&self, k: usize) -> f64 {
+        self.wrench.get(k)
     }
     const WRENCH_NAMES: &'static [&'static str] = &["tau", "f1", "f2"];
     fn limits() -> &'static [f64] {
         &kirchhoff_dynamics::vehicle::cybership2::WRENCH_LIMITS
     }
     const ROTATIONAL: usize = 1;
-    fn momenta(&self) -> (Vec<f64>, Vec<f64>) {
-        (
-            self.x.p.0.iter().copied().collect(),
-            self.desired.p.0.iter().copied().collect(),
-        )
+    fn momenta(&self, k: usize) -> (f64, f64) {
+        (self.x.p.get(k), self.desired.p.get(k))
     }
 }

@@ -104,7 +104,7 @@ impl Drop for Staging {
 }
 
 /// Swaps two folders atomically (Linux `renameat2(RENAME_EXCHANGE)`); where the system cannot,
-/// moves the old one aside first (a crash in between leaves it as `.NAME.old-PID`).
+/// moves the old one aside first (a crash in between leaves it as `.NAME.old`).
 fn exchange(new: &Path, target: &Path) -> std::io::Result<()> {
     #[cfg(target_os = "linux")]
     {
