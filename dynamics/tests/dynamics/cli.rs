@@ -732,3 +732,27 @@ fn the_planar_scenario_runs_from_the_cli() {
     );
     assert!(!s.join("out/bluerov2-helix").exists());
 }
+
+/// On a terminal a progress bar is drawn (here at once, `KIRCHHOFF_PROGRESS_AFTER_MS=0`, under
+/// a pseudo-terminal from `script`); on a pipe nothing is (see the short-run test).
+#[test]
+fn a_progress_bar_shows_on_a_terminal() {
+    let s = Scratch::new("progress");
+    let cmd = format!(
+        "{} --horizon 2 --no-plots --out {}",
+        env!("CARGO_BIN_EXE_kirchhoff"),
+        s.join("out").display()
+    );
+    let o = Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .env("KIRCHHOFF_PROGRESS_AFTER_MS", "0")
+        .output()
+        .expect("`script` (util-linux) runs the binary under a pseudo-terminal");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("% simulated"),
+        "no progress bar on a terminal: {text:?}"
+    );
+    assert!(text.contains("final position error"), "{text}");
+}

@@ -67,7 +67,8 @@ pub fn print_stdout(text: &str) -> Result<(), RunError> {
 
 /// At most this many samples are kept for the plots (decimated evenly; the rest stream to CSV).
 const PLOT_SAMPLES: usize = 4000;
-/// A progress bar appears on a terminal once a run has taken this long.
+/// A progress bar appears on a terminal once a run has taken this long (the environment
+/// variable `KIRCHHOFF_PROGRESS_AFTER_MS` overrides it, for example to see it on a short run).
 const PROGRESS_AFTER: Duration = Duration::from_secs(2);
 /// Two consecutive samples count as a rise of `L` when the second exceeds the first by more
 /// than this fraction of the larger.
@@ -180,6 +181,7 @@ struct Progress {
     horizon: f64,
     shown: bool,
     terminal: bool,
+    after: Duration,
 }
 
 impl Progress {
@@ -197,13 +199,17 @@ impl Progress {
             horizon,
             shown: false,
             terminal: std::io::stderr().is_terminal(),
+            after: std::env::var("KIRCHHOFF_PROGRESS_AFTER_MS")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .map_or(PROGRESS_AFTER, Duration::from_millis),
         }
     }
     fn update(&mut self, t: f64) {
         if !self.terminal {
             return;
         }
-        if !self.shown && self.start.elapsed() >= PROGRESS_AFTER {
+        if !self.shown && self.start.elapsed() >= self.after {
             self.bar
                 .set_draw_target(indicatif::ProgressDrawTarget::stderr());
             self.shown = true;
