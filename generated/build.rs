@@ -1,19 +1,8 @@
-//! Runs the generator: traces the generic controller of `kirchhoff-dynamics` and writes the
-//! functions into `OUT_DIR/generated.rs`, included by `src/lib.rs`.
-
-use kirchhoff_codegen::Precision;
+//! Runs the generator through its public build-script helper, exactly as any crate would: the
+//! functions declared in `kirchhoff_codegen::functions` (the paper's SE(3) functions and the
+//! planar law) are written into `OUT_DIR/generated.rs`, included by `src/lib.rs`.
 
 fn main() {
-    let code = match kirchhoff_codegen::generate(&[Precision::F64, Precision::F32]) {
-        Ok(c) => c,
-        Err(e) => {
-            println!("cargo::error=generated code does not parse: {e}");
-            return;
-        }
-    };
-    let out = std::path::PathBuf::from(std::env::var_os("OUT_DIR").expect("cargo sets OUT_DIR"));
-    if let Err(e) = std::fs::write(out.join("generated.rs"), code) {
-        println!("cargo::error=cannot write generated.rs: {e}");
-    }
+    kirchhoff_codegen::build::run("generated.rs", &kirchhoff_codegen::functions::all());
     println!("cargo::rerun-if-changed=build.rs");
 }

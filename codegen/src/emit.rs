@@ -7,7 +7,8 @@
 //! possible panic.
 
 use crate::expr::{Expr, Graph, Node};
-use crate::functions::{Shape, Traced};
+use crate::function::{ArgsInfo, Error, FieldInfo, Traced, entry_names};
+use crate::kinds::Shape;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
@@ -196,9 +197,12 @@ impl<L: Syntax> Printer<'_, L> {
         match self.g.node(e) {
             Node::Const(b) => self.literal(f64::from_bits(b)),
             Node::Input(i) => s.var(&self.g.input_names()[i as usize]),
-            Node::Add(a, b) => s.binary(self.operand(a, 1, false), '+', self.operand(b, 1, false)),
+            // a right operand of the same precedence is parenthesised for every operator:
+            // floating-point `+` and `*` are not associative, and the code must compute exactly
+            // the graph's operations (`a + (b + c)` is not `a + b + c`)
+            Node::Add(a, b) => s.binary(self.operand(a, 1, false), '+', self.operand(b, 1, true)),
             Node::Sub(a, b) => s.binary(self.operand(a, 1, false), '-', self.operand(b, 1, true)),
-            Node::Mul(a, b) => s.binary(self.operand(a, 2, false), '*', self.operand(b, 2, false)),
+            Node::Mul(a, b) => s.binary(self.operand(a, 2, false), '*', self.operand(b, 2, true)),
             Node::Div(a, b) => s.binary(self.operand(a, 2, false), '/', self.operand(b, 2, true)),
             Node::Neg(a) => s.neg(self.operand(a, 3, false)),
         }
@@ -220,6 +224,115 @@ fn shape_type(shape: Shape, ty: &TokenStream) -> TokenStream {
     }
 }
 
+/// A pattern (or expression) of a field's entries from their names: `x`, `[x_0, x_1]`,
+/// `[[m_0_0, m_0_1], [m_1_0, m_1_1]]`.
+fn nested(shape: Shape, items: &[TokenStream]) -> TokenStream {
+    match shape {
+        Shape::Scalar => items[0].clone(),
+        Shape::Vector(_) => quote!([#(#items),*]),
+        Shape::Matrix(r, c) => {
+            let rows: Vec<TokenStream> = (0..r)
+                .map(|i| {
+                    let row = &items[i * c..(i + 1) * c];
+                    quote!([#(#row),*])
+                })
+                .collect();
+            quote!([#(#rows),*])
+        }
+    }
+}
+
+fn docs(text: &str) -> Vec<TokenStream> {
+    text.lines()
+        .map(|l| {
+            let l = format!(" {l}");
+            quote!(#[doc = #l])
+        })
+        .collect()
+}
+
+/// The doc of a field: the declaration's, the type in the body and the storage.
+pub(crate) fn field_doc(f: &FieldInfo) -> String {
+    let mut d = f.doc.clone();
+    if !d.ends_with('.') {
+        d.push('.');
+    }
+    let note = if f.group {
+        " Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`)."
+    } else {
+        ""
+    };
+    format!("{d}\n\n`{}`: {}.{note}", f.kind, f.layout)
+}
+
+/// The argument struct in one precision: fields mirroring the declaration, and conversions
+/// from and to the flat storage (`StoreArguments::storage` order).
+fn args_struct(info: &ArgsInfo, precision: Precision) -> TokenStream {
+    let ty = precision.ty();
+    let name = ident(info.name);
+    let names = entry_names(info);
+    let len = Literal::usize_unsuffixed(names.len());
+    let mut fields = Vec::new();
+    let mut inits = Vec::new();
+    let mut k = 0;
+    for f in &info.fields {
+        let id = ident(f.name);
+        let fty = shape_type(f.shape, &ty);
+        let d = docs(&field_doc(f));
+        fields.push(quote!(#(#d)* pub #id: #fty,));
+        let items: Vec<TokenStream> = names[k..k + f.shape.len()]
+            .iter()
+            .map(|n| {
+                let n = ident(n);
+                quote!(#n)
+            })
+            .collect();
+        k += f.shape.len();
+        let value = nested(f.shape, &items);
+        // a scalar's entry has the field's name: shorthand
+        inits.push(if f.shape == Shape::Scalar {
+            quote!(#id,)
+        } else {
+            quote!(#id: #value,)
+        });
+    }
+    let all: Vec<TokenStream> = names
+        .iter()
+        .map(|n| {
+            let n = ident(n);
+            quote!(#n)
+        })
+        .collect();
+    let fields_pattern = inits.clone();
+    let d = docs(&info.doc);
+    quote! {
+        #(#d)*
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        pub struct #name {
+            #(#fields)*
+        }
+        impl #name {
+            /// The number of stored entries.
+            pub const LEN: usize = #len;
+            /// The arguments from their entries in storage order (the fields in order, each
+            /// flattened row-major).
+            #[must_use]
+            #[allow(clippy::too_many_lines, clippy::similar_names, clippy::many_single_char_names)]
+            pub const fn from_storage(s: &[#ty; #len]) -> Self {
+                let [#(#all),*] = *s;
+                Self { #(#inits)* }
+            }
+            /// The entries in storage order.
+            #[must_use]
+            #[allow(clippy::too_many_lines, clippy::similar_names, clippy::many_single_char_names)]
+            pub const fn to_storage(&self) -> [#ty; #len] {
+                let Self { #(#fields_pattern)* } = *self;
+                [#(#all),*]
+            }
+        }
+    }
+}
+
 /// The Rust tokens of one function in one precision, and its operation count.
 pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     let roots: Vec<Expr> = t
@@ -230,53 +343,41 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     let ops = count(&t.graph, &roots);
     let live = liveness(&t.graph, &roots);
     let ty = precision.ty();
-    // arguments and their destructuring (unused entries become `_`)
-    let mut params = Vec::new();
-    let mut destructure = Vec::new();
-    let mut k = 0usize;
     let names = t.graph.input_names();
     let input_live = |k: usize| {
         t.graph
             .nodes()
             .iter()
             .enumerate()
-            .any(|(i, n)| *n == Node::Input(k as u32) && live.live[i])
+            .any(|(i, n)| matches!(n, Node::Input(x) if *x as usize == k) && live.live[i])
     };
-    for a in &t.args {
-        let name = ident(a.name);
-        let aty = shape_type(a.shape, &ty);
-        params.push(quote!(#name: &#aty));
-        let pat = |k: usize| -> TokenStream {
-            if input_live(k) {
-                let id = ident(&names[k]);
-                quote!(#id)
-            } else {
-                quote!(_)
-            }
+    // the struct destructured (unused entries and fields become `_`)
+    let mut patterns = Vec::new();
+    let mut k = 0usize;
+    for f in &t.args.fields {
+        let id = ident(f.name);
+        let n = f.shape.len();
+        let pattern = if (k..k + n).any(input_live) {
+            let items: Vec<TokenStream> = (k..k + n)
+                .map(|i| {
+                    if input_live(i) {
+                        let id = ident(&names[i]);
+                        quote!(#id)
+                    } else {
+                        quote!(_)
+                    }
+                })
+                .collect();
+            nested(f.shape, &items)
+        } else {
+            quote!(_)
         };
-        let pattern = match a.shape {
-            Shape::Scalar => {
-                let p = pat(k);
-                k += 1;
-                p
-            }
-            Shape::Vector(n) => {
-                let items: Vec<TokenStream> = (0..n).map(|i| pat(k + i)).collect();
-                k += n;
-                quote!([#(#items),*])
-            }
-            Shape::Matrix(r, c) => {
-                let rows: Vec<TokenStream> = (0..r)
-                    .map(|i| {
-                        let items: Vec<TokenStream> = (0..c).map(|j| pat(k + i * c + j)).collect();
-                        quote!([#(#items),*])
-                    })
-                    .collect();
-                k += r * c;
-                quote!([#(#rows),*])
-            }
-        };
-        destructure.push(quote!(let #pattern = *#name;));
+        k += n;
+        patterns.push(if f.shape == Shape::Scalar && input_live(k - 1) {
+            quote!(#id)
+        } else {
+            quote!(#id: #pattern)
+        });
     }
     let printer = Printer {
         g: &t.graph,
@@ -298,69 +399,125 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     for (shape, v) in &t.outputs {
         rtys.push(shape_type(*shape, &ty));
         let items: Vec<TokenStream> = v.iter().map(|e| printer.term(*e)).collect();
-        rets.push(match shape {
-            Shape::Scalar => items[0].clone(),
-            Shape::Vector(_) => quote!([#(#items),*]),
-            Shape::Matrix(r, c) => {
-                let rows: Vec<TokenStream> = (0..*r)
-                    .map(|i| {
-                        let row = &items[i * c..(i + 1) * c];
-                        quote!([#(#row),*])
-                    })
-                    .collect();
-                quote!([#(#rows),*])
-            }
-        });
+        rets.push(nested(*shape, &items));
     }
     let (ret_ty, ret) = if rets.len() == 1 {
         (rtys[0].clone(), rets[0].clone())
     } else {
         (quote!((#(#rtys),*)), quote!((#(#rets),*)))
     };
-    let name = ident(t.name);
-    let mut doc = format!(" {}\n\n Arguments:\n", t.doc);
-    for a in &t.args {
-        doc.push_str(&format!(" * `{}`: {}\n", a.name, a.doc));
-    }
-    doc.push_str(&format!(
-        "\n Operations: {} ({} additions and subtractions, {} multiplications, {} divisions, {} \
-         negations, {} function calls).",
+    let name = ident(&t.name);
+    let args_ty = ident(t.args.name);
+    let doc = format!(
+        "{}\n\nArguments: [`{}`].\n\nOperations: {} ({} additions and subtractions, {} \
+         multiplications, {} divisions, {} negations, {} function calls).",
+        t.doc,
+        t.args.name,
         ops.total(),
         ops.add,
         ops.mul,
         ops.div,
         ops.neg,
         ops.call
-    ));
-    let docs: Vec<TokenStream> = doc.lines().map(|l| quote!(#[doc = #l])).collect();
-    let tokens = quote! {
-        #(#docs)*
+    );
+    let d = docs(&doc);
+    let mut tokens = quote! {
+        #(#d)*
         #[inline]
         #[must_use]
-        #[allow(clippy::too_many_arguments, clippy::similar_names, clippy::unreadable_literal)]
-        pub fn #name(#(#params),*) -> #ret_ty {
-            #(#destructure)*
+        #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+        pub fn #name(args: &#args_ty) -> #ret_ty {
+            let #args_ty { #(#patterns),* } = *args;
             #(#lets)*
             #ret
         }
     };
+    if t.positional {
+        let wrapper = ident(&format!("{}_positional", t.name));
+        let params: Vec<TokenStream> = t
+            .args
+            .fields
+            .iter()
+            .map(|f| {
+                let id = ident(f.name);
+                let fty = shape_type(f.shape, &ty);
+                quote!(#id: &#fty)
+            })
+            .collect();
+        let inits: Vec<TokenStream> = t
+            .args
+            .fields
+            .iter()
+            .map(|f| {
+                let id = ident(f.name);
+                quote!(#id: *#id)
+            })
+            .collect();
+        let doc = format!(
+            " [`{}`] with each field of [`{}`] as its own argument, in order.",
+            t.name, t.args.name
+        );
+        tokens.extend(quote! {
+            #[doc = #doc]
+            #[inline]
+            #[must_use]
+            #[allow(clippy::too_many_arguments)]
+            pub fn #wrapper(#(#params),*) -> #ret_ty {
+                #name(&#args_ty { #(#inits),* })
+            }
+        });
+    }
     (tokens, ops)
 }
 
-/// The whole generated file: one module per precision with every function, formatted.
-pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, syn::Error> {
+/// The argument structs of a set of functions, each once; an error if two differ under one
+/// name, or two functions share a name.
+pub(crate) fn structs(functions: &[Traced]) -> Result<Vec<&ArgsInfo>, Error> {
+    let mut out: Vec<&ArgsInfo> = Vec::new();
+    for (i, t) in functions.iter().enumerate() {
+        if functions[..i].iter().any(|u| u.name == t.name) {
+            return Err(Error::Duplicate {
+                name: t.name.clone(),
+            });
+        }
+        match out.iter().find(|a| a.name == t.args.name) {
+            Some(a) if **a != t.args => {
+                return Err(Error::Duplicate {
+                    name: t.args.name.into(),
+                });
+            }
+            Some(_) => {}
+            None => out.push(&t.args),
+        }
+    }
+    Ok(out)
+}
+
+/// The conventions every generated module states once.
+pub(crate) const CONVENTIONS: &str = "Storage: every argument is a field of plain arrays; a \
+matrix is `[[T; columns]; rows]` (row-major); a rotation is a unit quaternion `[x, y, z, w]` \
+(SO(2): `[cos θ, sin θ]`), used as given. Jacobian columns of a group argument are its tangent \
+coordinates under the right perturbation `X exp(δ)` (rotation first), of a plain argument its \
+entries; the Jacobian is `n x m` for `n` outputs and `m` columns.";
+
+/// The whole generated file: one module per precision with every argument struct and function,
+/// formatted.
+pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, Error> {
+    let structs = structs(functions)?;
     let mut mods = Vec::new();
     for &p in precisions {
+        let types: Vec<TokenStream> = structs.iter().map(|a| args_struct(a, p)).collect();
         let fns: Vec<TokenStream> = functions.iter().map(|t| function(t, p).0).collect();
         let m = ident(p.name());
-        let doc = format!(
-            " The generated functions in `{}`: written by `kirchhoff-codegen` from the generic code of \
-             `kirchhoff-dynamics` (do not edit; regenerate).",
+        let doc = docs(&format!(
+            "The generated functions in `{}`: written by `kirchhoff-codegen` from generic Rust (do \
+             not edit; regenerate).\n\n{CONVENTIONS}",
             p.name()
-        );
+        ));
         mods.push(quote! {
-            #[doc = #doc]
+            #(#doc)*
             pub mod #m {
+                #(#types)*
                 #(#fns)*
             }
         });
@@ -368,6 +525,8 @@ pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, sy
     let tokens = quote! {
         #(#mods)*
     };
-    let parsed: syn::File = syn::parse2(tokens)?;
+    let parsed: syn::File = syn::parse2(tokens).map_err(|e| Error::Syntax {
+        message: e.to_string(),
+    })?;
     Ok(prettyplease::unparse(&parsed))
 }

@@ -3,13 +3,16 @@
 //! Each function is written with the same operations in the same order as the Rust one (the
 //! printer and its parenthesisation are shared, `emit::Printer`), so that compiled without
 //! contraction of multiply-adds (`-ffp-contract=off`) it returns the same bits as the generated
-//! Rust. Inputs are `const` arrays (a matrix flat and row-major, `const double i_inv[36]` for a
-//! 6x6), outputs are arrays the caller provides (likewise); there is no allocation, no global state and no library call
-//! (not even `<math.h>`: the functions use only `+ - * /`).
+//! Rust. The arguments are a `const` pointer to a struct mirroring the Rust argument struct
+//! (`kirchhoff_f64_tracking_args`, a matrix as `double i_inv[6][6]`); outputs are arrays the
+//! caller provides (a matrix flat and row-major, `double out1[72]` for a 6x12). There is no
+//! allocation, no global state and no library call (not even `<math.h>`: the functions use only
+//! `+ - * /`).
 
-use crate::emit::{Precision, Printer, Syntax, count, liveness};
+use crate::emit::{Precision, Printer, Syntax, field_doc, liveness};
 use crate::expr::{Expr, Node};
-use crate::functions::{Shape, Traced};
+use crate::function::{ArgsInfo, Error, Traced};
+use crate::kinds::Shape;
 use std::fmt::Write as _;
 
 struct CSyntax(Precision);
@@ -56,15 +59,13 @@ fn c_type(p: Precision) -> &'static str {
     }
 }
 
-/// A parameter declaration: `const double q[4]`, `double out[6][12]`.
-fn declaration(ty: &str, name: &str, shape: Shape, constant: bool) -> String {
-    let c = if constant { "const " } else { "" };
+/// An output parameter: `double *out` for a scalar, `double out[6]`, `double out[72]` for a 6x12
+/// (flat and row-major).
+fn output_declaration(ty: &str, name: &str, shape: Shape) -> String {
     match shape {
-        Shape::Scalar if constant => format!("{ty} {name}"),
         Shape::Scalar => format!("{ty} *{name}"),
-        Shape::Vector(n) => format!("{c}{ty} {name}[{n}]"),
-        // flat and row-major: a `[r][c]` parameter would make ISO C reject a non-const argument
-        Shape::Matrix(r, k) => format!("{c}{ty} {name}[{}]", r * k),
+        Shape::Vector(n) => format!("{ty} {name}[{n}]"),
+        Shape::Matrix(r, k) => format!("{ty} {name}[{}]", r * k),
     }
 }
 
@@ -77,6 +78,59 @@ fn output_names(t: &Traced) -> Vec<String> {
     }
 }
 
+/// `TrackingArgs` → `tracking_args`.
+fn snake(name: &str) -> String {
+    let mut s = String::new();
+    for (i, c) in name.chars().enumerate() {
+        if c.is_ascii_uppercase() {
+            if i > 0 {
+                s.push('_');
+            }
+            s.push(c.to_ascii_lowercase());
+        } else {
+            s.push(c);
+        }
+    }
+    s
+}
+
+/// The C name of an argument struct: `kirchhoff_f64_tracking_args`.
+pub fn struct_name(info: &ArgsInfo, p: Precision) -> String {
+    format!("{}{}", prefix(p), snake(info.name))
+}
+
+fn block_comment(text: &str, indent: &str) -> String {
+    let mut s = format!("{indent}/*\n");
+    for line in text.lines() {
+        let line = line.replace("*/", "* /");
+        if line.is_empty() {
+            let _ = writeln!(s, "{indent} *");
+        } else {
+            let _ = writeln!(s, "{indent} * {line}");
+        }
+    }
+    let _ = writeln!(s, "{indent} */");
+    s
+}
+
+/// The typedef of an argument struct: the Rust struct's fields, a matrix as `[rows][columns]`.
+fn struct_typedef(info: &ArgsInfo, p: Precision) -> String {
+    let ty = c_type(p);
+    let name = struct_name(info, p);
+    let mut s = block_comment(&info.doc, "");
+    let _ = writeln!(s, "typedef struct {name} {{");
+    for f in &info.fields {
+        s.push_str(&block_comment(&field_doc(f), "    "));
+        let _ = match f.shape {
+            Shape::Scalar => writeln!(s, "    {ty} {};", f.name),
+            Shape::Vector(n) => writeln!(s, "    {ty} {}[{n}];", f.name),
+            Shape::Matrix(r, c) => writeln!(s, "    {ty} {}[{r}][{c}];", f.name),
+        };
+    }
+    let _ = writeln!(s, "}} {name};\n");
+    s
+}
+
 /// The prefix of every C name of a precision: `kirchhoff_f64_`.
 pub fn prefix(p: Precision) -> String {
     format!("kirchhoff_{}_", p.name())
@@ -84,50 +138,28 @@ pub fn prefix(p: Precision) -> String {
 
 fn signature(t: &Traced, p: Precision) -> String {
     let ty = c_type(p);
-    let mut params: Vec<String> = t
-        .args
-        .iter()
-        .map(|a| declaration(ty, a.name, a.shape, true))
-        .collect();
+    let mut params = vec![format!("const {} *args", struct_name(&t.args, p))];
     for ((shape, _), name) in t.outputs.iter().zip(output_names(t)) {
-        params.push(declaration(ty, &name, *shape, false));
+        params.push(output_declaration(ty, &name, *shape));
     }
     format!("void {}{}({})", prefix(p), t.name, params.join(", "))
 }
 
 fn comment(t: &Traced, p: Precision) -> String {
-    let roots: Vec<Expr> = t
-        .outputs
-        .iter()
-        .flat_map(|(_, v)| v.iter().copied())
-        .collect();
-    let ops = count(&t.graph, &roots);
-    let mut s = String::from("/*\n");
-    for line in t.doc.lines() {
-        let _ = writeln!(s, " * {}", line.replace("*/", "* /"));
-    }
+    let ops = t.ops();
     let shape_text = |shape: Shape| match shape {
         Shape::Scalar => "a number".to_string(),
         Shape::Vector(n) => format!("{n} numbers"),
         Shape::Matrix(r, k) => format!("a {r}x{k} matrix, row-major"),
     };
-    let _ = writeln!(s, " *\n * Arguments ({}):", c_type(p));
-    for a in &t.args {
-        let _ = writeln!(
-            s,
-            " *   {} ({}): {}",
-            a.name,
-            shape_text(a.shape),
-            a.doc.replace("*/", "* /")
-        );
-    }
+    let mut s = format!("{}\n\nArguments: `{}`.\n", t.doc, struct_name(&t.args, p));
     for ((shape, _), name) in t.outputs.iter().zip(output_names(t)) {
-        let _ = writeln!(s, " *   {name} (output, {})", shape_text(*shape));
+        let _ = writeln!(s, "Output `{name}`: {}.", shape_text(*shape));
     }
-    let _ = writeln!(
+    let _ = write!(
         s,
-        " *\n * Operations: {} ({} additions and subtractions, {} multiplications, {} divisions, \
-         {} negations, {} function calls).\n */",
+        "\nOperations: {} ({} additions and subtractions, {} multiplications, {} divisions, \
+         {} negations, {} function calls).",
         ops.total(),
         ops.add,
         ops.mul,
@@ -135,7 +167,7 @@ fn comment(t: &Traced, p: Precision) -> String {
         ops.neg,
         ops.call
     );
-    s
+    block_comment(&s, "")
 }
 
 /// The C definition of one function in one precision.
@@ -149,30 +181,28 @@ pub fn function(t: &Traced, p: Precision) -> String {
     let ty = c_type(p);
     let names = t.graph.input_names();
     let mut body = String::new();
-    // the live inputs, read once from the argument arrays
+    // the live inputs, read once from the argument struct
     let mut k = 0usize;
-    for a in &t.args {
-        let mut any = false;
-        for i in 0..a.shape.len() {
-            let used = t
-                .graph
-                .nodes()
-                .iter()
-                .enumerate()
-                .any(|(n, node)| *node == Node::Input((k + i) as u32) && live.live[n]);
+    let mut any = false;
+    for f in &t.args.fields {
+        for i in 0..f.shape.len() {
+            let used = t.graph.nodes().iter().enumerate().any(|(n, node)| {
+                matches!(node, Node::Input(x) if *x as usize == k + i) && live.live[n]
+            });
             if used {
                 any = true;
-                let src = match a.shape {
-                    Shape::Scalar => a.name.to_string(),
-                    Shape::Vector(_) | Shape::Matrix(..) => format!("{}[{i}]", a.name),
+                let src = match f.shape {
+                    Shape::Scalar => format!("args->{}", f.name),
+                    Shape::Vector(_) => format!("args->{}[{i}]", f.name),
+                    Shape::Matrix(_, c) => format!("args->{}[{}][{}]", f.name, i / c, i % c),
                 };
                 let _ = writeln!(body, "    const {ty} {} = {src};", names[k + i]);
             }
         }
-        if !any {
-            let _ = writeln!(body, "    (void){};", a.name);
-        }
-        k += a.shape.len();
+        k += f.shape.len();
+    }
+    if !any {
+        body.push_str("    (void)args;\n");
     }
     let printer = Printer {
         g: &t.graph,
@@ -199,7 +229,8 @@ pub fn function(t: &Traced, p: Precision) -> String {
 }
 
 /// The header and the source for one precision: `(kirchhoff_generated_f64.h, .c)`.
-pub fn files(functions: &[Traced], p: Precision) -> (String, String) {
+pub fn files(functions: &[Traced], p: Precision) -> Result<(String, String), Error> {
+    let structs = crate::emit::structs(functions)?;
     let guard = format!("KIRCHHOFF_GENERATED_{}_H", p.name().to_uppercase());
     let stem = crate::export_file_stem(p);
     let intro = format!(
@@ -211,6 +242,11 @@ pub fn files(functions: &[Traced], p: Precision) -> (String, String) {
     let mut h = format!(
         "{intro}#ifndef {guard}\n#define {guard}\n\n#ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n"
     );
+    h.push_str(&block_comment(crate::emit::CONVENTIONS, ""));
+    h.push('\n');
+    for a in structs {
+        h.push_str(&struct_typedef(a, p));
+    }
     for t in functions {
         h.push_str(&comment(t, p));
         let _ = writeln!(h, "{};\n", signature(t, p));
@@ -221,5 +257,5 @@ pub fn files(functions: &[Traced], p: Precision) -> (String, String) {
         c.push_str(&function(t, p));
         c.push('\n');
     }
-    (h, c)
+    Ok((h, c))
 }

@@ -18,8 +18,9 @@ use std::collections::HashMap;
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-/// A node of the expression graph.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// A node of the expression graph. Nodes compare and hash structurally, by the indices of their
+/// operands (hash-consing); [`Expr`]'s own `==` is the traced, user-facing comparison.
+#[derive(Clone, Copy, Debug)]
 pub enum Node {
     /// A constant (bit pattern of an `f64`, so that the node can be hashed).
     Const(u64),
@@ -37,9 +38,92 @@ pub enum Node {
     Neg(Expr),
 }
 
+impl Node {
+    /// The node as plain numbers: its kind and operand indices (a constant's bits).
+    fn key(&self) -> (u8, u64, u32) {
+        match *self {
+            Node::Const(b) => (0, b, 0),
+            Node::Input(i) => (1, u64::from(i), 0),
+            Node::Add(a, b) => (2, u64::from(a.0), b.0),
+            Node::Sub(a, b) => (3, u64::from(a.0), b.0),
+            Node::Mul(a, b) => (4, u64::from(a.0), b.0),
+            Node::Div(a, b) => (5, u64::from(a.0), b.0),
+            Node::Neg(a) => (6, u64::from(a.0), 0),
+        }
+    }
+}
+
+impl PartialEq for Node {
+    fn eq(&self, o: &Node) -> bool {
+        self.key() == o.key()
+    }
+}
+impl Eq for Node {}
+impl std::hash::Hash for Node {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        self.key().hash(h);
+    }
+}
+
 /// A symbolic scalar: an index into the thread's current [`Graph`].
-#[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+///
+/// `==` between two symbolic values (and [`Zero::is_zero`] of one) is a branch on a value that
+/// is not known when the code is generated: it answers as if the values differed and records a
+/// [`TraceError`], so that the generator refuses the function instead of emitting code that
+/// took one side of the branch. Comparing a value with itself, or two constants, is exact.
+#[derive(Clone, Copy)]
 pub struct Expr(pub u32);
+
+impl PartialEq for Expr {
+    fn eq(&self, o: &Expr) -> bool {
+        if self.0 == o.0 {
+            return true;
+        }
+        match (self.as_constant(), o.as_constant()) {
+            (Some(a), Some(b)) => a == b,
+            _ => {
+                record(TraceError::Branch {
+                    operation: "==",
+                    operands: vec![*self, *o],
+                });
+                false
+            }
+        }
+    }
+}
+
+/// Something the traced code did that generated code cannot reproduce. Recorded while tracing
+/// (the trace itself goes on, so that the error can name the arguments involved) and turned
+/// into a generation error by the generator.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TraceError {
+    /// A comparison of symbolic values (`==`, `is_zero`): a branch the generated code could not
+    /// take.
+    Branch {
+        /// The operation.
+        operation: &'static str,
+        /// Its operands.
+        operands: Vec<Expr>,
+    },
+    /// A division whose divisor is the constant zero.
+    DivisionByZero {
+        /// The numerator.
+        numerator: Expr,
+    },
+    /// A constant that is not finite (written in the body, or folded from finite ones).
+    NonFinite {
+        /// The value.
+        value: f64,
+    },
+}
+
+thread_local! {
+    static ERRORS: RefCell<Vec<TraceError>> = const { RefCell::new(Vec::new()) };
+}
+
+fn record(e: TraceError) {
+    ERRORS.with(|v| v.borrow_mut().push(e));
+}
 
 impl fmt::Debug for Expr {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -60,12 +144,22 @@ thread_local! {
 }
 
 impl Graph {
-    /// Runs `f` on a fresh graph and returns its result with the graph.
+    /// Runs `f` on a fresh graph and returns its result with the graph. Errors recorded while
+    /// tracing (see [`TraceError`]) are dropped: use [`Graph::trace_checked`] to see them.
     pub fn trace<R>(f: impl FnOnce() -> R) -> (R, Graph) {
+        let (r, g, _) = Self::trace_checked(f);
+        (r, g)
+    }
+
+    /// [`Graph::trace`], also returning what the traced code did that generated code cannot
+    /// reproduce (empty for a function that can be generated).
+    pub fn trace_checked<R>(f: impl FnOnce() -> R) -> (R, Graph, Vec<TraceError>) {
         GRAPH.with(|g| *g.borrow_mut() = Graph::default());
+        ERRORS.with(|v| v.borrow_mut().clear());
         let r = f();
         let g = GRAPH.with(|g| std::mem::take(&mut *g.borrow_mut()));
-        (r, g)
+        let errors = ERRORS.with(|v| std::mem::take(&mut *v.borrow_mut()));
+        (r, g, errors)
     }
 
     /// A new named input.
@@ -125,6 +219,9 @@ impl Graph {
     fn constant(&mut self, c: f64) -> Expr {
         // one zero: -0.0 and 0.0 are the same constant in generated code
         let c = if c == 0.0 { 0.0 } else { c };
+        if !c.is_finite() {
+            record(TraceError::NonFinite { value: c });
+        }
         self.intern(Node::Const(c.to_bits()))
     }
 
@@ -157,12 +254,12 @@ impl Graph {
             (Some(x), _) => return self.sub(b, x),
             _ => {}
         }
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let (a, b) = if a.0 <= b.0 { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))
     }
 
     fn sub(&mut self, a: Expr, b: Expr) -> Expr {
-        if a == b {
+        if a.0 == b.0 {
             return self.constant(0.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
@@ -203,12 +300,14 @@ impl Graph {
             }
             _ => {}
         }
-        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        let (a, b) = if a.0 <= b.0 { (a, b) } else { (b, a) };
         self.intern(Node::Mul(a, b))
     }
 
     fn div(&mut self, a: Expr, b: Expr) -> Expr {
-        if a == b {
+        if self.constant_of(b) == Some(0.0) {
+            record(TraceError::DivisionByZero { numerator: a });
+        } else if a.0 == b.0 {
             return self.constant(1.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
@@ -239,18 +338,18 @@ impl Graph {
     pub fn derivative(e: Expr, x: Expr) -> Expr {
         GRAPH.with(|g| {
             let mut g = g.borrow_mut();
-            let mut memo: HashMap<Expr, Expr> = HashMap::new();
+            let mut memo: HashMap<u32, Expr> = HashMap::new();
             g.diff(e, x, &mut memo)
         })
     }
 
-    fn diff(&mut self, e: Expr, x: Expr, memo: &mut HashMap<Expr, Expr>) -> Expr {
-        if let Some(d) = memo.get(&e) {
+    fn diff(&mut self, e: Expr, x: Expr, memo: &mut HashMap<u32, Expr>) -> Expr {
+        if let Some(d) = memo.get(&e.0) {
             return *d;
         }
         let d = match self.node(e) {
             Node::Const(_) => self.constant(0.0),
-            Node::Input(_) => self.constant(if e == x { 1.0 } else { 0.0 }),
+            Node::Input(_) => self.constant(if e.0 == x.0 { 1.0 } else { 0.0 }),
             Node::Add(a, b) => {
                 let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
                 self.add(da, db)
@@ -276,7 +375,7 @@ impl Graph {
                 self.neg(da)
             }
         };
-        memo.insert(e, d);
+        memo.insert(e.0, d);
         d
     }
 
@@ -373,7 +472,7 @@ impl Graph {
                             let k = products
                                 .iter()
                                 .flatten()
-                                .filter(|(p, q)| *p == f || *q == f)
+                                .filter(|(p, q)| p.0 == f.0 || q.0 == f.0)
                                 .count();
                             if k >= 2 && best.is_none_or(|(_, b)| k > b) {
                                 best = Some((f, k));
@@ -395,8 +494,8 @@ impl Graph {
                             let mut first_sign = true;
                             for ((plus, e), pr) in terms.iter().zip(&products) {
                                 match pr {
-                                    Some((p, q)) if *p == f || *q == f => {
-                                        let x = m(if *p == f { *q } else { *p });
+                                    Some((p, q)) if p.0 == f.0 || q.0 == f.0 => {
+                                        let x = m(if p.0 == f.0 { *q } else { *p });
                                         inner = Some(match inner {
                                             None => {
                                                 first_sign = *plus;
@@ -469,7 +568,7 @@ impl Graph {
             match self.nodes[i] {
                 Node::Const(_) => {}
                 Node::Input(_) => {
-                    if inputs.contains(&e) {
+                    if inputs.iter().any(|i| i.0 == e.0) {
                         return true;
                     }
                 }
@@ -564,7 +663,16 @@ impl Zero for Expr {
         Expr::constant(0.0)
     }
     fn is_zero(&self) -> bool {
-        self.as_constant() == Some(0.0)
+        match self.as_constant() {
+            Some(c) => c == 0.0,
+            None => {
+                record(TraceError::Branch {
+                    operation: "is_zero",
+                    operands: vec![*self],
+                });
+                false
+            }
+        }
     }
 }
 impl One for Expr {

@@ -61,38 +61,43 @@ fn precision(s: Scalar) -> Precision {
     }
 }
 
+fn fail(e: kirchhoff_codegen::Error) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::FAILURE
+}
+
 fn main() -> ExitCode {
+    let functions = kirchhoff_codegen::functions::all();
     match Cli::parse().command {
-        Command::Ops => {
-            print!("{}", kirchhoff_codegen::ops_table());
-            ExitCode::SUCCESS
-        }
-        Command::Print { scalar } => match kirchhoff_codegen::generate(&[precision(scalar)]) {
-            Ok(code) => {
-                // a closed pipe (`| head`) is not an error
-                let _ = std::io::Write::write_all(&mut std::io::stdout(), code.as_bytes());
+        Command::Ops => match kirchhoff_codegen::ops_table(&functions) {
+            Ok(t) => {
+                print!("{t}");
                 ExitCode::SUCCESS
             }
-            Err(e) => {
-                eprintln!("error: generated code does not parse: {e}");
-                ExitCode::FAILURE
-            }
+            Err(e) => fail(e),
         },
+        Command::Print { scalar } => {
+            match kirchhoff_codegen::generate(&functions, &[precision(scalar)]) {
+                Ok(code) => {
+                    // a closed pipe (`| head`) is not an error
+                    let _ = std::io::Write::write_all(&mut std::io::stdout(), code.as_bytes());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => fail(e),
+            }
+        }
         Command::Export { scalar, lang, out } => {
             let p = precision(scalar);
             let stem = kirchhoff_codegen::export_file_stem(p);
             let files = match lang {
-                Lang::Rust => match kirchhoff_codegen::export(p) {
+                Lang::Rust => match kirchhoff_codegen::export(&functions, p) {
                     Ok(c) => vec![(format!("{stem}.rs"), c)],
-                    Err(e) => {
-                        eprintln!("error: generated code does not parse: {e}");
-                        return ExitCode::FAILURE;
-                    }
+                    Err(e) => return fail(e),
                 },
-                Lang::C => {
-                    let (h, c) = kirchhoff_codegen::export_c(p);
-                    vec![(format!("{stem}.h"), h), (format!("{stem}.c"), c)]
-                }
+                Lang::C => match kirchhoff_codegen::export_c(&functions, p) {
+                    Ok((h, c)) => vec![(format!("{stem}.h"), h), (format!("{stem}.c"), c)],
+                    Err(e) => return fail(e),
+                },
             };
             if let Err(e) = std::fs::create_dir_all(&out) {
                 eprintln!("error: cannot create {}: {e}", out.display());

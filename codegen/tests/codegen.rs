@@ -2,51 +2,64 @@
 //! numbers, traced functions evaluate to what the generic code computes, operation counts.
 
 use kirchhoff_codegen::emit::count;
-use kirchhoff_codegen::functions::{all, flatten};
-use kirchhoff_codegen::{Expr, Graph, Precision};
+use kirchhoff_codegen::functions::{all, tracking_args};
+use kirchhoff_codegen::{Expr, Graph, Precision, StoreArguments, trace_all};
 use kirchhoff_dynamics::scenario::{Run, SE3Sample, Scenario};
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::{Dual, Scalar};
 use proptest::prelude::*;
 use std::sync::OnceLock;
 
+/// The same node (handles compared by index: `==` of traced values is a branch the generator
+/// refuses).
+macro_rules! same {
+    ($a:expr, $b:expr $(, $m:literal)?) => {
+        assert_eq!(($a).0, ($b).0 $(, $m)?)
+    };
+}
+macro_rules! differ {
+    ($a:expr, $b:expr $(, $m:literal)?) => {
+        assert_ne!(($a).0, ($b).0 $(, $m)?)
+    };
+}
+
 #[test]
 fn simplification_rules() {
     let ((), _) = Graph::trace(|| {
         let [a, b] = Graph::inputs::<2>("v");
         let (zero, one) = (Expr::constant(0.0), Expr::constant(1.0));
-        assert_eq!(a + zero, a);
-        assert_eq!(zero + a, a);
-        assert_eq!(a * one, a);
-        assert_eq!(a * zero, zero);
-        assert_eq!(a - a, zero);
-        assert_eq!(a / a, one);
-        assert_eq!(-(-a), a);
-        assert_eq!(a + (-b), a - b);
-        assert_eq!(a - (-b), a + b);
-        assert_eq!((-a) * (-b), a * b);
-        assert_eq!(a * b, b * a, "commutative operands are ordered");
-        assert_eq!(a + b, b + a);
-        assert_eq!(-(a - b), b - a);
-        assert_eq!(
+        same!(a + zero, a);
+        same!(zero + a, a);
+        same!(a * one, a);
+        same!(a * zero, zero);
+        same!(a - a, zero);
+        same!(a / a, one);
+        same!(-(-a), a);
+        same!(a + (-b), a - b);
+        same!(a - (-b), a + b);
+        same!((-a) * (-b), a * b);
+        same!(a * b, b * a, "commutative operands are ordered");
+        same!(a + b, b + a);
+        same!(-(a - b), b - a);
+        same!(
             Expr::constant(2.0) * Expr::constant(3.0),
             Expr::constant(6.0)
         );
-        assert_eq!(
+        same!(
             (a / Expr::constant(4.0)),
             a * Expr::constant(0.25),
             "exact reciprocal of a power of two"
         );
-        assert_ne!(
+        differ!(
             (a / Expr::constant(3.0)),
             a * Expr::constant(1.0 / 3.0),
             "1/3 is not exact: keep the division"
         );
-        assert_eq!(Expr::ratio(1, 2), Expr::constant(0.5));
+        same!(Expr::ratio(1, 2), Expr::constant(0.5));
         // hash-consing: the same expression twice is one node
         let e1 = a * b + a;
         let e2 = b * a + a;
-        assert_eq!(e1, e2);
+        same!(e1, e2);
     });
 }
 
@@ -115,9 +128,9 @@ proptest! {
         });
         let s = &samples[k % samples.len()];
         let d = run.helix.desired(t);
-        let f = all().into_iter().find(|f| f.name == "control_law").unwrap();
-        let inputs = flatten(&s.x, &d, &run.tracker, &f.args);
-        let got = f.graph.evaluate(&f.outputs[0].1, &inputs);
+        let f = all().into_iter().find(|f| f.name() == "control_law").unwrap().trace().unwrap();
+        let inputs = tracking_args(&s.x, &d, &run.tracker).storage();
+        let got = &f.evaluate(&inputs)[0];
         let want = run.tracker.control(&s.x, &d).wrench;
         for (i, g) in got.iter().enumerate() {
             prop_assert!((g - want.get(i)).abs() <= 1e-12 * (1.0 + want.0.abs().max()));
@@ -125,33 +138,30 @@ proptest! {
     }
 }
 
+/// No regression of the operation counts (the bounds: `u` at most 470, `u` with its
+/// Jacobian at most 1345; published generators need 519-607 and 1884-2540 for this function).
 #[test]
 fn operation_counts() {
-    // Best published generators need 519-607 operations for u and 1884-2540 for u with its
-    // Jacobian on this function; the project's targets are 450 (not met: 470 is the count
-    // guarded here) and 1500.
-    let counts: Vec<(&str, usize)> = all()
-        .iter()
-        .map(|f| {
-            let roots: Vec<Expr> = f
-                .outputs
-                .iter()
-                .flat_map(|(_, v)| v.iter().copied())
-                .collect();
-            (f.name, count(&f.graph, &roots).total())
-        })
+    let counts: Vec<(String, usize)> = trace_all(&all())
+        .unwrap()
+        .into_iter()
+        .map(|t| (t.name.clone(), t.ops().total()))
         .collect();
-    let get = |n: &str| counts.iter().find(|(m, _)| *m == n).unwrap().1;
-    assert!(
-        get("control_law") <= 470,
-        "control_law needs {} operations",
-        get("control_law")
-    );
-    assert!(
-        get("control_law_jacobian") <= 1500,
-        "control_law_jacobian needs {} (target 1500)",
-        get("control_law_jacobian")
-    );
+    let get = |n: &str| counts.iter().find(|(m, _)| m == n).unwrap().1;
+    for (name, most) in [
+        ("control_law", 470),
+        ("control_law_jacobian", 1345),
+        ("lyapunov", 202),
+        ("lyapunov_gradient", 632),
+        ("closed_loop", 610),
+        ("closed_loop_jacobian", 1711),
+    ] {
+        assert!(
+            get(name) <= most,
+            "{name} needs {} operations (at most {most})",
+            get(name)
+        );
+    }
     for (n, c) in &counts {
         assert!(*c > 0, "{n}");
     }
@@ -161,7 +171,7 @@ fn operation_counts() {
 #[test]
 fn readme_quotes_the_current_operation_counts() {
     let readme = include_str!("../../README.md");
-    let table = kirchhoff_codegen::ops_table();
+    let table = kirchhoff_codegen::ops_table(&all()).unwrap();
     assert!(
         readme.contains(&table),
         "README.md's ops table is stale; `cargo run -p kirchhoff-codegen -- ops` prints:\n{table}"
@@ -177,7 +187,7 @@ fn checked_in_export_is_current() {
         .join("../generated/export")
         .join(&name);
     let kept = std::fs::read_to_string(&path).unwrap_or_default();
-    let now = kirchhoff_codegen::export(Precision::F64).unwrap();
+    let now = kirchhoff_codegen::export(&all(), Precision::F64).unwrap();
     assert!(
         kept == now,
         "generated/export/{name} is stale: run `cargo run -p kirchhoff-codegen -- export --scalar f64 --out generated/export`"
@@ -186,16 +196,16 @@ fn checked_in_export_is_current() {
 
 #[test]
 fn generated_source_is_formatted_rust_with_both_precisions() {
-    let code = kirchhoff_codegen::generate(&[Precision::F64, Precision::F32]).unwrap();
+    let code = kirchhoff_codegen::generate(&all(), &[Precision::F64, Precision::F32]).unwrap();
     let file: syn::File = syn::parse_str(&code).expect("parses");
     assert_eq!(file.items.len(), 2);
     assert!(code.contains("pub mod f64") && code.contains("pub mod f32"));
     for f in all() {
         assert_eq!(
-            code.matches(&format!("pub fn {}(", f.name)).count(),
+            code.matches(&format!("pub fn {}(", f.name())).count(),
             2,
             "{}",
-            f.name
+            f.name()
         );
     }
     assert!(code.contains("Operations:"));

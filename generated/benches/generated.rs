@@ -3,9 +3,12 @@
 //! the same run. Every input is passed through `black_box` before each call and every output
 //! after it; the two `u` functions on the benchmark signature sit behind the same kind of call
 //! boundary (`#[inline(never)]`), built with one codegen unit (the workspace's bench profile).
+//! The generated `u` is measured on the positional signature other generators are compared on
+//! (`control_law_positional`, a wrapper) and on its argument struct.
 #![allow(missing_docs, clippy::too_many_arguments)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use kirchhoff_codegen::StoreArguments;
 use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
@@ -74,9 +77,18 @@ fn bench(c: &mut Criterion) {
         };
     }
 
+    let args = kirchhoff_generated::f64::TrackingArgs::from_storage(
+        &kirchhoff_codegen::functions::tracking_args(&x, &d, &t)
+            .storage()
+            .try_into()
+            .expect("the generated struct's length"),
+    );
     let mut g = c.benchmark_group("control law u");
     g.bench_function("generated f64", |b| {
         b.iter(|| black_box(signature!(generated_control_law)))
+    });
+    g.bench_function("generated f64, argument struct", |b| {
+        b.iter(|| black_box(generated_control_law_struct(black_box(&args))))
     });
     g.bench_function("generic nalgebra f64, prebuilt types", |b| {
         b.iter(|| black_box(black_box(&t).wrench(black_box(&x), black_box(&d))))
@@ -101,7 +113,11 @@ fn bench(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("control law u and 6x12 Jacobian");
     g.bench_function("generated f64", |b| {
-        b.iter(|| black_box(signature!(kirchhoff_generated::f64::control_law_jacobian)))
+        b.iter(|| {
+            black_box(signature!(
+                kirchhoff_generated::f64::control_law_jacobian_positional
+            ))
+        })
     });
     g.bench_function("generic nalgebra, 12 dual-number passes", |b| {
         b.iter(|| {
@@ -139,9 +155,15 @@ fn generated_control_law(
     k_xp: &[[f64; 3]; 3],
     k_xd: &[[f64; 3]; 3],
 ) -> [f64; 6] {
-    kirchhoff_generated::f64::control_law(
+    kirchhoff_generated::f64::control_law_positional(
         q, x, pi, p, q_d, x_d, pi_d, p_d, tau_d, f_d, i_inv, k_rp, k_rd, k_xp, k_xd,
     )
+}
+
+/// The generated `u` on its argument struct, behind the same call boundary.
+#[inline(never)]
+fn generated_control_law_struct(a: &kirchhoff_generated::f64::TrackingArgs) -> [f64; 6] {
+    kirchhoff_generated::f64::control_law(a)
 }
 
 /// The generic law (`Tracker::wrench`) on the benchmark signature: the same arrays in, the

@@ -1,123 +1,1015 @@
-//! Kirchhoff's generated controller code: `no_std`, no allocation, no dependencies.
-//! Include with `mod kirchhoff_generated_f64;` and call `kirchhoff_generated_f64::f64::control_law`.
-/// The generated functions in `f64`: written by `kirchhoff-codegen` from the generic code of `kirchhoff-dynamics` (do not edit; regenerate).
+//! Kirchhoff's generated code: `no_std`, no allocation, no dependencies.
+//! Include with `mod kirchhoff_generated_f64;` and call, for example, `kirchhoff_generated_f64::f64::control_law`.
+/// The generated functions in `f64`: written by `kirchhoff-codegen` from generic Rust (do not edit; regenerate).
+///
+/// Storage: every argument is a field of plain arrays; a matrix is `[[T; columns]; rows]` (row-major); a rotation is a unit quaternion `[x, y, z, w]` (SO(2): `[cos θ, sin θ]`), used as given. Jacobian columns of a group argument are its tangent coordinates under the right perturbation `X exp(δ)` (rotation first), of a plain argument its entries; the Jacobian is `n x m` for `n` outputs and `m` columns.
 pub mod f64 {
+    /// The arguments of the SE(3) tracking law: the state `(R, x, π, p)`, the desired state and
+    /// feed-forward, the inverse inertia and the gains.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrackingArgs {
+        /// Attitude `R` (body to inertial).
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q: [f64; 4],
+        /// Position `x` (inertial, m).
+        ///
+        /// `Vector3`: entries.
+        pub x: [f64; 3],
+        /// Angular momentum `π` (body).
+        ///
+        /// `Vector3`: entries.
+        pub pi: [f64; 3],
+        /// Linear momentum `p` (body).
+        ///
+        /// `Vector3`: entries.
+        pub p: [f64; 3],
+        /// Desired attitude `R_d`.
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [f64; 4],
+        /// Desired position `x_d`.
+        ///
+        /// `Vector3`: entries.
+        pub x_d: [f64; 3],
+        /// Desired angular momentum `π_d`.
+        ///
+        /// `Vector3`: entries.
+        pub pi_d: [f64; 3],
+        /// Desired linear momentum `p_d`.
+        ///
+        /// `Vector3`: entries.
+        pub p_d: [f64; 3],
+        /// Feed-forward torque `τ_d` (`W_d = Ṗ_d - ad*_{U_d} P_d`, rotation part).
+        ///
+        /// `Vector3`: entries.
+        pub tau_d: [f64; 3],
+        /// Feed-forward force `f_d`.
+        ///
+        /// `Vector3`: entries.
+        pub f_d: [f64; 3],
+        /// Inverse inertia `𝕀⁻¹` (rotation first; symmetric positive definite).
+        ///
+        /// `Matrix6`: row-major.
+        pub i_inv: [[f64; 6]; 6],
+        /// Diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks).
+        ///
+        /// `Vector3`: entries.
+        pub k_rp: [f64; 3],
+        /// `K^R_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_rd: [[f64; 3]; 3],
+        /// `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xp: [[f64; 3]; 3],
+        /// `K^x_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xd: [[f64; 3]; 3],
+    }
+    impl TrackingArgs {
+        /// The number of stored entries.
+        pub const LEN: usize = 98;
+        /// The arguments from their entries in storage order (the fields in order, each
+        /// flattened row-major).
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn from_storage(s: &[f64; 98]) -> Self {
+            let [q_0, q_1, q_2, q_3, x_0, x_1, x_2, pi_0, pi_1, pi_2, p_0, p_1, p_2,
+            q_d_0, q_d_1, q_d_2, q_d_3, x_d_0, x_d_1, x_d_2, pi_d_0, pi_d_1, pi_d_2,
+            p_d_0, p_d_1, p_d_2, tau_d_0, tau_d_1, tau_d_2, f_d_0, f_d_1, f_d_2,
+            i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5, i_inv_1_0,
+            i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5, i_inv_2_0, i_inv_2_1,
+            i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5, i_inv_3_0, i_inv_3_1, i_inv_3_2,
+            i_inv_3_3, i_inv_3_4, i_inv_3_5, i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3,
+            i_inv_4_4, i_inv_4_5, i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4,
+            i_inv_5_5, k_rp_0, k_rp_1, k_rp_2, k_rd_0_0, k_rd_0_1, k_rd_0_2, k_rd_1_0,
+            k_rd_1_1, k_rd_1_2, k_rd_2_0, k_rd_2_1, k_rd_2_2, k_xp_0_0, k_xp_0_1,
+            k_xp_0_2, k_xp_1_0, k_xp_1_1, k_xp_1_2, k_xp_2_0, k_xp_2_1, k_xp_2_2,
+            k_xd_0_0, k_xd_0_1, k_xd_0_2, k_xd_1_0, k_xd_1_1, k_xd_1_2, k_xd_2_0,
+            k_xd_2_1, k_xd_2_2] = *s;
+            Self {
+                q: [q_0, q_1, q_2, q_3],
+                x: [x_0, x_1, x_2],
+                pi: [pi_0, pi_1, pi_2],
+                p: [p_0, p_1, p_2],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                x_d: [x_d_0, x_d_1, x_d_2],
+                pi_d: [pi_d_0, pi_d_1, pi_d_2],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                tau_d: [tau_d_0, tau_d_1, tau_d_2],
+                f_d: [f_d_0, f_d_1, f_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5],
+                    [i_inv_3_0, i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5],
+                    [i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5],
+                    [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4, i_inv_5_5],
+                ],
+                k_rp: [k_rp_0, k_rp_1, k_rp_2],
+                k_rd: [
+                    [k_rd_0_0, k_rd_0_1, k_rd_0_2],
+                    [k_rd_1_0, k_rd_1_1, k_rd_1_2],
+                    [k_rd_2_0, k_rd_2_1, k_rd_2_2],
+                ],
+                k_xp: [
+                    [k_xp_0_0, k_xp_0_1, k_xp_0_2],
+                    [k_xp_1_0, k_xp_1_1, k_xp_1_2],
+                    [k_xp_2_0, k_xp_2_1, k_xp_2_2],
+                ],
+                k_xd: [
+                    [k_xd_0_0, k_xd_0_1, k_xd_0_2],
+                    [k_xd_1_0, k_xd_1_1, k_xd_1_2],
+                    [k_xd_2_0, k_xd_2_1, k_xd_2_2],
+                ],
+            }
+        }
+        /// The entries in storage order.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn to_storage(&self) -> [f64; 98] {
+            let Self {
+                q: [q_0,
+                q_1,
+                q_2,
+                q_3,
+                ],
+                x: [x_0,
+                x_1,
+                x_2,
+                ],
+                pi: [pi_0,
+                pi_1,
+                pi_2,
+                ],
+                p: [p_0,
+                p_1,
+                p_2,
+                ],
+                q_d: [q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                ],
+                x_d: [x_d_0,
+                x_d_1,
+                x_d_2,
+                ],
+                pi_d: [pi_d_0,
+                pi_d_1,
+                pi_d_2,
+                ],
+                p_d: [p_d_0,
+                p_d_1,
+                p_d_2,
+                ],
+                tau_d: [tau_d_0,
+                tau_d_1,
+                tau_d_2,
+                ],
+                f_d: [f_d_0,
+                f_d_1,
+                f_d_2,
+                ],
+                i_inv: [[i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                i_inv_0_3,
+                i_inv_0_4,
+                i_inv_0_5,
+                ],
+                [i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                i_inv_1_3,
+                i_inv_1_4,
+                i_inv_1_5,
+                ],
+                [i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                i_inv_2_3,
+                i_inv_2_4,
+                i_inv_2_5,
+                ],
+                [i_inv_3_0,
+                i_inv_3_1,
+                i_inv_3_2,
+                i_inv_3_3,
+                i_inv_3_4,
+                i_inv_3_5,
+                ],
+                [i_inv_4_0,
+                i_inv_4_1,
+                i_inv_4_2,
+                i_inv_4_3,
+                i_inv_4_4,
+                i_inv_4_5,
+                ],
+                [i_inv_5_0,
+                i_inv_5_1,
+                i_inv_5_2,
+                i_inv_5_3,
+                i_inv_5_4,
+                i_inv_5_5,
+                ],
+                ],
+                k_rp: [k_rp_0,
+                k_rp_1,
+                k_rp_2,
+                ],
+                k_rd: [[k_rd_0_0,
+                k_rd_0_1,
+                k_rd_0_2,
+                ],
+                [k_rd_1_0,
+                k_rd_1_1,
+                k_rd_1_2,
+                ],
+                [k_rd_2_0,
+                k_rd_2_1,
+                k_rd_2_2,
+                ],
+                ],
+                k_xp: [[k_xp_0_0,
+                k_xp_0_1,
+                k_xp_0_2,
+                ],
+                [k_xp_1_0,
+                k_xp_1_1,
+                k_xp_1_2,
+                ],
+                [k_xp_2_0,
+                k_xp_2_1,
+                k_xp_2_2,
+                ],
+                ],
+                k_xd: [[k_xd_0_0,
+                k_xd_0_1,
+                k_xd_0_2,
+                ],
+                [k_xd_1_0,
+                k_xd_1_1,
+                k_xd_1_2,
+                ],
+                [k_xd_2_0,
+                k_xd_2_1,
+                k_xd_2_2,
+                ],
+                ],
+            } = *self;
+            [
+                q_0,
+                q_1,
+                q_2,
+                q_3,
+                x_0,
+                x_1,
+                x_2,
+                pi_0,
+                pi_1,
+                pi_2,
+                p_0,
+                p_1,
+                p_2,
+                q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                x_d_0,
+                x_d_1,
+                x_d_2,
+                pi_d_0,
+                pi_d_1,
+                pi_d_2,
+                p_d_0,
+                p_d_1,
+                p_d_2,
+                tau_d_0,
+                tau_d_1,
+                tau_d_2,
+                f_d_0,
+                f_d_1,
+                f_d_2,
+                i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                i_inv_0_3,
+                i_inv_0_4,
+                i_inv_0_5,
+                i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                i_inv_1_3,
+                i_inv_1_4,
+                i_inv_1_5,
+                i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                i_inv_2_3,
+                i_inv_2_4,
+                i_inv_2_5,
+                i_inv_3_0,
+                i_inv_3_1,
+                i_inv_3_2,
+                i_inv_3_3,
+                i_inv_3_4,
+                i_inv_3_5,
+                i_inv_4_0,
+                i_inv_4_1,
+                i_inv_4_2,
+                i_inv_4_3,
+                i_inv_4_4,
+                i_inv_4_5,
+                i_inv_5_0,
+                i_inv_5_1,
+                i_inv_5_2,
+                i_inv_5_3,
+                i_inv_5_4,
+                i_inv_5_5,
+                k_rp_0,
+                k_rp_1,
+                k_rp_2,
+                k_rd_0_0,
+                k_rd_0_1,
+                k_rd_0_2,
+                k_rd_1_0,
+                k_rd_1_1,
+                k_rd_1_2,
+                k_rd_2_0,
+                k_rd_2_1,
+                k_rd_2_2,
+                k_xp_0_0,
+                k_xp_0_1,
+                k_xp_0_2,
+                k_xp_1_0,
+                k_xp_1_1,
+                k_xp_1_2,
+                k_xp_2_0,
+                k_xp_2_1,
+                k_xp_2_2,
+                k_xd_0_0,
+                k_xd_0_1,
+                k_xd_0_2,
+                k_xd_1_0,
+                k_xd_1_1,
+                k_xd_1_2,
+                k_xd_2_0,
+                k_xd_2_1,
+                k_xd_2_2,
+            ]
+        }
+    }
+    /// The arguments of the SE(3) Lyapunov function: the state, the desired state, the inverse
+    /// inertia and the stiffnesses.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct LyapunovArgs {
+        /// Attitude `R` (body to inertial).
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q: [f64; 4],
+        /// Position `x` (inertial, m).
+        ///
+        /// `Vector3`: entries.
+        pub x: [f64; 3],
+        /// Angular momentum `π` (body).
+        ///
+        /// `Vector3`: entries.
+        pub pi: [f64; 3],
+        /// Linear momentum `p` (body).
+        ///
+        /// `Vector3`: entries.
+        pub p: [f64; 3],
+        /// Desired attitude `R_d`.
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [f64; 4],
+        /// Desired position `x_d`.
+        ///
+        /// `Vector3`: entries.
+        pub x_d: [f64; 3],
+        /// Desired angular momentum `π_d`.
+        ///
+        /// `Vector3`: entries.
+        pub pi_d: [f64; 3],
+        /// Desired linear momentum `p_d`.
+        ///
+        /// `Vector3`: entries.
+        pub p_d: [f64; 3],
+        /// Inverse inertia `𝕀⁻¹` (rotation first; symmetric positive definite).
+        ///
+        /// `Matrix6`: row-major.
+        pub i_inv: [[f64; 6]; 6],
+        /// Diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`).
+        ///
+        /// `Vector3`: entries.
+        pub k_rp: [f64; 3],
+        /// `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xp: [[f64; 3]; 3],
+    }
+    impl LyapunovArgs {
+        /// The number of stored entries.
+        pub const LEN: usize = 74;
+        /// The arguments from their entries in storage order (the fields in order, each
+        /// flattened row-major).
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn from_storage(s: &[f64; 74]) -> Self {
+            let [q_0, q_1, q_2, q_3, x_0, x_1, x_2, pi_0, pi_1, pi_2, p_0, p_1, p_2,
+            q_d_0, q_d_1, q_d_2, q_d_3, x_d_0, x_d_1, x_d_2, pi_d_0, pi_d_1, pi_d_2,
+            p_d_0, p_d_1, p_d_2, i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4,
+            i_inv_0_5, i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5,
+            i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5, i_inv_3_0,
+            i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5, i_inv_4_0, i_inv_4_1,
+            i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5, i_inv_5_0, i_inv_5_1, i_inv_5_2,
+            i_inv_5_3, i_inv_5_4, i_inv_5_5, k_rp_0, k_rp_1, k_rp_2, k_xp_0_0, k_xp_0_1,
+            k_xp_0_2, k_xp_1_0, k_xp_1_1, k_xp_1_2, k_xp_2_0, k_xp_2_1, k_xp_2_2] = *s;
+            Self {
+                q: [q_0, q_1, q_2, q_3],
+                x: [x_0, x_1, x_2],
+                pi: [pi_0, pi_1, pi_2],
+                p: [p_0, p_1, p_2],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                x_d: [x_d_0, x_d_1, x_d_2],
+                pi_d: [pi_d_0, pi_d_1, pi_d_2],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5],
+                    [i_inv_3_0, i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5],
+                    [i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5],
+                    [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4, i_inv_5_5],
+                ],
+                k_rp: [k_rp_0, k_rp_1, k_rp_2],
+                k_xp: [
+                    [k_xp_0_0, k_xp_0_1, k_xp_0_2],
+                    [k_xp_1_0, k_xp_1_1, k_xp_1_2],
+                    [k_xp_2_0, k_xp_2_1, k_xp_2_2],
+                ],
+            }
+        }
+        /// The entries in storage order.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn to_storage(&self) -> [f64; 74] {
+            let Self {
+                q: [q_0,
+                q_1,
+                q_2,
+                q_3,
+                ],
+                x: [x_0,
+                x_1,
+                x_2,
+                ],
+                pi: [pi_0,
+                pi_1,
+                pi_2,
+                ],
+                p: [p_0,
+                p_1,
+                p_2,
+                ],
+                q_d: [q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                ],
+                x_d: [x_d_0,
+                x_d_1,
+                x_d_2,
+                ],
+                pi_d: [pi_d_0,
+                pi_d_1,
+                pi_d_2,
+                ],
+                p_d: [p_d_0,
+                p_d_1,
+                p_d_2,
+                ],
+                i_inv: [[i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                i_inv_0_3,
+                i_inv_0_4,
+                i_inv_0_5,
+                ],
+                [i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                i_inv_1_3,
+                i_inv_1_4,
+                i_inv_1_5,
+                ],
+                [i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                i_inv_2_3,
+                i_inv_2_4,
+                i_inv_2_5,
+                ],
+                [i_inv_3_0,
+                i_inv_3_1,
+                i_inv_3_2,
+                i_inv_3_3,
+                i_inv_3_4,
+                i_inv_3_5,
+                ],
+                [i_inv_4_0,
+                i_inv_4_1,
+                i_inv_4_2,
+                i_inv_4_3,
+                i_inv_4_4,
+                i_inv_4_5,
+                ],
+                [i_inv_5_0,
+                i_inv_5_1,
+                i_inv_5_2,
+                i_inv_5_3,
+                i_inv_5_4,
+                i_inv_5_5,
+                ],
+                ],
+                k_rp: [k_rp_0,
+                k_rp_1,
+                k_rp_2,
+                ],
+                k_xp: [[k_xp_0_0,
+                k_xp_0_1,
+                k_xp_0_2,
+                ],
+                [k_xp_1_0,
+                k_xp_1_1,
+                k_xp_1_2,
+                ],
+                [k_xp_2_0,
+                k_xp_2_1,
+                k_xp_2_2,
+                ],
+                ],
+            } = *self;
+            [
+                q_0,
+                q_1,
+                q_2,
+                q_3,
+                x_0,
+                x_1,
+                x_2,
+                pi_0,
+                pi_1,
+                pi_2,
+                p_0,
+                p_1,
+                p_2,
+                q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                x_d_0,
+                x_d_1,
+                x_d_2,
+                pi_d_0,
+                pi_d_1,
+                pi_d_2,
+                p_d_0,
+                p_d_1,
+                p_d_2,
+                i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                i_inv_0_3,
+                i_inv_0_4,
+                i_inv_0_5,
+                i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                i_inv_1_3,
+                i_inv_1_4,
+                i_inv_1_5,
+                i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                i_inv_2_3,
+                i_inv_2_4,
+                i_inv_2_5,
+                i_inv_3_0,
+                i_inv_3_1,
+                i_inv_3_2,
+                i_inv_3_3,
+                i_inv_3_4,
+                i_inv_3_5,
+                i_inv_4_0,
+                i_inv_4_1,
+                i_inv_4_2,
+                i_inv_4_3,
+                i_inv_4_4,
+                i_inv_4_5,
+                i_inv_5_0,
+                i_inv_5_1,
+                i_inv_5_2,
+                i_inv_5_3,
+                i_inv_5_4,
+                i_inv_5_5,
+                k_rp_0,
+                k_rp_1,
+                k_rp_2,
+                k_xp_0_0,
+                k_xp_0_1,
+                k_xp_0_2,
+                k_xp_1_0,
+                k_xp_1_1,
+                k_xp_1_2,
+                k_xp_2_0,
+                k_xp_2_1,
+                k_xp_2_2,
+            ]
+        }
+    }
+    /// The arguments of the planar tracking law: the state, the desired state and feed-forward,
+    /// the inverse inertia and the gains.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct PlanarArgs {
+        /// The state `(Q, P)`: pose in the plane, body momentum `(π, p₁, p₂)`.
+        ///
+        /// `SE2Cotangent`: the configuration's storage, then the momentum coordinates. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub x: [f64; 7],
+        /// The desired pose `Q_d`.
+        ///
+        /// `SE2`: `[cos θ, sin θ, x₁, x₂]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [f64; 4],
+        /// The desired momentum `P_d`.
+        ///
+        /// `Momentum < 3>`: coordinates.
+        pub p_d: [f64; 3],
+        /// The feed-forward wrench `W_d = Ṗ_d - ad*_{U_d} P_d` (yaw moment, surge and sway force).
+        ///
+        /// `Momentum < 3>`: coordinates.
+        pub w_d: [f64; 3],
+        /// Inverse inertia `𝕀⁻¹` (yaw first; symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub i_inv: [[f64; 3]; 3],
+        /// Heading stiffness `k^R_p` (positive).
+        ///
+        /// `Scalar`: a scalar.
+        pub k_rp: f64,
+        /// Heading damping `k^R_d` (positive).
+        ///
+        /// `Scalar`: a scalar.
+        pub k_rd: f64,
+        /// Position stiffness `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix2`: row-major.
+        pub k_xp: [[f64; 2]; 2],
+        /// Position damping `K^x_d` (symmetric positive definite).
+        ///
+        /// `Matrix2`: row-major.
+        pub k_xd: [[f64; 2]; 2],
+    }
+    impl PlanarArgs {
+        /// The number of stored entries.
+        pub const LEN: usize = 36;
+        /// The arguments from their entries in storage order (the fields in order, each
+        /// flattened row-major).
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn from_storage(s: &[f64; 36]) -> Self {
+            let [x_0, x_1, x_2, x_3, x_4, x_5, x_6, q_d_0, q_d_1, q_d_2, q_d_3, p_d_0,
+            p_d_1, p_d_2, w_d_0, w_d_1, w_d_2, i_inv_0_0, i_inv_0_1, i_inv_0_2,
+            i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_2_0, i_inv_2_1, i_inv_2_2, k_rp, k_rd,
+            k_xp_0_0, k_xp_0_1, k_xp_1_0, k_xp_1_1, k_xd_0_0, k_xd_0_1, k_xd_1_0,
+            k_xd_1_1] = *s;
+            Self {
+                x: [x_0, x_1, x_2, x_3, x_4, x_5, x_6],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                w_d: [w_d_0, w_d_1, w_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2],
+                ],
+                k_rp,
+                k_rd,
+                k_xp: [[k_xp_0_0, k_xp_0_1], [k_xp_1_0, k_xp_1_1]],
+                k_xd: [[k_xd_0_0, k_xd_0_1], [k_xd_1_0, k_xd_1_1]],
+            }
+        }
+        /// The entries in storage order.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub const fn to_storage(&self) -> [f64; 36] {
+            let Self {
+                x: [x_0,
+                x_1,
+                x_2,
+                x_3,
+                x_4,
+                x_5,
+                x_6,
+                ],
+                q_d: [q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                ],
+                p_d: [p_d_0,
+                p_d_1,
+                p_d_2,
+                ],
+                w_d: [w_d_0,
+                w_d_1,
+                w_d_2,
+                ],
+                i_inv: [[i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                ],
+                [i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                ],
+                [i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                ],
+                ],
+                k_rp,
+                k_rd,
+                k_xp: [[k_xp_0_0,
+                k_xp_0_1,
+                ],
+                [k_xp_1_0,
+                k_xp_1_1,
+                ],
+                ],
+                k_xd: [[k_xd_0_0,
+                k_xd_0_1,
+                ],
+                [k_xd_1_0,
+                k_xd_1_1,
+                ],
+                ],
+            } = *self;
+            [
+                x_0,
+                x_1,
+                x_2,
+                x_3,
+                x_4,
+                x_5,
+                x_6,
+                q_d_0,
+                q_d_1,
+                q_d_2,
+                q_d_3,
+                p_d_0,
+                p_d_1,
+                p_d_2,
+                w_d_0,
+                w_d_1,
+                w_d_2,
+                i_inv_0_0,
+                i_inv_0_1,
+                i_inv_0_2,
+                i_inv_1_0,
+                i_inv_1_1,
+                i_inv_1_2,
+                i_inv_2_0,
+                i_inv_2_1,
+                i_inv_2_2,
+                k_rp,
+                k_rd,
+                k_xp_0_0,
+                k_xp_0_1,
+                k_xp_1_0,
+                k_xp_1_1,
+                k_xd_0_0,
+                k_xd_0_1,
+                k_xd_1_0,
+                k_xd_1_1,
+            ]
+        }
+    }
     /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`; the coordinate-free form of `docs/math.md`, section 6) of the equivariant error (`eq:err_def`), with `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the inertial frame.
     ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `tau_d`: feed-forward torque `τ_d`
-    /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_rd`: `K^R_d` (symmetric positive definite)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
-    /// * `k_xd`: `K^x_d` (symmetric positive definite)
+    /// Arguments: [`TrackingArgs`].
     ///
     /// Operations: 470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn control_law(
-        q: &[f64; 4],
-        x: &[f64; 3],
-        pi: &[f64; 3],
-        p: &[f64; 3],
-        q_d: &[f64; 4],
-        x_d: &[f64; 3],
-        pi_d: &[f64; 3],
-        p_d: &[f64; 3],
-        tau_d: &[f64; 3],
-        f_d: &[f64; 3],
-        i_inv: &[[f64; 6]; 6],
-        k_rp: &[f64; 3],
-        k_rd: &[[f64; 3]; 3],
-        k_xp: &[[f64; 3]; 3],
-        k_xd: &[[f64; 3]; 3],
-    ) -> [f64; 6] {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
-        let [f_d_0, f_d_1, f_d_2] = *f_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
-        k_rd_2_1, k_rd_2_2]] = *k_rd;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
-        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
-        k_xd_2_1, k_xd_2_2]] = *k_xd;
-        let t105 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
-        let t112 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
-        let t119 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
-        let t126 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
-        let t127 = t112 + t112;
-        let t128 = t119 + t119;
-        let t129 = t126 + t126;
-        let t131 = t119 * t128;
-        let t132 = t126 * t129;
-        let t133 = t112 * t128;
-        let t134 = t112 * t129;
-        let t135 = t119 * t129;
-        let t136 = t105 * t127;
-        let t137 = t105 * t128;
-        let t138 = t105 * t129;
-        let t139 = 1.0 - t112 * t127;
-        let t141 = 1.0 - (t131 + t132);
-        let t142 = t133 - t138;
-        let t143 = t134 + t137;
-        let t144 = t133 + t138;
-        let t145 = t139 - t132;
-        let t146 = t135 - t136;
-        let t147 = t134 - t137;
-        let t148 = t135 + t136;
-        let t149 = t139 - t131;
-        let t165 = x_0 - (x_d_0 * t141 + x_d_1 * t142 + x_d_2 * t143);
-        let t166 = x_1 - (x_d_0 * t144 + x_d_1 * t145 + x_d_2 * t146);
-        let t167 = x_2 - (x_d_0 * t147 + x_d_1 * t148 + x_d_2 * t149);
-        let t168 = q_d_0 + q_d_0;
-        let t169 = q_d_1 + q_d_1;
-        let t170 = q_d_2 + q_d_2;
-        let t172 = q_d_1 * t169;
-        let t173 = q_d_2 * t170;
-        let t174 = q_d_0 * t169;
-        let t175 = q_d_0 * t170;
-        let t176 = q_d_1 * t170;
-        let t177 = q_d_3 * t168;
-        let t178 = q_d_3 * t169;
-        let t179 = q_d_3 * t170;
-        let t180 = 1.0 - q_d_0 * t168;
-        let t182 = 1.0 - (t172 + t173);
-        let t183 = t174 - t179;
-        let t184 = t175 + t178;
-        let t185 = t174 + t179;
-        let t186 = t180 - t173;
-        let t187 = t176 - t177;
-        let t188 = t175 - t178;
-        let t189 = t176 + t177;
-        let t190 = t180 - t172;
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn control_law(args: &TrackingArgs) -> [f64; 6] {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
+        let t99 = q_d_0 + q_d_0;
+        let t100 = q_d_1 + q_d_1;
+        let t101 = q_d_2 + q_d_2;
+        let t103 = q_d_1 * t100;
+        let t104 = q_d_2 * t101;
+        let t105 = q_d_0 * t100;
+        let t106 = q_d_0 * t101;
+        let t107 = q_d_1 * t101;
+        let t108 = q_d_3 * t99;
+        let t109 = q_d_3 * t100;
+        let t110 = q_d_3 * t101;
+        let t111 = 1.0 - q_d_0 * t99;
+        let t113 = 1.0 - (t103 + t104);
+        let t114 = t105 - t110;
+        let t115 = t106 + t109;
+        let t116 = t105 + t110;
+        let t117 = t111 - t104;
+        let t118 = t107 - t108;
+        let t119 = t106 - t109;
+        let t120 = t107 + t108;
+        let t121 = t111 - t103;
+        let t128 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
+        let t135 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
+        let t142 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
+        let t149 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
+        let t150 = t135 + t135;
+        let t151 = t142 + t142;
+        let t152 = t149 + t149;
+        let t154 = t142 * t151;
+        let t155 = t149 * t152;
+        let t156 = t135 * t151;
+        let t157 = t135 * t152;
+        let t158 = t142 * t152;
+        let t159 = t128 * t150;
+        let t160 = t128 * t151;
+        let t161 = t128 * t152;
+        let t162 = 1.0 - t135 * t150;
+        let t164 = 1.0 - (t154 + t155);
+        let t165 = t156 - t161;
+        let t166 = t157 + t160;
+        let t167 = t156 + t161;
+        let t168 = t162 - t155;
+        let t169 = t158 - t159;
+        let t170 = t157 - t160;
+        let t171 = t158 + t159;
+        let t172 = t162 - t154;
+        let t188 = x_0 - (x_d_0 * t164 + x_d_1 * t165 + x_d_2 * t166);
+        let t189 = x_1 - (x_d_0 * t167 + x_d_1 * t168 + x_d_2 * t169);
+        let t190 = x_2 - (x_d_0 * t170 + x_d_1 * t171 + x_d_2 * t172);
         let t191 = pi_0 - pi_d_0;
         let t192 = pi_1 - pi_d_1;
         let t193 = pi_2 - pi_d_2;
@@ -148,73 +1040,53 @@ pub mod f64 {
             + p_d_0 * i_inv_4_3 + p_d_1 * i_inv_4_4 + p_d_2 * i_inv_4_5;
         let t328 = pi_d_0 * i_inv_5_0 + pi_d_1 * i_inv_5_1 + pi_d_2 * i_inv_5_2
             + p_d_0 * i_inv_5_3 + p_d_1 * i_inv_5_4 + p_d_2 * i_inv_5_5;
-        let t339 = t182 * t252 + t183 * t254 + t184 * t256;
-        let t341 = t185 * t252 + t186 * t254 + t187 * t256;
-        let t343 = t188 * t252 + t189 * t254 + t190 * t256;
-        let t368 = x_d_1 * t343 - x_d_2 * t341 + t182 * t258 + t183 * t260 + t184 * t262;
-        let t369 = x_d_2 * t339 - x_d_0 * t343 + t185 * t258 + t186 * t260 + t187 * t262;
-        let t370 = x_d_0 * t341 - x_d_1 * t339 + t188 * t258 + t189 * t260 + t190 * t262;
-        let t424 = k_xp_0_0 * t165 + k_xp_0_1 * t166 + k_xp_0_2 * t167;
-        let t426 = k_xp_1_0 * t165 + k_xp_1_1 * t166 + k_xp_1_2 * t167;
-        let t428 = k_xp_2_0 * t165 + k_xp_2_1 * t166 + k_xp_2_2 * t167;
-        let t447 = k_xd_0_0 * t368 + k_xd_0_1 * t369 + k_xd_0_2 * t370 + t147 * t428
-            + t141 * t424 + t144 * t426;
-        let t448 = k_xd_1_0 * t368 + k_xd_1_1 * t369 + k_xd_1_2 * t370 + t148 * t428
-            + t142 * t424 + t145 * t426;
-        let t449 = k_xd_2_0 * t368 + k_xd_2_1 * t369 + k_xd_2_2 * t370 + t149 * t428
-            + t143 * t424 + t146 * t426;
+        let t339 = t113 * t252 + t114 * t254 + t115 * t256;
+        let t341 = t116 * t252 + t117 * t254 + t118 * t256;
+        let t343 = t119 * t252 + t120 * t254 + t121 * t256;
+        let t368 = x_d_1 * t343 - x_d_2 * t341
+            + (t113 * t258 + t114 * t260 + t115 * t262);
+        let t369 = x_d_2 * t339 - x_d_0 * t343
+            + (t116 * t258 + t117 * t260 + t118 * t262);
+        let t370 = x_d_0 * t341 - x_d_1 * t339
+            + (t119 * t258 + t120 * t260 + t121 * t262);
+        let t424 = k_xp_0_0 * t188 + k_xp_0_1 * t189 + k_xp_0_2 * t190;
+        let t426 = k_xp_1_0 * t188 + k_xp_1_1 * t189 + k_xp_1_2 * t190;
+        let t428 = k_xp_2_0 * t188 + k_xp_2_1 * t189 + k_xp_2_2 * t190;
+        let t447 = k_xd_0_0 * t368 + k_xd_0_1 * t369 + k_xd_0_2 * t370
+            + (t170 * t428 + (t164 * t424 + t167 * t426));
+        let t448 = k_xd_1_0 * t368 + k_xd_1_1 * t369 + k_xd_1_2 * t370
+            + (t171 * t428 + (t165 * t424 + t168 * t426));
+        let t449 = k_xd_2_0 * t368 + k_xd_2_1 * t369 + k_xd_2_2 * t370
+            + (t172 * t428 + (t166 * t424 + t169 * t426));
         let t459 = k_rd_0_0 * t339 + k_rd_0_1 * t341 + k_rd_0_2 * t343
-            + 0.5 * (k_rp_2 * t148 - k_rp_1 * t146) - (x_d_1 * t449 - x_d_2 * t448);
+            + 0.5 * (k_rp_2 * t171 - k_rp_1 * t169) - (x_d_1 * t449 - x_d_2 * t448);
         let t460 = k_rd_1_0 * t339 + k_rd_1_1 * t341 + k_rd_1_2 * t343
-            + 0.5 * (k_rp_0 * t143 - k_rp_2 * t147) - (x_d_2 * t447 - x_d_0 * t449);
+            + 0.5 * (k_rp_0 * t166 - k_rp_2 * t170) - (x_d_2 * t447 - x_d_0 * t449);
         let t461 = k_rd_2_0 * t339 + k_rd_2_1 * t341 + k_rd_2_2 * t343
-            + 0.5 * (k_rp_1 * t144 - k_rp_0 * t142) - (x_d_0 * t448 - x_d_1 * t447);
+            + 0.5 * (k_rp_1 * t167 - k_rp_0 * t165) - (x_d_0 * t448 - x_d_1 * t447);
         [
-            tau_d_0 - (t192 * t322 - t193 * t320 + t195 * t328 - t196 * t326)
-                - (pi_d_1 * t256 - pi_d_2 * t254 + p_d_1 * t262 - p_d_2 * t260)
-                - (t188 * t461 + t182 * t459 + t185 * t460),
-            tau_d_1 - (t193 * t318 - t191 * t322 + t196 * t324 - t194 * t328)
-                - (pi_d_2 * t252 - pi_d_0 * t256 + p_d_2 * t258 - p_d_0 * t262)
-                - (t189 * t461 + t183 * t459 + t186 * t460),
-            tau_d_2 - (t191 * t320 - t192 * t318 + t194 * t326 - t195 * t324)
-                - (pi_d_0 * t254 - pi_d_1 * t252 + p_d_0 * t260 - p_d_1 * t258)
-                - (t190 * t461 + t184 * t459 + t187 * t460),
+            tau_d_0 - (t192 * t322 - t193 * t320 + (t195 * t328 - t196 * t326))
+                - (pi_d_1 * t256 - pi_d_2 * t254 + (p_d_1 * t262 - p_d_2 * t260))
+                - (t119 * t461 + (t113 * t459 + t116 * t460)),
+            tau_d_1 - (t193 * t318 - t191 * t322 + (t196 * t324 - t194 * t328))
+                - (pi_d_2 * t252 - pi_d_0 * t256 + (p_d_2 * t258 - p_d_0 * t262))
+                - (t120 * t461 + (t114 * t459 + t117 * t460)),
+            tau_d_2 - (t191 * t320 - t192 * t318 + (t194 * t326 - t195 * t324))
+                - (pi_d_0 * t254 - pi_d_1 * t252 + (p_d_0 * t260 - p_d_1 * t258))
+                - (t121 * t461 + (t115 * t459 + t118 * t460)),
             f_d_0 - (t195 * t322 - t196 * t320) - (p_d_1 * t256 - p_d_2 * t254)
-                - (t188 * t449 + t182 * t447 + t185 * t448),
+                - (t119 * t449 + (t113 * t447 + t116 * t448)),
             f_d_1 - (t196 * t318 - t194 * t322) - (p_d_2 * t252 - p_d_0 * t256)
-                - (t189 * t449 + t183 * t447 + t186 * t448),
+                - (t120 * t449 + (t114 * t447 + t117 * t448)),
             f_d_2 - (t194 * t320 - t195 * t318) - (p_d_0 * t254 - p_d_1 * t252)
-                - (t190 * t449 + t184 * t447 + t187 * t448),
+                - (t121 * t449 + (t115 * t447 + t118 * t448)),
         ]
     }
-    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced from the form with body-frame gains. The value is recomposed from the Jacobian about zero position and momentum error: it is affine in `(x, π, p)`.
-    ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `tau_d`: feed-forward torque `τ_d`
-    /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_rd`: `K^R_d` (symmetric positive definite)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
-    /// * `k_xd`: `K^x_d` (symmetric positive definite)
-    ///
-    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
+    /// [`control_law`] with each field of [`TrackingArgs`] as its own argument, in order.
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn control_law_jacobian(
+    #[allow(clippy::too_many_arguments)]
+    pub fn control_law_positional(
         q: &[f64; 4],
         x: &[f64; 3],
         pi: &[f64; 3],
@@ -230,30 +1102,166 @@ pub mod f64 {
         k_rd: &[[f64; 3]; 3],
         k_xp: &[[f64; 3]; 3],
         k_xd: &[[f64; 3]; 3],
-    ) -> ([f64; 6], [[f64; 12]; 6]) {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
-        let [f_d_0, f_d_1, f_d_2] = *f_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
-        k_rd_2_1, k_rd_2_2]] = *k_rd;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
-        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
-        k_xd_2_1, k_xd_2_2]] = *k_xd;
+    ) -> [f64; 6] {
+        control_law(
+            &TrackingArgs {
+                q: *q,
+                x: *x,
+                pi: *pi,
+                p: *p,
+                q_d: *q_d,
+                x_d: *x_d,
+                pi_d: *pi_d,
+                p_d: *p_d,
+                tau_d: *tau_d,
+                f_d: *f_d,
+                i_inv: *i_inv,
+                k_rp: *k_rp,
+                k_rd: *k_rd,
+                k_xp: *k_xp,
+                k_xd: *k_xd,
+            },
+        )
+    }
+    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced from the form with body-frame gains. The Jacobian's columns are 0-2: `q` (tangent, right perturbation), 3-5: `x`, 6-8: `pi`, 9-11: `p` (`12` in all). The value is recomposed from the Jacobian about the expansion point: it is affine in those arguments.
+    ///
+    /// Arguments: [`TrackingArgs`].
+    ///
+    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn control_law_jacobian(args: &TrackingArgs) -> ([f64; 6], [[f64; 12]; 6]) {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
         let t98 = q_0 + q_0;
         let t99 = q_1 + q_1;
         let t100 = q_2 + q_2;
@@ -332,374 +1340,375 @@ pub mod f64 {
             + t203 + p_d_2 * i_inv_5_5;
         let t218 = t109 - t104;
         let t219 = t103 - t111;
-        let t230 = x_d_0 * t136 + x_d_1 * t139 + x_d_2 * t142;
-        let t232 = x_d_0 * t137 + x_d_1 * t140 + x_d_2 * t143;
-        let t234 = x_d_0 * t138 + x_d_1 * t141 + x_d_2 * t144;
-        let t246 = t115 * t232 + t218 * t234;
-        let t249 = t118 * t232 + t219 * t234;
-        let t252 = t120 * t234 - t121 * t232;
-        let t255 = x_0 - t113 * t230 - t114 * t232 - t115 * t234;
-        let t258 = x_1 - t116 * t230 - t117 * t232 - t118 * t234;
-        let t261 = x_2 - t119 * t230 - t120 * t232 - t121 * t234;
-        let t272 = k_rd_0_0 * t136 + k_rd_0_1 * t139 + k_rd_0_2 * t142;
-        let t274 = k_rd_1_0 * t136 + k_rd_1_1 * t139 + k_rd_1_2 * t142;
-        let t276 = k_rd_2_0 * t136 + k_rd_2_1 * t139 + k_rd_2_2 * t142;
-        let t287 = k_rd_0_0 * t137 + k_rd_0_1 * t140 + k_rd_0_2 * t143;
-        let t289 = k_rd_1_0 * t137 + k_rd_1_1 * t140 + k_rd_1_2 * t143;
-        let t291 = k_rd_2_0 * t137 + k_rd_2_1 * t140 + k_rd_2_2 * t143;
-        let t302 = k_rd_0_0 * t138 + k_rd_0_1 * t141 + k_rd_0_2 * t144;
-        let t304 = k_rd_1_0 * t138 + k_rd_1_1 * t141 + k_rd_1_2 * t144;
-        let t306 = k_rd_2_0 * t138 + k_rd_2_1 * t141 + k_rd_2_2 * t144;
-        let t312 = t142 * t276 + t136 * t272 + t139 * t274;
-        let t318 = t142 * t291 + t136 * t287 + t139 * t289;
-        let t324 = t142 * t306 + t136 * t302 + t139 * t304;
-        let t330 = t143 * t276 + t137 * t272 + t140 * t274;
-        let t336 = t143 * t291 + t137 * t287 + t140 * t289;
-        let t342 = t143 * t306 + t137 * t302 + t140 * t304;
-        let t348 = t144 * t276 + t138 * t272 + t141 * t274;
-        let t354 = t144 * t291 + t138 * t287 + t141 * t289;
-        let t360 = t144 * t306 + t138 * t302 + t141 * t304;
-        let t371 = k_xd_0_0 * t136 + k_xd_0_1 * t139 + k_xd_0_2 * t142;
-        let t373 = k_xd_1_0 * t136 + k_xd_1_1 * t139 + k_xd_1_2 * t142;
-        let t375 = k_xd_2_0 * t136 + k_xd_2_1 * t139 + k_xd_2_2 * t142;
-        let t386 = k_xd_0_0 * t137 + k_xd_0_1 * t140 + k_xd_0_2 * t143;
-        let t388 = k_xd_1_0 * t137 + k_xd_1_1 * t140 + k_xd_1_2 * t143;
-        let t390 = k_xd_2_0 * t137 + k_xd_2_1 * t140 + k_xd_2_2 * t143;
-        let t401 = k_xd_0_0 * t138 + k_xd_0_1 * t141 + k_xd_0_2 * t144;
-        let t403 = k_xd_1_0 * t138 + k_xd_1_1 * t141 + k_xd_1_2 * t144;
-        let t405 = k_xd_2_0 * t138 + k_xd_2_1 * t141 + k_xd_2_2 * t144;
-        let t411 = t142 * t375 + t136 * t371 + t139 * t373;
-        let t417 = t142 * t390 + t136 * t386 + t139 * t388;
-        let t423 = t142 * t405 + t136 * t401 + t139 * t403;
-        let t429 = t143 * t375 + t137 * t371 + t140 * t373;
-        let t435 = t143 * t390 + t137 * t386 + t140 * t388;
-        let t441 = t143 * t405 + t137 * t401 + t140 * t403;
-        let t447 = t144 * t375 + t138 * t371 + t141 * t373;
-        let t453 = t144 * t390 + t138 * t386 + t141 * t388;
-        let t459 = t144 * t405 + t138 * t401 + t141 * t403;
-        let t477 = k_xp_0_0 * t255 + k_xp_0_1 * t258 + k_xp_0_2 * t261;
-        let t479 = k_xp_0_2 * t252 - k_xp_0_0 * t246 - k_xp_0_1 * t249;
-        let t482 = k_xp_1_0 * t255 + k_xp_1_1 * t258 + k_xp_1_2 * t261;
-        let t484 = k_xp_1_2 * t252 - k_xp_1_0 * t246 - k_xp_1_1 * t249;
-        let t487 = k_xp_2_0 * t255 + k_xp_2_1 * t258 + k_xp_2_2 * t261;
-        let t489 = k_xp_2_2 * t252 - k_xp_2_0 * t246 - k_xp_2_1 * t249;
-        let t492 = t116 * t482;
-        let t498 = t119 * t489 + t113 * t479 + t116 * t484;
-        let t501 = t115 * t477;
-        let t505 = t120 * t487;
-        let t522 = t121 * t487 + t120 * t489 + t114 * t479 + t501 + t117 * t484
-            + t118 * t482;
-        let t541 = t121 * t489 + t115 * t479 + t218 * t477 + t118 * t484 + t219 * t482;
-        let t542 = t541 - t505;
-        let t543 = k_rp_0 * t113;
-        let t544 = k_rp_1 * t116;
-        let t545 = k_rp_2 * t119;
-        let t546 = k_rp_0 * t114;
-        let t547 = k_rp_0 * t115;
-        let t548 = k_rp_1 * t117;
-        let t549 = k_rp_1 * t118;
-        let t550 = k_rp_2 * t120;
-        let t551 = k_rp_2 * t121;
-        let t552 = k_rp_0 * t218;
-        let t553 = k_rp_1 * t219;
-        let t555 = t139 * t544;
-        let t564 = t142 * t550;
-        let t568 = t142 * t551 + t136 * t547 + t139 * t549;
-        let t578 = t143 * t545 + t137 * t543 + t140 * t544;
-        let t580 = t137 * t547;
-        let t583 = t143 * t550;
-        let t591 = t141 * t544;
-        let t594 = t138 * t547;
-        let t601 = t144 * t550 + t138 * t546 + t141 * t548;
-        let t642 = t107 - t106;
-        let t643 = t102 - t111;
-        let t648 = t115 * t230 - t113 * t234;
-        let t650 = t230 * t642 + t116 * t234;
-        let t652 = t230 * t643 + t119 * t234;
-        let t663 = k_xp_0_0 * t648 - k_xp_0_1 * t650 - k_xp_0_2 * t652;
-        let t665 = k_xp_1_0 * t648 - k_xp_1_1 * t650 - k_xp_1_2 * t652;
-        let t667 = k_xp_2_0 * t648 - k_xp_2_1 * t650 - k_xp_2_2 * t652;
-        let t684 = t487 * t643 + t119 * t667 + t113 * t663 + t116 * t665 + t482 * t642;
-        let t685 = t684 - t501;
-        let t691 = t120 * t667 + t114 * t663 + t117 * t665;
-        let t709 = t121 * t667 + t119 * t487 + t113 * t477 + t115 * t663 + t492
-            + t118 * t665;
-        let t710 = k_rp_1 * t642;
-        let t711 = k_rp_2 * t643;
-        let t743 = t112 - 1.0;
-        let t744 = t108 - t105;
-        let t749 = t114 * t230 + t232 * t743;
-        let t751 = t116 * t232 - t117 * t230;
-        let t753 = t120 * t230 + t232 * t744;
-        let t764 = k_xp_0_1 * t751 - k_xp_0_0 * t749 - k_xp_0_2 * t753;
-        let t766 = k_xp_1_1 * t751 - k_xp_1_0 * t749 - k_xp_1_2 * t753;
-        let t768 = k_xp_2_1 * t751 - k_xp_2_0 * t749 - k_xp_2_2 * t753;
-        let t786 = t119 * t768 + t505 + t114 * t477 + t113 * t764 + t117 * t482
-            + t116 * t766;
-        let t801 = t487 * t744 + t120 * t768 + t114 * t764 + t477 * t743 + t117 * t766;
-        let t802 = t801 - t492;
-        let t808 = t121 * t768 + t115 * t764 + t118 * t766;
-        let t809 = k_rp_0 * t743;
-        let t810 = k_rp_2 * t744;
-        let t847 = k_xp_2_0 * t119 + k_xp_0_0 * t113 + k_xp_1_0 * t116;
-        let t853 = k_xp_2_0 * t120 + k_xp_0_0 * t114 + k_xp_1_0 * t117;
-        let t859 = k_xp_2_0 * t121 + k_xp_0_0 * t115 + k_xp_1_0 * t118;
-        let t862 = t232 * t859 - t234 * t853;
-        let t865 = t234 * t847 - t230 * t859;
-        let t868 = t230 * t853 - t232 * t847;
-        let t877 = k_xp_2_1 * t119 + k_xp_0_1 * t113 + k_xp_1_1 * t116;
-        let t883 = k_xp_2_1 * t120 + k_xp_0_1 * t114 + k_xp_1_1 * t117;
-        let t889 = k_xp_2_1 * t121 + k_xp_0_1 * t115 + k_xp_1_1 * t118;
-        let t892 = t232 * t889 - t234 * t883;
-        let t895 = t234 * t877 - t230 * t889;
-        let t898 = t230 * t883 - t232 * t877;
-        let t907 = k_xp_2_2 * t119 + k_xp_0_2 * t113 + k_xp_1_2 * t116;
-        let t913 = k_xp_2_2 * t120 + k_xp_0_2 * t114 + k_xp_1_2 * t117;
-        let t919 = k_xp_2_2 * t121 + k_xp_0_2 * t115 + k_xp_1_2 * t118;
-        let t922 = t232 * t919 - t234 * t913;
-        let t925 = t234 * t907 - t230 * t919;
-        let t928 = t230 * t913 - t232 * t907;
-        let t939 = i_inv_3_0 + i_inv_2_0 * t232 - i_inv_1_0 * t234;
-        let t941 = i_inv_4_0 + i_inv_0_0 * t234 - i_inv_2_0 * t230;
-        let t943 = i_inv_5_0 + i_inv_1_0 * t230 - i_inv_0_0 * t232;
-        let t954 = t411 * t939 + t417 * t941 + t423 * t943;
-        let t956 = t429 * t939 + t435 * t941 + t441 * t943;
-        let t958 = t447 * t939 + t453 * t941 + t459 * t943;
-        let t992 = pi_d_1 + t324;
-        let t996 = t318 - pi_d_2;
-        let t1005 = i_inv_2_0 * t992 + i_inv_0_0 * t312 + t234 * t956 + p_d_1 * i_inv_5_0
-            - t232 * t958 - p_d_2 * i_inv_4_0 + i_inv_1_0 * t996;
-        let t1012 = pi_d_2 + t330;
-        let t1023 = t210 + t153 + t234 * t954 + p_d_0 * i_inv_5_0 - p_d_2 * i_inv_3_0
-            - i_inv_1_0 * t336 - i_inv_2_0 * t342 - t230 * t958 - i_inv_0_0 * t1012;
-        let t1038 = t348 - pi_d_1;
-        let t1047 = i_inv_2_0 * t360 + i_inv_1_0 * t354 + t232 * t954 + t208 + t152
-            + p_d_0 * i_inv_4_0 - t230 * t956 - p_d_1 * i_inv_3_0 + i_inv_0_0 * t1038;
-        let t1049 = p_d_2 * i_inv_1_0 - p_d_1 * i_inv_2_0 - t954;
-        let t1050 = p_d_0 * i_inv_2_0 - p_d_2 * i_inv_0_0 - t956;
-        let t1051 = p_d_1 * i_inv_0_0 - p_d_0 * i_inv_1_0 - t958;
-        let t1059 = i_inv_3_1 + i_inv_2_1 * t232 - i_inv_1_1 * t234;
-        let t1061 = i_inv_4_1 + i_inv_0_1 * t234 - i_inv_2_1 * t230;
-        let t1063 = i_inv_5_1 + i_inv_1_1 * t230 - i_inv_0_1 * t232;
-        let t1074 = t411 * t1059 + t417 * t1061 + t423 * t1063;
-        let t1076 = t429 * t1059 + t435 * t1061 + t441 * t1063;
-        let t1078 = t447 * t1059 + t453 * t1061 + t459 * t1063;
-        let t1129 = i_inv_2_1 * t324 + i_inv_0_1 * t312 + t234 * t1076 + t210 + t161
-            + p_d_1 * i_inv_5_1 - t232 * t1078 - p_d_2 * i_inv_4_1 + i_inv_1_1 * t996;
-        let t1137 = t342 - pi_d_0;
-        let t1148 = i_inv_2_1 * t1137 + i_inv_1_1 * t336 + t230 * t1078
-            + p_d_2 * i_inv_3_1 - t234 * t1074 - p_d_0 * i_inv_5_1 + i_inv_0_1 * t1012;
-        let t1156 = pi_d_0 + t354;
-        let t1166 = t206 + t157 + t230 * t1076 + p_d_1 * i_inv_3_1 - p_d_0 * i_inv_4_1
-            - i_inv_0_1 * t348 - i_inv_2_1 * t360 - t232 * t1074 - i_inv_1_1 * t1156;
-        let t1167 = p_d_2 * i_inv_1_1 - p_d_1 * i_inv_2_1 - t1074;
-        let t1168 = p_d_0 * i_inv_2_1 - p_d_2 * i_inv_0_1 - t1076;
-        let t1169 = p_d_1 * i_inv_0_1 - p_d_0 * i_inv_1_1 - t1078;
-        let t1177 = i_inv_3_2 + i_inv_2_2 * t232 - i_inv_1_2 * t234;
-        let t1179 = i_inv_4_2 + i_inv_0_2 * t234 - i_inv_2_2 * t230;
-        let t1181 = i_inv_5_2 + i_inv_1_2 * t230 - i_inv_0_2 * t232;
-        let t1192 = t411 * t1177 + t417 * t1179 + t423 * t1181;
-        let t1194 = t429 * t1177 + t435 * t1179 + t441 * t1181;
-        let t1196 = t447 * t1177 + t453 * t1179 + t459 * t1181;
-        let t1241 = t208 + t171 + t232 * t1196 + p_d_2 * i_inv_4_2 - p_d_1 * i_inv_5_2
-            - i_inv_0_2 * t312 - i_inv_1_2 * t318 - t234 * t1194 - i_inv_2_2 * t992;
-        let t1263 = i_inv_1_2 * t336 + i_inv_0_2 * t330 + t230 * t1196 + t206 + t169
-            + p_d_2 * i_inv_3_2 - t234 * t1192 - p_d_0 * i_inv_5_2 + i_inv_2_2 * t1137;
-        let t1282 = i_inv_1_2 * t1156 + i_inv_2_2 * t360 + t232 * t1192
-            + p_d_0 * i_inv_4_2 - t230 * t1194 - p_d_1 * i_inv_3_2 + i_inv_0_2 * t1038;
-        let t1284 = p_d_2 * i_inv_1_2 - p_d_1 * i_inv_2_2 - t1192;
-        let t1285 = p_d_0 * i_inv_2_2 - p_d_2 * i_inv_0_2 - t1194;
-        let t1286 = p_d_1 * i_inv_0_2 - p_d_0 * i_inv_1_2 - t1196;
-        let t1294 = i_inv_3_3 + i_inv_2_3 * t232 - i_inv_1_3 * t234;
-        let t1296 = i_inv_4_3 + i_inv_0_3 * t234 - i_inv_2_3 * t230;
-        let t1298 = i_inv_5_3 + i_inv_1_3 * t230 - i_inv_0_3 * t232;
-        let t1309 = t411 * t1294 + t417 * t1296 + t423 * t1298;
-        let t1311 = t429 * t1294 + t435 * t1296 + t441 * t1298;
-        let t1313 = t447 * t1294 + t453 * t1296 + t459 * t1298;
-        let t1336 = p_d_1 * i_inv_0_3;
-        let t1357 = i_inv_2_3 * t992 + i_inv_0_3 * t312 + t234 * t1311
-            + p_d_1 * i_inv_5_3 - t232 * t1313 - p_d_2 * i_inv_4_3 + i_inv_1_3 * t996;
-        let t1379 = i_inv_2_3 * (pi_d_0 - t342) + t216 + t191 + t234 * t1309
-            - p_d_2 * i_inv_3_3 - i_inv_1_3 * t336 - t230 * t1313 - i_inv_0_3 * t1012;
-        let t1402 = i_inv_1_3 * t1156 + i_inv_2_3 * t360 + t232 * t1309 + t189 + t214
-            - t230 * t1311 - p_d_1 * i_inv_3_3 + i_inv_0_3 * t1038;
-        let t1404 = p_d_2 * i_inv_1_3 - p_d_1 * i_inv_2_3 - t1309;
-        let t1405 = t185 + t210 - p_d_2 * i_inv_0_3 - t1311;
-        let t1408 = t1313 + t183 + t208;
-        let t1418 = i_inv_3_4 + i_inv_2_4 * t232 - i_inv_1_4 * t234;
-        let t1420 = i_inv_4_4 + i_inv_0_4 * t234 - i_inv_2_4 * t230;
-        let t1422 = i_inv_5_4 + i_inv_1_4 * t230 - i_inv_0_4 * t232;
-        let t1433 = t411 * t1418 + t417 * t1420 + t423 * t1422;
-        let t1435 = t429 * t1418 + t435 * t1420 + t441 * t1422;
-        let t1437 = t447 * t1418 + t453 * t1420 + t459 * t1422;
-        let t1457 = p_d_2 * i_inv_1_4;
-        let t1486 = i_inv_2_4 * t992 + i_inv_0_4 * t312 + t234 * t1435 + t203 + t216
-            - t232 * t1437 - p_d_2 * i_inv_4_4 + i_inv_1_4 * t996;
-        let t1504 = i_inv_2_4 * t1137 + i_inv_1_4 * t336 + t230 * t1437
-            + p_d_2 * i_inv_3_4 - t234 * t1433 - p_d_0 * i_inv_5_4 + i_inv_0_4 * t1012;
-        let t1526 = i_inv_0_4 * (pi_d_1 - t348) + t212 + t199 + t230 * t1435
-            - p_d_0 * i_inv_4_4 - i_inv_2_4 * t360 - t232 * t1433 - i_inv_1_4 * t1156;
-        let t1529 = t1433 + t197 + t210;
-        let t1532 = p_d_0 * i_inv_2_4 - p_d_2 * i_inv_0_4 - t1435;
-        let t1533 = t193 + t206 - p_d_0 * i_inv_1_4 - t1437;
-        let t1541 = i_inv_3_5 + i_inv_2_5 * t232 - i_inv_1_5 * t234;
-        let t1543 = i_inv_4_5 + i_inv_0_5 * t234 - i_inv_2_5 * t230;
-        let t1545 = i_inv_5_5 + i_inv_1_5 * t230 - i_inv_0_5 * t232;
-        let t1556 = t411 * t1541 + t417 * t1543 + t423 * t1545;
-        let t1558 = t429 * t1541 + t435 * t1543 + t441 * t1545;
-        let t1560 = t447 * t1541 + t453 * t1543 + t459 * t1545;
-        let t1581 = p_d_0 * i_inv_2_5;
-        let t1608 = i_inv_1_5 * (pi_d_2 - t318) + t214 + t213 + t232 * t1560
-            - p_d_1 * i_inv_5_5 - i_inv_0_5 * t312 - t234 * t1558 - i_inv_2_5 * t992;
-        let t1630 = i_inv_2_5 * t1137 + i_inv_1_5 * t336 + t230 * t1560 + t211 + t212
-            - t234 * t1556 - p_d_0 * i_inv_5_5 + i_inv_0_5 * t1012;
-        let t1649 = i_inv_1_5 * t1156 + i_inv_2_5 * t360 + t232 * t1556
-            + p_d_0 * i_inv_4_5 - t230 * t1558 - p_d_1 * i_inv_3_5 + i_inv_0_5 * t1038;
-        let t1651 = t207 + t208 - p_d_1 * i_inv_2_5 - t1556;
-        let t1654 = t1558 + t205 + t206;
-        let t1657 = p_d_1 * i_inv_0_5 - p_d_0 * i_inv_1_5 - t1560;
+        let t225 = x_d_2 * t142 + (x_d_0 * t136 + x_d_1 * t139);
+        let t231 = x_d_2 * t143 + (x_d_0 * t137 + x_d_1 * t140);
+        let t237 = x_d_2 * t144 + (x_d_0 * t138 + x_d_1 * t141);
+        let t248 = k_rd_0_0 * t136 + k_rd_0_1 * t139 + k_rd_0_2 * t142;
+        let t250 = k_rd_1_0 * t136 + k_rd_1_1 * t139 + k_rd_1_2 * t142;
+        let t252 = k_rd_2_0 * t136 + k_rd_2_1 * t139 + k_rd_2_2 * t142;
+        let t263 = k_rd_0_0 * t137 + k_rd_0_1 * t140 + k_rd_0_2 * t143;
+        let t265 = k_rd_1_0 * t137 + k_rd_1_1 * t140 + k_rd_1_2 * t143;
+        let t267 = k_rd_2_0 * t137 + k_rd_2_1 * t140 + k_rd_2_2 * t143;
+        let t278 = k_rd_0_0 * t138 + k_rd_0_1 * t141 + k_rd_0_2 * t144;
+        let t280 = k_rd_1_0 * t138 + k_rd_1_1 * t141 + k_rd_1_2 * t144;
+        let t282 = k_rd_2_0 * t138 + k_rd_2_1 * t141 + k_rd_2_2 * t144;
+        let t288 = t142 * t252 + (t136 * t248 + t139 * t250);
+        let t294 = t142 * t267 + (t136 * t263 + t139 * t265);
+        let t300 = t142 * t282 + (t136 * t278 + t139 * t280);
+        let t306 = t143 * t252 + (t137 * t248 + t140 * t250);
+        let t312 = t143 * t267 + (t137 * t263 + t140 * t265);
+        let t318 = t143 * t282 + (t137 * t278 + t140 * t280);
+        let t324 = t144 * t252 + (t138 * t248 + t141 * t250);
+        let t330 = t144 * t267 + (t138 * t263 + t141 * t265);
+        let t336 = t144 * t282 + (t138 * t278 + t141 * t280);
+        let t347 = k_xd_0_0 * t136 + k_xd_0_1 * t139 + k_xd_0_2 * t142;
+        let t349 = k_xd_1_0 * t136 + k_xd_1_1 * t139 + k_xd_1_2 * t142;
+        let t351 = k_xd_2_0 * t136 + k_xd_2_1 * t139 + k_xd_2_2 * t142;
+        let t362 = k_xd_0_0 * t137 + k_xd_0_1 * t140 + k_xd_0_2 * t143;
+        let t364 = k_xd_1_0 * t137 + k_xd_1_1 * t140 + k_xd_1_2 * t143;
+        let t366 = k_xd_2_0 * t137 + k_xd_2_1 * t140 + k_xd_2_2 * t143;
+        let t377 = k_xd_0_0 * t138 + k_xd_0_1 * t141 + k_xd_0_2 * t144;
+        let t379 = k_xd_1_0 * t138 + k_xd_1_1 * t141 + k_xd_1_2 * t144;
+        let t381 = k_xd_2_0 * t138 + k_xd_2_1 * t141 + k_xd_2_2 * t144;
+        let t387 = t142 * t351 + (t136 * t347 + t139 * t349);
+        let t393 = t142 * t366 + (t136 * t362 + t139 * t364);
+        let t399 = t142 * t381 + (t136 * t377 + t139 * t379);
+        let t405 = t143 * t351 + (t137 * t347 + t140 * t349);
+        let t411 = t143 * t366 + (t137 * t362 + t140 * t364);
+        let t417 = t143 * t381 + (t137 * t377 + t140 * t379);
+        let t423 = t144 * t351 + (t138 * t347 + t141 * t349);
+        let t429 = t144 * t366 + (t138 * t362 + t141 * t364);
+        let t435 = t144 * t381 + (t138 * t377 + t141 * t379);
+        let t447 = t115 * t231 + t218 * t237;
+        let t450 = t118 * t231 + t219 * t237;
+        let t455 = x_0 - t113 * t225 - t114 * t231 - t115 * t237;
+        let t458 = x_1 - t116 * t225 - t117 * t231 - t118 * t237;
+        let t461 = x_2 - t119 * t225 - t120 * t231 - t121 * t237;
+        let t462 = t120 * t237 - t121 * t231;
+        let t480 = k_xp_0_0 * t455 + k_xp_0_1 * t458 + k_xp_0_2 * t461;
+        let t482 = k_xp_0_2 * t462 - k_xp_0_0 * t447 - k_xp_0_1 * t450;
+        let t485 = k_xp_1_0 * t455 + k_xp_1_1 * t458 + k_xp_1_2 * t461;
+        let t487 = k_xp_1_2 * t462 - k_xp_1_0 * t447 - k_xp_1_1 * t450;
+        let t490 = k_xp_2_0 * t455 + k_xp_2_1 * t458 + k_xp_2_2 * t461;
+        let t492 = k_xp_2_2 * t462 - k_xp_2_0 * t447 - k_xp_2_1 * t450;
+        let t495 = t116 * t485;
+        let t501 = t119 * t492 + (t113 * t482 + t116 * t487);
+        let t504 = t115 * t480;
+        let t508 = t120 * t490;
+        let t525 = t121 * t490
+            + (t120 * t492 + (t114 * t482 + (t504 + (t117 * t487 + t118 * t485))));
+        let t544 = t121 * t492
+            + (t115 * t482 + (t218 * t480 + (t118 * t487 + t219 * t485)));
+        let t545 = t544 - t508;
+        let t546 = k_rp_0 * t113;
+        let t547 = k_rp_1 * t116;
+        let t548 = k_rp_2 * t119;
+        let t549 = k_rp_0 * t114;
+        let t550 = k_rp_0 * t115;
+        let t551 = k_rp_1 * t117;
+        let t552 = k_rp_1 * t118;
+        let t553 = k_rp_2 * t120;
+        let t554 = k_rp_2 * t121;
+        let t555 = k_rp_0 * t218;
+        let t556 = k_rp_1 * t219;
+        let t558 = t139 * t547;
+        let t567 = t142 * t553;
+        let t571 = t142 * t554 + (t136 * t550 + t139 * t552);
+        let t581 = t143 * t548 + (t137 * t546 + t140 * t547);
+        let t583 = t137 * t550;
+        let t586 = t143 * t553;
+        let t594 = t141 * t547;
+        let t597 = t138 * t550;
+        let t604 = t144 * t553 + (t138 * t549 + t141 * t551);
+        let t645 = t107 - t106;
+        let t646 = t102 - t111;
+        let t652 = t225 * t645 + t116 * t237;
+        let t654 = t225 * t646 + t119 * t237;
+        let t655 = t115 * t225 - t113 * t237;
+        let t666 = k_xp_0_0 * t655 - k_xp_0_1 * t652 - k_xp_0_2 * t654;
+        let t668 = k_xp_1_0 * t655 - k_xp_1_1 * t652 - k_xp_1_2 * t654;
+        let t670 = k_xp_2_0 * t655 - k_xp_2_1 * t652 - k_xp_2_2 * t654;
+        let t687 = t490 * t646
+            + (t119 * t670 + (t113 * t666 + (t116 * t668 + t485 * t645)));
+        let t688 = t687 - t504;
+        let t694 = t120 * t670 + (t114 * t666 + t117 * t668);
+        let t712 = t121 * t670
+            + (t119 * t490 + (t113 * t480 + (t115 * t666 + (t495 + t118 * t668))));
+        let t713 = k_rp_1 * t645;
+        let t714 = k_rp_2 * t646;
+        let t746 = t112 - 1.0;
+        let t747 = t108 - t105;
+        let t752 = t114 * t225 + t231 * t746;
+        let t755 = t120 * t225 + t231 * t747;
+        let t756 = t116 * t231 - t117 * t225;
+        let t767 = k_xp_0_1 * t756 - k_xp_0_0 * t752 - k_xp_0_2 * t755;
+        let t769 = k_xp_1_1 * t756 - k_xp_1_0 * t752 - k_xp_1_2 * t755;
+        let t771 = k_xp_2_1 * t756 - k_xp_2_0 * t752 - k_xp_2_2 * t755;
+        let t789 = t119 * t771
+            + (t508 + (t114 * t480 + (t113 * t767 + (t117 * t485 + t116 * t769))));
+        let t804 = t490 * t747
+            + (t120 * t771 + (t114 * t767 + (t480 * t746 + t117 * t769)));
+        let t805 = t804 - t495;
+        let t811 = t121 * t771 + (t115 * t767 + t118 * t769);
+        let t812 = k_rp_0 * t746;
+        let t813 = k_rp_2 * t747;
+        let t850 = k_xp_2_0 * t119 + (k_xp_0_0 * t113 + k_xp_1_0 * t116);
+        let t856 = k_xp_2_0 * t120 + (k_xp_0_0 * t114 + k_xp_1_0 * t117);
+        let t862 = k_xp_2_0 * t121 + (k_xp_0_0 * t115 + k_xp_1_0 * t118);
+        let t865 = t231 * t862 - t237 * t856;
+        let t868 = t237 * t850 - t225 * t862;
+        let t871 = t225 * t856 - t231 * t850;
+        let t880 = k_xp_2_1 * t119 + (k_xp_0_1 * t113 + k_xp_1_1 * t116);
+        let t886 = k_xp_2_1 * t120 + (k_xp_0_1 * t114 + k_xp_1_1 * t117);
+        let t892 = k_xp_2_1 * t121 + (k_xp_0_1 * t115 + k_xp_1_1 * t118);
+        let t895 = t231 * t892 - t237 * t886;
+        let t898 = t237 * t880 - t225 * t892;
+        let t901 = t225 * t886 - t231 * t880;
+        let t910 = k_xp_2_2 * t119 + (k_xp_0_2 * t113 + k_xp_1_2 * t116);
+        let t916 = k_xp_2_2 * t120 + (k_xp_0_2 * t114 + k_xp_1_2 * t117);
+        let t922 = k_xp_2_2 * t121 + (k_xp_0_2 * t115 + k_xp_1_2 * t118);
+        let t925 = t231 * t922 - t237 * t916;
+        let t928 = t237 * t910 - t225 * t922;
+        let t931 = t225 * t916 - t231 * t910;
+        let t942 = i_inv_3_0 + i_inv_2_0 * t231 - i_inv_1_0 * t237;
+        let t944 = i_inv_4_0 + i_inv_0_0 * t237 - i_inv_2_0 * t225;
+        let t946 = i_inv_5_0 + i_inv_1_0 * t225 - i_inv_0_0 * t231;
+        let t957 = t387 * t942 + t393 * t944 + t399 * t946;
+        let t959 = t405 * t942 + t411 * t944 + t417 * t946;
+        let t961 = t423 * t942 + t429 * t944 + t435 * t946;
+        let t995 = pi_d_1 + t300;
+        let t999 = t294 - pi_d_2;
+        let t1008 = i_inv_2_0 * t995
+            + (i_inv_0_0 * t288 + (t237 * t959 + p_d_1 * i_inv_5_0) - t231 * t961
+                - p_d_2 * i_inv_4_0 + i_inv_1_0 * t999);
+        let t1015 = pi_d_2 + t306;
+        let t1026 = t210 + (t153 + (t237 * t957 + p_d_0 * i_inv_5_0)) - p_d_2 * i_inv_3_0
+            - i_inv_1_0 * t312 - i_inv_2_0 * t318 - t225 * t961 - i_inv_0_0 * t1015;
+        let t1041 = t324 - pi_d_1;
+        let t1050 = i_inv_2_0 * t336
+            + (i_inv_1_0 * t330 + (t231 * t957 + (t208 + (t152 + p_d_0 * i_inv_4_0))))
+            - t225 * t959 - p_d_1 * i_inv_3_0 + i_inv_0_0 * t1041;
+        let t1052 = p_d_2 * i_inv_1_0 - p_d_1 * i_inv_2_0 - t957;
+        let t1053 = p_d_0 * i_inv_2_0 - p_d_2 * i_inv_0_0 - t959;
+        let t1054 = p_d_1 * i_inv_0_0 - p_d_0 * i_inv_1_0 - t961;
+        let t1062 = i_inv_3_1 + i_inv_2_1 * t231 - i_inv_1_1 * t237;
+        let t1064 = i_inv_4_1 + i_inv_0_1 * t237 - i_inv_2_1 * t225;
+        let t1066 = i_inv_5_1 + i_inv_1_1 * t225 - i_inv_0_1 * t231;
+        let t1077 = t387 * t1062 + t393 * t1064 + t399 * t1066;
+        let t1079 = t405 * t1062 + t411 * t1064 + t417 * t1066;
+        let t1081 = t423 * t1062 + t429 * t1064 + t435 * t1066;
+        let t1132 = i_inv_2_1 * t300
+            + (i_inv_0_1 * t288 + (t237 * t1079 + (t210 + (t161 + p_d_1 * i_inv_5_1))))
+            - t231 * t1081 - p_d_2 * i_inv_4_1 + i_inv_1_1 * t999;
+        let t1140 = t318 - pi_d_0;
+        let t1151 = i_inv_2_1 * t1140
+            + (i_inv_1_1 * t312 + (t225 * t1081 + p_d_2 * i_inv_3_1) - t237 * t1077
+                - p_d_0 * i_inv_5_1 + i_inv_0_1 * t1015);
+        let t1159 = pi_d_0 + t330;
+        let t1169 = t206 + (t157 + (t225 * t1079 + p_d_1 * i_inv_3_1))
+            - p_d_0 * i_inv_4_1 - i_inv_0_1 * t324 - i_inv_2_1 * t336 - t231 * t1077
+            - i_inv_1_1 * t1159;
+        let t1170 = p_d_2 * i_inv_1_1 - p_d_1 * i_inv_2_1 - t1077;
+        let t1171 = p_d_0 * i_inv_2_1 - p_d_2 * i_inv_0_1 - t1079;
+        let t1172 = p_d_1 * i_inv_0_1 - p_d_0 * i_inv_1_1 - t1081;
+        let t1180 = i_inv_3_2 + i_inv_2_2 * t231 - i_inv_1_2 * t237;
+        let t1182 = i_inv_4_2 + i_inv_0_2 * t237 - i_inv_2_2 * t225;
+        let t1184 = i_inv_5_2 + i_inv_1_2 * t225 - i_inv_0_2 * t231;
+        let t1195 = t387 * t1180 + t393 * t1182 + t399 * t1184;
+        let t1197 = t405 * t1180 + t411 * t1182 + t417 * t1184;
+        let t1199 = t423 * t1180 + t429 * t1182 + t435 * t1184;
+        let t1244 = t208 + (t171 + (t231 * t1199 + p_d_2 * i_inv_4_2))
+            - p_d_1 * i_inv_5_2 - i_inv_0_2 * t288 - i_inv_1_2 * t294 - t237 * t1197
+            - i_inv_2_2 * t995;
+        let t1266 = i_inv_1_2 * t312
+            + (i_inv_0_2 * t306 + (t225 * t1199 + (t206 + (t169 + p_d_2 * i_inv_3_2))))
+            - t237 * t1195 - p_d_0 * i_inv_5_2 + i_inv_2_2 * t1140;
+        let t1285 = i_inv_1_2 * t1159
+            + (i_inv_2_2 * t336 + (t231 * t1195 + p_d_0 * i_inv_4_2) - t225 * t1197
+                - p_d_1 * i_inv_3_2 + i_inv_0_2 * t1041);
+        let t1287 = p_d_2 * i_inv_1_2 - p_d_1 * i_inv_2_2 - t1195;
+        let t1288 = p_d_0 * i_inv_2_2 - p_d_2 * i_inv_0_2 - t1197;
+        let t1289 = p_d_1 * i_inv_0_2 - p_d_0 * i_inv_1_2 - t1199;
+        let t1297 = i_inv_3_3 + i_inv_2_3 * t231 - i_inv_1_3 * t237;
+        let t1299 = i_inv_4_3 + i_inv_0_3 * t237 - i_inv_2_3 * t225;
+        let t1301 = i_inv_5_3 + i_inv_1_3 * t225 - i_inv_0_3 * t231;
+        let t1312 = t387 * t1297 + t393 * t1299 + t399 * t1301;
+        let t1314 = t405 * t1297 + t411 * t1299 + t417 * t1301;
+        let t1316 = t423 * t1297 + t429 * t1299 + t435 * t1301;
+        let t1339 = p_d_1 * i_inv_0_3;
+        let t1360 = i_inv_2_3 * t995
+            + (i_inv_0_3 * t288 + (t237 * t1314 + p_d_1 * i_inv_5_3) - t231 * t1316
+                - p_d_2 * i_inv_4_3 + i_inv_1_3 * t999);
+        let t1382 = i_inv_2_3 * (pi_d_0 - t318)
+            + (t216 + (t191 + t237 * t1312) - p_d_2 * i_inv_3_3 - i_inv_1_3 * t312
+                - t225 * t1316 - i_inv_0_3 * t1015);
+        let t1405 = i_inv_1_3 * t1159
+            + (i_inv_2_3 * t336 + (t231 * t1312 + (t189 + t214)) - t225 * t1314
+                - p_d_1 * i_inv_3_3 + i_inv_0_3 * t1041);
+        let t1407 = p_d_2 * i_inv_1_3 - p_d_1 * i_inv_2_3 - t1312;
+        let t1408 = t185 + t210 - p_d_2 * i_inv_0_3 - t1314;
+        let t1411 = t1316 + (t183 + t208);
+        let t1421 = i_inv_3_4 + i_inv_2_4 * t231 - i_inv_1_4 * t237;
+        let t1423 = i_inv_4_4 + i_inv_0_4 * t237 - i_inv_2_4 * t225;
+        let t1425 = i_inv_5_4 + i_inv_1_4 * t225 - i_inv_0_4 * t231;
+        let t1436 = t387 * t1421 + t393 * t1423 + t399 * t1425;
+        let t1438 = t405 * t1421 + t411 * t1423 + t417 * t1425;
+        let t1440 = t423 * t1421 + t429 * t1423 + t435 * t1425;
+        let t1460 = p_d_2 * i_inv_1_4;
+        let t1489 = i_inv_2_4 * t995
+            + (i_inv_0_4 * t288 + (t237 * t1438 + (t203 + t216)) - t231 * t1440
+                - p_d_2 * i_inv_4_4 + i_inv_1_4 * t999);
+        let t1507 = i_inv_2_4 * t1140
+            + (i_inv_1_4 * t312 + (t225 * t1440 + p_d_2 * i_inv_3_4) - t237 * t1436
+                - p_d_0 * i_inv_5_4 + i_inv_0_4 * t1015);
+        let t1529 = i_inv_0_4 * (pi_d_1 - t324)
+            + (t212 + (t199 + t225 * t1438) - p_d_0 * i_inv_4_4 - i_inv_2_4 * t336
+                - t231 * t1436 - i_inv_1_4 * t1159);
+        let t1532 = t1436 + (t197 + t210);
+        let t1535 = p_d_0 * i_inv_2_4 - p_d_2 * i_inv_0_4 - t1438;
+        let t1536 = t193 + t206 - p_d_0 * i_inv_1_4 - t1440;
+        let t1544 = i_inv_3_5 + i_inv_2_5 * t231 - i_inv_1_5 * t237;
+        let t1546 = i_inv_4_5 + i_inv_0_5 * t237 - i_inv_2_5 * t225;
+        let t1548 = i_inv_5_5 + i_inv_1_5 * t225 - i_inv_0_5 * t231;
+        let t1559 = t387 * t1544 + t393 * t1546 + t399 * t1548;
+        let t1561 = t405 * t1544 + t411 * t1546 + t417 * t1548;
+        let t1563 = t423 * t1544 + t429 * t1546 + t435 * t1548;
+        let t1584 = p_d_0 * i_inv_2_5;
+        let t1611 = i_inv_1_5 * (pi_d_2 - t294)
+            + (t214 + (t213 + t231 * t1563) - p_d_1 * i_inv_5_5 - i_inv_0_5 * t288
+                - t237 * t1561 - i_inv_2_5 * t995);
+        let t1633 = i_inv_2_5 * t1140
+            + (i_inv_1_5 * t312 + (t225 * t1563 + (t211 + t212)) - t237 * t1559
+                - p_d_0 * i_inv_5_5 + i_inv_0_5 * t1015);
+        let t1652 = i_inv_1_5 * t1159
+            + (i_inv_2_5 * t336 + (t231 * t1559 + p_d_0 * i_inv_4_5) - t225 * t1561
+                - p_d_1 * i_inv_3_5 + i_inv_0_5 * t1041);
+        let t1654 = t207 + t208 - p_d_1 * i_inv_2_5 - t1559;
+        let t1657 = t1561 + (t205 + t206);
+        let t1660 = p_d_1 * i_inv_0_5 - p_d_0 * i_inv_1_5 - t1563;
         (
             [
-                tau_d_0 - 0.5 * (t601 - t143 * t551 - t580 - t140 * t549) + t255 * t862
-                    + t258 * t892 + t261 * t922 - t145 * t1005 - t146 * t1129
-                    + t147 * t1241 - t148 * t1357 - t149 * t1486 + t150 * t1608,
-                tau_d_1 - 0.5 * (t568 - t144 * t545 - t138 * t543 - t591) + t255 * t865
-                    + t258 * t895 + t261 * t925 + t145 * t1023 - t146 * t1148
-                    - t147 * t1263 + t148 * t1379 - t149 * t1504 - t150 * t1630,
-                tau_d_2 - 0.5 * (t578 - t564 - t136 * t546 - t139 * t548) + t255 * t868
-                    + t258 * t898 + t261 * t928 - t145 * t1047 + t146 * t1166
-                    - t147 * t1282 - t148 * t1402 + t149 * t1526 - t150 * t1649,
-                f_d_0 - t255 * t847 - t258 * t877 - t261 * t907 + t145 * t1049
-                    + t146 * t1167 + t147 * t1284 + t148 * t1404 - t149 * (t1529 - t1457)
-                    + t150 * t1651,
-                f_d_1 - t255 * t853 - t258 * t883 - t261 * t913 + t145 * t1050
-                    + t146 * t1168 + t147 * t1285 + t148 * t1405 + t149 * t1532
-                    - t150 * (t1654 - t1581),
-                f_d_2 - t255 * t859 - t258 * t889 - t261 * t919 + t145 * t1051
-                    + t146 * t1169 + t147 * t1286 - t148 * (t1408 - t1336) + t149 * t1533
-                    + t150 * t1657,
+                tau_d_0 - 0.5 * (t604 - t143 * t554 - t583 - t140 * t552) + t455 * t865
+                    + t458 * t895 + t461 * t925 - t145 * t1008 - t146 * t1132
+                    + t147 * t1244 - t148 * t1360 - t149 * t1489 + t150 * t1611,
+                tau_d_1 - 0.5 * (t571 - t144 * t548 - t138 * t546 - t594) + t455 * t868
+                    + t458 * t898 + t461 * t928 + t145 * t1026 - t146 * t1151
+                    - t147 * t1266 + t148 * t1382 - t149 * t1507 - t150 * t1633,
+                tau_d_2 - 0.5 * (t581 - t567 - t136 * t549 - t139 * t551) + t455 * t871
+                    + t458 * t901 + t461 * t931 - t145 * t1050 + t146 * t1169
+                    - t147 * t1285 - t148 * t1405 + t149 * t1529 - t150 * t1652,
+                f_d_0 - t455 * t850 - t458 * t880 - t461 * t910 + t145 * t1052
+                    + t146 * t1170 + t147 * t1287 + t148 * t1407 - t149 * (t1532 - t1460)
+                    + t150 * t1654,
+                f_d_1 - t455 * t856 - t458 * t886 - t461 * t916 + t145 * t1053
+                    + t146 * t1171 + t147 * t1288 + t148 * t1408 + t149 * t1535
+                    - t150 * (t1657 - t1584),
+                f_d_2 - t455 * t862 - t458 * t892 - t461 * t922 + t145 * t1054
+                    + t146 * t1172 + t147 * t1289 - t148 * (t1411 - t1339) + t149 * t1536
+                    + t150 * t1660,
             ],
             [
                 [
-                    t232 * t542 - t234 * t522
+                    t231 * t545 - t237 * t525
                         - 0.5
-                            * (t144 * t551 + t594 + t583 + t141 * t549 - t137 * t552
-                                - t140 * t553),
-                    0.5 * t578 + t232 * t709 - t234 * t691,
-                    t232 * t808 - t234 * t802 - 0.5 * (t138 * t809 + t144 * t810 - t591),
-                    t862,
-                    t892,
-                    t922,
-                    -t1005,
-                    -t1129,
-                    t1241,
-                    -t1357,
-                    -t1486,
-                    t1608,
-                ],
-                [
-                    t234 * t498 - t230 * t542 - 0.5 * (t136 * t552 + t139 * t553 - t564),
-                    t234 * t685 - t230 * t709
-                        - 0.5
-                            * (t142 * t545 + t136 * t543 + t555 + t594 - t144 * t711
-                                - t141 * t710),
-                    0.5 * t601 + t234 * t786 - t230 * t808,
+                            * (t144 * t554 + (t597 + (t586 + t141 * t552)) - t137 * t555
+                                - t140 * t556),
+                    0.5 * t581 + t231 * t712 - t237 * t694,
+                    t231 * t811 - t237 * t805 - 0.5 * (t138 * t812 + t144 * t813 - t594),
                     t865,
                     t895,
                     t925,
-                    t1023,
-                    -t1148,
-                    -t1263,
-                    t1379,
-                    -t1504,
-                    -t1630,
+                    -t1008,
+                    -t1132,
+                    t1244,
+                    -t1360,
+                    -t1489,
+                    t1611,
                 ],
                 [
-                    0.5 * t568 + t230 * t522 - t232 * t498,
-                    t230 * t691 - t232 * t685 - 0.5 * (t140 * t710 + t143 * t711 - t580),
-                    t230 * t802 - t232 * t786
+                    t237 * t501 - t225 * t545 - 0.5 * (t136 * t555 + t139 * t556 - t567),
+                    t237 * t688 - t225 * t712
                         - 0.5
-                            * (t583 + t137 * t546 + t555 + t140 * t548 - t142 * t810
-                                - t136 * t809),
+                            * (t142 * t548 + (t136 * t546 + (t558 + t597)) - t144 * t714
+                                - t141 * t713),
+                    0.5 * t604 + t237 * t789 - t225 * t811,
                     t868,
                     t898,
                     t928,
-                    -t1047,
-                    t1166,
-                    -t1282,
-                    -t1402,
-                    t1526,
-                    -t1649,
+                    t1026,
+                    -t1151,
+                    -t1266,
+                    t1382,
+                    -t1507,
+                    -t1633,
                 ],
                 [
-                    -t498,
-                    t501 - t684,
-                    -t786,
-                    -t847,
-                    -t877,
-                    -t907,
-                    t1049,
-                    t1167,
-                    t1284,
-                    t1404,
-                    t1457 - t1529,
-                    t1651,
-                ],
-                [
-                    -t522,
-                    -t691,
-                    t492 - t801,
-                    -t853,
-                    -t883,
-                    -t913,
-                    t1050,
-                    t1168,
-                    t1285,
-                    t1405,
-                    t1532,
-                    t1581 - t1654,
-                ],
-                [
-                    t505 - t541,
-                    -t709,
-                    -t808,
-                    -t859,
-                    -t889,
-                    -t919,
-                    t1051,
+                    0.5 * t571 + t225 * t525 - t231 * t501,
+                    t225 * t694 - t231 * t688 - 0.5 * (t140 * t713 + t143 * t714 - t583),
+                    t225 * t805 - t231 * t789
+                        - 0.5
+                            * (t586 + (t137 * t549 + (t558 + t140 * t551)) - t142 * t813
+                                - t136 * t812),
+                    t871,
+                    t901,
+                    t931,
+                    -t1050,
                     t1169,
-                    t1286,
-                    t1336 - t1408,
-                    t1533,
-                    t1657,
+                    -t1285,
+                    -t1405,
+                    t1529,
+                    -t1652,
+                ],
+                [
+                    -t501,
+                    t504 - t687,
+                    -t789,
+                    -t850,
+                    -t880,
+                    -t910,
+                    t1052,
+                    t1170,
+                    t1287,
+                    t1407,
+                    t1460 - t1532,
+                    t1654,
+                ],
+                [
+                    -t525,
+                    -t694,
+                    t495 - t804,
+                    -t856,
+                    -t886,
+                    -t916,
+                    t1053,
+                    t1171,
+                    t1288,
+                    t1408,
+                    t1535,
+                    t1584 - t1657,
+                ],
+                [
+                    t508 - t544,
+                    -t712,
+                    -t811,
+                    -t862,
+                    -t892,
+                    -t922,
+                    t1054,
+                    t1172,
+                    t1289,
+                    t1339 - t1411,
+                    t1536,
+                    t1660,
                 ],
             ],
         )
     }
-    /// The Lyapunov function `L_E = H_E + ½ tr(K^R_p (I - R_E)) + ½ x_Eᵀ K^x_p x_E` (the theorem's proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of squares.
-    ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
-    ///
-    /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// [`control_law_jacobian`] with each field of [`TrackingArgs`] as its own argument, in order.
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn lyapunov(
+    #[allow(clippy::too_many_arguments)]
+    pub fn control_law_jacobian_positional(
         q: &[f64; 4],
         x: &[f64; 3],
         pi: &[f64; 3],
@@ -708,27 +1717,139 @@ pub mod f64 {
         x_d: &[f64; 3],
         pi_d: &[f64; 3],
         p_d: &[f64; 3],
+        tau_d: &[f64; 3],
+        f_d: &[f64; 3],
         i_inv: &[[f64; 6]; 6],
         k_rp: &[f64; 3],
+        k_rd: &[[f64; 3]; 3],
         k_xp: &[[f64; 3]; 3],
-    ) -> f64 {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
+        k_xd: &[[f64; 3]; 3],
+    ) -> ([f64; 6], [[f64; 12]; 6]) {
+        control_law_jacobian(
+            &TrackingArgs {
+                q: *q,
+                x: *x,
+                pi: *pi,
+                p: *p,
+                q_d: *q_d,
+                x_d: *x_d,
+                pi_d: *pi_d,
+                p_d: *p_d,
+                tau_d: *tau_d,
+                f_d: *f_d,
+                i_inv: *i_inv,
+                k_rp: *k_rp,
+                k_rd: *k_rd,
+                k_xp: *k_xp,
+                k_xd: *k_xd,
+            },
+        )
+    }
+    /// The Lyapunov function `L_E = H_E + ½ tr(K^R_p (I - R_E)) + ½ x_Eᵀ K^x_p x_E` (the theorem's proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of squares.
+    ///
+    /// Arguments: [`LyapunovArgs`].
+    ///
+    /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations, 0 function calls).
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn lyapunov(args: &LyapunovArgs) -> f64 {
+        let LyapunovArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+        } = *args;
         let t81 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
         let t88 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
         let t95 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
@@ -766,9 +1887,9 @@ pub mod f64 {
         let t239 = 1.0 - t122;
         let t240 = t112 - t111;
         let t241 = 1.0 - t126;
-        (k_rp_1 * (t239 * t239 + t238 * t238 + t125 * t125)
-            + k_rp_0 * (t121 * t121 + t236 * t236 + t237 * t237)
-            + k_rp_2 * (t240 * t240 + t120 * t120 + t241 * t241)) * 0.25
+        (k_rp_1 * (t239 * t239 + (t238 * t238 + t125 * t125))
+            + (k_rp_0 * (t121 * t121 + (t236 * t236 + t237 * t237))
+                + k_rp_2 * (t240 * t240 + (t120 * t120 + t241 * t241)))) * 0.25
             + 0.5
                 * (t151
                     * (i_inv_0_0 * t151 + i_inv_0_1 * t152 + i_inv_0_2 * t153
@@ -788,63 +1909,116 @@ pub mod f64 {
                     + t156
                         * (i_inv_5_0 * t151 + i_inv_5_1 * t152 + i_inv_5_2 * t153
                             + i_inv_5_3 * t154 + i_inv_5_4 * t155 + i_inv_5_5 * t156)
-                    + t147 * (k_xp_1_0 * t144 + k_xp_1_1 * t147 + k_xp_1_2 * t150)
-                    + t144 * (k_xp_0_0 * t144 + k_xp_0_1 * t147 + k_xp_0_2 * t150)
-                    + t150 * (k_xp_2_0 * t144 + k_xp_2_1 * t147 + k_xp_2_2 * t150))
+                    + (t147 * (k_xp_1_0 * t144 + k_xp_1_1 * t147 + k_xp_1_2 * t150)
+                        + (t144 * (k_xp_0_0 * t144 + k_xp_0_1 * t147 + k_xp_0_2 * t150)
+                            + t150
+                                * (k_xp_2_0 * t144 + k_xp_2_1 * t147 + k_xp_2_2 * t150))))
     }
-    /// The Lyapunov function `L_E` and its gradient with respect to `(δθ, x, π, p)` (right perturbation of `R`). The value is the primal part of the form the Jacobian is traced from.
+    /// The Lyapunov function `L_E` and its gradient with respect to `(δθ, x, π, p)` (right perturbation of `R`). The Jacobian's columns are 0-2: `q` (tangent, right perturbation), 3-5: `x`, 6-8: `pi`, 9-11: `p` (`12` in all). The value is the primal part of the form the Jacobian is traced from.
     ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
+    /// Arguments: [`LyapunovArgs`].
     ///
     /// Operations: 632 (297 additions and subtractions, 335 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn lyapunov_gradient(
-        q: &[f64; 4],
-        x: &[f64; 3],
-        pi: &[f64; 3],
-        p: &[f64; 3],
-        q_d: &[f64; 4],
-        x_d: &[f64; 3],
-        pi_d: &[f64; 3],
-        p_d: &[f64; 3],
-        i_inv: &[[f64; 6]; 6],
-        k_rp: &[f64; 3],
-        k_xp: &[[f64; 3]; 3],
-    ) -> (f64, [f64; 12]) {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn lyapunov_gradient(args: &LyapunovArgs) -> (f64, [f64; 12]) {
+        let LyapunovArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+        } = *args;
         let t74 = q_0 + q_0;
         let t75 = q_1 + q_1;
         let t76 = q_2 + q_2;
@@ -977,141 +2151,220 @@ pub mod f64 {
         let t641 = t337 * (t96 * t119 + t120 * t576);
         (
             0.25
-                * (k_rp_1 * (t333 * t333 + t262 * t262 + t270 * t270)
-                    + k_rp_0 * (t243 * t243 + t329 * t329 + t247 * t247)
-                    + k_rp_2 * (t289 * t289 + t285 * t285 + t337 * t337))
+                * (k_rp_1 * (t333 * t333 + (t262 * t262 + t270 * t270))
+                    + (k_rp_0 * (t243 * t243 + (t329 * t329 + t247 * t247))
+                        + k_rp_2 * (t289 * t289 + (t285 * t285 + t337 * t337))))
                 + 0.5
                     * (t122 * t183 + t123 * t185 + t124 * t187 + t125 * t189
-                        + t126 * t191 + t127 * t193 + t323 * t428 + t320 * t423
-                        + t326 * t433),
+                        + t126 * t191 + t127 * t193
+                        + (t323 * t428 + (t320 * t423 + t326 * t433))),
             [
                 0.25
                     * (k_rp_1 * (t356 + t356 - t359 - t359 - t362 - t362)
-                        + k_rp_0 * (t343 + t343 - t340 - t340 - t346 - t346)
-                        + k_rp_2 * (t375 + t375 + t372 + t372 + t378 + t378))
+                        + (k_rp_0 * (t343 + t343 - t340 - t340 - t346 - t346)
+                            + k_rp_2
+                                * (t375 + (t375 + (t372 + (t372 + (t378 + t378)))))))
                     + 0.5
                         * (t323 * (k_xp_1_2 * t317 - k_xp_1_0 * t309 - k_xp_1_1 * t313)
-                            + t320
+                            + (t320
                                 * (k_xp_0_2 * t317 - k_xp_0_0 * t309 - k_xp_0_1 * t313)
-                            + t326
-                                * (k_xp_2_2 * t317 - k_xp_2_0 * t309 - k_xp_2_1 * t313)
-                            + t317 * t433 - t309 * t423 - t313 * t428),
+                                + (t326
+                                    * (k_xp_2_2 * t317 - k_xp_2_0 * t309 - k_xp_2_1 * t313)
+                                    + t317 * t433) - t309 * t423) - t313 * t428),
                 0.25
                     * (k_rp_1 * (t518 + t518 - t514 - t514 - t516 - t516)
-                        + k_rp_0 * (t504 + t504 + t502 + t502 + t506 + t506)
-                        + k_rp_2 * (t528 + t528 - t526 - t526 - t530 - t530))
+                        + (k_rp_0 * (t504 + (t504 + (t502 + (t502 + (t506 + t506)))))
+                            + k_rp_2 * (t528 + t528 - t526 - t526 - t530 - t530)))
                     + 0.5
                         * (t323 * (k_xp_1_0 * t494 - k_xp_1_1 * t496 - k_xp_1_2 * t498)
-                            + t423 * t494
-                            + t320
-                                * (k_xp_0_0 * t494 - k_xp_0_1 * t496 - k_xp_0_2 * t498)
-                            + t326
-                                * (k_xp_2_0 * t494 - k_xp_2_1 * t496 - k_xp_2_2 * t498)
-                            - t433 * t498 - t428 * t496),
+                            + (t423 * t494
+                                + (t320
+                                    * (k_xp_0_0 * t494 - k_xp_0_1 * t496 - k_xp_0_2 * t498)
+                                    + (t326
+                                        * (k_xp_2_0 * t494 - k_xp_2_1 * t496 - k_xp_2_2 * t498)
+                                        - t433 * t498))) - t428 * t496),
                 0.25
-                    * (k_rp_1 * (t627 + t627 + t625 + t625 + t629 + t629)
-                        + k_rp_0 * (t617 + t617 - t613 - t613 - t615 - t615)
-                        + k_rp_2 * (t637 + t637 - t639 - t639 - t641 - t641))
+                    * (k_rp_1 * (t627 + (t627 + (t625 + (t625 + (t629 + t629)))))
+                        + (k_rp_0 * (t617 + t617 - t613 - t613 - t615 - t615)
+                            + k_rp_2 * (t637 + t637 - t639 - t639 - t641 - t641)))
                     + 0.5
                         * (t428 * t607
-                            + t323
+                            + (t323
                                 * (k_xp_1_1 * t607 - k_xp_1_0 * t605 - k_xp_1_2 * t609)
-                            + t320
-                                * (k_xp_0_1 * t607 - k_xp_0_0 * t605 - k_xp_0_2 * t609)
-                            + t326
-                                * (k_xp_2_1 * t607 - k_xp_2_0 * t605 - k_xp_2_2 * t609)
-                            - t433 * t609 - t423 * t605),
-                0.5 * (k_xp_1_0 * t323 + t423 + t403 + k_xp_2_0 * t326),
-                0.5 * (t428 + t413 + k_xp_0_1 * t320 + k_xp_2_1 * t326),
-                0.5 * (k_xp_1_2 * t323 + k_xp_0_2 * t320 + t431 + t433),
+                                + (t320
+                                    * (k_xp_0_1 * t607 - k_xp_0_0 * t605 - k_xp_0_2 * t609)
+                                    + (t326
+                                        * (k_xp_2_1 * t607 - k_xp_2_0 * t605 - k_xp_2_2 * t609)
+                                        - t433 * t609) - t423 * t605))),
+                0.5 * (k_xp_1_0 * t323 + (t423 + (t403 + k_xp_2_0 * t326))),
+                0.5 * (t428 + (t413 + (k_xp_0_1 * t320 + k_xp_2_1 * t326))),
+                0.5 * (k_xp_1_2 * t323 + (k_xp_0_2 * t320 + (t431 + t433))),
                 0.5
                     * (t128 + t183 + i_inv_1_0 * t123 + i_inv_2_0 * t124
                         + i_inv_3_0 * t125 + i_inv_4_0 * t126 + i_inv_5_0 * t127),
                 0.5
-                    * (t185 + t136 + i_inv_0_1 * t122 + i_inv_2_1 * t124
+                    * (t185 + (t136 + i_inv_0_1 * t122) + i_inv_2_1 * t124
                         + i_inv_3_1 * t125 + i_inv_4_1 * t126 + i_inv_5_1 * t127),
                 0.5
-                    * (t187 + t150 + i_inv_0_2 * t122 + i_inv_1_2 * t123
+                    * (t187 + (t150 + (i_inv_0_2 * t122 + i_inv_1_2 * t123))
                         + i_inv_3_2 * t125 + i_inv_4_2 * t126 + i_inv_5_2 * t127),
                 0.5
-                    * (t189 + t164 + i_inv_0_3 * t122 + i_inv_1_3 * t123
-                        + i_inv_2_3 * t124 + i_inv_4_3 * t126 + i_inv_5_3 * t127),
+                    * (t189
+                        + (t164
+                            + (i_inv_0_3 * t122 + i_inv_1_3 * t123 + i_inv_2_3 * t124))
+                        + i_inv_4_3 * t126 + i_inv_5_3 * t127),
                 0.5
-                    * (t191 + t178 + i_inv_0_4 * t122 + i_inv_1_4 * t123
-                        + i_inv_2_4 * t124 + i_inv_3_4 * t125 + i_inv_5_4 * t127),
+                    * (t191
+                        + (t178
+                            + (i_inv_0_4 * t122 + i_inv_1_4 * t123 + i_inv_2_4 * t124
+                                + i_inv_3_4 * t125)) + i_inv_5_4 * t127),
                 0.5
-                    * (t193 + t192 + i_inv_0_5 * t122 + i_inv_1_5 * t123
-                        + i_inv_2_5 * t124 + i_inv_3_5 * t125 + i_inv_4_5 * t126),
+                    * (t193
+                        + (t192
+                            + (i_inv_0_5 * t122 + i_inv_1_5 * t123 + i_inv_2_5 * t124
+                                + i_inv_3_5 * t125 + i_inv_4_5 * t126))),
             ],
         )
     }
     /// The closed-loop vector field `(ω, R v, π̇, ṗ)` of the ideal model (`eq:se3_dynamics`) under the tracking law, at frozen desired state.
     ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `tau_d`: feed-forward torque `τ_d`
-    /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_rd`: `K^R_d` (symmetric positive definite)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
-    /// * `k_xd`: `K^x_d` (symmetric positive definite)
+    /// Arguments: [`TrackingArgs`].
     ///
     /// Operations: 610 (294 additions and subtractions, 316 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn closed_loop(
-        q: &[f64; 4],
-        x: &[f64; 3],
-        pi: &[f64; 3],
-        p: &[f64; 3],
-        q_d: &[f64; 4],
-        x_d: &[f64; 3],
-        pi_d: &[f64; 3],
-        p_d: &[f64; 3],
-        tau_d: &[f64; 3],
-        f_d: &[f64; 3],
-        i_inv: &[[f64; 6]; 6],
-        k_rp: &[f64; 3],
-        k_rd: &[[f64; 3]; 3],
-        k_xp: &[[f64; 3]; 3],
-        k_xd: &[[f64; 3]; 3],
-    ) -> [f64; 12] {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
-        let [f_d_0, f_d_1, f_d_2] = *f_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
-        k_rd_2_1, k_rd_2_2]] = *k_rd;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
-        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
-        k_xd_2_1, k_xd_2_2]] = *k_xd;
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn closed_loop(args: &TrackingArgs) -> [f64; 12] {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
         let t98 = q_0 + q_0;
         let t99 = q_1 + q_1;
         let t100 = q_2 + q_2;
@@ -1124,55 +2377,55 @@ pub mod f64 {
         let t108 = q_3 * t99;
         let t109 = q_3 * t100;
         let t111 = 1.0 - q_0 * t98;
-        let t128 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
-        let t135 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
-        let t142 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
-        let t149 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
-        let t150 = t135 + t135;
-        let t151 = t142 + t142;
-        let t152 = t149 + t149;
-        let t154 = t142 * t151;
-        let t155 = t149 * t152;
-        let t156 = t135 * t151;
-        let t157 = t135 * t152;
-        let t158 = t142 * t152;
-        let t159 = t128 * t150;
-        let t160 = t128 * t151;
-        let t161 = t128 * t152;
-        let t162 = 1.0 - t135 * t150;
-        let t164 = 1.0 - (t154 + t155);
-        let t165 = t156 - t161;
-        let t166 = t157 + t160;
-        let t167 = t156 + t161;
-        let t168 = t162 - t155;
-        let t169 = t158 - t159;
-        let t170 = t157 - t160;
-        let t171 = t158 + t159;
-        let t172 = t162 - t154;
-        let t188 = x_0 - (x_d_0 * t164 + x_d_1 * t165 + x_d_2 * t166);
-        let t189 = x_1 - (x_d_0 * t167 + x_d_1 * t168 + x_d_2 * t169);
-        let t190 = x_2 - (x_d_0 * t170 + x_d_1 * t171 + x_d_2 * t172);
-        let t191 = q_d_0 + q_d_0;
-        let t192 = q_d_1 + q_d_1;
-        let t193 = q_d_2 + q_d_2;
-        let t195 = q_d_1 * t192;
-        let t196 = q_d_2 * t193;
-        let t197 = q_d_0 * t192;
-        let t198 = q_d_0 * t193;
-        let t199 = q_d_1 * t193;
-        let t200 = q_d_3 * t191;
-        let t201 = q_d_3 * t192;
-        let t202 = q_d_3 * t193;
-        let t203 = 1.0 - q_d_0 * t191;
-        let t205 = 1.0 - (t195 + t196);
-        let t206 = t197 - t202;
-        let t207 = t198 + t201;
-        let t208 = t197 + t202;
-        let t209 = t203 - t196;
-        let t210 = t199 - t200;
-        let t211 = t198 - t201;
-        let t212 = t199 + t200;
-        let t213 = t203 - t195;
+        let t122 = q_d_0 + q_d_0;
+        let t123 = q_d_1 + q_d_1;
+        let t124 = q_d_2 + q_d_2;
+        let t126 = q_d_1 * t123;
+        let t127 = q_d_2 * t124;
+        let t128 = q_d_0 * t123;
+        let t129 = q_d_0 * t124;
+        let t130 = q_d_1 * t124;
+        let t131 = q_d_3 * t122;
+        let t132 = q_d_3 * t123;
+        let t133 = q_d_3 * t124;
+        let t134 = 1.0 - q_d_0 * t122;
+        let t136 = 1.0 - (t126 + t127);
+        let t137 = t128 - t133;
+        let t138 = t129 + t132;
+        let t139 = t128 + t133;
+        let t140 = t134 - t127;
+        let t141 = t130 - t131;
+        let t142 = t129 - t132;
+        let t143 = t130 + t131;
+        let t144 = t134 - t126;
+        let t151 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
+        let t158 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
+        let t165 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
+        let t172 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
+        let t173 = t158 + t158;
+        let t174 = t165 + t165;
+        let t175 = t172 + t172;
+        let t177 = t165 * t174;
+        let t178 = t172 * t175;
+        let t179 = t158 * t174;
+        let t180 = t158 * t175;
+        let t181 = t165 * t175;
+        let t182 = t151 * t173;
+        let t183 = t151 * t174;
+        let t184 = t151 * t175;
+        let t185 = 1.0 - t158 * t173;
+        let t187 = 1.0 - (t177 + t178);
+        let t188 = t179 - t184;
+        let t189 = t180 + t183;
+        let t190 = t179 + t184;
+        let t191 = t185 - t178;
+        let t192 = t181 - t182;
+        let t193 = t180 - t183;
+        let t194 = t181 + t182;
+        let t195 = t185 - t177;
+        let t211 = x_0 - (x_d_0 * t187 + x_d_1 * t188 + x_d_2 * t189);
+        let t212 = x_1 - (x_d_0 * t190 + x_d_1 * t191 + x_d_2 * t192);
+        let t213 = x_2 - (x_d_0 * t193 + x_d_1 * t194 + x_d_2 * t195);
         let t214 = pi_0 - pi_d_0;
         let t215 = pi_1 - pi_d_1;
         let t216 = pi_2 - pi_d_2;
@@ -1203,27 +2456,30 @@ pub mod f64 {
             + p_d_0 * i_inv_4_3 + p_d_1 * i_inv_4_4 + p_d_2 * i_inv_4_5;
         let t351 = pi_d_0 * i_inv_5_0 + pi_d_1 * i_inv_5_1 + pi_d_2 * i_inv_5_2
             + p_d_0 * i_inv_5_3 + p_d_1 * i_inv_5_4 + p_d_2 * i_inv_5_5;
-        let t362 = t205 * t275 + t206 * t277 + t207 * t279;
-        let t364 = t208 * t275 + t209 * t277 + t210 * t279;
-        let t366 = t211 * t275 + t212 * t277 + t213 * t279;
-        let t391 = x_d_1 * t366 - x_d_2 * t364 + t205 * t281 + t206 * t283 + t207 * t285;
-        let t392 = x_d_2 * t362 - x_d_0 * t366 + t208 * t281 + t209 * t283 + t210 * t285;
-        let t393 = x_d_0 * t364 - x_d_1 * t362 + t211 * t281 + t212 * t283 + t213 * t285;
-        let t447 = k_xp_0_0 * t188 + k_xp_0_1 * t189 + k_xp_0_2 * t190;
-        let t449 = k_xp_1_0 * t188 + k_xp_1_1 * t189 + k_xp_1_2 * t190;
-        let t451 = k_xp_2_0 * t188 + k_xp_2_1 * t189 + k_xp_2_2 * t190;
-        let t470 = k_xd_0_0 * t391 + k_xd_0_1 * t392 + k_xd_0_2 * t393 + t170 * t451
-            + t164 * t447 + t167 * t449;
-        let t471 = k_xd_1_0 * t391 + k_xd_1_1 * t392 + k_xd_1_2 * t393 + t171 * t451
-            + t165 * t447 + t168 * t449;
-        let t472 = k_xd_2_0 * t391 + k_xd_2_1 * t392 + k_xd_2_2 * t393 + t172 * t451
-            + t166 * t447 + t169 * t449;
+        let t362 = t136 * t275 + t137 * t277 + t138 * t279;
+        let t364 = t139 * t275 + t140 * t277 + t141 * t279;
+        let t366 = t142 * t275 + t143 * t277 + t144 * t279;
+        let t391 = x_d_1 * t366 - x_d_2 * t364
+            + (t136 * t281 + t137 * t283 + t138 * t285);
+        let t392 = x_d_2 * t362 - x_d_0 * t366
+            + (t139 * t281 + t140 * t283 + t141 * t285);
+        let t393 = x_d_0 * t364 - x_d_1 * t362
+            + (t142 * t281 + t143 * t283 + t144 * t285);
+        let t447 = k_xp_0_0 * t211 + k_xp_0_1 * t212 + k_xp_0_2 * t213;
+        let t449 = k_xp_1_0 * t211 + k_xp_1_1 * t212 + k_xp_1_2 * t213;
+        let t451 = k_xp_2_0 * t211 + k_xp_2_1 * t212 + k_xp_2_2 * t213;
+        let t470 = k_xd_0_0 * t391 + k_xd_0_1 * t392 + k_xd_0_2 * t393
+            + (t193 * t451 + (t187 * t447 + t190 * t449));
+        let t471 = k_xd_1_0 * t391 + k_xd_1_1 * t392 + k_xd_1_2 * t393
+            + (t194 * t451 + (t188 * t447 + t191 * t449));
+        let t472 = k_xd_2_0 * t391 + k_xd_2_1 * t392 + k_xd_2_2 * t393
+            + (t195 * t451 + (t189 * t447 + t192 * t449));
         let t482 = k_rd_0_0 * t362 + k_rd_0_1 * t364 + k_rd_0_2 * t366
-            + 0.5 * (k_rp_2 * t171 - k_rp_1 * t169) - (x_d_1 * t472 - x_d_2 * t471);
+            + 0.5 * (k_rp_2 * t194 - k_rp_1 * t192) - (x_d_1 * t472 - x_d_2 * t471);
         let t483 = k_rd_1_0 * t362 + k_rd_1_1 * t364 + k_rd_1_2 * t366
-            + 0.5 * (k_rp_0 * t166 - k_rp_2 * t170) - (x_d_2 * t470 - x_d_0 * t472);
+            + 0.5 * (k_rp_0 * t189 - k_rp_2 * t193) - (x_d_2 * t470 - x_d_0 * t472);
         let t484 = k_rd_2_0 * t362 + k_rd_2_1 * t364 + k_rd_2_2 * t366
-            + 0.5 * (k_rp_1 * t167 - k_rp_0 * t165) - (x_d_0 * t471 - x_d_1 * t470);
+            + 0.5 * (k_rp_1 * t190 - k_rp_0 * t188) - (x_d_0 * t471 - x_d_1 * t470);
         let t648 = pi_0 * i_inv_0_0 + pi_1 * i_inv_0_1 + pi_2 * i_inv_0_2
             + p_0 * i_inv_0_3 + p_1 * i_inv_0_4 + p_2 * i_inv_0_5;
         let t650 = pi_0 * i_inv_1_0 + pi_1 * i_inv_1_1 + pi_2 * i_inv_1_2
@@ -1243,136 +2499,210 @@ pub mod f64 {
             (1.0 - (t102 + t103)) * t654 + (t104 - t109) * t656 + (t105 + t108) * t658,
             (t104 + t109) * t654 + (t111 - t103) * t656 + (t106 - t107) * t658,
             (t105 - t108) * t654 + (t106 + t107) * t656 + (t111 - t102) * t658,
-            tau_d_0 - (t215 * t345 - t216 * t343 + t218 * t351 - t219 * t349)
-                - (pi_d_1 * t279 - pi_d_2 * t277 + p_d_1 * t285 - p_d_2 * t283)
-                - (t211 * t484 + t205 * t482 + t208 * t483) + pi_1 * t652 - pi_2 * t650
-                + p_1 * t658 - p_2 * t656,
-            tau_d_1 - (t216 * t341 - t214 * t345 + t219 * t347 - t217 * t351)
-                - (pi_d_2 * t275 - pi_d_0 * t279 + p_d_2 * t281 - p_d_0 * t285)
-                - (t212 * t484 + t206 * t482 + t209 * t483) + pi_2 * t648 - pi_0 * t652
-                + p_2 * t654 - p_0 * t658,
-            tau_d_2 - (t214 * t343 - t215 * t341 + t217 * t349 - t218 * t347)
-                - (pi_d_0 * t277 - pi_d_1 * t275 + p_d_0 * t283 - p_d_1 * t281)
-                - (t213 * t484 + t207 * t482 + t210 * t483) + pi_0 * t650 - pi_1 * t648
-                + p_0 * t656 - p_1 * t654,
+            tau_d_0 - (t215 * t345 - t216 * t343 + (t218 * t351 - t219 * t349))
+                - (pi_d_1 * t279 - pi_d_2 * t277 + (p_d_1 * t285 - p_d_2 * t283))
+                - (t142 * t484 + (t136 * t482 + t139 * t483))
+                + (pi_1 * t652 - pi_2 * t650 + (p_1 * t658 - p_2 * t656)),
+            tau_d_1 - (t216 * t341 - t214 * t345 + (t219 * t347 - t217 * t351))
+                - (pi_d_2 * t275 - pi_d_0 * t279 + (p_d_2 * t281 - p_d_0 * t285))
+                - (t143 * t484 + (t137 * t482 + t140 * t483))
+                + (pi_2 * t648 - pi_0 * t652 + (p_2 * t654 - p_0 * t658)),
+            tau_d_2 - (t214 * t343 - t215 * t341 + (t217 * t349 - t218 * t347))
+                - (pi_d_0 * t277 - pi_d_1 * t275 + (p_d_0 * t283 - p_d_1 * t281))
+                - (t144 * t484 + (t138 * t482 + t141 * t483))
+                + (pi_0 * t650 - pi_1 * t648 + (p_0 * t656 - p_1 * t654)),
             f_d_0 - (t218 * t345 - t219 * t343) - (p_d_1 * t279 - p_d_2 * t277)
-                - (t211 * t472 + t205 * t470 + t208 * t471) + p_1 * t652 - p_2 * t650,
+                - (t142 * t472 + (t136 * t470 + t139 * t471))
+                + (p_1 * t652 - p_2 * t650),
             f_d_1 - (t219 * t341 - t217 * t345) - (p_d_2 * t275 - p_d_0 * t279)
-                - (t212 * t472 + t206 * t470 + t209 * t471) + p_2 * t648 - p_0 * t652,
+                - (t143 * t472 + (t137 * t470 + t140 * t471))
+                + (p_2 * t648 - p_0 * t652),
             f_d_2 - (t217 * t343 - t218 * t341) - (p_d_0 * t277 - p_d_1 * t275)
-                - (t213 * t472 + t207 * t470 + t210 * t471) + p_0 * t650 - p_1 * t648,
+                - (t144 * t472 + (t138 * t470 + t141 * t471)) + (p_0 * t650 - p_1 * t648),
         ]
     }
-    /// The closed-loop vector field `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian with respect to `(δθ, x, π, p)`: for implicit integration and linear stability analysis. The value is the primal part of the form the Jacobian is traced from.
+    /// The closed-loop vector field `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian with respect to `(δθ, x, π, p)`: for implicit integration and linear stability analysis. The Jacobian's columns are 0-2: `q` (tangent, right perturbation), 3-5: `x`, 6-8: `pi`, 9-11: `p` (`12` in all). The value is the primal part of the form the Jacobian is traced from.
     ///
-    /// Arguments:
-    /// * `q`: attitude `R` as a unit quaternion, order `x, y, z, w` (used as given, not renormalised: a norm of `1 + δ` moves `R` by `O(δ)`; `q` and `-q` give the same result)
-    /// * `x`: position `x` (inertial)
-    /// * `pi`: angular momentum `π` (body)
-    /// * `p`: linear momentum `p` (body)
-    /// * `q_d`: desired attitude `R_d`, unit quaternion `x, y, z, w` (as `q`)
-    /// * `x_d`: desired position `x_d`
-    /// * `pi_d`: desired angular momentum `π_d`
-    /// * `p_d`: desired linear momentum `p_d`
-    /// * `tau_d`: feed-forward torque `τ_d`
-    /// * `f_d`: feed-forward force `f_d`
-    /// * `i_inv`: inverse inertia `𝕀⁻¹` (6x6, rotation first; symmetric positive definite)
-    /// * `k_rp`: diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks)
-    /// * `k_rd`: `K^R_d` (symmetric positive definite)
-    /// * `k_xp`: `K^x_p` (symmetric positive definite)
-    /// * `k_xd`: `K^x_d` (symmetric positive definite)
+    /// Arguments: [`TrackingArgs`].
     ///
     /// Operations: 1711 (820 additions and subtractions, 876 multiplications, 0 divisions, 15 negations, 0 function calls).
     #[inline]
     #[must_use]
-    #[allow(
-        clippy::too_many_arguments,
-        clippy::similar_names,
-        clippy::unreadable_literal
-    )]
-    pub fn closed_loop_jacobian(
-        q: &[f64; 4],
-        x: &[f64; 3],
-        pi: &[f64; 3],
-        p: &[f64; 3],
-        q_d: &[f64; 4],
-        x_d: &[f64; 3],
-        pi_d: &[f64; 3],
-        p_d: &[f64; 3],
-        tau_d: &[f64; 3],
-        f_d: &[f64; 3],
-        i_inv: &[[f64; 6]; 6],
-        k_rp: &[f64; 3],
-        k_rd: &[[f64; 3]; 3],
-        k_xp: &[[f64; 3]; 3],
-        k_xd: &[[f64; 3]; 3],
-    ) -> ([f64; 12], [[f64; 12]; 12]) {
-        let [q_0, q_1, q_2, q_3] = *q;
-        let [x_0, x_1, x_2] = *x;
-        let [pi_0, pi_1, pi_2] = *pi;
-        let [p_0, p_1, p_2] = *p;
-        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
-        let [x_d_0, x_d_1, x_d_2] = *x_d;
-        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
-        let [p_d_0, p_d_1, p_d_2] = *p_d;
-        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
-        let [f_d_0, f_d_1, f_d_2] = *f_d;
-        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
-        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
-        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
-        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
-        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
-        i_inv_5_4, i_inv_5_5]] = *i_inv;
-        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
-        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
-        k_rd_2_1, k_rd_2_2]] = *k_rd;
-        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
-        k_xp_2_1, k_xp_2_2]] = *k_xp;
-        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
-        k_xd_2_1, k_xd_2_2]] = *k_xd;
-        let t99 = q_0 + q_0;
-        let t100 = q_1 + q_1;
-        let t101 = q_2 + q_2;
-        let t103 = q_1 * t100;
-        let t104 = q_2 * t101;
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn closed_loop_jacobian(args: &TrackingArgs) -> ([f64; 12], [[f64; 12]; 12]) {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
+        let t98 = q_0 + q_0;
+        let t99 = q_1 + q_1;
+        let t100 = q_2 + q_2;
+        let t102 = q_1 * t99;
+        let t103 = q_2 * t100;
+        let t104 = q_0 * t99;
         let t105 = q_0 * t100;
-        let t106 = q_0 * t101;
-        let t107 = q_1 * t101;
+        let t106 = q_1 * t100;
+        let t107 = q_3 * t98;
         let t108 = q_3 * t99;
         let t109 = q_3 * t100;
-        let t110 = q_3 * t101;
-        let t112 = 1.0 - q_0 * t99;
-        let t113 = t103 + t104;
-        let t114 = 1.0 - t113;
-        let t115 = t105 - t110;
-        let t116 = t106 + t109;
-        let t117 = t105 + t110;
-        let t118 = t112 - t104;
-        let t119 = t107 - t108;
-        let t120 = t106 - t109;
-        let t121 = t107 + t108;
-        let t122 = t112 - t103;
-        let t123 = q_d_0 + q_d_0;
-        let t124 = q_d_1 + q_d_1;
-        let t125 = q_d_2 + q_d_2;
-        let t127 = q_d_1 * t124;
-        let t128 = q_d_2 * t125;
+        let t111 = 1.0 - q_0 * t98;
+        let t112 = t102 + t103;
+        let t113 = 1.0 - t112;
+        let t114 = t104 - t109;
+        let t115 = t105 + t108;
+        let t116 = t104 + t109;
+        let t117 = t111 - t103;
+        let t118 = t106 - t107;
+        let t119 = t105 - t108;
+        let t120 = t106 + t107;
+        let t121 = t111 - t102;
+        let t122 = q_d_0 + q_d_0;
+        let t123 = q_d_1 + q_d_1;
+        let t124 = q_d_2 + q_d_2;
+        let t126 = q_d_1 * t123;
+        let t127 = q_d_2 * t124;
+        let t128 = q_d_0 * t123;
         let t129 = q_d_0 * t124;
-        let t130 = q_d_0 * t125;
-        let t131 = q_d_1 * t125;
+        let t130 = q_d_1 * t124;
+        let t131 = q_d_3 * t122;
         let t132 = q_d_3 * t123;
         let t133 = q_d_3 * t124;
-        let t134 = q_d_3 * t125;
-        let t135 = 1.0 - q_d_0 * t123;
-        let t137 = 1.0 - t127 - t128;
-        let t138 = t129 - t134;
-        let t139 = t130 + t133;
-        let t140 = t129 + t134;
-        let t141 = t135 - t128;
-        let t142 = t131 - t132;
-        let t143 = t130 - t133;
-        let t144 = t131 + t132;
-        let t145 = t135 - t127;
+        let t134 = 1.0 - q_d_0 * t122;
+        let t136 = 1.0 - t126 - t127;
+        let t137 = t128 - t133;
+        let t138 = t129 + t132;
+        let t139 = t128 + t133;
+        let t140 = t134 - t127;
+        let t141 = t130 - t131;
+        let t142 = t129 - t132;
+        let t143 = t130 + t131;
+        let t144 = t134 - t126;
         let t146 = pi_0 - pi_d_0;
         let t147 = pi_1 - pi_d_1;
         let t148 = pi_2 - pi_d_2;
@@ -1445,220 +2775,235 @@ pub mod f64 {
             + p_1 * i_inv_4_4 + t377;
         let t380 = pi_0 * i_inv_5_0 + pi_1 * i_inv_5_1 + pi_2 * i_inv_5_2 + t355 + t367
             + p_2 * i_inv_5_5;
-        let t414 = t110 - t105;
-        let t415 = t104 - t112;
-        let t426 = x_d_0 * t137 + x_d_1 * t140 + x_d_2 * t143;
-        let t428 = x_d_0 * t138 + x_d_1 * t141 + x_d_2 * t144;
-        let t430 = x_d_0 * t139 + x_d_1 * t142 + x_d_2 * t145;
-        let t442 = t116 * t428 + t414 * t430;
-        let t445 = t119 * t428 + t415 * t430;
-        let t448 = t121 * t430 - t122 * t428;
-        let t451 = x_0 - t114 * t426 - t115 * t428 - t116 * t430;
-        let t454 = x_1 - t117 * t426 - t118 * t428 - t119 * t430;
-        let t457 = x_2 - t120 * t426 - t121 * t428 - t122 * t430;
-        let t468 = k_rd_0_0 * t137 + k_rd_0_1 * t140 + k_rd_0_2 * t143;
-        let t470 = k_rd_1_0 * t137 + k_rd_1_1 * t140 + k_rd_1_2 * t143;
-        let t472 = k_rd_2_0 * t137 + k_rd_2_1 * t140 + k_rd_2_2 * t143;
-        let t483 = k_rd_0_0 * t138 + k_rd_0_1 * t141 + k_rd_0_2 * t144;
-        let t485 = k_rd_1_0 * t138 + k_rd_1_1 * t141 + k_rd_1_2 * t144;
-        let t487 = k_rd_2_0 * t138 + k_rd_2_1 * t141 + k_rd_2_2 * t144;
-        let t498 = k_rd_0_0 * t139 + k_rd_0_1 * t142 + k_rd_0_2 * t145;
-        let t500 = k_rd_1_0 * t139 + k_rd_1_1 * t142 + k_rd_1_2 * t145;
-        let t502 = k_rd_2_0 * t139 + k_rd_2_1 * t142 + k_rd_2_2 * t145;
-        let t508 = t143 * t472 + t137 * t468 + t140 * t470;
-        let t514 = t143 * t487 + t137 * t483 + t140 * t485;
-        let t520 = t143 * t502 + t137 * t498 + t140 * t500;
-        let t526 = t144 * t472 + t138 * t468 + t141 * t470;
-        let t532 = t144 * t487 + t138 * t483 + t141 * t485;
-        let t538 = t144 * t502 + t138 * t498 + t141 * t500;
-        let t544 = t145 * t472 + t139 * t468 + t142 * t470;
-        let t550 = t145 * t487 + t139 * t483 + t142 * t485;
-        let t556 = t145 * t502 + t139 * t498 + t142 * t500;
-        let t567 = k_xd_0_0 * t137 + k_xd_0_1 * t140 + k_xd_0_2 * t143;
-        let t569 = k_xd_1_0 * t137 + k_xd_1_1 * t140 + k_xd_1_2 * t143;
-        let t571 = k_xd_2_0 * t137 + k_xd_2_1 * t140 + k_xd_2_2 * t143;
-        let t582 = k_xd_0_0 * t138 + k_xd_0_1 * t141 + k_xd_0_2 * t144;
-        let t584 = k_xd_1_0 * t138 + k_xd_1_1 * t141 + k_xd_1_2 * t144;
-        let t586 = k_xd_2_0 * t138 + k_xd_2_1 * t141 + k_xd_2_2 * t144;
-        let t597 = k_xd_0_0 * t139 + k_xd_0_1 * t142 + k_xd_0_2 * t145;
-        let t599 = k_xd_1_0 * t139 + k_xd_1_1 * t142 + k_xd_1_2 * t145;
-        let t601 = k_xd_2_0 * t139 + k_xd_2_1 * t142 + k_xd_2_2 * t145;
-        let t607 = t143 * t571 + t137 * t567 + t140 * t569;
-        let t613 = t143 * t586 + t137 * t582 + t140 * t584;
-        let t619 = t143 * t601 + t137 * t597 + t140 * t599;
-        let t625 = t144 * t571 + t138 * t567 + t141 * t569;
-        let t631 = t144 * t586 + t138 * t582 + t141 * t584;
-        let t637 = t144 * t601 + t138 * t597 + t141 * t599;
-        let t643 = t145 * t571 + t139 * t567 + t142 * t569;
-        let t649 = t145 * t586 + t139 * t582 + t142 * t584;
-        let t655 = t145 * t601 + t139 * t597 + t142 * t599;
-        let t663 = t213 + t211 * t428 - t209 * t430;
-        let t665 = t215 + t207 * t430 - t211 * t426;
-        let t667 = t217 + t209 * t426 - t207 * t428;
-        let t694 = k_xp_0_0 * t451 + k_xp_0_1 * t454 + k_xp_0_2 * t457;
-        let t696 = k_xp_0_2 * t448 - k_xp_0_0 * t442 - k_xp_0_1 * t445;
-        let t699 = k_xp_1_0 * t451 + k_xp_1_1 * t454 + k_xp_1_2 * t457;
-        let t701 = k_xp_1_2 * t448 - k_xp_1_0 * t442 - k_xp_1_1 * t445;
-        let t704 = k_xp_2_0 * t451 + k_xp_2_1 * t454 + k_xp_2_2 * t457;
-        let t706 = k_xp_2_2 * t448 - k_xp_2_0 * t442 - k_xp_2_1 * t445;
-        let t707 = t114 * t694;
-        let t709 = t117 * t699;
-        let t711 = t120 * t704;
-        let t715 = t120 * t706 + t114 * t696 + t117 * t701;
-        let t716 = t115 * t694;
-        let t718 = t116 * t694;
-        let t719 = t118 * t699;
-        let t721 = t119 * t699;
-        let t722 = t121 * t704;
-        let t724 = t122 * t704;
-        let t739 = t724 + t121 * t706 + t115 * t696 + t718 + t118 * t701 + t721;
-        let t754 = t122 * t706 + t116 * t696 + t414 * t694 + t119 * t701 + t415 * t699;
-        let t755 = t754 - t722;
-        let t770 = t711 + t619 * t667 + t613 * t665 + t607 * t663 + t707 + t709;
-        let t785 = t722 + t637 * t667 + t631 * t665 + t625 * t663 + t716 + t719;
-        let t800 = t724 + t655 * t667 + t649 * t665 + t643 * t663 + t718 + t721;
-        let t804 = k_rp_0 * t114;
-        let t805 = k_rp_1 * t117;
-        let t806 = k_rp_2 * t120;
-        let t807 = k_rp_0 * t115;
-        let t808 = k_rp_0 * t116;
-        let t809 = k_rp_1 * t118;
-        let t810 = k_rp_1 * t119;
-        let t811 = k_rp_2 * t121;
-        let t812 = k_rp_2 * t122;
-        let t813 = k_rp_0 * t414;
-        let t814 = k_rp_1 * t415;
-        let t816 = t140 * t805;
-        let t822 = t143 * t811;
-        let t826 = t143 * t812 + t137 * t808 + t140 * t810;
-        let t836 = t144 * t806 + t138 * t804 + t141 * t805;
-        let t838 = t138 * t808;
-        let t841 = t144 * t811;
-        let t846 = t142 * t805;
-        let t849 = t139 * t808;
-        let t856 = t145 * t811 + t139 * t807 + t142 * t809;
-        let t896 = pi_d_1 + t520;
-        let t899 = pi_d_2 + t526;
-        let t902 = pi_d_0 + t550;
-        let t907 = pi_d_2 - t514;
-        let t946 = pi_d_0 - t538;
-        let t985 = pi_d_1 - t544;
-        let t1063 = t108 - t107;
-        let t1064 = t103 - t112;
-        let t1069 = t116 * t426 - t114 * t430;
-        let t1071 = t426 * t1063 + t117 * t430;
-        let t1073 = t426 * t1064 + t120 * t430;
-        let t1084 = k_xp_0_0 * t1069 - k_xp_0_1 * t1071 - k_xp_0_2 * t1073;
-        let t1086 = k_xp_1_0 * t1069 - k_xp_1_1 * t1071 - k_xp_1_2 * t1073;
-        let t1088 = k_xp_2_0 * t1069 - k_xp_2_1 * t1071 - k_xp_2_2 * t1073;
-        let t1103 = t704 * t1064 + t120 * t1088 + t114 * t1084 + t117 * t1086
-            + t699 * t1063;
-        let t1104 = t1103 - t718;
-        let t1110 = t121 * t1088 + t115 * t1084 + t118 * t1086;
-        let t1128 = t122 * t1088 + t711 + t707 + t116 * t1084 + t709 + t119 * t1086;
-        let t1129 = k_rp_1 * t1063;
-        let t1130 = k_rp_2 * t1064;
-        let t1172 = t113 - 1.0;
-        let t1173 = t109 - t106;
-        let t1178 = t115 * t426 + t428 * t1172;
-        let t1180 = t117 * t428 - t118 * t426;
-        let t1182 = t121 * t426 + t428 * t1173;
-        let t1193 = k_xp_0_1 * t1180 - k_xp_0_0 * t1178 - k_xp_0_2 * t1182;
-        let t1195 = k_xp_1_1 * t1180 - k_xp_1_0 * t1178 - k_xp_1_2 * t1182;
-        let t1197 = k_xp_2_1 * t1180 - k_xp_2_0 * t1178 - k_xp_2_2 * t1182;
-        let t1215 = t120 * t1197 + t722 + t716 + t114 * t1193 + t719 + t117 * t1195;
-        let t1230 = t704 * t1173 + t121 * t1197 + t115 * t1193 + t694 * t1172
-            + t118 * t1195;
-        let t1231 = t1230 - t709;
-        let t1237 = t122 * t1197 + t116 * t1193 + t119 * t1195;
-        let t1238 = k_rp_0 * t1172;
-        let t1239 = k_rp_2 * t1173;
-        let t1286 = k_xp_2_0 * t120 + k_xp_0_0 * t114 + k_xp_1_0 * t117;
-        let t1292 = k_xp_2_0 * t121 + k_xp_0_0 * t115 + k_xp_1_0 * t118;
-        let t1298 = k_xp_2_0 * t122 + k_xp_0_0 * t116 + k_xp_1_0 * t119;
-        let t1316 = k_xp_2_1 * t120 + k_xp_0_1 * t114 + k_xp_1_1 * t117;
-        let t1322 = k_xp_2_1 * t121 + k_xp_0_1 * t115 + k_xp_1_1 * t118;
-        let t1328 = k_xp_2_1 * t122 + k_xp_0_1 * t116 + k_xp_1_1 * t119;
-        let t1346 = k_xp_2_2 * t120 + k_xp_0_2 * t114 + k_xp_1_2 * t117;
-        let t1352 = k_xp_2_2 * t121 + k_xp_0_2 * t115 + k_xp_1_2 * t118;
-        let t1358 = k_xp_2_2 * t122 + k_xp_0_2 * t116 + k_xp_1_2 * t119;
-        let t1378 = i_inv_3_0 + i_inv_2_0 * t428 - i_inv_1_0 * t430;
-        let t1380 = i_inv_4_0 + i_inv_0_0 * t430 - i_inv_2_0 * t426;
-        let t1382 = i_inv_5_0 + i_inv_1_0 * t426 - i_inv_0_0 * t428;
-        let t1393 = t607 * t1378 + t613 * t1380 + t619 * t1382;
-        let t1395 = t625 * t1378 + t631 * t1380 + t637 * t1382;
-        let t1397 = t643 * t1378 + t649 * t1380 + t655 * t1382;
-        let t1413 = pi_1 - t520 - pi_d_1;
-        let t1415 = pi_d_2 - pi_2 - t514;
-        let t1417 = p_d_2 - p_2;
-        let t1440 = t899 - pi_2;
-        let t1442 = p_d_0 - p_0;
-        let t1469 = p_d_1 - p_1;
-        let t1529 = i_inv_3_1 + i_inv_2_1 * t428 - i_inv_1_1 * t430;
-        let t1531 = i_inv_4_1 + i_inv_0_1 * t430 - i_inv_2_1 * t426;
-        let t1533 = i_inv_5_1 + i_inv_1_1 * t426 - i_inv_0_1 * t428;
-        let t1544 = t607 * t1529 + t613 * t1531 + t619 * t1533;
-        let t1546 = t625 * t1529 + t631 * t1531 + t637 * t1533;
-        let t1548 = t643 * t1529 + t649 * t1531 + t655 * t1533;
-        let t1590 = pi_2 - t526 - pi_d_2;
-        let t1592 = pi_d_0 - pi_0 - t538;
-        let t1616 = t902 - pi_0;
-        let t1676 = i_inv_3_2 + i_inv_2_2 * t428 - i_inv_1_2 * t430;
-        let t1678 = i_inv_4_2 + i_inv_0_2 * t430 - i_inv_2_2 * t426;
-        let t1680 = i_inv_5_2 + i_inv_1_2 * t426 - i_inv_0_2 * t428;
-        let t1691 = t607 * t1676 + t613 * t1678 + t619 * t1680;
-        let t1693 = t625 * t1676 + t631 * t1678 + t637 * t1680;
-        let t1695 = t643 * t1676 + t649 * t1678 + t655 * t1680;
-        let t1709 = t896 - pi_1;
-        let t1762 = pi_0 - t550 - pi_d_0;
-        let t1764 = pi_d_1 - pi_1 - t544;
-        let t1822 = i_inv_3_3 + i_inv_2_3 * t428 - i_inv_1_3 * t430;
-        let t1824 = i_inv_4_3 + i_inv_0_3 * t430 - i_inv_2_3 * t426;
-        let t1826 = i_inv_5_3 + i_inv_1_3 * t426 - i_inv_0_3 * t428;
-        let t1837 = t607 * t1822 + t613 * t1824 + t619 * t1826;
-        let t1839 = t625 * t1822 + t631 * t1824 + t637 * t1826;
-        let t1841 = t643 * t1822 + t649 * t1824 + t655 * t1826;
-        let t1968 = i_inv_3_4 + i_inv_2_4 * t428 - i_inv_1_4 * t430;
-        let t1970 = i_inv_4_4 + i_inv_0_4 * t430 - i_inv_2_4 * t426;
-        let t1972 = i_inv_5_4 + i_inv_1_4 * t426 - i_inv_0_4 * t428;
-        let t1983 = t607 * t1968 + t613 * t1970 + t619 * t1972;
-        let t1985 = t625 * t1968 + t631 * t1970 + t637 * t1972;
-        let t1987 = t643 * t1968 + t649 * t1970 + t655 * t1972;
-        let t2114 = i_inv_3_5 + i_inv_2_5 * t428 - i_inv_1_5 * t430;
-        let t2116 = i_inv_4_5 + i_inv_0_5 * t430 - i_inv_2_5 * t426;
-        let t2118 = i_inv_5_5 + i_inv_1_5 * t426 - i_inv_0_5 * t428;
-        let t2129 = t607 * t2114 + t613 * t2116 + t619 * t2118;
-        let t2131 = t625 * t2114 + t631 * t2116 + t637 * t2118;
-        let t2133 = t643 * t2114 + t649 * t2116 + t655 * t2118;
+        let t414 = t109 - t104;
+        let t415 = t103 - t111;
+        let t421 = x_d_2 * t142 + (x_d_0 * t136 + x_d_1 * t139);
+        let t427 = x_d_2 * t143 + (x_d_0 * t137 + x_d_1 * t140);
+        let t433 = x_d_2 * t144 + (x_d_0 * t138 + x_d_1 * t141);
+        let t444 = k_rd_0_0 * t136 + k_rd_0_1 * t139 + k_rd_0_2 * t142;
+        let t446 = k_rd_1_0 * t136 + k_rd_1_1 * t139 + k_rd_1_2 * t142;
+        let t448 = k_rd_2_0 * t136 + k_rd_2_1 * t139 + k_rd_2_2 * t142;
+        let t459 = k_rd_0_0 * t137 + k_rd_0_1 * t140 + k_rd_0_2 * t143;
+        let t461 = k_rd_1_0 * t137 + k_rd_1_1 * t140 + k_rd_1_2 * t143;
+        let t463 = k_rd_2_0 * t137 + k_rd_2_1 * t140 + k_rd_2_2 * t143;
+        let t474 = k_rd_0_0 * t138 + k_rd_0_1 * t141 + k_rd_0_2 * t144;
+        let t476 = k_rd_1_0 * t138 + k_rd_1_1 * t141 + k_rd_1_2 * t144;
+        let t478 = k_rd_2_0 * t138 + k_rd_2_1 * t141 + k_rd_2_2 * t144;
+        let t484 = t142 * t448 + (t136 * t444 + t139 * t446);
+        let t490 = t142 * t463 + (t136 * t459 + t139 * t461);
+        let t496 = t142 * t478 + (t136 * t474 + t139 * t476);
+        let t502 = t143 * t448 + (t137 * t444 + t140 * t446);
+        let t508 = t143 * t463 + (t137 * t459 + t140 * t461);
+        let t514 = t143 * t478 + (t137 * t474 + t140 * t476);
+        let t520 = t144 * t448 + (t138 * t444 + t141 * t446);
+        let t526 = t144 * t463 + (t138 * t459 + t141 * t461);
+        let t532 = t144 * t478 + (t138 * t474 + t141 * t476);
+        let t543 = k_xd_0_0 * t136 + k_xd_0_1 * t139 + k_xd_0_2 * t142;
+        let t545 = k_xd_1_0 * t136 + k_xd_1_1 * t139 + k_xd_1_2 * t142;
+        let t547 = k_xd_2_0 * t136 + k_xd_2_1 * t139 + k_xd_2_2 * t142;
+        let t558 = k_xd_0_0 * t137 + k_xd_0_1 * t140 + k_xd_0_2 * t143;
+        let t560 = k_xd_1_0 * t137 + k_xd_1_1 * t140 + k_xd_1_2 * t143;
+        let t562 = k_xd_2_0 * t137 + k_xd_2_1 * t140 + k_xd_2_2 * t143;
+        let t573 = k_xd_0_0 * t138 + k_xd_0_1 * t141 + k_xd_0_2 * t144;
+        let t575 = k_xd_1_0 * t138 + k_xd_1_1 * t141 + k_xd_1_2 * t144;
+        let t577 = k_xd_2_0 * t138 + k_xd_2_1 * t141 + k_xd_2_2 * t144;
+        let t583 = t142 * t547 + (t136 * t543 + t139 * t545);
+        let t589 = t142 * t562 + (t136 * t558 + t139 * t560);
+        let t595 = t142 * t577 + (t136 * t573 + t139 * t575);
+        let t601 = t143 * t547 + (t137 * t543 + t140 * t545);
+        let t607 = t143 * t562 + (t137 * t558 + t140 * t560);
+        let t613 = t143 * t577 + (t137 * t573 + t140 * t575);
+        let t619 = t144 * t547 + (t138 * t543 + t141 * t545);
+        let t625 = t144 * t562 + (t138 * t558 + t141 * t560);
+        let t631 = t144 * t577 + (t138 * t573 + t141 * t575);
+        let t643 = t115 * t427 + t414 * t433;
+        let t646 = t118 * t427 + t415 * t433;
+        let t651 = x_0 - t113 * t421 - t114 * t427 - t115 * t433;
+        let t654 = x_1 - t116 * t421 - t117 * t427 - t118 * t433;
+        let t657 = x_2 - t119 * t421 - t120 * t427 - t121 * t433;
+        let t658 = t120 * t433 - t121 * t427;
+        let t666 = t213 + t211 * t427 - t209 * t433;
+        let t668 = t215 + t207 * t433 - t211 * t421;
+        let t670 = t217 + t209 * t421 - t207 * t427;
+        let t697 = k_xp_0_0 * t651 + k_xp_0_1 * t654 + k_xp_0_2 * t657;
+        let t699 = k_xp_0_2 * t658 - k_xp_0_0 * t643 - k_xp_0_1 * t646;
+        let t702 = k_xp_1_0 * t651 + k_xp_1_1 * t654 + k_xp_1_2 * t657;
+        let t704 = k_xp_1_2 * t658 - k_xp_1_0 * t643 - k_xp_1_1 * t646;
+        let t707 = k_xp_2_0 * t651 + k_xp_2_1 * t654 + k_xp_2_2 * t657;
+        let t709 = k_xp_2_2 * t658 - k_xp_2_0 * t643 - k_xp_2_1 * t646;
+        let t710 = t113 * t697;
+        let t712 = t116 * t702;
+        let t714 = t119 * t707;
+        let t718 = t119 * t709 + (t113 * t699 + t116 * t704);
+        let t719 = t114 * t697;
+        let t721 = t115 * t697;
+        let t722 = t117 * t702;
+        let t724 = t118 * t702;
+        let t725 = t120 * t707;
+        let t727 = t121 * t707;
+        let t742 = t727 + (t120 * t709 + (t114 * t699 + (t721 + (t117 * t704 + t724))));
+        let t757 = t121 * t709
+            + (t115 * t699 + (t414 * t697 + (t118 * t704 + t415 * t702)));
+        let t758 = t757 - t725;
+        let t773 = t714 + (t595 * t670 + (t589 * t668 + (t583 * t666 + (t710 + t712))));
+        let t788 = t725 + (t613 * t670 + (t607 * t668 + (t601 * t666 + (t719 + t722))));
+        let t803 = t727 + (t631 * t670 + (t625 * t668 + (t619 * t666 + (t721 + t724))));
+        let t807 = k_rp_0 * t113;
+        let t808 = k_rp_1 * t116;
+        let t809 = k_rp_2 * t119;
+        let t810 = k_rp_0 * t114;
+        let t811 = k_rp_0 * t115;
+        let t812 = k_rp_1 * t117;
+        let t813 = k_rp_1 * t118;
+        let t814 = k_rp_2 * t120;
+        let t815 = k_rp_2 * t121;
+        let t816 = k_rp_0 * t414;
+        let t817 = k_rp_1 * t415;
+        let t819 = t139 * t808;
+        let t825 = t142 * t814;
+        let t829 = t142 * t815 + (t136 * t811 + t139 * t813);
+        let t839 = t143 * t809 + (t137 * t807 + t140 * t808);
+        let t841 = t137 * t811;
+        let t844 = t143 * t814;
+        let t849 = t141 * t808;
+        let t852 = t138 * t811;
+        let t859 = t144 * t814 + (t138 * t810 + t141 * t812);
+        let t899 = pi_d_1 + t496;
+        let t902 = pi_d_2 + t502;
+        let t905 = pi_d_0 + t526;
+        let t910 = pi_d_2 - t490;
+        let t949 = pi_d_0 - t514;
+        let t988 = pi_d_1 - t520;
+        let t1066 = t107 - t106;
+        let t1067 = t102 - t111;
+        let t1073 = t421 * t1066 + t116 * t433;
+        let t1075 = t421 * t1067 + t119 * t433;
+        let t1076 = t115 * t421 - t113 * t433;
+        let t1087 = k_xp_0_0 * t1076 - k_xp_0_1 * t1073 - k_xp_0_2 * t1075;
+        let t1089 = k_xp_1_0 * t1076 - k_xp_1_1 * t1073 - k_xp_1_2 * t1075;
+        let t1091 = k_xp_2_0 * t1076 - k_xp_2_1 * t1073 - k_xp_2_2 * t1075;
+        let t1106 = t707 * t1067
+            + (t119 * t1091 + (t113 * t1087 + (t116 * t1089 + t702 * t1066)));
+        let t1107 = t1106 - t721;
+        let t1113 = t120 * t1091 + (t114 * t1087 + t117 * t1089);
+        let t1131 = t121 * t1091
+            + (t714 + (t710 + (t115 * t1087 + (t712 + t118 * t1089))));
+        let t1132 = k_rp_1 * t1066;
+        let t1133 = k_rp_2 * t1067;
+        let t1175 = t112 - 1.0;
+        let t1176 = t108 - t105;
+        let t1181 = t114 * t421 + t427 * t1175;
+        let t1184 = t120 * t421 + t427 * t1176;
+        let t1185 = t116 * t427 - t117 * t421;
+        let t1196 = k_xp_0_1 * t1185 - k_xp_0_0 * t1181 - k_xp_0_2 * t1184;
+        let t1198 = k_xp_1_1 * t1185 - k_xp_1_0 * t1181 - k_xp_1_2 * t1184;
+        let t1200 = k_xp_2_1 * t1185 - k_xp_2_0 * t1181 - k_xp_2_2 * t1184;
+        let t1218 = t119 * t1200
+            + (t725 + (t719 + (t113 * t1196 + (t722 + t116 * t1198))));
+        let t1233 = t707 * t1176
+            + (t120 * t1200 + (t114 * t1196 + (t697 * t1175 + t117 * t1198)));
+        let t1234 = t1233 - t712;
+        let t1240 = t121 * t1200 + (t115 * t1196 + t118 * t1198);
+        let t1241 = k_rp_0 * t1175;
+        let t1242 = k_rp_2 * t1176;
+        let t1289 = k_xp_2_0 * t119 + (k_xp_0_0 * t113 + k_xp_1_0 * t116);
+        let t1295 = k_xp_2_0 * t120 + (k_xp_0_0 * t114 + k_xp_1_0 * t117);
+        let t1301 = k_xp_2_0 * t121 + (k_xp_0_0 * t115 + k_xp_1_0 * t118);
+        let t1319 = k_xp_2_1 * t119 + (k_xp_0_1 * t113 + k_xp_1_1 * t116);
+        let t1325 = k_xp_2_1 * t120 + (k_xp_0_1 * t114 + k_xp_1_1 * t117);
+        let t1331 = k_xp_2_1 * t121 + (k_xp_0_1 * t115 + k_xp_1_1 * t118);
+        let t1349 = k_xp_2_2 * t119 + (k_xp_0_2 * t113 + k_xp_1_2 * t116);
+        let t1355 = k_xp_2_2 * t120 + (k_xp_0_2 * t114 + k_xp_1_2 * t117);
+        let t1361 = k_xp_2_2 * t121 + (k_xp_0_2 * t115 + k_xp_1_2 * t118);
+        let t1381 = i_inv_3_0 + i_inv_2_0 * t427 - i_inv_1_0 * t433;
+        let t1383 = i_inv_4_0 + i_inv_0_0 * t433 - i_inv_2_0 * t421;
+        let t1385 = i_inv_5_0 + i_inv_1_0 * t421 - i_inv_0_0 * t427;
+        let t1396 = t583 * t1381 + t589 * t1383 + t595 * t1385;
+        let t1398 = t601 * t1381 + t607 * t1383 + t613 * t1385;
+        let t1400 = t619 * t1381 + t625 * t1383 + t631 * t1385;
+        let t1416 = pi_1 - t496 - pi_d_1;
+        let t1418 = pi_d_2 - pi_2 - t490;
+        let t1420 = p_d_2 - p_2;
+        let t1443 = t902 - pi_2;
+        let t1445 = p_d_0 - p_0;
+        let t1472 = p_d_1 - p_1;
+        let t1532 = i_inv_3_1 + i_inv_2_1 * t427 - i_inv_1_1 * t433;
+        let t1534 = i_inv_4_1 + i_inv_0_1 * t433 - i_inv_2_1 * t421;
+        let t1536 = i_inv_5_1 + i_inv_1_1 * t421 - i_inv_0_1 * t427;
+        let t1547 = t583 * t1532 + t589 * t1534 + t595 * t1536;
+        let t1549 = t601 * t1532 + t607 * t1534 + t613 * t1536;
+        let t1551 = t619 * t1532 + t625 * t1534 + t631 * t1536;
+        let t1593 = pi_2 - t502 - pi_d_2;
+        let t1595 = pi_d_0 - pi_0 - t514;
+        let t1619 = t905 - pi_0;
+        let t1679 = i_inv_3_2 + i_inv_2_2 * t427 - i_inv_1_2 * t433;
+        let t1681 = i_inv_4_2 + i_inv_0_2 * t433 - i_inv_2_2 * t421;
+        let t1683 = i_inv_5_2 + i_inv_1_2 * t421 - i_inv_0_2 * t427;
+        let t1694 = t583 * t1679 + t589 * t1681 + t595 * t1683;
+        let t1696 = t601 * t1679 + t607 * t1681 + t613 * t1683;
+        let t1698 = t619 * t1679 + t625 * t1681 + t631 * t1683;
+        let t1712 = t899 - pi_1;
+        let t1765 = pi_0 - t526 - pi_d_0;
+        let t1767 = pi_d_1 - pi_1 - t520;
+        let t1825 = i_inv_3_3 + i_inv_2_3 * t427 - i_inv_1_3 * t433;
+        let t1827 = i_inv_4_3 + i_inv_0_3 * t433 - i_inv_2_3 * t421;
+        let t1829 = i_inv_5_3 + i_inv_1_3 * t421 - i_inv_0_3 * t427;
+        let t1840 = t583 * t1825 + t589 * t1827 + t595 * t1829;
+        let t1842 = t601 * t1825 + t607 * t1827 + t613 * t1829;
+        let t1844 = t619 * t1825 + t625 * t1827 + t631 * t1829;
+        let t1971 = i_inv_3_4 + i_inv_2_4 * t427 - i_inv_1_4 * t433;
+        let t1973 = i_inv_4_4 + i_inv_0_4 * t433 - i_inv_2_4 * t421;
+        let t1975 = i_inv_5_4 + i_inv_1_4 * t421 - i_inv_0_4 * t427;
+        let t1986 = t583 * t1971 + t589 * t1973 + t595 * t1975;
+        let t1988 = t601 * t1971 + t607 * t1973 + t613 * t1975;
+        let t1990 = t619 * t1971 + t625 * t1973 + t631 * t1975;
+        let t2117 = i_inv_3_5 + i_inv_2_5 * t427 - i_inv_1_5 * t433;
+        let t2119 = i_inv_4_5 + i_inv_0_5 * t433 - i_inv_2_5 * t421;
+        let t2121 = i_inv_5_5 + i_inv_1_5 * t421 - i_inv_0_5 * t427;
+        let t2132 = t583 * t2117 + t589 * t2119 + t595 * t2121;
+        let t2134 = t601 * t2117 + t607 * t2119 + t613 * t2121;
+        let t2136 = t619 * t2117 + t625 * t2119 + t631 * t2121;
         (
             [
                 t370,
                 t372,
                 t374,
-                t114 * t376 + t115 * t378 + t116 * t380,
-                t117 * t376 + t118 * t378 + t119 * t380,
-                t120 * t376 + t121 * t378 + t122 * t380,
-                t209 * t907 + p_1 * t380 + pi_1 * t374 + tau_d_0 + t148 * t275
-                    + t151 * t281 + p_d_2 * t215 + t428 * t800 - pi_2 * t372 - p_2 * t378
-                    - t147 * t277 - t150 * t283 - p_d_1 * t217 - t207 * t508
-                    - 0.5 * (t856 - t144 * t812 - t838 - t141 * t810) - t430 * t785
-                    - t211 * t896,
-                t211 * t946 + p_2 * t376 + pi_2 * t370 + tau_d_1 + t146 * t277
-                    + t149 * t283 + p_d_0 * t217 + t430 * t770 - pi_0 * t374 - p_0 * t380
-                    - t148 * t273 - t151 * t279 - p_d_2 * t213 - t209 * t532
-                    - 0.5 * (t826 - t145 * t806 - t139 * t804 - t846) - t426 * t800
-                    - t207 * t899,
-                t207 * t985 + p_0 * t378 + pi_0 * t372 + tau_d_2 + t147 * t273
-                    + t150 * t279 + p_d_1 * t213 + t426 * t785 - pi_1 * t370 - p_1 * t376
-                    - t146 * t275 - t149 * t281 - p_d_0 * t215 - t211 * t556
-                    - 0.5 * (t836 - t822 - t137 * t807 - t140 * t809) - t428 * t770
-                    - t209 * t902,
-                p_1 * t374 + f_d_0 + t151 * t275 + p_d_2 * t209 - p_2 * t372
-                    - t150 * t277 - p_d_1 * t211 - t770,
-                p_2 * t370 + f_d_1 + t149 * t277 + p_d_0 * t211 - p_0 * t374
-                    - t151 * t273 - p_d_2 * t207 - t785,
-                p_0 * t372 + f_d_2 + t150 * t273 + p_d_1 * t207 - p_1 * t370
-                    - t149 * t275 - p_d_0 * t209 - t800,
+                t113 * t376 + t114 * t378 + t115 * t380,
+                t116 * t376 + t117 * t378 + t118 * t380,
+                t119 * t376 + t120 * t378 + t121 * t380,
+                t209 * t910
+                    + (p_1 * t380
+                        + (pi_1 * t374
+                            + (tau_d_0
+                                + (t148 * t275
+                                    + (t151 * t281 + (p_d_2 * t215 + t427 * t803))))))
+                    - pi_2 * t372 - p_2 * t378 - t147 * t277 - t150 * t283 - p_d_1 * t217
+                    - t207 * t484 - 0.5 * (t859 - t143 * t815 - t841 - t140 * t813)
+                    - t433 * t788 - t211 * t899,
+                t211 * t949
+                    + (p_2 * t376
+                        + (pi_2 * t370
+                            + (tau_d_1
+                                + (t146 * t277
+                                    + (t149 * t283 + (p_d_0 * t217 + t433 * t773))))))
+                    - pi_0 * t374 - p_0 * t380 - t148 * t273 - t151 * t279 - p_d_2 * t213
+                    - t209 * t508 - 0.5 * (t829 - t144 * t809 - t138 * t807 - t849)
+                    - t421 * t803 - t207 * t902,
+                t207 * t988
+                    + (p_0 * t378
+                        + (pi_0 * t372
+                            + (tau_d_2
+                                + (t147 * t273
+                                    + (t150 * t279 + (p_d_1 * t213 + t421 * t788))))))
+                    - pi_1 * t370 - p_1 * t376 - t146 * t275 - t149 * t281 - p_d_0 * t215
+                    - t211 * t532 - 0.5 * (t839 - t825 - t136 * t810 - t139 * t812)
+                    - t427 * t773 - t209 * t905,
+                p_1 * t374 + (f_d_0 + (t151 * t275 + p_d_2 * t209)) - p_2 * t372
+                    - t150 * t277 - p_d_1 * t211 - t773,
+                p_2 * t370 + (f_d_1 + (t149 * t277 + p_d_0 * t211)) - p_0 * t374
+                    - t151 * t273 - p_d_2 * t207 - t788,
+                p_0 * t372 + (f_d_2 + (t150 * t273 + p_d_1 * t207)) - p_1 * t370
+                    - t149 * t275 - p_d_0 * t209 - t803,
             ],
             [
                 [
@@ -1704,177 +3049,452 @@ pub mod f64 {
                     i_inv_2_5,
                 ],
                 [
-                    t116 * t378 + t380 * t414,
-                    t114 * t380 - t116 * t376,
-                    t115 * t376 + t378 * t1172,
+                    t115 * t378 + t380 * t414,
+                    t113 * t380 - t115 * t376,
+                    t114 * t376 + t378 * t1175,
                     0.0,
                     0.0,
                     0.0,
-                    i_inv_3_0 * t114 + i_inv_4_0 * t115 + i_inv_5_0 * t116,
-                    i_inv_3_1 * t114 + i_inv_4_1 * t115 + i_inv_5_1 * t116,
-                    i_inv_3_2 * t114 + i_inv_4_2 * t115 + i_inv_5_2 * t116,
-                    i_inv_3_3 * t114 + i_inv_4_3 * t115 + i_inv_5_3 * t116,
-                    i_inv_3_4 * t114 + i_inv_4_4 * t115 + i_inv_5_4 * t116,
-                    i_inv_3_5 * t114 + i_inv_4_5 * t115 + i_inv_5_5 * t116,
+                    i_inv_3_0 * t113 + i_inv_4_0 * t114 + i_inv_5_0 * t115,
+                    i_inv_3_1 * t113 + i_inv_4_1 * t114 + i_inv_5_1 * t115,
+                    i_inv_3_2 * t113 + i_inv_4_2 * t114 + i_inv_5_2 * t115,
+                    i_inv_3_3 * t113 + i_inv_4_3 * t114 + i_inv_5_3 * t115,
+                    i_inv_3_4 * t113 + i_inv_4_4 * t114 + i_inv_5_4 * t115,
+                    i_inv_3_5 * t113 + i_inv_4_5 * t114 + i_inv_5_5 * t115,
                 ],
                 [
-                    t119 * t378 + t380 * t415,
-                    t376 * t1063 + t117 * t380,
-                    t118 * t376 - t117 * t378,
+                    t118 * t378 + t380 * t415,
+                    t376 * t1066 + t116 * t380,
+                    t117 * t376 - t116 * t378,
                     0.0,
                     0.0,
                     0.0,
-                    i_inv_3_0 * t117 + i_inv_4_0 * t118 + i_inv_5_0 * t119,
-                    i_inv_3_1 * t117 + i_inv_4_1 * t118 + i_inv_5_1 * t119,
-                    i_inv_3_2 * t117 + i_inv_4_2 * t118 + i_inv_5_2 * t119,
-                    i_inv_3_3 * t117 + i_inv_4_3 * t118 + i_inv_5_3 * t119,
-                    i_inv_3_4 * t117 + i_inv_4_4 * t118 + i_inv_5_4 * t119,
-                    i_inv_3_5 * t117 + i_inv_4_5 * t118 + i_inv_5_5 * t119,
+                    i_inv_3_0 * t116 + i_inv_4_0 * t117 + i_inv_5_0 * t118,
+                    i_inv_3_1 * t116 + i_inv_4_1 * t117 + i_inv_5_1 * t118,
+                    i_inv_3_2 * t116 + i_inv_4_2 * t117 + i_inv_5_2 * t118,
+                    i_inv_3_3 * t116 + i_inv_4_3 * t117 + i_inv_5_3 * t118,
+                    i_inv_3_4 * t116 + i_inv_4_4 * t117 + i_inv_5_4 * t118,
+                    i_inv_3_5 * t116 + i_inv_4_5 * t117 + i_inv_5_5 * t118,
                 ],
                 [
-                    t122 * t378 - t121 * t380,
-                    t376 * t1064 + t120 * t380,
-                    t121 * t376 + t378 * t1173,
+                    t121 * t378 - t120 * t380,
+                    t376 * t1067 + t119 * t380,
+                    t120 * t376 + t378 * t1176,
                     0.0,
                     0.0,
                     0.0,
-                    i_inv_3_0 * t120 + i_inv_4_0 * t121 + i_inv_5_0 * t122,
-                    i_inv_3_1 * t120 + i_inv_4_1 * t121 + i_inv_5_1 * t122,
-                    i_inv_3_2 * t120 + i_inv_4_2 * t121 + i_inv_5_2 * t122,
-                    i_inv_3_3 * t120 + i_inv_4_3 * t121 + i_inv_5_3 * t122,
-                    i_inv_3_4 * t120 + i_inv_4_4 * t121 + i_inv_5_4 * t122,
-                    i_inv_3_5 * t120 + i_inv_4_5 * t121 + i_inv_5_5 * t122,
+                    i_inv_3_0 * t119 + i_inv_4_0 * t120 + i_inv_5_0 * t121,
+                    i_inv_3_1 * t119 + i_inv_4_1 * t120 + i_inv_5_1 * t121,
+                    i_inv_3_2 * t119 + i_inv_4_2 * t120 + i_inv_5_2 * t121,
+                    i_inv_3_3 * t119 + i_inv_4_3 * t120 + i_inv_5_3 * t121,
+                    i_inv_3_4 * t119 + i_inv_4_4 * t120 + i_inv_5_4 * t121,
+                    i_inv_3_5 * t119 + i_inv_4_5 * t120 + i_inv_5_5 * t121,
                 ],
                 [
-                    t428 * t755 - t430 * t739
+                    t427 * t758 - t433 * t742
                         - 0.5
-                            * (t145 * t812 + t849 + t841 + t142 * t810 - t138 * t813
-                                - t141 * t814),
-                    0.5 * t836 + t428 * t1128 - t430 * t1110,
-                    t428 * t1237 - t430 * t1231
-                        - 0.5 * (t139 * t1238 + t145 * t1239 - t846),
-                    t428 * t1298 - t430 * t1292,
-                    t428 * t1328 - t430 * t1322,
-                    t428 * t1358 - t430 * t1352,
-                    i_inv_4_0 * t1417 + i_inv_1_0 * t1415 + t428 * t1397
-                        + i_inv_5_0 * t150 + i_inv_2_0 * t1413 - i_inv_0_0 * t508
-                        - t430 * t1395,
-                    i_inv_4_1 * t1417 + t374 + t325 + t428 * t1548 + i_inv_5_1 * t150
-                        - i_inv_0_1 * t508 - i_inv_2_1 * t520 - t430 * t1546 - t277
-                        - t228 - i_inv_1_1 * (pi_2 + t514 - pi_d_2),
-                    i_inv_5_2 * t150 + t275 + t238 + t428 * t1695 + i_inv_4_2 * t1417
-                        - i_inv_0_2 * t508 - i_inv_1_2 * t514 - t430 * t1693 - t335
-                        - t372 - i_inv_2_2 * t1709,
-                    i_inv_4_3 * t1417 + i_inv_1_3 * t1415 + t428 * t1841
-                        + i_inv_5_3 * t150 + i_inv_2_3 * t1413 - i_inv_0_3 * t508
-                        - t430 * t1839,
-                    i_inv_1_4 * t1415 + t367 + t380 + t428 * t1987 + i_inv_4_4 * t1417
-                        + i_inv_2_4 * t1413 - i_inv_0_4 * t508 - t430 * t1985 - t283
-                        - t270,
-                    i_inv_1_5 * (t907 - pi_2) + t281 + t280 + t428 * t2133
-                        + i_inv_5_5 * t150 - i_inv_0_5 * t508 - t430 * t2131 - t377
-                        - t378 - i_inv_2_5 * t1709,
+                            * (t144 * t815 + (t852 + (t844 + t141 * t813)) - t137 * t816
+                                - t140 * t817),
+                    0.5 * t839 + t427 * t1131 - t433 * t1113,
+                    t427 * t1240 - t433 * t1234
+                        - 0.5 * (t138 * t1241 + t144 * t1242 - t849),
+                    t427 * t1301 - t433 * t1295,
+                    t427 * t1331 - t433 * t1325,
+                    t427 * t1361 - t433 * t1355,
+                    i_inv_4_0 * t1420
+                        + (i_inv_1_0 * t1418
+                            + (t427 * t1400 + (i_inv_5_0 * t150 + i_inv_2_0 * t1416))
+                            - i_inv_0_0 * t484 - t433 * t1398),
+                    i_inv_4_1 * t1420
+                        + (t374 + (t325 + (t427 * t1551 + i_inv_5_1 * t150)))
+                        - i_inv_0_1 * t484 - i_inv_2_1 * t496 - t433 * t1549 - t277
+                        - t228 - i_inv_1_1 * (pi_2 + t490 - pi_d_2),
+                    i_inv_5_2 * t150
+                        + (t275 + (t238 + (t427 * t1698 + i_inv_4_2 * t1420)))
+                        - i_inv_0_2 * t484 - i_inv_1_2 * t490 - t433 * t1696 - t335
+                        - t372 - i_inv_2_2 * t1712,
+                    i_inv_4_3 * t1420
+                        + (i_inv_1_3 * t1418
+                            + (t427 * t1844 + (i_inv_5_3 * t150 + i_inv_2_3 * t1416))
+                            - i_inv_0_3 * t484 - t433 * t1842),
+                    i_inv_1_4 * t1418
+                        + (t367
+                            + (t380
+                                + (t427 * t1990 + (i_inv_4_4 * t1420 + i_inv_2_4 * t1416))))
+                        - i_inv_0_4 * t484 - t433 * t1988 - t283 - t270,
+                    i_inv_1_5 * (t910 - pi_2)
+                        + (t281 + (t280 + (t427 * t2136 + i_inv_5_5 * t150)))
+                        - i_inv_0_5 * t484 - t433 * t2134 - t377 - t378
+                        - i_inv_2_5 * t1712,
                 ],
                 [
-                    t430 * t715 - t426 * t755 - 0.5 * (t137 * t813 + t140 * t814 - t822),
-                    t430 * t1104 - t426 * t1128
+                    t433 * t718 - t421 * t758 - 0.5 * (t136 * t816 + t139 * t817 - t825),
+                    t433 * t1107 - t421 * t1131
                         - 0.5
-                            * (t143 * t806 + t137 * t804 + t816 + t849 - t145 * t1130
-                                - t142 * t1129),
-                    0.5 * t856 + t430 * t1215 - t426 * t1237,
-                    t430 * t1286 - t426 * t1298,
-                    t430 * t1316 - t426 * t1328,
-                    t430 * t1346 - t426 * t1358,
-                    i_inv_3_0 * t151 + t277 + t220 + t430 * t1393 + i_inv_5_0 * t1442
-                        - i_inv_1_0 * t532 - i_inv_2_0 * t538 - t426 * t1397 - t317
-                        - t374 - i_inv_0_0 * t1440,
-                    i_inv_5_1 * t1442 + i_inv_2_1 * t1592 + t430 * t1544
-                        + i_inv_3_1 * t151 + i_inv_0_1 * t1590 - i_inv_1_1 * t532
-                        - t426 * t1548,
-                    i_inv_5_2 * t1442 + t370 + t333 + t430 * t1691 + i_inv_3_2 * t151
-                        - i_inv_0_2 * t526 - i_inv_1_2 * t532 - t426 * t1695 - t273
-                        - t236 - i_inv_2_2 * (pi_0 + t538 - pi_d_0),
-                    i_inv_2_3 * (t946 - pi_0) + t283 + t258 + t430 * t1837
-                        + i_inv_3_3 * t151 - i_inv_1_3 * t532 - t426 * t1841 - t355
-                        - t380 - i_inv_0_3 * t1440,
-                    i_inv_5_4 * t1442 + i_inv_2_4 * t1592 + t430 * t1983
-                        + i_inv_3_4 * t151 + i_inv_0_4 * t1590 - i_inv_1_4 * t532
-                        - t426 * t1987,
-                    i_inv_2_5 * t1592 + t375 + t376 + t430 * t2129 + i_inv_5_5 * t1442
-                        + i_inv_0_5 * t1590 - i_inv_1_5 * t532 - t426 * t2133 - t279
-                        - t278,
+                            * (t142 * t809 + (t136 * t807 + (t819 + t852)) - t144 * t1133
+                                - t141 * t1132),
+                    0.5 * t859 + t433 * t1218 - t421 * t1240,
+                    t433 * t1289 - t421 * t1301,
+                    t433 * t1319 - t421 * t1331,
+                    t433 * t1349 - t421 * t1361,
+                    i_inv_3_0 * t151
+                        + (t277 + (t220 + (t433 * t1396 + i_inv_5_0 * t1445)))
+                        - i_inv_1_0 * t508 - i_inv_2_0 * t514 - t421 * t1400 - t317
+                        - t374 - i_inv_0_0 * t1443,
+                    i_inv_5_1 * t1445
+                        + (i_inv_2_1 * t1595
+                            + (t433 * t1547 + (i_inv_3_1 * t151 + i_inv_0_1 * t1593))
+                            - i_inv_1_1 * t508 - t421 * t1551),
+                    i_inv_5_2 * t1445
+                        + (t370 + (t333 + (t433 * t1694 + i_inv_3_2 * t151)))
+                        - i_inv_0_2 * t502 - i_inv_1_2 * t508 - t421 * t1698 - t273
+                        - t236 - i_inv_2_2 * (pi_0 + t514 - pi_d_0),
+                    i_inv_2_3 * (t949 - pi_0)
+                        + (t283 + (t258 + (t433 * t1840 + i_inv_3_3 * t151)))
+                        - i_inv_1_3 * t508 - t421 * t1844 - t355 - t380
+                        - i_inv_0_3 * t1443,
+                    i_inv_5_4 * t1445
+                        + (i_inv_2_4 * t1595
+                            + (t433 * t1986 + (i_inv_3_4 * t151 + i_inv_0_4 * t1593))
+                            - i_inv_1_4 * t508 - t421 * t1990),
+                    i_inv_2_5 * t1595
+                        + (t375
+                            + (t376
+                                + (t433 * t2132 + (i_inv_5_5 * t1445 + i_inv_0_5 * t1593))))
+                        - i_inv_1_5 * t508 - t421 * t2136 - t279 - t278,
                 ],
                 [
-                    0.5 * t826 + t426 * t739 - t428 * t715,
-                    t426 * t1110 - t428 * t1104
-                        - 0.5 * (t141 * t1129 + t144 * t1130 - t838),
-                    t426 * t1231 - t428 * t1215
+                    0.5 * t829 + t421 * t742 - t427 * t718,
+                    t421 * t1113 - t427 * t1107
+                        - 0.5 * (t140 * t1132 + t143 * t1133 - t841),
+                    t421 * t1234 - t427 * t1218
                         - 0.5
-                            * (t841 + t138 * t807 + t816 + t141 * t809 - t143 * t1239
-                                - t137 * t1238),
-                    t426 * t1292 - t428 * t1286,
-                    t426 * t1322 - t428 * t1316,
-                    t426 * t1352 - t428 * t1346,
-                    i_inv_3_0 * t1469 + t372 + t316 + t426 * t1395 + i_inv_4_0 * t149
-                        - i_inv_1_0 * t550 - i_inv_2_0 * t556 - t428 * t1393 - t275
-                        - t219 - i_inv_0_0 * (pi_1 + t544 - pi_d_1),
-                    i_inv_4_1 * t149 + t273 + t224 + t426 * t1546 + i_inv_3_1 * t1469
-                        - i_inv_0_1 * t544 - i_inv_2_1 * t556 - t428 * t1544 - t321
-                        - t370 - i_inv_1_1 * t1616,
-                    i_inv_3_2 * t1469 + i_inv_0_2 * t1764 + t426 * t1693
-                        + i_inv_4_2 * t149 + i_inv_1_2 * t1762 - i_inv_2_2 * t556
-                        - t428 * t1691,
-                    i_inv_0_3 * t1764 + t353 + t378 + t426 * t1839 + i_inv_3_3 * t1469
-                        + i_inv_1_3 * t1762 - i_inv_2_3 * t556 - t428 * t1837 - t281
-                        - t256,
-                    i_inv_0_4 * (t985 - pi_1) + t279 + t266 + t426 * t1985
-                        + i_inv_4_4 * t149 - i_inv_2_4 * t556 - t428 * t1983 - t363
-                        - t376 - i_inv_1_4 * t1616,
-                    i_inv_3_5 * t1469 + i_inv_0_5 * t1764 + t426 * t2131
-                        + i_inv_4_5 * t149 + i_inv_1_5 * t1762 - i_inv_2_5 * t556
-                        - t428 * t2129,
+                            * (t844 + (t137 * t810 + (t819 + t140 * t812)) - t142 * t1242
+                                - t136 * t1241),
+                    t421 * t1295 - t427 * t1289,
+                    t421 * t1325 - t427 * t1319,
+                    t421 * t1355 - t427 * t1349,
+                    i_inv_3_0 * t1472
+                        + (t372 + (t316 + (t421 * t1398 + i_inv_4_0 * t149)))
+                        - i_inv_1_0 * t526 - i_inv_2_0 * t532 - t427 * t1396 - t275
+                        - t219 - i_inv_0_0 * (pi_1 + t520 - pi_d_1),
+                    i_inv_4_1 * t149
+                        + (t273 + (t224 + (t421 * t1549 + i_inv_3_1 * t1472)))
+                        - i_inv_0_1 * t520 - i_inv_2_1 * t532 - t427 * t1547 - t321
+                        - t370 - i_inv_1_1 * t1619,
+                    i_inv_3_2 * t1472
+                        + (i_inv_0_2 * t1767
+                            + (t421 * t1696 + (i_inv_4_2 * t149 + i_inv_1_2 * t1765))
+                            - i_inv_2_2 * t532 - t427 * t1694),
+                    i_inv_0_3 * t1767
+                        + (t353
+                            + (t378
+                                + (t421 * t1842 + (i_inv_3_3 * t1472 + i_inv_1_3 * t1765))))
+                        - i_inv_2_3 * t532 - t427 * t1840 - t281 - t256,
+                    i_inv_0_4 * (t988 - pi_1)
+                        + (t279 + (t266 + (t421 * t1988 + i_inv_4_4 * t149)))
+                        - i_inv_2_4 * t532 - t427 * t1986 - t363 - t376
+                        - i_inv_1_4 * t1619,
+                    i_inv_3_5 * t1472
+                        + (i_inv_0_5 * t1767
+                            + (t421 * t2134 + (i_inv_4_5 * t149 + i_inv_1_5 * t1765))
+                            - i_inv_2_5 * t532 - t427 * t2132),
                 ],
                 [
-                    -t715,
-                    t718 - t1103,
-                    -t1215,
-                    -t1286,
-                    -t1316,
-                    -t1346,
-                    i_inv_2_0 * t150 + i_inv_1_0 * t1417 - t1393,
-                    i_inv_2_1 * t150 + i_inv_1_1 * t1417 - t1544,
-                    i_inv_2_2 * t150 + i_inv_1_2 * t1417 - t1691,
-                    i_inv_2_3 * t150 + i_inv_1_3 * t1417 - t1837,
-                    t361 + t374 - t1983 - t277 - t264 - i_inv_1_4 * t151,
-                    t274 + t275 - t2129 - t371 - t372 - i_inv_2_5 * t1469,
+                    -t718,
+                    t721 - t1106,
+                    -t1218,
+                    -t1289,
+                    -t1319,
+                    -t1349,
+                    i_inv_2_0 * t150 + i_inv_1_0 * t1420 - t1396,
+                    i_inv_2_1 * t150 + i_inv_1_1 * t1420 - t1547,
+                    i_inv_2_2 * t150 + i_inv_1_2 * t1420 - t1694,
+                    i_inv_2_3 * t150 + i_inv_1_3 * t1420 - t1840,
+                    t361 + t374 - t1986 - t277 - t264 - i_inv_1_4 * t151,
+                    t274 + t275 - t2132 - t371 - t372 - i_inv_2_5 * t1472,
                 ],
                 [
-                    -t739,
-                    -t1110,
-                    t709 - t1230,
-                    -t1292,
-                    -t1322,
-                    -t1352,
-                    i_inv_0_0 * t151 + i_inv_2_0 * t1442 - t1395,
-                    i_inv_0_1 * t151 + i_inv_2_1 * t1442 - t1546,
-                    i_inv_0_2 * t151 + i_inv_2_2 * t1442 - t1693,
-                    t252 + t277 - t1839 - t349 - t374 - i_inv_0_3 * t1417,
-                    i_inv_0_4 * t151 + i_inv_2_4 * t1442 - t1985,
-                    t369 + t370 - t2131 - t273 - t272 - i_inv_2_5 * t149,
+                    -t742,
+                    -t1113,
+                    t712 - t1233,
+                    -t1295,
+                    -t1325,
+                    -t1355,
+                    i_inv_0_0 * t151 + i_inv_2_0 * t1445 - t1398,
+                    i_inv_0_1 * t151 + i_inv_2_1 * t1445 - t1549,
+                    i_inv_0_2 * t151 + i_inv_2_2 * t1445 - t1696,
+                    t252 + t277 - t1842 - t349 - t374 - i_inv_0_3 * t1420,
+                    i_inv_0_4 * t151 + i_inv_2_4 * t1445 - t1988,
+                    t369 + t370 - t2134 - t273 - t272 - i_inv_2_5 * t149,
                 ],
                 [
-                    t722 - t754,
-                    -t1128,
-                    -t1237,
-                    -t1298,
-                    -t1328,
-                    -t1358,
-                    i_inv_1_0 * t149 + i_inv_0_0 * t1469 - t1397,
-                    i_inv_1_1 * t149 + i_inv_0_1 * t1469 - t1548,
-                    i_inv_1_2 * t149 + i_inv_0_2 * t1469 - t1695,
-                    t347 + t372 - t1841 - t275 - t250 - i_inv_0_3 * t150,
-                    t260 + t273 - t1987 - t357 - t370 - i_inv_1_4 * t1442,
-                    i_inv_1_5 * t149 + i_inv_0_5 * t1469 - t2133,
+                    t725 - t757,
+                    -t1131,
+                    -t1240,
+                    -t1301,
+                    -t1331,
+                    -t1361,
+                    i_inv_1_0 * t149 + i_inv_0_0 * t1472 - t1400,
+                    i_inv_1_1 * t149 + i_inv_0_1 * t1472 - t1551,
+                    i_inv_1_2 * t149 + i_inv_0_2 * t1472 - t1698,
+                    t347 + t372 - t1844 - t275 - t250 - i_inv_0_3 * t150,
+                    t260 + t273 - t1990 - t357 - t370 - i_inv_1_4 * t1445,
+                    i_inv_1_5 * t149 + i_inv_0_5 * t1472 - t2136,
+                ],
+            ],
+        )
+    }
+    /// The planar tracking law `W = (τ, f₁, f₂)` on SE(2) (the coordinate-free law of `docs/math.md`, section 6, for a surface vessel).
+    ///
+    /// Arguments: [`PlanarArgs`].
+    ///
+    /// Operations: 117 (53 additions and subtractions, 64 multiplications, 0 divisions, 0 negations, 0 function calls).
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn planar_law(args: &PlanarArgs) -> [f64; 3] {
+        let PlanarArgs {
+            x: [x_0,
+            x_1,
+            x_2,
+            x_3,
+            x_4,
+            x_5,
+            x_6,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            w_d: [w_d_0,
+            w_d_1,
+            w_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            ],
+            ],
+            k_rp,
+            k_rd,
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            ],
+            ],
+        } = *args;
+        let t38 = q_d_0 * q_d_2 + q_d_1 * q_d_3;
+        let t41 = q_d_1 * q_d_2 - q_d_0 * q_d_3;
+        let t44 = x_0 * q_d_0 + x_1 * q_d_1;
+        let t45 = x_0 * q_d_1;
+        let t46 = x_1 * q_d_0;
+        let t47 = t46 - t45;
+        let t54 = x_2 - (x_0 * t38 + x_1 * t41);
+        let t55 = x_3 + (x_0 * t41 - x_1 * t38);
+        let t56 = x_4 - p_d_0;
+        let t57 = x_5 - p_d_1;
+        let t58 = x_6 - p_d_2;
+        let t69 = i_inv_0_0 * t56 + i_inv_0_1 * t57 + i_inv_0_2 * t58;
+        let t71 = i_inv_1_0 * t56 + i_inv_1_1 * t57 + i_inv_1_2 * t58;
+        let t73 = i_inv_2_0 * t56 + i_inv_2_1 * t57 + i_inv_2_2 * t58;
+        let t84 = p_d_0 * i_inv_0_0 + p_d_1 * i_inv_0_1 + p_d_2 * i_inv_0_2;
+        let t97 = q_d_0 * t71 - q_d_1 * t73 + q_d_3 * t69;
+        let t98 = q_d_1 * t71 + q_d_0 * t73 - q_d_2 * t69;
+        let t109 = k_xp_0_0 * t54 + k_xp_0_1 * t55;
+        let t111 = k_xp_1_0 * t54 + k_xp_1_1 * t55;
+        let t121 = k_xd_0_0 * t97 + k_xd_0_1 * t98 + (t44 * t109 + t47 * t111);
+        let t122 = k_xd_1_0 * t97 + k_xd_1_1 * t98 + (t109 * (t45 - t46) + t44 * t111);
+        [
+            w_d_0
+                - (t57 * (p_d_0 * i_inv_2_0 + p_d_1 * i_inv_2_1 + p_d_2 * i_inv_2_2)
+                    - t58 * (p_d_0 * i_inv_1_0 + p_d_1 * i_inv_1_1 + p_d_2 * i_inv_1_2))
+                - (p_d_1 * t73 - p_d_2 * t71)
+                - (k_rd * t69 + k_rp * t47 - (q_d_2 * t122 - q_d_3 * t121)),
+            w_d_1 - t58 * t84 - p_d_2 * t69 - (q_d_0 * t121 + q_d_1 * t122),
+            w_d_2 - t84 * (p_d_1 - x_5) + p_d_1 * t69 - (q_d_0 * t122 - q_d_1 * t121),
+        ]
+    }
+    /// The planar tracking law `W` and its 3x6 Jacobian with respect to the state `(Q, P)`: `(δθ, δv₁, δv₂)` on the right, then the momentum. The Jacobian's columns are 0-5: `x` (tangent, right perturbation) (`6` in all).
+    ///
+    /// Arguments: [`PlanarArgs`].
+    ///
+    /// Operations: 298 (126 additions and subtractions, 166 multiplications, 0 divisions, 6 negations, 0 function calls).
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn planar_law_jacobian(args: &PlanarArgs) -> ([f64; 3], [[f64; 6]; 3]) {
+        let PlanarArgs {
+            x: [x_0,
+            x_1,
+            x_2,
+            x_3,
+            x_4,
+            x_5,
+            x_6,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            w_d: [w_d_0,
+            w_d_1,
+            w_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            ],
+            ],
+            k_rp,
+            k_rd,
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            ],
+            ],
+        } = *args;
+        let t38 = q_d_0 * q_d_2 + q_d_1 * q_d_3;
+        let t41 = q_d_1 * q_d_2 - q_d_0 * q_d_3;
+        let t44 = x_0 * q_d_0 + x_1 * q_d_1;
+        let t45 = x_0 * q_d_1;
+        let t46 = x_1 * q_d_0;
+        let t47 = t46 - t45;
+        let t50 = x_0 * t38 + x_1 * t41;
+        let t51 = x_1 * t38;
+        let t52 = x_0 * t41;
+        let t54 = x_2 - t50;
+        let t56 = x_3 + t52 - t51;
+        let t57 = x_4 - p_d_0;
+        let t58 = x_5 - p_d_1;
+        let t59 = x_6 - p_d_2;
+        let t70 = i_inv_0_0 * t57 + i_inv_0_1 * t58 + i_inv_0_2 * t59;
+        let t72 = i_inv_1_0 * t57 + i_inv_1_1 * t58 + i_inv_1_2 * t59;
+        let t74 = i_inv_2_0 * t57 + i_inv_2_1 * t58 + i_inv_2_2 * t59;
+        let t78 = p_d_1 * i_inv_0_1;
+        let t82 = p_d_1 * i_inv_2_1;
+        let t84 = p_d_2 * i_inv_0_2;
+        let t85 = p_d_0 * i_inv_0_0 + t78 + t84;
+        let t86 = p_d_2 * i_inv_1_2;
+        let t87 = p_d_0 * i_inv_1_0 + p_d_1 * i_inv_1_1 + t86;
+        let t89 = p_d_0 * i_inv_2_0 + t82 + p_d_2 * i_inv_2_2;
+        let t98 = q_d_0 * t72 - q_d_1 * t74 + q_d_3 * t70;
+        let t99 = q_d_1 * t72 + q_d_0 * t74 - q_d_2 * t70;
+        let t110 = k_xp_0_0 * t54 + k_xp_0_1 * t56;
+        let t112 = k_xp_1_0 * t54 + k_xp_1_1 * t56;
+        let t113 = t44 * t110;
+        let t116 = t45 - t46;
+        let t117 = t110 * t116;
+        let t118 = t44 * t112;
+        let t123 = t47 * t112 + (k_xd_0_0 * t98 + k_xd_0_1 * t99 + t113);
+        let t125 = t118 + (k_xd_1_0 * t98 + k_xd_1_1 * t99 + t117);
+        let t164 = t51 - t52;
+        let t168 = k_xp_0_0 * t164 - k_xp_0_1 * t50;
+        let t170 = k_xp_1_0 * t164 - k_xp_1_1 * t50;
+        let t176 = t47 * t170 + (t118 + (t117 + t44 * t168));
+        let t186 = t44 * t170 - t113 + t116 * (t112 + t168);
+        let t202 = x_0 * k_xp_0_0 + x_1 * k_xp_0_1;
+        let t204 = x_0 * k_xp_1_0 + x_1 * k_xp_1_1;
+        let t207 = t44 * t202 + t47 * t204;
+        let t210 = t116 * t202 + t44 * t204;
+        let t224 = x_0 * k_xp_0_1 - x_1 * k_xp_0_0;
+        let t226 = x_0 * k_xp_1_1 - x_1 * k_xp_1_0;
+        let t229 = t44 * t224 + t47 * t226;
+        let t232 = t116 * t224 + t44 * t226;
+        let t251 = q_d_0 * i_inv_1_0 - q_d_1 * i_inv_2_0 + q_d_3 * i_inv_0_0;
+        let t252 = q_d_1 * i_inv_1_0 + q_d_0 * i_inv_2_0 - q_d_2 * i_inv_0_0;
+        let t256 = k_xd_0_0 * t251 + k_xd_0_1 * t252;
+        let t258 = k_xd_1_0 * t251 + k_xd_1_1 * t252;
+        let t291 = q_d_0 * i_inv_1_1 - q_d_1 * i_inv_2_1 + q_d_3 * i_inv_0_1;
+        let t292 = q_d_1 * i_inv_1_1 + q_d_0 * i_inv_2_1 - q_d_2 * i_inv_0_1;
+        let t296 = k_xd_0_0 * t291 + k_xd_0_1 * t292;
+        let t298 = k_xd_1_0 * t291 + k_xd_1_1 * t292;
+        let t333 = q_d_0 * i_inv_1_2 - q_d_1 * i_inv_2_2 + q_d_3 * i_inv_0_2;
+        let t334 = q_d_1 * i_inv_1_2 + q_d_0 * i_inv_2_2 - q_d_2 * i_inv_0_2;
+        let t338 = k_xd_0_0 * t333 + k_xd_0_1 * t334;
+        let t340 = k_xd_1_0 * t333 + k_xd_1_1 * t334;
+        (
+            [
+                q_d_2 * t125
+                    + (p_d_2 * t72 + (t59 * t87 + (w_d_0 - t58 * t89) - p_d_1 * t74)
+                        - k_rd * t70 - k_rp * t47) - q_d_3 * t123,
+                w_d_1 - t59 * t85 - p_d_2 * t70 - q_d_0 * t123 - q_d_1 * t125,
+                q_d_1 * t123 + (w_d_2 - t85 * (p_d_1 - x_5) + p_d_1 * t70 - q_d_0 * t125),
+            ],
+            [
+                [
+                    q_d_2 * t186 - q_d_3 * t176 - k_rp * t44,
+                    q_d_2 * t210 - q_d_3 * t207,
+                    q_d_2 * t232 - q_d_3 * t229,
+                    q_d_2 * t258
+                        + (p_d_2 * i_inv_1_0 - p_d_1 * i_inv_2_0 - i_inv_0_0 * k_rd)
+                        - q_d_3 * t256,
+                    p_d_2 * i_inv_1_1
+                        - (t82
+                            + (t89
+                                + (q_d_3 * t296 + (i_inv_0_1 * k_rd - q_d_2 * t298)))),
+                    q_d_2 * t340 + (t86 + (t87 - p_d_1 * i_inv_2_2) - i_inv_0_2 * k_rd)
+                        - q_d_3 * t338,
+                ],
+                [
+                    -(q_d_0 * t176 + q_d_1 * t186),
+                    -(q_d_0 * t207 + q_d_1 * t210),
+                    -(q_d_0 * t229 + q_d_1 * t232),
+                    -(q_d_0 * t256 + q_d_1 * t258 + p_d_2 * i_inv_0_0),
+                    -(q_d_0 * t296 + q_d_1 * t298 + p_d_2 * i_inv_0_1),
+                    -(t85 + (t84 + (q_d_0 * t338 + q_d_1 * t340))),
+                ],
+                [
+                    q_d_1 * t176 - q_d_0 * t186,
+                    q_d_1 * t207 - q_d_0 * t210,
+                    q_d_1 * t229 - q_d_0 * t232,
+                    q_d_1 * t256 + (p_d_1 * i_inv_0_0 - q_d_0 * t258),
+                    q_d_1 * t296 + (t78 + t85 - q_d_0 * t298),
+                    q_d_1 * t338 + (p_d_1 * i_inv_0_2 - q_d_0 * t340),
                 ],
             ],
         )

@@ -8,6 +8,7 @@ mod generated {
     pub mod c_backend;
     pub mod common;
     pub mod equivalence;
+    pub mod planar;
     pub mod scenario;
     pub mod standalone;
 }

@@ -5,26 +5,24 @@ use std::hint::black_box;
 
 #[test]
 fn zero_allocations_per_call() {
-    let q = [0.1, -0.2, 0.3, (1.0f64 - 0.14).sqrt()];
-    let v = [0.5, -1.0, 2.0];
-    let i6: [[f64; 6]; 6] =
-        std::array::from_fn(|i| std::array::from_fn(|j| if i == j { 0.1 } else { 0.0 }));
-    let k = [[2.0, 0.1, 0.0], [0.1, 3.0, 0.0], [0.0, 0.0, 4.0]];
+    use kirchhoff_generated::f64 as g;
+    let storage: [f64; g::TrackingArgs::LEN] = std::array::from_fn(|i| 0.1 + i as f64 * 0.01);
+    let a = g::TrackingArgs::from_storage(&storage);
+    let l: [f64; g::LyapunovArgs::LEN] = std::array::from_fn(|i| 0.2 + i as f64 * 0.01);
+    let l = g::LyapunovArgs::from_storage(&l);
+    let p: [f64; g::PlanarArgs::LEN] = std::array::from_fn(|i| 0.3 + i as f64 * 0.01);
+    let p = g::PlanarArgs::from_storage(&p);
     let info = allocation_counter::measure(|| {
         for _ in 0..100 {
-            let a = (black_box(&q), black_box(&v), black_box(&i6), black_box(&k));
-            black_box(kirchhoff_generated::f64::control_law(
-                a.0, a.1, a.1, a.1, a.0, a.1, a.1, a.1, a.1, a.1, a.2, a.1, a.3, a.3, a.3,
-            ));
-            black_box(kirchhoff_generated::f64::control_law_jacobian(
-                a.0, a.1, a.1, a.1, a.0, a.1, a.1, a.1, a.1, a.1, a.2, a.1, a.3, a.3, a.3,
-            ));
-            black_box(kirchhoff_generated::f64::lyapunov_gradient(
-                a.0, a.1, a.1, a.1, a.0, a.1, a.1, a.1, a.2, a.1, a.3,
-            ));
-            black_box(kirchhoff_generated::f64::closed_loop_jacobian(
-                a.0, a.1, a.1, a.1, a.0, a.1, a.1, a.1, a.1, a.1, a.2, a.1, a.3, a.3, a.3,
-            ));
+            let (a, l, p) = (black_box(&a), black_box(&l), black_box(&p));
+            black_box(g::control_law(a));
+            black_box(g::control_law_jacobian(a));
+            black_box(g::lyapunov(l));
+            black_box(g::lyapunov_gradient(l));
+            black_box(g::closed_loop(a));
+            black_box(g::closed_loop_jacobian(a));
+            black_box(g::planar_law(p));
+            black_box(g::planar_law_jacobian(p));
         }
     });
     assert_eq!(info.count_total, 0, "the generated functions allocated");

@@ -1,12 +1,14 @@
 //! The C99 backend (`kirchhoff-codegen -- export --lang c`): the header and source compile with
 //! the system C compiler under `-std=c99 -Wall -Wextra -Werror -pedantic -ffp-contract=off`,
 //! and every C function returns the same bits as the generated Rust function, in f64 and f32,
-//! on random arguments. A missing C compiler fails the test (it is never skipped).
+//! on random arguments, for every declared function (the paper's and the planar law); in f64
+//! both are also the traced graph evaluated operation by operation. A missing C compiler fails
+//! the test (it is never skipped).
 
-use super::common::{Args, desired, state};
-use kirchhoff_codegen::Precision;
-use kirchhoff_codegen::emit_c::prefix;
-use kirchhoff_codegen::functions::{Shape, all};
+use super::common::{Args, desired, planar_args, state};
+use kirchhoff_codegen::emit_c::{prefix, struct_name};
+use kirchhoff_codegen::functions::all;
+use kirchhoff_codegen::{Precision, Shape, StoreArguments, Traced};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, TestRunner};
@@ -27,27 +29,25 @@ fn driver(p: Precision) -> String {
          return ({ty})v;\n}}\n\nint main(void) {{\n    int cases;\n    if (scanf(\"%d\", &cases) != 1) \
          return 1;\n    for (int c = 0; c < cases; c++) {{\n"
     );
-    for t in all() {
+    for t in traced() {
         let _ = writeln!(s, "    {{");
-        let mut call = Vec::new();
-        for a in &t.args {
-            let n = a.shape.len();
-            let decl = match a.shape {
-                Shape::Scalar => format!("{ty} {}", a.name),
-                _ => format!("{ty} {}[{n}]", a.name),
+        let _ = writeln!(s, "        {} args;", struct_name(&t.args, p));
+        for f in &t.args.fields {
+            let _ = match f.shape {
+                Shape::Scalar => writeln!(s, "        args.{} = next();", f.name),
+                Shape::Vector(n) => writeln!(
+                    s,
+                    "        for (int i = 0; i < {n}; i++) args.{}[i] = next();",
+                    f.name
+                ),
+                Shape::Matrix(r, c) => writeln!(
+                    s,
+                    "        for (int i = 0; i < {r}; i++) for (int j = 0; j < {c}; j++) args.{}[i][j] = next();",
+                    f.name
+                ),
             };
-            let _ = writeln!(s, "        {decl};");
-            let _ = writeln!(
-                s,
-                "        for (int i = 0; i < {n}; i++) (&{})[i] = next();",
-                if matches!(a.shape, Shape::Scalar) {
-                    a.name.to_string()
-                } else {
-                    format!("{}[0]", a.name)
-                }
-            );
-            call.push(a.name.to_string());
         }
+        let mut call = vec!["&args".to_string()];
         let outs = if t.outputs.len() == 1 {
             vec!["out".to_string()]
         } else {
@@ -75,7 +75,7 @@ fn driver(p: Precision) -> String {
 /// Compiles the exported C and the driver into an executable; panics with the compiler's
 /// message if it fails or is missing.
 fn compile(dir: &Path, p: Precision) -> PathBuf {
-    let (h, c) = kirchhoff_codegen::export_c(p);
+    let (h, c) = kirchhoff_codegen::export_c(&all(), p).expect("the functions generate");
     let stem = kirchhoff_codegen::export_file_stem(p);
     std::fs::write(dir.join(format!("{stem}.h")), h).unwrap();
     std::fs::write(dir.join(format!("{stem}.c")), c).unwrap();
@@ -121,81 +121,70 @@ fn compile(dir: &Path, p: Precision) -> PathBuf {
     exe
 }
 
-/// Every function's arguments, flattened in the order of its declaration.
-fn flat_inputs(a: &Args) -> Vec<f64> {
-    let mut v = Vec::new();
-    for t in all() {
-        for arg in &t.args {
-            let vals: Vec<f64> = match arg.name {
-                "q" => a.q.to_vec(),
-                "x" => a.x.to_vec(),
-                "pi" => a.pi.to_vec(),
-                "p" => a.p.to_vec(),
-                "q_d" => a.q_d.to_vec(),
-                "x_d" => a.x_d.to_vec(),
-                "pi_d" => a.pi_d.to_vec(),
-                "p_d" => a.p_d.to_vec(),
-                "tau_d" => a.tau_d.to_vec(),
-                "f_d" => a.f_d.to_vec(),
-                "i_inv" => a.i_inv.iter().flatten().copied().collect(),
-                "k_rp" => a.k_rp.to_vec(),
-                "k_rd" => a.k_rd.iter().flatten().copied().collect(),
-                "k_xp" => a.k_xp.iter().flatten().copied().collect(),
-                "k_xd" => a.k_xd.iter().flatten().copied().collect(),
-                other => panic!("an argument this test does not know: {other}"),
-            };
-            assert_eq!(vals.len(), arg.shape.len());
-            v.extend(vals);
-        }
-    }
-    v
+fn traced() -> Vec<Traced> {
+    kirchhoff_codegen::trace_all(&all()).expect("the functions generate")
 }
 
-macro_rules! outputs {
-    ($m:ident, $a:expr, $conv:expr) => {{
-        let a = $a;
-        let c = $conv;
-        let mut v: Vec<f64> = Vec::new();
-        let g = |x: &[f64; 3]| x.map(c);
-        let g4 = |x: &[f64; 4]| x.map(c);
-        let m3 = |x: &[[f64; 3]; 3]| x.map(|r| r.map(c));
-        let m6 = |x: &[[f64; 6]; 6]| x.map(|r| r.map(c));
+/// A function's argument entries: the SE(3) functions' from a random state, the planar law's
+/// from a random planar state.
+fn storage(t: &Traced, a: &Args, planar: &[f64]) -> Vec<f64> {
+    match t.args.name {
+        "TrackingArgs" => a.0.to_vec(),
+        "LyapunovArgs" => a.lyapunov().to_storage().to_vec(),
+        "PlanarArgs" => planar.to_vec(),
+        other => panic!("an argument struct this test does not know: {other}"),
+    }
+}
+
+/// Outputs as one flat list of f64.
+trait Flat {
+    fn flat(&self, out: &mut Vec<f64>);
+}
+impl Flat for f64 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(*self);
+    }
+}
+impl Flat for f32 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(f64::from(*self));
+    }
+}
+impl<T: Flat, const N: usize> Flat for [T; N] {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.iter().for_each(|x| x.flat(out));
+    }
+}
+impl<A: Flat, B: Flat> Flat for (A, B) {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.0.flat(out);
+        self.1.flat(out);
+    }
+}
+
+/// Every generated Rust function by name, called on stored entries (converted to the module's
+/// scalar); an unknown name fails, so the list covers `functions::all()`.
+macro_rules! rust_outputs {
+    ($m:ident, $ty:ty, $name:expr, $s:expr) => {{
         use kirchhoff_generated::$m as k;
-        let (q, x, pi, p) = (g4(&a.q), g(&a.x), g(&a.pi), g(&a.p));
-        let (q_d, x_d, pi_d, p_d) = (g4(&a.q_d), g(&a.x_d), g(&a.pi_d), g(&a.p_d));
-        let (tau_d, f_d, i_inv) = (g(&a.tau_d), g(&a.f_d), m6(&a.i_inv));
-        let (k_rp, k_rd, k_xp, k_xd) = (g(&a.k_rp), m3(&a.k_rd), m3(&a.k_xp), m3(&a.k_xd));
-        let u = k::control_law(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &tau_d, &f_d, &i_inv, &k_rp, &k_rd, &k_xp,
-            &k_xd,
-        );
-        v.extend(u.iter().map(|x| *x as f64));
-        let (u, j) = k::control_law_jacobian(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &tau_d, &f_d, &i_inv, &k_rp, &k_rd, &k_xp,
-            &k_xd,
-        );
-        v.extend(u.iter().map(|x| *x as f64));
-        v.extend(j.iter().flatten().map(|x| *x as f64));
-        let l = k::lyapunov(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &i_inv, &k_rp, &k_xp,
-        );
-        v.push(l as f64);
-        let (l, grad) = k::lyapunov_gradient(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &i_inv, &k_rp, &k_xp,
-        );
-        v.push(l as f64);
-        v.extend(grad.iter().map(|x| *x as f64));
-        let f = k::closed_loop(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &tau_d, &f_d, &i_inv, &k_rp, &k_rd, &k_xp,
-            &k_xd,
-        );
-        v.extend(f.iter().map(|x| *x as f64));
-        let (f, j) = k::closed_loop_jacobian(
-            &q, &x, &pi, &p, &q_d, &x_d, &pi_d, &p_d, &tau_d, &f_d, &i_inv, &k_rp, &k_rd, &k_xp,
-            &k_xd,
-        );
-        v.extend(f.iter().map(|x| *x as f64));
-        v.extend(j.iter().flatten().map(|x| *x as f64));
+        let s: Vec<$ty> = $s.iter().map(|x| *x as $ty).collect();
+        let mut v = Vec::new();
+        macro_rules! call {
+            ($args:ident, $f:ident) => {
+                k::$f(&k::$args::from_storage(&s[..].try_into().expect("length"))).flat(&mut v)
+            };
+        }
+        match $name {
+            "control_law" => call!(TrackingArgs, control_law),
+            "control_law_jacobian" => call!(TrackingArgs, control_law_jacobian),
+            "lyapunov" => call!(LyapunovArgs, lyapunov),
+            "lyapunov_gradient" => call!(LyapunovArgs, lyapunov_gradient),
+            "closed_loop" => call!(TrackingArgs, closed_loop),
+            "closed_loop_jacobian" => call!(TrackingArgs, closed_loop_jacobian),
+            "planar_law" => call!(PlanarArgs, planar_law),
+            "planar_law_jacobian" => call!(PlanarArgs, planar_law_jacobian),
+            other => panic!("a generated function this test does not call: {other}"),
+        }
         v
     }};
 }
@@ -211,17 +200,20 @@ fn c_functions_equal_the_rust_functions_bit_for_bit() {
         ..Config::default()
     });
     let mut args = Vec::new();
-    let strategy = (state(), desired(), super::common::tracker());
+    let strategy = (state(), desired(), super::common::tracker(), planar_args());
     for _ in 0..cases {
-        let (x, d, t) = strategy.new_tree(&mut runner).unwrap().current();
-        args.push(Args::new(&x, &d, &t));
+        let (x, d, t, pl) = strategy.new_tree(&mut runner).unwrap().current();
+        args.push((Args::new(&x, &d, &t), pl.storage()));
     }
+    let traced = traced();
     for p in [Precision::F64, Precision::F32] {
         let exe = compile(&dir, p);
         let mut input = format!("{}\n", args.len());
-        for a in &args {
-            for v in flat_inputs(a) {
-                let _ = writeln!(input, "{}", hex(v));
+        for (a, pl) in &args {
+            for t in &traced {
+                for v in storage(t, a, pl) {
+                    let _ = writeln!(input, "{}", hex(v));
+                }
             }
         }
         // from a file: a pipe could fill both ways at once
@@ -241,13 +233,20 @@ fn c_functions_equal_the_rust_functions_bit_for_bit() {
             .lines()
             .map(parse_hex)
             .collect();
-        let rust: Vec<f64> = args
-            .iter()
-            .flat_map(|a| match p {
-                Precision::F64 => outputs!(f64, a, |x: f64| x),
-                Precision::F32 => outputs!(f32, a, |x: f64| x as f32),
-            })
-            .collect();
+        let mut rust: Vec<f64> = Vec::new();
+        let mut graph: Vec<f64> = Vec::new();
+        for (a, pl) in &args {
+            for t in &traced {
+                let s = storage(t, a, pl);
+                rust.extend(match p {
+                    Precision::F64 => rust_outputs!(f64, f64, t.name.as_str(), s),
+                    Precision::F32 => rust_outputs!(f32, f32, t.name.as_str(), s),
+                });
+                if p == Precision::F64 {
+                    graph.extend(t.evaluate(&s).into_iter().flatten());
+                }
+            }
+        }
         assert_eq!(c.len(), rust.len(), "{}: output count", p.name());
         let differ = c
             .iter()
@@ -261,6 +260,20 @@ fn c_functions_equal_the_rust_functions_bit_for_bit() {
             p.name(),
             c.len()
         );
+        // and both are the traced graph itself, evaluated operation by operation
+        if p == Precision::F64 {
+            let first = graph
+                .iter()
+                .zip(&c)
+                .position(|(a, b)| a.to_bits() != b.to_bits());
+            assert!(
+                first.is_none(),
+                "the C functions differ from the graph they are emitted from, first at output {first:?} of {}: {:?} vs {:?}",
+                c.len(),
+                first.map(|i| graph[i]),
+                first.map(|i| c[i])
+            );
+        }
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

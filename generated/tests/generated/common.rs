@@ -3,177 +3,91 @@
 
 pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
+use kirchhoff_codegen::functions::{ControlLaw, TrackingArgs, lyapunov_args, tracking_args};
+use kirchhoff_codegen::{Arguments, Body, StoreArguments};
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
-use kirchhoff_dynamics::error::{Desired, se3::error_pose};
+use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
-use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::vehicle;
-use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
-use kirchhoff_lie::{Momentum, SE3, SE3Cotangent, SO3, Scalar};
+use kirchhoff_generated::{f32 as g32, f64 as g64};
+use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::{SE3, SE3Cotangent, Scalar};
 use kirchhoff_proofs::rational::Q;
 use proptest::prelude::*;
 
-/// The benchmark signature's arguments.
+/// The arguments of the SE(3) functions, as the generated struct's storage (filled from the
+/// library values by the declaration's own `StoreArguments`: the layout is written once, by
+/// the generator).
 #[derive(Clone, Copy, Debug)]
-pub struct Args {
-    pub q: [f64; 4],
-    pub x: [f64; 3],
-    pub pi: [f64; 3],
-    pub p: [f64; 3],
-    pub q_d: [f64; 4],
-    pub x_d: [f64; 3],
-    pub pi_d: [f64; 3],
-    pub p_d: [f64; 3],
-    pub tau_d: [f64; 3],
-    pub f_d: [f64; 3],
-    pub i_inv: [[f64; 6]; 6],
-    pub k_rp: [f64; 3],
-    pub k_rd: [[f64; 3]; 3],
-    pub k_xp: [[f64; 3]; 3],
-    pub k_xd: [[f64; 3]; 3],
-}
-
-fn v3(v: &Vector3<f64>) -> [f64; 3] {
-    [v.x, v.y, v.z]
-}
-fn m3(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]))
-}
-fn quat(r: &SO3<f64>) -> [f64; 4] {
-    let q = r.to_quaternion();
-    [q.coords[0], q.coords[1], q.coords[2], q.coords[3]]
-}
+pub struct Args(pub [f64; g64::TrackingArgs::LEN]);
 
 impl Args {
     /// The arguments at a state, desired sample and controller.
     pub fn new(x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>, t: &SE3Tracker<f64>) -> Self {
-        let (pi, p) = x.p.split();
-        let (pi_d, p_d) = d.p.split();
-        let (tau_d, f_d) = d.w.split();
-        let inv = t.inertia.inverse();
-        Self {
-            q: quat(&x.q.rotation),
-            x: v3(&x.q.translation),
-            pi: v3(&pi),
-            p: v3(&p),
-            q_d: quat(&d.q.rotation),
-            x_d: v3(&d.q.translation),
-            pi_d: v3(&pi_d),
-            p_d: v3(&p_d),
-            tau_d: v3(&tau_d),
-            f_d: v3(&f_d),
-            i_inv: std::array::from_fn(|i| std::array::from_fn(|j| inv[(i, j)])),
-            k_rp: v3(&t.gains.k_rp.diagonal()),
-            k_rd: m3(&t.gains.k_rd),
-            k_xp: m3(&t.gains.k_xp),
-            k_xd: m3(&t.gains.k_xd),
-        }
+        Self::of(&tracking_args(x, d, t))
+    }
+
+    /// The arguments of library values.
+    pub fn of(a: &TrackingArgs<f64>) -> Self {
+        Self(
+            a.storage()
+                .try_into()
+                .expect("the generated struct's length"),
+        )
+    }
+
+    /// The generated f64 struct.
+    pub fn tracking(&self) -> g64::TrackingArgs {
+        g64::TrackingArgs::from_storage(&self.0)
+    }
+
+    /// The arguments with the generated struct changed by `f`.
+    pub fn with(&self, f: impl FnOnce(&mut g64::TrackingArgs)) -> Self {
+        let mut g = self.tracking();
+        f(&mut g);
+        Self(g.to_storage())
+    }
+
+    /// The library values.
+    pub fn library(&self) -> TrackingArgs<f64> {
+        TrackingArgs::read(&self.0)
+    }
+
+    /// The generated f64 struct of the Lyapunov functions.
+    pub fn lyapunov(&self) -> g64::LyapunovArgs {
+        let s = lyapunov_args(&self.library()).storage();
+        g64::LyapunovArgs::from_storage(&s.try_into().expect("the generated struct's length"))
     }
 
     /// `u` from the generated f64 code.
     pub fn control_law(&self) -> [f64; 6] {
-        let a = self;
-        kirchhoff_generated::f64::control_law(
-            &a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv,
-            &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd,
-        )
+        g64::control_law(&self.tracking())
     }
 
     /// `u` and its 6x12 Jacobian from the generated f64 code.
     pub fn control_law_jacobian(&self) -> ([f64; 6], [[f64; 12]; 6]) {
-        let a = self;
-        kirchhoff_generated::f64::control_law_jacobian(
-            &a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv,
-            &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd,
-        )
+        g64::control_law_jacobian(&self.tracking())
     }
 
     /// `u` from the generated f32 code, the arguments rounded to f32.
     pub fn control_law_f32(&self) -> [f32; 6] {
-        let v = |v: &[f64; 3]| v.map(|x| x as f32);
-        let q = |v: &[f64; 4]| v.map(|x| x as f32);
-        let m = |m: &[[f64; 3]; 3]| m.map(|r| r.map(|x| x as f32));
-        let a = self;
-        kirchhoff_generated::f32::control_law(
-            &q(&a.q),
-            &v(&a.x),
-            &v(&a.pi),
-            &v(&a.p),
-            &q(&a.q_d),
-            &v(&a.x_d),
-            &v(&a.pi_d),
-            &v(&a.p_d),
-            &v(&a.tau_d),
-            &v(&a.f_d),
-            &a.i_inv.map(|r| r.map(|x| x as f32)),
-            &v(&a.k_rp),
-            &m(&a.k_rd),
-            &m(&a.k_xp),
-            &m(&a.k_xd),
-        )
+        g32::control_law(&g32::TrackingArgs::from_storage(&self.0.map(|x| x as f32)))
     }
 
     /// The arguments rounded to f32 (as f64 values): what [`Args::control_law_f32`] computes
     /// with.
     pub fn rounded_to_f32(&self) -> Self {
-        let r = |x: f64| x as f32 as f64;
-        let m = |m: [[f64; 3]; 3]| m.map(|row| row.map(r));
-        Self {
-            q: self.q.map(r),
-            x: self.x.map(r),
-            pi: self.pi.map(r),
-            p: self.p.map(r),
-            q_d: self.q_d.map(r),
-            x_d: self.x_d.map(r),
-            pi_d: self.pi_d.map(r),
-            p_d: self.p_d.map(r),
-            tau_d: self.tau_d.map(r),
-            f_d: self.f_d.map(r),
-            i_inv: self.i_inv.map(|row| row.map(r)),
-            k_rp: self.k_rp.map(r),
-            k_rd: m(self.k_rd),
-            k_xp: m(self.k_xp),
-            k_xd: m(self.k_xd),
-        }
+        Self(self.0.map(|x| x as f32 as f64))
     }
 
-    /// `u` of these very arguments, computed exactly over the rationals by the generic
-    /// `Tracker::wrench_with_error` (with `Q_E` from `error::se3::error_pose`, as the
-    /// generator traces it) and rounded once to f64: the reference the floating-point
-    /// evaluations are measured against.
+    /// `u` of these very arguments, computed exactly over the rationals by the declaration's
+    /// body (the generic `Tracker::wrench_with_error`, with `Q_E` from
+    /// `error::se3::error_pose`, as the generator traces it) and rounded once to f64: the
+    /// reference the floating-point evaluations are measured against.
     pub fn exact_control_law(&self) -> [f64; 6] {
         Q::scope(|| {
-            let v = |v: &[f64; 3]| Vector3::from(v.map(Q::from_f64));
-            let quat = |q: &[f64; 4]| {
-                let [x, y, z, w] = q.map(Q::from_f64);
-                Quaternion::new(w, x, y, z)
-            };
-            let m = |m: &[[f64; 3]; 3]| Matrix3::from_fn(|i, j| Q::from_f64(m[i][j]));
-            let inv = Matrix6::from_fn(|i, j| Q::from_f64(self.i_inv[i][j]));
-            let tracker = Tracker {
-                // `wrench_with_error` reads only the inverse
-                inertia: Inertia::from_parts_unchecked(inv, inv),
-                gains: SE3Gains {
-                    k_rp: Matrix3::from_diagonal(&v(&self.k_rp)),
-                    k_rd: m(&self.k_rd),
-                    k_xp: m(&self.k_xp),
-                    k_xd: m(&self.k_xd),
-                },
-            };
-            let pose = |q: &[f64; 4], x: &[f64; 3]| {
-                SE3::new(SO3::from_unit_quaternion_unchecked(&quat(q)), v(x))
-            };
-            let x = SE3Cotangent::new(
-                pose(&self.q, &self.x),
-                Momentum::join(v(&self.pi), v(&self.p)),
-            );
-            let d = Desired {
-                q: pose(&self.q_d, &self.x_d),
-                p: Momentum::join(v(&self.pi_d), v(&self.p_d)),
-                w: Momentum::join(v(&self.tau_d), v(&self.f_d)),
-            };
-            let q_e = error_pose(&quat(&self.q), &v(&self.x), &quat(&self.q_d), &v(&self.x_d));
-            let w = tracker.wrench_with_error(&x, &d, &q_e);
+            let a = TrackingArgs::<Q>::read(&self.0.map(Q::from_f64));
+            let w = ControlLaw::eval(&a);
             std::array::from_fn(|i| w.0[i].to_f64())
         })
     }
@@ -217,4 +131,41 @@ pub fn close(a: &[f64], b: &[f64], tol: f64) -> Result<(), String> {
     } else {
         Err(format!("difference {d:e} > {:e}", tol * scale))
     }
+}
+
+/// Random arguments of the planar law: a pose and momentum on Cybership II, a desired sample,
+/// random gains.
+pub fn planar_args() -> impl Strategy<Value = kirchhoff_codegen::functions::planar::PlanarArgs<f64>>
+{
+    use kirchhoff_codegen::functions::planar::PlanarArgs;
+    use kirchhoff_lie::nalgebra::{Matrix2, Vector2};
+    use kirchhoff_lie::{Momentum, SE2, SE2Cotangent, SO2};
+    let pose = (-3.2..3.2f64, -5.0..5.0f64, -5.0..5.0f64)
+        .prop_map(|(a, x, y)| SE2::new(SO2::from_angle(a), Vector2::new(x, y)));
+    let mom = proptest::array::uniform3(-3.0..3.0f64).prop_map(|m| Momentum::from_fn(|i| m[i]));
+    let spd2 = (0.5..5.0f64, 0.5..5.0f64, -0.4..0.4f64)
+        .prop_map(|(a, b, c)| Matrix2::new(a, c * a.min(b), c * a.min(b), b));
+    (
+        pose.clone(),
+        mom.clone(),
+        pose,
+        mom.clone(),
+        mom,
+        (0.5..20.0f64, 0.5..20.0f64),
+        spd2.clone(),
+        spd2,
+    )
+        .prop_map(
+            |(q, p, q_d, p_d, w_d, (k_rp, k_rd), k_xp, k_xd)| PlanarArgs {
+                x: SE2Cotangent::new(q, p),
+                q_d,
+                p_d,
+                w_d,
+                i_inv: *kirchhoff_dynamics::vehicle::cybership2::inertia().inverse(),
+                k_rp,
+                k_rd,
+                k_xp,
+                k_xd,
+            },
+        )
 }

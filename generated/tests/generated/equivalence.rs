@@ -78,21 +78,22 @@ proptest! {
     #[test]
     fn every_function_is_the_same_for_either_sign_of_each_quaternion(x in state(), d in desired(), t in tracker(), flip in 1usize..4) {
         let a = Args::new(&x, &d, &t);
-        let mut b = a;
-        if flip & 1 == 1 {
-            b.q = a.q.map(|c| -c);
-        }
-        if flip & 2 == 2 {
-            b.q_d = a.q_d.map(|c| -c);
-        }
+        let b = a.with(|g| {
+            if flip & 1 == 1 {
+                g.q = g.q.map(|c| -c);
+            }
+            if flip & 2 == 2 {
+                g.q_d = g.q_d.map(|c| -c);
+            }
+        });
         use kirchhoff_generated::f64 as g;
         prop_assert_eq!(a.control_law(), b.control_law());
         let all = |a: &Args| (
             a.control_law_jacobian(),
-            g::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
-            g::lyapunov(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp),
-            g::closed_loop_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
-            g::closed_loop(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd),
+            g::lyapunov_gradient(&a.lyapunov()),
+            g::lyapunov(&a.lyapunov()),
+            g::closed_loop_jacobian(&a.tracking()),
+            g::closed_loop(&a.tracking()),
         );
         prop_assert_eq!(all(&a), all(&b));
     }
@@ -120,10 +121,10 @@ proptest! {
     #[test]
     fn lyapunov_and_gradient(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
-        let l = kirchhoff_generated::f64::lyapunov(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp);
+        let l = kirchhoff_generated::f64::lyapunov(&a.lyapunov());
         let generic = t.lyapunov(&equivariant_error(&x, &d, &t.inertia));
         prop_assert!((l - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
-        let (l2, grad) = kirchhoff_generated::f64::lyapunov_gradient(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.i_inv, &a.k_rp, &a.k_xp);
+        let (l2, grad) = kirchhoff_generated::f64::lyapunov_gradient(&a.lyapunov());
         // the value next to the gradient may come from the other (tested-equal) form
         prop_assert!((l2 - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
         let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
@@ -134,8 +135,8 @@ proptest! {
     #[test]
     fn closed_loop_and_jacobian(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
-        let (f, jac) = kirchhoff_generated::f64::closed_loop_jacobian(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
-        let f1 = kirchhoff_generated::f64::closed_loop(&a.q, &a.x, &a.pi, &a.p, &a.q_d, &a.x_d, &a.pi_d, &a.p_d, &a.tau_d, &a.f_d, &a.i_inv, &a.k_rp, &a.k_rd, &a.k_xp, &a.k_xd);
+        let (f, jac) = kirchhoff_generated::f64::closed_loop_jacobian(&a.tracking());
+        let f1 = kirchhoff_generated::f64::closed_loop(&a.tracking());
         close(&f, &f1, 1e-14).map_err(TestCaseError::fail)?;
         close(&f, &closed_loop(&x, &d, &t), 1e-13).map_err(TestCaseError::fail)?;
         let (dd, dt) = (lift_desired(&d), dual_tracker(&t));

@@ -19,17 +19,21 @@ fn crate_has_no_dependencies_and_is_no_std() {
 
 #[test]
 fn generated_source_uses_no_std_alloc_or_indexing() {
-    let code = kirchhoff_codegen::generate(&[
-        kirchhoff_codegen::Precision::F64,
-        kirchhoff_codegen::Precision::F32,
-    ])
+    let code = kirchhoff_codegen::generate(
+        &kirchhoff_codegen::functions::all(),
+        &[
+            kirchhoff_codegen::Precision::F64,
+            kirchhoff_codegen::Precision::F32,
+        ],
+    )
     .unwrap();
     for forbidden in [
         "std::",
         "alloc",
         "extern crate",
-        "Vec",
-        "Box",
+        "Vec<",
+        "vec!",
+        "Box<",
         "unwrap",
         "panic",
         "unsafe",

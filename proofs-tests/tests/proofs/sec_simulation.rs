@@ -6,7 +6,7 @@ use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::equivariant_error;
 use kirchhoff_dynamics::scenario::Scenario;
 use kirchhoff_dynamics::trajectory::Trajectory;
-use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
+use kirchhoff_lie::nalgebra::Matrix3;
 use kirchhoff_lie::{SE3Cotangent, Twist};
 use kirchhoff_proofs::strategies::{desired, gains, state};
 use proptest::prelude::*;
@@ -38,8 +38,7 @@ proptest! {
         let inertia = kirchhoff_dynamics::vehicle::inertia();
         let g = kirchhoff_dynamics::gains::SE3Gains { k_rp: Matrix3::from_diagonal(&g.k_rp.diagonal()), ..g };
         let t = Tracker { inertia, gains: g };
-        let (a, b) = args(&x, &d, &t);
-        let u = kirchhoff_generated::f64::control_law(&a.0, &a.1, &a.2, &a.3, &b.0, &b.1, &b.2, &b.3, &b.4, &b.5, &b.6, &b.7, &b.8, &b.9, &b.10);
+        let u = kirchhoff_generated::f64::control_law(&args(&x, &d, &t));
         let w = t.control(&x, &d).wrench;
         for (k, uk) in u.iter().enumerate() {
             prop_assert!((uk - w.get(k)).abs() <= 1e-12 * (1.0 + w.0.abs().max()));
@@ -47,55 +46,16 @@ proptest! {
     }
 }
 
-type M3 = [[f64; 3]; 3];
-#[allow(clippy::type_complexity)]
+/// The generated struct of the SE(3) functions at a state, desired sample and controller,
+/// filled through the declaration's storage (the layout is the generator's).
 fn args(
     x: &SE3Cotangent<f64>,
     d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
     t: &kirchhoff_dynamics::controller::SE3Tracker<f64>,
-) -> (
-    ([f64; 4], [f64; 3], [f64; 3], [f64; 3]),
-    (
-        [f64; 4],
-        [f64; 3],
-        [f64; 3],
-        [f64; 3],
-        [f64; 3],
-        [f64; 3],
-        [[f64; 6]; 6],
-        [f64; 3],
-        M3,
-        M3,
-        M3,
-    ),
-) {
-    let q = |r: &kirchhoff_lie::SO3<f64>| {
-        let c = r.to_quaternion().coords;
-        [c[0], c[1], c[2], c[3]]
-    };
-    let v = |v: Vector3<f64>| [v.x, v.y, v.z];
-    let m =
-        |k: &Matrix3<f64>| -> M3 { std::array::from_fn(|i| std::array::from_fn(|j| k[(i, j)])) };
-    let (pi, p) = x.p.split();
-    let (pid, pd) = d.p.split();
-    let (taud, fd) = d.w.split();
-    let inv = t.inertia.inverse();
-    (
-        (q(&x.q.rotation), v(x.q.translation), v(pi), v(p)),
-        (
-            q(&d.q.rotation),
-            v(d.q.translation),
-            v(pid),
-            v(pd),
-            v(taud),
-            v(fd),
-            std::array::from_fn(|i| std::array::from_fn(|j| inv[(i, j)])),
-            v(t.gains.k_rp.diagonal()),
-            m(&t.gains.k_rd),
-            m(&t.gains.k_xp),
-            m(&t.gains.k_xd),
-        ),
-    )
+) -> kirchhoff_generated::f64::TrackingArgs {
+    use kirchhoff_codegen::StoreArguments;
+    let s = kirchhoff_codegen::functions::tracking_args(x, d, t).storage();
+    kirchhoff_generated::f64::TrackingArgs::from_storage(&s.try_into().expect("length"))
 }
 
 /// The printed `L_E` (no halves on the potential) increases along a closed loop: lightly damped
@@ -142,11 +102,7 @@ fn closed_loop_spectrum_along_the_default_helix() {
     for t in [0.0, 10.0, 20.0, 30.0] {
         let d = run.helix.desired(t);
         let x = d.state();
-        let (a, b) = args(&x, &d, &run.tracker);
-        let (_, j) = kirchhoff_generated::f64::closed_loop_jacobian(
-            &a.0, &a.1, &a.2, &a.3, &b.0, &b.1, &b.2, &b.3, &b.4, &b.5, &b.6, &b.7, &b.8, &b.9,
-            &b.10,
-        );
+        let (_, j) = kirchhoff_generated::f64::closed_loop_jacobian(&args(&x, &d, &run.tracker));
         let m = faer::Mat::<f64>::from_fn(12, 12, |r, c| j[r][c]);
         let eig = m.eigenvalues().expect("eigenvalues");
         assert_eq!(eig.len(), 12);
