@@ -258,3 +258,37 @@ fn exported_file_compiles_standalone_without_std() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The README's section "Generating code for your own function" quotes the example crate's
+/// files as they are (the crate is built and tested with the workspace).
+#[test]
+fn readme_quotes_the_example_crate() {
+    let readme = include_str!("../../README.md");
+    for (file, text) in [
+        (
+            "src/attitude.rs",
+            include_str!("../example/src/attitude.rs"),
+        ),
+        ("build.rs", include_str!("../example/build.rs")),
+        ("src/lib.rs", include_str!("../example/src/lib.rs")),
+    ] {
+        assert!(
+            readme.contains(&format!("```rust,ignore\n{text}```")),
+            "README.md does not quote codegen/example/{file}"
+        );
+    }
+    let test = include_str!("../example/tests/example.rs");
+    let call = test
+        .split("    // README: call\n")
+        .nth(1)
+        .and_then(|t| t.split("    // README: end").next())
+        .expect("the example test marks the call");
+    let call: String = call
+        .lines()
+        .map(|l| format!("{}\n", l.strip_prefix("    ").unwrap_or(l)))
+        .collect();
+    assert!(
+        readme.contains(&format!("```rust,ignore\n{call}```")),
+        "README.md does not quote the example's call"
+    );
+}

@@ -1,0 +1,346 @@
+//! The public generator API: every kind's storage round trip, group Jacobians against the
+//! library's own exponential over dual numbers, and the generation-time errors (each names the
+//! function and the argument, none panics).
+
+use kirchhoff_codegen::types::*;
+use kirchhoff_codegen::{
+    Affine, Arguments, Body, Error, Function, Precision, Scalar, StoreArguments, arguments,
+    generate,
+};
+use kirchhoff_lie::{Dual, LieGroup, Momentum, Twist};
+use proptest::prelude::*;
+
+arguments! {
+    /// Everything the tests need.
+    pub struct Pair {
+        /// A vector `a`.
+        a: Vector3,
+        /// A vector `b`.
+        b: Vector3,
+        /// A rotation `r`.
+        r: SO3,
+        /// A scalar `k`.
+        k: Scalar,
+    }
+}
+
+arguments! {
+    /// Another struct.
+    pub struct Other {
+        /// A vector `a`.
+        a: Vector3,
+    }
+}
+
+mod again {
+    use kirchhoff_codegen::arguments;
+    arguments! {
+        /// A struct with the name of another and other fields.
+        pub struct Other {
+            /// A scalar `z`.
+            z: Scalar,
+        }
+    }
+    /// `z`.
+    pub struct Z;
+    impl kirchhoff_codegen::Body for Z {
+        type Args<S: kirchhoff_codegen::Scalar> = Other<S>;
+        type Output<S: kirchhoff_codegen::Scalar> = S;
+        fn eval<S: kirchhoff_codegen::Scalar>(a: &Other<S>) -> S {
+            a.z
+        }
+    }
+}
+
+macro_rules! body {
+    ($name:ident, $args:ident, $out:ident, |$a:ident| $e:expr) => {
+        struct $name;
+        impl Body for $name {
+            type Args<S: Scalar> = $args<S>;
+            type Output<S: Scalar> = $out<S>;
+            #[allow(unreachable_code, clippy::diverging_sub_expression)]
+            fn eval<S: Scalar>($a: &$args<S>) -> $out<S> {
+                $e
+            }
+        }
+    };
+}
+
+body!(Rotated, Pair, Vector3, |a| a.r.act(&a.a) * a.k);
+body!(Branch, Pair, Vector3, |a| if a.a == a.b {
+    a.a
+} else {
+    a.b
+});
+body!(
+    IsZero,
+    Pair,
+    Vector3,
+    |a| if num_traits::Zero::is_zero(&a.k) {
+        a.a
+    } else {
+        a.b
+    }
+);
+body!(DivZero, Pair, Vector3, |a| a.b / S::zero());
+body!(Infinite, Pair, Vector3, |a| a.a
+    * S::from_f64(f64::INFINITY));
+body!(Panics, Pair, Vector3, |a| Vector3::new(
+    a.a[7], a.a.x, a.a.y
+));
+body!(Quadratic, Pair, Vector3, |a| a.a * a.a.dot(&a.b));
+body!(OtherBody, Other, Vector3, |a| a.a);
+
+impl Affine for Quadratic {
+    fn expansion_point<S: Scalar>(a: &Pair<S>) -> Pair<S> {
+        *a
+    }
+}
+impl Affine for Rotated {
+    fn expansion_point<S: Scalar>(a: &Pair<S>) -> Pair<S> {
+        Pair {
+            a: Vector3::zeros(),
+            ..*a
+        }
+    }
+}
+
+/// `cases` random `Pair`s.
+fn pair() -> impl Strategy<Value = Pair<f64>> {
+    (
+        proptest::array::uniform3(-2.0..2.0f64),
+        proptest::array::uniform3(-2.0..2.0f64),
+        kirchhoff_proofs::strategies::rotation(),
+        0.1..3.0f64,
+    )
+        .prop_map(|(a, b, r, k)| Pair {
+            a: Vector3::from(a),
+            b: Vector3::from(b),
+            r,
+            k,
+        })
+}
+
+proptest! {
+    /// Every kind reads back what it stores.
+    #[test]
+    fn storage_round_trips(p in pair(), x in kirchhoff_proofs::strategies::state(), angle in -3.2..3.2f64) {
+        let back = Pair::read(&p.storage());
+        prop_assert_eq!(back.a, p.a);
+        prop_assert_eq!(back.k, p.k);
+        prop_assert!((back.r.matrix() - p.r.matrix()).abs().max() < 1e-14, "a few ulps");
+        let mut s = Vec::new();
+        kirchhoff_codegen::Store::store(&x, &mut s);
+        prop_assert_eq!(s.len(), 13);
+        let y: SE3Cotangent<f64> = kirchhoff_codegen::Kind::read(&s);
+        prop_assert!((y.q.rotation.matrix() - x.q.rotation.matrix()).abs().max() < 1e-14, "a few ulps");
+        prop_assert_eq!(y.p, x.p);
+        let q = SE2::new(SO2::from_angle(angle), Vector2::new(1.0, -2.0));
+        let mut s = Vec::new();
+        kirchhoff_codegen::Store::store(&q, &mut s);
+        let r: SE2<f64> = kirchhoff_codegen::Kind::read(&s);
+        prop_assert_eq!(r, q);
+    }
+
+    /// The Jacobian with respect to a rotation is on its tangent, right perturbation: each
+    /// column equals the dual part of the body at `R exp(ε e_j)`, with `exp` the library's own
+    /// over dual numbers (not the generator's perturbation); the plain columns are the entries.
+    #[test]
+    fn rotation_jacobian_is_the_right_perturbation(p in pair()) {
+        let t = Function::new::<Rotated>("rotated", "`k R a`.").jacobian(&["r", "a", "k"]).trace().unwrap();
+        let out = t.evaluate(&p.storage());
+        let (value, jac) = (&out[0], &out[1]);
+        let want = p.r.act(&p.a) * p.k;
+        for i in 0..3 {
+            prop_assert!((value[i] - want[i]).abs() < 1e-14);
+        }
+        let c = Dual::constant;
+        let r = SO3::from_matrix_unchecked(p.r.matrix().map(c));
+        for j in 0..7 {
+            let mut a = p.a.map(c);
+            let mut k = c(p.k);
+            let mut rj = r;
+            if j < 3 {
+                let e = Twist::<Dual<f64>, 3>::from_fn(|i| if i == j { Dual::new(0.0, 1.0) } else { c(0.0) });
+                rj = r.compose(&SO3::exp(&e));
+            } else if j < 6 {
+                a[j - 3].du = 1.0;
+            } else {
+                k.du = 1.0;
+            }
+            let d = rj.act(&a) * k;
+            for i in 0..3 {
+                prop_assert!((jac[i * 7 + j] - d[i].du).abs() < 1e-13, "column {}", j);
+            }
+        }
+    }
+}
+
+fn err(f: Function) -> Error {
+    match f.trace() {
+        Err(e) => e,
+        Ok(_) => panic!("{} generated", f.name()),
+    }
+}
+
+/// The message names the function and every argument given.
+fn names(e: &Error, function: &str, args: &[&str]) {
+    let m = e.to_string();
+    assert!(m.starts_with(function), "{m}");
+    for a in args {
+        assert!(m.contains(&format!("`{a}`")), "{m} should name `{a}`");
+    }
+}
+
+#[test]
+fn a_branch_on_a_traced_value_is_refused() {
+    let e = err(Function::new::<Branch>("branchy", ""));
+    assert!(
+        matches!(
+            e,
+            Error::SymbolicBranch {
+                operation: "==",
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    names(&e, "branchy", &["a", "b"]);
+    let e = err(Function::new::<IsZero>("zero_test", ""));
+    assert!(
+        matches!(
+            e,
+            Error::SymbolicBranch {
+                operation: "is_zero",
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    names(&e, "zero_test", &["k"]);
+}
+
+#[test]
+fn a_division_by_zero_and_a_non_finite_constant_are_refused() {
+    let e = err(Function::new::<DivZero>("divides", ""));
+    assert!(matches!(e, Error::DivisionByZero { .. }), "{e:?}");
+    names(&e, "divides", &["b"]);
+    assert!(!e.to_string().contains("`a`"), "{e}");
+    let e = err(Function::new::<Infinite>("infinite", ""));
+    assert!(matches!(e, Error::NonFinite { .. }), "{e:?}");
+    names(&e, "infinite", &[]);
+}
+
+#[test]
+fn a_panicking_body_is_an_error() {
+    let e = err(Function::new::<Panics>("out_of_bounds", ""));
+    assert!(matches!(e, Error::Panicked { .. }), "{e:?}");
+    assert!(e.to_string().contains("index"), "{e}");
+}
+
+#[test]
+fn jacobian_requests_are_checked() {
+    let e = err(Function::new::<Rotated>("f", "").jacobian(&["a", "c"]));
+    assert!(matches!(&e, Error::UnknownArgument { argument, .. } if argument == "c"));
+    names(&e, "f", &["c", "a", "b", "r", "k"]);
+    let e = err(Function::new::<Rotated>("f", "").jacobian(&["a", "a"]));
+    assert!(matches!(e, Error::RepeatedArgument { .. }));
+    names(&e, "f", &["a"]);
+    let e = err(Function::new::<Rotated>("f", "").jacobian(&[]));
+    assert!(matches!(e, Error::EmptyJacobian { .. }));
+}
+
+#[test]
+fn affine_recomposition_is_checked() {
+    // not affine in `a`: the Jacobian columns depend on it
+    let e = err(Function::new::<Quadratic>("quadratic", "")
+        .jacobian(&["a"])
+        .affine::<Quadratic>(&["a"]));
+    assert!(matches!(e, Error::NotAffine { .. }), "{e:?}");
+    names(&e, "quadratic", &["a"]);
+    // a group argument, or one the Jacobian does not cover
+    let e = err(Function::new::<Rotated>("g", "")
+        .jacobian(&["r", "a"])
+        .affine::<Rotated>(&["r"]));
+    assert!(e.to_string().contains("group"), "{e}");
+    let e = err(Function::new::<Rotated>("g", "")
+        .jacobian(&["r"])
+        .affine::<Rotated>(&["a"]));
+    assert!(matches!(e, Error::NotAffine { .. }), "{e:?}");
+    // the legitimate use: `k R a` is affine in `a`, recomposed about `a = 0`, same values
+    let p = Pair {
+        a: Vector3::new(0.3, -1.0, 2.0),
+        b: Vector3::zeros(),
+        r: SO3::from_matrix_unchecked(kirchhoff_lie::nalgebra::Matrix3::identity()),
+        k: 2.0,
+    };
+    let t = Function::new::<Rotated>("g", "")
+        .jacobian(&["r", "a"])
+        .affine::<Rotated>(&["a"])
+        .trace()
+        .unwrap();
+    let v = &t.evaluate(&p.storage())[0];
+    assert!((v[2] - 4.0).abs() < 1e-15, "{v:?}");
+}
+
+#[test]
+fn names_and_forms_are_checked() {
+    for bad in ["Type", "type", "t3", "out", "2x", "a-b"] {
+        let e = err(Function::new::<Rotated>(bad, ""));
+        assert!(matches!(e, Error::InvalidName { .. }), "{bad}: {e:?}");
+    }
+    let e = err(Function::new::<Rotated>("f", "")
+        .jacobian(&["a"])
+        .jacobian_form::<OtherBody>());
+    assert!(matches!(e, Error::FormMismatch { .. }), "{e:?}");
+    // two functions with one name, two different structs with one name
+    let twice = [
+        Function::new::<Rotated>("f", ""),
+        Function::new::<Rotated>("f", ""),
+    ];
+    assert!(matches!(
+        generate(&twice, &[Precision::F64]),
+        Err(Error::Duplicate { .. })
+    ));
+    let clash = [
+        Function::new::<OtherBody>("f", ""),
+        Function::new::<again::Z>("g", ""),
+    ];
+    let e = generate(&clash, &[Precision::F64]).unwrap_err();
+    assert!(e.to_string().contains("`Other`"), "{e}");
+    // the same struct shared by two functions is emitted once
+    let shared = [
+        Function::new::<Rotated>("f", ""),
+        Function::new::<Branch>("h", "").jacobian(&["k"]),
+    ];
+    // (the second fails: its body branches)
+    assert!(generate(&shared, &[Precision::F64]).is_err());
+    let code = generate(
+        &[
+            Function::new::<Rotated>("f", ""),
+            Function::new::<Rotated>("h", ""),
+        ],
+        &[Precision::F64],
+    )
+    .unwrap();
+    assert_eq!(code.matches("pub struct Pair").count(), 1);
+}
+
+#[test]
+fn generated_docs_state_storage_and_jacobian_columns() {
+    let code = generate(
+        &[Function::new::<Rotated>("rotated", "`k R a`.").jacobian(&["r", "k"])],
+        &[Precision::F64],
+    )
+    .unwrap();
+    assert!(code.contains("unit quaternion `[x, y, z, w]`"), "{code}");
+    assert!(
+        code.contains("0-2: `r` (tangent, right perturbation), 3: `k`"),
+        "{code}"
+    );
+    assert!(
+        code.contains("pub fn rotated(args: &Pair) -> ([f64; 3], [[f64; 4]; 3])"),
+        "{code}"
+    );
+    let _ = Momentum::<f64, 3>::zero();
+}
