@@ -351,33 +351,24 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
             .enumerate()
             .any(|(i, n)| matches!(n, Node::Input(x) if *x as usize == k) && live.live[i])
     };
-    // the struct destructured (unused entries and fields become `_`)
-    let mut patterns = Vec::new();
+    // each field's pattern (unused entries become `_`)
+    let mut fields = Vec::new();
     let mut k = 0usize;
     for f in &t.args.fields {
-        let id = ident(f.name);
         let n = f.shape.len();
-        let pattern = if (k..k + n).any(input_live) {
-            let items: Vec<TokenStream> = (k..k + n)
-                .map(|i| {
-                    if input_live(i) {
-                        let id = ident(&names[i]);
-                        quote!(#id)
-                    } else {
-                        quote!(_)
-                    }
-                })
-                .collect();
-            nested(f.shape, &items)
-        } else {
-            quote!(_)
-        };
+        let items: Vec<TokenStream> = (k..k + n)
+            .map(|i| {
+                if input_live(i) {
+                    let id = ident(&names[i]);
+                    quote!(#id)
+                } else {
+                    quote!(_)
+                }
+            })
+            .collect();
+        let any = (k..k + n).any(input_live);
         k += n;
-        patterns.push(if f.shape == Shape::Scalar && input_live(k - 1) {
-            quote!(#id)
-        } else {
-            quote!(#id: #pattern)
-        });
+        fields.push((ident(f.name), nested(f.shape, &items), any, f.shape));
     }
     let printer = Printer {
         g: &t.graph,
@@ -421,18 +412,14 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
         ops.call
     );
     let d = docs(&doc);
-    let mut tokens = quote! {
-        #(#d)*
+    let attrs = quote! {
         #[inline]
         #[must_use]
         #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
-        pub fn #name(args: &#args_ty) -> #ret_ty {
-            let #args_ty { #(#patterns),* } = *args;
-            #(#lets)*
-            #ret
-        }
     };
-    if t.positional {
+    let tokens = if t.positional {
+        // the body takes the fields by reference (the signature other generators are compared
+        // on); the struct version forwards references to them, copying nothing
         let wrapper = ident(&format!("{}_positional", t.name));
         let params: Vec<TokenStream> = t
             .args
@@ -444,29 +431,52 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
                 quote!(#id: &#fty)
             })
             .collect();
-        let inits: Vec<TokenStream> = t
-            .args
-            .fields
+        let refs: Vec<TokenStream> = fields.iter().map(|(id, ..)| quote!(&args.#id)).collect();
+        let destructure: Vec<TokenStream> = fields
             .iter()
-            .map(|f| {
-                let id = ident(f.name);
-                quote!(#id: *#id)
-            })
+            .map(|(id, pattern, _, _)| quote!(let #pattern = *#id;))
             .collect();
         let doc = format!(
             " [`{}`] with each field of [`{}`] as its own argument, in order.",
             t.name, t.args.name
         );
-        tokens.extend(quote! {
-            #[doc = #doc]
+        quote! {
+            #(#d)*
             #[inline]
             #[must_use]
+            pub fn #name(args: &#args_ty) -> #ret_ty {
+                #wrapper(#(#refs),*)
+            }
+            #[doc = #doc]
+            #attrs
             #[allow(clippy::too_many_arguments)]
             pub fn #wrapper(#(#params),*) -> #ret_ty {
-                #name(&#args_ty { #(#inits),* })
+                #(#destructure)*
+                #(#lets)*
+                #ret
             }
-        });
-    }
+        }
+    } else {
+        // the struct destructured (wholly unused fields become `_`; a scalar's entry has the
+        // field's name: shorthand)
+        let patterns: Vec<TokenStream> = fields
+            .iter()
+            .map(|(id, pattern, any, shape)| match (any, shape) {
+                (false, _) => quote!(#id: _),
+                (true, Shape::Scalar) => quote!(#id),
+                (true, _) => quote!(#id: #pattern),
+            })
+            .collect();
+        quote! {
+            #(#d)*
+            #attrs
+            pub fn #name(args: &#args_ty) -> #ret_ty {
+                let #args_ty { #(#patterns),* } = *args;
+                #(#lets)*
+                #ret
+            }
+        }
+    };
     (tokens, ops)
 }
 

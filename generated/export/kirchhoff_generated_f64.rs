@@ -829,138 +829,70 @@ pub mod f64 {
     /// Operations: 470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations, 0 function calls).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
     pub fn control_law(args: &TrackingArgs) -> [f64; 6] {
-        let TrackingArgs {
-            q: [q_0,
-            q_1,
-            q_2,
-            q_3,
-            ],
-            x: [x_0,
-            x_1,
-            x_2,
-            ],
-            pi: [pi_0,
-            pi_1,
-            pi_2,
-            ],
-            p: [p_0,
-            p_1,
-            p_2,
-            ],
-            q_d: [q_d_0,
-            q_d_1,
-            q_d_2,
-            q_d_3,
-            ],
-            x_d: [x_d_0,
-            x_d_1,
-            x_d_2,
-            ],
-            pi_d: [pi_d_0,
-            pi_d_1,
-            pi_d_2,
-            ],
-            p_d: [p_d_0,
-            p_d_1,
-            p_d_2,
-            ],
-            tau_d: [tau_d_0,
-            tau_d_1,
-            tau_d_2,
-            ],
-            f_d: [f_d_0,
-            f_d_1,
-            f_d_2,
-            ],
-            i_inv: [[i_inv_0_0,
-            i_inv_0_1,
-            i_inv_0_2,
-            i_inv_0_3,
-            i_inv_0_4,
-            i_inv_0_5,
-            ],
-            [i_inv_1_0,
-            i_inv_1_1,
-            i_inv_1_2,
-            i_inv_1_3,
-            i_inv_1_4,
-            i_inv_1_5,
-            ],
-            [i_inv_2_0,
-            i_inv_2_1,
-            i_inv_2_2,
-            i_inv_2_3,
-            i_inv_2_4,
-            i_inv_2_5,
-            ],
-            [i_inv_3_0,
-            i_inv_3_1,
-            i_inv_3_2,
-            i_inv_3_3,
-            i_inv_3_4,
-            i_inv_3_5,
-            ],
-            [i_inv_4_0,
-            i_inv_4_1,
-            i_inv_4_2,
-            i_inv_4_3,
-            i_inv_4_4,
-            i_inv_4_5,
-            ],
-            [i_inv_5_0,
-            i_inv_5_1,
-            i_inv_5_2,
-            i_inv_5_3,
-            i_inv_5_4,
-            i_inv_5_5,
-            ],
-            ],
-            k_rp: [k_rp_0,
-            k_rp_1,
-            k_rp_2,
-            ],
-            k_rd: [[k_rd_0_0,
-            k_rd_0_1,
-            k_rd_0_2,
-            ],
-            [k_rd_1_0,
-            k_rd_1_1,
-            k_rd_1_2,
-            ],
-            [k_rd_2_0,
-            k_rd_2_1,
-            k_rd_2_2,
-            ],
-            ],
-            k_xp: [[k_xp_0_0,
-            k_xp_0_1,
-            k_xp_0_2,
-            ],
-            [k_xp_1_0,
-            k_xp_1_1,
-            k_xp_1_2,
-            ],
-            [k_xp_2_0,
-            k_xp_2_1,
-            k_xp_2_2,
-            ],
-            ],
-            k_xd: [[k_xd_0_0,
-            k_xd_0_1,
-            k_xd_0_2,
-            ],
-            [k_xd_1_0,
-            k_xd_1_1,
-            k_xd_1_2,
-            ],
-            [k_xd_2_0,
-            k_xd_2_1,
-            k_xd_2_2,
-            ],
-            ],
-        } = *args;
+        control_law_positional(
+            &args.q,
+            &args.x,
+            &args.pi,
+            &args.p,
+            &args.q_d,
+            &args.x_d,
+            &args.pi_d,
+            &args.p_d,
+            &args.tau_d,
+            &args.f_d,
+            &args.i_inv,
+            &args.k_rp,
+            &args.k_rd,
+            &args.k_xp,
+            &args.k_xd,
+        )
+    }
+    /// [`control_law`] with each field of [`TrackingArgs`] as its own argument, in order.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn control_law_positional(
+        q: &[f64; 4],
+        x: &[f64; 3],
+        pi: &[f64; 3],
+        p: &[f64; 3],
+        q_d: &[f64; 4],
+        x_d: &[f64; 3],
+        pi_d: &[f64; 3],
+        p_d: &[f64; 3],
+        tau_d: &[f64; 3],
+        f_d: &[f64; 3],
+        i_inv: &[[f64; 6]; 6],
+        k_rp: &[f64; 3],
+        k_rd: &[[f64; 3]; 3],
+        k_xp: &[[f64; 3]; 3],
+        k_xd: &[[f64; 3]; 3],
+    ) -> [f64; 6] {
+        let [q_0, q_1, q_2, q_3] = *q;
+        let [x_0, x_1, x_2] = *x;
+        let [pi_0, pi_1, pi_2] = *pi;
+        let [p_0, p_1, p_2] = *p;
+        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
+        let [x_d_0, x_d_1, x_d_2] = *x_d;
+        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
+        let [p_d_0, p_d_1, p_d_2] = *p_d;
+        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
+        let [f_d_0, f_d_1, f_d_2] = *f_d;
+        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
+        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
+        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
+        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
+        i_inv_5_4, i_inv_5_5]] = *i_inv;
+        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
+        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
+        k_rd_2_1, k_rd_2_2]] = *k_rd;
+        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
+        k_xp_2_1, k_xp_2_2]] = *k_xp;
+        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
+        k_xd_2_1, k_xd_2_2]] = *k_xd;
         let t99 = q_d_0 + q_d_0;
         let t100 = q_d_1 + q_d_1;
         let t101 = q_d_2 + q_d_2;
@@ -1082,11 +1014,38 @@ pub mod f64 {
                 - (t121 * t449 + (t115 * t447 + t118 * t448)),
         ]
     }
-    /// [`control_law`] with each field of [`TrackingArgs`] as its own argument, in order.
+    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced from the form with body-frame gains. The Jacobian's columns are 0-2: `q` (tangent, right perturbation), 3-5: `x`, 6-8: `pi`, 9-11: `p` (`12` in all). The value is recomposed from the Jacobian about the expansion point: it is affine in those arguments.
+    ///
+    /// Arguments: [`TrackingArgs`].
+    ///
+    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
     #[inline]
     #[must_use]
+    pub fn control_law_jacobian(args: &TrackingArgs) -> ([f64; 6], [[f64; 12]; 6]) {
+        control_law_jacobian_positional(
+            &args.q,
+            &args.x,
+            &args.pi,
+            &args.p,
+            &args.q_d,
+            &args.x_d,
+            &args.pi_d,
+            &args.p_d,
+            &args.tau_d,
+            &args.f_d,
+            &args.i_inv,
+            &args.k_rp,
+            &args.k_rd,
+            &args.k_xp,
+            &args.k_xd,
+        )
+    }
+    /// [`control_law_jacobian`] with each field of [`TrackingArgs`] as its own argument, in order.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
     #[allow(clippy::too_many_arguments)]
-    pub fn control_law_positional(
+    pub fn control_law_jacobian_positional(
         q: &[f64; 4],
         x: &[f64; 3],
         pi: &[f64; 3],
@@ -1102,166 +1061,30 @@ pub mod f64 {
         k_rd: &[[f64; 3]; 3],
         k_xp: &[[f64; 3]; 3],
         k_xd: &[[f64; 3]; 3],
-    ) -> [f64; 6] {
-        control_law(
-            &TrackingArgs {
-                q: *q,
-                x: *x,
-                pi: *pi,
-                p: *p,
-                q_d: *q_d,
-                x_d: *x_d,
-                pi_d: *pi_d,
-                p_d: *p_d,
-                tau_d: *tau_d,
-                f_d: *f_d,
-                i_inv: *i_inv,
-                k_rp: *k_rp,
-                k_rd: *k_rd,
-                k_xp: *k_xp,
-                k_xd: *k_xd,
-            },
-        )
-    }
-    /// The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian with respect to `(δθ, x, π, p)`, the rotation perturbed on the right, `R exp(δθ^×)`, traced from the form with body-frame gains. The Jacobian's columns are 0-2: `q` (tangent, right perturbation), 3-5: `x`, 6-8: `pi`, 9-11: `p` (`12` in all). The value is recomposed from the Jacobian about the expansion point: it is affine in those arguments.
-    ///
-    /// Arguments: [`TrackingArgs`].
-    ///
-    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
-    #[inline]
-    #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
-    pub fn control_law_jacobian(args: &TrackingArgs) -> ([f64; 6], [[f64; 12]; 6]) {
-        let TrackingArgs {
-            q: [q_0,
-            q_1,
-            q_2,
-            q_3,
-            ],
-            x: [x_0,
-            x_1,
-            x_2,
-            ],
-            pi: [pi_0,
-            pi_1,
-            pi_2,
-            ],
-            p: [p_0,
-            p_1,
-            p_2,
-            ],
-            q_d: [q_d_0,
-            q_d_1,
-            q_d_2,
-            q_d_3,
-            ],
-            x_d: [x_d_0,
-            x_d_1,
-            x_d_2,
-            ],
-            pi_d: [pi_d_0,
-            pi_d_1,
-            pi_d_2,
-            ],
-            p_d: [p_d_0,
-            p_d_1,
-            p_d_2,
-            ],
-            tau_d: [tau_d_0,
-            tau_d_1,
-            tau_d_2,
-            ],
-            f_d: [f_d_0,
-            f_d_1,
-            f_d_2,
-            ],
-            i_inv: [[i_inv_0_0,
-            i_inv_0_1,
-            i_inv_0_2,
-            i_inv_0_3,
-            i_inv_0_4,
-            i_inv_0_5,
-            ],
-            [i_inv_1_0,
-            i_inv_1_1,
-            i_inv_1_2,
-            i_inv_1_3,
-            i_inv_1_4,
-            i_inv_1_5,
-            ],
-            [i_inv_2_0,
-            i_inv_2_1,
-            i_inv_2_2,
-            i_inv_2_3,
-            i_inv_2_4,
-            i_inv_2_5,
-            ],
-            [i_inv_3_0,
-            i_inv_3_1,
-            i_inv_3_2,
-            i_inv_3_3,
-            i_inv_3_4,
-            i_inv_3_5,
-            ],
-            [i_inv_4_0,
-            i_inv_4_1,
-            i_inv_4_2,
-            i_inv_4_3,
-            i_inv_4_4,
-            i_inv_4_5,
-            ],
-            [i_inv_5_0,
-            i_inv_5_1,
-            i_inv_5_2,
-            i_inv_5_3,
-            i_inv_5_4,
-            i_inv_5_5,
-            ],
-            ],
-            k_rp: [k_rp_0,
-            k_rp_1,
-            k_rp_2,
-            ],
-            k_rd: [[k_rd_0_0,
-            k_rd_0_1,
-            k_rd_0_2,
-            ],
-            [k_rd_1_0,
-            k_rd_1_1,
-            k_rd_1_2,
-            ],
-            [k_rd_2_0,
-            k_rd_2_1,
-            k_rd_2_2,
-            ],
-            ],
-            k_xp: [[k_xp_0_0,
-            k_xp_0_1,
-            k_xp_0_2,
-            ],
-            [k_xp_1_0,
-            k_xp_1_1,
-            k_xp_1_2,
-            ],
-            [k_xp_2_0,
-            k_xp_2_1,
-            k_xp_2_2,
-            ],
-            ],
-            k_xd: [[k_xd_0_0,
-            k_xd_0_1,
-            k_xd_0_2,
-            ],
-            [k_xd_1_0,
-            k_xd_1_1,
-            k_xd_1_2,
-            ],
-            [k_xd_2_0,
-            k_xd_2_1,
-            k_xd_2_2,
-            ],
-            ],
-        } = *args;
+    ) -> ([f64; 6], [[f64; 12]; 6]) {
+        let [q_0, q_1, q_2, q_3] = *q;
+        let [x_0, x_1, x_2] = *x;
+        let [pi_0, pi_1, pi_2] = *pi;
+        let [p_0, p_1, p_2] = *p;
+        let [q_d_0, q_d_1, q_d_2, q_d_3] = *q_d;
+        let [x_d_0, x_d_1, x_d_2] = *x_d;
+        let [pi_d_0, pi_d_1, pi_d_2] = *pi_d;
+        let [p_d_0, p_d_1, p_d_2] = *p_d;
+        let [tau_d_0, tau_d_1, tau_d_2] = *tau_d;
+        let [f_d_0, f_d_1, f_d_2] = *f_d;
+        let [[i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+        [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5], [i_inv_2_0,
+        i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5], [i_inv_3_0, i_inv_3_1,
+        i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5], [i_inv_4_0, i_inv_4_1, i_inv_4_2,
+        i_inv_4_3, i_inv_4_4, i_inv_4_5], [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3,
+        i_inv_5_4, i_inv_5_5]] = *i_inv;
+        let [k_rp_0, k_rp_1, k_rp_2] = *k_rp;
+        let [[k_rd_0_0, k_rd_0_1, k_rd_0_2], [k_rd_1_0, k_rd_1_1, k_rd_1_2], [k_rd_2_0,
+        k_rd_2_1, k_rd_2_2]] = *k_rd;
+        let [[k_xp_0_0, k_xp_0_1, k_xp_0_2], [k_xp_1_0, k_xp_1_1, k_xp_1_2], [k_xp_2_0,
+        k_xp_2_1, k_xp_2_2]] = *k_xp;
+        let [[k_xd_0_0, k_xd_0_1, k_xd_0_2], [k_xd_1_0, k_xd_1_1, k_xd_1_2], [k_xd_2_0,
+        k_xd_2_1, k_xd_2_2]] = *k_xd;
         let t98 = q_0 + q_0;
         let t99 = q_1 + q_1;
         let t100 = q_2 + q_2;
@@ -1702,47 +1525,6 @@ pub mod f64 {
                     t1660,
                 ],
             ],
-        )
-    }
-    /// [`control_law_jacobian`] with each field of [`TrackingArgs`] as its own argument, in order.
-    #[inline]
-    #[must_use]
-    #[allow(clippy::too_many_arguments)]
-    pub fn control_law_jacobian_positional(
-        q: &[f64; 4],
-        x: &[f64; 3],
-        pi: &[f64; 3],
-        p: &[f64; 3],
-        q_d: &[f64; 4],
-        x_d: &[f64; 3],
-        pi_d: &[f64; 3],
-        p_d: &[f64; 3],
-        tau_d: &[f64; 3],
-        f_d: &[f64; 3],
-        i_inv: &[[f64; 6]; 6],
-        k_rp: &[f64; 3],
-        k_rd: &[[f64; 3]; 3],
-        k_xp: &[[f64; 3]; 3],
-        k_xd: &[[f64; 3]; 3],
-    ) -> ([f64; 6], [[f64; 12]; 6]) {
-        control_law_jacobian(
-            &TrackingArgs {
-                q: *q,
-                x: *x,
-                pi: *pi,
-                p: *p,
-                q_d: *q_d,
-                x_d: *x_d,
-                pi_d: *pi_d,
-                p_d: *p_d,
-                tau_d: *tau_d,
-                f_d: *f_d,
-                i_inv: *i_inv,
-                k_rp: *k_rp,
-                k_rd: *k_rd,
-                k_xp: *k_xp,
-                k_xd: *k_xd,
-            },
         )
     }
     /// The Lyapunov function `L_E = H_E + ½ tr(K^R_p (I - R_E)) + ½ x_Eᵀ K^x_p x_E` (the theorem's proof, with the halves of the corrected form; `eq:error_hamiltonian`), evaluated as a sum of squares.
