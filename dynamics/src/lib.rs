@@ -62,6 +62,7 @@
 //! | [`planar`] | the planar scenario: CyberShip II along a figure-eight on SE(2) | |
 //! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
 //! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
+#![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
 
 /// The repository's README, whose examples run as doctests.

@@ -194,7 +194,8 @@ impl PlanarRun {
         simulate_with(&cl, self.x0, &self.settings, self.adaptive.as_ref(), record)
     }
 
-    /// Simulates and keeps every output sample.
+    /// Simulates and keeps every output sample (feature `std`).
+    #[cfg(feature = "std")]
     pub fn samples(&self) -> Result<Vec<SE2Sample>, IntegrationError> {
         let mut v = Vec::with_capacity(self.expected_samples());
         self.simulate(|s| v.push(*s))?;

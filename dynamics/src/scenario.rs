@@ -322,7 +322,8 @@ impl Run {
         }
     }
 
-    /// Simulates and keeps every output sample.
+    /// Simulates and keeps every output sample (feature `std`).
+    #[cfg(feature = "std")]
     pub fn samples(&self) -> Result<Vec<SE3Sample>, IntegrationError> {
         let mut v = Vec::with_capacity(self.expected_samples());
         self.simulate(|s| v.push(*s))?;

@@ -183,9 +183,9 @@ impl StepSettings {
                 requirement: "at least 1",
             });
         }
-        let whole = ratio.round();
+        let whole = libm::round(ratio);
         let shortened = (whole * step - horizon).abs() > 1e-9 * horizon;
-        let steps = if shortened { ratio.ceil() } else { whole } as usize;
+        let steps = if shortened { libm::ceil(ratio) } else { whole } as usize;
         Ok(Self {
             step,
             horizon,
@@ -508,7 +508,7 @@ impl AdaptiveSettings {
     /// Number of samples after `t = 0` (the last at the horizon; the tolerance keeps 30 / 0.01
     /// at 3000).
     fn outputs(&self) -> usize {
-        (self.horizon / self.output_interval - 1e-9).ceil().max(1.0) as usize
+        libm::ceil(self.horizon / self.output_interval - 1e-9).max(1.0) as usize
     }
 }
 
@@ -604,7 +604,7 @@ impl core::fmt::Display for IntegrationError {
     }
 }
 
-impl std::error::Error for IntegrationError {}
+impl core::error::Error for IntegrationError {}
 
 /// Simulates the closed loop with the error-controlled RKMK 5(4) of
 /// [`rkmk45_step`], calling `record` at `t = 0`, every `output_interval` and at the horizon. A
@@ -654,19 +654,21 @@ where
         let y = dense.next;
         let mut sum = 0.0;
         for i in 0..N {
-            sum += (de.0[i].to_f64() / s.atol).powi(2);
+            let e = de.0[i].to_f64() / s.atol;
+            sum += e * e;
             let scale = s.atol + s.rtol * x.p.0[i].to_f64().abs().max(y.p.0[i].to_f64().abs());
-            sum += (dp.0[i].to_f64() / scale).powi(2);
+            let e = dp.0[i].to_f64() / scale;
+            sum += e * e;
         }
         stats.evaluations += 7;
-        let err = (sum / (2 * N) as f64).sqrt();
+        let err = libm::sqrt(sum / (2 * N) as f64);
         let finite = err.is_finite() && momentum_finite(&y);
         let factor = if !finite {
             0.2
         } else if err == 0.0 {
             5.0
         } else {
-            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            (0.9 * libm::pow(err, -0.2)).clamp(0.2, 5.0)
         };
         if finite && err <= 1.0 {
             stats.accepted += 1;

@@ -101,7 +101,7 @@ impl Helix {
         // v_d = R_z(-(Ωt + ψ₀)) (-rΩ sin Ωt, rΩ cos Ωt, c) = (rΩ sin ψ₀, rΩ cos ψ₀, c)
         Twist::join(
             Vector3::new(0.0, 0.0, w),
-            Vector3::new(r * w * psi.sin(), r * w * psi.cos(), c),
+            Vector3::new(r * w * libm::sin(psi), r * w * libm::cos(psi), c),
         )
     }
 
@@ -113,7 +113,10 @@ impl Helix {
             helix: *self,
             p_d,
             w_d: -SE3::coad(&u, &p_d),
-            heading: (self.heading_offset.cos(), self.heading_offset.sin()),
+            heading: (
+                libm::cos(self.heading_offset),
+                libm::sin(self.heading_offset),
+            ),
         }
     }
 
@@ -138,7 +141,13 @@ impl Helix {
 impl Curve<6> for Helix {
     type Group<T: Real> = SE3<T>;
     fn at<T: Real>(&self, t: T) -> SE3<T> {
-        self.pose((self.heading_offset.cos(), self.heading_offset.sin()), t)
+        self.pose(
+            (
+                libm::cos(self.heading_offset),
+                libm::sin(self.heading_offset),
+            ),
+            t,
+        )
     }
 }
 

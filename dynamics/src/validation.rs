@@ -167,7 +167,7 @@ impl fmt::Display for ParameterError {
     }
 }
 
-impl std::error::Error for ParameterError {}
+impl core::error::Error for ParameterError {}
 
 /// Checks that every entry is finite, naming the first that is not (by index when there are
 /// several).
@@ -194,11 +194,7 @@ pub(crate) fn sorted_eigenvalues<const N: usize>(
     a: &nalgebra::SMatrix<f64, N, N>,
     what: &'static str,
 ) -> Result<[f64; N], ParameterError> {
-    let e = nalgebra::DMatrix::from_iterator(N, N, a.iter().copied()).symmetric_eigenvalues();
-    let mut v = [0.0; N];
-    for (i, x) in e.iter().enumerate() {
-        v[i] = *x;
-    }
+    let mut v = symmetric_eigenvalues(a);
     if !v.iter().all(|x| x.is_finite()) {
         return Err(ParameterError::OutOfRange {
             what,
@@ -206,8 +202,64 @@ pub(crate) fn sorted_eigenvalues<const N: usize>(
             requirement: "made of entries small enough that its eigenvalues are finite in f64",
         });
     }
-    v.sort_by(f64::total_cmp);
+    v.sort_unstable_by(f64::total_cmp);
     Ok(v)
+}
+
+/// The eigenvalues of the symmetric part of `A` (unordered), by cyclic Jacobi rotations on
+/// `A / max|Aᵢⱼ|` (no allocation, any `N`; Jacobi is accurate to a few ulps of the largest
+/// eigenvalue and converges quadratically: sweeps stop when the off-diagonal part is below
+/// `ε²` of the norm, at most 64). A non-finite entry gives NaN.
+pub fn symmetric_eigenvalues<const N: usize>(a: &nalgebra::SMatrix<f64, N, N>) -> [f64; N] {
+    if !a.iter().all(|x| x.is_finite()) {
+        return [f64::NAN; N];
+    }
+    let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if scale == 0.0 {
+        return [0.0; N];
+    }
+    let mut m = symmetric_part(&(a / scale));
+    let norm2: f64 = m.iter().map(|x| x * x).sum();
+    for _ in 0..64 {
+        let mut off = 0.0;
+        for p in 0..N {
+            for q in p + 1..N {
+                off += m[(p, q)] * m[(p, q)];
+            }
+        }
+        if off <= f64::EPSILON * f64::EPSILON * norm2 {
+            break;
+        }
+        for p in 0..N {
+            for q in p + 1..N {
+                let apq = m[(p, q)];
+                if apq == 0.0 {
+                    continue;
+                }
+                // the rotation that zeroes m[p][q]: t = tan φ, the smaller root of
+                // t² + 2θt - 1 = 0 (θ = (a_qq - a_pp) / 2a_pq), without overflow for large θ
+                let theta = (m[(q, q)] - m[(p, p)]) / (2.0 * apq);
+                let t = if theta.abs() > 1e150 {
+                    0.5 / theta
+                } else {
+                    theta.signum() / (theta.abs() + libm::sqrt(theta * theta + 1.0))
+                };
+                let c = 1.0 / libm::sqrt(t * t + 1.0);
+                let s = t * c;
+                for k in 0..N {
+                    let (mkp, mkq) = (m[(k, p)], m[(k, q)]);
+                    m[(k, p)] = c * mkp - s * mkq;
+                    m[(k, q)] = s * mkp + c * mkq;
+                }
+                for k in 0..N {
+                    let (mpk, mqk) = (m[(p, k)], m[(q, k)]);
+                    m[(p, k)] = c * mpk - s * mqk;
+                    m[(q, k)] = s * mpk + c * mqk;
+                }
+            }
+        }
+    }
+    core::array::from_fn(|i| m[(i, i)] * scale)
 }
 
 /// `(A + Aᵀ)/2` without overflow.

@@ -380,3 +380,38 @@ proptest! {
         let _ = s.build();
     }
 }
+
+proptest! {
+    /// The allocation-free Jacobi eigenvalues (`validation::symmetric_eigenvalues`, what every
+    /// SPD check uses, `no_std`) equal nalgebra's dynamic symmetric eigen-solver to a few ulps
+    /// of the largest eigenvalue, for symmetric 6x6 matrices of any sign and scale from 1e-150
+    /// to 1e150, and for matrices with repeated eigenvalues.
+    #[test]
+    fn jacobi_eigenvalues_equal_nalgebra(entries in proptest::array::uniform21(-1.0..1.0f64), exp in -150i32..150, repeated in proptest::bool::ANY) {
+        use kirchhoff_lie::nalgebra::{DMatrix, Matrix6};
+        let mut a = Matrix6::zeros();
+        let mut k = 0;
+        for i in 0..6 {
+            for j in i..6 {
+                a[(i, j)] = entries[k];
+                a[(j, i)] = entries[k];
+                k += 1;
+            }
+        }
+        if repeated {
+            // Q diag(1, 1, 1, -2, -2, 5) Qᵀ with an orthogonal Q from the entries
+            let q = a.qr().q();
+            a = q * Matrix6::from_diagonal(&kirchhoff_lie::nalgebra::Vector6::new(1.0, 1.0, 1.0, -2.0, -2.0, 5.0)) * q.transpose();
+            a = (a + a.transpose()) * 0.5;
+        }
+        let a = a * 10f64.powi(exp);
+        let mut jacobi = kirchhoff_dynamics::validation::symmetric_eigenvalues(&a);
+        jacobi.sort_by(f64::total_cmp);
+        let mut want: Vec<f64> = DMatrix::from_iterator(6, 6, a.iter().copied()).symmetric_eigenvalues().iter().copied().collect();
+        want.sort_by(f64::total_cmp);
+        let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (x, y) in jacobi.iter().zip(&want) {
+            prop_assert!((x - y).abs() <= 64.0 * f64::EPSILON * scale, "{jacobi:?} vs {want:?}");
+        }
+    }
+}
