@@ -17,13 +17,15 @@
 //!   the same operations in the same order;
 //! * [`functions`]: the paper's SE(3) functions and the planar vessel's law, declared through
 //!   the public API (what `kirchhoff-generated` compiles);
-//! * [`build`]: the build-script helper.
+//! * [`build`]: the build-script helper;
+//! * [`embedded`]: the generated code run on an emulated Cortex-M4F, its flash and stack.
 //!
 //! `cargo run -p kirchhoff-codegen -- ops` prints the counts of the declared functions;
 //! `-- print` the source; `-- export --scalar f32 --out DIR` writes standalone files (`--lang c`
-//! for C).
+//! for C); `-- footprint` the flash and stack of each function on a Cortex-M4F.
 
 pub mod build;
+pub mod embedded;
 pub mod emit;
 pub mod emit_c;
 pub mod expr;

@@ -33,6 +33,10 @@ enum Lang {
 enum Command {
     /// Print the operation count of every generated function.
     Ops,
+    /// Build the Cortex-M4F firmware, run it on QEMU (mps2-an386) and print every function's
+    /// flash and stack bytes in f32 and f64 (needs the thumbv7em-none-eabihf target,
+    /// qemu-system-arm and llvm-tools).
+    Footprint,
     /// Print the generated source (the code `kirchhoff-generated` compiles) to standard output.
     Print {
         /// The scalar type.
@@ -75,6 +79,16 @@ fn main() -> ExitCode {
                 ExitCode::SUCCESS
             }
             Err(e) => fail(e),
+        },
+        Command::Footprint => match kirchhoff_codegen::embedded::footprint_table() {
+            Ok(t) => {
+                print!("{t}");
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                ExitCode::FAILURE
+            }
         },
         Command::Print { scalar } => {
             match kirchhoff_codegen::generate(&functions, &[precision(scalar)]) {

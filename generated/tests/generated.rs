@@ -7,6 +7,7 @@ mod generated {
     pub mod allocations;
     pub mod c_backend;
     pub mod common;
+    pub mod embedded;
     pub mod equivalence;
     pub mod planar;
     pub mod scenario;

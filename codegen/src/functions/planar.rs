@@ -86,3 +86,24 @@ pub fn all() -> Vec<Function> {
         .jacobian(&["x"]),
     ]
 }
+
+/// The arguments of the planar law at a state, desired sample and controller (for tests and
+/// the embedded run; `PlanarArgs::storage` gives the generated struct's entries).
+pub fn planar_args(
+    x: &SE2Cotangent<f64>,
+    d: &Desired<SE2<f64>, 3>,
+    tracker: &SE2Tracker<f64>,
+) -> PlanarArgs<f64> {
+    let g = &tracker.gains;
+    PlanarArgs {
+        x: *x,
+        q_d: d.q,
+        p_d: d.p,
+        w_d: d.w,
+        i_inv: *tracker.inertia.inverse(),
+        k_rp: g.k_rp,
+        k_rd: g.k_rd,
+        k_xp: g.k_xp,
+        k_xd: g.k_xd,
+    }
+}

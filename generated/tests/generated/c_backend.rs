@@ -6,6 +6,7 @@
 //! the test (it is never skipped).
 
 use super::common::{Args, desired, planar_args, state};
+use crate::rust_outputs;
 use kirchhoff_codegen::emit_c::{prefix, struct_name};
 use kirchhoff_codegen::functions::all;
 use kirchhoff_codegen::{Precision, Shape, StoreArguments, Traced};
@@ -134,59 +135,6 @@ fn storage(t: &Traced, a: &Args, planar: &[f64]) -> Vec<f64> {
         "PlanarArgs" => planar.to_vec(),
         other => panic!("an argument struct this test does not know: {other}"),
     }
-}
-
-/// Outputs as one flat list of f64.
-trait Flat {
-    fn flat(&self, out: &mut Vec<f64>);
-}
-impl Flat for f64 {
-    fn flat(&self, out: &mut Vec<f64>) {
-        out.push(*self);
-    }
-}
-impl Flat for f32 {
-    fn flat(&self, out: &mut Vec<f64>) {
-        out.push(f64::from(*self));
-    }
-}
-impl<T: Flat, const N: usize> Flat for [T; N] {
-    fn flat(&self, out: &mut Vec<f64>) {
-        self.iter().for_each(|x| x.flat(out));
-    }
-}
-impl<A: Flat, B: Flat> Flat for (A, B) {
-    fn flat(&self, out: &mut Vec<f64>) {
-        self.0.flat(out);
-        self.1.flat(out);
-    }
-}
-
-/// Every generated Rust function by name, called on stored entries (converted to the module's
-/// scalar); an unknown name fails, so the list covers `functions::all()`.
-macro_rules! rust_outputs {
-    ($m:ident, $ty:ty, $name:expr, $s:expr) => {{
-        use kirchhoff_generated::$m as k;
-        let s: Vec<$ty> = $s.iter().map(|x| *x as $ty).collect();
-        let mut v = Vec::new();
-        macro_rules! call {
-            ($args:ident, $f:ident) => {
-                k::$f(&k::$args::from_storage(&s[..].try_into().expect("length"))).flat(&mut v)
-            };
-        }
-        match $name {
-            "control_law" => call!(TrackingArgs, control_law),
-            "control_law_jacobian" => call!(TrackingArgs, control_law_jacobian),
-            "lyapunov" => call!(LyapunovArgs, lyapunov),
-            "lyapunov_gradient" => call!(LyapunovArgs, lyapunov_gradient),
-            "closed_loop" => call!(TrackingArgs, closed_loop),
-            "closed_loop_jacobian" => call!(TrackingArgs, closed_loop_jacobian),
-            "planar_law" => call!(PlanarArgs, planar_law),
-            "planar_law_jacobian" => call!(PlanarArgs, planar_law_jacobian),
-            other => panic!("a generated function this test does not call: {other}"),
-        }
-        v
-    }};
 }
 
 #[test]
@@ -319,4 +267,54 @@ fn parse_hex(s: &str) -> f64 {
     }
     let v = v * 2f64.powi(exp);
     if neg { -v } else { v }
+}
+
+/// The README's C program ("Embedding") compiles against the exported f32 files under the
+/// strict flags and runs to exit status 0 (the law returns the feed-forward on the desired
+/// state).
+#[test]
+fn readme_c_example_compiles_and_runs() {
+    let readme = include_str!("../../../README.md");
+    let program = readme
+        .split("## Embedding")
+        .nth(1)
+        .and_then(|s| s.split("```c\n").nth(1))
+        .and_then(|s| s.split("```").next())
+        .expect("README.md's Embedding section has a C program");
+    let dir = std::env::temp_dir().join(format!("kirchhoff-c-readme-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = Precision::F32;
+    let (h, c) = kirchhoff_codegen::export_c(&all(), p).unwrap();
+    let stem = kirchhoff_codegen::export_file_stem(p);
+    std::fs::write(dir.join(format!("{stem}.h")), h).unwrap();
+    std::fs::write(dir.join(format!("{stem}.c")), c).unwrap();
+    std::fs::write(dir.join("main.c"), program).unwrap();
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let exe = dir.join("readme");
+    let out = Command::new(&cc)
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-ffp-contract=off",
+        ])
+        .arg(dir.join("main.c"))
+        .arg(dir.join(format!("{stem}.c")))
+        .arg("-o")
+        .arg(&exe)
+        .output()
+        .unwrap_or_else(|e| panic!("the C compiler `{cc}` cannot be run: {e}"));
+    assert!(
+        out.status.success(),
+        "the README's C program does not compile:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let status = Command::new(&exe).status().unwrap();
+    assert!(
+        status.success(),
+        "the README's C program exits with {status}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

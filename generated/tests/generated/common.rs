@@ -169,3 +169,58 @@ pub fn planar_args() -> impl Strategy<Value = kirchhoff_codegen::functions::plan
             },
         )
 }
+
+/// Outputs as one flat list of f64.
+pub trait Flat {
+    fn flat(&self, out: &mut Vec<f64>);
+}
+impl Flat for f64 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(*self);
+    }
+}
+impl Flat for f32 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(f64::from(*self));
+    }
+}
+impl<T: Flat, const N: usize> Flat for [T; N] {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.iter().for_each(|x| x.flat(out));
+    }
+}
+impl<A: Flat, B: Flat> Flat for (A, B) {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.0.flat(out);
+        self.1.flat(out);
+    }
+}
+
+/// Every generated Rust function by name, called on stored entries (converted to the module's
+/// scalar); an unknown name fails, so the list covers `functions::all()`.
+#[macro_export]
+macro_rules! rust_outputs {
+    ($m:ident, $ty:ty, $name:expr, $s:expr) => {{
+        use kirchhoff_generated::$m as k;
+        use $crate::generated::common::Flat as _;
+        let s: Vec<$ty> = $s.iter().map(|x| *x as $ty).collect();
+        let mut v = Vec::new();
+        macro_rules! call {
+            ($args:ident, $f:ident) => {
+                k::$f(&k::$args::from_storage(&s[..].try_into().expect("length"))).flat(&mut v)
+            };
+        }
+        match $name {
+            "control_law" => call!(TrackingArgs, control_law),
+            "control_law_jacobian" => call!(TrackingArgs, control_law_jacobian),
+            "lyapunov" => call!(LyapunovArgs, lyapunov),
+            "lyapunov_gradient" => call!(LyapunovArgs, lyapunov_gradient),
+            "closed_loop" => call!(TrackingArgs, closed_loop),
+            "closed_loop_jacobian" => call!(TrackingArgs, closed_loop_jacobian),
+            "planar_law" => call!(PlanarArgs, planar_law),
+            "planar_law_jacobian" => call!(PlanarArgs, planar_law_jacobian),
+            other => panic!("a generated function this test does not call: {other}"),
+        }
+        v
+    }};
+}
