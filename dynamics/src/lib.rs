@@ -70,6 +70,7 @@
 #[doc = include_str!("../../README.md")]
 pub struct Readme;
 
+pub mod allocation;
 #[cfg(feature = "config")]
 pub mod config;
 pub mod controller;

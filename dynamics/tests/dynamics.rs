@@ -1,6 +1,7 @@
 //! The kirchhoff-dynamics test suite (one binary).
 
 mod dynamics {
+    pub mod allocation;
     pub mod cli;
     pub mod common;
     pub mod controller;

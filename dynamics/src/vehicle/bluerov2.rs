@@ -10,6 +10,7 @@
 
 use crate::inertia::Inertia;
 use crate::model::ModelTerms;
+use crate::vehicle::thrusters::{Thruster, Thrusters};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::skew;
 
@@ -46,5 +47,55 @@ pub fn damping() -> ModelTerms<f64> {
         linear_damping: LINEAR_DAMPING,
         quadratic_damping: QUADRATIC_DAMPING,
         ..ModelTerms::default()
+    }
+}
+
+/// The T200's largest forward thrust at 16 V (N): 5.25 kgf, Blue Robotics' published
+/// performance data.
+pub const T200_FORWARD_16V: f64 = 5.25 * 9.80665;
+/// The T200's largest reverse thrust at 16 V (N): 4.1 kgf.
+pub const T200_REVERSE_16V: f64 = 4.1 * 9.80665;
+
+/// The Heavy's eight T200 thrusters at 16 V (forward 51.5 N, reverse 40.2 N), instantaneous
+/// response and no deadband (set `time_constant`, `deadband` for more).
+///
+/// Geometry from Wu (2018), as in the BlueROV2 benchmark simulator of von Benzon et al.
+/// (*J. Mar. Sci. Eng.* 10, 1898, 2022), body frame `x` forward, `y` starboard, `z` down:
+///
+/// | thruster | where | position (m) | positive thrust along |
+/// | --- | --- | --- | --- |
+/// | T1 | front right, horizontal | (0.156, 0.111, 0.085) | (cos 45°, -sin 45°, 0) |
+/// | T2 | front left, horizontal | (0.156, -0.111, 0.085) | (cos 45°, sin 45°, 0) |
+/// | T3 | rear right, horizontal | (-0.156, 0.111, 0.085) | (-cos 45°, -sin 45°, 0) |
+/// | T4 | rear left, horizontal | (-0.156, -0.111, 0.085) | (-cos 45°, sin 45°, 0) |
+/// | T5 | front right, vertical | (0.120, 0.218, 0) | (0, 0, -1), up |
+/// | T6 | front left, vertical | (0.120, -0.218, 0) | (0, 0, -1) |
+/// | T7 | rear right, vertical | (-0.120, 0.218, 0) | (0, 0, -1) |
+/// | T8 | rear left, vertical | (-0.120, -0.218, 0) | (0, 0, -1) |
+///
+/// The numbering and the sign of positive thrust are this crate's (the forward direction of a
+/// T200 is the stronger one). At ±40 N per thruster the single-axis capabilities are the
+/// published [`WRENCH_LIMITS`] (tested).
+pub fn thrusters() -> Thrusters<8> {
+    let c = core::f64::consts::FRAC_1_SQRT_2;
+    let t = |position: [f64; 3], direction: [f64; 3]| Thruster {
+        position,
+        direction,
+        max_forward: T200_FORWARD_16V,
+        max_reverse: T200_REVERSE_16V,
+    };
+    Thrusters {
+        thrusters: [
+            t([0.156, 0.111, 0.085], [c, -c, 0.0]),
+            t([0.156, -0.111, 0.085], [c, c, 0.0]),
+            t([-0.156, 0.111, 0.085], [-c, -c, 0.0]),
+            t([-0.156, -0.111, 0.085], [-c, c, 0.0]),
+            t([0.120, 0.218, 0.0], [0.0, 0.0, -1.0]),
+            t([0.120, -0.218, 0.0], [0.0, 0.0, -1.0]),
+            t([-0.120, 0.218, 0.0], [0.0, 0.0, -1.0]),
+            t([-0.120, -0.218, 0.0], [0.0, 0.0, -1.0]),
+        ],
+        time_constant: 0.0,
+        deadband: 0.0,
     }
 }
