@@ -81,6 +81,7 @@ pub mod integrator;
 pub mod model;
 pub mod planar;
 pub mod reference;
+pub mod sampled;
 pub mod scenario;
 #[cfg(feature = "serde")]
 pub mod serde_matrix;

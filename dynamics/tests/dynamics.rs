@@ -10,6 +10,7 @@ mod dynamics {
     pub mod model;
     pub mod planar;
     pub mod robustness;
+    pub mod sampled;
     pub mod scenario;
     pub mod trajectory;
 }

@@ -1,0 +1,188 @@
+//! The sampled-data loop with thrusters: disturbance rejection under a current, re-anchoring,
+//! delay and noise, determinism.
+
+use kirchhoff_dynamics::allocation::BoxLeastSquares;
+use kirchhoff_dynamics::model::Kirchhoff;
+use kirchhoff_dynamics::sampled::{Noise, SampledLoop, SampledSettings};
+use kirchhoff_dynamics::scenario::Scenario;
+use kirchhoff_dynamics::trajectory::Trajectory;
+use kirchhoff_dynamics::vehicle::bluerov2;
+use kirchhoff_lie::nalgebra::Vector3;
+use kirchhoff_lie::{LieGroup, SE3};
+
+fn settings(observer_gain: f64, reanchor: bool) -> SampledSettings {
+    SampledSettings {
+        rate: 100.0,
+        substeps: 4,
+        delay: 0,
+        noise: Noise::default(),
+        seed: 1,
+        reanchor,
+        observer_gain,
+    }
+}
+
+/// The largest position error over the last `tail` seconds of a `horizon`-second run on the
+/// helix with Wu's damping and a current, starting on the desired state.
+fn steady_error(current: f64, s: SampledSettings, horizon: f64, tail: f64) -> f64 {
+    let run = Scenario::paper().build().unwrap();
+    let mut terms = bluerov2::damping();
+    terms.current = Vector3::new(current, 0.0, 0.0);
+    let plant = Kirchhoff {
+        terms: Some(terms),
+        ..run.plant
+    };
+    let thrusters = bluerov2::thrusters();
+    let allocator = BoxLeastSquares::attitude_first(thrusters);
+    let l = SampledLoop {
+        plant: &plant,
+        tracker: &run.tracker,
+        trajectory: &run.helix,
+        thrusters: &thrusters,
+        allocator: &allocator,
+        settings: s,
+    };
+    let x0 = run.helix.desired(0.0).state();
+    let samples = (horizon * s.rate) as usize;
+    let mut worst = 0.0f64;
+    l.simulate(&x0, samples, |r| {
+        if r.t >= horizon - tail {
+            worst = worst.max((r.x.q.translation - r.desired.q.translation).norm());
+        }
+    })
+    .expect("the run completes");
+    worst
+}
+
+#[test]
+fn disturbance_observer_removes_the_steady_error_of_a_current() {
+    let without = steady_error(0.2, settings(0.0, true), 60.0, 20.0);
+    let with = steady_error(0.2, settings(10.0, true), 60.0, 20.0);
+    println!(
+        "0.2 m/s current, Wu's damping, 100 Hz: steady position error {without:.4} m without, {with:.5} m with the observer"
+    );
+    assert!(without > 0.1, "{without}");
+    assert!(with < 0.01, "{with}");
+}
+
+/// The helix translated by `c`: the same task, farther from the inertial origin.
+struct Shifted<'a>(
+    &'a kirchhoff_dynamics::trajectory::HelixTrajectory,
+    Vector3<f64>,
+);
+
+impl Trajectory<SE3<f64>, 6> for Shifted<'_> {
+    fn desired(&self, t: f64) -> kirchhoff_dynamics::error::Desired<SE3<f64>, 6> {
+        let mut d = self.0.desired(t);
+        d.q.translation += self.1;
+        d
+    }
+}
+
+/// The position error at the end of a 20 s run from the paper's perturbation scaled by
+/// `1/10`, with the helix `distance` metres from the origin; `None` if it diverges.
+fn final_error(distance: f64, s: SampledSettings) -> Option<f64> {
+    let run = Scenario::paper().build().unwrap();
+    let shift = Vector3::new(distance, 0.0, 0.0);
+    let helix = Shifted(&run.helix, shift);
+    let thrusters = bluerov2::thrusters().with_symmetric_limit(1e6);
+    let allocator = BoxLeastSquares::attitude_first(thrusters);
+    let l = SampledLoop {
+        plant: &run.plant,
+        tracker: &run.tracker,
+        trajectory: &helix,
+        thrusters: &thrusters,
+        allocator: &allocator,
+        settings: s,
+    };
+    let d0 = helix.desired(0.0);
+    let mut x0 = d0.state();
+    x0.q = x0.q.compose(&SE3::exp(&kirchhoff_lie::Twist::from_fn(|i| {
+        [0.15, 0.45, 0.06, 0.1, 0.15, 0.08][i]
+    })));
+    let mut last = f64::NAN;
+    let ok = l.simulate(&x0, (20.0 * s.rate) as usize, |r| {
+        last = (r.x.q.translation - r.desired.q.translation).norm()
+            + r.desired
+                .q
+                .rotation
+                .inverse()
+                .compose(&r.x.q.rotation)
+                .log()
+                .0
+                .norm();
+    });
+    match ok {
+        Ok(_) if last.is_finite() && last < 1e3 => Some(last),
+        _ => None,
+    }
+}
+
+#[test]
+fn reanchoring_makes_the_loop_independent_of_the_origin() {
+    // with a fixed origin the loop stiffens with the lever arm |x_d|: sampled at 1 kHz it
+    // converges on the paper's helix (radius 2 m), at 100 Hz it is lost already there
+    let fast = SampledSettings {
+        rate: 1000.0,
+        substeps: 1,
+        ..settings(0.0, false)
+    };
+    let fixed = final_error(0.0, fast).expect("converges at 1 kHz");
+    assert!(fixed < 1e-3, "{fixed}");
+    assert!(final_error(0.0, settings(0.0, false)).is_none_or(|e| e > 1.0));
+    // re-anchored, the run 1000 m away is the run at the origin, to round-off of the shift
+    let near = final_error(0.0, settings(0.0, true)).unwrap();
+    let far = final_error(1000.0, settings(0.0, true)).unwrap();
+    assert!(near < 1e-3 && (near - far).abs() < 1e-6, "{near} vs {far}");
+}
+
+#[test]
+fn thrusts_stay_within_bounds_and_runs_are_reproducible_with_delay_and_noise() {
+    let run = Scenario::paper().build().unwrap();
+    let mut terms = bluerov2::damping();
+    terms.current = Vector3::new(0.1, 0.05, 0.0);
+    let plant = Kirchhoff {
+        terms: Some(terms),
+        ..run.plant
+    };
+    let mut thrusters = bluerov2::thrusters();
+    thrusters.time_constant = 0.05;
+    let allocator = BoxLeastSquares::attitude_first(thrusters);
+    let mut s = settings(10.0, true);
+    s.delay = 8; // 20 ms at 4 substeps of 2.5 ms
+    s.noise = Noise {
+        attitude: 1e-3,
+        position: 2e-3,
+        momentum: 0.02,
+    };
+    let (lo, hi) = thrusters.bounds();
+    let go = |seed: u64| {
+        let l = SampledLoop {
+            plant: &plant,
+            tracker: &run.tracker,
+            trajectory: &run.helix,
+            thrusters: &thrusters,
+            allocator: &allocator,
+            settings: SampledSettings { seed, ..s },
+        };
+        let mut out = Vec::new();
+        l.simulate(&run.x0, 1000, |r| {
+            for i in 0..8 {
+                assert!(r.allocation.thrusts[i] >= lo[i] && r.allocation.thrusts[i] <= hi[i]);
+                assert!(r.thrusts[i] >= lo[i] - 1e-9 && r.thrusts[i] <= hi[i] + 1e-9);
+            }
+            out.push((r.t, r.x.q.translation, r.allocation.thrusts));
+        })
+        .expect("completes");
+        out
+    };
+    let (a, b, c) = (go(7), go(7), go(8));
+    assert_eq!(a, b, "the same seed gives the same run");
+    assert_ne!(a, c, "another seed gives other noise");
+    // the initial 4.8 rad error saturates the thrusters at first
+    assert!(
+        a.iter()
+            .take(50)
+            .any(|(_, _, t)| (0..8).any(|i| t[i] <= lo[i] + 1e-9 || t[i] >= hi[i] - 1e-9))
+    );
+}
