@@ -186,3 +186,43 @@ fn thrusts_stay_within_bounds_and_runs_are_reproducible_with_delay_and_noise() {
             .any(|(_, _, t)| (0..8).any(|i| t[i] <= lo[i] + 1e-9 || t[i] >= hi[i] - 1e-9))
     );
 }
+
+/// The frozen-time linearisation of the paper's loop at the helix's desired state placed
+/// `distance` metres from the origin: `(stiffest |λ|, slowest stable control rate)`.
+fn origin_study(distance: Option<f64>) -> (f64, f64) {
+    use kirchhoff_dynamics::linearization::{law, plant, sampled_limit, spectral_radius};
+    use kirchhoff_lie::nalgebra::DMatrix;
+    let run = Scenario::paper().build().unwrap();
+    let d0 = run.helix.desired(0.0);
+    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
+    let mut d = d0;
+    // `None`: re-anchored, the desired position at the origin
+    d.q.translation = d0.q.translation.normalize() * distance.unwrap_or(0.0);
+    let k = law(&run.tracker, &d.state(), &d);
+    let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
+    (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+}
+
+/// The study of the README ("The inertial origin"): with a fixed origin the stiffest mode and the
+/// slowest stable sampling rate grow like the square of the distance, and 100 Hz suffices only
+/// within about a metre; re-anchored, both are those at the origin, at any distance.
+#[test]
+fn the_origin_study_of_the_readme() {
+    let (l0, r0) = origin_study(None);
+    let (l1, r1) = origin_study(Some(1.0));
+    let (l10, r10) = origin_study(Some(10.0));
+    let (l100, r100) = origin_study(Some(100.0));
+    assert!(
+        (37.0..39.0).contains(&l0) && (35.0..38.0).contains(&r0),
+        "{l0} {r0}"
+    );
+    assert!(
+        r1 > 100.0 && origin_study(Some(0.9)).1 < 100.0,
+        "100 Hz is the limit near 1 m: {r1}"
+    );
+    for (l, r) in [(l10, r10), (l100, r100)] {
+        assert!(l > l0 && r > r0);
+    }
+    assert!((l100 / l10 / 100.0 - 1.0).abs() < 0.1 && (r100 / r10 / 100.0 - 1.0).abs() < 0.1);
+    let _ = l1;
+}

@@ -1,0 +1,171 @@
+//! Linearisations of the SE(3) loop in the coordinates `(δθ, x, π, p)` (the rotation perturbed
+//! on the right, `R exp(δθ^×)`, the position inertial, the momenta body-frame), by dual numbers
+//! of the generic code: the plant's `A`, `B`, the law's `K`, the continuous closed loop
+//! `A + BK` and the sampled one `e^{AT} + ∫₀ᵀ e^{As} ds B K` (`docs/math.md`, section 10). Used by
+//! the study of the inertial origin (`cargo run --release -p kirchhoff-dynamics --example
+//! origin_study`).
+
+use crate::controller::SE3Tracker;
+use crate::error::Desired;
+use crate::model::LiePoisson;
+use kirchhoff_lie::nalgebra::{DMatrix, Matrix3, SMatrix, Vector3};
+use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3, Scalar, Wrench, skew};
+
+/// A state as dual constants, seeded along coordinate `j` of `(δθ, x, π, p)`: the rotation
+/// `R (I + ε e_j^×)` (exactly orthogonal to first order), the others plainly.
+pub fn perturb<S: Scalar>(x: &SE3Cotangent<S>, j: usize) -> SE3Cotangent<Dual<S>> {
+    let c = |v: S| Dual::constant(v);
+    let mut y = SE3Cotangent::new(
+        SE3::new(
+            SO3::from_matrix_unchecked(x.q.rotation.matrix().map(c)),
+            x.q.translation.map(c),
+        ),
+        Momentum(x.p.0.map(c)),
+    );
+    let one = Dual::new(S::zero(), S::one());
+    if j < 3 {
+        let mut e = Vector3::zeros();
+        e[j] = one;
+        let r = y.q.rotation.matrix() * (Matrix3::identity() + skew(&e));
+        y.q.rotation = SO3::from_matrix_unchecked(r);
+    } else if j < 6 {
+        y.q.translation[j - 3].du = S::one();
+    } else if j < 12 {
+        y.p.0[j - 6].du = S::one();
+    }
+    y
+}
+
+fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<SE3<Dual<f64>>, 6> {
+    let c = Dual::constant;
+    Desired {
+        q: SE3::new(
+            SO3::from_matrix_unchecked(d.q.rotation.matrix().map(c)),
+            d.q.translation.map(c),
+        ),
+        p: Momentum(d.p.0.map(c)),
+        w: Momentum(d.w.0.map(c)),
+    }
+}
+
+/// `(ω, R v, π̇, ṗ)` of the ideal plant under a wrench.
+fn rates<S: Scalar>(
+    plant: &LiePoisson<SE3<S>, 6>,
+    x: &SE3Cotangent<S>,
+    w: &Wrench<S, 6>,
+) -> [S; 12] {
+    let (u, pdot) = plant.lie_poisson(&x.p, w);
+    let (om, v) = u.split();
+    let xdot = x.q.rotation.act(&v);
+    core::array::from_fn(|i| match i {
+        0..3 => om[i],
+        3..6 => xdot[i - 3],
+        _ => pdot.0[i - 6],
+    })
+}
+
+/// The ideal plant's `A = ∂(ω, Rv, π̇, ṗ)/∂(δθ, x, π, p)` (12 x 12) and `B = ∂/∂W` (12 x 6) at a
+/// state under a wrench.
+pub fn plant(
+    plant: &LiePoisson<SE3<f64>, 6>,
+    x: &SE3Cotangent<f64>,
+    w: &Wrench<f64, 6>,
+) -> (SMatrix<f64, 12, 12>, SMatrix<f64, 12, 6>) {
+    let dp = LiePoisson::<SE3<Dual<f64>>, 6>::new(plant.inertia.cast());
+    let wd = Momentum(w.0.map(Dual::constant));
+    let mut a = SMatrix::zeros();
+    for j in 0..12 {
+        let r = rates(&dp, &perturb(x, j), &wd);
+        for i in 0..12 {
+            a[(i, j)] = r[i].du;
+        }
+    }
+    let xd = perturb(x, 12);
+    let mut b = SMatrix::zeros();
+    for j in 0..6 {
+        let mut wj = wd;
+        wj.0[j].du = 1.0;
+        let r = rates(&dp, &xd, &wj);
+        for i in 0..12 {
+            b[(i, j)] = r[i].du;
+        }
+    }
+    (a, b)
+}
+
+/// The law's Jacobian `K = ∂W/∂(δθ, x, π, p)` (6 x 12) at a state and desired sample.
+pub fn law(
+    tracker: &SE3Tracker<f64>,
+    x: &SE3Cotangent<f64>,
+    d: &Desired<SE3<f64>, 6>,
+) -> SMatrix<f64, 6, 12> {
+    let dt = SE3Tracker::new(tracker.inertia.cast(), tracker.gains.cast());
+    let dd = lift_desired(d);
+    let mut k = SMatrix::zeros();
+    for j in 0..12 {
+        let w = dt.wrench(&perturb(x, j), &dd);
+        for i in 0..6 {
+            k[(i, j)] = w.0[i].du;
+        }
+    }
+    k
+}
+
+/// The largest `|λ|` of a square matrix's eigenvalues (faer's eigensolver); NaN if it fails.
+pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
+    let f = faer::Mat::<f64>::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]);
+    match f.eigenvalues() {
+        Ok(e) => e.iter().map(|z| z.norm()).fold(0.0, f64::max),
+        Err(_) => f64::NAN,
+    }
+}
+
+/// The sampled closed loop over a period `T`: `e^{AT} + ∫₀ᵀ e^{As} ds B K`, from the
+/// exponential of `[[A, B], [0, 0]] T`.
+pub fn sampled(
+    a: &SMatrix<f64, 12, 12>,
+    b: &SMatrix<f64, 12, 6>,
+    k: &SMatrix<f64, 6, 12>,
+    period: f64,
+) -> DMatrix<f64> {
+    let mut m = DMatrix::zeros(18, 18);
+    m.view_mut((0, 0), (12, 12)).copy_from(&(a * period));
+    m.view_mut((0, 12), (12, 6)).copy_from(&(b * period));
+    let e = m.exp();
+    let phi = e.view((0, 0), (12, 12)).into_owned();
+    let gamma = e.view((0, 12), (12, 6)).into_owned();
+    phi + gamma * DMatrix::from_iterator(6, 12, k.iter().copied())
+}
+
+/// The largest control period for which the sampled loop is stable (spectral radius below
+/// `1 + 1e-9`: the slow modes' eigenvalues are within round-off of 1 at tiny periods):
+/// scanned on a logarithmic grid from `1e-10` s and refined by bisection to 1 %; `f64::INFINITY`
+/// if stable up to 10 s, `0` if unstable at `1e-10` s.
+pub fn sampled_limit(
+    a: &SMatrix<f64, 12, 12>,
+    b: &SMatrix<f64, 12, 6>,
+    k: &SMatrix<f64, 6, 12>,
+) -> f64 {
+    let stable = |t: f64| spectral_radius(&sampled(a, b, k, t)) < 1.0 + 1e-9;
+    let mut lo = 1e-10;
+    if !stable(lo) {
+        return 0.0;
+    }
+    let mut hi = lo;
+    while stable(hi) {
+        lo = hi;
+        hi *= 1.5;
+        if hi > 10.0 {
+            return f64::INFINITY;
+        }
+    }
+    while hi / lo > 1.01 {
+        let mid = libm::sqrt(lo * hi);
+        if stable(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
