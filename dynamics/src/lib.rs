@@ -82,6 +82,7 @@ pub mod integrator;
 pub mod linearization;
 pub mod model;
 pub mod planar;
+pub mod realistic;
 pub mod reference;
 pub mod sampled;
 pub mod scenario;

@@ -71,6 +71,14 @@ impl Flow for () {
     }
 }
 
+/// `true` stops.
+impl Flow for bool {
+    #[inline]
+    fn stops(&self) -> bool {
+        *self
+    }
+}
+
 impl Flow for ControlFlow<()> {
     #[inline]
     fn stops(&self) -> bool {

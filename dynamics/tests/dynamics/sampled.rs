@@ -226,3 +226,43 @@ fn the_origin_study_of_the_readme() {
     assert!((l100 / l10 / 100.0 - 1.0).abs() < 0.1 && (r100 / r10 / 100.0 - 1.0).abs() < 0.1);
     let _ = l1;
 }
+
+/// `bluerov2-realistic` converges to the helix within the thrusters' limits and stays on it.
+#[test]
+fn realistic_scenario_converges_within_the_thrusters_limits() {
+    use kirchhoff_dynamics::realistic::RealisticScenario;
+    let run = RealisticScenario::bluerov2().build().unwrap();
+    let (lo, hi) = run.thrusters.bounds();
+    let mut worst_late = (0.0f64, 0.0f64);
+    let mut saturated = 0;
+    run.simulate(|s| {
+        for i in 0..8 {
+            assert!(s.control.thrusts[i] >= lo[i] - 1e-9 && s.control.thrusts[i] <= hi[i] + 1e-9);
+        }
+        saturated += usize::from(s.control.allocation.saturated);
+        if s.base.t > 30.0 {
+            let d = &s.base.desired.q;
+            let e = (s.base.x.q.translation - d.translation).norm();
+            let a = d
+                .rotation
+                .inverse()
+                .compose(&s.base.x.q.rotation)
+                .log()
+                .0
+                .norm();
+            worst_late = (worst_late.0.max(e), worst_late.1.max(a));
+        }
+        false
+    })
+    .expect("completes");
+    println!(
+        "realistic: after 30 s at most {:.4} m and {:.4} rad off the helix; {saturated} recorded samples saturated",
+        worst_late.0, worst_late.1
+    );
+    // noise of 2 mm and 1 mrad on the measurements
+    assert!(worst_late.0 < 0.01 && worst_late.1 < 0.01, "{worst_late:?}");
+    assert!(
+        saturated > 0,
+        "the 4.8 rad initial error saturates the thrusters"
+    );
+}

@@ -1,0 +1,412 @@
+//! The scenario `bluerov2-realistic`: the paper's vehicle and helix flown the way a real
+//! BlueROV2 Heavy would be — Wu's damping and a current the controller does not model, eight
+//! saturating T200 thrusters with a first-order response behind the saturation-aware
+//! allocation, control at 100 Hz with measurement noise, the disturbance observer and the
+//! origin re-anchored at every sample ([`crate::sampled`]). The theorem covers none of this
+//! (saturation, sampling, delay, noise, re-anchoring and unmodelled damping are outside it);
+//! what the run shows is measured.
+
+use crate::allocation::{Allocator, BoxLeastSquares, PseudoInverse};
+use crate::controller::SE3Tracker;
+use crate::error::equivariant_error;
+use crate::gains::SE3Gains;
+use crate::inertia::Inertia;
+use crate::model::{Kirchhoff, ModelTerms};
+use crate::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
+use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
+use crate::sim::{Flow, IntegrationError, Sample};
+use crate::trajectory::{Helix, HelixTrajectory};
+use crate::validation::ParameterError;
+use crate::vehicle::bluerov2;
+use crate::vehicle::thrusters::Thrusters;
+use kirchhoff_lie::nalgebra::Vector3;
+use kirchhoff_lie::{SE3Cotangent, Wrench};
+
+/// The thrusters' limits and response (the same for all eight).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct ThrusterParams {
+    /// Largest forward thrust (N).
+    pub max_forward: f64,
+    /// Largest reverse thrust (N, positive).
+    pub max_reverse: f64,
+    /// First-order time constant (s); `0` for none.
+    pub time_constant: f64,
+    /// Deadband of the command (N).
+    pub deadband: f64,
+}
+
+/// How a wrench becomes thrusts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
+pub enum AllocationMethod {
+    /// Weighted box-constrained least squares ([`BoxLeastSquares`]).
+    BoxLeastSquares,
+    /// The clipped pseudo-inverse ([`PseudoInverse`]).
+    PseudoInverse,
+}
+
+/// The allocation and its weights.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct AllocationParams {
+    /// The method.
+    pub method: AllocationMethod,
+    /// Weight of the torque error (box least squares).
+    pub torque_weight: f64,
+    /// Weight of the force error (box least squares).
+    pub force_weight: f64,
+}
+
+/// How the controller samples (the plant step is `integrator.step`, which must divide the
+/// control period).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct SamplingParams {
+    /// Control rate (Hz).
+    pub rate: f64,
+    /// Measurement delay in plant steps.
+    pub delay: usize,
+    /// Measurement noise.
+    pub noise: Noise,
+    /// Seed of the noise.
+    pub seed: u64,
+    /// Re-anchor the origin at the desired position at every sample.
+    pub reanchor: bool,
+    /// Bandwidth of the disturbance observer (1/s); `0` turns it off.
+    pub observer_gain: f64,
+}
+
+/// Every parameter of `bluerov2-realistic`: those of the paper's scenario (the same names and
+/// schema) and the thrusters, allocation and sampling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct RealisticScenario {
+    /// The vehicle's inertia.
+    pub vehicle: Inertia<f64, 6>,
+    /// The controller's gains.
+    pub gains: SE3Gains<f64>,
+    /// The helix.
+    pub helix: Helix,
+    /// The initial perturbation.
+    pub perturbation: Perturbation,
+    /// The plant's step (`rkmk4` only), the horizon, and every how many control samples a row
+    /// is written.
+    pub integrator: IntegratorParams,
+    /// Damping, current, disturbances (unknown to the controller).
+    pub model_terms: ModelTerms<f64>,
+    /// The thrusters.
+    pub thrusters: ThrusterParams,
+    /// The allocation.
+    pub allocation: AllocationParams,
+    /// The sampling.
+    pub sampling: SamplingParams,
+}
+
+/// Either allocator.
+#[derive(Clone, Copy, Debug)]
+// one value per run, copied into nothing: a box would save 500 bytes and cost an indirection
+#[allow(clippy::large_enum_variant)]
+pub enum AnyAllocator {
+    /// Box least squares.
+    BoxLeastSquares(BoxLeastSquares<8>),
+    /// Clipped pseudo-inverse.
+    PseudoInverse(PseudoInverse<8>),
+}
+
+impl Allocator<8> for AnyAllocator {
+    fn allocate(&self, w: &Wrench<f64, 6>) -> crate::allocation::Allocation<8> {
+        match self {
+            Self::BoxLeastSquares(a) => a.allocate(w),
+            Self::PseudoInverse(a) => a.allocate(w),
+        }
+    }
+}
+
+/// A validated, ready-to-run realistic scenario.
+#[derive(Clone, Copy, Debug)]
+pub struct RealisticRun {
+    /// The vehicle with its damping and current.
+    pub plant: Kirchhoff<f64>,
+    /// The tracker (designed for the ideal model).
+    pub tracker: SE3Tracker<f64>,
+    /// The reference.
+    pub helix: HelixTrajectory,
+    /// The initial state.
+    pub x0: SE3Cotangent<f64>,
+    /// The thrusters.
+    pub thrusters: Thrusters<8>,
+    /// The allocation.
+    pub allocator: AnyAllocator,
+    /// The sampling.
+    pub settings: SampledSettings,
+    /// Control samples in the run.
+    pub samples: usize,
+    /// Every how many control samples a row is recorded.
+    pub output_every: usize,
+}
+
+/// One recorded sample: the paper's columns (the wrench is what the thrusters give) and the
+/// actuators'.
+#[derive(Clone, Copy, Debug)]
+pub struct RealisticSample {
+    /// Time, state, desired state, the applied wrench, `L_E` (about the controller's origin)
+    /// and the dissipation.
+    pub base: SE3Sample,
+    /// What the control sample did: commanded wrench, allocation, thrusts, estimate.
+    pub control: SampledSample,
+}
+
+impl RealisticScenario {
+    /// The default: the paper's vehicle, helix and perturbation (the 4.8 rad rotation); Wu's
+    /// damping and a current of (0.1, 0.05, 0) m/s; T200s at 16 V with a 50 ms response; box
+    /// least squares, attitude first; 100 Hz with a 2.5 ms plant step, noise of 1 mrad, 2 mm
+    /// and 0.01 kg m/s; the observer at 10 /s; re-anchoring; 60 s, a row every 10 samples
+    /// (10 Hz).
+    ///
+    /// The gains are `K^R_p = 20 I`, `K^R_d = 4 I` (the paper's `K^x_p = 20 I`, `K^x_d = 40 I`):
+    /// the paper's `K^R_p = 400 I` offsets the lever arm of a fixed origin, which re-anchoring
+    /// removes; with it the attitude loop (about 38 rad/s) is faster than the thrusters' 50 ms
+    /// response, and the run oscillates at the thrusters' limits (measured: a 1.4-1.9 m
+    /// position error for a minute).
+    pub fn bluerov2() -> Self {
+        let paper = Scenario::paper();
+        let k = |v: f64| kirchhoff_lie::nalgebra::Matrix3::identity() * v;
+        let gains = SE3Gains {
+            k_rp: k(20.0),
+            k_rd: k(4.0),
+            ..paper.gains
+        };
+        let mut terms = bluerov2::damping();
+        terms.current = Vector3::new(0.1, 0.05, 0.0);
+        Self {
+            vehicle: paper.vehicle,
+            gains,
+            helix: paper.helix,
+            perturbation: paper.perturbation,
+            integrator: IntegratorParams::rkmk4(2.5e-3, 60.0, 10),
+            model_terms: terms,
+            thrusters: ThrusterParams {
+                max_forward: bluerov2::T200_FORWARD_16V,
+                max_reverse: bluerov2::T200_REVERSE_16V,
+                time_constant: 0.05,
+                deadband: 0.0,
+            },
+            allocation: AllocationParams {
+                method: AllocationMethod::BoxLeastSquares,
+                torque_weight: 100.0,
+                force_weight: 1.0,
+            },
+            sampling: SamplingParams {
+                rate: 100.0,
+                delay: 0,
+                noise: Noise {
+                    attitude: 1e-3,
+                    position: 2e-3,
+                    momentum: 1e-2,
+                },
+                seed: 1,
+                reanchor: true,
+                observer_gain: 10.0,
+            },
+        }
+    }
+
+    /// The paper's part of the scenario.
+    pub fn base(&self) -> Scenario {
+        Scenario {
+            vehicle: self.vehicle,
+            gains: self.gains,
+            helix: self.helix,
+            perturbation: self.perturbation,
+            integrator: self.integrator,
+            model_terms: self.model_terms,
+        }
+    }
+
+    /// Validates every parameter and builds the run.
+    pub fn build(&self) -> Result<RealisticRun, ParameterError> {
+        let run = self.base().build()?;
+        let i = &self.integrator;
+        if i.method != Method::Rkmk4 {
+            return Err(ParameterError::OutOfRange {
+                what: "integrator.method",
+                value: f64::NAN,
+                requirement: "rkmk4: the plant is integrated in fixed steps between control samples",
+            });
+        }
+        let s = &self.sampling;
+        if !(s.rate.is_finite() && s.rate > 0.0) {
+            return Err(ParameterError::OutOfRange {
+                what: "sampling.rate",
+                value: s.rate,
+                requirement: "positive and finite",
+            });
+        }
+        let period = 1.0 / s.rate;
+        let ratio = period / i.step;
+        let substeps = libm::round(ratio);
+        if !(substeps >= 1.0 && (ratio - substeps).abs() <= 1e-9 * ratio) {
+            return Err(ParameterError::OutOfRange {
+                what: "integrator.step",
+                value: i.step,
+                requirement: "a whole fraction of the control period 1/sampling.rate",
+            });
+        }
+        let t = &self.thrusters;
+        for (what, v) in [
+            ("thrusters.max_forward", t.max_forward),
+            ("thrusters.max_reverse", t.max_reverse),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ParameterError::OutOfRange {
+                    what,
+                    value: v,
+                    requirement: "positive and finite",
+                });
+            }
+        }
+        for (what, v) in [
+            ("thrusters.time_constant", t.time_constant),
+            ("thrusters.deadband", t.deadband),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ParameterError::OutOfRange {
+                    what,
+                    value: v,
+                    requirement: "non-negative and finite",
+                });
+            }
+        }
+        let mut thrusters = bluerov2::thrusters();
+        for th in &mut thrusters.thrusters {
+            th.max_forward = t.max_forward;
+            th.max_reverse = t.max_reverse;
+        }
+        thrusters.time_constant = t.time_constant;
+        thrusters.deadband = t.deadband;
+        let a = &self.allocation;
+        let allocator = match a.method {
+            AllocationMethod::BoxLeastSquares => {
+                for (what, v) in [
+                    ("allocation.torque_weight", a.torque_weight),
+                    ("allocation.force_weight", a.force_weight),
+                ] {
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err(ParameterError::OutOfRange {
+                            what,
+                            value: v,
+                            requirement: "positive and finite",
+                        });
+                    }
+                }
+                AnyAllocator::BoxLeastSquares(BoxLeastSquares::new(
+                    thrusters,
+                    a.torque_weight,
+                    a.force_weight,
+                ))
+            }
+            AllocationMethod::PseudoInverse => AnyAllocator::PseudoInverse(
+                PseudoInverse::new(thrusters).expect("the Heavy's allocation matrix has full rank"),
+            ),
+        };
+        let settings = SampledSettings {
+            rate: s.rate,
+            substeps: substeps as usize,
+            delay: s.delay,
+            noise: s.noise,
+            seed: s.seed,
+            reanchor: s.reanchor,
+            observer_gain: s.observer_gain,
+        };
+        settings
+            .check()
+            .map_err(|requirement| ParameterError::OutOfRange {
+                what: "sampling",
+                value: f64::NAN,
+                requirement,
+            })?;
+        Ok(RealisticRun {
+            plant: run.plant,
+            tracker: run.tracker,
+            helix: run.helix,
+            x0: run.x0,
+            thrusters,
+            allocator,
+            settings,
+            samples: libm::round(i.horizon * s.rate) as usize,
+            output_every: i.output_every.max(1),
+        })
+    }
+}
+
+impl RealisticRun {
+    /// The number of rows a run records.
+    pub fn expected_samples(&self) -> usize {
+        self.samples / self.output_every + 1
+    }
+
+    /// Simulates, calling `record` at every `output_every`-th control sample (and the last).
+    pub fn simulate<F: Flow>(
+        &self,
+        mut record: impl FnMut(&RealisticSample) -> F,
+    ) -> Result<SE3Cotangent<f64>, IntegrationError> {
+        let l = SampledLoop {
+            plant: &self.plant,
+            tracker: &self.tracker,
+            trajectory: &self.helix,
+            thrusters: &self.thrusters,
+            allocator: &self.allocator,
+            settings: self.settings,
+        };
+        let inertia = self.tracker.inertia;
+        let mut k = 0usize;
+        l.simulate(&self.x0, self.samples, |c| {
+            let write = k.is_multiple_of(self.output_every) || k == self.samples;
+            k += 1;
+            if !write {
+                return false;
+            }
+            // L_E and the dissipation about the origin the controller uses
+            let (x, d) = if self.settings.reanchor {
+                let mut x = c.x;
+                let mut d = c.desired;
+                x.q.translation -= c.desired.q.translation;
+                d.q.translation = Vector3::zeros();
+                (x, d)
+            } else {
+                (c.x, c.desired)
+            };
+            let e = equivariant_error(&x, &d, &inertia);
+            let base = Sample {
+                t: c.t,
+                x: c.x,
+                desired: c.desired,
+                wrench: c.applied,
+                lyapunov: self.tracker.lyapunov(&e),
+                dissipation: self.tracker.dissipation(&e),
+            };
+            record(&RealisticSample { base, control: *c }).stops()
+        })
+    }
+}
