@@ -1,6 +1,7 @@
 //! `cargo bench -p kirchhoff-dynamics`: the whole default scenario (30 s at 1 kHz, RKMK4; and
-//! error-controlled, RKMK 5(4)), and
-//! one controller evaluation side by side with one evaluation of the vector field (the baseline).
+//! error-controlled, RKMK 5(4)) beside `bluerov2-realistic` over the same 30 s, one controller
+//! evaluation side by side with one evaluation of the vector field (the baseline), and one
+//! allocation by each method (the saturation-aware one on wrenches within reach and beyond it).
 #![allow(missing_docs)]
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -56,7 +57,84 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
+    let mut realistic = kirchhoff_dynamics::realistic::RealisticScenario::bluerov2();
+    realistic.integrator.horizon = 30.0;
+    let realistic = realistic.build().expect("valid scenario");
+    g.bench_function(
+        "bluerov2-realistic, 30 s: 100 Hz control, 400 Hz RKMK4 plant, allocation, observer",
+        |b| b.iter(|| realistic.simulate(|s| black_box(s).base.t < 0.0)),
+    );
     g.finish();
+
+    use kirchhoff_dynamics::allocation::{Allocator, BoxLeastSquares, PseudoInverse};
+    use kirchhoff_dynamics::vehicle::bluerov2;
+    use kirchhoff_lie::Wrench;
+    let th = bluerov2::thrusters();
+    let pinv = PseudoInverse::new(th).expect("full rank");
+    let boxed = BoxLeastSquares::attitude_first(th);
+    let within = Wrench::from_fn(|i| [5.0, -3.0, 4.0, 30.0, -20.0, 40.0][i]);
+    let beyond =
+        Wrench::from_fn(|i| 2.0 * bluerov2::WRENCH_LIMITS[i] * [1.0, -0.5, 0.8, 1.0, 0.3, -1.0][i]);
+    let mut g = c.benchmark_group("allocation, 8 thrusters");
+    g.bench_function("pseudo-inverse, clipped", |b| {
+        b.iter(|| pinv.allocate(black_box(&within)))
+    });
+    g.bench_function("box least squares, within reach", |b| {
+        b.iter(|| boxed.allocate(black_box(&within)))
+    });
+    g.bench_function("box least squares, twice the capability", |b| {
+        b.iter(|| boxed.allocate(black_box(&beyond)))
+    });
+    // the same problem by the interior point solver the active-set method is tested against
+    g.bench_function("clarabel (the same QP), twice the capability", |b| {
+        b.iter(|| clarabel_allocation(&boxed, &th, black_box(&beyond)))
+    });
+    g.finish();
+}
+
+/// The box-constrained allocation solved by clarabel (setup and solve, as a per-call allocator
+/// would).
+fn clarabel_allocation(
+    a: &kirchhoff_dynamics::allocation::BoxLeastSquares<8>,
+    th: &kirchhoff_dynamics::vehicle::thrusters::Thrusters<8>,
+    w: &kirchhoff_lie::Wrench<f64, 6>,
+) -> f64 {
+    use clarabel::algebra::CscMatrix;
+    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
+    let (h, g) = a.problem(w);
+    let (lo, hi) = th.bounds();
+    let upper: Vec<[f64; 8]> = (0..8)
+        .map(|i| std::array::from_fn(|j| if j >= i { h[(i, j)] } else { 0.0 }))
+        .collect();
+    let rows: Vec<[f64; 8]> = (0..16)
+        .map(|r| {
+            std::array::from_fn(|j| {
+                if j == r % 8 {
+                    if r < 8 { 1.0 } else { -1.0 }
+                } else {
+                    0.0
+                }
+            })
+        })
+        .collect();
+    let b: Vec<f64> = (0..16)
+        .map(|r| if r < 8 { hi[r] } else { -lo[r - 8] })
+        .collect();
+    let settings = DefaultSettingsBuilder::default()
+        .verbose(false)
+        .build()
+        .unwrap();
+    let mut s = DefaultSolver::new(
+        &CscMatrix::from(&upper),
+        &g,
+        &CscMatrix::from(&rows),
+        &b,
+        &[NonnegativeConeT(16)],
+        settings,
+    )
+    .unwrap();
+    s.solve();
+    s.solution.x[0]
 }
 
 criterion_group!(benches, bench);

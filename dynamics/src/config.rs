@@ -20,6 +20,7 @@
 //! ```
 
 use crate::planar::PlanarScenario;
+use crate::realistic::RealisticScenario;
 use crate::scenario::Scenario;
 use core::fmt;
 use serde::{Deserialize, Serialize};
@@ -74,7 +75,14 @@ pub enum Status {
 }
 
 /// The scenarios the simulator knows, by name, with their group.
-pub const SCENARIOS: [(&str, &str); 2] = [(HELIX, "SE(3)"), ("cybership2-figure-eight", "SE(2)")];
+pub const SCENARIOS: [(&str, &str); 3] = [
+    (HELIX, "SE(3)"),
+    ("cybership2-figure-eight", "SE(2)"),
+    (REALISTIC, "SE(3)"),
+];
+
+/// The paper's vehicle flown as a real one would be: thrusters, sampling, current.
+pub const REALISTIC: &str = "bluerov2-realistic";
 
 /// The paper's scenario, the default.
 pub const HELIX: &str = "bluerov2-helix";
@@ -92,6 +100,8 @@ pub enum AnyScenario {
     Helix(Scenario),
     /// `cybership2-figure-eight`: a planar vessel on SE(2).
     Planar(PlanarScenario),
+    /// `bluerov2-realistic`: the paper's vehicle with thrusters, sampled control and a current.
+    Realistic(RealisticScenario),
 }
 
 impl AnyScenario {
@@ -100,6 +110,7 @@ impl AnyScenario {
         match self {
             Self::Helix(_) => SCENARIOS[0].0,
             Self::Planar(_) => SCENARIOS[1].0,
+            Self::Realistic(_) => SCENARIOS[2].0,
         }
     }
     /// The group its vehicle moves on.
@@ -107,6 +118,7 @@ impl AnyScenario {
         match self {
             Self::Helix(_) => SCENARIOS[0].1,
             Self::Planar(_) => SCENARIOS[1].1,
+            Self::Realistic(_) => SCENARIOS[2].1,
         }
     }
     /// The integrator's parameters.
@@ -114,6 +126,7 @@ impl AnyScenario {
         match self {
             Self::Helix(s) => &s.integrator,
             Self::Planar(s) => &s.integrator,
+            Self::Realistic(s) => &s.integrator,
         }
     }
     /// The scenario as TOML (what `default-config` prints), with its name.
@@ -122,6 +135,7 @@ impl AnyScenario {
         let body = match self {
             Self::Helix(s) => toml::to_string(s),
             Self::Planar(s) => toml::to_string(s),
+            Self::Realistic(s) => toml::to_string(s),
         }
         .expect("a scenario serialises");
         format!("scenario = {:?}\n\n{body}", self.name())
@@ -155,6 +169,7 @@ impl Manifest {
         let value = match scenario {
             AnyScenario::Helix(s) => serde_json::to_value(s),
             AnyScenario::Planar(s) => serde_json::to_value(s),
+            AnyScenario::Realistic(s) => serde_json::to_value(s),
         }
         .expect("a scenario serialises");
         Self {
@@ -265,6 +280,7 @@ pub fn default_table(name: &str) -> Result<toml::Table, ConfigError> {
     let t = match name {
         HELIX => toml::Table::try_from(Scenario::paper()),
         "cybership2-figure-eight" => toml::Table::try_from(PlanarScenario::cybership2()),
+        REALISTIC => toml::Table::try_from(RealisticScenario::bluerov2()),
         _ => return Err(unknown_scenario(name)),
     };
     Ok(t.expect("the default scenario serialises"))
@@ -355,6 +371,22 @@ pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, Config
     use crate::scenario::{IntegratorParams, Perturbation};
     let whole = toml::Value::Table(table.clone());
     match name {
+        REALISTIC => {
+            use crate::realistic::{AllocationParams, SamplingParams, ThrusterParams};
+            section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
+                .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
+                .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
+                .and_then(|()| section::<Perturbation>(&table, "perturbation"))
+                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
+                .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
+                .and_then(|()| section::<ThrusterParams>(&table, "thrusters"))
+                .and_then(|()| section::<AllocationParams>(&table, "allocation"))
+                .and_then(|()| section::<SamplingParams>(&table, "sampling"))
+                .map_err(error)?;
+            RealisticScenario::deserialize(whole)
+                .map(AnyScenario::Realistic)
+                .map_err(|e| error(e.message().to_string()))
+        }
         HELIX => {
             section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
                 .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))

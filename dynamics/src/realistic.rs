@@ -175,6 +175,9 @@ pub struct RealisticSample {
     pub base: SE3Sample,
     /// What the control sample did: commanded wrench, allocation, thrusts, estimate.
     pub control: SampledSample,
+    /// Control samples so far (recorded or not) at which the allocation hit a bound, and all
+    /// control samples so far.
+    pub saturation: (usize, usize),
 }
 
 impl RealisticScenario {
@@ -381,9 +384,11 @@ impl RealisticRun {
         };
         let inertia = self.tracker.inertia;
         let mut k = 0usize;
+        let mut saturated = 0usize;
         l.simulate(&self.x0, self.samples, |c| {
             let write = k.is_multiple_of(self.output_every) || k == self.samples;
             k += 1;
+            saturated += usize::from(c.allocation.saturated);
             if !write {
                 return false;
             }
@@ -406,7 +411,12 @@ impl RealisticRun {
                 lyapunov: self.tracker.lyapunov(&e),
                 dissipation: self.tracker.dissipation(&e),
             };
-            record(&RealisticSample { base, control: *c }).stops()
+            record(&RealisticSample {
+                base,
+                control: *c,
+                saturation: (saturated, k),
+            })
+            .stops()
         })
     }
 }

@@ -405,7 +405,8 @@ fn ignored_options_are_refused() {
         .args(["--no-plots", "--out"])
         .arg(s.join("out")));
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stdout(&o).contains("does not cover this plant"));
+    assert!(stdout(&o).contains("does not cover this run: it has damping"));
+    assert!(stdout(&o).contains("L along the run       measured (not guaranteed)"));
 }
 
 /// `--method rkmk45` writes the same sample times as the fixed step, records the method and its
@@ -645,7 +646,10 @@ fn concurrent_runs_never_mix_their_outputs() {
 fn the_planar_scenario_runs_from_the_cli() {
     let o = run(bin().arg("scenarios"));
     assert!(o.status.success());
-    assert_eq!(stdout(&o), "bluerov2-helix\ncybership2-figure-eight\n");
+    assert_eq!(
+        stdout(&o),
+        "bluerov2-helix\ncybership2-figure-eight\nbluerov2-realistic\n"
+    );
     let s = Scratch::new("planar");
     let out = s.join("out");
     let o = run(bin()
@@ -755,4 +759,128 @@ fn a_progress_bar_shows_on_a_terminal() {
         "no progress bar on a terminal: {text:?}"
     );
     assert!(text.contains("final position error"), "{text}");
+}
+
+/// `bluerov2-realistic` for an hour (the helix descending 180 m): it completes on the path
+/// within its thrusters' bounds, the CSV adds the thrusts and the commanded wrench, the summary
+/// says the theorem does not cover the run and reports saturation and peak thrusts, and the
+/// manifest repeats it.
+#[test]
+fn the_realistic_scenario_flies_an_hour_on_the_path() {
+    let s = Scratch::new("realistic");
+    let out = s.join("out");
+    let o = run(bin()
+        .args([
+            "simulate",
+            "--scenario",
+            "bluerov2-realistic",
+            "--horizon",
+            "3600",
+            "--no-plots",
+            "--out",
+        ])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    for word in [
+        "3600 s simulated",
+        "theorem               does not cover this run: thruster saturation",
+        "L along the run       measured (not guaranteed)",
+        "time in saturation",
+        "peak thrust / bound    T1=",
+    ] {
+        assert!(text.contains(word), "summary lacks {word:?}: {text}");
+    }
+    assert!(
+        !text.contains("L non-increasing"),
+        "no guarantee is claimed: {text}"
+    );
+    let final_error = |what: &str| -> f64 {
+        text.lines()
+            .find(|l| l.contains(what))
+            .and_then(|l| l.split_whitespace().nth(3))
+            .and_then(|v| v.parse().ok())
+            .unwrap_or_else(|| panic!("no {what} in {text}"))
+    };
+    assert!(final_error("final position error") < 0.01, "{text}");
+    assert!(final_error("final attitude error") < 0.01, "{text}");
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let k = header
+        .iter()
+        .position(|h| *h == "T1")
+        .expect("thrust columns");
+    assert_eq!(
+        &header[k..k + 8],
+        ["T1", "T2", "T3", "T4", "T5", "T6", "T7", "T8"]
+    );
+    assert_eq!(
+        header[header.len() - 6..],
+        ["tauc1", "tauc2", "tauc3", "fc1", "fc2", "fc3"]
+    );
+    // every recorded thrust within the 16 V bounds
+    for line in csv.lines().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        for t in &v[k..k + 8] {
+            assert!((-40.21..=51.49).contains(t), "{t}");
+        }
+    }
+    assert_eq!(csv.lines().count(), 1 + 36001);
+    let again = s.join("again");
+    let o = run(bin()
+        .arg("simulate")
+        .arg("--config")
+        .arg(out.join("manifest.json"))
+        .args(["--no-plots", "--horizon", "5", "--out"])
+        .arg(&again));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let short = std::fs::read_to_string(again.join("trajectory.csv")).unwrap();
+    // the first 5 s of the hour, row for row
+    let n = short.lines().count();
+    assert_eq!(n, 1 + 51);
+    assert!(
+        csv.lines().take(n).eq(short.lines()),
+        "the manifest replays the run"
+    );
+}
+
+/// The realistic scenario is listed, prints its schema, and refuses the error-controlled method
+/// and a plant step that does not divide the control period.
+#[test]
+fn the_realistic_scenario_is_listed_and_checked() {
+    let o = run(bin().arg("scenarios"));
+    assert!(stdout(&o).contains("bluerov2-realistic"), "{}", stdout(&o));
+    let o = run(bin().args(["--scenario", "bluerov2-realistic", "default-config"]));
+    let toml = stdout(&o);
+    for t in [
+        "[thrusters]",
+        "[allocation]",
+        "[sampling]",
+        "method = \"box-least-squares\"",
+    ] {
+        assert!(toml.contains(t), "{t}: {toml}");
+    }
+    for (args, expect) in [
+        (&["--method", "rkmk45"][..], "integrator.method"),
+        (&["--step", "0.003"][..], "integrator.step"),
+        (
+            &["--set", "sampling.observer_gain=200"][..],
+            "observer gain",
+        ),
+    ] {
+        let s = Scratch::new("realistic-bad");
+        let o = run(bin()
+            .args([
+                "simulate",
+                "--scenario",
+                "bluerov2-realistic",
+                "--horizon",
+                "1",
+            ])
+            .args(args)
+            .arg("--out")
+            .arg(s.join("out")));
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expect), "{args:?}: {}", stderr(&o));
+    }
 }

@@ -16,8 +16,8 @@ pub const DEFAULT_OUT_PARENT: &str = "out";
 #[derive(Args, Clone, Debug, Default)]
 #[command(next_help_heading = "Run")]
 pub struct RunArgs {
-    /// The scenario: bluerov2-helix (the paper's, the default) or cybership2-figure-eight
-    /// (`kirchhoff scenarios` lists them).
+    /// The scenario: bluerov2-helix (the paper's, the default), cybership2-figure-eight or
+    /// bluerov2-realistic (`kirchhoff scenarios` lists them).
     #[arg(long, value_name = "NAME", global = true)]
     pub scenario: Option<String>,
     /// A TOML scenario (`.toml`), or the `manifest.json` of an earlier run (`.json`).
@@ -205,7 +205,8 @@ pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
         put("integrator.method", toml::Value::String(v.clone()));
     }
     // flags of the SE(3) scenario
-    let helix = name == config::HELIX;
+    // the realistic scenario has the paper's schema, so the paper's flags apply to it too
+    let helix = name == config::HELIX || name == config::REALISTIC;
     let only_helix = |flag: &str| -> Result<(), String> {
         if helix {
             Ok(())

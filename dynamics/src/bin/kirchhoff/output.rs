@@ -136,6 +136,8 @@ pub struct Summary<R> {
     pub first_rise: Option<(f64, f64)>,
     /// Peak `|wrench|` per component.
     pub peak: Vec<f64>,
+    /// Peak thrust of each thruster, most negative and most positive (N).
+    pub peak_thrust: Vec<(f64, f64)>,
 }
 
 impl<R: Record> Summary<R> {
@@ -148,6 +150,7 @@ impl<R: Record> Summary<R> {
             largest_rise: None,
             first_rise: None,
             peak: vec![0.0; R::WRENCH_NAMES.len()],
+            peak_thrust: Vec::new(),
         }
     }
     fn push(&mut self, s: &R) {
@@ -166,6 +169,14 @@ impl<R: Record> Summary<R> {
         for (k, p) in self.peak.iter_mut().enumerate() {
             *p = p.max(s.wrench(k).abs());
         }
+        let t = s.thrusts();
+        if self.peak_thrust.len() < t.len() {
+            self.peak_thrust.resize(t.len(), (0.0, 0.0));
+        }
+        for (p, x) in self.peak_thrust.iter_mut().zip(t) {
+            *p = (p.0.min(*x), p.1.max(*x));
+        }
+
         if self.first.is_none() {
             self.first = Some(*s);
         }
@@ -231,6 +242,10 @@ pub struct RunInfo {
     /// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the plant: the ideal
     /// model, as the controller assumes.
     pub covered: bool,
+    /// What the theorem leaves out of this run, when it does not cover it.
+    pub outside: &'static str,
+    /// The thrusters' bounds, for a vehicle flown through thrusters.
+    pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 /// Refuses runs whose output would be unreasonably large before they start.
@@ -281,6 +296,8 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
                     .is_none()
                     .then(|| (run.settings.steps(), run.settings.step())),
                 covered: run.plant.terms.is_none(),
+                outside: "it has damping, current or a disturbance the controller does not model",
+                thrust_bounds: None,
             };
             execute(args, &scenario, &info, |record| {
                 run.simulate(record).map(|(_, st)| ((), st))
@@ -290,6 +307,25 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
     match &scenario {
         AnyScenario::Helix(s) => launch!(s.build()),
         AnyScenario::Planar(s) => launch!(s.build()),
+        AnyScenario::Realistic(s) => {
+            let run = s.build().map_err(invalid)?;
+            let (lo, hi) = run.thrusters.bounds();
+            let info = RunInfo {
+                expected_samples: run.expected_samples(),
+                steps: Some((
+                    run.samples * run.settings.substeps,
+                    run.settings.period() / run.settings.substeps as f64,
+                )),
+                covered: false,
+                outside: "thruster saturation and lag, sampled-data control, measurement noise and \
+                          delay, re-anchoring of the origin, and the damping and current the \
+                          controller does not model are all outside it; what follows is measured",
+                thrust_bounds: Some((lo.to_vec(), hi.to_vec())),
+            };
+            execute(args, &scenario, &info, |record| {
+                run.simulate(|s| record(s).is_break()).map(|_| ((), None))
+            })
+        }
     }
 }
 
@@ -347,7 +383,10 @@ fn execute<R: Record + plots::Plotted>(
     let mut files = vec!["trajectory.csv".to_string(), "manifest.json".to_string()];
     let plotted = decimated.finish();
     if !args.no_plots && plotted.len() >= 2 {
-        files.extend(plots::all(&staging.temp, &plotted).map_err(|e| RunError::new(Code::Io, e))?);
+        files.extend(
+            plots::all(&staging.temp, &plotted, info.thrust_bounds.as_ref())
+                .map_err(|e| RunError::new(Code::Io, e))?,
+        );
     }
     let status = match &stopped {
         None => Status::Complete,
@@ -474,17 +513,25 @@ fn summary_text<R: Record>(
         );
     }
     let pairs = s.samples.saturating_sub(1);
+    // where no proof covers the run, the line reports what was measured, not a guarantee
+    let label = if info.covered {
+        "L non-increasing      "
+    } else {
+        "L along the run       measured (not guaranteed): "
+    };
     let _ = match s.largest_rise {
         None => writeln!(
             text,
-            "  L non-increasing      yes: no rise between any of the {pairs} consecutive sample \
-             pairs (tolerance {RISE_TOLERANCE:.0e} of the larger value)"
+            "  {label}{}no rise between any of the {pairs} consecutive sample pairs (tolerance \
+             {RISE_TOLERANCE:.0e} of the larger value)",
+            if info.covered { "yes: " } else { "" }
         ),
         Some((rise, from, t)) => writeln!(
             text,
-            "  L non-increasing      NO: rose between {} of the {pairs} consecutive sample pairs \
-             (beyond {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from \
-             {:.2e}; the largest rise {rise:.1e} (from {from:.2e}, {}) at t = {t} s",
+            "  {label}{}rose between {} of the {pairs} consecutive sample pairs (beyond \
+             {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from {:.2e}; the \
+             largest rise {rise:.1e} (from {from:.2e}, {}) at t = {t} s",
+            if info.covered { "NO: " } else { "" },
             s.rises,
             s.first_rise.map_or(0.0, |f| f.1),
             s.first_rise.map_or(0.0, |f| f.0),
@@ -500,10 +547,26 @@ fn summary_text<R: Record>(
     } else {
         writeln!(
             text,
-            "  theorem               does not cover this plant: it has damping, current or a \
-             disturbance the controller does not model"
+            "  theorem               does not cover this run: {}",
+            info.outside
         )
     };
+    if let Some((lo, hi)) = &info.thrust_bounds {
+        if let Some((sat, all)) = s.last.and_then(|l| l.saturation()) {
+            let period = last_t / all.saturating_sub(1).max(1) as f64;
+            let _ = writeln!(
+                text,
+                "  time in saturation    {:.2} s: the allocation hit a thruster's bound at {sat} \
+                 of the {all} control samples",
+                sat as f64 * period
+            );
+        }
+        let _ = write!(text, "  peak thrust / bound   ");
+        for (i, (p, (l, h))) in s.peak_thrust.iter().zip(lo.iter().zip(hi)).enumerate() {
+            let _ = write!(text, " T{}={:.1}..{:.1} of {l:.1}..{h:.1}", i + 1, p.0, p.1);
+        }
+        let _ = writeln!(text);
+    }
     let _ = write!(text, "  peak |wrench| / limit ");
     for ((name, peak), limit) in R::WRENCH_NAMES.iter().zip(&s.peak).zip(R::limits()) {
         let _ = write!(text, " {name}={}/{limit:.1}", number(*peak));

@@ -3,6 +3,7 @@
 
 use crate::record::Record;
 use kirchhoff_dynamics::planar::SE2Sample;
+use kirchhoff_dynamics::realistic::RealisticSample;
 use kirchhoff_dynamics::scenario::SE3Sample;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -31,6 +32,14 @@ impl Plotted for SE3Sample {
     }
 }
 
+impl Plotted for RealisticSample {
+    const PATH_PLOT: &'static str = "trajectory3d";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        let base: Vec<SE3Sample> = s.iter().map(|r| r.base).collect();
+        trajectory3d(root, &base)
+    }
+}
+
 impl Plotted for SE2Sample {
     const PATH_PLOT: &'static str = "path";
     fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
@@ -42,8 +51,13 @@ fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plotting failed: {e}")
 }
 
-/// Draws every plot as PNG and SVG; returns the file names, or an error naming the file.
-pub fn all<R: Plotted>(out: &Path, samples: &[R]) -> Result<Vec<String>, String> {
+/// Draws every plot as PNG and SVG (with the thrusts and their bounds, when the vehicle has
+/// thrusters); returns the file names, or an error naming the file.
+pub fn all<R: Plotted>(
+    out: &Path,
+    samples: &[R],
+    thrust_bounds: Option<&(Vec<f64>, Vec<f64>)>,
+) -> Result<Vec<String>, String> {
     // registering twice (several runs in one process) is harmless
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
     let mut files = Vec::new();
@@ -72,6 +86,9 @@ pub fn all<R: Plotted>(out: &Path, samples: &[R]) -> Result<Vec<String>, String>
     both!(R::PATH_PLOT, |r| R::path(r, samples));
     both!("momenta", |r| momenta(r, samples));
     both!("inputs", |r| inputs(r, samples));
+    if let Some(b) = thrust_bounds {
+        both!("thrusters", |r| thrusters(r, samples, b));
+    }
     Ok(files)
 }
 
@@ -378,4 +395,64 @@ fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R])
         None,
         Some(R::limits()),
     )
+}
+
+/// The thrusts against time, one panel per group of four, with the bounds dashed.
+fn thrusters<DB: DrawingBackend, R: Record>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[R],
+    bounds: &(Vec<f64>, Vec<f64>),
+) -> Res {
+    let n = s.first().map_or(0, |x| x.thrusts().len());
+    let lo = bounds.0.iter().fold(0.0f64, |m, x| m.min(*x));
+    let hi = bounds.1.iter().fold(0.0f64, |m, x| m.max(*x));
+    let pad = 0.08 * (hi - lo);
+    let panels = root.split_evenly((2, 1));
+    let colors = [RED, BLUE, GREEN, MAGENTA];
+    for (p, panel) in panels.iter().enumerate() {
+        let title = if p == 0 {
+            "thrusts T1-T4 (horizontal), N"
+        } else {
+            "thrusts T5-T8 (vertical), N"
+        };
+        let mut c = ChartBuilder::on(panel)
+            .caption(title, ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(55)
+            .build_cartesian_2d(time_range(s), (lo - pad)..(hi + pad))
+            .map_err(err)?;
+        c.configure_mesh()
+            .x_desc("t (s)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        for (j, i) in (4 * p..(4 * p + 4).min(n)).enumerate() {
+            let color = colors[j % colors.len()];
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t(), x.thrusts()[i])),
+                color.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("T{}", i + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+        }
+        let t1 = time_range(s).end;
+        for b in [lo, hi] {
+            c.draw_series(DashedLineSeries::new(
+                vec![(0.0, b), (t1, b)],
+                6,
+                4,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(err)?;
+        }
+        c.configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
 }

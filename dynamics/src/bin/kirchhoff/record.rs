@@ -2,6 +2,7 @@
 //! prints, the wrench against the actuator limits, and the momenta the plots show.
 
 use kirchhoff_dynamics::planar::SE2Sample;
+use kirchhoff_dynamics::realistic::RealisticSample;
 use kirchhoff_dynamics::scenario::SE3Sample;
 use kirchhoff_lie::LieGroup;
 use std::io::Write;
@@ -33,6 +34,16 @@ pub trait Record: Copy {
     const ROTATIONAL: usize;
     /// Component `k` of the momentum and of the desired momentum, rotation first.
     fn momenta(&self, k: usize) -> (f64, f64);
+    /// The thrust of each thruster (N), for a vehicle flown through its thrusters (empty
+    /// otherwise).
+    fn thrusts(&self) -> &[f64] {
+        &[]
+    }
+    /// Control samples so far at which the allocation hit a thruster's bound, and all control
+    /// samples so far (for a vehicle flown through thrusters).
+    fn saturation(&self) -> Option<(usize, usize)> {
+        None
+    }
 
     /// Writes one CSV row, through `buf` (cleared first, so one buffer serves a whole run).
     fn row(&self, buf: &mut Vec<f64>, out: &mut impl Write) -> std::io::Result<()> {
@@ -169,5 +180,50 @@ impl Record for SE2Sample {
     const ROTATIONAL: usize = 1;
     fn momenta(&self, k: usize) -> (f64, f64) {
         (self.x.p.get(k), self.desired.p.get(k))
+    }
+}
+
+/// `bluerov2-realistic`: the SE(3) columns (`tau1..f3` the wrench the thrusters give), then the
+/// thrusts `T1..T8` (N) and the wrench the controller asked for, `tauc1..tauc3, fc1..fc3`.
+impl Record for RealisticSample {
+    const TITLE: &'static str =
+        "BlueROV2 Heavy with thrusters, sampled control and a current, tracking a helix";
+    fn header() -> Vec<String> {
+        let mut h = SE3Sample::header();
+        h.extend(named("T", 8));
+        h.extend(named("tauc", 3));
+        h.extend(named("fc", 3));
+        h
+    }
+    fn values(&self, out: &mut Vec<f64>) {
+        self.base.values(out);
+        out.extend(self.control.thrusts);
+        out.extend(self.control.commanded.0.iter());
+    }
+    fn t(&self) -> f64 {
+        self.base.t
+    }
+    fn lyapunov(&self) -> f64 {
+        self.base.lyapunov
+    }
+    fn errors(&self) -> (f64, f64, f64) {
+        self.base.errors()
+    }
+    fn wrench(&self, k: usize) -> f64 {
+        self.base.wrench(k)
+    }
+    const WRENCH_NAMES: &'static [&'static str] = SE3Sample::WRENCH_NAMES;
+    fn limits() -> &'static [f64] {
+        SE3Sample::limits()
+    }
+    const ROTATIONAL: usize = 3;
+    fn momenta(&self, k: usize) -> (f64, f64) {
+        self.base.momenta(k)
+    }
+    fn thrusts(&self) -> &[f64] {
+        &self.control.thrusts
+    }
+    fn saturation(&self) -> Option<(usize, usize)> {
+        Some(self.saturation)
     }
 }
