@@ -21,7 +21,7 @@ use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
 use kirchhoff_dynamics::reference::se3_body_frame_law;
-use kirchhoff_lie::{Dual, LieGroup, Momentum, SO3, Scalar, Wrench, skew};
+use kirchhoff_lie::{LieGroup, Momentum, Scalar, Wrench};
 
 arguments! {
     /// The arguments of the SE(3) tracking law: the state `(R, x, π, p)`, the desired state and
@@ -382,27 +382,6 @@ pub fn lyapunov_args(a: &TrackingArgs<f64>) -> LyapunovArgs<f64> {
 }
 
 /// A state as dual constants, seeded along direction `j` of the SE(3) functions' coordinates
-/// `(δθ, x, π, p)`: the rotation perturbed on the right, `R (I + ε e_j^×)`, the position in the
-/// inertial frame (for the generic code's dual-number Jacobians in tests and benchmarks).
-pub fn perturb<S: Scalar>(x: &SE3Cotangent<S>, j: usize) -> SE3Cotangent<Dual<S>> {
-    let c = |v: S| Dual::constant(v);
-    let mut y = SE3Cotangent::new(
-        SE3::new(
-            SO3::from_matrix_unchecked(x.q.rotation.matrix().map(c)),
-            x.q.translation.map(c),
-        ),
-        Momentum(x.p.0.map(c)),
-    );
-    let one = Dual::new(S::zero(), S::one());
-    if j < 3 {
-        let mut e = Vector3::zeros();
-        e[j] = one;
-        let r = y.q.rotation.matrix() * (Matrix3::identity() + skew(&e));
-        y.q.rotation = SO3::from_matrix_unchecked(r);
-    } else if j < 6 {
-        y.q.translation[j - 3].du = S::one();
-    } else if j < 12 {
-        y.p.0[j - 6].du = S::one();
-    }
-    y
-}
+/// `(δθ, x, π, p)` (the generic code's dual-number Jacobians in tests and benchmarks): the one
+/// of `kirchhoff-dynamics`.
+pub use kirchhoff_dynamics::linearization::perturb;

@@ -78,7 +78,6 @@ pub mod error;
 pub mod gains;
 pub mod inertia;
 pub mod integrator;
-#[cfg(feature = "study")]
 pub mod linearization;
 pub mod model;
 pub mod planar;

@@ -8,7 +8,9 @@
 use crate::controller::SE3Tracker;
 use crate::error::Desired;
 use crate::model::LiePoisson;
-use kirchhoff_lie::nalgebra::{DMatrix, Matrix3, SMatrix, Vector3};
+#[cfg(feature = "study")]
+use kirchhoff_lie::nalgebra::DMatrix;
+use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, Vector3};
 use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3, Scalar, Wrench, skew};
 
 /// A state as dual constants, seeded along coordinate `j` of `(δθ, x, π, p)`: the rotation
@@ -111,6 +113,7 @@ pub fn law(
     k
 }
 
+#[cfg(feature = "study")]
 /// The largest `|λ|` of a square matrix's eigenvalues (faer's eigensolver); NaN if it fails.
 pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
     let f = faer::Mat::<f64>::from_fn(m.nrows(), m.ncols(), |i, j| m[(i, j)]);
@@ -120,6 +123,7 @@ pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
     }
 }
 
+#[cfg(feature = "study")]
 /// The sampled closed loop over a period `T`: `e^{AT} + ∫₀ᵀ e^{As} ds B K`, from the
 /// exponential of `[[A, B], [0, 0]] T`.
 pub fn sampled(
@@ -137,6 +141,7 @@ pub fn sampled(
     phi + gamma * DMatrix::from_iterator(6, 12, k.iter().copied())
 }
 
+#[cfg(feature = "study")]
 /// The largest control period for which the sampled loop is stable (spectral radius below
 /// `1 + 1e-9`: the slow modes' eigenvalues are within round-off of 1 at tiny periods):
 /// scanned on a logarithmic grid from `1e-10` s and refined by bisection to 1 %; `f64::INFINITY`
