@@ -88,6 +88,8 @@ pub mod scenario;
 #[cfg(feature = "serde")]
 pub mod serde_matrix;
 pub mod sim;
+#[cfg(feature = "std")]
+pub mod sweep;
 pub mod trajectory;
 pub mod validation;
 pub mod vehicle;

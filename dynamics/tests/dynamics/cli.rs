@@ -884,3 +884,91 @@ fn the_realistic_scenario_is_listed_and_checked() {
         assert!(stderr(&o).contains(expect), "{args:?}: {}", stderr(&o));
     }
 }
+
+/// `kirchhoff sweep`: the same rows on one thread and on two; shards merged equal the unsharded
+/// sweep byte for byte (with its plots); a sample whose run fails is a row saying so.
+#[test]
+fn sweeps_are_deterministic_shardable_and_report_failures() {
+    let s = Scratch::new("sweep");
+    let sweep = |dir: &str, threads: &str, extra: &[&str]| {
+        let o = run(bin()
+            .env("RAYON_NUM_THREADS", threads)
+            .args([
+                "sweep",
+                "--samples",
+                "9",
+                "--seed",
+                "7",
+                "--horizon",
+                "4",
+                "--out",
+            ])
+            .arg(s.join(dir))
+            .args(extra));
+        assert!(o.status.success(), "{}", stderr(&o));
+        std::fs::read(s.join(dir).join("sweep.csv")).unwrap()
+    };
+    let one = sweep("one", "1", &[]);
+    let two = sweep("two", "2", &[]);
+    assert_eq!(one, two, "the thread count changes no byte");
+    assert_eq!(String::from_utf8_lossy(&one).lines().count(), 1 + 9);
+    let shards: Vec<_> = (0..3)
+        .map(|k| {
+            let name = format!("shard{k}");
+            sweep(&name, "2", &["--shard", &format!("{k}/3")]);
+            s.join(&name)
+        })
+        .collect();
+    let o = run(bin()
+        .arg("sweep-merge")
+        .args(&shards)
+        .arg("--out")
+        .arg(s.join("merged")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        std::fs::read(s.join("merged").join("sweep.csv")).unwrap(),
+        one
+    );
+    for f in ["convergence.png", "settling.png", "manifest.json"] {
+        assert!(s.join("merged").join(f).exists(), "{f}");
+    }
+    // a missing shard is refused
+    let o = run(bin()
+        .arg("sweep-merge")
+        .args(&shards[..2])
+        .arg("--out")
+        .arg(s.join("bad")));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("shard 2/3 is missing"),
+        "{}",
+        stderr(&o)
+    );
+    // gains scaled by factors down to -2: those samples' runs are refused, each a row
+    let spec = s.file(
+        "spec.toml",
+        "samples = 12\ngain_error = 3.0\nhorizon = 2.0\n",
+    );
+    let o = run(bin()
+        .arg("sweep")
+        .arg("--spec")
+        .arg(&spec)
+        .arg("--out")
+        .arg(s.join("failing")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(s.join("failing").join("sweep.csv")).unwrap();
+    let failed = csv.lines().skip(1).filter(|l| !l.ends_with(',')).count();
+    assert!(failed > 0 && failed < 12, "{csv}");
+    assert!(csv.contains("gain K^R_p must satisfy"), "{csv}");
+    assert!(stdout(&o).contains(&format!("failed runs           {failed}")));
+    // a flag of simulate that a sweep would ignore is refused
+    let o = run(bin()
+        .args(["sweep", "--samples", "2", "--set", "gains.k_rp=1", "--out"])
+        .arg(s.join("x")));
+    assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
+    assert!(
+        stderr(&o).contains("does not apply to sweep"),
+        "{}",
+        stderr(&o)
+    );
+}

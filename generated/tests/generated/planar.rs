@@ -55,8 +55,9 @@ fn moved(x: &SE2Cotangent<f64>, j: usize, h: f64) -> SE2Cotangent<f64> {
 
 proptest! {
     /// Values: the generated f64 law within a few ulps of the generic law's scale (asserted 16;
-    /// the two use the same operations up to factoring), f32 within 64 f32 ulps of f64 on the
-    /// f32-rounded arguments' scale.
+    /// seen 0 in 13,000 cases: the same operations), the value next to the Jacobian within 64
+    /// (seen 33: it is the primal part of the dual-number trace, factored), f32 within 64 f32
+    /// ulps of f64 on the f32-rounded arguments' scale.
     #[test]
     fn planar_law_equals_the_generic_law(a in planar_args()) {
         let want = generic(&a);
@@ -64,7 +65,8 @@ proptest! {
         let ulps = ulps_of_scale(&got, &want, f64::EPSILON);
         prop_assert!(ulps <= 16.0, "{ulps:.1} ulps");
         let (u, _) = g64::planar_law_jacobian(&generated(&a));
-        prop_assert!(ulps_of_scale(&u, &want, f64::EPSILON) <= 16.0);
+        let ju = ulps_of_scale(&u, &want, f64::EPSILON);
+        prop_assert!(ju <= 64.0, "{ju:.1} ulps");
         let s32: Vec<f32> = a.storage().iter().map(|x| *x as f32).collect();
         let w32 = g32::planar_law(&g32::PlanarArgs::from_storage(&s32[..].try_into().unwrap()));
         let rounded = PlanarArgs::<f64>::read_rounded(&a);

@@ -17,6 +17,7 @@ mod output;
 mod plots;
 mod record;
 mod staging;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use config::RunArgs;
@@ -50,6 +51,12 @@ enum Command {
     DefaultConfig,
     /// List the scenarios, one name per line.
     Scenarios,
+    /// Run many closed-loop simulations of the paper's scenario over sampled variations, on
+    /// every core (`--shard K/N` for one shard of a batch job); `--out DIR` (default out/sweep),
+    /// `--horizon` each run's.
+    Sweep(sweep::SweepArgs),
+    /// Join the shards of one sweep into one sweep.csv, manifest and plots (`--out DIR`).
+    SweepMerge(sweep::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -62,6 +69,12 @@ fn main() -> ExitCode {
                 .map(|(name, _)| format!("{name}\n"))
                 .collect::<String>(),
         ),
+        Some(Command::Sweep(a)) => {
+            sweep::sweep(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
+        }
+        Some(Command::SweepMerge(a)) => {
+            sweep::merge(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
+        }
         Some(Command::Simulate) | None => output::run(&cli.args),
     };
     match result {

@@ -51,6 +51,11 @@ fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plotting failed: {e}")
 }
 
+/// Registers the embedded font as `sans-serif` (harmless if done twice).
+pub fn register_font() {
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+}
+
 /// Draws every plot as PNG and SVG (with the thrusts and their bounds, when the vehicle has
 /// thrusters); returns the file names, or an error naming the file.
 pub fn all<R: Plotted>(
