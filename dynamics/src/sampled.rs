@@ -216,7 +216,8 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
         let mut x = *x0;
         let mut thrusts = [0.0; 8];
         let mut p_hat = x0.p;
-        let inertia = self.plant.inertia();
+        // the observer predicts with the controller's model, not the plant's (unknown to it)
+        let inertia = &self.tracker.inertia;
         for k in 0..=samples {
             let t = k as f64 * period;
             // the measurement: delayed, noisy

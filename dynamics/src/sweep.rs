@@ -244,6 +244,8 @@ impl SweepSpec {
             r.perturbation = base.perturbation;
             r.integrator.horizon = self.horizon;
             r.integrator.output_every = 10;
+            // each sample its own measurement noise, from (seed, index)
+            r.sampling.seed = mix(self.seed ^ mix(row.index as u64 ^ 0xA076_1D64_78BD_642F));
             if row.current.iter().any(|c| *c != 0.0) {
                 r.model_terms = base.model_terms;
             }
