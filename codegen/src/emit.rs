@@ -111,8 +111,8 @@ pub(crate) trait Syntax {
     fn neg(&self, a: Self::Out) -> Self::Out;
 }
 
-/// Rust tokens.
-struct RustSyntax(Precision);
+/// Rust tokens; in lanes form a constant is `Lanes::splat(c)`.
+struct RustSyntax(Precision, bool);
 
 impl Syntax for RustSyntax {
     type Out = TokenStream;
@@ -121,7 +121,11 @@ impl Syntax for RustSyntax {
             Precision::F64 => Literal::f64_unsuffixed(c),
             Precision::F32 => Literal::f32_unsuffixed(c as f32),
         };
-        quote!(#lit)
+        if self.1 {
+            quote!(Lanes::splat(#lit))
+        } else {
+            quote!(#lit)
+        }
     }
     fn var(&self, name: &str) -> TokenStream {
         let id = ident(name);
@@ -267,8 +271,12 @@ pub(crate) fn field_doc(f: &FieldInfo) -> String {
 
 /// The argument struct in one precision: fields mirroring the declaration, and conversions
 /// from and to the flat storage (`StoreArguments::storage` order).
-fn args_struct(info: &ArgsInfo, precision: Precision) -> TokenStream {
-    let ty = precision.ty();
+fn args_struct(info: &ArgsInfo, precision: Precision, lanes: Option<usize>) -> TokenStream {
+    let ty = if lanes.is_some() {
+        quote!(Lanes)
+    } else {
+        precision.ty()
+    };
     let name = ident(info.name);
     let names = entry_names(info);
     let len = Literal::usize_unsuffixed(names.len());
@@ -305,6 +313,29 @@ fn args_struct(info: &ArgsInfo, precision: Precision) -> TokenStream {
         .collect();
     let fields_pattern = inits.clone();
     let d = docs(&info.doc);
+    if let Some(w) = lanes {
+        let scalar = precision.ty();
+        let m = ident(precision.name());
+        let w = Literal::usize_unsuffixed(w);
+        let ks: Vec<Literal> = (0..names.len()).map(Literal::usize_unsuffixed).collect();
+        return quote! {
+            #(#d)*
+            #[derive(Clone, Copy, Debug, PartialEq)]
+            pub struct #name {
+                #(#fields)*
+            }
+            impl #name {
+                /// The arguments of `W` states side by side: lane `l` is `states[l]`.
+                #[must_use]
+                #[allow(clippy::too_many_lines, clippy::similar_names, clippy::many_single_char_names)]
+                pub fn from_lanes(states: &[super::#m::#name; #w]) -> Self {
+                    let st: [[#scalar; #len]; #w] = states.map(|a| a.to_storage());
+                    #(let #all = Lanes::gather(&st, #ks);)*
+                    Self { #(#inits)* }
+                }
+            }
+        };
+    }
     quote! {
         #(#d)*
         #[derive(Clone, Copy, Debug, PartialEq)]
@@ -335,6 +366,11 @@ fn args_struct(info: &ArgsInfo, precision: Precision) -> TokenStream {
 
 /// The Rust tokens of one function in one precision, and its operation count.
 pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
+    function_in(t, precision, None)
+}
+
+/// [`function`], in lanes form when `lanes` is set (every scalar a `Lanes`).
+fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (TokenStream, OpCount) {
     let roots: Vec<Expr> = t
         .outputs
         .iter()
@@ -342,7 +378,11 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
         .collect();
     let ops = count(&t.graph, &roots);
     let live = liveness(&t.graph, &roots);
-    let ty = precision.ty();
+    let ty = if lanes.is_some() {
+        quote!(Lanes)
+    } else {
+        precision.ty()
+    };
     let names = t.graph.input_names();
     let input_live = |k: usize| {
         t.graph
@@ -373,7 +413,7 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     let printer = Printer {
         g: &t.graph,
         live,
-        syntax: RustSyntax(precision),
+        syntax: RustSyntax(precision, lanes.is_some()),
     };
     let mut lets = Vec::new();
     for (i, n) in t.graph.nodes().iter().enumerate() {
@@ -417,7 +457,19 @@ pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
         #[must_use]
         #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
     };
-    let tokens = if t.positional {
+    let doc_lanes = lanes.map(|w| {
+        format!(
+            " The lanes form of [`super::{}::{}`]: {w} states side by side, lane `l` of each output \
+             that function of lane `l` of the arguments, bit for bit.",
+            precision.name(),
+            t.name
+        )
+    });
+    let d: Vec<TokenStream> = match &doc_lanes {
+        Some(text) => vec![quote!(#[doc = #text])],
+        None => d,
+    };
+    let tokens = if t.positional && lanes.is_none() {
         // the body takes the fields by reference (the signature other generators are compared
         // on); the struct version forwards references to them, copying nothing
         let wrapper = ident(&format!("{}_positional", t.name));
@@ -516,7 +568,7 @@ pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, Er
     let structs = structs(functions)?;
     let mut mods = Vec::new();
     for &p in precisions {
-        let types: Vec<TokenStream> = structs.iter().map(|a| args_struct(a, p)).collect();
+        let types: Vec<TokenStream> = structs.iter().map(|a| args_struct(a, p, None)).collect();
         let fns: Vec<TokenStream> = functions.iter().map(|t| function(t, p).0).collect();
         let m = ident(p.name());
         let doc = docs(&format!(
@@ -532,6 +584,49 @@ pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, Er
             }
         });
     }
+    // the lanes forms: a module per precision and width, with the functions that ask for it
+    let mut widths: Vec<usize> = functions
+        .iter()
+        .flat_map(|t| t.lanes.iter().copied())
+        .collect();
+    widths.sort_unstable();
+    widths.dedup();
+    for &p in precisions {
+        for &w in &widths {
+            let lane_fns: Vec<&Traced> =
+                functions.iter().filter(|t| t.lanes.contains(&w)).collect();
+            let mut lane_structs: Vec<&ArgsInfo> = Vec::new();
+            for t in &lane_fns {
+                if !lane_structs.iter().any(|a| a.name == t.args.name) {
+                    lane_structs.push(&t.args);
+                }
+            }
+            let types: Vec<TokenStream> = lane_structs
+                .iter()
+                .map(|a| args_struct(a, p, Some(w)))
+                .collect();
+            let fns: Vec<TokenStream> = lane_fns
+                .iter()
+                .map(|t| function_in(t, p, Some(w)).0)
+                .collect();
+            let m = ident(&format!("{}x{w}", p.name()));
+            let lanes = lanes_type(p, w);
+            let doc = docs(&format!(
+                "The lanes form in `{}`, {w} lanes: the functions of module `{}` on {w} states at \
+                 once, each scalar a `Lanes` (structure of arrays).",
+                p.name(),
+                p.name()
+            ));
+            mods.push(quote! {
+                #(#doc)*
+                pub mod #m {
+                    #lanes
+                    #(#types)*
+                    #(#fns)*
+                }
+            });
+        }
+    }
     let tokens = quote! {
         #(#mods)*
     };
@@ -539,4 +634,76 @@ pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, Er
         message: e.to_string(),
     })?;
     Ok(prettyplease::unparse(&parsed))
+}
+
+/// The lane type of a module: `W` values operated on together, element by element (each lane
+/// the same IEEE operation as the scalar code, so results are bit-identical per lane).
+fn lanes_type(p: Precision, w: usize) -> TokenStream {
+    let ty = p.ty();
+    let w = Literal::usize_unsuffixed(w);
+    let zero = match p {
+        Precision::F64 => Literal::f64_unsuffixed(0.0),
+        Precision::F32 => Literal::f32_unsuffixed(0.0),
+    };
+    let op = |tr: TokenStream, f: TokenStream, assign: TokenStream| {
+        quote! {
+            impl core::ops::#tr for Lanes {
+                type Output = Self;
+                #[inline(always)]
+                fn #f(self, o: Self) -> Self {
+                    let mut r = self.0;
+                    for (x, y) in r.iter_mut().zip(o.0) {
+                        *x #assign y;
+                    }
+                    Self(r)
+                }
+            }
+        }
+    };
+    let add = op(quote!(Add), quote!(add), quote!(+=));
+    let sub = op(quote!(Sub), quote!(sub), quote!(-=));
+    let mul = op(quote!(Mul), quote!(mul), quote!(*=));
+    let div = op(quote!(Div), quote!(div), quote!(/=));
+    quote! {
+        /// Independent values side by side; every operation acts on each lane.
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[repr(transparent)]
+        pub struct Lanes(pub [#ty; #w]);
+        impl Lanes {
+            /// Every lane `c`.
+            #[inline(always)]
+            #[must_use]
+            pub const fn splat(c: #ty) -> Self {
+                Self([c; #w])
+            }
+            /// Entry `k` of each lane's storage.
+            #[inline]
+            #[must_use]
+            pub fn gather<const N: usize>(s: &[[#ty; N]; #w], k: usize) -> Self {
+                let mut r = [#zero; #w];
+                for (x, row) in r.iter_mut().zip(s) {
+                    *x = match row.get(k) {
+                        Some(v) => *v,
+                        None => #zero,
+                    };
+                }
+                Self(r)
+            }
+        }
+        #add
+        #sub
+        #mul
+        #div
+        impl core::ops::Neg for Lanes {
+            type Output = Self;
+            #[inline(always)]
+            fn neg(self) -> Self {
+                let mut r = self.0;
+                for x in &mut r {
+                    *x = -*x;
+                }
+                Self(r)
+            }
+        }
+    }
 }

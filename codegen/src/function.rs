@@ -443,6 +443,7 @@ pub struct Function {
     jacobian_form: Option<Form>,
     affine: Option<(Vec<String>, Form, ExpansionFn)>,
     positional: bool,
+    lanes: Vec<usize>,
 }
 
 impl Function {
@@ -460,6 +461,7 @@ impl Function {
             jacobian_form: None,
             affine: None,
             positional: false,
+            lanes: Vec::new(),
         }
     }
 
@@ -508,6 +510,15 @@ impl Function {
         self
     }
 
+    /// Also emit the function in lanes form for these widths (each from 2 to 16): in module
+    /// `f64x4` (for width 4), every scalar is a `Lanes` of four independent states side by side
+    /// (structure of arrays), so that each operation is one vector operation; lane `l` of every
+    /// output is the scalar function of lane `l` of the arguments, bit for bit.
+    pub fn lanes(mut self, widths: &[usize]) -> Self {
+        self.lanes = widths.to_vec();
+        self
+    }
+
     /// The function's name.
     pub fn name(&self) -> &str {
         &self.name
@@ -545,6 +556,13 @@ impl Function {
                     form: which,
                 });
             }
+        }
+        if let Some(&w) = self.lanes.iter().find(|w| !(2..=16).contains(*w)) {
+            return Err(Error::InvalidName {
+                function: self.name.clone(),
+                name: format!("lanes({w})"),
+                reason: "lane widths are from 2 to 16",
+            });
         }
         let mut wrt = Vec::new();
         if let Some(names) = &self.jacobian {
@@ -732,6 +750,7 @@ impl Function {
             outputs,
             graph,
             positional: self.positional,
+            lanes: self.lanes.clone(),
         })
     }
 
@@ -903,6 +922,8 @@ pub struct Traced {
     pub graph: Graph,
     /// Whether a positional wrapper is emitted.
     pub positional: bool,
+    /// The lane widths it is also emitted in.
+    pub lanes: Vec<usize>,
 }
 
 impl Traced {

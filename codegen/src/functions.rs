@@ -288,7 +288,8 @@ pub fn se3() -> Vec<Function> {
              `R_E = R(q ⊗ q_d⁻¹)` from the quaternion product and the shaped wrench taken in the \
              inertial frame.",
         )
-        .positional(),
+        .positional()
+        .lanes(&[2, 4, 8]),
         Function::new::<ControlLaw>(
             "control_law_jacobian",
             "The tracking law `u = (τ, f)` (`eq:tau_input`, `eq:f_input`) and its 6x12 Jacobian \

@@ -198,12 +198,18 @@ fn checked_in_export_is_current() {
 fn generated_source_is_formatted_rust_with_both_precisions() {
     let code = kirchhoff_codegen::generate(&all(), &[Precision::F64, Precision::F32]).unwrap();
     let file: syn::File = syn::parse_str(&code).expect("parses");
-    assert_eq!(file.items.len(), 2);
-    assert!(code.contains("pub mod f64") && code.contains("pub mod f32"));
+    // f64, f32, and the lanes forms of control_law: f64x2, f64x4, f64x8, f32x2, f32x4, f32x8
+    assert_eq!(file.items.len(), 8);
+    for m in [
+        "f64", "f32", "f64x2", "f64x4", "f64x8", "f32x2", "f32x4", "f32x8",
+    ] {
+        assert!(code.contains(&format!("pub mod {m} {{")), "{m}");
+    }
     for f in all() {
+        let lanes = if f.name() == "control_law" { 6 } else { 0 };
         assert_eq!(
             code.matches(&format!("pub fn {}(", f.name())).count(),
-            2,
+            2 + lanes,
             "{}",
             f.name()
         );

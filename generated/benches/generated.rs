@@ -98,6 +98,35 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
 
+    // the lanes form: time per state for L = 1 (the scalar function), 2, 4, 8, f64 and f32
+    let storage: [f64; kirchhoff_generated::f64::TrackingArgs::LEN] =
+        kirchhoff_codegen::functions::tracking_args(&x, &d, &t)
+            .storage()
+            .try_into()
+            .expect("length");
+    macro_rules! lanes {
+        ($g:ident, $name:literal, $s:ident, $ty:ty, $($m:ident, $w:literal);*) => {{
+            use kirchhoff_generated::$s as one;
+            let a = one::TrackingArgs::from_storage(&storage.map(|v| v as $ty));
+            let mut g = c.benchmark_group($name);
+            g.throughput(criterion::Throughput::Elements(1));
+            g.bench_function("L = 1 (the scalar function)", |b| {
+                b.iter(|| black_box(one::control_law(black_box(&a))))
+            });
+            $(
+                let states = [a; $w];
+                let l = kirchhoff_generated::$m::TrackingArgs::from_lanes(&states);
+                g.throughput(criterion::Throughput::Elements($w));
+                g.bench_function(concat!("L = ", stringify!($w)), |b| {
+                    b.iter(|| black_box(kirchhoff_generated::$m::control_law(black_box(&l))))
+                });
+            )*
+            g.finish();
+        }};
+    }
+    lanes!(g, "u per state, f64 lanes", f64, f64, f64x2, 2; f64x4, 4; f64x8, 8);
+    lanes!(g, "u per state, f32 lanes", f32, f32, f32x2, 2; f32x4, 4; f32x8, 8);
+
     let dt = Tracker {
         inertia: t.inertia.cast::<Dual<f64>>(),
         gains: t.gains.cast::<Dual<f64>>(),

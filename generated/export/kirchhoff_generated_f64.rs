@@ -3282,3 +3282,1662 @@ pub mod f64 {
         )
     }
 }
+/// The lanes form in `f64`, 2 lanes: the functions of module `f64` on 2 states at once, each scalar a `Lanes` (structure of arrays).
+pub mod f64x2 {
+    /// Independent values side by side; every operation acts on each lane.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    #[repr(transparent)]
+    pub struct Lanes(pub [f64; 2]);
+    impl Lanes {
+        /// Every lane `c`.
+        #[inline(always)]
+        #[must_use]
+        pub const fn splat(c: f64) -> Self {
+            Self([c; 2])
+        }
+        /// Entry `k` of each lane's storage.
+        #[inline]
+        #[must_use]
+        pub fn gather<const N: usize>(s: &[[f64; N]; 2], k: usize) -> Self {
+            let mut r = [0.0; 2];
+            for (x, row) in r.iter_mut().zip(s) {
+                *x = match row.get(k) {
+                    Some(v) => *v,
+                    None => 0.0,
+                };
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Add for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x += y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Sub for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x -= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Mul for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x *= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Div for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn div(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x /= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Neg for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            let mut r = self.0;
+            for x in &mut r {
+                *x = -*x;
+            }
+            Self(r)
+        }
+    }
+    /// The arguments of the SE(3) tracking law: the state `(R, x, π, p)`, the desired state and
+    /// feed-forward, the inverse inertia and the gains.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrackingArgs {
+        /// Attitude `R` (body to inertial).
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q: [Lanes; 4],
+        /// Position `x` (inertial, m).
+        ///
+        /// `Vector3`: entries.
+        pub x: [Lanes; 3],
+        /// Angular momentum `π` (body).
+        ///
+        /// `Vector3`: entries.
+        pub pi: [Lanes; 3],
+        /// Linear momentum `p` (body).
+        ///
+        /// `Vector3`: entries.
+        pub p: [Lanes; 3],
+        /// Desired attitude `R_d`.
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [Lanes; 4],
+        /// Desired position `x_d`.
+        ///
+        /// `Vector3`: entries.
+        pub x_d: [Lanes; 3],
+        /// Desired angular momentum `π_d`.
+        ///
+        /// `Vector3`: entries.
+        pub pi_d: [Lanes; 3],
+        /// Desired linear momentum `p_d`.
+        ///
+        /// `Vector3`: entries.
+        pub p_d: [Lanes; 3],
+        /// Feed-forward torque `τ_d` (`W_d = Ṗ_d - ad*_{U_d} P_d`, rotation part).
+        ///
+        /// `Vector3`: entries.
+        pub tau_d: [Lanes; 3],
+        /// Feed-forward force `f_d`.
+        ///
+        /// `Vector3`: entries.
+        pub f_d: [Lanes; 3],
+        /// Inverse inertia `𝕀⁻¹` (rotation first; symmetric positive definite).
+        ///
+        /// `Matrix6`: row-major.
+        pub i_inv: [[Lanes; 6]; 6],
+        /// Diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks).
+        ///
+        /// `Vector3`: entries.
+        pub k_rp: [Lanes; 3],
+        /// `K^R_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_rd: [[Lanes; 3]; 3],
+        /// `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xp: [[Lanes; 3]; 3],
+        /// `K^x_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xd: [[Lanes; 3]; 3],
+    }
+    impl TrackingArgs {
+        /// The arguments of `W` states side by side: lane `l` is `states[l]`.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub fn from_lanes(states: &[super::f64::TrackingArgs; 2]) -> Self {
+            let st: [[f64; 98]; 2] = states.map(|a| a.to_storage());
+            let q_0 = Lanes::gather(&st, 0);
+            let q_1 = Lanes::gather(&st, 1);
+            let q_2 = Lanes::gather(&st, 2);
+            let q_3 = Lanes::gather(&st, 3);
+            let x_0 = Lanes::gather(&st, 4);
+            let x_1 = Lanes::gather(&st, 5);
+            let x_2 = Lanes::gather(&st, 6);
+            let pi_0 = Lanes::gather(&st, 7);
+            let pi_1 = Lanes::gather(&st, 8);
+            let pi_2 = Lanes::gather(&st, 9);
+            let p_0 = Lanes::gather(&st, 10);
+            let p_1 = Lanes::gather(&st, 11);
+            let p_2 = Lanes::gather(&st, 12);
+            let q_d_0 = Lanes::gather(&st, 13);
+            let q_d_1 = Lanes::gather(&st, 14);
+            let q_d_2 = Lanes::gather(&st, 15);
+            let q_d_3 = Lanes::gather(&st, 16);
+            let x_d_0 = Lanes::gather(&st, 17);
+            let x_d_1 = Lanes::gather(&st, 18);
+            let x_d_2 = Lanes::gather(&st, 19);
+            let pi_d_0 = Lanes::gather(&st, 20);
+            let pi_d_1 = Lanes::gather(&st, 21);
+            let pi_d_2 = Lanes::gather(&st, 22);
+            let p_d_0 = Lanes::gather(&st, 23);
+            let p_d_1 = Lanes::gather(&st, 24);
+            let p_d_2 = Lanes::gather(&st, 25);
+            let tau_d_0 = Lanes::gather(&st, 26);
+            let tau_d_1 = Lanes::gather(&st, 27);
+            let tau_d_2 = Lanes::gather(&st, 28);
+            let f_d_0 = Lanes::gather(&st, 29);
+            let f_d_1 = Lanes::gather(&st, 30);
+            let f_d_2 = Lanes::gather(&st, 31);
+            let i_inv_0_0 = Lanes::gather(&st, 32);
+            let i_inv_0_1 = Lanes::gather(&st, 33);
+            let i_inv_0_2 = Lanes::gather(&st, 34);
+            let i_inv_0_3 = Lanes::gather(&st, 35);
+            let i_inv_0_4 = Lanes::gather(&st, 36);
+            let i_inv_0_5 = Lanes::gather(&st, 37);
+            let i_inv_1_0 = Lanes::gather(&st, 38);
+            let i_inv_1_1 = Lanes::gather(&st, 39);
+            let i_inv_1_2 = Lanes::gather(&st, 40);
+            let i_inv_1_3 = Lanes::gather(&st, 41);
+            let i_inv_1_4 = Lanes::gather(&st, 42);
+            let i_inv_1_5 = Lanes::gather(&st, 43);
+            let i_inv_2_0 = Lanes::gather(&st, 44);
+            let i_inv_2_1 = Lanes::gather(&st, 45);
+            let i_inv_2_2 = Lanes::gather(&st, 46);
+            let i_inv_2_3 = Lanes::gather(&st, 47);
+            let i_inv_2_4 = Lanes::gather(&st, 48);
+            let i_inv_2_5 = Lanes::gather(&st, 49);
+            let i_inv_3_0 = Lanes::gather(&st, 50);
+            let i_inv_3_1 = Lanes::gather(&st, 51);
+            let i_inv_3_2 = Lanes::gather(&st, 52);
+            let i_inv_3_3 = Lanes::gather(&st, 53);
+            let i_inv_3_4 = Lanes::gather(&st, 54);
+            let i_inv_3_5 = Lanes::gather(&st, 55);
+            let i_inv_4_0 = Lanes::gather(&st, 56);
+            let i_inv_4_1 = Lanes::gather(&st, 57);
+            let i_inv_4_2 = Lanes::gather(&st, 58);
+            let i_inv_4_3 = Lanes::gather(&st, 59);
+            let i_inv_4_4 = Lanes::gather(&st, 60);
+            let i_inv_4_5 = Lanes::gather(&st, 61);
+            let i_inv_5_0 = Lanes::gather(&st, 62);
+            let i_inv_5_1 = Lanes::gather(&st, 63);
+            let i_inv_5_2 = Lanes::gather(&st, 64);
+            let i_inv_5_3 = Lanes::gather(&st, 65);
+            let i_inv_5_4 = Lanes::gather(&st, 66);
+            let i_inv_5_5 = Lanes::gather(&st, 67);
+            let k_rp_0 = Lanes::gather(&st, 68);
+            let k_rp_1 = Lanes::gather(&st, 69);
+            let k_rp_2 = Lanes::gather(&st, 70);
+            let k_rd_0_0 = Lanes::gather(&st, 71);
+            let k_rd_0_1 = Lanes::gather(&st, 72);
+            let k_rd_0_2 = Lanes::gather(&st, 73);
+            let k_rd_1_0 = Lanes::gather(&st, 74);
+            let k_rd_1_1 = Lanes::gather(&st, 75);
+            let k_rd_1_2 = Lanes::gather(&st, 76);
+            let k_rd_2_0 = Lanes::gather(&st, 77);
+            let k_rd_2_1 = Lanes::gather(&st, 78);
+            let k_rd_2_2 = Lanes::gather(&st, 79);
+            let k_xp_0_0 = Lanes::gather(&st, 80);
+            let k_xp_0_1 = Lanes::gather(&st, 81);
+            let k_xp_0_2 = Lanes::gather(&st, 82);
+            let k_xp_1_0 = Lanes::gather(&st, 83);
+            let k_xp_1_1 = Lanes::gather(&st, 84);
+            let k_xp_1_2 = Lanes::gather(&st, 85);
+            let k_xp_2_0 = Lanes::gather(&st, 86);
+            let k_xp_2_1 = Lanes::gather(&st, 87);
+            let k_xp_2_2 = Lanes::gather(&st, 88);
+            let k_xd_0_0 = Lanes::gather(&st, 89);
+            let k_xd_0_1 = Lanes::gather(&st, 90);
+            let k_xd_0_2 = Lanes::gather(&st, 91);
+            let k_xd_1_0 = Lanes::gather(&st, 92);
+            let k_xd_1_1 = Lanes::gather(&st, 93);
+            let k_xd_1_2 = Lanes::gather(&st, 94);
+            let k_xd_2_0 = Lanes::gather(&st, 95);
+            let k_xd_2_1 = Lanes::gather(&st, 96);
+            let k_xd_2_2 = Lanes::gather(&st, 97);
+            Self {
+                q: [q_0, q_1, q_2, q_3],
+                x: [x_0, x_1, x_2],
+                pi: [pi_0, pi_1, pi_2],
+                p: [p_0, p_1, p_2],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                x_d: [x_d_0, x_d_1, x_d_2],
+                pi_d: [pi_d_0, pi_d_1, pi_d_2],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                tau_d: [tau_d_0, tau_d_1, tau_d_2],
+                f_d: [f_d_0, f_d_1, f_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5],
+                    [i_inv_3_0, i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5],
+                    [i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5],
+                    [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4, i_inv_5_5],
+                ],
+                k_rp: [k_rp_0, k_rp_1, k_rp_2],
+                k_rd: [
+                    [k_rd_0_0, k_rd_0_1, k_rd_0_2],
+                    [k_rd_1_0, k_rd_1_1, k_rd_1_2],
+                    [k_rd_2_0, k_rd_2_1, k_rd_2_2],
+                ],
+                k_xp: [
+                    [k_xp_0_0, k_xp_0_1, k_xp_0_2],
+                    [k_xp_1_0, k_xp_1_1, k_xp_1_2],
+                    [k_xp_2_0, k_xp_2_1, k_xp_2_2],
+                ],
+                k_xd: [
+                    [k_xd_0_0, k_xd_0_1, k_xd_0_2],
+                    [k_xd_1_0, k_xd_1_1, k_xd_1_2],
+                    [k_xd_2_0, k_xd_2_1, k_xd_2_2],
+                ],
+            }
+        }
+    }
+    /// The lanes form of [`super::f64::control_law`]: 2 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
+        let t99 = q_d_0 + q_d_0;
+        let t100 = q_d_1 + q_d_1;
+        let t101 = q_d_2 + q_d_2;
+        let t103 = q_d_1 * t100;
+        let t104 = q_d_2 * t101;
+        let t105 = q_d_0 * t100;
+        let t106 = q_d_0 * t101;
+        let t107 = q_d_1 * t101;
+        let t108 = q_d_3 * t99;
+        let t109 = q_d_3 * t100;
+        let t110 = q_d_3 * t101;
+        let t111 = Lanes::splat(1.0) - q_d_0 * t99;
+        let t113 = Lanes::splat(1.0) - (t103 + t104);
+        let t114 = t105 - t110;
+        let t115 = t106 + t109;
+        let t116 = t105 + t110;
+        let t117 = t111 - t104;
+        let t118 = t107 - t108;
+        let t119 = t106 - t109;
+        let t120 = t107 + t108;
+        let t121 = t111 - t103;
+        let t128 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
+        let t135 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
+        let t142 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
+        let t149 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
+        let t150 = t135 + t135;
+        let t151 = t142 + t142;
+        let t152 = t149 + t149;
+        let t154 = t142 * t151;
+        let t155 = t149 * t152;
+        let t156 = t135 * t151;
+        let t157 = t135 * t152;
+        let t158 = t142 * t152;
+        let t159 = t128 * t150;
+        let t160 = t128 * t151;
+        let t161 = t128 * t152;
+        let t162 = Lanes::splat(1.0) - t135 * t150;
+        let t164 = Lanes::splat(1.0) - (t154 + t155);
+        let t165 = t156 - t161;
+        let t166 = t157 + t160;
+        let t167 = t156 + t161;
+        let t168 = t162 - t155;
+        let t169 = t158 - t159;
+        let t170 = t157 - t160;
+        let t171 = t158 + t159;
+        let t172 = t162 - t154;
+        let t188 = x_0 - (x_d_0 * t164 + x_d_1 * t165 + x_d_2 * t166);
+        let t189 = x_1 - (x_d_0 * t167 + x_d_1 * t168 + x_d_2 * t169);
+        let t190 = x_2 - (x_d_0 * t170 + x_d_1 * t171 + x_d_2 * t172);
+        let t191 = pi_0 - pi_d_0;
+        let t192 = pi_1 - pi_d_1;
+        let t193 = pi_2 - pi_d_2;
+        let t194 = p_0 - p_d_0;
+        let t195 = p_1 - p_d_1;
+        let t196 = p_2 - p_d_2;
+        let t252 = i_inv_0_0 * t191 + i_inv_0_1 * t192 + i_inv_0_2 * t193
+            + i_inv_0_3 * t194 + i_inv_0_4 * t195 + i_inv_0_5 * t196;
+        let t254 = i_inv_1_0 * t191 + i_inv_1_1 * t192 + i_inv_1_2 * t193
+            + i_inv_1_3 * t194 + i_inv_1_4 * t195 + i_inv_1_5 * t196;
+        let t256 = i_inv_2_0 * t191 + i_inv_2_1 * t192 + i_inv_2_2 * t193
+            + i_inv_2_3 * t194 + i_inv_2_4 * t195 + i_inv_2_5 * t196;
+        let t258 = i_inv_3_0 * t191 + i_inv_3_1 * t192 + i_inv_3_2 * t193
+            + i_inv_3_3 * t194 + i_inv_3_4 * t195 + i_inv_3_5 * t196;
+        let t260 = i_inv_4_0 * t191 + i_inv_4_1 * t192 + i_inv_4_2 * t193
+            + i_inv_4_3 * t194 + i_inv_4_4 * t195 + i_inv_4_5 * t196;
+        let t262 = i_inv_5_0 * t191 + i_inv_5_1 * t192 + i_inv_5_2 * t193
+            + i_inv_5_3 * t194 + i_inv_5_4 * t195 + i_inv_5_5 * t196;
+        let t318 = pi_d_0 * i_inv_0_0 + pi_d_1 * i_inv_0_1 + pi_d_2 * i_inv_0_2
+            + p_d_0 * i_inv_0_3 + p_d_1 * i_inv_0_4 + p_d_2 * i_inv_0_5;
+        let t320 = pi_d_0 * i_inv_1_0 + pi_d_1 * i_inv_1_1 + pi_d_2 * i_inv_1_2
+            + p_d_0 * i_inv_1_3 + p_d_1 * i_inv_1_4 + p_d_2 * i_inv_1_5;
+        let t322 = pi_d_0 * i_inv_2_0 + pi_d_1 * i_inv_2_1 + pi_d_2 * i_inv_2_2
+            + p_d_0 * i_inv_2_3 + p_d_1 * i_inv_2_4 + p_d_2 * i_inv_2_5;
+        let t324 = pi_d_0 * i_inv_3_0 + pi_d_1 * i_inv_3_1 + pi_d_2 * i_inv_3_2
+            + p_d_0 * i_inv_3_3 + p_d_1 * i_inv_3_4 + p_d_2 * i_inv_3_5;
+        let t326 = pi_d_0 * i_inv_4_0 + pi_d_1 * i_inv_4_1 + pi_d_2 * i_inv_4_2
+            + p_d_0 * i_inv_4_3 + p_d_1 * i_inv_4_4 + p_d_2 * i_inv_4_5;
+        let t328 = pi_d_0 * i_inv_5_0 + pi_d_1 * i_inv_5_1 + pi_d_2 * i_inv_5_2
+            + p_d_0 * i_inv_5_3 + p_d_1 * i_inv_5_4 + p_d_2 * i_inv_5_5;
+        let t339 = t113 * t252 + t114 * t254 + t115 * t256;
+        let t341 = t116 * t252 + t117 * t254 + t118 * t256;
+        let t343 = t119 * t252 + t120 * t254 + t121 * t256;
+        let t368 = x_d_1 * t343 - x_d_2 * t341
+            + (t113 * t258 + t114 * t260 + t115 * t262);
+        let t369 = x_d_2 * t339 - x_d_0 * t343
+            + (t116 * t258 + t117 * t260 + t118 * t262);
+        let t370 = x_d_0 * t341 - x_d_1 * t339
+            + (t119 * t258 + t120 * t260 + t121 * t262);
+        let t424 = k_xp_0_0 * t188 + k_xp_0_1 * t189 + k_xp_0_2 * t190;
+        let t426 = k_xp_1_0 * t188 + k_xp_1_1 * t189 + k_xp_1_2 * t190;
+        let t428 = k_xp_2_0 * t188 + k_xp_2_1 * t189 + k_xp_2_2 * t190;
+        let t447 = k_xd_0_0 * t368 + k_xd_0_1 * t369 + k_xd_0_2 * t370
+            + (t170 * t428 + (t164 * t424 + t167 * t426));
+        let t448 = k_xd_1_0 * t368 + k_xd_1_1 * t369 + k_xd_1_2 * t370
+            + (t171 * t428 + (t165 * t424 + t168 * t426));
+        let t449 = k_xd_2_0 * t368 + k_xd_2_1 * t369 + k_xd_2_2 * t370
+            + (t172 * t428 + (t166 * t424 + t169 * t426));
+        let t459 = k_rd_0_0 * t339 + k_rd_0_1 * t341 + k_rd_0_2 * t343
+            + Lanes::splat(0.5) * (k_rp_2 * t171 - k_rp_1 * t169)
+            - (x_d_1 * t449 - x_d_2 * t448);
+        let t460 = k_rd_1_0 * t339 + k_rd_1_1 * t341 + k_rd_1_2 * t343
+            + Lanes::splat(0.5) * (k_rp_0 * t166 - k_rp_2 * t170)
+            - (x_d_2 * t447 - x_d_0 * t449);
+        let t461 = k_rd_2_0 * t339 + k_rd_2_1 * t341 + k_rd_2_2 * t343
+            + Lanes::splat(0.5) * (k_rp_1 * t167 - k_rp_0 * t165)
+            - (x_d_0 * t448 - x_d_1 * t447);
+        [
+            tau_d_0 - (t192 * t322 - t193 * t320 + (t195 * t328 - t196 * t326))
+                - (pi_d_1 * t256 - pi_d_2 * t254 + (p_d_1 * t262 - p_d_2 * t260))
+                - (t119 * t461 + (t113 * t459 + t116 * t460)),
+            tau_d_1 - (t193 * t318 - t191 * t322 + (t196 * t324 - t194 * t328))
+                - (pi_d_2 * t252 - pi_d_0 * t256 + (p_d_2 * t258 - p_d_0 * t262))
+                - (t120 * t461 + (t114 * t459 + t117 * t460)),
+            tau_d_2 - (t191 * t320 - t192 * t318 + (t194 * t326 - t195 * t324))
+                - (pi_d_0 * t254 - pi_d_1 * t252 + (p_d_0 * t260 - p_d_1 * t258))
+                - (t121 * t461 + (t115 * t459 + t118 * t460)),
+            f_d_0 - (t195 * t322 - t196 * t320) - (p_d_1 * t256 - p_d_2 * t254)
+                - (t119 * t449 + (t113 * t447 + t116 * t448)),
+            f_d_1 - (t196 * t318 - t194 * t322) - (p_d_2 * t252 - p_d_0 * t256)
+                - (t120 * t449 + (t114 * t447 + t117 * t448)),
+            f_d_2 - (t194 * t320 - t195 * t318) - (p_d_0 * t254 - p_d_1 * t252)
+                - (t121 * t449 + (t115 * t447 + t118 * t448)),
+        ]
+    }
+}
+/// The lanes form in `f64`, 4 lanes: the functions of module `f64` on 4 states at once, each scalar a `Lanes` (structure of arrays).
+pub mod f64x4 {
+    /// Independent values side by side; every operation acts on each lane.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    #[repr(transparent)]
+    pub struct Lanes(pub [f64; 4]);
+    impl Lanes {
+        /// Every lane `c`.
+        #[inline(always)]
+        #[must_use]
+        pub const fn splat(c: f64) -> Self {
+            Self([c; 4])
+        }
+        /// Entry `k` of each lane's storage.
+        #[inline]
+        #[must_use]
+        pub fn gather<const N: usize>(s: &[[f64; N]; 4], k: usize) -> Self {
+            let mut r = [0.0; 4];
+            for (x, row) in r.iter_mut().zip(s) {
+                *x = match row.get(k) {
+                    Some(v) => *v,
+                    None => 0.0,
+                };
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Add for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x += y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Sub for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x -= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Mul for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x *= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Div for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn div(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x /= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Neg for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            let mut r = self.0;
+            for x in &mut r {
+                *x = -*x;
+            }
+            Self(r)
+        }
+    }
+    /// The arguments of the SE(3) tracking law: the state `(R, x, π, p)`, the desired state and
+    /// feed-forward, the inverse inertia and the gains.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrackingArgs {
+        /// Attitude `R` (body to inertial).
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q: [Lanes; 4],
+        /// Position `x` (inertial, m).
+        ///
+        /// `Vector3`: entries.
+        pub x: [Lanes; 3],
+        /// Angular momentum `π` (body).
+        ///
+        /// `Vector3`: entries.
+        pub pi: [Lanes; 3],
+        /// Linear momentum `p` (body).
+        ///
+        /// `Vector3`: entries.
+        pub p: [Lanes; 3],
+        /// Desired attitude `R_d`.
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [Lanes; 4],
+        /// Desired position `x_d`.
+        ///
+        /// `Vector3`: entries.
+        pub x_d: [Lanes; 3],
+        /// Desired angular momentum `π_d`.
+        ///
+        /// `Vector3`: entries.
+        pub pi_d: [Lanes; 3],
+        /// Desired linear momentum `p_d`.
+        ///
+        /// `Vector3`: entries.
+        pub p_d: [Lanes; 3],
+        /// Feed-forward torque `τ_d` (`W_d = Ṗ_d - ad*_{U_d} P_d`, rotation part).
+        ///
+        /// `Vector3`: entries.
+        pub tau_d: [Lanes; 3],
+        /// Feed-forward force `f_d`.
+        ///
+        /// `Vector3`: entries.
+        pub f_d: [Lanes; 3],
+        /// Inverse inertia `𝕀⁻¹` (rotation first; symmetric positive definite).
+        ///
+        /// `Matrix6`: row-major.
+        pub i_inv: [[Lanes; 6]; 6],
+        /// Diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks).
+        ///
+        /// `Vector3`: entries.
+        pub k_rp: [Lanes; 3],
+        /// `K^R_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_rd: [[Lanes; 3]; 3],
+        /// `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xp: [[Lanes; 3]; 3],
+        /// `K^x_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xd: [[Lanes; 3]; 3],
+    }
+    impl TrackingArgs {
+        /// The arguments of `W` states side by side: lane `l` is `states[l]`.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub fn from_lanes(states: &[super::f64::TrackingArgs; 4]) -> Self {
+            let st: [[f64; 98]; 4] = states.map(|a| a.to_storage());
+            let q_0 = Lanes::gather(&st, 0);
+            let q_1 = Lanes::gather(&st, 1);
+            let q_2 = Lanes::gather(&st, 2);
+            let q_3 = Lanes::gather(&st, 3);
+            let x_0 = Lanes::gather(&st, 4);
+            let x_1 = Lanes::gather(&st, 5);
+            let x_2 = Lanes::gather(&st, 6);
+            let pi_0 = Lanes::gather(&st, 7);
+            let pi_1 = Lanes::gather(&st, 8);
+            let pi_2 = Lanes::gather(&st, 9);
+            let p_0 = Lanes::gather(&st, 10);
+            let p_1 = Lanes::gather(&st, 11);
+            let p_2 = Lanes::gather(&st, 12);
+            let q_d_0 = Lanes::gather(&st, 13);
+            let q_d_1 = Lanes::gather(&st, 14);
+            let q_d_2 = Lanes::gather(&st, 15);
+            let q_d_3 = Lanes::gather(&st, 16);
+            let x_d_0 = Lanes::gather(&st, 17);
+            let x_d_1 = Lanes::gather(&st, 18);
+            let x_d_2 = Lanes::gather(&st, 19);
+            let pi_d_0 = Lanes::gather(&st, 20);
+            let pi_d_1 = Lanes::gather(&st, 21);
+            let pi_d_2 = Lanes::gather(&st, 22);
+            let p_d_0 = Lanes::gather(&st, 23);
+            let p_d_1 = Lanes::gather(&st, 24);
+            let p_d_2 = Lanes::gather(&st, 25);
+            let tau_d_0 = Lanes::gather(&st, 26);
+            let tau_d_1 = Lanes::gather(&st, 27);
+            let tau_d_2 = Lanes::gather(&st, 28);
+            let f_d_0 = Lanes::gather(&st, 29);
+            let f_d_1 = Lanes::gather(&st, 30);
+            let f_d_2 = Lanes::gather(&st, 31);
+            let i_inv_0_0 = Lanes::gather(&st, 32);
+            let i_inv_0_1 = Lanes::gather(&st, 33);
+            let i_inv_0_2 = Lanes::gather(&st, 34);
+            let i_inv_0_3 = Lanes::gather(&st, 35);
+            let i_inv_0_4 = Lanes::gather(&st, 36);
+            let i_inv_0_5 = Lanes::gather(&st, 37);
+            let i_inv_1_0 = Lanes::gather(&st, 38);
+            let i_inv_1_1 = Lanes::gather(&st, 39);
+            let i_inv_1_2 = Lanes::gather(&st, 40);
+            let i_inv_1_3 = Lanes::gather(&st, 41);
+            let i_inv_1_4 = Lanes::gather(&st, 42);
+            let i_inv_1_5 = Lanes::gather(&st, 43);
+            let i_inv_2_0 = Lanes::gather(&st, 44);
+            let i_inv_2_1 = Lanes::gather(&st, 45);
+            let i_inv_2_2 = Lanes::gather(&st, 46);
+            let i_inv_2_3 = Lanes::gather(&st, 47);
+            let i_inv_2_4 = Lanes::gather(&st, 48);
+            let i_inv_2_5 = Lanes::gather(&st, 49);
+            let i_inv_3_0 = Lanes::gather(&st, 50);
+            let i_inv_3_1 = Lanes::gather(&st, 51);
+            let i_inv_3_2 = Lanes::gather(&st, 52);
+            let i_inv_3_3 = Lanes::gather(&st, 53);
+            let i_inv_3_4 = Lanes::gather(&st, 54);
+            let i_inv_3_5 = Lanes::gather(&st, 55);
+            let i_inv_4_0 = Lanes::gather(&st, 56);
+            let i_inv_4_1 = Lanes::gather(&st, 57);
+            let i_inv_4_2 = Lanes::gather(&st, 58);
+            let i_inv_4_3 = Lanes::gather(&st, 59);
+            let i_inv_4_4 = Lanes::gather(&st, 60);
+            let i_inv_4_5 = Lanes::gather(&st, 61);
+            let i_inv_5_0 = Lanes::gather(&st, 62);
+            let i_inv_5_1 = Lanes::gather(&st, 63);
+            let i_inv_5_2 = Lanes::gather(&st, 64);
+            let i_inv_5_3 = Lanes::gather(&st, 65);
+            let i_inv_5_4 = Lanes::gather(&st, 66);
+            let i_inv_5_5 = Lanes::gather(&st, 67);
+            let k_rp_0 = Lanes::gather(&st, 68);
+            let k_rp_1 = Lanes::gather(&st, 69);
+            let k_rp_2 = Lanes::gather(&st, 70);
+            let k_rd_0_0 = Lanes::gather(&st, 71);
+            let k_rd_0_1 = Lanes::gather(&st, 72);
+            let k_rd_0_2 = Lanes::gather(&st, 73);
+            let k_rd_1_0 = Lanes::gather(&st, 74);
+            let k_rd_1_1 = Lanes::gather(&st, 75);
+            let k_rd_1_2 = Lanes::gather(&st, 76);
+            let k_rd_2_0 = Lanes::gather(&st, 77);
+            let k_rd_2_1 = Lanes::gather(&st, 78);
+            let k_rd_2_2 = Lanes::gather(&st, 79);
+            let k_xp_0_0 = Lanes::gather(&st, 80);
+            let k_xp_0_1 = Lanes::gather(&st, 81);
+            let k_xp_0_2 = Lanes::gather(&st, 82);
+            let k_xp_1_0 = Lanes::gather(&st, 83);
+            let k_xp_1_1 = Lanes::gather(&st, 84);
+            let k_xp_1_2 = Lanes::gather(&st, 85);
+            let k_xp_2_0 = Lanes::gather(&st, 86);
+            let k_xp_2_1 = Lanes::gather(&st, 87);
+            let k_xp_2_2 = Lanes::gather(&st, 88);
+            let k_xd_0_0 = Lanes::gather(&st, 89);
+            let k_xd_0_1 = Lanes::gather(&st, 90);
+            let k_xd_0_2 = Lanes::gather(&st, 91);
+            let k_xd_1_0 = Lanes::gather(&st, 92);
+            let k_xd_1_1 = Lanes::gather(&st, 93);
+            let k_xd_1_2 = Lanes::gather(&st, 94);
+            let k_xd_2_0 = Lanes::gather(&st, 95);
+            let k_xd_2_1 = Lanes::gather(&st, 96);
+            let k_xd_2_2 = Lanes::gather(&st, 97);
+            Self {
+                q: [q_0, q_1, q_2, q_3],
+                x: [x_0, x_1, x_2],
+                pi: [pi_0, pi_1, pi_2],
+                p: [p_0, p_1, p_2],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                x_d: [x_d_0, x_d_1, x_d_2],
+                pi_d: [pi_d_0, pi_d_1, pi_d_2],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                tau_d: [tau_d_0, tau_d_1, tau_d_2],
+                f_d: [f_d_0, f_d_1, f_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5],
+                    [i_inv_3_0, i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5],
+                    [i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5],
+                    [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4, i_inv_5_5],
+                ],
+                k_rp: [k_rp_0, k_rp_1, k_rp_2],
+                k_rd: [
+                    [k_rd_0_0, k_rd_0_1, k_rd_0_2],
+                    [k_rd_1_0, k_rd_1_1, k_rd_1_2],
+                    [k_rd_2_0, k_rd_2_1, k_rd_2_2],
+                ],
+                k_xp: [
+                    [k_xp_0_0, k_xp_0_1, k_xp_0_2],
+                    [k_xp_1_0, k_xp_1_1, k_xp_1_2],
+                    [k_xp_2_0, k_xp_2_1, k_xp_2_2],
+                ],
+                k_xd: [
+                    [k_xd_0_0, k_xd_0_1, k_xd_0_2],
+                    [k_xd_1_0, k_xd_1_1, k_xd_1_2],
+                    [k_xd_2_0, k_xd_2_1, k_xd_2_2],
+                ],
+            }
+        }
+    }
+    /// The lanes form of [`super::f64::control_law`]: 4 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
+        let t99 = q_d_0 + q_d_0;
+        let t100 = q_d_1 + q_d_1;
+        let t101 = q_d_2 + q_d_2;
+        let t103 = q_d_1 * t100;
+        let t104 = q_d_2 * t101;
+        let t105 = q_d_0 * t100;
+        let t106 = q_d_0 * t101;
+        let t107 = q_d_1 * t101;
+        let t108 = q_d_3 * t99;
+        let t109 = q_d_3 * t100;
+        let t110 = q_d_3 * t101;
+        let t111 = Lanes::splat(1.0) - q_d_0 * t99;
+        let t113 = Lanes::splat(1.0) - (t103 + t104);
+        let t114 = t105 - t110;
+        let t115 = t106 + t109;
+        let t116 = t105 + t110;
+        let t117 = t111 - t104;
+        let t118 = t107 - t108;
+        let t119 = t106 - t109;
+        let t120 = t107 + t108;
+        let t121 = t111 - t103;
+        let t128 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
+        let t135 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
+        let t142 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
+        let t149 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
+        let t150 = t135 + t135;
+        let t151 = t142 + t142;
+        let t152 = t149 + t149;
+        let t154 = t142 * t151;
+        let t155 = t149 * t152;
+        let t156 = t135 * t151;
+        let t157 = t135 * t152;
+        let t158 = t142 * t152;
+        let t159 = t128 * t150;
+        let t160 = t128 * t151;
+        let t161 = t128 * t152;
+        let t162 = Lanes::splat(1.0) - t135 * t150;
+        let t164 = Lanes::splat(1.0) - (t154 + t155);
+        let t165 = t156 - t161;
+        let t166 = t157 + t160;
+        let t167 = t156 + t161;
+        let t168 = t162 - t155;
+        let t169 = t158 - t159;
+        let t170 = t157 - t160;
+        let t171 = t158 + t159;
+        let t172 = t162 - t154;
+        let t188 = x_0 - (x_d_0 * t164 + x_d_1 * t165 + x_d_2 * t166);
+        let t189 = x_1 - (x_d_0 * t167 + x_d_1 * t168 + x_d_2 * t169);
+        let t190 = x_2 - (x_d_0 * t170 + x_d_1 * t171 + x_d_2 * t172);
+        let t191 = pi_0 - pi_d_0;
+        let t192 = pi_1 - pi_d_1;
+        let t193 = pi_2 - pi_d_2;
+        let t194 = p_0 - p_d_0;
+        let t195 = p_1 - p_d_1;
+        let t196 = p_2 - p_d_2;
+        let t252 = i_inv_0_0 * t191 + i_inv_0_1 * t192 + i_inv_0_2 * t193
+            + i_inv_0_3 * t194 + i_inv_0_4 * t195 + i_inv_0_5 * t196;
+        let t254 = i_inv_1_0 * t191 + i_inv_1_1 * t192 + i_inv_1_2 * t193
+            + i_inv_1_3 * t194 + i_inv_1_4 * t195 + i_inv_1_5 * t196;
+        let t256 = i_inv_2_0 * t191 + i_inv_2_1 * t192 + i_inv_2_2 * t193
+            + i_inv_2_3 * t194 + i_inv_2_4 * t195 + i_inv_2_5 * t196;
+        let t258 = i_inv_3_0 * t191 + i_inv_3_1 * t192 + i_inv_3_2 * t193
+            + i_inv_3_3 * t194 + i_inv_3_4 * t195 + i_inv_3_5 * t196;
+        let t260 = i_inv_4_0 * t191 + i_inv_4_1 * t192 + i_inv_4_2 * t193
+            + i_inv_4_3 * t194 + i_inv_4_4 * t195 + i_inv_4_5 * t196;
+        let t262 = i_inv_5_0 * t191 + i_inv_5_1 * t192 + i_inv_5_2 * t193
+            + i_inv_5_3 * t194 + i_inv_5_4 * t195 + i_inv_5_5 * t196;
+        let t318 = pi_d_0 * i_inv_0_0 + pi_d_1 * i_inv_0_1 + pi_d_2 * i_inv_0_2
+            + p_d_0 * i_inv_0_3 + p_d_1 * i_inv_0_4 + p_d_2 * i_inv_0_5;
+        let t320 = pi_d_0 * i_inv_1_0 + pi_d_1 * i_inv_1_1 + pi_d_2 * i_inv_1_2
+            + p_d_0 * i_inv_1_3 + p_d_1 * i_inv_1_4 + p_d_2 * i_inv_1_5;
+        let t322 = pi_d_0 * i_inv_2_0 + pi_d_1 * i_inv_2_1 + pi_d_2 * i_inv_2_2
+            + p_d_0 * i_inv_2_3 + p_d_1 * i_inv_2_4 + p_d_2 * i_inv_2_5;
+        let t324 = pi_d_0 * i_inv_3_0 + pi_d_1 * i_inv_3_1 + pi_d_2 * i_inv_3_2
+            + p_d_0 * i_inv_3_3 + p_d_1 * i_inv_3_4 + p_d_2 * i_inv_3_5;
+        let t326 = pi_d_0 * i_inv_4_0 + pi_d_1 * i_inv_4_1 + pi_d_2 * i_inv_4_2
+            + p_d_0 * i_inv_4_3 + p_d_1 * i_inv_4_4 + p_d_2 * i_inv_4_5;
+        let t328 = pi_d_0 * i_inv_5_0 + pi_d_1 * i_inv_5_1 + pi_d_2 * i_inv_5_2
+            + p_d_0 * i_inv_5_3 + p_d_1 * i_inv_5_4 + p_d_2 * i_inv_5_5;
+        let t339 = t113 * t252 + t114 * t254 + t115 * t256;
+        let t341 = t116 * t252 + t117 * t254 + t118 * t256;
+        let t343 = t119 * t252 + t120 * t254 + t121 * t256;
+        let t368 = x_d_1 * t343 - x_d_2 * t341
+            + (t113 * t258 + t114 * t260 + t115 * t262);
+        let t369 = x_d_2 * t339 - x_d_0 * t343
+            + (t116 * t258 + t117 * t260 + t118 * t262);
+        let t370 = x_d_0 * t341 - x_d_1 * t339
+            + (t119 * t258 + t120 * t260 + t121 * t262);
+        let t424 = k_xp_0_0 * t188 + k_xp_0_1 * t189 + k_xp_0_2 * t190;
+        let t426 = k_xp_1_0 * t188 + k_xp_1_1 * t189 + k_xp_1_2 * t190;
+        let t428 = k_xp_2_0 * t188 + k_xp_2_1 * t189 + k_xp_2_2 * t190;
+        let t447 = k_xd_0_0 * t368 + k_xd_0_1 * t369 + k_xd_0_2 * t370
+            + (t170 * t428 + (t164 * t424 + t167 * t426));
+        let t448 = k_xd_1_0 * t368 + k_xd_1_1 * t369 + k_xd_1_2 * t370
+            + (t171 * t428 + (t165 * t424 + t168 * t426));
+        let t449 = k_xd_2_0 * t368 + k_xd_2_1 * t369 + k_xd_2_2 * t370
+            + (t172 * t428 + (t166 * t424 + t169 * t426));
+        let t459 = k_rd_0_0 * t339 + k_rd_0_1 * t341 + k_rd_0_2 * t343
+            + Lanes::splat(0.5) * (k_rp_2 * t171 - k_rp_1 * t169)
+            - (x_d_1 * t449 - x_d_2 * t448);
+        let t460 = k_rd_1_0 * t339 + k_rd_1_1 * t341 + k_rd_1_2 * t343
+            + Lanes::splat(0.5) * (k_rp_0 * t166 - k_rp_2 * t170)
+            - (x_d_2 * t447 - x_d_0 * t449);
+        let t461 = k_rd_2_0 * t339 + k_rd_2_1 * t341 + k_rd_2_2 * t343
+            + Lanes::splat(0.5) * (k_rp_1 * t167 - k_rp_0 * t165)
+            - (x_d_0 * t448 - x_d_1 * t447);
+        [
+            tau_d_0 - (t192 * t322 - t193 * t320 + (t195 * t328 - t196 * t326))
+                - (pi_d_1 * t256 - pi_d_2 * t254 + (p_d_1 * t262 - p_d_2 * t260))
+                - (t119 * t461 + (t113 * t459 + t116 * t460)),
+            tau_d_1 - (t193 * t318 - t191 * t322 + (t196 * t324 - t194 * t328))
+                - (pi_d_2 * t252 - pi_d_0 * t256 + (p_d_2 * t258 - p_d_0 * t262))
+                - (t120 * t461 + (t114 * t459 + t117 * t460)),
+            tau_d_2 - (t191 * t320 - t192 * t318 + (t194 * t326 - t195 * t324))
+                - (pi_d_0 * t254 - pi_d_1 * t252 + (p_d_0 * t260 - p_d_1 * t258))
+                - (t121 * t461 + (t115 * t459 + t118 * t460)),
+            f_d_0 - (t195 * t322 - t196 * t320) - (p_d_1 * t256 - p_d_2 * t254)
+                - (t119 * t449 + (t113 * t447 + t116 * t448)),
+            f_d_1 - (t196 * t318 - t194 * t322) - (p_d_2 * t252 - p_d_0 * t256)
+                - (t120 * t449 + (t114 * t447 + t117 * t448)),
+            f_d_2 - (t194 * t320 - t195 * t318) - (p_d_0 * t254 - p_d_1 * t252)
+                - (t121 * t449 + (t115 * t447 + t118 * t448)),
+        ]
+    }
+}
+/// The lanes form in `f64`, 8 lanes: the functions of module `f64` on 8 states at once, each scalar a `Lanes` (structure of arrays).
+pub mod f64x8 {
+    /// Independent values side by side; every operation acts on each lane.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    #[repr(transparent)]
+    pub struct Lanes(pub [f64; 8]);
+    impl Lanes {
+        /// Every lane `c`.
+        #[inline(always)]
+        #[must_use]
+        pub const fn splat(c: f64) -> Self {
+            Self([c; 8])
+        }
+        /// Entry `k` of each lane's storage.
+        #[inline]
+        #[must_use]
+        pub fn gather<const N: usize>(s: &[[f64; N]; 8], k: usize) -> Self {
+            let mut r = [0.0; 8];
+            for (x, row) in r.iter_mut().zip(s) {
+                *x = match row.get(k) {
+                    Some(v) => *v,
+                    None => 0.0,
+                };
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Add for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn add(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x += y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Sub for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn sub(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x -= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Mul for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn mul(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x *= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Div for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn div(self, o: Self) -> Self {
+            let mut r = self.0;
+            for (x, y) in r.iter_mut().zip(o.0) {
+                *x /= y;
+            }
+            Self(r)
+        }
+    }
+    impl core::ops::Neg for Lanes {
+        type Output = Self;
+        #[inline(always)]
+        fn neg(self) -> Self {
+            let mut r = self.0;
+            for x in &mut r {
+                *x = -*x;
+            }
+            Self(r)
+        }
+    }
+    /// The arguments of the SE(3) tracking law: the state `(R, x, π, p)`, the desired state and
+    /// feed-forward, the inverse inertia and the gains.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct TrackingArgs {
+        /// Attitude `R` (body to inertial).
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q: [Lanes; 4],
+        /// Position `x` (inertial, m).
+        ///
+        /// `Vector3`: entries.
+        pub x: [Lanes; 3],
+        /// Angular momentum `π` (body).
+        ///
+        /// `Vector3`: entries.
+        pub pi: [Lanes; 3],
+        /// Linear momentum `p` (body).
+        ///
+        /// `Vector3`: entries.
+        pub p: [Lanes; 3],
+        /// Desired attitude `R_d`.
+        ///
+        /// `QuatRotation`: unit quaternion `[x, y, z, w]`. Used as given (not renormalised: a norm of `1 + δ` moves the result by `O(δ)`).
+        pub q_d: [Lanes; 4],
+        /// Desired position `x_d`.
+        ///
+        /// `Vector3`: entries.
+        pub x_d: [Lanes; 3],
+        /// Desired angular momentum `π_d`.
+        ///
+        /// `Vector3`: entries.
+        pub pi_d: [Lanes; 3],
+        /// Desired linear momentum `p_d`.
+        ///
+        /// `Vector3`: entries.
+        pub p_d: [Lanes; 3],
+        /// Feed-forward torque `τ_d` (`W_d = Ṗ_d - ad*_{U_d} P_d`, rotation part).
+        ///
+        /// `Vector3`: entries.
+        pub tau_d: [Lanes; 3],
+        /// Feed-forward force `f_d`.
+        ///
+        /// `Vector3`: entries.
+        pub f_d: [Lanes; 3],
+        /// Inverse inertia `𝕀⁻¹` (rotation first; symmetric positive definite).
+        ///
+        /// `Matrix6`: row-major.
+        pub i_inv: [[Lanes; 6]; 6],
+        /// Diagonal `(k₁, k₂, k₃)` of `K^R_p` (needs `kᵢ + kⱼ > 0` for `i ≠ j`, as `SE3Gains::new` checks).
+        ///
+        /// `Vector3`: entries.
+        pub k_rp: [Lanes; 3],
+        /// `K^R_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_rd: [[Lanes; 3]; 3],
+        /// `K^x_p` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xp: [[Lanes; 3]; 3],
+        /// `K^x_d` (symmetric positive definite).
+        ///
+        /// `Matrix3`: row-major.
+        pub k_xd: [[Lanes; 3]; 3],
+    }
+    impl TrackingArgs {
+        /// The arguments of `W` states side by side: lane `l` is `states[l]`.
+        #[must_use]
+        #[allow(
+            clippy::too_many_lines,
+            clippy::similar_names,
+            clippy::many_single_char_names
+        )]
+        pub fn from_lanes(states: &[super::f64::TrackingArgs; 8]) -> Self {
+            let st: [[f64; 98]; 8] = states.map(|a| a.to_storage());
+            let q_0 = Lanes::gather(&st, 0);
+            let q_1 = Lanes::gather(&st, 1);
+            let q_2 = Lanes::gather(&st, 2);
+            let q_3 = Lanes::gather(&st, 3);
+            let x_0 = Lanes::gather(&st, 4);
+            let x_1 = Lanes::gather(&st, 5);
+            let x_2 = Lanes::gather(&st, 6);
+            let pi_0 = Lanes::gather(&st, 7);
+            let pi_1 = Lanes::gather(&st, 8);
+            let pi_2 = Lanes::gather(&st, 9);
+            let p_0 = Lanes::gather(&st, 10);
+            let p_1 = Lanes::gather(&st, 11);
+            let p_2 = Lanes::gather(&st, 12);
+            let q_d_0 = Lanes::gather(&st, 13);
+            let q_d_1 = Lanes::gather(&st, 14);
+            let q_d_2 = Lanes::gather(&st, 15);
+            let q_d_3 = Lanes::gather(&st, 16);
+            let x_d_0 = Lanes::gather(&st, 17);
+            let x_d_1 = Lanes::gather(&st, 18);
+            let x_d_2 = Lanes::gather(&st, 19);
+            let pi_d_0 = Lanes::gather(&st, 20);
+            let pi_d_1 = Lanes::gather(&st, 21);
+            let pi_d_2 = Lanes::gather(&st, 22);
+            let p_d_0 = Lanes::gather(&st, 23);
+            let p_d_1 = Lanes::gather(&st, 24);
+            let p_d_2 = Lanes::gather(&st, 25);
+            let tau_d_0 = Lanes::gather(&st, 26);
+            let tau_d_1 = Lanes::gather(&st, 27);
+            let tau_d_2 = Lanes::gather(&st, 28);
+            let f_d_0 = Lanes::gather(&st, 29);
+            let f_d_1 = Lanes::gather(&st, 30);
+            let f_d_2 = Lanes::gather(&st, 31);
+            let i_inv_0_0 = Lanes::gather(&st, 32);
+            let i_inv_0_1 = Lanes::gather(&st, 33);
+            let i_inv_0_2 = Lanes::gather(&st, 34);
+            let i_inv_0_3 = Lanes::gather(&st, 35);
+            let i_inv_0_4 = Lanes::gather(&st, 36);
+            let i_inv_0_5 = Lanes::gather(&st, 37);
+            let i_inv_1_0 = Lanes::gather(&st, 38);
+            let i_inv_1_1 = Lanes::gather(&st, 39);
+            let i_inv_1_2 = Lanes::gather(&st, 40);
+            let i_inv_1_3 = Lanes::gather(&st, 41);
+            let i_inv_1_4 = Lanes::gather(&st, 42);
+            let i_inv_1_5 = Lanes::gather(&st, 43);
+            let i_inv_2_0 = Lanes::gather(&st, 44);
+            let i_inv_2_1 = Lanes::gather(&st, 45);
+            let i_inv_2_2 = Lanes::gather(&st, 46);
+            let i_inv_2_3 = Lanes::gather(&st, 47);
+            let i_inv_2_4 = Lanes::gather(&st, 48);
+            let i_inv_2_5 = Lanes::gather(&st, 49);
+            let i_inv_3_0 = Lanes::gather(&st, 50);
+            let i_inv_3_1 = Lanes::gather(&st, 51);
+            let i_inv_3_2 = Lanes::gather(&st, 52);
+            let i_inv_3_3 = Lanes::gather(&st, 53);
+            let i_inv_3_4 = Lanes::gather(&st, 54);
+            let i_inv_3_5 = Lanes::gather(&st, 55);
+            let i_inv_4_0 = Lanes::gather(&st, 56);
+            let i_inv_4_1 = Lanes::gather(&st, 57);
+            let i_inv_4_2 = Lanes::gather(&st, 58);
+            let i_inv_4_3 = Lanes::gather(&st, 59);
+            let i_inv_4_4 = Lanes::gather(&st, 60);
+            let i_inv_4_5 = Lanes::gather(&st, 61);
+            let i_inv_5_0 = Lanes::gather(&st, 62);
+            let i_inv_5_1 = Lanes::gather(&st, 63);
+            let i_inv_5_2 = Lanes::gather(&st, 64);
+            let i_inv_5_3 = Lanes::gather(&st, 65);
+            let i_inv_5_4 = Lanes::gather(&st, 66);
+            let i_inv_5_5 = Lanes::gather(&st, 67);
+            let k_rp_0 = Lanes::gather(&st, 68);
+            let k_rp_1 = Lanes::gather(&st, 69);
+            let k_rp_2 = Lanes::gather(&st, 70);
+            let k_rd_0_0 = Lanes::gather(&st, 71);
+            let k_rd_0_1 = Lanes::gather(&st, 72);
+            let k_rd_0_2 = Lanes::gather(&st, 73);
+            let k_rd_1_0 = Lanes::gather(&st, 74);
+            let k_rd_1_1 = Lanes::gather(&st, 75);
+            let k_rd_1_2 = Lanes::gather(&st, 76);
+            let k_rd_2_0 = Lanes::gather(&st, 77);
+            let k_rd_2_1 = Lanes::gather(&st, 78);
+            let k_rd_2_2 = Lanes::gather(&st, 79);
+            let k_xp_0_0 = Lanes::gather(&st, 80);
+            let k_xp_0_1 = Lanes::gather(&st, 81);
+            let k_xp_0_2 = Lanes::gather(&st, 82);
+            let k_xp_1_0 = Lanes::gather(&st, 83);
+            let k_xp_1_1 = Lanes::gather(&st, 84);
+            let k_xp_1_2 = Lanes::gather(&st, 85);
+            let k_xp_2_0 = Lanes::gather(&st, 86);
+            let k_xp_2_1 = Lanes::gather(&st, 87);
+            let k_xp_2_2 = Lanes::gather(&st, 88);
+            let k_xd_0_0 = Lanes::gather(&st, 89);
+            let k_xd_0_1 = Lanes::gather(&st, 90);
+            let k_xd_0_2 = Lanes::gather(&st, 91);
+            let k_xd_1_0 = Lanes::gather(&st, 92);
+            let k_xd_1_1 = Lanes::gather(&st, 93);
+            let k_xd_1_2 = Lanes::gather(&st, 94);
+            let k_xd_2_0 = Lanes::gather(&st, 95);
+            let k_xd_2_1 = Lanes::gather(&st, 96);
+            let k_xd_2_2 = Lanes::gather(&st, 97);
+            Self {
+                q: [q_0, q_1, q_2, q_3],
+                x: [x_0, x_1, x_2],
+                pi: [pi_0, pi_1, pi_2],
+                p: [p_0, p_1, p_2],
+                q_d: [q_d_0, q_d_1, q_d_2, q_d_3],
+                x_d: [x_d_0, x_d_1, x_d_2],
+                pi_d: [pi_d_0, pi_d_1, pi_d_2],
+                p_d: [p_d_0, p_d_1, p_d_2],
+                tau_d: [tau_d_0, tau_d_1, tau_d_2],
+                f_d: [f_d_0, f_d_1, f_d_2],
+                i_inv: [
+                    [i_inv_0_0, i_inv_0_1, i_inv_0_2, i_inv_0_3, i_inv_0_4, i_inv_0_5],
+                    [i_inv_1_0, i_inv_1_1, i_inv_1_2, i_inv_1_3, i_inv_1_4, i_inv_1_5],
+                    [i_inv_2_0, i_inv_2_1, i_inv_2_2, i_inv_2_3, i_inv_2_4, i_inv_2_5],
+                    [i_inv_3_0, i_inv_3_1, i_inv_3_2, i_inv_3_3, i_inv_3_4, i_inv_3_5],
+                    [i_inv_4_0, i_inv_4_1, i_inv_4_2, i_inv_4_3, i_inv_4_4, i_inv_4_5],
+                    [i_inv_5_0, i_inv_5_1, i_inv_5_2, i_inv_5_3, i_inv_5_4, i_inv_5_5],
+                ],
+                k_rp: [k_rp_0, k_rp_1, k_rp_2],
+                k_rd: [
+                    [k_rd_0_0, k_rd_0_1, k_rd_0_2],
+                    [k_rd_1_0, k_rd_1_1, k_rd_1_2],
+                    [k_rd_2_0, k_rd_2_1, k_rd_2_2],
+                ],
+                k_xp: [
+                    [k_xp_0_0, k_xp_0_1, k_xp_0_2],
+                    [k_xp_1_0, k_xp_1_1, k_xp_1_2],
+                    [k_xp_2_0, k_xp_2_1, k_xp_2_2],
+                ],
+                k_xd: [
+                    [k_xd_0_0, k_xd_0_1, k_xd_0_2],
+                    [k_xd_1_0, k_xd_1_1, k_xd_1_2],
+                    [k_xd_2_0, k_xd_2_1, k_xd_2_2],
+                ],
+            }
+        }
+    }
+    /// The lanes form of [`super::f64::control_law`]: 8 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
+    #[inline]
+    #[must_use]
+    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
+        let TrackingArgs {
+            q: [q_0,
+            q_1,
+            q_2,
+            q_3,
+            ],
+            x: [x_0,
+            x_1,
+            x_2,
+            ],
+            pi: [pi_0,
+            pi_1,
+            pi_2,
+            ],
+            p: [p_0,
+            p_1,
+            p_2,
+            ],
+            q_d: [q_d_0,
+            q_d_1,
+            q_d_2,
+            q_d_3,
+            ],
+            x_d: [x_d_0,
+            x_d_1,
+            x_d_2,
+            ],
+            pi_d: [pi_d_0,
+            pi_d_1,
+            pi_d_2,
+            ],
+            p_d: [p_d_0,
+            p_d_1,
+            p_d_2,
+            ],
+            tau_d: [tau_d_0,
+            tau_d_1,
+            tau_d_2,
+            ],
+            f_d: [f_d_0,
+            f_d_1,
+            f_d_2,
+            ],
+            i_inv: [[i_inv_0_0,
+            i_inv_0_1,
+            i_inv_0_2,
+            i_inv_0_3,
+            i_inv_0_4,
+            i_inv_0_5,
+            ],
+            [i_inv_1_0,
+            i_inv_1_1,
+            i_inv_1_2,
+            i_inv_1_3,
+            i_inv_1_4,
+            i_inv_1_5,
+            ],
+            [i_inv_2_0,
+            i_inv_2_1,
+            i_inv_2_2,
+            i_inv_2_3,
+            i_inv_2_4,
+            i_inv_2_5,
+            ],
+            [i_inv_3_0,
+            i_inv_3_1,
+            i_inv_3_2,
+            i_inv_3_3,
+            i_inv_3_4,
+            i_inv_3_5,
+            ],
+            [i_inv_4_0,
+            i_inv_4_1,
+            i_inv_4_2,
+            i_inv_4_3,
+            i_inv_4_4,
+            i_inv_4_5,
+            ],
+            [i_inv_5_0,
+            i_inv_5_1,
+            i_inv_5_2,
+            i_inv_5_3,
+            i_inv_5_4,
+            i_inv_5_5,
+            ],
+            ],
+            k_rp: [k_rp_0,
+            k_rp_1,
+            k_rp_2,
+            ],
+            k_rd: [[k_rd_0_0,
+            k_rd_0_1,
+            k_rd_0_2,
+            ],
+            [k_rd_1_0,
+            k_rd_1_1,
+            k_rd_1_2,
+            ],
+            [k_rd_2_0,
+            k_rd_2_1,
+            k_rd_2_2,
+            ],
+            ],
+            k_xp: [[k_xp_0_0,
+            k_xp_0_1,
+            k_xp_0_2,
+            ],
+            [k_xp_1_0,
+            k_xp_1_1,
+            k_xp_1_2,
+            ],
+            [k_xp_2_0,
+            k_xp_2_1,
+            k_xp_2_2,
+            ],
+            ],
+            k_xd: [[k_xd_0_0,
+            k_xd_0_1,
+            k_xd_0_2,
+            ],
+            [k_xd_1_0,
+            k_xd_1_1,
+            k_xd_1_2,
+            ],
+            [k_xd_2_0,
+            k_xd_2_1,
+            k_xd_2_2,
+            ],
+            ],
+        } = *args;
+        let t99 = q_d_0 + q_d_0;
+        let t100 = q_d_1 + q_d_1;
+        let t101 = q_d_2 + q_d_2;
+        let t103 = q_d_1 * t100;
+        let t104 = q_d_2 * t101;
+        let t105 = q_d_0 * t100;
+        let t106 = q_d_0 * t101;
+        let t107 = q_d_1 * t101;
+        let t108 = q_d_3 * t99;
+        let t109 = q_d_3 * t100;
+        let t110 = q_d_3 * t101;
+        let t111 = Lanes::splat(1.0) - q_d_0 * t99;
+        let t113 = Lanes::splat(1.0) - (t103 + t104);
+        let t114 = t105 - t110;
+        let t115 = t106 + t109;
+        let t116 = t105 + t110;
+        let t117 = t111 - t104;
+        let t118 = t107 - t108;
+        let t119 = t106 - t109;
+        let t120 = t107 + t108;
+        let t121 = t111 - t103;
+        let t128 = q_3 * q_d_3 + q_0 * q_d_0 + q_1 * q_d_1 + q_2 * q_d_2;
+        let t135 = q_0 * q_d_3 - q_3 * q_d_0 - q_1 * q_d_2 + q_2 * q_d_1;
+        let t142 = q_1 * q_d_3 - q_3 * q_d_1 - q_2 * q_d_0 + q_0 * q_d_2;
+        let t149 = q_2 * q_d_3 - q_3 * q_d_2 - q_0 * q_d_1 + q_1 * q_d_0;
+        let t150 = t135 + t135;
+        let t151 = t142 + t142;
+        let t152 = t149 + t149;
+        let t154 = t142 * t151;
+        let t155 = t149 * t152;
+        let t156 = t135 * t151;
+        let t157 = t135 * t152;
+        let t158 = t142 * t152;
+        let t159 = t128 * t150;
+        let t160 = t128 * t151;
+        let t161 = t128 * t152;
+        let t162 = Lanes::splat(1.0) - t135 * t150;
+        let t164 = Lanes::splat(1.0) - (t154 + t155);
+        let t165 = t156 - t161;
+        let t166 = t157 + t160;
+        let t167 = t156 + t161;
+        let t168 = t162 - t155;
+        let t169 = t158 - t159;
+        let t170 = t157 - t160;
+        let t171 = t158 + t159;
+        let t172 = t162 - t154;
+        let t188 = x_0 - (x_d_0 * t164 + x_d_1 * t165 + x_d_2 * t166);
+        let t189 = x_1 - (x_d_0 * t167 + x_d_1 * t168 + x_d_2 * t169);
+        let t190 = x_2 - (x_d_0 * t170 + x_d_1 * t171 + x_d_2 * t172);
+        let t191 = pi_0 - pi_d_0;
+        let t192 = pi_1 - pi_d_1;
+        let t193 = pi_2 - pi_d_2;
+        let t194 = p_0 - p_d_0;
+        let t195 = p_1 - p_d_1;
+        let t196 = p_2 - p_d_2;
+        let t252 = i_inv_0_0 * t191 + i_inv_0_1 * t192 + i_inv_0_2 * t193
+            + i_inv_0_3 * t194 + i_inv_0_4 * t195 + i_inv_0_5 * t196;
+        let t254 = i_inv_1_0 * t191 + i_inv_1_1 * t192 + i_inv_1_2 * t193
+            + i_inv_1_3 * t194 + i_inv_1_4 * t195 + i_inv_1_5 * t196;
+        let t256 = i_inv_2_0 * t191 + i_inv_2_1 * t192 + i_inv_2_2 * t193
+            + i_inv_2_3 * t194 + i_inv_2_4 * t195 + i_inv_2_5 * t196;
+        let t258 = i_inv_3_0 * t191 + i_inv_3_1 * t192 + i_inv_3_2 * t193
+            + i_inv_3_3 * t194 + i_inv_3_4 * t195 + i_inv_3_5 * t196;
+        let t260 = i_inv_4_0 * t191 + i_inv_4_1 * t192 + i_inv_4_2 * t193
+            + i_inv_4_3 * t194 + i_inv_4_4 * t195 + i_inv_4_5 * t196;
+        let t262 = i_inv_5_0 * t191 + i_inv_5_1 * t192 + i_inv_5_2 * t193
+            + i_inv_5_3 * t194 + i_inv_5_4 * t195 + i_inv_5_5 * t196;
+        let t318 = pi_d_0 * i_inv_0_0 + pi_d_1 * i_inv_0_1 + pi_d_2 * i_inv_0_2
+            + p_d_0 * i_inv_0_3 + p_d_1 * i_inv_0_4 + p_d_2 * i_inv_0_5;
+        let t320 = pi_d_0 * i_inv_1_0 + pi_d_1 * i_inv_1_1 + pi_d_2 * i_inv_1_2
+            + p_d_0 * i_inv_1_3 + p_d_1 * i_inv_1_4 + p_d_2 * i_inv_1_5;
+        let t322 = pi_d_0 * i_inv_2_0 + pi_d_1 * i_inv_2_1 + pi_d_2 * i_inv_2_2
+            + p_d_0 * i_inv_2_3 + p_d_1 * i_inv_2_4 + p_d_2 * i_inv_2_5;
+        let t324 = pi_d_0 * i_inv_3_0 + pi_d_1 * i_inv_3_1 + pi_d_2 * i_inv_3_2
+            + p_d_0 * i_inv_3_3 + p_d_1 * i_inv_3_4 + p_d_2 * i_inv_3_5;
+        let t326 = pi_d_0 * i_inv_4_0 + pi_d_1 * i_inv_4_1 + pi_d_2 * i_inv_4_2
+            + p_d_0 * i_inv_4_3 + p_d_1 * i_inv_4_4 + p_d_2 * i_inv_4_5;
+        let t328 = pi_d_0 * i_inv_5_0 + pi_d_1 * i_inv_5_1 + pi_d_2 * i_inv_5_2
+            + p_d_0 * i_inv_5_3 + p_d_1 * i_inv_5_4 + p_d_2 * i_inv_5_5;
+        let t339 = t113 * t252 + t114 * t254 + t115 * t256;
+        let t341 = t116 * t252 + t117 * t254 + t118 * t256;
+        let t343 = t119 * t252 + t120 * t254 + t121 * t256;
+        let t368 = x_d_1 * t343 - x_d_2 * t341
+            + (t113 * t258 + t114 * t260 + t115 * t262);
+        let t369 = x_d_2 * t339 - x_d_0 * t343
+            + (t116 * t258 + t117 * t260 + t118 * t262);
+        let t370 = x_d_0 * t341 - x_d_1 * t339
+            + (t119 * t258 + t120 * t260 + t121 * t262);
+        let t424 = k_xp_0_0 * t188 + k_xp_0_1 * t189 + k_xp_0_2 * t190;
+        let t426 = k_xp_1_0 * t188 + k_xp_1_1 * t189 + k_xp_1_2 * t190;
+        let t428 = k_xp_2_0 * t188 + k_xp_2_1 * t189 + k_xp_2_2 * t190;
+        let t447 = k_xd_0_0 * t368 + k_xd_0_1 * t369 + k_xd_0_2 * t370
+            + (t170 * t428 + (t164 * t424 + t167 * t426));
+        let t448 = k_xd_1_0 * t368 + k_xd_1_1 * t369 + k_xd_1_2 * t370
+            + (t171 * t428 + (t165 * t424 + t168 * t426));
+        let t449 = k_xd_2_0 * t368 + k_xd_2_1 * t369 + k_xd_2_2 * t370
+            + (t172 * t428 + (t166 * t424 + t169 * t426));
+        let t459 = k_rd_0_0 * t339 + k_rd_0_1 * t341 + k_rd_0_2 * t343
+            + Lanes::splat(0.5) * (k_rp_2 * t171 - k_rp_1 * t169)
+            - (x_d_1 * t449 - x_d_2 * t448);
+        let t460 = k_rd_1_0 * t339 + k_rd_1_1 * t341 + k_rd_1_2 * t343
+            + Lanes::splat(0.5) * (k_rp_0 * t166 - k_rp_2 * t170)
+            - (x_d_2 * t447 - x_d_0 * t449);
+        let t461 = k_rd_2_0 * t339 + k_rd_2_1 * t341 + k_rd_2_2 * t343
+            + Lanes::splat(0.5) * (k_rp_1 * t167 - k_rp_0 * t165)
+            - (x_d_0 * t448 - x_d_1 * t447);
+        [
+            tau_d_0 - (t192 * t322 - t193 * t320 + (t195 * t328 - t196 * t326))
+                - (pi_d_1 * t256 - pi_d_2 * t254 + (p_d_1 * t262 - p_d_2 * t260))
+                - (t119 * t461 + (t113 * t459 + t116 * t460)),
+            tau_d_1 - (t193 * t318 - t191 * t322 + (t196 * t324 - t194 * t328))
+                - (pi_d_2 * t252 - pi_d_0 * t256 + (p_d_2 * t258 - p_d_0 * t262))
+                - (t120 * t461 + (t114 * t459 + t117 * t460)),
+            tau_d_2 - (t191 * t320 - t192 * t318 + (t194 * t326 - t195 * t324))
+                - (pi_d_0 * t254 - pi_d_1 * t252 + (p_d_0 * t260 - p_d_1 * t258))
+                - (t121 * t461 + (t115 * t459 + t118 * t460)),
+            f_d_0 - (t195 * t322 - t196 * t320) - (p_d_1 * t256 - p_d_2 * t254)
+                - (t119 * t449 + (t113 * t447 + t116 * t448)),
+            f_d_1 - (t196 * t318 - t194 * t322) - (p_d_2 * t252 - p_d_0 * t256)
+                - (t120 * t449 + (t114 * t447 + t117 * t448)),
+            f_d_2 - (t194 * t320 - t195 * t318) - (p_d_0 * t254 - p_d_1 * t252)
+                - (t121 * t449 + (t115 * t447 + t118 * t448)),
+        ]
+    }
+}

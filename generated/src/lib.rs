@@ -12,6 +12,12 @@
 //! | `lyapunov`, `lyapunov_gradient` | `L_E` and its gradient |
 //! | `closed_loop`, `closed_loop_jacobian` | `(ω, R v, π̇, ṗ)` and its 12x12 Jacobian |
 //!
+//! | `planar_law`, `planar_law_jacobian` | the planar vessel's law on SE(2) and its 3x6 Jacobian |
+//!
+//! `control_law` also comes in lanes form, `f64x2`, `f64x4`, `f64x8`, `f32x2`, `f32x4`,
+//! `f32x8`: several states at once, each scalar a `Lanes` (structure of arrays), bit for bit the
+//! scalar function per lane (`TrackingArgs::from_lanes` packs the states).
+//!
 //! Each function's documentation states its operation count. To read the code, see
 //! `generated/export/kirchhoff_generated_f64.rs` in the repository (kept current by a test), or
 //! run `cargo run -p kirchhoff-codegen -- export --scalar f64 --out DIR`, which writes it anew.

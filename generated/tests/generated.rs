@@ -9,6 +9,7 @@ mod generated {
     pub mod common;
     pub mod embedded;
     pub mod equivalence;
+    pub mod lanes;
     pub mod planar;
     pub mod scenario;
     pub mod standalone;

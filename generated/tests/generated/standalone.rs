@@ -48,7 +48,7 @@ fn generated_source_uses_no_std_alloc_or_indexing() {
     // no indexing expressions: inputs are destructured from arrays
     assert!(!code.contains("]["), "generated code indexes arrays");
     assert!(
-        code.matches("pub fn control_law(").count() == 2,
-        "f64 and f32 variants"
+        code.matches("pub fn control_law(").count() == 2 + 6,
+        "f64 and f32 variants, and six lanes forms"
     );
 }
