@@ -106,6 +106,8 @@ pub struct SweepRow {
     pub peak_torque: f64,
     /// See `peak_torque`.
     pub peak_force: f64,
+    /// The largest thrust magnitude of any thruster (N), for the realistic vehicle.
+    pub peak_thrust: Option<f64>,
     /// Final position (m) and attitude (rad) errors.
     pub final_position_error: f64,
     /// See `final_position_error`.
@@ -194,6 +196,7 @@ impl SweepSpec {
             settling_time: None,
             peak_torque: 0.0,
             peak_force: 0.0,
+            peak_thrust: None,
             final_position_error: f64::NAN,
             final_attitude_error: f64::NAN,
             largest_rise: 0.0,
@@ -256,10 +259,13 @@ impl SweepSpec {
             r.gains.k_xd *= scale_g;
             let mut run = r.build().map_err(|e| e.to_string())?;
             run.plant.ideal.inertia = plant_inertia;
+            let mut peak = 0.0f64;
             let out = run.simulate(|s| {
                 judge.push(&s.base);
+                peak = s.control.thrusts.iter().fold(peak, |m, t| m.max(t.abs()));
                 false
             });
+            row.peak_thrust = Some(peak);
             judge.finish(row, out.map(|_| ()))
         } else {
             let mut run = sc.build().map_err(|e| e.to_string())?;
@@ -338,7 +344,7 @@ impl SweepRow {
     /// The CSV columns.
     pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
 J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,converged,settling_time,peak_torque,\
-peak_force,final_position_error,final_attitude_error,largest_rise,failure";
+peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,failure";
 
     /// The row as CSV (numbers as `{:e}`, which reads back exactly; `failure` without commas).
     pub fn csv(&self) -> String {
@@ -358,9 +364,10 @@ peak_force,final_position_error,final_attitude_error,largest_rise,failure";
             self.settling_time
                 .map_or(String::new(), |t| format!("{t:e}")),
         );
+        v.push(format!("{:e}", self.peak_torque));
+        v.push(format!("{:e}", self.peak_force));
+        v.push(self.peak_thrust.map_or(String::new(), |t| format!("{t:e}")));
         for x in [
-            self.peak_torque,
-            self.peak_force,
             self.final_position_error,
             self.final_attitude_error,
             self.largest_rise,

@@ -397,10 +397,15 @@ fn parse_row(line: &str) -> Result<SweepRow, RunError> {
         },
         peak_torque: num(26)?,
         peak_force: num(27)?,
-        final_position_error: num(28)?,
-        final_attitude_error: num(29)?,
-        largest_rise: num(30)?,
-        failure: (!f[31].is_empty()).then(|| f[31].to_string()),
+        peak_thrust: if f[28].is_empty() {
+            None
+        } else {
+            Some(num(28)?)
+        },
+        final_position_error: num(29)?,
+        final_attitude_error: num(30)?,
+        largest_rise: num(31)?,
+        failure: (!f[32].is_empty()).then(|| f[32].to_string()),
     })
 }
 
