@@ -761,6 +761,29 @@ fn a_progress_bar_shows_on_a_terminal() {
     assert!(text.contains("final position error"), "{text}");
 }
 
+/// A sweep shows its progress on a terminal (and nothing on a redirected stderr: the sweep
+/// tests above check that stderr is empty).
+#[test]
+fn a_sweep_shows_progress_on_a_terminal() {
+    let s = Scratch::new("sweep-progress");
+    let cmd = format!(
+        "{} sweep --samples 40 --horizon 3 --out {}",
+        env!("CARGO_BIN_EXE_kirchhoff"),
+        s.join("out").display()
+    );
+    let o = Command::new("script")
+        .args(["-qec", &cmd, "/dev/null"])
+        .output()
+        .expect("`script` (util-linux) runs the binary under a pseudo-terminal");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.contains("/40 samples"),
+        "no progress bar on a terminal: {text:?}"
+    );
+    assert!(text.contains("converged"), "{text}");
+}
+
 /// `bluerov2-realistic` for an hour (the helix descending 180 m): it completes on the path
 /// within its thrusters' bounds, the CSV adds the thrusts and the commanded wrench, the summary
 /// says the theorem does not cover the run and reports saturation and peak thrusts, and the
@@ -906,6 +929,11 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
             .arg(s.join(dir))
             .args(extra));
         assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(
+            stderr(&o),
+            "",
+            "no progress bar when stderr is not a terminal"
+        );
         std::fs::read(s.join(dir).join("sweep.csv")).unwrap()
     };
     let one = sweep("one", "1", &[]);

@@ -164,11 +164,17 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
     let staging = Staging::prepare(&out)?;
     let indices: Vec<usize> = spec.shard(k, n).collect();
     let done = AtomicUsize::new(0);
+    // a progress bar on a terminal only (stderr redirected to a file or a pipe stays clean)
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(indices.len() as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} samples, {elapsed} elapsed, about {eta} left",
+    ) {
+        bar.set_style(style);
+    }
     let t0 = std::time::Instant::now();
     // indexed parallel map: the rows come back in index order whatever the thread count
     let rows: Vec<SweepRow> = indices
