@@ -161,14 +161,19 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig::with_cases(
+        std::env::var("KIRCHHOFF_ULPS_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(48),
+    ))]
 
     /// Accuracy, measured against `u` computed exactly over the rationals from the same
     /// arguments (`Args::exact_control_law`), in units of `ε max|u|`. Bounds asserted, with the
     /// worst seen in 20,400 random cases: generated f64 `u` 32 (seen 15); the value of
     /// `control_law_jacobian` 64 (seen 34); generic `Tracker::control` 64 (seen 33); generated
     /// f32 `u` 48 f32 ulps of the exact `u` of the f32-rounded arguments (seen 18 in 8,000). The
-    /// generated `u` is no less accurate than the generic code it is traced from.
+    /// generated `u` is no less accurate than the generic code it is traced from. Re-measured in
+    /// 1,200 cases once the emitted code computed the traced graph exactly (right operands
+    /// parenthesised): 11, 21, 21 and 11. `KIRCHHOFF_ULPS_CASES=N` runs `N` cases,
+    /// `KIRCHHOFF_PRINT_ULPS=1` prints each case's four numbers.
     #[test]
     fn control_law_is_within_ulps_of_the_exact_value(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
@@ -183,5 +188,8 @@ proptest! {
         let u32 = a.control_law_f32().map(f64::from);
         let single = ulps_of_scale(&u32, &a.rounded_to_f32().exact_control_law(), f64::from(f32::EPSILON));
         prop_assert!(single <= 48.0, "generated f32 u: {single:.1} f32 ulps");
+        if std::env::var_os("KIRCHHOFF_PRINT_ULPS").is_some() {
+            println!("ULPS {generated} {recomposed} {generic} {single}");
+        }
     }
 }
