@@ -12,7 +12,7 @@
 //!   active-set method ([`solve_box_qp`]: finite, no allocation; tested against the interior
 //!   point solver `clarabel`).
 
-use crate::vehicle::thrusters::Thrusters;
+use crate::vehicle::thrusters::{Thrusters, wrench_of};
 use kirchhoff_lie::Wrench;
 use kirchhoff_lie::nalgebra::{Matrix6, SMatrix};
 
@@ -33,13 +33,17 @@ pub trait Allocator<const M: usize> {
     fn allocate(&self, w: &Wrench<f64, 6>) -> Allocation<M>;
 }
 
-fn finish<const M: usize>(th: &Thrusters<M>, thrusts: [f64; M]) -> Allocation<M> {
+fn finish<const M: usize>(
+    th: &Thrusters<M>,
+    b: &SMatrix<f64, 6, M>,
+    thrusts: [f64; M],
+) -> Allocation<M> {
     let (lo, hi) = th.bounds();
     let tol = 1e-9;
     let saturated = (0..M).any(|i| thrusts[i] <= lo[i] + tol || thrusts[i] >= hi[i] - tol);
     Allocation {
         thrusts,
-        wrench: th.wrench(&thrusts),
+        wrench: wrench_of(b, &thrusts),
         saturated,
     }
 }
@@ -48,6 +52,7 @@ fn finish<const M: usize>(th: &Thrusters<M>, thrusts: [f64; M]) -> Allocation<M>
 #[derive(Clone, Copy, Debug)]
 pub struct PseudoInverse<const M: usize> {
     thrusters: Thrusters<M>,
+    b: SMatrix<f64, 6, M>,
     pinv: SMatrix<f64, M, 6>,
 }
 
@@ -60,6 +65,7 @@ impl<const M: usize> PseudoInverse<M> {
         let inv = bbt.try_inverse()?;
         Some(Self {
             thrusters,
+            b,
             pinv: b.transpose() * inv,
         })
     }
@@ -71,6 +77,7 @@ impl<const M: usize> Allocator<M> for PseudoInverse<M> {
         let (lo, hi) = self.thrusters.bounds();
         finish(
             &self.thrusters,
+            &self.b,
             core::array::from_fn(|i| t[i].clamp(lo[i], hi[i])),
         )
     }
@@ -80,6 +87,8 @@ impl<const M: usize> Allocator<M> for PseudoInverse<M> {
 #[derive(Clone, Copy, Debug)]
 pub struct BoxLeastSquares<const M: usize> {
     thrusters: Thrusters<M>,
+    /// `B`.
+    b: SMatrix<f64, 6, M>,
     /// `BᵀQB + εI`.
     h: SMatrix<f64, M, M>,
     /// `BᵀQ`.
@@ -104,7 +113,12 @@ impl<const M: usize> BoxLeastSquares<M> {
         for i in 0..M {
             h[(i, i)] += eps;
         }
-        Self { thrusters, h, btq }
+        Self {
+            thrusters,
+            b,
+            h,
+            btq,
+        }
     }
 
     /// Attitude before position: `q_τ = 100`, `q_f = 1`.
@@ -131,7 +145,7 @@ impl<const M: usize> Allocator<M> for BoxLeastSquares<M> {
     fn allocate(&self, w: &Wrench<f64, 6>) -> Allocation<M> {
         let (h, g) = self.problem(w);
         let (lo, hi) = self.thrusters.bounds();
-        finish(&self.thrusters, solve_box_qp(&h, &g, &lo, &hi))
+        finish(&self.thrusters, &self.b, solve_box_qp(&h, &g, &lo, &hi))
     }
 }
 

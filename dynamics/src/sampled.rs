@@ -30,7 +30,7 @@ use crate::integrator::{PhaseFlow, rkmk4_step};
 use crate::model::{Kirchhoff, Plant};
 use crate::sim::{Flow, IntegrationError};
 use crate::trajectory::Trajectory;
-use crate::vehicle::thrusters::Thrusters;
+use crate::vehicle::thrusters::{Thrusters, wrench_of};
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist, Wrench};
 
@@ -218,6 +218,8 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
         let mut p_hat = x0.p;
         // the observer predicts with the controller's model, not the plant's (unknown to it)
         let inertia = &self.tracker.inertia;
+        // built once: the thrusts are applied at every plant step
+        let matrix = self.thrusters.allocation_matrix();
         for k in 0..=samples {
             let t = k as f64 * period;
             // the measurement: delayed, noisy
@@ -243,7 +245,7 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
             };
             let commanded = law - estimate;
             let allocation = self.allocator.allocate(&commanded);
-            let applied = self.thrusters.wrench(&thrusts);
+            let applied = wrench_of(&matrix, &thrusts);
             let flow = record(&SampledSample {
                 t,
                 x,
@@ -271,7 +273,7 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
                 thrusts = self.thrusters.respond(&thrusts, &allocation.thrusts, h);
                 let flow = Held {
                     plant: self.plant,
-                    w: self.thrusters.wrench(&thrusts),
+                    w: wrench_of(&matrix, &thrusts),
                 };
                 x = rkmk4_step(&flow, t + j as f64 * h, &x, h);
                 if !x.p.0.iter().all(|v| v.is_finite()) {

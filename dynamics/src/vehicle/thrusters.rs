@@ -8,6 +8,12 @@
 use kirchhoff_lie::Wrench;
 use kirchhoff_lie::nalgebra::{SMatrix, Vector3};
 
+/// The body wrench `B t` of thrusts `t` for an allocation matrix `B`.
+#[inline]
+pub fn wrench_of<const M: usize>(b: &SMatrix<f64, 6, M>, thrusts: &[f64; M]) -> Wrench<f64, 6> {
+    Wrench::from_vector(b * SMatrix::<f64, M, 1>::from(*thrusts))
+}
+
 /// One thruster.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Thruster {
@@ -49,9 +55,10 @@ impl<const M: usize> Thrusters<M> {
         SMatrix::from_fn(|r, c| self.thrusters[c].unit_wrench().0[r])
     }
 
-    /// The body wrench `B t` of thrusts `t` (N).
+    /// The body wrench `B t` of thrusts `t` (N). (Builds `B`; a loop that applies thrusts
+    /// often keeps [`allocation_matrix`](Self::allocation_matrix) and calls [`wrench_of`].)
     pub fn wrench(&self, thrusts: &[f64; M]) -> Wrench<f64, 6> {
-        Wrench::from_vector(self.allocation_matrix() * SMatrix::<f64, M, 1>::from(*thrusts))
+        wrench_of(&self.allocation_matrix(), thrusts)
     }
 
     /// The bounds `(-max_reverse, max_forward)` of each thrust.
