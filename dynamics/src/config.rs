@@ -369,16 +369,20 @@ pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, Config
         }
     }
     use crate::scenario::{IntegratorParams, Perturbation};
+    // the tables of the paper's schema, shared by bluerov2-helix and bluerov2-realistic
+    let paper_sections = |table: &toml::Table| {
+        section::<crate::inertia::Inertia<f64, 6>>(table, "vehicle")
+            .and_then(|()| section::<crate::gains::SE3Gains<f64>>(table, "gains"))
+            .and_then(|()| section::<crate::trajectory::Helix>(table, "helix"))
+            .and_then(|()| section::<Perturbation>(table, "perturbation"))
+            .and_then(|()| section::<IntegratorParams>(table, "integrator"))
+            .and_then(|()| section::<crate::model::ModelTerms<f64>>(table, "model_terms"))
+    };
     let whole = toml::Value::Table(table.clone());
     match name {
         REALISTIC => {
             use crate::realistic::{AllocationParams, SamplingParams, ThrusterParams};
-            section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
-                .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
-                .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
-                .and_then(|()| section::<Perturbation>(&table, "perturbation"))
-                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
-                .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
+            paper_sections(&table)
                 .and_then(|()| section::<ThrusterParams>(&table, "thrusters"))
                 .and_then(|()| section::<AllocationParams>(&table, "allocation"))
                 .and_then(|()| section::<SamplingParams>(&table, "sampling"))
@@ -388,13 +392,7 @@ pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, Config
                 .map_err(|e| error(e.message().to_string()))
         }
         HELIX => {
-            section::<crate::inertia::Inertia<f64, 6>>(&table, "vehicle")
-                .and_then(|()| section::<crate::gains::SE3Gains<f64>>(&table, "gains"))
-                .and_then(|()| section::<crate::trajectory::Helix>(&table, "helix"))
-                .and_then(|()| section::<Perturbation>(&table, "perturbation"))
-                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
-                .and_then(|()| section::<crate::model::ModelTerms<f64>>(&table, "model_terms"))
-                .map_err(error)?;
+            paper_sections(&table).map_err(error)?;
             Scenario::deserialize(whole)
                 .map(AnyScenario::Helix)
                 .map_err(|e| error(e.message().to_string()))
