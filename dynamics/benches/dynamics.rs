@@ -30,6 +30,9 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
+    lanes::<2>(&mut g, &run, &x, &d);
+    lanes::<4>(&mut g, &run, &x, &d);
+    lanes::<8>(&mut g, &run, &x, &d);
     g.bench_function("vector field (baseline)", |b| {
         b.iter(|| run.plant.rates(black_box(&x), black_box(&w)))
     });
@@ -57,6 +60,17 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
+    let spec = kirchhoff_dynamics::sweep::SweepSpec {
+        samples: 16,
+        ..Default::default()
+    };
+    let indices: Vec<usize> = (0..16).collect();
+    g.bench_function("sweep, 16 samples, one at a time", |b| {
+        b.iter(|| indices.iter().map(|&i| spec.sample(i)).collect::<Vec<_>>())
+    });
+    g.bench_function("sweep, 16 samples, 4 lanes (law over Lanes<f64, 4>)", |b| {
+        b.iter(|| spec.rows(&indices, || {}))
+    });
     let mut realistic = kirchhoff_dynamics::realistic::RealisticScenario::bluerov2();
     realistic.integrator.horizon = 30.0;
     let realistic = realistic.build().expect("valid scenario");
@@ -135,6 +149,23 @@ fn clarabel_allocation(
     .unwrap();
     s.solve();
     s.solution.x[0]
+}
+
+/// The generic law over `Lanes<f64, L>`: `L` states per call.
+fn lanes<const L: usize>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    run: &kirchhoff_dynamics::scenario::Run,
+    x: &kirchhoff_lie::SE3Cotangent<f64>,
+    d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
+) {
+    use kirchhoff_lie::Pack;
+    let t = Pack::pack(&[run.tracker; L]);
+    let xs = Pack::pack(&[*x; L]);
+    let ds = Pack::pack(&[*d; L]);
+    g.bench_function(
+        format!("controller (generic, Lanes<f64, {L}>, {L} states)"),
+        |b| b.iter(|| t.wrench(black_box(&xs), black_box(&ds))),
+    );
 }
 
 criterion_group!(benches, bench);

@@ -18,7 +18,7 @@ use crate::gains::{SE2Gains, SE3Gains, SO3Gains};
 use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector2, Vector3};
 use kirchhoff_lie::{
-    Cotangent, LieGroup, Momentum, SE2, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
+    Cotangent, LieGroup, Momentum, Pack, SE2, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
 };
 
 /// The shaped potential energy `Φ` and damping `K_d` of a PD tracker on a group.
@@ -99,6 +99,30 @@ pub struct Tracker<G: LieGroup<N>, const N: usize, K> {
     pub inertia: Inertia<G::Scalar, N>,
     /// The gains.
     pub gains: K,
+}
+
+impl<G, const N: usize, K, const L: usize> Pack<L> for Tracker<G, N, K>
+where
+    G: LieGroup<N> + Pack<L>,
+    G::Packed: LieGroup<N>,
+    Inertia<G::Scalar, N>: Pack<L, Packed = Inertia<<G::Packed as LieGroup<N>>::Scalar, N>>,
+    K: Pack<L> + Copy,
+{
+    type Packed = Tracker<G::Packed, N, K::Packed>;
+    /// `L` trackers side by side (each lane its own inertia and gains), to run the law on `L`
+    /// states at once over [`Lanes`](kirchhoff_lie::Lanes).
+    fn pack(values: &[Self; L]) -> Self::Packed {
+        Tracker {
+            inertia: Pack::pack(&values.map(|v| v.inertia)),
+            gains: Pack::pack(&values.map(|v| v.gains)),
+        }
+    }
+    fn unpack(packed: &Self::Packed, l: usize) -> Self {
+        Tracker {
+            inertia: Pack::unpack(&packed.inertia, l),
+            gains: Pack::unpack(&packed.gains, l),
+        }
+    }
 }
 
 /// The paper's tracker on SE(3) (the submersible).

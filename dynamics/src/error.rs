@@ -15,7 +15,7 @@
 
 use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::SMatrix;
-use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Twist, Wrench};
+use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Pack, Twist, Wrench};
 
 /// A desired trajectory sample: `(Q_d, P_d)` and the feed-forward wrench `W_d` that makes it a
 /// solution of the dynamics.
@@ -27,6 +27,30 @@ pub struct Desired<G: LieGroup<N>, const N: usize> {
     pub p: Momentum<G::Scalar, N>,
     /// `W_d = Ṗ_d - ad*_{U_d} P_d`.
     pub w: Wrench<G::Scalar, N>,
+}
+
+impl<G, const N: usize, const L: usize> Pack<L> for Desired<G, N>
+where
+    G: LieGroup<N> + Pack<L>,
+    G::Packed: LieGroup<N>,
+    Momentum<G::Scalar, N>: Pack<L, Packed = Momentum<<G::Packed as LieGroup<N>>::Scalar, N>>,
+{
+    type Packed = Desired<G::Packed, N>;
+    /// `L` desired samples side by side.
+    fn pack(values: &[Self; L]) -> Self::Packed {
+        Desired {
+            q: Pack::pack(&values.map(|v| v.q)),
+            p: Pack::pack(&values.map(|v| v.p)),
+            w: Pack::pack(&values.map(|v| v.w)),
+        }
+    }
+    fn unpack(packed: &Self::Packed, l: usize) -> Self {
+        Desired {
+            q: Pack::unpack(&packed.q, l),
+            p: Pack::unpack(&packed.p, l),
+            w: Pack::unpack(&packed.w, l),
+        }
+    }
 }
 
 impl<G: LieGroup<N>, const N: usize> Desired<G, N> {

@@ -7,8 +7,8 @@
 use crate::validation::{
     MAX_CONDITION, ParameterError, finite, finite_symmetric, sorted_eigenvalues,
 };
-use kirchhoff_lie::Scalar;
 use kirchhoff_lie::nalgebra::{Matrix2, Matrix3, SMatrix};
+use kirchhoff_lie::{Lanes, Pack, Scalar};
 
 /// Checks `K^R_p` (symmetric, `λᵢ + λⱼ > 0`, `i ≠ j`).
 pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
@@ -205,3 +205,36 @@ impl SE2Gains<f64> {
         }
     }
 }
+
+/// Validated gains side by side in [`Lanes`] (each lane its own gains).
+macro_rules! pack_gains {
+    ($($name:ident { $($field:ident),* }),*) => {$(
+        impl<S, const L: usize> Pack<L> for $name<S>
+        where
+            S: Scalar + Pack<L, Packed = Lanes<S, L>>,
+        {
+            type Packed = $name<Lanes<S, L>>;
+            fn pack(values: &[Self; L]) -> Self::Packed {
+                $name { $($field: Pack::pack(&values.map(|v| v.$field))),* }
+            }
+            fn unpack(packed: &Self::Packed, l: usize) -> Self {
+                $name { $($field: Pack::unpack(&packed.$field, l)),* }
+            }
+        }
+    )*};
+}
+pack_gains!(
+    SE3Gains {
+        k_rp,
+        k_rd,
+        k_xp,
+        k_xd
+    },
+    SO3Gains { k_rp, k_rd },
+    SE2Gains {
+        k_rp,
+        k_rd,
+        k_xp,
+        k_xd
+    }
+);

@@ -7,7 +7,7 @@ use crate::validation::{
     MAX_CONDITION, ParameterError, asymmetry, finite, sorted_eigenvalues, symmetric_part,
 };
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, SMatrix};
-use kirchhoff_lie::{Momentum, Scalar, Twist};
+use kirchhoff_lie::{Lanes, Momentum, Pack, Scalar, Twist};
 
 /// A symmetric positive-definite inertia on an `N`-dimensional algebra, with its inverse.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -176,6 +176,26 @@ mod serde_forms {
     impl<'de> Deserialize<'de> for Inertia<f64, 3> {
         fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
             Inertia::new(Full::deserialize(d)?.matrix).map_err(D::Error::custom)
+        }
+    }
+}
+
+impl<S, const N: usize, const L: usize> Pack<L> for Inertia<S, N>
+where
+    S: Scalar + Pack<L, Packed = Lanes<S, L>>,
+{
+    type Packed = Inertia<Lanes<S, L>, N>;
+    /// `L` validated inertias side by side (each lane keeps its own `𝕀` and `𝕀⁻¹`).
+    fn pack(values: &[Self; L]) -> Self::Packed {
+        Inertia {
+            m: Pack::pack(&values.map(|v| v.m)),
+            inv: Pack::pack(&values.map(|v| v.inv)),
+        }
+    }
+    fn unpack(packed: &Self::Packed, l: usize) -> Self {
+        Inertia {
+            m: Pack::unpack(&packed.m, l),
+            inv: Pack::unpack(&packed.inv, l),
         }
     }
 }

@@ -28,6 +28,7 @@ pub mod cotangent;
 pub mod dual;
 pub mod error;
 pub mod group;
+pub mod lanes;
 pub mod scalar;
 pub mod se2;
 pub mod se3;
@@ -49,6 +50,7 @@ pub use cotangent::{
 pub use dual::Dual;
 pub use error::LieError;
 pub use group::{LieGroup, LieJacobians};
+pub use lanes::{Lanes, Pack};
 pub use nalgebra;
 pub use scalar::{Real, Scalar};
 pub use se2::SE2;
