@@ -60,17 +60,6 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
-    let spec = kirchhoff_dynamics::sweep::SweepSpec {
-        samples: 16,
-        ..Default::default()
-    };
-    let indices: Vec<usize> = (0..16).collect();
-    g.bench_function("sweep, 16 samples, one at a time", |b| {
-        b.iter(|| indices.iter().map(|&i| spec.sample(i)).collect::<Vec<_>>())
-    });
-    g.bench_function("sweep, 16 samples, 4 lanes (law over Lanes<f64, 4>)", |b| {
-        b.iter(|| spec.rows(&indices, || {}))
-    });
     let mut realistic = kirchhoff_dynamics::realistic::RealisticScenario::bluerov2();
     realistic.integrator.horizon = 30.0;
     let realistic = realistic.build().expect("valid scenario");

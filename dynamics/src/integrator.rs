@@ -22,33 +22,6 @@ pub trait PhaseFlow<G: LieGroup<N>, const N: usize> {
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
 }
 
-/// A vector field evaluated at `L` points at once (which may be `L` different systems): the
-/// batched form of [`PhaseFlow`] that [`rkmk45_steps`] integrates, `L` runs side by side. An
-/// implementation that packs the points into [`Lanes`](kirchhoff_lie::Lanes) evaluates
-/// branch-free generic code (the tracking law) for all of them in one pass.
-pub trait PhaseFlows<G: LieGroup<N>, const N: usize, const L: usize> {
-    /// `(Uₗ, Ṗₗ)` at `(tₗ, xₗ)` for each lane `l`.
-    fn rates(
-        &self,
-        t: &[G::Scalar; L],
-        x: &[Cotangent<G, N>; L],
-    ) -> [(Twist<G::Scalar, N>, Momentum<G::Scalar, N>); L];
-}
-
-/// One [`PhaseFlow`] as a batch of one.
-struct Single<'a, F>(&'a F);
-
-impl<G: LieGroup<N>, F: PhaseFlow<G, N>, const N: usize> PhaseFlows<G, N, 1> for Single<'_, F> {
-    #[inline(always)]
-    fn rates(
-        &self,
-        t: &[G::Scalar; 1],
-        x: &[Cotangent<G, N>; 1],
-    ) -> [(Twist<G::Scalar, N>, Momentum<G::Scalar, N>); 1] {
-        [self.0.rates(t[0], &x[0])]
-    }
-}
-
 /// Projects a configuration back onto its group after round-off drift.
 pub trait Renormalize {
     /// The nearest element (to first order) of the group.
@@ -229,62 +202,19 @@ where
     G::Scalar: Real,
     F: PhaseFlow<G, N>,
 {
-    let [step] = rkmk45_steps(&Single(flow), &[t], &[*x], &[h]);
-    step
-}
-
-/// [`rkmk45_step`] for `L` runs side by side, each from its own `(tₗ, xₗ)` with its own step
-/// `hₗ`, the vector field evaluated for all of them at once at each of the seven stages. Lane
-/// `l` computes exactly what [`rkmk45_step`] computes for it alone (the same operations in the
-/// same order), so the result does not depend on which runs share a batch.
-pub fn rkmk45_steps<G, F, const N: usize, const L: usize>(
-    flow: &F,
-    t: &[G::Scalar; L],
-    x: &[Cotangent<G, N>; L],
-    h: &[G::Scalar; L],
-) -> [DenseStep<G, N>; L]
-where
-    G: LieGroup<N> + Renormalize,
-    G::Scalar: Real,
-    F: PhaseFlows<G, N, L>,
-{
     let r = |(n, d): (i32, i32)| <G::Scalar as Scalar>::ratio(n, d);
-    let mut k = [[Twist::<G::Scalar, N>::zero(); 7]; L];
-    let mut l = [[Momentum::<G::Scalar, N>::zero(); 7]; L];
+    let mut k = [Twist::<G::Scalar, N>::zero(); 7];
+    let mut l = [Momentum::<G::Scalar, N>::zero(); 7];
     for i in 0..7 {
-        let mut omega = [Twist::zero(); L];
-        let points: [Cotangent<G, N>; L] = core::array::from_fn(|b| {
-            let mut p = x[b].p;
-            for (j, a) in DP_A[i].iter().enumerate() {
-                let a = r(*a) * h[b];
-                omega[b] += k[b][j] * a;
-                p += l[b][j] * a;
-            }
-            Cotangent::new(x[b].q.compose(&G::exp(&omega[b])), p)
-        });
-        let times = core::array::from_fn(|b| t[b] + r(DP_C[i]) * h[b]);
-        let rates = flow.rates(&times, &points);
-        for b in 0..L {
-            let (u, pdot) = rates[b];
-            (k[b][i], l[b][i]) = (dexp_inv::<G, N>(&omega[b], &u), pdot);
+        let mut omega = Twist::zero();
+        let mut p = x.p;
+        for (j, a) in DP_A[i].iter().enumerate() {
+            let a = r(*a) * h;
+            omega += k[j] * a;
+            p += l[j] * a;
         }
+        (k[i], l[i]) = stage(flow, t + r(DP_C[i]) * h, x, &omega, p);
     }
-    core::array::from_fn(|b| dense_step(&x[b], h[b], &k[b], &l[b]))
-}
-
-/// The step of one lane of [`rkmk45_steps`] from its seven stages.
-#[inline(always)]
-fn dense_step<G, const N: usize>(
-    x: &Cotangent<G, N>,
-    h: G::Scalar,
-    k: &[Twist<G::Scalar, N>; 7],
-    l: &[Momentum<G::Scalar, N>; 7],
-) -> DenseStep<G, N>
-where
-    G: LieGroup<N> + Renormalize,
-    G::Scalar: Real,
-{
-    let r = |(n, d): (i32, i32)| <G::Scalar as Scalar>::ratio(n, d);
     let mut omega = Twist::zero();
     let mut dp = Momentum::zero();
     let (mut e_omega, mut e_p) = (Twist::zero(), Momentum::zero());

@@ -312,8 +312,7 @@ impl Run {
         simulate_adaptive(&self.closed_loop(), self.x0, adaptive, record)
     }
 
-    /// The closed loop of plant, tracker and helix.
-    pub fn closed_loop(
+    fn closed_loop(
         &self,
     ) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, HelixTrajectory, SE3<f64>, 6> {
         ClosedLoop {

@@ -3,7 +3,7 @@
 
 use crate::controller::{Tracker, TrackingGains};
 use crate::error::Desired;
-use crate::integrator::{DenseStep, PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
+use crate::integrator::{PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
 use crate::model::Plant;
 use crate::trajectory::Trajectory;
 use crate::validation::ParameterError;
@@ -638,102 +638,26 @@ where
     T: Trajectory<G, N>,
     F: Flow,
 {
-    let mut run = AdaptiveRun::start(closed_loop, x0, settings, &mut record)?;
-    while let Some(a) = run.attempt() {
+    let s = settings;
+    let mut stats = AdaptiveStats {
+        smallest_step: f64::INFINITY,
+        ..AdaptiveStats::default()
+    };
+    let mut x = x0;
+    let (mut t, mut h) = (0.0f64, s.initial_step);
+    let watch = Watch::start(closed_loop, &x, &s.divergence, &mut record)?;
+    let outputs_total = s.outputs();
+    let output_time = |k: usize| (k as f64 * s.output_interval).min(s.horizon);
+    let mut next_output = 1usize;
+    while t < s.horizon {
+        let last = h >= s.horizon - t;
+        let step = if last { s.horizon - t } else { h };
         let dense = rkmk45_step(
             closed_loop,
-            G::Scalar::from_f64(a.t),
-            &a.x,
-            G::Scalar::from_f64(a.step),
+            G::Scalar::from_f64(t),
+            &x,
+            G::Scalar::from_f64(step),
         );
-        run.advance(closed_loop, &a, &dense, &mut record)?;
-    }
-    Ok(run.finish())
-}
-
-/// A run of [`simulate_adaptive`] one step at a time, so that a driver can integrate several
-/// side by side ([`rkmk45_steps`](crate::integrator::rkmk45_steps)): [`attempt`](Self::attempt)
-/// says which step to try, [`advance`](Self::advance) takes its result. Driven this way it
-/// computes exactly what [`simulate_adaptive`] computes.
-pub(crate) struct AdaptiveRun<G: LieGroup<N>, const N: usize> {
-    settings: AdaptiveSettings,
-    stats: AdaptiveStats,
-    x: Cotangent<G, N>,
-    t: f64,
-    h: f64,
-    watch: Watch,
-    next_output: usize,
-}
-
-/// The step an [`AdaptiveRun`] tries next: from `(t, x)`, of length `step`.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Attempt<G: LieGroup<N>, const N: usize> {
-    pub t: f64,
-    pub x: Cotangent<G, N>,
-    pub step: f64,
-    last: bool,
-}
-
-impl<G, const N: usize> AdaptiveRun<G, N>
-where
-    G: LieGroup<N> + Renormalize,
-    G::Scalar: Real,
-{
-    /// Records the sample at `t = 0`.
-    pub fn start<P, K, T, F>(
-        closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
-        x0: Cotangent<G, N>,
-        settings: &AdaptiveSettings,
-        record: &mut impl FnMut(&Sample<G, N>) -> F,
-    ) -> Result<Self, IntegrationError>
-    where
-        K: TrackingGains<G, N>,
-        T: Trajectory<G, N>,
-        F: Flow,
-    {
-        Ok(Self {
-            settings: *settings,
-            stats: AdaptiveStats {
-                smallest_step: f64::INFINITY,
-                ..AdaptiveStats::default()
-            },
-            x: x0,
-            t: 0.0,
-            h: settings.initial_step,
-            watch: Watch::start(closed_loop, &x0, &settings.divergence, record)?,
-            next_output: 1,
-        })
-    }
-
-    /// The step to try next, or `None` at the horizon.
-    pub fn attempt(&self) -> Option<Attempt<G, N>> {
-        let s = &self.settings;
-        (self.t < s.horizon).then(|| {
-            let last = self.h >= s.horizon - self.t;
-            Attempt {
-                t: self.t,
-                x: self.x,
-                step: if last { s.horizon - self.t } else { self.h },
-                last,
-            }
-        })
-    }
-
-    /// Accepts or rejects the step tried, records the samples it covers, and chooses the next.
-    pub fn advance<P, K, T, F>(
-        &mut self,
-        closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
-        a: &Attempt<G, N>,
-        dense: &DenseStep<G, N>,
-        record: &mut impl FnMut(&Sample<G, N>) -> F,
-    ) -> Result<(), IntegrationError>
-    where
-        K: TrackingGains<G, N>,
-        T: Trajectory<G, N>,
-        F: Flow,
-    {
-        let s = &self.settings;
-        let (t, x, step, last) = (a.t, &a.x, a.step, a.last);
         let (de, dp) = dense.error;
         let y = dense.next;
         let mut sum = 0.0;
@@ -744,7 +668,7 @@ where
             let e = dp.0[i].to_f64() / scale;
             sum += e * e;
         }
-        self.stats.evaluations += 7;
+        stats.evaluations += 7;
         let err = libm::sqrt(sum / (2 * N) as f64);
         let finite = err.is_finite() && momentum_finite(&y);
         let factor = if !finite {
@@ -755,49 +679,40 @@ where
             (0.9 * libm::pow(err, -0.2)).clamp(0.2, 5.0)
         };
         if finite && err <= 1.0 {
-            self.stats.accepted += 1;
-            self.stats.smallest_step = self.stats.smallest_step.min(step);
-            self.stats.largest_step = self.stats.largest_step.max(step);
+            stats.accepted += 1;
+            stats.smallest_step = stats.smallest_step.min(step);
+            stats.largest_step = stats.largest_step.max(step);
             let end = if last { s.horizon } else { t + step };
             // the outputs inside the step, from the continuous extension
-            let outputs_total = s.outputs();
-            let output_time = |k: usize| (k as f64 * s.output_interval).min(s.horizon);
-            while self.next_output <= outputs_total && output_time(self.next_output) <= end {
-                let to = output_time(self.next_output);
+            while next_output <= outputs_total && output_time(next_output) <= end {
+                let to = output_time(next_output);
                 let at = if to >= end {
                     y
                 } else {
                     dense.at(G::Scalar::from_f64((to - t) / step))
                 };
-                self.watch.record(closed_loop, to, &at, record)?;
-                self.next_output += 1;
+                watch.record(closed_loop, to, &at, &mut record)?;
+                next_output += 1;
             }
-            self.x = y;
-            self.t = end;
+            x = y;
+            t = end;
             // a last step shortened to the horizon says little about the step size
-            if !last {
-                self.h = step * factor;
-            }
+            h = if last { h } else { step * factor };
         } else {
-            self.stats.rejected += 1;
-            self.h = step * factor.min(1.0);
+            stats.rejected += 1;
+            h = step * factor.min(1.0);
         }
-        if self.h < s.min_step {
+        if h < s.min_step {
             return Err(if finite {
                 IntegrationError::StepTooSmall {
-                    t: self.t,
-                    step: self.h,
+                    t,
+                    step: h,
                     min_step: s.min_step,
                 }
             } else {
-                IntegrationError::NonFinite { t: self.t }
+                IntegrationError::NonFinite { t }
             });
         }
-        Ok(())
     }
-
-    /// The state at the horizon and the statistics.
-    pub fn finish(self) -> (Cotangent<G, N>, AdaptiveStats) {
-        (self.x, self.stats)
-    }
+    Ok((x, stats))
 }

@@ -8,4 +8,5 @@ mod lie {
     pub mod construct;
     pub mod jacobians;
     pub mod kit;
+    pub mod lanes;
 }

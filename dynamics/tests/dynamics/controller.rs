@@ -133,3 +133,36 @@ fn gain_validation_both_sides_of_the_boundary() {
     assert!(SO3Gains::new(diag(2.0, 2.0, -2.1), i).is_err());
     assert!(SO3Gains::new(i, i).is_ok());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    /// The law over `Lanes<f64, 4>` (four states, desired samples, inertias and gains side by
+    /// side) is, lane by lane and bit for bit, the law over `f64`; so is the Lyapunov function.
+    #[test]
+    fn law_over_lanes_equals_the_law_lane_by_lane(
+        x in proptest::array::uniform4(state()),
+        d in proptest::array::uniform4(desired()),
+        g in proptest::array::uniform4(gains()),
+        s in proptest::array::uniform4(0.5..2.0f64),
+    ) {
+        use kirchhoff_dynamics::inertia::Inertia;
+        use kirchhoff_lie::Pack;
+        let trackers: [_; 4] = core::array::from_fn(|l| Tracker {
+            inertia: Inertia::new(bluerov().matrix() * s[l]).expect("a scaled inertia"),
+            gains: g[l],
+        });
+        let packed = Tracker::pack(&trackers);
+        let (px, pd) = (Pack::pack(&x), Pack::pack(&d));
+        let w = packed.wrench(&px, &pd);
+        let q_e = px.q.compose(&pd.q.inverse());
+        let lyapunov = packed.lyapunov_with_error(&px, &pd, &q_e);
+        for l in 0..4 {
+            let scalar = trackers[l].wrench(&x[l], &d[l]);
+            let lanes = kirchhoff_lie::Momentum::unpack(&w, l);
+            prop_assert_eq!(lanes.0.map(f64::to_bits), scalar.0.map(f64::to_bits));
+            let q_e = x[l].q.compose(&d[l].q.inverse());
+            let scalar = trackers[l].lyapunov_with_error(&x[l], &d[l], &q_e);
+            prop_assert_eq!(lyapunov.lane(l).to_bits(), scalar.to_bits());
+        }
+    }
+}

@@ -5,7 +5,7 @@ use crate::config::RunArgs;
 use crate::output::{Code, RunError, print_stdout};
 use crate::staging::{Staging, io_err};
 use clap::Args;
-use kirchhoff_dynamics::sweep::{LANES, SweepRow, SweepSpec};
+use kirchhoff_dynamics::sweep::{SweepRow, SweepSpec};
 use plotters::prelude::*;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -176,19 +176,15 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         bar.set_style(style);
     }
     let t0 = std::time::Instant::now();
-    // indexed parallel map over chunks (each integrated `LANES` runs at a time): the rows come
-    // back in index order, and equal to one-at-a-time runs, whatever the thread count and the
-    // chunk size
-    let chunk = (indices.len() / (4 * rayon::current_num_threads())).clamp(LANES, 16 * LANES);
+    // indexed parallel map: the rows come back in index order whatever the thread count
     let rows: Vec<SweepRow> = indices
-        .par_chunks(chunk)
-        .map(|c| {
-            spec.rows(c, || {
-                bar.set_position(done.fetch_add(1, Ordering::Relaxed) as u64 + 1);
-            })
+        .par_iter()
+        .map(|&i| {
+            let r = spec.sample(i);
+            bar.set_position(done.fetch_add(1, Ordering::Relaxed) as u64 + 1);
+            r
         })
-        .collect::<Vec<_>>()
-        .concat();
+        .collect();
     bar.finish_and_clear();
     let wall = t0.elapsed();
     let files = write(&staging, &spec, (k, n), &rows, n == 1)?;

@@ -11,13 +11,8 @@
 //! time on until the horizon; its settling time is that time. A run that fails (diverges, stops
 //! being finite) is a row saying so.
 
-mod batch;
-
-pub use batch::LANES;
-
-use crate::inertia::Inertia;
 use crate::realistic::RealisticScenario;
-use crate::scenario::{Method, Run, Scenario};
+use crate::scenario::{Method, Scenario};
 use crate::sim::IntegrationError;
 use crate::vehicle::bluerov2;
 use kirchhoff_lie::LieGroup;
@@ -179,15 +174,6 @@ impl SweepSpec {
 
     /// Runs sample `index`: its variation from `(seed, index)` and its outcome.
     pub fn sample(&self, index: usize) -> SweepRow {
-        let mut row = self.variation(index);
-        if let Err(e) = self.run(&mut row) {
-            row.failure = Some(e);
-        }
-        row
-    }
-
-    /// Sample `index`'s variation, its outcome not yet filled in.
-    fn variation(&self, index: usize) -> SweepRow {
         let mut s = Stream::new(self.seed, index);
         let angle = self.max_angle.min(core::f64::consts::PI) * s.uniform();
         let axis = s.direction();
@@ -197,7 +183,7 @@ impl SweepSpec {
             core::array::from_fn(|_| 1.0 + self.inertia_error * s.symmetric());
         let current = s.ball(self.max_current);
         let gain_scale = 1.0 + self.gain_error * s.symmetric();
-        SweepRow {
+        let mut row = SweepRow {
             index,
             angle,
             axis,
@@ -215,7 +201,11 @@ impl SweepSpec {
             final_attitude_error: f64::NAN,
             largest_rise: 0.0,
             failure: None,
+        };
+        if let Err(e) = self.run(&mut row) {
+            row.failure = Some(e);
         }
+        row
     }
 
     /// The scenario of a row's variation: the perturbation, gains, current and horizon (the
@@ -240,36 +230,20 @@ impl SweepSpec {
         sc
     }
 
-    /// The plant's inertia of a row: `𝕀` scaled as `S 𝕀 S` with `S = diag(√scale)`, so that
-    /// the diagonal is scaled by the row's factors and the matrix stays symmetric and positive
-    /// definite.
-    fn plant_inertia(&self, sc: &Scenario, row: &SweepRow) -> Result<Inertia<f64, 6>, String> {
+    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
+        let sc = self.scenario(row);
+        // 𝕀 scaled as S 𝕀 S with S = diag(√scale): the diagonal by the scales, symmetric and
+        // positive definite like 𝕀
         let m = sc.vehicle.matrix();
         let scaled = kirchhoff_lie::nalgebra::Matrix6::from_fn(|i, j| {
             m[(i, j)] * libm::sqrt(row.inertia_scale[i] * row.inertia_scale[j])
         });
-        Inertia::new(scaled).map_err(|e| e.to_string())
-    }
-
-    /// The ideal model's run of a row.
-    fn ideal_run(&self, row: &SweepRow) -> Result<Run, String> {
-        let sc = self.scenario(row);
-        let plant_inertia = self.plant_inertia(&sc, row)?;
-        let mut run = sc.build().map_err(|e| e.to_string())?;
-        run.plant.ideal.inertia = plant_inertia;
-        Ok(run)
-    }
-
-    fn judge(&self) -> Judge {
-        Judge::new((self.position_tolerance, self.attitude_tolerance))
-    }
-
-    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
-        let mut judge = self.judge();
+        let plant_inertia = crate::inertia::Inertia::new(scaled).map_err(|e| e.to_string())?;
+        let tolerance = (self.position_tolerance, self.attitude_tolerance);
+        let mut judge = Judge::new(tolerance);
         if self.realistic {
-            let base = self.scenario(row);
-            let plant_inertia = self.plant_inertia(&base, row)?;
             let mut r = RealisticScenario::bluerov2();
+            let base = sc;
             r.perturbation = base.perturbation;
             r.integrator.horizon = self.horizon;
             r.integrator.output_every = 10;
@@ -294,7 +268,8 @@ impl SweepSpec {
             row.peak_thrust = Some(peak);
             judge.finish(row, out.map(|_| ()))
         } else {
-            let run = self.ideal_run(row)?;
+            let mut run = sc.build().map_err(|e| e.to_string())?;
+            run.plant.ideal.inertia = plant_inertia;
             let out = run.simulate(|s| judge.push(s));
             judge.finish(row, out.map(|_| ()))
         }
