@@ -4,6 +4,9 @@
 //! allocation by each method (the saturation-aware one on wrenches within reach and beyond it).
 #![allow(missing_docs)]
 
+#[path = "../tests/dynamics/clarabel.rs"]
+mod clarabel;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use kirchhoff_dynamics::model::Plant;
 use kirchhoff_dynamics::scenario::{Method, Scenario};
@@ -73,6 +76,7 @@ fn bench(c: &mut Criterion) {
     use kirchhoff_dynamics::vehicle::bluerov2;
     use kirchhoff_lie::Wrench;
     let th = bluerov2::thrusters();
+    let (lo, hi) = th.bounds();
     let pinv = PseudoInverse::new(th).expect("full rank");
     let boxed = BoxLeastSquares::attitude_first(th);
     let within = Wrench::from_fn(|i| [5.0, -3.0, 4.0, 30.0, -20.0, 40.0][i]);
@@ -90,54 +94,9 @@ fn bench(c: &mut Criterion) {
     });
     // the same problem by the interior point solver the active-set method is tested against
     g.bench_function("clarabel (the same QP), twice the capability", |b| {
-        b.iter(|| clarabel_allocation(&boxed, &th, black_box(&beyond)))
+        b.iter(|| clarabel::solve(&boxed, black_box(&beyond), (&lo, &hi), None))
     });
     g.finish();
-}
-
-/// The box-constrained allocation solved by clarabel (setup and solve, as a per-call allocator
-/// would).
-fn clarabel_allocation(
-    a: &kirchhoff_dynamics::allocation::BoxLeastSquares<8>,
-    th: &kirchhoff_dynamics::vehicle::thrusters::Thrusters<8>,
-    w: &kirchhoff_lie::Wrench<f64, 6>,
-) -> f64 {
-    use clarabel::algebra::CscMatrix;
-    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
-    let (h, g) = a.problem(w);
-    let (lo, hi) = th.bounds();
-    let upper: Vec<[f64; 8]> = (0..8)
-        .map(|i| std::array::from_fn(|j| if j >= i { h[(i, j)] } else { 0.0 }))
-        .collect();
-    let rows: Vec<[f64; 8]> = (0..16)
-        .map(|r| {
-            std::array::from_fn(|j| {
-                if j == r % 8 {
-                    if r < 8 { 1.0 } else { -1.0 }
-                } else {
-                    0.0
-                }
-            })
-        })
-        .collect();
-    let b: Vec<f64> = (0..16)
-        .map(|r| if r < 8 { hi[r] } else { -lo[r - 8] })
-        .collect();
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .build()
-        .unwrap();
-    let mut s = DefaultSolver::new(
-        &CscMatrix::from(&upper),
-        &g,
-        &CscMatrix::from(&rows),
-        &b,
-        &[NonnegativeConeT(16)],
-        settings,
-    )
-    .unwrap();
-    s.solve();
-    s.solution.x[0]
 }
 
 /// The generic law over `Lanes<f64, L>`: `L` states per call.

@@ -125,6 +125,21 @@ where
     }
 }
 
+macro_rules! cast_tracker {
+    ($($g:ident, $n:literal, $k:ident);*) => {$(
+        impl Tracker<$g<f64>, $n, $k<f64>> {
+            /// The tracker in another scalar type (inertia and gains by `T::from_f64`).
+            pub fn cast<T: Scalar>(&self) -> Tracker<$g<T>, $n, $k<T>> {
+                Tracker {
+                    inertia: self.inertia.cast(),
+                    gains: self.gains.cast(),
+                }
+            }
+        }
+    )*};
+}
+cast_tracker!(SE3, 6, SE3Gains; SO3, 3, SO3Gains; SE2, 3, SE2Gains);
+
 /// The paper's tracker on SE(3) (the submersible).
 pub type SE3Tracker<S> = Tracker<SE3<S>, 6, SE3Gains<S>>;
 /// The attitude tracker on SO(3).

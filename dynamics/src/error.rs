@@ -15,7 +15,7 @@
 
 use crate::inertia::Inertia;
 use kirchhoff_lie::nalgebra::SMatrix;
-use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Pack, Twist, Wrench};
+use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Pack, SE2, SE3, Scalar, Twist, Wrench};
 
 /// A desired trajectory sample: `(Q_d, P_d)` and the feed-forward wrench `W_d` that makes it a
 /// solution of the dynamics.
@@ -28,6 +28,23 @@ pub struct Desired<G: LieGroup<N>, const N: usize> {
     /// `W_d = Ṗ_d - ad*_{U_d} P_d`.
     pub w: Wrench<G::Scalar, N>,
 }
+
+macro_rules! cast_desired {
+    ($($g:ident, $n:literal);*) => {$(
+        impl Desired<$g<f64>, $n> {
+            /// The sample in another scalar type (`T::from_f64` of every entry: dual numbers
+            /// as constants, exact rationals, the same value in every lane).
+            pub fn cast<T: Scalar>(&self) -> Desired<$g<T>, $n> {
+                Desired {
+                    q: self.q.cast(),
+                    p: self.p.cast(),
+                    w: self.w.cast(),
+                }
+            }
+        }
+    )*};
+}
+cast_desired!(SE3, 6; SE2, 3);
 
 impl<G, const N: usize, const L: usize> Pack<L> for Desired<G, N>
 where

@@ -38,18 +38,6 @@ pub fn perturb<S: Scalar>(x: &SE3Cotangent<S>, j: usize) -> SE3Cotangent<Dual<S>
     y
 }
 
-fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<SE3<Dual<f64>>, 6> {
-    let c = Dual::constant;
-    Desired {
-        q: SE3::new(
-            SO3::from_matrix_unchecked(d.q.rotation.matrix().map(c)),
-            d.q.translation.map(c),
-        ),
-        p: Momentum(d.p.0.map(c)),
-        w: Momentum(d.w.0.map(c)),
-    }
-}
-
 /// `(ω, R v, π̇, ṗ)` of the ideal plant under a wrench.
 fn rates<S: Scalar>(
     plant: &LiePoisson<SE3<S>, 6>,
@@ -102,7 +90,7 @@ pub fn law(
     d: &Desired<SE3<f64>, 6>,
 ) -> SMatrix<f64, 6, 12> {
     let dt = SE3Tracker::new(tracker.inertia.cast(), tracker.gains.cast());
-    let dd = lift_desired(d);
+    let dd = d.cast();
     let mut k = SMatrix::zeros();
     for j in 0..12 {
         let w = dt.wrench(&perturb(x, j), &dd);

@@ -16,7 +16,7 @@ use crate::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
 use crate::sim::{Flow, IntegrationError, Sample};
 use crate::trajectory::{Helix, HelixTrajectory};
-use crate::validation::ParameterError;
+use crate::validation::{ParameterError, non_negative, positive};
 use crate::vehicle::bluerov2;
 use crate::vehicle::thrusters::Thrusters;
 use kirchhoff_lie::nalgebra::Vector3;
@@ -259,14 +259,7 @@ impl RealisticScenario {
             });
         }
         let s = &self.sampling;
-        if !(s.rate.is_finite() && s.rate > 0.0) {
-            return Err(ParameterError::OutOfRange {
-                what: "sampling.rate",
-                value: s.rate,
-                requirement: "positive and finite",
-            });
-        }
-        let period = 1.0 / s.rate;
+        let period = 1.0 / positive("sampling.rate", s.rate)?;
         let ratio = period / i.step;
         let substeps = libm::round(ratio);
         if !(substeps >= 1.0 && (ratio - substeps).abs() <= 1e-9 * ratio) {
@@ -277,30 +270,10 @@ impl RealisticScenario {
             });
         }
         let t = &self.thrusters;
-        for (what, v) in [
-            ("thrusters.max_forward", t.max_forward),
-            ("thrusters.max_reverse", t.max_reverse),
-        ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ParameterError::OutOfRange {
-                    what,
-                    value: v,
-                    requirement: "positive and finite",
-                });
-            }
-        }
-        for (what, v) in [
-            ("thrusters.time_constant", t.time_constant),
-            ("thrusters.deadband", t.deadband),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ParameterError::OutOfRange {
-                    what,
-                    value: v,
-                    requirement: "non-negative and finite",
-                });
-            }
-        }
+        positive("thrusters.max_forward", t.max_forward)?;
+        positive("thrusters.max_reverse", t.max_reverse)?;
+        non_negative("thrusters.time_constant", t.time_constant)?;
+        non_negative("thrusters.deadband", t.deadband)?;
         let mut thrusters = bluerov2::thrusters();
         for th in &mut thrusters.thrusters {
             th.max_forward = t.max_forward;
@@ -311,18 +284,8 @@ impl RealisticScenario {
         let a = &self.allocation;
         let allocator = match a.method {
             AllocationMethod::BoxLeastSquares => {
-                for (what, v) in [
-                    ("allocation.torque_weight", a.torque_weight),
-                    ("allocation.force_weight", a.force_weight),
-                ] {
-                    if !(v.is_finite() && v > 0.0) {
-                        return Err(ParameterError::OutOfRange {
-                            what,
-                            value: v,
-                            requirement: "positive and finite",
-                        });
-                    }
-                }
+                positive("allocation.torque_weight", a.torque_weight)?;
+                positive("allocation.force_weight", a.force_weight)?;
                 AnyAllocator::BoxLeastSquares(BoxLeastSquares::new(
                     thrusters,
                     a.torque_weight,

@@ -6,7 +6,7 @@ use crate::error::Desired;
 use crate::integrator::{PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
 use crate::model::Plant;
 use crate::trajectory::Trajectory;
-use crate::validation::ParameterError;
+use crate::validation::{ParameterError, positive};
 use core::ops::ControlFlow;
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist, Wrench};
 
@@ -118,13 +118,7 @@ impl Divergence {
                 requirement: "finite and greater than 1",
             });
         }
-        if !(floor.is_finite() && floor > 0.0) {
-            return Err(ParameterError::OutOfRange {
-                what: "divergence floor",
-                value: floor,
-                requirement: "positive and finite",
-            });
-        }
+        let floor = positive("divergence floor", floor)?;
         Ok(Self { growth, floor })
     }
 
@@ -162,13 +156,7 @@ impl StepSettings {
     /// assert!(StepSettings::new(0.0, 1.0, 1).is_err());
     /// ```
     pub fn new(step: f64, horizon: f64, output_every: usize) -> Result<Self, ParameterError> {
-        if !(step.is_finite() && step > 0.0) {
-            return Err(ParameterError::OutOfRange {
-                what: "step",
-                value: step,
-                requirement: "positive and finite",
-            });
-        }
+        let step = positive("step", step)?;
         if !(horizon.is_finite() && horizon >= step) {
             return Err(ParameterError::OutOfRange {
                 what: "horizon",
@@ -517,18 +505,6 @@ impl AdaptiveSettings {
     /// at 3000).
     fn outputs(&self) -> usize {
         libm::ceil(self.horizon / self.output_interval - 1e-9).max(1.0) as usize
-    }
-}
-
-fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(ParameterError::OutOfRange {
-            what,
-            value,
-            requirement: "positive and finite",
-        })
     }
 }
 

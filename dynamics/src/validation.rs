@@ -169,6 +169,32 @@ impl fmt::Display for ParameterError {
 
 impl core::error::Error for ParameterError {}
 
+/// Checks that a parameter is positive and finite; returns it.
+pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParameterError::OutOfRange {
+            what,
+            value,
+            requirement: "positive and finite",
+        })
+    }
+}
+
+/// Checks that a parameter is non-negative and finite; returns it.
+pub(crate) fn non_negative(what: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ParameterError::OutOfRange {
+            what,
+            value,
+            requirement: "non-negative and finite",
+        })
+    }
+}
+
 /// Checks that every entry is finite, naming the first that is not (by index when there are
 /// several).
 pub(crate) fn finite(what: &'static str, values: &[f64]) -> Result<(), ParameterError> {

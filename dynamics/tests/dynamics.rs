@@ -2,6 +2,7 @@
 
 mod dynamics {
     pub mod allocation;
+    pub mod clarabel;
     pub mod cli;
     pub mod common;
     pub mod controller;

@@ -127,19 +127,7 @@ fn bench(c: &mut Criterion) {
     lanes!(g, "u per state, f64 lanes", f64, f64, f64x2, 2; f64x4, 4; f64x8, 8);
     lanes!(g, "u per state, f32 lanes", f32, f32, f32x2, 2; f32x4, 4; f32x8, 8);
 
-    let dt = Tracker {
-        inertia: t.inertia.cast::<Dual<f64>>(),
-        gains: t.gains.cast::<Dual<f64>>(),
-    };
-    let c0 = |v: f64| Dual::constant(v);
-    let dd = Desired {
-        q: SE3::new(
-            SO3::from_matrix_unchecked(d.q.rotation.matrix().map(c0)),
-            d.q.translation.map(c0),
-        ),
-        p: Momentum(d.p.0.map(c0)),
-        w: Momentum(d.w.0.map(c0)),
-    };
+    let (dt, dd) = (t.cast::<Dual<f64>>(), d.cast::<Dual<f64>>());
     let mut g = c.benchmark_group("control law u and 6x12 Jacobian");
     g.bench_function("generated f64", |b| {
         b.iter(|| {

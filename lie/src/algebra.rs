@@ -55,6 +55,14 @@ macro_rules! algebra_vector {
                 self.0.get(i).copied().unwrap_or_else(S::zero)
             }
         }
+        impl<const N: usize> $name<f64, N> {
+            /// The element in another scalar type (each coordinate by `T::from_f64`: exact
+            /// for dual numbers, rationals, lanes and symbolic constants, rounded for `f32`).
+            #[inline]
+            pub fn cast<T: Scalar>(&self) -> $name<T, N> {
+                $name(self.0.map(T::from_f64))
+            }
+        }
         impl<S: Scalar, const N: usize> Add for $name<S, N> {
             type Output = Self;
             #[inline]

@@ -62,6 +62,15 @@ fn ab_matrix<S: Scalar>(a: S, b: S) -> Matrix2<S> {
     Matrix2::new(a, -b, b, a)
 }
 
+impl SE2<f64> {
+    /// The pose in another scalar type: each entry by `T::from_f64`, which is
+    /// exactly for the scalars that hold every `f64` (dual numbers as constants, rationals,
+    /// [`Lanes`](crate::Lanes) in every lane, symbolic constants), rounded for `f32`.
+    pub fn cast<T: Scalar>(&self) -> SE2<T> {
+        SE2::new(self.rotation.cast(), self.translation.map(T::from_f64))
+    }
+}
+
 impl<S: Scalar> SE2<S> {
     /// `(R, x)`.
     #[inline]

@@ -34,6 +34,15 @@ pub struct SE3<S: Scalar> {
     pub translation: Vector3<S>,
 }
 
+impl SE3<f64> {
+    /// The pose in another scalar type: each entry by `T::from_f64`, which is
+    /// exactly for the scalars that hold every `f64` (dual numbers as constants, rationals,
+    /// [`Lanes`](crate::Lanes) in every lane, symbolic constants), rounded for `f32`.
+    pub fn cast<T: Scalar>(&self) -> SE3<T> {
+        SE3::new(self.rotation.cast(), self.translation.map(T::from_f64))
+    }
+}
+
 impl<S: Scalar> SE3<S> {
     /// `(R, x)`.
     #[inline]

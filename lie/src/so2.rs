@@ -34,6 +34,18 @@ pub struct SO2<S: Scalar> {
     im: S,
 }
 
+impl SO2<f64> {
+    /// The rotation in another scalar type: each entry by `T::from_f64`, which is
+    /// exactly for the scalars that hold every `f64` (dual numbers as constants, rationals,
+    /// [`Lanes`](crate::Lanes) in every lane, symbolic constants), rounded for `f32`.
+    pub fn cast<T: Scalar>(&self) -> SO2<T> {
+        SO2 {
+            re: T::from_f64(self.re),
+            im: T::from_f64(self.im),
+        }
+    }
+}
+
 impl<S: Scalar> SO2<S> {
     /// Wraps `(cos θ, sin θ)` the caller knows to be a unit complex number (no check). Prefer
     /// [`from_complex`](Self::from_complex) for data.

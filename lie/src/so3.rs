@@ -32,6 +32,17 @@ pub fn quaternion_mul_conj<S: Scalar>(a: &Quaternion<S>, b: &Quaternion<S>) -> Q
     )
 }
 
+impl SO3<f64> {
+    /// The rotation in another scalar type: each entry by `T::from_f64`, which is
+    /// exactly for the scalars that hold every `f64` (dual numbers as constants, rationals,
+    /// [`Lanes`](crate::Lanes) in every lane, symbolic constants), rounded for `f32`.
+    pub fn cast<T: Scalar>(&self) -> SO3<T> {
+        SO3 {
+            m: self.m.map(T::from_f64),
+        }
+    }
+}
+
 impl<S: Scalar> SO3<S> {
     /// Wraps a matrix the caller knows to be a rotation (no check). Prefer
     /// [`from_matrix`](Self::from_matrix) for data.

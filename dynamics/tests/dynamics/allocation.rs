@@ -46,48 +46,6 @@ fn near(a: &[f64], b: &[f64], tol: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * s)
 }
 
-/// The same box-constrained problem solved by clarabel.
-fn clarabel_solution(
-    a: &BoxLeastSquares<8>,
-    w: &Wrench<f64, 6>,
-    lo: &[f64; 8],
-    hi: &[f64; 8],
-) -> [f64; 8] {
-    use clarabel::algebra::CscMatrix;
-    use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
-    let (h, g) = a.problem(w);
-    let upper: Vec<[f64; 8]> = (0..8)
-        .map(|i| std::array::from_fn(|j| if j >= i { h[(i, j)] } else { 0.0 }))
-        .collect();
-    let p = CscMatrix::from(&upper);
-    // x ≤ hi and -x ≤ -lo
-    let rows: Vec<[f64; 8]> = (0..16)
-        .map(|r| {
-            std::array::from_fn(|j| {
-                if j == r % 8 {
-                    if r < 8 { 1.0 } else { -1.0 }
-                } else {
-                    0.0
-                }
-            })
-        })
-        .collect();
-    let a_mat = CscMatrix::from(&rows);
-    let b: Vec<f64> = (0..16)
-        .map(|r| if r < 8 { hi[r] } else { -lo[r - 8] })
-        .collect();
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .tol_gap_abs(1e-12)
-        .tol_gap_rel(1e-12)
-        .tol_feas(1e-12)
-        .build()
-        .unwrap();
-    let mut s = DefaultSolver::new(&p, &g, &a_mat, &b, &[NonnegativeConeT(16)], settings).unwrap();
-    s.solve();
-    std::array::from_fn(|i| s.solution.x[i])
-}
-
 fn wrench(v: [f64; 6]) -> Wrench<f64, 6> {
     Wrench::from_fn(|i| v[i])
 }
@@ -124,7 +82,7 @@ proptest! {
         let w = wrench(std::array::from_fn(|k| v[k] * WRENCH_LIMITS[k]));
         let a = BoxLeastSquares::attitude_first(th);
         let ours = a.allocate(&w).thrusts;
-        let theirs = clarabel_solution(&a, &w, &lo, &hi);
+        let theirs = super::clarabel::solve(&a, &w, (&lo, &hi), Some(1e-12));
         let (fo, ft) = (a.objective(&w, &ours), a.objective(&w, &theirs));
         prop_assert!(fo <= ft + 1e-8 * ft.abs().max(1.0), "ours {fo} > clarabel's {ft}");
         let (wo, wt) = (th.wrench(&ours), th.wrench(&theirs));

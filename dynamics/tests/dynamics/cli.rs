@@ -841,11 +841,13 @@ fn the_realistic_scenario_flies_an_hour_on_the_path() {
         header[header.len() - 6..],
         ["tauc1", "tauc2", "tauc3", "fc1", "fc2", "fc3"]
     );
-    // every recorded thrust within the 16 V bounds
+    // every recorded thrust within the 16 V bounds (the CSV prints every bit)
+    use kirchhoff_dynamics::vehicle::bluerov2::{T200_FORWARD_16V, T200_REVERSE_16V};
+    let bounds = -T200_REVERSE_16V..=T200_FORWARD_16V;
     for line in csv.lines().skip(1) {
         let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
         for t in &v[k..k + 8] {
-            assert!((-40.21..=51.49).contains(t), "{t}");
+            assert!(bounds.contains(t), "{t}");
         }
     }
     assert_eq!(csv.lines().count(), 1 + 36001);

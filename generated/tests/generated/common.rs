@@ -224,3 +224,20 @@ macro_rules! rust_outputs {
         v
     }};
 }
+
+/// The derivative at 0 of `f` by central differences with one Richardson extrapolation,
+/// `(4 D(h/2) - D(h)) / 3` with `D(h) = (f(h) - f(-h)) / 2h`: truncation `O(h⁴)`, round-off
+/// about `ε |f| / h`, so that `h = 1e-3` leaves about `1e-12 |f|` for smooth `f` (a plain
+/// central difference at `h = 1e-6` leaves `1e-10 |f|` of round-off and fails a `1e-6`
+/// tolerance where `|f|` is large against the derivative).
+pub fn derivative(f: impl Fn(f64) -> Vec<f64>, h: f64) -> Vec<f64> {
+    let d = |h: f64| -> Vec<f64> {
+        let (p, m) = (f(h), f(-h));
+        p.iter().zip(&m).map(|(p, m)| (p - m) / (2.0 * h)).collect()
+    };
+    let (coarse, fine) = (d(h), d(h / 2.0));
+    fine.iter()
+        .zip(&coarse)
+        .map(|(f, c)| (4.0 * f - c) / 3.0)
+        .collect()
+}

@@ -3,33 +3,12 @@
 
 use super::common::*;
 use kirchhoff_codegen::functions::perturb;
-use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
+use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::model::LiePoisson;
 use kirchhoff_lie::nalgebra::Vector3;
-use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Scalar, Twist};
+use kirchhoff_lie::{LieGroup, SE3, SE3Cotangent, SO3, Scalar, Twist};
 use proptest::prelude::*;
-
-type G = SE3<Dual<f64>>;
-
-fn lift_desired(d: &Desired<SE3<f64>, 6>) -> Desired<G, 6> {
-    let c = |v: f64| Dual::constant(v);
-    Desired {
-        q: SE3::new(
-            SO3::from_matrix_unchecked(d.q.rotation.matrix().map(c)),
-            d.q.translation.map(c),
-        ),
-        p: Momentum(d.p.0.map(c)),
-        w: Momentum(d.w.0.map(c)),
-    }
-}
-
-fn dual_tracker(t: &SE3Tracker<f64>) -> SE3Tracker<Dual<f64>> {
-    Tracker {
-        inertia: t.inertia.cast(),
-        gains: t.gains.cast(),
-    }
-}
 
 /// `(ω, R v, π̇, ṗ)` of the ideal closed loop, generic.
 fn closed_loop<S: Scalar>(
@@ -105,15 +84,14 @@ proptest! {
         // the value here is recomposed from the Jacobian (u is affine in x, π, p)
         close(&u, t.control(&x, &d).wrench.0.as_slice(), 1e-13).map_err(TestCaseError::fail)?;
         close(&u, &a.control_law(), 1e-14).map_err(TestCaseError::fail)?;
-        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
-        let h = 1e-6;
+        let (dd, dt) = (d.cast(), t.cast());
+        let h = 1e-3;
         for j in 0..12 {
             let w = dt.control(&perturb(&x, j), &dd).wrench;
             let col: Vec<f64> = (0..6).map(|r| jac[r][j]).collect();
             let dual: Vec<f64> = w.0.iter().map(|v| v.du).collect();
             close(&col, &dual, 1e-12).map_err(|e| TestCaseError::fail(format!("column {j} vs dual: {e}")))?;
-            let (up, um) = (t.control(&moved(&x, j, h), &d).wrench, t.control(&moved(&x, j, -h), &d).wrench);
-            let fd: Vec<f64> = (0..6).map(|r| (up.get(r) - um.get(r)) / (2.0 * h)).collect();
+            let fd = derivative(|s| t.control(&moved(&x, j, s), &d).wrench.0.as_slice().to_vec(), h);
             close(&col, &fd, 1e-6).map_err(|e| TestCaseError::fail(format!("column {j} vs finite differences: {e}")))?;
         }
     }
@@ -127,7 +105,7 @@ proptest! {
         let (l2, grad) = kirchhoff_generated::f64::lyapunov_gradient(&a.lyapunov());
         // the value next to the gradient may come from the other (tested-equal) form
         prop_assert!((l2 - generic).abs() <= 1e-13 * (1.0 + generic.abs()));
-        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
+        let (dd, dt) = (d.cast(), t.cast());
         let dual: Vec<f64> = (0..12).map(|j| dt.lyapunov(&equivariant_error(&perturb(&x, j), &dd, &dt.inertia)).du).collect();
         close(&grad, &dual, 1e-12).map_err(TestCaseError::fail)?;
     }
@@ -139,7 +117,7 @@ proptest! {
         let f1 = kirchhoff_generated::f64::closed_loop(&a.tracking());
         close(&f, &f1, 1e-14).map_err(TestCaseError::fail)?;
         close(&f, &closed_loop(&x, &d, &t), 1e-13).map_err(TestCaseError::fail)?;
-        let (dd, dt) = (lift_desired(&d), dual_tracker(&t));
+        let (dd, dt) = (d.cast(), t.cast());
         for j in 0..12 {
             let col: Vec<f64> = (0..12).map(|r| jac[r][j]).collect();
             let dual: Vec<f64> = closed_loop(&perturb(&x, j), &dd, &dt).iter().map(|v| v.du).collect();

@@ -5,11 +5,10 @@
 //! central finite differences.
 #![allow(clippy::needless_range_loop)] // Jacobian columns are indexed by direction
 
+use super::common::derivative;
 use super::common::{close, planar_args, ulps_of_scale};
 use kirchhoff_codegen::StoreArguments;
 use kirchhoff_codegen::functions::planar::PlanarArgs;
-use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_generated::{f32 as g32, f64 as g64};
 use kirchhoff_lie::{Dual, LieGroup, Momentum, SE2, SE2Cotangent, SO2, Twist};
 use proptest::prelude::*;
@@ -78,22 +77,14 @@ proptest! {
     fn planar_jacobian_equals_dual_numbers_and_finite_differences(a in planar_args()) {
         let (_, jac) = g64::planar_law_jacobian(&generated(&a));
         let (x, d, t) = a.values();
-        let dd = Desired {
-            q: SE2::new(
-                SO2::from_complex_unchecked(Dual::constant(d.q.rotation.re()), Dual::constant(d.q.rotation.im())),
-                d.q.translation.map(Dual::constant),
-            ),
-            p: Momentum(d.p.0.map(Dual::constant)),
-            w: Momentum(d.w.0.map(Dual::constant)),
-        };
-        let dt = Tracker::new(t.inertia.cast(), t.gains.cast());
-        let h = 1e-6;
+        let dd = d.cast();
+        let dt = t.cast();
+        let h = 1e-3;
         for j in 0..6 {
             let col: Vec<f64> = (0..3).map(|r| jac[r][j]).collect();
             let dual: Vec<f64> = dt.wrench(&moved_dual(&x, j), &dd).0.iter().map(|v| v.du).collect();
             close(&col, &dual, 1e-12).map_err(|e| TestCaseError::fail(format!("column {j} vs dual: {e}")))?;
-            let (up, um) = (t.wrench(&moved(&x, j, h), &d), t.wrench(&moved(&x, j, -h), &d));
-            let fd: Vec<f64> = (0..3).map(|r| (up.0[r] - um.0[r]) / (2.0 * h)).collect();
+            let fd = derivative(|s| t.wrench(&moved(&x, j, s), &d).0.as_slice().to_vec(), h);
             close(&col, &fd, 1e-6).map_err(|e| TestCaseError::fail(format!("column {j} vs finite differences: {e}")))?;
         }
     }

@@ -1,5 +1,6 @@
 //! `Lanes`: every group operation over `Lanes<f64, L>` equals, lane by lane and bit for bit, the
-//! operation over `f64`, for every group (`Pack` round trips included), at widths 1, 3 and 4.
+//! operation over `f64`, for every group (`Pack` round trips included), at widths 1, 3 and 4;
+//! `cast` is exact for lanes and dual numbers.
 
 use kirchhoff_lie::testing::GroupUnderTest;
 use kirchhoff_lie::{Lanes, LieGroup, Momentum, Pack, SE2, SE3, SO2, SO3, Twist};
@@ -128,4 +129,22 @@ fn lanes_arithmetic_is_element_wise() {
     assert_eq!(Lanes::<f64, 3>::ratio(1, 3).0, [1.0 / 3.0; 3]);
     assert!(Lanes::<f64, 2>::zero().is_zero());
     assert!(!Lanes([0.0, 1e-300]).is_zero());
+}
+
+proptest! {
+    /// `cast` to lanes puts the same value in every lane, bit for bit (as `Pack` of copies),
+    /// and to dual numbers gives constants of the same value.
+    #[test]
+    fn cast_is_exact_for_lanes_and_dual_numbers(
+        g in SE3::<f64>::elements(),
+        h in SE2::<f64>::elements(),
+        u in SE3::<f64>::tangents(),
+    ) {
+        prop_assert_eq!(g.cast::<Lanes<f64, 3>>(), SE3::pack(&[g; 3]));
+        prop_assert_eq!(h.cast::<Lanes<f64, 2>>(), SE2::pack(&[h; 2]));
+        prop_assert_eq!(u.cast::<Lanes<f64, 4>>(), Twist::pack(&[u; 4]));
+        let d = g.cast::<kirchhoff_lie::Dual<f64>>();
+        prop_assert!(d.rotation.matrix().iter().zip(g.rotation.matrix().iter()).all(|(a, b)| a.re.to_bits() == b.to_bits() && a.du == 0.0));
+        prop_assert!(d.translation.iter().zip(g.translation.iter()).all(|(a, b)| a.re.to_bits() == b.to_bits() && a.du == 0.0));
+    }
 }
