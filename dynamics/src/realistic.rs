@@ -16,13 +16,16 @@ use crate::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
 use crate::sim::{Flow, IntegrationError, Sample};
 use crate::trajectory::{Helix, HelixTrajectory};
-use crate::validation::{ParameterError, non_negative, positive};
+use crate::validation::{
+    MAX_CONDITION, ParameterError, finite, non_negative, positive, sorted_eigenvalues,
+};
 use crate::vehicle::bluerov2;
-use crate::vehicle::thrusters::Thrusters;
+use crate::vehicle::thrusters::{Thruster, Thrusters};
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{SE3Cotangent, Wrench};
 
-/// The thrusters' limits and response (the same for all eight).
+/// The eight thrusters: where they sit and push, their limits and response (the limits and
+/// response the same for all eight).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",
@@ -38,6 +41,117 @@ pub struct ThrusterParams {
     pub time_constant: f64,
     /// Deadband of the command (N).
     pub deadband: f64,
+    /// T1..T8, in the body frame (`x` forward, `y` starboard, `z` down); by default the
+    /// Heavy's ([`bluerov2::thrusters`]). They must be able to produce every wrench direction
+    /// (their allocation matrix of full rank, to a condition of [`MAX_CONDITION`] on `B Bᵀ`).
+    #[cfg_attr(feature = "serde", serde(default = "heavy_layout"))]
+    pub layout: [ThrusterPlacement; 8],
+}
+
+/// Where a thruster sits and where its positive (forward) thrust pushes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
+pub struct ThrusterPlacement {
+    /// Position (m).
+    pub position: [f64; 3],
+    /// Direction of positive thrust (normalised when the scenario is built; not zero).
+    pub direction: [f64; 3],
+}
+
+/// The Heavy's placement of T1..T8 ([`bluerov2::thrusters`]).
+pub fn heavy_layout() -> [ThrusterPlacement; 8] {
+    bluerov2::thrusters().thrusters.map(|t| ThrusterPlacement {
+        position: t.position,
+        direction: t.direction,
+    })
+}
+
+/// The parameter names of the eight placements (for errors).
+const POSITIONS: [&str; 8] = [
+    "thrusters.layout[0].position",
+    "thrusters.layout[1].position",
+    "thrusters.layout[2].position",
+    "thrusters.layout[3].position",
+    "thrusters.layout[4].position",
+    "thrusters.layout[5].position",
+    "thrusters.layout[6].position",
+    "thrusters.layout[7].position",
+];
+/// See [`POSITIONS`].
+const DIRECTIONS: [&str; 8] = [
+    "thrusters.layout[0].direction",
+    "thrusters.layout[1].direction",
+    "thrusters.layout[2].direction",
+    "thrusters.layout[3].direction",
+    "thrusters.layout[4].direction",
+    "thrusters.layout[5].direction",
+    "thrusters.layout[6].direction",
+    "thrusters.layout[7].direction",
+];
+
+impl ThrusterParams {
+    /// The validated thrusters: limits positive, response non-negative, positions and
+    /// directions finite, directions not zero (normalised), and every wrench direction
+    /// producible.
+    pub fn thrusters(&self) -> Result<Thrusters<8>, ParameterError> {
+        positive("thrusters.max_forward", self.max_forward)?;
+        positive("thrusters.max_reverse", self.max_reverse)?;
+        non_negative("thrusters.time_constant", self.time_constant)?;
+        non_negative("thrusters.deadband", self.deadband)?;
+        let mut thrusters = [Thruster {
+            position: [0.0; 3],
+            direction: [1.0, 0.0, 0.0],
+            max_forward: self.max_forward,
+            max_reverse: self.max_reverse,
+        }; 8];
+        for (k, (p, th)) in self.layout.iter().zip(&mut thrusters).enumerate() {
+            finite(POSITIONS[k], &p.position)?;
+            finite(DIRECTIONS[k], &p.direction)?;
+            let d = Vector3::from(p.direction);
+            // the scaled norm: no overflow or underflow for any finite direction
+            let scale = d.amax();
+            if scale == 0.0 {
+                return Err(ParameterError::OutOfRange {
+                    what: DIRECTIONS[k],
+                    value: 0.0,
+                    requirement: "not zero",
+                });
+            }
+            let unit = d / scale;
+            let unit = unit / unit.norm();
+            th.position = p.position;
+            // a direction already of unit length (to rounding) is kept as given
+            th.direction = if (d.norm() - 1.0).abs() <= 4.0 * f64::EPSILON {
+                p.direction
+            } else {
+                unit.into()
+            };
+        }
+        let thrusters = Thrusters {
+            thrusters,
+            time_constant: self.time_constant,
+            deadband: self.deadband,
+        };
+        let (min_eigenvalue, max_eigenvalue) = bbt_extremes(&thrusters)?;
+        if min_eigenvalue <= max_eigenvalue / MAX_CONDITION {
+            return Err(ParameterError::ThrustersRankDeficient {
+                min_eigenvalue,
+                max_eigenvalue,
+            });
+        }
+        Ok(thrusters)
+    }
+}
+
+/// The smallest and largest eigenvalues of `B Bᵀ`.
+fn bbt_extremes(thrusters: &Thrusters<8>) -> Result<(f64, f64), ParameterError> {
+    let b = thrusters.allocation_matrix();
+    let l = sorted_eigenvalues(&(b * b.transpose()), "thrusters.layout")?;
+    Ok((l[0], l[5]))
 }
 
 /// How a wrench becomes thrusts.
@@ -214,6 +328,7 @@ impl RealisticScenario {
                 max_reverse: bluerov2::T200_REVERSE_16V,
                 time_constant: 0.05,
                 deadband: 0.0,
+                layout: heavy_layout(),
             },
             allocation: AllocationParams {
                 method: AllocationMethod::BoxLeastSquares,
@@ -269,18 +384,7 @@ impl RealisticScenario {
                 requirement: "a whole fraction of the control period 1/sampling.rate",
             });
         }
-        let t = &self.thrusters;
-        positive("thrusters.max_forward", t.max_forward)?;
-        positive("thrusters.max_reverse", t.max_reverse)?;
-        non_negative("thrusters.time_constant", t.time_constant)?;
-        non_negative("thrusters.deadband", t.deadband)?;
-        let mut thrusters = bluerov2::thrusters();
-        for th in &mut thrusters.thrusters {
-            th.max_forward = t.max_forward;
-            th.max_reverse = t.max_reverse;
-        }
-        thrusters.time_constant = t.time_constant;
-        thrusters.deadband = t.deadband;
+        let thrusters = self.thrusters.thrusters()?;
         let a = &self.allocation;
         let allocator = match a.method {
             AllocationMethod::BoxLeastSquares => {
@@ -292,9 +396,17 @@ impl RealisticScenario {
                     a.force_weight,
                 ))
             }
-            AllocationMethod::PseudoInverse => AnyAllocator::PseudoInverse(
-                PseudoInverse::new(thrusters).expect("the Heavy's allocation matrix has full rank"),
-            ),
+            // `thrusters()` checked the rank, so `B Bᵀ` is invertible
+            AllocationMethod::PseudoInverse => match PseudoInverse::new(thrusters) {
+                Some(p) => AnyAllocator::PseudoInverse(p),
+                None => {
+                    let (min_eigenvalue, max_eigenvalue) = bbt_extremes(&thrusters)?;
+                    return Err(ParameterError::ThrustersRankDeficient {
+                        min_eigenvalue,
+                        max_eigenvalue,
+                    });
+                }
+            },
         };
         let settings = SampledSettings {
             rate: s.rate,

@@ -33,6 +33,14 @@ pub enum ParameterError {
         /// Largest eigenvalue.
         max_eigenvalue: f64,
     },
+    /// The thrusters cannot produce every wrench direction: `B Bᵀ` of their allocation matrix
+    /// `B` is singular, or ill-conditioned beyond [`MAX_CONDITION`].
+    ThrustersRankDeficient {
+        /// Smallest eigenvalue of `B Bᵀ`.
+        min_eigenvalue: f64,
+        /// Largest eigenvalue of `B Bᵀ`.
+        max_eigenvalue: f64,
+    },
     /// The inertia's entries are so large or small that its inverse is not representable
     /// (`𝕀⁻¹` overflows, underflows or fails `|𝕀⁻¹𝕀 - I| ≤ 1e-8`).
     InertiaNotInvertible {
@@ -109,6 +117,15 @@ impl fmt::Display for ParameterError {
                 "inertia is too ill-conditioned: eigenvalues from {min_eigenvalue:.4e} to \
                  {max_eigenvalue:.4e} (ratio {:.3e}, at most {MAX_CONDITION:e})",
                 max_eigenvalue / min_eigenvalue
+            ),
+            Self::ThrustersRankDeficient {
+                min_eigenvalue,
+                max_eigenvalue,
+            } => write!(
+                f,
+                "the thrusters cannot produce every wrench direction: B Bᵀ of their allocation \
+                 matrix has eigenvalues from {min_eigenvalue:e} to {max_eigenvalue:e} (a \
+                 direction they cannot push or turn in; move or turn a thruster)"
             ),
             Self::InertiaNotInvertible { scale } => write!(
                 f,

@@ -1002,3 +1002,40 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
         stderr(&o)
     );
 }
+
+/// A thruster layout from a scenario file: `default-config` prints the Heavy's, a file with
+/// another is flown (and its manifest replays it), and one that cannot heave is refused
+/// before anything is written.
+#[test]
+fn thruster_layouts_come_from_the_scenario_file() {
+    let o = run(bin().args(["--scenario", "bluerov2-realistic", "default-config"]));
+    let toml = stdout(&o);
+    assert_eq!(toml.matches("[[thrusters.layout]]").count(), 8, "{toml}");
+    let vertical = "direction = [0.0, 0.0, -1.0]";
+    assert_eq!(toml.matches(vertical).count(), 4, "{toml}");
+    // the vertical thrusters tilted forward by about 11°
+    let tilted = toml.replace(vertical, "direction = [0.2, 0.0, -1.0]");
+    let s = Scratch::new("layout");
+    let o = run(bin()
+        .args(["simulate", "--horizon", "2", "--no-plots", "--config"])
+        .arg(s.file("tilted.toml", &tilted))
+        .arg("--out")
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(s.join("out/manifest.json")).unwrap())
+            .unwrap();
+    let layout = manifest
+        .pointer("/scenario/thrusters/layout")
+        .and_then(|l| l.as_array())
+        .unwrap_or_else(|| panic!("the manifest has the layout: {manifest}"));
+    assert_eq!(layout.len(), 8);
+    assert_eq!(layout[7]["direction"], serde_json::json!([0.2, 0.0, -1.0]));
+    let flat = toml.replace(vertical, "direction = [1.0, 0.0, 0.0]");
+    fails_without_writing(
+        &[],
+        Some(("flat.toml", &flat)),
+        2,
+        "cannot produce every wrench direction",
+    );
+}

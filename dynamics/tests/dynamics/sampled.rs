@@ -1,8 +1,9 @@
 //! The sampled-data loop with thrusters: disturbance rejection under a current, re-anchoring,
-//! delay and noise, determinism.
+//! delay and noise, determinism; thruster layouts of one's own.
 
 use kirchhoff_dynamics::allocation::BoxLeastSquares;
 use kirchhoff_dynamics::model::Kirchhoff;
+use kirchhoff_dynamics::realistic::AllocationMethod;
 use kirchhoff_dynamics::sampled::{Noise, SampledLoop, SampledSettings};
 use kirchhoff_dynamics::scenario::Scenario;
 use kirchhoff_dynamics::trajectory::Trajectory;
@@ -265,4 +266,81 @@ fn realistic_scenario_converges_within_the_thrusters_limits() {
         saturated > 0,
         "the 4.8 rad initial error saturates the thrusters"
     );
+}
+
+/// A thruster layout of one's own: validated once with typed errors (a zero or non-finite
+/// entry, a layout that cannot heave), directions normalised, and a tilted layout flies.
+#[test]
+fn thruster_layouts_are_validated_and_flown() {
+    use kirchhoff_dynamics::realistic::{RealisticScenario, ThrusterParams};
+    use kirchhoff_dynamics::validation::ParameterError;
+    let base = RealisticScenario::bluerov2();
+    let with = |f: &dyn Fn(&mut ThrusterParams)| {
+        let mut s = base;
+        f(&mut s.thrusters);
+        s
+    };
+    // directions of any non-zero length mean the same thruster
+    let longer = with(&|t| t.layout[4].direction = [0.0, 0.0, -2.5]);
+    assert_eq!(
+        longer.thrusters.thrusters().unwrap(),
+        base.thrusters.thrusters().unwrap()
+    );
+    let zero = with(&|t| t.layout[3].direction = [0.0; 3]);
+    assert!(matches!(
+        zero.build().unwrap_err(),
+        ParameterError::OutOfRange {
+            what: "thrusters.layout[3].direction",
+            ..
+        }
+    ));
+    let nan = with(&|t| t.layout[6].position[1] = f64::NAN);
+    assert!(matches!(
+        nan.build().unwrap_err(),
+        ParameterError::NonFinite {
+            what: "thrusters.layout[6].position",
+            index: Some(1),
+            ..
+        }
+    ));
+    // every thruster horizontal: no heave force, no roll or pitch torque
+    for method in [
+        AllocationMethod::BoxLeastSquares,
+        AllocationMethod::PseudoInverse,
+    ] {
+        let mut flat = with(&|t| {
+            for p in &mut t.layout[4..] {
+                p.direction = [1.0, 0.0, 0.0];
+            }
+        });
+        flat.allocation.method = method;
+        let e = flat.build().unwrap_err();
+        assert!(
+            matches!(e, ParameterError::ThrustersRankDeficient { .. }),
+            "{method:?}: {e}"
+        );
+        assert!(
+            e.to_string()
+                .contains("cannot produce every wrench direction"),
+            "{e}"
+        );
+    }
+    // the vertical thrusters tilted 15° outward (a vehicle of one's own) still track the helix
+    let (s, c) = (15f64.to_radians().sin(), 15f64.to_radians().cos());
+    let mut tilted = with(&|t| {
+        for p in &mut t.layout[4..] {
+            p.direction = [0.0, s * p.position[1].signum(), -c];
+        }
+    });
+    tilted.integrator.horizon = 40.0;
+    let run = tilted.build().unwrap();
+    let mut last = None;
+    run.simulate(|x| {
+        last = Some(x.base);
+        false
+    })
+    .expect("completes");
+    let l = last.unwrap();
+    let e = (l.x.q.translation - l.desired.q.translation).norm();
+    assert!(e < 0.01, "{e} m off the helix after 40 s");
 }
