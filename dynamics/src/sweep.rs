@@ -11,9 +11,13 @@
 //! time on until the horizon; its settling time is that time. A run that fails (diverges, stops
 //! being finite) is a row saying so.
 
+use crate::gains::SE3Gains;
+use crate::inertia::Inertia;
+use crate::model::ModelTerms;
 use crate::realistic::RealisticScenario;
-use crate::scenario::{Method, Scenario};
+use crate::scenario::{Method, Perturbation, Scenario};
 use crate::sim::IntegrationError;
+use crate::validation::{ParameterError, non_negative, positive};
 use crate::vehicle::bluerov2;
 use kirchhoff_lie::LieGroup;
 use kirchhoff_lie::nalgebra::Vector3;
@@ -55,6 +59,34 @@ pub struct SweepSpec {
     /// tolerances, `rtol = 1e-7`; faster and closer to the exact flow than the 1 kHz RKMK4) or
     /// `rkmk4` (the paper's fixed 1 ms step).
     pub method: Method,
+    /// The scenarios each sample starts from (its variation replaces their perturbation,
+    /// horizon and method, scales their gains and the plant's inertia, and adds its current).
+    pub base: SweepBase,
+}
+
+/// The scenarios a sweep varies: the ideal model's runs start from `ideal`, the realistic
+/// vehicle's from `realistic`. By default the paper's (`bluerov2-helix`) and
+/// `bluerov2-realistic`; `kirchhoff sweep --config FILE` sets one from a scenario file.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
+pub struct SweepBase {
+    /// The scenario of the ideal model's runs.
+    pub ideal: Scenario,
+    /// The scenario of the realistic vehicle's runs.
+    pub realistic: RealisticScenario,
+}
+
+impl Default for SweepBase {
+    fn default() -> Self {
+        Self {
+            ideal: Scenario::paper(),
+            realistic: RealisticScenario::bluerov2(),
+        }
+    }
 }
 
 impl Default for SweepSpec {
@@ -75,6 +107,7 @@ impl Default for SweepSpec {
             attitude_tolerance: 0.01,
             realistic: false,
             method: Method::Rkmk45,
+            base: SweepBase::default(),
         }
     }
 }
@@ -208,55 +241,85 @@ impl SweepSpec {
         row
     }
 
-    /// The scenario of a row's variation: the perturbation, gains, current and horizon (the
-    /// inertia error is applied to the plant alone, in [`run`](Self::run)).
+    /// Checks the spec once: every range finite and non-negative, the inertia error below 1, a
+    /// positive horizon, and both base scenarios valid (a sample's run can still fail, which
+    /// its row then says).
+    ///
+    /// ```
+    /// use kirchhoff_dynamics::sweep::SweepSpec;
+    /// use kirchhoff_dynamics::validation::ParameterError;
+    ///
+    /// assert!(SweepSpec::default().check().is_ok());
+    /// let wide = SweepSpec { inertia_error: 1.5, ..SweepSpec::default() };
+    /// assert!(matches!(
+    ///     wide.check(),
+    ///     Err(ParameterError::OutOfRange { what: "sweep inertia_error", .. })
+    /// ));
+    /// let mut soft = SweepSpec::default();
+    /// soft.base.ideal.gains.k_xd *= -1.0; // not positive definite
+    /// assert!(soft.check().is_err());
+    /// ```
+    pub fn check(&self) -> Result<(), ParameterError> {
+        for (what, v) in [
+            ("sweep max_angle", self.max_angle),
+            ("sweep max_position", self.max_position),
+            ("sweep max_momentum", self.max_momentum),
+            ("sweep inertia_error", self.inertia_error),
+            ("sweep max_current", self.max_current),
+            ("sweep gain_error", self.gain_error),
+            ("sweep position_tolerance", self.position_tolerance),
+            ("sweep attitude_tolerance", self.attitude_tolerance),
+        ] {
+            non_negative(what, v)?;
+        }
+        positive("sweep horizon", self.horizon)?;
+        if self.inertia_error >= 1.0 {
+            return Err(ParameterError::OutOfRange {
+                what: "sweep inertia_error",
+                value: self.inertia_error,
+                requirement: "below 1 (the scales stay positive)",
+            });
+        }
+        self.base.ideal.build()?;
+        self.base.realistic.build()?;
+        Ok(())
+    }
+
+    /// The base scenario of the ideal model with a row's variation: the perturbation, gains,
+    /// current and horizon (the inertia error is applied to the plant alone, in
+    /// [`run`](Self::run)).
     fn scenario(&self, row: &SweepRow) -> Scenario {
-        let mut sc = Scenario::paper();
-        let rotation = Vector3::from(row.axis) * row.angle;
-        sc.perturbation.rotation = rotation.into();
-        sc.perturbation.position = row.position;
-        sc.perturbation.momentum = row.momentum;
-        let g = row.gain_scale;
-        sc.gains.k_rp *= g;
-        sc.gains.k_rd *= g;
-        sc.gains.k_xp *= g;
-        sc.gains.k_xd *= g;
+        let mut sc = self.base.ideal;
+        vary(&mut sc.perturbation, &mut sc.gains, row);
         sc.integrator.horizon = self.horizon;
         sc.integrator.method = self.method;
-        if row.current.iter().any(|c| *c != 0.0) {
-            sc.model_terms = bluerov2::damping();
-            sc.model_terms.current = Vector3::from(row.current);
-        }
+        sc.model_terms = with_current(&sc.model_terms, row.current);
         sc
     }
 
-    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
-        let sc = self.scenario(row);
-        // 𝕀 scaled as S 𝕀 S with S = diag(√scale): the diagonal by the scales, symmetric and
-        // positive definite like 𝕀
-        let m = sc.vehicle.matrix();
+    /// The plant's inertia of a row: `𝕀` scaled as `S 𝕀 S` with `S = diag(√scale)`, so that
+    /// the diagonal is scaled by the row's factors and the matrix stays symmetric and positive
+    /// definite.
+    fn plant_inertia(inertia: &Inertia<f64, 6>, row: &SweepRow) -> Result<Inertia<f64, 6>, String> {
+        let m = inertia.matrix();
         let scaled = kirchhoff_lie::nalgebra::Matrix6::from_fn(|i, j| {
             m[(i, j)] * libm::sqrt(row.inertia_scale[i] * row.inertia_scale[j])
         });
-        let plant_inertia = crate::inertia::Inertia::new(scaled).map_err(|e| e.to_string())?;
+        Inertia::new(scaled).map_err(|e| e.to_string())
+    }
+
+    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
         let tolerance = (self.position_tolerance, self.attitude_tolerance);
         let mut judge = Judge::new(tolerance);
         if self.realistic {
-            let mut r = RealisticScenario::bluerov2();
-            let base = sc;
-            r.perturbation = base.perturbation;
+            let mut r = self.base.realistic;
+            vary(&mut r.perturbation, &mut r.gains, row);
             r.integrator.horizon = self.horizon;
             r.integrator.output_every = 10;
             // each sample its own measurement noise, from (seed, index)
             r.sampling.seed = mix(self.seed ^ mix(row.index as u64 ^ 0xA076_1D64_78BD_642F));
-            if row.current.iter().any(|c| *c != 0.0) {
-                r.model_terms = base.model_terms;
-            }
-            let scale_g = row.gain_scale;
-            r.gains.k_rp *= scale_g;
-            r.gains.k_rd *= scale_g;
-            r.gains.k_xp *= scale_g;
-            r.gains.k_xd *= scale_g;
+            r.model_terms = with_current(&r.model_terms, row.current);
+            let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
             let mut run = r.build().map_err(|e| e.to_string())?;
             run.plant.ideal.inertia = plant_inertia;
             let mut peak = 0.0f64;
@@ -268,12 +331,44 @@ impl SweepSpec {
             row.peak_thrust = Some(peak);
             judge.finish(row, out.map(|_| ()))
         } else {
+            let sc = self.scenario(row);
+            let plant_inertia = Self::plant_inertia(&sc.vehicle, row)?;
             let mut run = sc.build().map_err(|e| e.to_string())?;
             run.plant.ideal.inertia = plant_inertia;
             let out = run.simulate(|s| judge.push(s));
             judge.finish(row, out.map(|_| ()))
         }
     }
+}
+
+/// A row's initial error replaces the perturbation; its gain scale scales the four gains.
+fn vary(p: &mut Perturbation, g: &mut SE3Gains<f64>, row: &SweepRow) {
+    p.rotation = (Vector3::from(row.axis) * row.angle).into();
+    p.position = row.position;
+    p.momentum = row.momentum;
+    let k = row.gain_scale;
+    g.k_rp *= k;
+    g.k_rd *= k;
+    g.k_xp *= k;
+    g.k_xd *= k;
+}
+
+/// The model terms with a row's current: none, the terms as they are; else the current with
+/// the terms' damping, or with Wu's when they have none (a current acts through the damping).
+fn with_current(terms: &ModelTerms<f64>, current: [f64; 3]) -> ModelTerms<f64> {
+    if current.iter().all(|c| *c == 0.0) {
+        return *terms;
+    }
+    let undamped = terms.linear_damping.iter().all(|d| *d == 0.0)
+        && terms.quadratic_damping.iter().all(|d| *d == 0.0);
+    let mut t = *terms;
+    if undamped {
+        let wu = bluerov2::damping();
+        t.linear_damping = wu.linear_damping;
+        t.quadratic_damping = wu.quadratic_damping;
+    }
+    t.current = Vector3::from(current);
+    t
 }
 
 /// Follows a run's samples: peaks, the last time outside the tolerances, rises of `L`.

@@ -993,7 +993,7 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
     assert!(stdout(&o).contains(&format!("failed runs           {failed}")));
     // a flag of simulate that a sweep would ignore is refused
     let o = run(bin()
-        .args(["sweep", "--samples", "2", "--set", "gains.k_rp=1", "--out"])
+        .args(["sweep", "--samples", "2", "--step", "0.01", "--out"])
         .arg(s.join("x")));
     assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
     assert!(
@@ -1038,4 +1038,103 @@ fn thruster_layouts_come_from_the_scenario_file() {
         2,
         "cannot produce every wrench direction",
     );
+}
+
+/// A sweep of one's own scenario: `--config`, `--scenario` and `--set` set the base scenario the
+/// samples vary (kept in the manifest); a planar or invalid base is refused before anything is
+/// written.
+#[test]
+fn sweeps_vary_the_scenario_given() {
+    let s = Scratch::new("sweep-base");
+    let sweep = |dir: &str, args: &[&str]| {
+        let o = run(bin()
+            .args(["sweep", "--samples", "3", "--horizon", "4"])
+            .args(args)
+            .arg("--out")
+            .arg(s.join(dir)));
+        (o.status.code(), stderr(&o), s.join(dir))
+    };
+    let manifest = |dir: &std::path::Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap()
+    };
+    let (code, err, paper) = sweep("paper", &[]);
+    assert_eq!(code, Some(0), "{err}");
+    // the paper's scenario with softer position gains, from a scenario file
+    let o = run(bin().arg("default-config"));
+    let soft = stdout(&o).replace(
+        "k_xp = [[20.0, 0.0, 0.0], [0.0, 20.0, 0.0], [0.0, 0.0, 20.0]]",
+        "k_xp = [[5.0, 0.0, 0.0], [0.0, 5.0, 0.0], [0.0, 0.0, 5.0]]",
+    );
+    assert_ne!(soft, stdout(&o), "the default gains are printed");
+    let file = s.file("soft.toml", &soft);
+    let (code, err, mine) = sweep("soft", &["--config", file.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{err}");
+    let m = manifest(&mine);
+    assert_eq!(
+        m.pointer("/spec/base/ideal/gains/k_xp/0/0"),
+        Some(&serde_json::json!(5.0))
+    );
+    assert_eq!(
+        m.pointer("/spec/realistic"),
+        Some(&serde_json::json!(false))
+    );
+    let rows = |dir: &std::path::Path| std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    assert_ne!(
+        rows(&paper),
+        rows(&mine),
+        "the softer gains change the outcome"
+    );
+    // the realistic vehicle with a faster thruster response, from --scenario and --set
+    let (code, err, real) = sweep(
+        "real",
+        &[
+            "--scenario",
+            "bluerov2-realistic",
+            "--set",
+            "thrusters.time_constant=0.02",
+        ],
+    );
+    assert_eq!(code, Some(0), "{err}");
+    let m = manifest(&real);
+    assert_eq!(m.pointer("/spec/realistic"), Some(&serde_json::json!(true)));
+    assert_eq!(
+        m.pointer("/spec/base/realistic/thrusters/time_constant"),
+        Some(&serde_json::json!(0.02))
+    );
+    // refused: a planar base, an invalid one, a flag that does not apply
+    for (dir, args, expect) in [
+        (
+            "planar",
+            &["--scenario", "cybership2-figure-eight"][..],
+            "not cybership2-figure-eight",
+        ),
+        (
+            "bad",
+            &[
+                "--set",
+                "gains.k_xd=[[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]",
+            ][..],
+            "K^x_d",
+        ),
+        (
+            "range",
+            &[
+                "--spec",
+                s.file("range.toml", "inertia_error = 1.5")
+                    .to_str()
+                    .unwrap(),
+            ][..],
+            "sweep inertia_error",
+        ),
+        (
+            "method",
+            &["--method", "rkmk4"][..],
+            "does not apply to sweep",
+        ),
+    ] {
+        let (code, err, out) = sweep(dir, args);
+        assert_eq!(code, Some(2), "{args:?}: {err}");
+        assert!(err.contains(expect), "{args:?}: {err}");
+        assert!(!out.exists(), "{args:?} wrote {}", out.display());
+    }
 }

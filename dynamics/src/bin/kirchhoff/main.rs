@@ -51,9 +51,9 @@ enum Command {
     DefaultConfig,
     /// List the scenarios, one name per line.
     Scenarios,
-    /// Run many closed-loop simulations of the paper's scenario over sampled variations, on
-    /// every core (`--shard K/N` for one shard of a batch job); `--out DIR` (default out/sweep),
-    /// `--horizon` each run's.
+    /// Run many closed-loop simulations of a scenario over sampled variations, on every core
+    /// (`--shard K/N` for one shard of a batch job): the paper's, or the one `--config`,
+    /// `--scenario` and `--set` give; `--out DIR` (default out/sweep), `--horizon` each run's.
     Sweep(sweep::SweepArgs),
     /// Join the shards of one sweep into one sweep.csv, manifest and plots (`--out DIR`).
     SweepMerge(sweep::MergeArgs),

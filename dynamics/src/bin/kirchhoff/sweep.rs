@@ -5,6 +5,7 @@ use crate::config::RunArgs;
 use crate::output::{Code, RunError, print_stdout};
 use crate::staging::{Staging, io_err};
 use clap::Args;
+use kirchhoff_dynamics::config::AnyScenario;
 use kirchhoff_dynamics::sweep::{SweepRow, SweepSpec};
 use plotters::prelude::*;
 use rayon::prelude::*;
@@ -84,54 +85,58 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
     if a.realistic {
         spec.realistic = true;
     }
-    for (what, v) in [
-        ("max_angle", spec.max_angle),
-        ("max_position", spec.max_position),
-        ("max_momentum", spec.max_momentum),
-        ("inertia_error", spec.inertia_error),
-        ("max_current", spec.max_current),
-        ("gain_error", spec.gain_error),
-        ("position_tolerance", spec.position_tolerance),
-        ("attitude_tolerance", spec.attitude_tolerance),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(invalid(format!(
-                "sweep {what} = {v} must be finite and non-negative"
-            )));
+    // the base scenario from a scenario file, --scenario and --set (the flags of simulate that
+    // define a scenario; the sweep replaces its perturbation, horizon and method)
+    if run.config.is_some() || run.scenario.is_some() || !run.set.is_empty() {
+        let base = RunArgs {
+            horizon: None,
+            ..run.clone()
+        };
+        match crate::config::scenario(&base).map_err(invalid)? {
+            AnyScenario::Helix(s) => spec.base.ideal = s,
+            AnyScenario::Realistic(r) => {
+                spec.base.realistic = r;
+                spec.realistic = true;
+            }
+            AnyScenario::Planar(_) => {
+                return Err(invalid(
+                    "a sweep varies the SE(3) scenarios (bluerov2-helix, bluerov2-realistic), \
+                     not cybership2-figure-eight",
+                ));
+            }
         }
     }
-    if !(spec.horizon.is_finite() && spec.horizon > 0.0) {
-        return Err(invalid(format!(
-            "sweep horizon = {} must be positive",
-            spec.horizon
-        )));
-    }
-    if spec.inertia_error >= 1.0 {
-        return Err(invalid(
-            "sweep inertia_error must be below 1 (the scales stay positive)",
-        ));
-    }
+    spec.check().map_err(|e| invalid(format!("sweep: {e}")))?;
     Ok(spec)
 }
 
-/// Refuses the flags of `simulate` that a sweep would ignore: only `--out` and `--horizon`
-/// apply (the sweep's variations come from its own flags and `--spec`).
+/// Refuses the flags of `simulate` that would be ignored: besides `--out` and `--horizon`, a
+/// sweep takes the flags that set its base scenario (`--config`, `--scenario`, `--set`);
+/// `sweep-merge` takes `--out` alone.
 fn only_out_and_horizon(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
+    let base = what == "sweep";
     let strip = |a: &RunArgs| {
         format!(
             "{:?}",
             RunArgs {
                 out: None,
                 horizon: None,
+                config: if base { None } else { a.config.clone() },
+                scenario: if base { None } else { a.scenario.clone() },
+                set: if base { Vec::new() } else { a.set.clone() },
                 ..a.clone()
             }
         )
     };
     if strip(run) != strip(defaults) {
-        return Err(invalid(format!(
-            "a flag of simulate was given that does not apply to {what} (only --out and --horizon \
-             do; the variations are set by the sweep's own flags or --spec)"
-        )));
+        return Err(invalid(if base {
+            "a flag of simulate was given that does not apply to sweep (--out, --horizon and the \
+             base scenario's --config, --scenario and --set do; the variations are set by the \
+             sweep's own flags or --spec)"
+                .to_string()
+        } else {
+            format!("a flag of simulate was given that does not apply to {what} (only --out does)")
+        }));
     }
     Ok(())
 }
