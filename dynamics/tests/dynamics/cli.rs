@@ -1131,6 +1131,11 @@ fn sweeps_vary_the_scenario_given() {
             &["--method", "rkmk4"][..],
             "does not apply to sweep",
         ),
+        (
+            "replaced",
+            &["--set", "perturbation.position=[1.0, 0.0, 0.0]"][..],
+            "replaces the perturbation",
+        ),
     ] {
         let (code, err, out) = sweep(dir, args);
         assert_eq!(code, Some(2), "{args:?}: {err}");

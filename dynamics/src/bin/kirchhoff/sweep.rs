@@ -87,6 +87,17 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
     }
     // the base scenario from a scenario file, --scenario and --set (the flags of simulate that
     // define a scenario; the sweep replaces its perturbation, horizon and method)
+    if let Some(s) = run.set.iter().find(|s| {
+        let path = s.split('=').next().unwrap_or("").trim();
+        path.starts_with("perturbation")
+            || path == "integrator.horizon"
+            || path == "integrator.method"
+    }) {
+        return Err(invalid(format!(
+            "--set {s}: each sample of a sweep replaces the perturbation, horizon and method \
+             (set their ranges with the sweep's own parameters, --print-spec lists them)"
+        )));
+    }
     if run.config.is_some() || run.scenario.is_some() || !run.set.is_empty() {
         let base = RunArgs {
             horizon: None,
