@@ -12,6 +12,7 @@
 //!   active-set method ([`solve_box_qp`]: finite, no allocation; tested against the interior
 //!   point solver `clarabel`).
 
+use crate::validation::ParameterError;
 use crate::vehicle::thrusters::{Thrusters, wrench_of};
 use kirchhoff_lie::Wrench;
 use kirchhoff_lie::nalgebra::{Matrix6, SMatrix};
@@ -57,13 +58,18 @@ pub struct PseudoInverse<const M: usize> {
 }
 
 impl<const M: usize> PseudoInverse<M> {
-    /// For thrusters whose allocation matrix has full row rank (`None` otherwise: some wrench
-    /// direction cannot be produced).
-    pub fn new(thrusters: Thrusters<M>) -> Option<Self> {
+    /// For thrusters that can produce every wrench direction ([`Thrusters::full_rank`];
+    /// [`ParameterError::ThrustersRankDeficient`] otherwise).
+    pub fn new(thrusters: Thrusters<M>) -> Result<Self, ParameterError> {
+        let (bbt, min_eigenvalue, max_eigenvalue) = thrusters.full_rank()?;
+        let inv = bbt
+            .try_inverse()
+            .ok_or(ParameterError::ThrustersRankDeficient {
+                min_eigenvalue,
+                max_eigenvalue,
+            })?;
         let b = thrusters.allocation_matrix();
-        let bbt: Matrix6<f64> = b * b.transpose();
-        let inv = bbt.try_inverse()?;
-        Some(Self {
+        Ok(Self {
             thrusters,
             b,
             pinv: b.transpose() * inv,

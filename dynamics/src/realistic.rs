@@ -16,9 +16,7 @@ use crate::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
 use crate::sim::{Flow, IntegrationError, Sample};
 use crate::trajectory::{Helix, HelixTrajectory};
-use crate::validation::{
-    MAX_CONDITION, ParameterError, finite, non_negative, positive, sorted_eigenvalues,
-};
+use crate::validation::{ParameterError, finite, non_negative, positive};
 use crate::vehicle::bluerov2;
 use crate::vehicle::thrusters::{Thruster, Thrusters};
 use kirchhoff_lie::nalgebra::Vector3;
@@ -43,7 +41,7 @@ pub struct ThrusterParams {
     pub deadband: f64,
     /// T1..T8, in the body frame (`x` forward, `y` starboard, `z` down); by default the
     /// Heavy's ([`bluerov2::thrusters`]). They must be able to produce every wrench direction
-    /// (their allocation matrix of full rank, to a condition of [`MAX_CONDITION`] on `B Bᵀ`).
+    /// ([`Thrusters::full_rank`]).
     #[cfg_attr(feature = "serde", serde(default = "heavy_layout"))]
     pub layout: [ThrusterPlacement; 8],
 }
@@ -121,14 +119,13 @@ impl ThrusterParams {
                     requirement: "not zero",
                 });
             }
-            let unit = d / scale;
-            let unit = unit / unit.norm();
             th.position = p.position;
             // a direction already of unit length (to rounding) is kept as given
             th.direction = if (d.norm() - 1.0).abs() <= 4.0 * f64::EPSILON {
                 p.direction
             } else {
-                unit.into()
+                let d = d / scale;
+                (d / d.norm()).into()
             };
         }
         let thrusters = Thrusters {
@@ -136,22 +133,9 @@ impl ThrusterParams {
             time_constant: self.time_constant,
             deadband: self.deadband,
         };
-        let (min_eigenvalue, max_eigenvalue) = bbt_extremes(&thrusters)?;
-        if min_eigenvalue <= max_eigenvalue / MAX_CONDITION {
-            return Err(ParameterError::ThrustersRankDeficient {
-                min_eigenvalue,
-                max_eigenvalue,
-            });
-        }
+        thrusters.full_rank()?;
         Ok(thrusters)
     }
-}
-
-/// The smallest and largest eigenvalues of `B Bᵀ`.
-fn bbt_extremes(thrusters: &Thrusters<8>) -> Result<(f64, f64), ParameterError> {
-    let b = thrusters.allocation_matrix();
-    let l = sorted_eigenvalues(&(b * b.transpose()), "thrusters.layout")?;
-    Ok((l[0], l[5]))
 }
 
 /// How a wrench becomes thrusts.
@@ -396,17 +380,9 @@ impl RealisticScenario {
                     a.force_weight,
                 ))
             }
-            // `thrusters()` checked the rank, so `B Bᵀ` is invertible
-            AllocationMethod::PseudoInverse => match PseudoInverse::new(thrusters) {
-                Some(p) => AnyAllocator::PseudoInverse(p),
-                None => {
-                    let (min_eigenvalue, max_eigenvalue) = bbt_extremes(&thrusters)?;
-                    return Err(ParameterError::ThrustersRankDeficient {
-                        min_eigenvalue,
-                        max_eigenvalue,
-                    });
-                }
-            },
+            AllocationMethod::PseudoInverse => {
+                AnyAllocator::PseudoInverse(PseudoInverse::new(thrusters)?)
+            }
         };
         let settings = SampledSettings {
             rate: s.rate,

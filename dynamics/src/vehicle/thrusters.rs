@@ -5,8 +5,9 @@
 //! wrench here). The `6 x M` allocation matrix `B` has these columns, so the wrench of a thrust
 //! vector is `W = B t` ([`Thrusters::allocation_matrix`]).
 
+use crate::validation::{MAX_CONDITION, ParameterError, sorted_eigenvalues};
 use kirchhoff_lie::Wrench;
-use kirchhoff_lie::nalgebra::{SMatrix, Vector3};
+use kirchhoff_lie::nalgebra::{Matrix6, SMatrix, Vector3};
 
 /// The body wrench `B t` of thrusts `t` for an allocation matrix `B`.
 #[inline]
@@ -53,6 +54,22 @@ impl<const M: usize> Thrusters<M> {
     /// `B`: column `i` is thruster `i`'s wrench per newton.
     pub fn allocation_matrix(&self) -> SMatrix<f64, 6, M> {
         SMatrix::from_fn(|r, c| self.thrusters[c].unit_wrench().0[r])
+    }
+
+    /// Checks that the thrusters can produce every wrench direction: the eigenvalues of
+    /// `B Bᵀ` positive and within [`MAX_CONDITION`] of each other; returns `B Bᵀ` and its
+    /// smallest and largest eigenvalues.
+    pub fn full_rank(&self) -> Result<(Matrix6<f64>, f64, f64), ParameterError> {
+        let b = self.allocation_matrix();
+        let bbt = b * b.transpose();
+        let l = sorted_eigenvalues(&bbt, "thrusters")?;
+        if l[0] <= l[5] / MAX_CONDITION {
+            return Err(ParameterError::ThrustersRankDeficient {
+                min_eigenvalue: l[0],
+                max_eigenvalue: l[5],
+            });
+        }
+        Ok((bbt, l[0], l[5]))
     }
 
     /// The body wrench `B t` of thrusts `t` (N). (Builds `B`; a loop that applies thrusts

@@ -132,3 +132,26 @@ fn thruster_response_lag_deadband_and_saturation() {
     }
     assert!((t[2] - hi[2]).abs() < 1e-6 && (t[0] - 10.0).abs() < 1e-6);
 }
+
+/// Thrusters that cannot produce every wrench direction are refused by the pseudo-inverse with
+/// a typed error: all eight horizontal (no heave, roll or pitch), and the Heavy with one
+/// vertical thruster pushing sideways, which still has full rank, is accepted.
+#[test]
+fn rank_deficient_thrusters_are_refused() {
+    use kirchhoff_dynamics::validation::ParameterError;
+    let mut flat = bluerov2::thrusters();
+    for t in &mut flat.thrusters[4..] {
+        t.direction = [1.0, 0.0, 0.0];
+    }
+    assert!(matches!(
+        flat.full_rank(),
+        Err(ParameterError::ThrustersRankDeficient { .. })
+    ));
+    assert!(matches!(
+        PseudoInverse::new(flat),
+        Err(ParameterError::ThrustersRankDeficient { .. })
+    ));
+    let mut one = bluerov2::thrusters();
+    one.thrusters[7].direction = [0.0, 1.0, 0.0];
+    assert!(PseudoInverse::new(one).is_ok());
+}

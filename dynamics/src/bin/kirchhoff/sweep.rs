@@ -124,7 +124,7 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
 /// Refuses the flags of `simulate` that would be ignored: besides `--out` and `--horizon`, a
 /// sweep takes the flags that set its base scenario (`--config`, `--scenario`, `--set`);
 /// `sweep-merge` takes `--out` alone.
-fn only_out_and_horizon(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
+fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
     let base = what == "sweep";
     let strip = |a: &RunArgs| {
         format!(
@@ -166,7 +166,7 @@ fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
 /// Runs the sweep (or its shard) on every core and writes it (`--out`, default `out/sweep`;
 /// `--horizon` is each run's).
 pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
-    only_out_and_horizon(run, defaults, "sweep")?;
+    only_applicable_flags(run, defaults, "sweep")?;
     let spec = spec_of(a, run)?;
     if a.print_spec {
         let text = toml::to_string(&spec).map_err(|e| invalid(e.to_string()))?;
@@ -300,7 +300,7 @@ pub struct MergeArgs {
 /// Joins the shards of one sweep into its `sweep.csv` (the unsharded run's, byte for byte),
 /// manifest and plots; refuses shards of different sweeps, missing or repeated shards.
 pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
-    only_out_and_horizon(
+    only_applicable_flags(
         &RunArgs {
             horizon: None,
             ..run.clone()
