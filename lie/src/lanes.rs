@@ -36,7 +36,8 @@ use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAss
 use nalgebra::SMatrix;
 use num_traits::{One, Zero};
 
-/// `L` independent values of `T` side by side; every operation acts lane by lane.
+/// `L` independent values of `T` side by side; every operation acts lane by lane (`==` holds
+/// when every lane is equal, as for arrays).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lanes<T, const L: usize>(pub [T; L]);
 
@@ -51,7 +52,7 @@ impl<T: Scalar, const L: usize> Lanes<T, L> {
     pub fn from_fn(f: impl FnMut(usize) -> T) -> Self {
         Self(core::array::from_fn(f))
     }
-    /// Lane `l`.
+    /// Lane `l`. Panics unless `l < L`, as indexing an array does.
     #[inline(always)]
     pub fn lane(&self, l: usize) -> T {
         self.0[l]
@@ -134,7 +135,7 @@ pub trait Pack<const L: usize>: Sized {
     type Packed;
     /// `L` values side by side.
     fn pack(values: &[Self; L]) -> Self::Packed;
-    /// Lane `l` of a packed value.
+    /// Lane `l` of a packed value. Panics unless `l < L`, as indexing an array does.
     fn unpack(packed: &Self::Packed, l: usize) -> Self;
 }
 
