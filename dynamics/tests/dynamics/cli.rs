@@ -974,6 +974,52 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
         "{}",
         stderr(&o)
     );
+    // so are a repeated shard, a shard of another sweep, and a manifest naming no shard of it
+    let other = s.join("other");
+    let o = run(bin()
+        .args([
+            "sweep",
+            "--samples",
+            "9",
+            "--seed",
+            "2",
+            "--shard",
+            "2/3",
+            "--out",
+        ])
+        .arg(&other));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let edited = s.join("edited");
+    std::fs::create_dir_all(&edited).unwrap();
+    std::fs::copy(shards[2].join("sweep.csv"), edited.join("sweep.csv")).unwrap();
+    let manifest = std::fs::read_to_string(shards[2].join("manifest.json")).unwrap();
+    let (before, after) = manifest.split_once("\"shard\"").unwrap();
+    let rest = &after[after.find(']').unwrap()..];
+    std::fs::write(
+        edited.join("manifest.json"),
+        format!("{before}\"shard\": [7, 3{rest}"),
+    )
+    .unwrap();
+    for (set, expect) in [
+        (
+            vec![&shards[0], &shards[1], &shards[1]],
+            "shard 1/3 is given twice",
+        ),
+        (vec![&shards[0], &shards[1], &other], "different sweeps"),
+        (
+            vec![&shards[0], &shards[1], &edited],
+            "shard 7/3, which does not exist",
+        ),
+    ] {
+        let o = run(bin()
+            .arg("sweep-merge")
+            .args(set)
+            .arg("--out")
+            .arg(s.join("bad")));
+        assert_eq!(o.status.code(), Some(2), "{expect}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expect), "{expect}: {}", stderr(&o));
+        assert!(!s.join("bad").exists());
+    }
     // gains scaled by factors down to -2: those samples' runs are refused, each a row
     let spec = s.file(
         "spec.toml",

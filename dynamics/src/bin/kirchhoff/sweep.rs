@@ -340,6 +340,12 @@ pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         if m.spec != spec || m.shard.1 != n {
             return Err(invalid("the shards are of different sweeps"));
         }
+        if m.shard.0 >= n {
+            return Err(invalid(format!(
+                "a manifest names shard {}/{n}, which does not exist",
+                m.shard.0
+            )));
+        }
         if std::mem::replace(&mut seen[m.shard.0], true) {
             return Err(invalid(format!("shard {}/{n} is given twice", m.shard.0)));
         }
