@@ -129,6 +129,16 @@ impl AnyScenario {
             Self::Realistic(s) => &s.integrator,
         }
     }
+    /// The scenario's parameters as a TOML table (without its name): what a scenario file's
+    /// tables and the command line's values are merged onto.
+    pub fn to_table(&self) -> toml::Table {
+        match self {
+            Self::Helix(s) => toml::Table::try_from(s),
+            Self::Planar(s) => toml::Table::try_from(s),
+            Self::Realistic(s) => toml::Table::try_from(s),
+        }
+        .expect("a scenario serialises")
+    }
     /// The scenario as TOML (what `default-config` prints), with its name.
     pub fn to_toml(&self) -> String {
         // the struct itself, so that the tables keep the schema's order
@@ -197,8 +207,6 @@ pub enum ConfigError {
     TooLarge {
         /// The file.
         path: String,
-        /// Its size.
-        bytes: u64,
     },
     /// The extension is neither `.toml` nor `.json`.
     UnknownFormat {
@@ -222,9 +230,10 @@ impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Io { path, message } => write!(f, "cannot read {path}: {message}"),
-            Self::TooLarge { path, bytes } => write!(
+            Self::TooLarge { path } => write!(
                 f,
-                "{path} has {bytes} bytes, more than the {MAX_CONFIG_BYTES} a scenario file may have"
+                "{path} has more than the {MAX_CONFIG_BYTES} bytes a scenario or sweep file may \
+                 have"
             ),
             Self::UnknownFormat { path } => write!(
                 f,
@@ -277,13 +286,13 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 /// The default scenario of a name as a TOML table: what a scenario file's tables are merged
 /// onto.
 pub fn default_table(name: &str) -> Result<toml::Table, ConfigError> {
-    let t = match name {
-        HELIX => toml::Table::try_from(Scenario::paper()),
-        "cybership2-figure-eight" => toml::Table::try_from(PlanarScenario::cybership2()),
-        REALISTIC => toml::Table::try_from(RealisticScenario::bluerov2()),
+    let s = match name {
+        HELIX => AnyScenario::Helix(Scenario::paper()),
+        "cybership2-figure-eight" => AnyScenario::Planar(PlanarScenario::cybership2()),
+        REALISTIC => AnyScenario::Realistic(RealisticScenario::bluerov2()),
         _ => return Err(unknown_scenario(name)),
     };
-    Ok(t.expect("the default scenario serialises"))
+    Ok(s.to_table())
 }
 
 fn unknown_scenario(name: &str) -> ConfigError {
@@ -501,18 +510,43 @@ pub fn load_table(path: &Path) -> Result<(Option<String>, toml::Table), ConfigEr
 
 fn read(path: &Path) -> Result<String, ConfigError> {
     Format::of_path(path)?;
+    read_limited(path)
+}
+
+/// Reads a regular file of at most [`MAX_CONFIG_BYTES`] as UTF-8 text. Anything else is refused
+/// before it is read: a device, a FIFO or a socket (following links: a link to `/dev/zero` is a
+/// device), or a file whose first `MAX_CONFIG_BYTES + 1` bytes show it is larger (the length the
+/// file system reports is not trusted; nothing more than that is read).
+pub fn read_limited(path: &Path) -> Result<String, ConfigError> {
+    use std::io::Read as _;
     let io = |e: std::io::Error| ConfigError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
     };
-    let bytes = std::fs::metadata(path).map_err(io)?.len();
-    if bytes > MAX_CONFIG_BYTES {
-        return Err(ConfigError::TooLarge {
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(ConfigError::Io {
             path: path.display().to_string(),
-            bytes,
+            message: "not a regular file (a scenario or sweep file is read from a file, not from \
+                      a device, a pipe or a folder)"
+                .into(),
         });
     }
-    std::fs::read_to_string(path).map_err(io)
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_CONFIG_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_CONFIG_BYTES {
+        return Err(ConfigError::TooLarge {
+            path: path.display().to_string(),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| ConfigError::Io {
+        path: path.display().to_string(),
+        message: format!("not UTF-8 text ({e})"),
+    })
 }
 
 fn with_path(e: ConfigError, path: &Path) -> ConfigError {

@@ -14,7 +14,7 @@ use crate::inertia::Inertia;
 use crate::model::{Kirchhoff, ModelTerms};
 use crate::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
-use crate::sim::{Flow, IntegrationError, Sample};
+use crate::sim::{Divergence, Flow, IntegrationError, Sample};
 use crate::trajectory::{Helix, HelixTrajectory};
 use crate::validation::{ParameterError, finite, non_negative, positive};
 use crate::vehicle::bluerov2;
@@ -68,6 +68,9 @@ pub fn heavy_layout() -> [ThrusterPlacement; 8] {
     })
 }
 
+/// The largest thruster coordinate accepted (m): `B Bᵀ` of the allocation matrix stays finite.
+const MAX_POSITION: f64 = 1e100;
+
 /// The parameter names of the eight placements (for errors).
 const POSITIONS: [&str; 8] = [
     "thrusters.layout[0].position",
@@ -108,6 +111,14 @@ impl ThrusterParams {
         }; 8];
         for (k, (p, th)) in self.layout.iter().zip(&mut thrusters).enumerate() {
             finite(POSITIONS[k], &p.position)?;
+            if let Some(&far) = p.position.iter().find(|x| x.abs() > MAX_POSITION) {
+                return Err(ParameterError::OutOfRange {
+                    what: POSITIONS[k],
+                    value: far,
+                    requirement: "at most 1e100 m in each coordinate (the allocation matrix \
+                                  B Bᵀ must be finite in f64)",
+                });
+            }
             finite(DIRECTIONS[k], &p.direction)?;
             let d = Vector3::from(p.direction);
             // the scaled norm: no overflow or underflow for any finite direction
@@ -262,6 +273,9 @@ pub struct RealisticRun {
     pub samples: usize,
     /// Every how many control samples a row is recorded.
     pub output_every: usize,
+    /// When the run counts as diverged (`L_E` about the controller's origin, at the recorded
+    /// samples).
+    pub divergence: Divergence,
 }
 
 /// One recorded sample: the paper's columns (the wrench is what the thrusters give) and the
@@ -368,18 +382,25 @@ impl RealisticScenario {
                 requirement: "a whole fraction of the control period 1/sampling.rate",
             });
         }
+        // a whole number of control periods: the run ends exactly at the horizon
+        let periods = i.horizon * s.rate;
+        let samples = libm::round(periods);
+        if !(samples >= 1.0 && (periods - samples).abs() <= 1e-9 * periods) {
+            return Err(ParameterError::OutOfRange {
+                what: "integrator.horizon",
+                value: i.horizon,
+                requirement: "a whole number (at least one) of control periods 1/sampling.rate",
+            });
+        }
         let thrusters = self.thrusters.thrusters()?;
         let a = &self.allocation;
+        // the weights are checked whichever method flies, so that every manifest replays
+        positive("allocation.torque_weight", a.torque_weight)?;
+        positive("allocation.force_weight", a.force_weight)?;
         let allocator = match a.method {
-            AllocationMethod::BoxLeastSquares => {
-                positive("allocation.torque_weight", a.torque_weight)?;
-                positive("allocation.force_weight", a.force_weight)?;
-                AnyAllocator::BoxLeastSquares(BoxLeastSquares::new(
-                    thrusters,
-                    a.torque_weight,
-                    a.force_weight,
-                ))
-            }
+            AllocationMethod::BoxLeastSquares => AnyAllocator::BoxLeastSquares(
+                BoxLeastSquares::new(thrusters, a.torque_weight, a.force_weight),
+            ),
             AllocationMethod::PseudoInverse => {
                 AnyAllocator::PseudoInverse(PseudoInverse::new(thrusters)?)
             }
@@ -393,13 +414,7 @@ impl RealisticScenario {
             reanchor: s.reanchor,
             observer_gain: s.observer_gain,
         };
-        settings
-            .check()
-            .map_err(|requirement| ParameterError::OutOfRange {
-                what: "sampling",
-                value: f64::NAN,
-                requirement,
-            })?;
+        settings.check()?;
         Ok(RealisticRun {
             plant: run.plant,
             tracker: run.tracker,
@@ -408,8 +423,9 @@ impl RealisticScenario {
             thrusters,
             allocator,
             settings,
-            samples: libm::round(i.horizon * s.rate) as usize,
+            samples: samples as usize,
             output_every: i.output_every.max(1),
+            divergence: Divergence::new(i.divergence_growth, i.divergence_floor)?,
         })
     }
 }
@@ -421,6 +437,9 @@ impl RealisticRun {
     }
 
     /// Simulates, calling `record` at every `output_every`-th control sample (and the last).
+    /// Fails as the ideal model's drivers do: when a recorded sample is not finite (before it
+    /// is recorded), when its `L_E` passes the [`Divergence`] bound (after), or when `record`
+    /// breaks.
     pub fn simulate<F: Flow>(
         &self,
         mut record: impl FnMut(&RealisticSample) -> F,
@@ -436,7 +455,9 @@ impl RealisticRun {
         let inertia = self.tracker.inertia;
         let mut k = 0usize;
         let mut saturated = 0usize;
-        l.simulate(&self.x0, self.samples, |c| {
+        let mut bound = f64::INFINITY;
+        let mut stopped = None;
+        let out = l.simulate(&self.x0, self.samples, |c| {
             let write = k.is_multiple_of(self.output_every) || k == self.samples;
             k += 1;
             saturated += usize::from(c.allocation.saturated);
@@ -462,12 +483,47 @@ impl RealisticRun {
                 lyapunov: self.tracker.lyapunov(&e),
                 dissipation: self.tracker.dissipation(&e),
             };
-            record(&RealisticSample {
+            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            let reference = c.desired.q.rotation.matrix().iter().all(|v| v.is_finite())
+                && finite(c.desired.q.translation.as_slice())
+                && finite(c.desired.p.0.as_slice())
+                && finite(c.desired.w.0.as_slice());
+            if !reference {
+                stopped = Some(IntegrationError::ReferenceNonFinite { t: c.t });
+                return true;
+            }
+            if !(base.lyapunov.is_finite()
+                && finite(c.x.q.translation.as_slice())
+                && finite(c.x.p.0.as_slice())
+                && finite(c.applied.0.as_slice())
+                && finite(c.commanded.0.as_slice())
+                && finite(&c.thrusts))
+            {
+                stopped = Some(IntegrationError::NonFinite { t: c.t });
+                return true;
+            }
+            if k == 1 {
+                bound = self.divergence.bound(base.lyapunov);
+            }
+            let stop = record(&RealisticSample {
                 base,
                 control: *c,
                 saturation: (saturated, k),
             })
-            .stops()
-        })
+            .stops();
+            if base.lyapunov > bound {
+                stopped = Some(IntegrationError::Diverged {
+                    t: c.t,
+                    lyapunov: base.lyapunov,
+                    bound,
+                });
+                return true;
+            }
+            stop
+        });
+        match (out, stopped) {
+            (Err(IntegrationError::Stopped { .. }), Some(why)) => Err(why),
+            (out, _) => out,
+        }
     }
 }

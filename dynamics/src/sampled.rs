@@ -30,6 +30,7 @@ use crate::integrator::{PhaseFlow, rkmk4_step};
 use crate::model::{Kirchhoff, Plant};
 use crate::sim::{Flow, IntegrationError};
 use crate::trajectory::Trajectory;
+use crate::validation::{ParameterError, non_negative, positive};
 use crate::vehicle::thrusters::{Thrusters, wrench_of};
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist, Wrench};
@@ -85,25 +86,33 @@ impl SampledSettings {
     /// Checks the settings: a positive finite rate, at least one substep, a delay of at most
     /// [`MAX_DELAY`], finite non-negative noise and gain, and `λ T < 1` (the observer's
     /// discretisation is stable).
-    pub fn check(&self) -> Result<(), &'static str> {
-        if !(self.rate.is_finite() && self.rate > 0.0) {
-            return Err("the control rate must be positive and finite");
-        }
+    pub fn check(&self) -> Result<(), ParameterError> {
+        positive("sampling.rate", self.rate)?;
         if self.substeps == 0 {
-            return Err("at least one plant step per control period");
+            return Err(ParameterError::OutOfRange {
+                what: "substeps",
+                value: 0.0,
+                requirement: "at least one plant step per control period",
+            });
         }
         if self.delay > MAX_DELAY {
-            return Err("the delay is longer than MAX_DELAY plant steps");
+            return Err(ParameterError::OutOfRange {
+                what: "sampling.delay",
+                value: self.delay as f64,
+                requirement: "at most MAX_DELAY = 64 plant steps",
+            });
         }
         let n = &self.noise;
-        if ![n.attitude, n.position, n.momentum, self.observer_gain]
-            .iter()
-            .all(|v| v.is_finite() && *v >= 0.0)
-        {
-            return Err("noise and the observer gain must be finite and non-negative");
-        }
+        non_negative("sampling.noise.attitude", n.attitude)?;
+        non_negative("sampling.noise.position", n.position)?;
+        non_negative("sampling.noise.momentum", n.momentum)?;
+        non_negative("sampling.observer_gain", self.observer_gain)?;
         if self.observer_gain * self.period() >= 1.0 {
-            return Err("the observer gain times the control period must be below 1");
+            return Err(ParameterError::OutOfRange {
+                what: "sampling.observer_gain",
+                value: self.observer_gain,
+                requirement: "below sampling.rate (the gain times the control period below 1)",
+            });
         }
         Ok(())
     }
@@ -221,7 +230,12 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
         // built once: the thrusts are applied at every plant step
         let matrix = self.thrusters.allocation_matrix();
         for k in 0..=samples {
-            let t = k as f64 * period;
+            // the last sample exactly at samples / rate, the horizon
+            let t = if k == samples {
+                samples as f64 / s.rate
+            } else {
+                k as f64 * period
+            };
             // the measurement: delayed, noisy
             let delayed = past[(head + MAX_DELAY + 1 - s.delay) % (MAX_DELAY + 1)];
             let mut m = delayed;

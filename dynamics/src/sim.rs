@@ -212,9 +212,9 @@ impl StepSettings {
         1 + self.steps / self.output_every
             + usize::from(!self.steps.is_multiple_of(self.output_every))
     }
-    /// The time after `k` steps: `k · step`, and the horizon after the last.
+    /// The time after `k` steps: `k · step`, and exactly the horizon after the last.
     pub fn time(&self, k: usize) -> f64 {
-        if k >= self.steps && self.shortened {
+        if k >= self.steps {
             self.horizon
         } else {
             k as f64 * self.step
@@ -264,7 +264,7 @@ where
         );
         let t_next = s.time(k + 1);
         if !momentum_finite(&x) {
-            return Err(IntegrationError::NonFinite { t: t_next });
+            return Err(non_finite(closed_loop, t_next));
         }
         if (k + 1) % s.output_every == 0 || k + 1 == s.steps {
             watch.record(closed_loop, t_next, &x, &mut record)?;
@@ -296,6 +296,25 @@ where
     }
 }
 
+/// Why a step's state is not finite at `t`: the reference is not
+/// ([`IntegrationError::ReferenceNonFinite`]), or else the integration
+/// ([`IntegrationError::NonFinite`]).
+fn non_finite<G, P, K, T, const N: usize>(
+    closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
+    t: f64,
+) -> IntegrationError
+where
+    G: LieGroup<N>,
+    G::Scalar: Real,
+    T: Trajectory<G, N>,
+{
+    if desired_finite(&closed_loop.trajectory.desired(G::Scalar::from_f64(t))) {
+        IntegrationError::NonFinite { t }
+    } else {
+        IntegrationError::ReferenceNonFinite { t }
+    }
+}
+
 fn momentum_finite<G: LieGroup<N>, const N: usize>(x: &Cotangent<G, N>) -> bool
 where
     G::Scalar: Real,
@@ -324,9 +343,7 @@ impl Watch {
     {
         let s0 = sample(closed_loop, G::Scalar::from_f64(0.0), x0);
         let l0 = s0.lyapunov.to_f64();
-        if !l0.is_finite() || !momentum_finite(x0) {
-            return Err(IntegrationError::NonFinite { t: 0.0 });
-        }
+        finite_sample(&s0, 0.0)?;
         if record(&s0).stops() {
             return Err(IntegrationError::Stopped { t: 0.0 });
         }
@@ -351,9 +368,7 @@ impl Watch {
     {
         let s = sample(closed_loop, G::Scalar::from_f64(t), x);
         let l = s.lyapunov.to_f64();
-        if !l.is_finite() {
-            return Err(IntegrationError::NonFinite { t });
-        }
+        finite_sample(&s, t)?;
         let stop = record(&s).stops();
         if l > self.bound {
             return Err(IntegrationError::Diverged {
@@ -367,6 +382,43 @@ impl Watch {
         }
         Ok(())
     }
+}
+
+/// Refuses a sample that is not finite before it is recorded, saying what is not: the desired
+/// trajectory ([`IntegrationError::ReferenceNonFinite`]: an input too large for f64, not the
+/// integrator), or the state, wrench or `L_E` ([`IntegrationError::NonFinite`]).
+fn finite_sample<G: LieGroup<N>, const N: usize>(
+    s: &Sample<G, N>,
+    t: f64,
+) -> Result<(), IntegrationError>
+where
+    G::Scalar: Real,
+{
+    if !desired_finite(&s.desired) {
+        return Err(IntegrationError::ReferenceNonFinite { t });
+    }
+    let state = momentum_finite(&s.x) && group_finite(&s.x.q);
+    let wrench = s.wrench.0.iter().all(|v| v.is_finite());
+    if !(state && wrench && s.lyapunov.to_f64().is_finite()) {
+        return Err(IntegrationError::NonFinite { t });
+    }
+    Ok(())
+}
+
+fn desired_finite<G: LieGroup<N>, const N: usize>(d: &Desired<G, N>) -> bool
+where
+    G::Scalar: Real,
+{
+    group_finite(&d.q) && d.p.0.iter().all(|v| v.is_finite()) && d.w.0.iter().all(|v| v.is_finite())
+}
+
+/// Whether an element's adjoint matrix (its rotation and translation, for the groups with
+/// both) is finite.
+fn group_finite<G: LieGroup<N>, const N: usize>(g: &G) -> bool
+where
+    G::Scalar: Real,
+{
+    g.adjoint_matrix().iter().all(|v| v.is_finite())
 }
 
 /// The recorded sample at `(t, x)`.
@@ -535,9 +587,16 @@ pub enum IntegrationError {
         /// The smallest step allowed (s).
         min_step: f64,
     },
-    /// The state stopped being finite.
+    /// The state, the wrench or `L_E` stopped being finite (the desired trajectory being
+    /// finite there).
     NonFinite {
         /// Time of the first non-finite state (s).
+        t: f64,
+    },
+    /// The desired trajectory is not finite at `t`: a parameter is too large for f64 (the
+    /// integrator is not at fault).
+    ReferenceNonFinite {
+        /// Time (s).
         t: f64,
     },
     /// `L_E` passed the divergence bound ([`Divergence`]).
@@ -562,6 +621,7 @@ impl IntegrationError {
         match *self {
             Self::StepTooSmall { t, .. }
             | Self::NonFinite { t }
+            | Self::ReferenceNonFinite { t }
             | Self::Diverged { t, .. }
             | Self::Stopped { t } => t,
         }
@@ -573,22 +633,110 @@ impl core::fmt::Display for IntegrationError {
         match self {
             Self::StepTooSmall { t, step, min_step } => write!(
                 f,
-                "at t = {t} s the error control asked for a step of {step:e} s, below the \
-                 smallest allowed {min_step:e} s: the solution is changing faster than the \
+                "at t = {} s the error control asked for a step of {step:.3e} s, below the \
+                 smallest allowed {min_step:.3e} s: the solution is changing faster than the \
                  tolerances can follow (it may be diverging), or the tolerances are below what \
-                 f64 arithmetic can meet"
+                 f64 arithmetic can meet",
+                Seconds(*t)
             ),
-            Self::NonFinite { t } => write!(f, "the state is not finite at t = {t} s"),
+            Self::NonFinite { t } => write!(
+                f,
+                "the state, the wrench or L_E is not finite at t = {} s",
+                Seconds(*t)
+            ),
+            Self::ReferenceNonFinite { t } => write!(
+                f,
+                "the desired trajectory is not finite at t = {} s: a parameter of the reference \
+                 (or the inertia it is scaled by) is too large for f64",
+                Seconds(*t)
+            ),
             Self::Diverged { t, lyapunov, bound } => write!(
                 f,
-                "diverged at t = {t} s: L_E = {lyapunov:e} passed the bound {bound:e}"
+                "diverged at t = {} s: L_E = {lyapunov:.4e} passed the bound {bound:.4e}",
+                Seconds(*t)
             ),
-            Self::Stopped { t } => write!(f, "stopped by the recorder at t = {t} s"),
+            Self::Stopped { t } => write!(f, "stopped by the recorder at t = {} s", Seconds(*t)),
         }
     }
 }
 
 impl core::error::Error for IntegrationError {}
+
+/// A time (s) printed with the digits that matter: at most 12 significant digits, trailing
+/// zeros dropped (`77.71000000000001` prints as `77.71`), in scientific notation below `1e-4`
+/// and from `1e12` on (`1e-300`, not 300 digits). Formats without allocating.
+///
+/// ```
+/// use kirchhoff_dynamics::sim::Seconds;
+/// assert_eq!(Seconds(77.71000000000001).to_string(), "77.71");
+/// assert_eq!(Seconds(0.7000000000000001).to_string(), "0.7");
+/// assert_eq!(Seconds(1e-300).to_string(), "1e-300");
+/// assert_eq!(Seconds(30.0).to_string(), "30");
+/// assert_eq!(Seconds(2.5e-3).to_string(), "0.0025");
+/// assert_eq!(Seconds(-1.5e13).to_string(), "-1.5e13");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seconds(pub f64);
+
+impl core::fmt::Display for Seconds {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        use core::fmt::Write as _;
+        let t = self.0;
+        if t == 0.0 || !t.is_finite() {
+            return write!(f, "{}", t + 0.0);
+        }
+        /// A stack buffer for one number.
+        struct Buf {
+            bytes: [u8; 64],
+            len: usize,
+        }
+        impl core::fmt::Write for Buf {
+            fn write_str(&mut self, s: &str) -> core::fmt::Result {
+                let end = self.len + s.len();
+                if end > self.bytes.len() {
+                    return Err(core::fmt::Error);
+                }
+                self.bytes[self.len..end].copy_from_slice(s.as_bytes());
+                self.len = end;
+                Ok(())
+            }
+        }
+        let mut b = Buf {
+            bytes: [0; 64],
+            len: 0,
+        };
+        let a = t.abs();
+        let scientific = !(1e-4..1e12).contains(&a);
+        if scientific {
+            write!(b, "{t:.11e}")?;
+        } else {
+            // digits before the point: 1 for [1, 10), 0 for [0.1, 1), -1 for [0.01, 0.1), …
+            let mut digits = 1i32;
+            let mut x = a;
+            while x >= 10.0 {
+                x /= 10.0;
+                digits += 1;
+            }
+            while x < 1.0 {
+                x *= 10.0;
+                digits -= 1;
+            }
+            let decimals = (12 - digits).max(0) as usize;
+            write!(b, "{t:.decimals$}")?;
+        }
+        let text = core::str::from_utf8(&b.bytes[..b.len]).map_err(|_| core::fmt::Error)?;
+        let (mantissa, exponent) = match text.find('e') {
+            Some(i) => (&text[..i], &text[i..]),
+            None => (text, ""),
+        };
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        write!(f, "{mantissa}{exponent}")
+    }
+}
 
 /// Simulates the closed loop with the error-controlled RKMK 5(4) of
 /// [`rkmk45_step`], calling `record` at `t = 0`, every `output_interval` and at the horizon. A
@@ -623,7 +771,14 @@ where
     let (mut t, mut h) = (0.0f64, s.initial_step);
     let watch = Watch::start(closed_loop, &x, &s.divergence, &mut record)?;
     let outputs_total = s.outputs();
-    let output_time = |k: usize| (k as f64 * s.output_interval).min(s.horizon);
+    // the last output exactly at the horizon
+    let output_time = |k: usize| {
+        if k >= outputs_total {
+            s.horizon
+        } else {
+            (k as f64 * s.output_interval).min(s.horizon)
+        }
+    };
     let mut next_output = 1usize;
     while t < s.horizon {
         let last = h >= s.horizon - t;
@@ -646,8 +801,11 @@ where
         }
         stats.evaluations += 7;
         let err = libm::sqrt(sum / (2 * N) as f64);
-        let finite = err.is_finite() && momentum_finite(&y);
-        let factor = if !finite {
+        // a finite step whose error overflows the tolerances' scale (an atol of 1e-300) is a
+        // step to shorten, not a state that stopped being finite
+        let finite = momentum_finite(&y)
+            && (0..N).all(|i| de.0[i].to_f64().is_finite() && dp.0[i].to_f64().is_finite());
+        let factor = if !finite || !err.is_finite() {
             0.2
         } else if err == 0.0 {
             5.0
@@ -686,7 +844,7 @@ where
                     min_step: s.min_step,
                 }
             } else {
-                IntegrationError::NonFinite { t }
+                non_finite(closed_loop, t)
             });
         }
     }

@@ -201,12 +201,13 @@ impl Stream {
 
 impl SweepSpec {
     /// The indices of shard `k` of `n` (`k < n`): every `n`-th sample from `k`.
-    pub fn shard(&self, k: usize, n: usize) -> impl Iterator<Item = usize> {
+    pub fn shard(&self, k: usize, n: usize) -> impl ExactSizeIterator<Item = usize> {
         (k..self.samples).step_by(n.max(1))
     }
 
-    /// Runs sample `index`: its variation from `(seed, index)` and its outcome.
-    pub fn sample(&self, index: usize) -> SweepRow {
+    /// Sample `index`'s variation, from `(seed, index)` alone, without running it (the outcome
+    /// fields are those of a run not yet made).
+    pub fn variation(&self, index: usize) -> SweepRow {
         let mut s = Stream::new(self.seed, index);
         let angle = self.max_angle.min(core::f64::consts::PI) * s.uniform();
         let axis = s.direction();
@@ -216,7 +217,7 @@ impl SweepSpec {
             core::array::from_fn(|_| 1.0 + self.inertia_error * s.symmetric());
         let current = s.ball(self.max_current);
         let gain_scale = 1.0 + self.gain_error * s.symmetric();
-        let mut row = SweepRow {
+        SweepRow {
             index,
             angle,
             axis,
@@ -234,16 +235,22 @@ impl SweepSpec {
             final_attitude_error: f64::NAN,
             largest_rise: 0.0,
             failure: None,
-        };
+        }
+    }
+
+    /// Runs sample `index`: its [`variation`](Self::variation) and its outcome.
+    pub fn sample(&self, index: usize) -> SweepRow {
+        let mut row = self.variation(index);
         if let Err(e) = self.run(&mut row) {
             row.failure = Some(e);
         }
         row
     }
 
-    /// Checks the spec once: every range finite and non-negative, the inertia error below 1, a
-    /// positive horizon, and both base scenarios valid (a sample's run can still fail, which
-    /// its row then says).
+    /// Checks the spec once: every range finite and non-negative, the largest angle at most π,
+    /// the inertia error below 1, both base scenarios valid, and the one flown valid with the
+    /// sweep's horizon and method (at least one step; for the realistic vehicle a whole number
+    /// of control periods). A sample's run can still fail, which its row then says.
     ///
     /// ```
     /// use kirchhoff_dynamics::sweep::SweepSpec;
@@ -273,6 +280,13 @@ impl SweepSpec {
             non_negative(what, v)?;
         }
         positive("sweep horizon", self.horizon)?;
+        if self.max_angle > core::f64::consts::PI {
+            return Err(ParameterError::OutOfRange {
+                what: "sweep max_angle",
+                value: self.max_angle,
+                requirement: "at most π (a rotation by more is one by less about the opposite axis)",
+            });
+        }
         if self.inertia_error >= 1.0 {
             return Err(ParameterError::OutOfRange {
                 what: "sweep inertia_error",
@@ -282,17 +296,38 @@ impl SweepSpec {
         }
         self.base.ideal.build()?;
         self.base.realistic.build()?;
+        if self.realistic {
+            self.realistic_scenario(0).build()?;
+        } else {
+            self.ideal_scenario().build()?;
+        }
         Ok(())
+    }
+
+    /// The ideal base with the sweep's horizon and method.
+    fn ideal_scenario(&self) -> Scenario {
+        let mut sc = self.base.ideal;
+        sc.integrator.horizon = self.horizon;
+        sc.integrator.method = self.method;
+        sc
+    }
+
+    /// The realistic base with the sweep's horizon, its output rate and sample `index`'s
+    /// measurement noise (from `(seed, index)`).
+    fn realistic_scenario(&self, index: usize) -> RealisticScenario {
+        let mut r = self.base.realistic;
+        r.integrator.horizon = self.horizon;
+        r.integrator.output_every = 10;
+        r.sampling.seed = mix(self.seed ^ mix(index as u64 ^ 0xA076_1D64_78BD_642F));
+        r
     }
 
     /// The base scenario of the ideal model with a row's variation: the perturbation, gains,
     /// current and horizon (the inertia error is applied to the plant alone, in
     /// [`run`](Self::run)).
     fn scenario(&self, row: &SweepRow) -> Scenario {
-        let mut sc = self.base.ideal;
+        let mut sc = self.ideal_scenario();
         vary(&mut sc.perturbation, &mut sc.gains, row);
-        sc.integrator.horizon = self.horizon;
-        sc.integrator.method = self.method;
         sc.model_terms = with_current(&sc.model_terms, row.current);
         sc
     }
@@ -312,12 +347,9 @@ impl SweepSpec {
         let tolerance = (self.position_tolerance, self.attitude_tolerance);
         let mut judge = Judge::new(tolerance);
         if self.realistic {
-            let mut r = self.base.realistic;
-            vary(&mut r.perturbation, &mut r.gains, row);
-            r.integrator.horizon = self.horizon;
-            r.integrator.output_every = 10;
             // each sample its own measurement noise, from (seed, index)
-            r.sampling.seed = mix(self.seed ^ mix(row.index as u64 ^ 0xA076_1D64_78BD_642F));
+            let mut r = self.realistic_scenario(row.index);
+            vary(&mut r.perturbation, &mut r.gains, row);
             r.model_terms = with_current(&r.model_terms, row.current);
             let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
             let mut run = r.build().map_err(|e| e.to_string())?;
@@ -441,7 +473,29 @@ impl SweepRow {
 J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,converged,settling_time,peak_torque,\
 peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,failure";
 
-    /// The row as CSV (numbers as `{:e}`, which reads back exactly; `failure` without commas).
+    /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
+    pub const MAX_FAILURE: usize = 400;
+
+    /// Whether two rows are of the same sample of the same sweep: the same index and the same
+    /// variation, bit for bit (the outcome is not compared).
+    pub fn same_variation(&self, other: &Self) -> bool {
+        let bits = |r: &Self| -> Vec<u64> {
+            core::iter::once(r.angle)
+                .chain(r.axis)
+                .chain(r.position)
+                .chain(r.momentum)
+                .chain(r.inertia_scale)
+                .chain(r.current)
+                .chain(core::iter::once(r.gain_scale))
+                // the table prints a negative zero as 0
+                .map(|x| (x + 0.0).to_bits())
+                .collect()
+        };
+        self.index == other.index && bits(self) == bits(other)
+    }
+
+    /// The row as CSV (numbers as `{:e}`, which reads back exactly; `failure` without commas,
+    /// quotes or line breaks, and at most [`MAX_FAILURE`](Self::MAX_FAILURE) bytes).
     pub fn csv(&self) -> String {
         let mut v: Vec<String> = vec![self.index.to_string(), format!("{:e}", self.angle)];
         let nums = self
@@ -469,12 +523,21 @@ peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,fa
         ] {
             v.push(format!("{x:e}"));
         }
-        v.push(
-            self.failure
-                .as_deref()
-                .unwrap_or("")
-                .replace([',', '\n', '"'], " "),
-        );
+        let failure = self
+            .failure
+            .as_deref()
+            .unwrap_or("")
+            .replace([',', '\n', '\r', '"'], " ");
+        v.push(if failure.len() > Self::MAX_FAILURE {
+            // cut at a character boundary, leaving room for the mark
+            let mut end = Self::MAX_FAILURE - '…'.len_utf8();
+            while !failure.is_char_boundary(end) {
+                end -= 1;
+            }
+            format!("{}…", &failure[..end])
+        } else {
+            failure
+        });
         v.join(",")
     }
 }

@@ -177,7 +177,11 @@ impl fmt::Display for ParameterError {
                 value,
                 requirement,
             } => {
-                write!(f, "{what} = {value} is invalid: it must be {requirement}")
+                write!(
+                    f,
+                    "{what} = {} is invalid: it must be {requirement}",
+                    Number(*value)
+                )
             }
             Self::Inconsistent { what, reason } => write!(f, "{what}: {reason}"),
         }
@@ -185,6 +189,30 @@ impl fmt::Display for ParameterError {
 }
 
 impl core::error::Error for ParameterError {}
+
+/// A parameter's value as given, in the fewest digits that read back to it: plainly from `1e-4`
+/// to `1e16`, in scientific notation outside (`1e-300`, not 300 digits).
+///
+/// ```
+/// use kirchhoff_dynamics::validation::Number;
+/// assert_eq!(Number(1e-300).to_string(), "1e-300");
+/// assert_eq!(Number(0.1).to_string(), "0.1");
+/// assert_eq!(Number(65.0).to_string(), "65");
+/// assert_eq!(Number(f64::NAN).to_string(), "NaN");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Number(pub f64);
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let v = self.0;
+        if v == 0.0 || !v.is_finite() || (1e-4..1e16).contains(&v.abs()) {
+            write!(f, "{v}")
+        } else {
+            write!(f, "{v:e}")
+        }
+    }
+}
 
 /// Checks that a parameter is positive and finite; returns it.
 pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {

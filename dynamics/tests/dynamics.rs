@@ -14,4 +14,5 @@ mod dynamics {
     pub mod sampled;
     pub mod scenario;
     pub mod trajectory;
+    pub mod trust;
 }

@@ -5,7 +5,7 @@ use core::fmt;
 /// Why a value was refused as a group element.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LieError {
-    /// An entry is NaN or infinite.
+    /// An entry (of a matrix, quaternion or complex number, or an angle) is NaN or infinite.
     NonFinite,
     /// `RᵀR - I` has an entry of magnitude `deviation`, above `tolerance`.
     NotOrthonormal {
@@ -38,7 +38,7 @@ pub enum LieError {
 impl fmt::Display for LieError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Self::NonFinite => write!(f, "matrix or quaternion has a non-finite entry"),
+            Self::NonFinite => write!(f, "an entry (or the angle) is NaN or infinite"),
             Self::NotOrthonormal {
                 deviation,
                 tolerance,

@@ -118,10 +118,16 @@ impl<S: Scalar> SE2<S> {
 }
 
 impl<S: Real> SE2<S> {
-    /// `V(ω) = (sin ω/ω) I + ((1 - cos ω)/ω) J` as its two coefficients.
+    /// `V(ω) = (sin ω/ω) I + ((1 - cos ω)/ω) J` as its two coefficients; from `|ω| = 1e100`
+    /// ([`series::LARGE_ANGLE_SQ`]) from `sin ω` and `1 - cos ω = 2 sin²(ω/2)` directly, so that
+    /// no `ω²` overflows.
     #[inline]
     fn v_coefficients(w: S) -> (S, S) {
         let t2 = w * w;
+        if series::is_large(t2) && w.is_finite() {
+            let (sin, versine) = series::sin_versine(w);
+            return (sin / w, versine / w);
+        }
         (series::sinc(t2), w * series::one_minus_cos_by_sq(t2))
     }
     /// `V(ω)⁻¹ = (ω/2) cot(ω/2) I - (ω/2) J` as its two coefficients

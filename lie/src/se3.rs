@@ -144,24 +144,25 @@ impl<S: Scalar> LieGroup<6> for SE3<S> {
         Momentum::join(pi.cross(&w) + p.cross(&v), p.cross(&w))
     }
 
+    /// `R = exp(ω^×)`, `x = J_l(ω) v`. From `θ = 1e100` ([`series::LARGE_ANGLE_SQ`]), or
+    /// where `ω^×² v` overflows (a translation near `f64::MAX`), with the unit axis `u`:
+    /// `x = (u·v) u + (sin θ/θ) v⊥ + ((1 - cos θ)/θ) u × v` (`v⊥ = (u × v) × u`); so every
+    /// finite twist whose image is finite gives it.
     fn exp(u: &Twist<S, 6>) -> Self
     where
         S: Real,
     {
-        // R = I + A k + B k², V = J_l(ω) = I + B k + C k², coefficients shared
         let (w, v) = u.split();
         let t2 = w.dot(&w);
-        let (a, b, c) = (
-            series::sinc(t2),
-            series::one_minus_cos_by_sq(t2),
-            series::theta_minus_sin_by_cube(t2),
-        );
-        let k = skew(&w);
-        let kk = k * k;
-        let r = Matrix3::identity() + k * a + kk * b;
-        let kv = w.cross(&v);
-        let translation = v + kv * b + w.cross(&kv) * c;
-        Self::new(SO3::from_matrix_unchecked(r), translation)
+        let finite = u.0.iter().all(|x| x.is_finite());
+        if finite && series::is_large(t2) {
+            return Self::exp_large(&w, &v);
+        }
+        let g = Self::exp_small(&w, &v, t2);
+        if finite && !g.translation.iter().all(|x| x.is_finite()) {
+            return Self::exp_large(&w, &v);
+        }
+        g
     }
 
     fn log(&self) -> Twist<S, 6>
@@ -174,6 +175,37 @@ impl<S: Scalar> LieGroup<6> for SE3<S> {
 }
 
 impl<S: Real> SE3<S> {
+    /// exp by the `θ²` coefficients (below [`series::LARGE_ANGLE_SQ`]).
+    #[inline]
+    fn exp_small(w: &Vector3<S>, v: &Vector3<S>, t2: S) -> Self {
+        // R = I + A k + B k², V = J_l(ω) = I + B k + C k², coefficients shared
+        let (a, b, c) = (
+            series::sinc(t2),
+            series::one_minus_cos_by_sq(t2),
+            series::theta_minus_sin_by_cube(t2),
+        );
+        let k = skew(w);
+        let kk = k * k;
+        let r = Matrix3::identity() + k * a + kk * b;
+        let kv = w.cross(v);
+        let translation = v + kv * b + w.cross(&kv) * c;
+        Self::new(SO3::from_matrix_unchecked(r), translation)
+    }
+
+    /// exp by the unit axis (any finite angle).
+    fn exp_large(w: &Vector3<S>, v: &Vector3<S>) -> Self {
+        let (theta, axis) = series::large_angle(w);
+        let (sin, versine) = series::sin_versine(theta);
+        let k = skew(&axis);
+        let r = Matrix3::identity() + k * sin + k * k * versine;
+        // x = (u·v) u + (sin θ/θ) v⊥ + ((1 - cos θ)/θ) u × v, with v⊥ = (u × v) × u: no
+        // difference of nearly equal terms
+        let uv = axis.cross(v);
+        let perp = uv.cross(&axis);
+        let translation = axis * axis.dot(v) + perp * (sin / theta) + uv * (versine / theta);
+        Self::new(SO3::from_matrix_unchecked(r), translation)
+    }
+
     /// The coupling block `Q(ω, v)` of the SE(3) left Jacobian (Barfoot and Furgale 2014, with our
     /// rotation-first ordering): `J_l(ω, v) = [[J_l(ω), 0], [Q(ω, v), J_l(ω)]]`.
     pub fn jacobian_coupling(u: &Twist<S, 6>) -> Matrix3<S> {

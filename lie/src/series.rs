@@ -182,3 +182,36 @@ pub fn two_atan_by<S: Real>(n_sq: S, w: S) -> S {
         S::two() * n.atan2(w) / n
     }
 }
+
+/// `θ²` from which exp switches to its large-angle form ([`large_angle`]): `θ = 1e100`. Below it
+/// the `θ²`-coefficient forms are exact to round-off (`θ³`, the largest power they form, stays
+/// below `1e300`); above it they overflow, `θ²` itself from `θ ≈ 1.3e154`.
+pub const LARGE_ANGLE_SQ: f64 = 1e200;
+
+/// Whether `θ²` is at or above [`LARGE_ANGLE_SQ`] (or not a number: an overflowed `θ²`).
+#[inline]
+pub fn is_large<S: Real>(theta_sq: S) -> bool {
+    !matches!(
+        theta_sq.partial_cmp(&S::from_f64(LARGE_ANGLE_SQ)),
+        Some(core::cmp::Ordering::Less)
+    )
+}
+
+/// A rotation vector of any finite length as its angle and unit axis, `ω = θ u`, without
+/// overflow: `ω` is divided by its largest component before its norm is taken.
+#[inline]
+pub fn large_angle<S: Real>(w: &nalgebra::Vector3<S>) -> (S, nalgebra::Vector3<S>) {
+    let m = w
+        .iter()
+        .fold(S::zero(), |m, x| if x.abs() > m { x.abs() } else { m });
+    let scaled = w / m;
+    let n = scaled.dot(&scaled).sqrt();
+    (m * n, scaled / n)
+}
+
+/// `(sin θ, 1 - cos θ)` for the large-angle forms: `1 - cos θ = 2 sin²(θ/2)`, no cancellation.
+#[inline]
+pub fn sin_versine<S: Real>(theta: S) -> (S, S) {
+    let h = (theta * S::half()).sin();
+    (theta.sin(), S::two() * h * h)
+}

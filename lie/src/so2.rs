@@ -27,7 +27,9 @@ use crate::scalar::{Real, Scalar};
 use nalgebra::{Matrix1, Matrix2, Vector2};
 
 /// A planar rotation `R ∈ SO(2)`, stored as `(cos θ, sin θ)`. Built only by constructors that
-/// guarantee (or check) `cos² θ + sin² θ = 1`.
+/// guarantee (or check) `cos² θ + sin² θ = 1`: [`from_angle`](Self::from_angle) for every finite
+/// angle (its domain; [`try_from_angle`](Self::try_from_angle) checks it), the others for every
+/// input they accept.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SO2<S: Scalar> {
     re: S,
@@ -95,10 +97,27 @@ impl<S: Scalar> SO2<S> {
 }
 
 impl<S: Real> SO2<S> {
-    /// The rotation by `angle` (rad).
+    /// The rotation by `angle` (rad), for a finite angle (any size: the sine and cosine are
+    /// reduced exactly). A NaN or infinite angle has no rotation and gives a NaN element; where
+    /// the angle comes from outside, [`try_from_angle`](Self::try_from_angle) refuses it.
     #[inline]
     pub fn from_angle(angle: S) -> Self {
         Self::from_complex_unchecked(angle.cos(), angle.sin())
+    }
+    /// The rotation by `angle` (rad), checked: [`LieError::NonFinite`] for a NaN or infinite
+    /// angle.
+    ///
+    /// ```
+    /// use kirchhoff_lie::{LieError, SO2};
+    /// assert!((SO2::try_from_angle(1e300_f64).unwrap().re().hypot(0.0)) <= 1.0);
+    /// assert_eq!(SO2::try_from_angle(f64::INFINITY), Err(LieError::NonFinite));
+    /// assert_eq!(SO2::try_from_angle(f64::NAN), Err(LieError::NonFinite));
+    /// ```
+    pub fn try_from_angle(angle: S) -> Result<Self, LieError> {
+        if !angle.is_finite() {
+            return Err(LieError::NonFinite);
+        }
+        Ok(Self::from_angle(angle))
     }
     /// The angle `θ ∈ (-π, π]`.
     #[inline]

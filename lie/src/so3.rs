@@ -377,12 +377,22 @@ impl<S: Scalar> LieGroup<3> for SO3<S> {
         Momentum(p.0.cross(&u.0))
     }
 
+    /// `exp(ω^×) = I + (sin θ/θ) ω^× + ((1 - cos θ)/θ²) ω^×²`; from `θ = 1e100`
+    /// ([`series::LARGE_ANGLE_SQ`]) as `I + sin θ u^× + (1 - cos θ) u^×²` with the unit axis `u`,
+    /// so that every finite `ω` gives a rotation (`θ²` overflows from `θ ≈ 1.3e154`).
     fn exp(u: &Twist<S, 3>) -> Self
     where
         S: Real,
     {
         let w = &u.0;
-        let (a, b) = Self::exp_coefficients(w.dot(w));
+        let t2 = w.dot(w);
+        if series::is_large(t2) && w.iter().all(|x| x.is_finite()) {
+            let (theta, axis) = series::large_angle(w);
+            let (sin, versine) = series::sin_versine(theta);
+            let k = skew(&axis);
+            return Self::from_matrix_unchecked(Matrix3::identity() + k * sin + k * k * versine);
+        }
+        let (a, b) = Self::exp_coefficients(t2);
         let k = skew(w);
         Self::from_matrix_unchecked(Matrix3::identity() + k * a + k * k * b)
     }

@@ -5,16 +5,16 @@ use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-fn bin() -> Command {
+pub(crate) fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_kirchhoff"))
 }
 
 /// A scratch folder for one test, removed when the test ends (pass or fail); its name is unique
 /// within the process, so that tests running in parallel never share one.
-struct Scratch(PathBuf);
+pub(crate) struct Scratch(pub(crate) PathBuf);
 
 impl Scratch {
-    fn new(name: &str) -> Self {
+    pub(crate) fn new(name: &str) -> Self {
         static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
         let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let d =
@@ -23,11 +23,11 @@ impl Scratch {
         std::fs::create_dir_all(&d).unwrap();
         Self(d)
     }
-    fn join(&self, p: &str) -> PathBuf {
+    pub(crate) fn join(&self, p: &str) -> PathBuf {
         self.0.join(p)
     }
     /// Writes a file in the scratch folder and returns its path.
-    fn file(&self, name: &str, text: &str) -> PathBuf {
+    pub(crate) fn file(&self, name: &str, text: &str) -> PathBuf {
         let p = self.join(name);
         std::fs::write(&p, text).unwrap();
         p
@@ -40,20 +40,20 @@ impl Drop for Scratch {
     }
 }
 
-fn run(cmd: &mut Command) -> Output {
+pub(crate) fn run(cmd: &mut Command) -> Output {
     cmd.output().unwrap()
 }
 
-fn stderr(o: &Output) -> String {
+pub(crate) fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-fn stdout(o: &Output) -> String {
+pub(crate) fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 /// Every file of a folder with its bytes, sorted by name.
-fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
+pub(crate) fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| {
@@ -69,7 +69,7 @@ fn snapshot(dir: &Path) -> Vec<(String, Vec<u8>)> {
 }
 
 /// The names in a folder, hidden ones included.
-fn names(dir: &Path) -> Vec<String> {
+pub(crate) fn names(dir: &Path) -> Vec<String> {
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
@@ -78,7 +78,7 @@ fn names(dir: &Path) -> Vec<String> {
     v
 }
 
-fn csv_times(dir: &Path) -> Vec<f64> {
+pub(crate) fn csv_times(dir: &Path) -> Vec<f64> {
     std::fs::read_to_string(dir.join("trajectory.csv"))
         .unwrap()
         .lines()
@@ -451,7 +451,9 @@ fn error_controlled_run_and_replay() {
     assert!(stdout(&o).contains("rejected"));
 }
 
-/// A closed or full stdout is an error with exit 3, not a panic; the results are written.
+/// A stdout that cannot take the summary (a pipe closed for reading, a full device) is an error
+/// with exit 3, not a panic, and like every exit 3 it leaves the previous results as they were:
+/// the summary is printed before the new results are moved into place.
 #[test]
 fn closed_or_full_stdout_is_an_error() {
     let s = Scratch::new("stdout");
@@ -471,7 +473,15 @@ fn closed_or_full_stdout_is_an_error() {
         "{}",
         stderr(&o)
     );
-    assert!(out.join("trajectory.csv").exists());
+    assert!(
+        !out.exists(),
+        "a run whose summary was lost replaced its output"
+    );
+    let o = run(bin()
+        .args(["--horizon", "0.1", "--no-plots", "--out"])
+        .arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let before = snapshot(&out);
     let full = File::options().write(true).open("/dev/full").unwrap();
     let o = bin()
         .args(["--horizon", "0.2", "--no-plots", "--out"])
@@ -481,6 +491,13 @@ fn closed_or_full_stdout_is_an_error() {
         .unwrap();
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("No space left"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("keeps its previous contents"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(snapshot(&out), before);
+    assert_eq!(names(&s.0), [".out.lock", "out"]);
 }
 
 /// Runs whose output would be unreasonably large are refused before they start.
@@ -522,7 +539,7 @@ fn oversized_runs_are_refused_before_starting() {
 
 /// Runs `kirchhoff` under a file-size limit (KiB), with `SIGXFSZ` ignored so that writes past
 /// it fail with `EFBIG` as on a full disk.
-fn run_with_file_limit(kib: u32, args: &[&str], out: &Path) -> Output {
+pub(crate) fn run_with_file_limit(kib: u32, args: &[&str], out: &Path) -> Output {
     Command::new("bash")
         .arg("-c")
         .arg(format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""))
@@ -890,7 +907,7 @@ fn the_realistic_scenario_is_listed_and_checked() {
         (&["--step", "0.003"][..], "integrator.step"),
         (
             &["--set", "sampling.observer_gain=200"][..],
-            "observer gain",
+            "sampling.observer_gain = 200",
         ),
     ] {
         let s = Scratch::new("realistic-bad");

@@ -259,3 +259,119 @@ fn so3_exp_of_long_rotation_vectors() {
     }
     eprintln!("exp at |ω| in [π, 1e5]: worst error {worst:.2} |ω| ε");
 }
+
+/// Angles across exp's large-angle switch (`θ = 1e100`) and beyond the overflow of `θ²`
+/// (`1.3e154`) and `θ³` (`5.6e102`), up to the largest finite `f64`.
+const LARGE: [f64; 10] = [
+    1e5,
+    1e100 * (1.0 - 4.0 * f64::EPSILON),
+    1e100,
+    1e100 * (1.0 + 4.0 * f64::EPSILON),
+    5.7e102,
+    1e150,
+    1.35e154,
+    1e200,
+    1e300,
+    f64::MAX,
+];
+
+/// An oblique unit axis.
+fn oblique() -> Vector3<f64> {
+    Vector3::new(0.48, -0.6, 0.64)
+}
+
+/// `exp(θ u)` is a rotation about `u` by `θ` (reduced mod 2π by the correctly rounded `sin`
+/// and `cos`) for every finite `θ`. About a coordinate axis, where `|ω| = θ` exactly, it is
+/// checked entry by entry against Rodrigues' formula; about an oblique axis (where the f64
+/// vector `θ u` has a norm an ulp of `θ` away, which is many radians) as a rotation that keeps
+/// the axis.
+#[test]
+fn so3_exp_is_a_rotation_at_every_finite_angle() {
+    for theta in LARGE {
+        let r = SO3::exp(&Twist(Vector3::new(0.0, 0.0, theta)));
+        let (s, c) = (theta.sin(), theta.cos());
+        let expect = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+        let err = (r.matrix() - expect).abs().max();
+        assert!(err < 4.0 * f64::EPSILON, "θ = {theta:e}: {err:e}");
+        let u = oblique();
+        let m = *SO3::exp(&Twist(u * theta)).matrix();
+        assert!(m.iter().all(|x| x.is_finite()), "θ = {theta:e}: {m}");
+        let deviation = (m.transpose() * m - Matrix3::identity()).abs().max();
+        assert!(
+            deviation < 1e-14,
+            "θ = {theta:e}: |RᵀR - I| = {deviation:e}"
+        );
+        assert!(
+            (m * u - u).abs().max() < 1e-14,
+            "θ = {theta:e}: the axis moved"
+        );
+    }
+}
+
+/// SE(3): the translation `J_l(ω) v` at large angles tends to the component of `v` along the
+/// axis, `x = (u·v) u + O(|v|/θ)`; checked to that bound, and on both sides of the switch to
+/// round-off of each other.
+#[test]
+fn se3_exp_translation_at_every_finite_angle() {
+    let u = oblique();
+    let v = Vector3::new(3.0, -1.0, 2.0);
+    for theta in LARGE {
+        let g = SE3::exp(&Twist::join(u * theta, v));
+        let x = g.translation;
+        assert!(x.iter().all(|c| c.is_finite()), "θ = {theta:e}: {x}");
+        let along = u * u.dot(&v);
+        let bound = 1e-14 * v.norm() + 2.0 * v.norm() / theta;
+        assert!(
+            (x - along).norm() <= bound,
+            "θ = {theta:e}: x = {x} against {along} (bound {bound:e})"
+        );
+    }
+    // both sides of the switch agree to round-off
+    let below = SE3::exp(&Twist::join(u * (1e100 * (1.0 - 4.0 * f64::EPSILON)), v));
+    let above = SE3::exp(&Twist::join(u * 1e100, v));
+    assert!((below.translation - above.translation).norm() < 1e-13);
+    // a translation so large that ω^×² v overflows at a moderate angle: still exact
+    let big = Vector3::new(1e300, -1e300, 0.0);
+    let g = SE3::exp(&Twist::join(Vector3::new(0.0, 0.0, 1e5), big));
+    assert!(
+        g.translation.iter().all(|c| c.is_finite()),
+        "{}",
+        g.translation
+    );
+    let (s, c) = (1e5f64.sin(), 1e5f64.cos());
+    // about z: x = V v with V = (sin θ/θ) I + ((1 - cos θ)/θ) J in the plane
+    let expect = Vector3::new(
+        (s * big[0] - (1.0 - c) * big[1]) / 1e5,
+        ((1.0 - c) * big[0] + s * big[1]) / 1e5,
+        0.0,
+    );
+    // to round-off of |v| (the norm of v itself overflows: compare entries)
+    assert!(
+        (g.translation - expect).amax() < 1e-15 * big.amax(),
+        "{} against {expect}",
+        g.translation
+    );
+}
+
+/// SE(2) and SO(2): a finite angle of any size gives a unit rotation and a bounded `V(ω) v`;
+/// a non-finite angle is refused by the checked constructor.
+#[test]
+fn planar_exp_at_every_finite_angle() {
+    use kirchhoff_lie::{LieError, SE2, SO2};
+    for theta in LARGE.iter().flat_map(|t| [*t, -*t]) {
+        let g = SE2::exp(&Twist(Vector3::new(theta, 3.0, -4.0)));
+        let (re, im) = (g.rotation.re(), g.rotation.im());
+        assert_eq!((re, im), (theta.cos(), theta.sin()), "θ = {theta:e}");
+        let x = g.translation;
+        assert!(x.iter().all(|c| c.is_finite()), "θ = {theta:e}: {x}");
+        assert!(
+            x.norm() <= 2.0 * 5.0 / theta.abs() + 1e-14 * 5.0,
+            "θ = {theta:e}: {x}"
+        );
+        let r = SO2::try_from_angle(theta).unwrap();
+        assert!((r.re().hypot(r.im()) - 1.0).abs() < 1e-15);
+    }
+    for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+        assert_eq!(SO2::try_from_angle(bad), Err(LieError::NonFinite));
+    }
+}

@@ -152,36 +152,69 @@ fn assignment(s: &str) -> Result<(String, toml::Value), String> {
         .split_once('=')
         .ok_or_else(|| format!("--set {s}: expected PATH=VALUE (for example helix.radius=3)"))?;
     let doc = format!("v = {value}");
-    let v = toml::from_str::<toml::Table>(&doc)
-        .map_err(|e| {
-            format!(
-                "--set {path}: {value:?} is not a TOML value ({})",
-                e.message()
-            )
-        })?
+    let mut table = toml::from_str::<toml::Table>(&doc).map_err(|e| {
+        format!(
+            "--set {path}: {value:?} is not a TOML value ({})",
+            e.message()
+        )
+    })?;
+    // one value: a line break followed by more TOML would set other keys, which are refused
+    if table.len() != 1 {
+        return Err(format!(
+            "--set {path}: {value:?} is more than one TOML value (give one value per --set)"
+        ));
+    }
+    let v = table
         .remove("v")
-        .expect("the key just written");
+        .ok_or_else(|| format!("--set {path}: {value:?} is not a TOML value"))?;
     Ok((path.trim().to_string(), v))
 }
 
 /// Loads the config (if any) and applies the flags, each a value at a path of the one schema
 /// (the library's types); the result is read, and so checked, once.
 pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
+    scenario_over(args, None)
+}
+
+/// The scenario file's name and tables, `--scenario` checked against it.
+fn named_config(args: &RunArgs) -> Result<(Option<String>, toml::Table), String> {
     let (file_name, user) = match &args.config {
         None => (None, toml::Table::new()),
         Some(path) => config::load_table(path).map_err(|e| e.to_string())?,
     };
-    let name = match (&args.scenario, file_name) {
-        (Some(flag), Some(file)) if *flag != file => {
+    match (&args.scenario, file_name) {
+        (Some(flag), Some(file)) if *flag != file => Err(format!(
+            "--scenario {flag} disagrees with the configuration, which is a {file} scenario"
+        )),
+        (Some(flag), _) => Ok((Some(flag.clone()), user)),
+        (None, file) => Ok((file, user)),
+    }
+}
+
+/// The name of the scenario the flags (`--scenario`, or the file's own) give, if any.
+pub fn named_scenario(args: &RunArgs) -> Result<Option<String>, String> {
+    named_config(args).map(|(name, _)| name)
+}
+
+/// As [`scenario`], but merged onto `base` instead of the named scenario's defaults (a sweep's
+/// base scenario); the file and the flags must name `base`'s scenario, if they name one.
+pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnyScenario, String> {
+    let (named, user) = named_config(args)?;
+    let name = match (named, base) {
+        (Some(n), Some(b)) if n != b.name() => {
             return Err(format!(
-                "--scenario {flag} disagrees with the configuration, which is a {file} scenario"
+                "the configuration is a {n} scenario, where a {} one is needed here",
+                b.name()
             ));
         }
-        (Some(flag), _) => flag.clone(),
-        (None, Some(file)) => file,
+        (Some(n), _) => n,
+        (None, Some(b)) => b.name().to_string(),
         (None, None) => config::HELIX.to_string(),
     };
-    let mut table = config::default_table(&name).map_err(|e| e.to_string())?;
+    let mut table = match base {
+        Some(b) => b.to_table(),
+        None => config::default_table(&name).map_err(|e| e.to_string())?,
+    };
     config::merge(&mut table, user);
     let a = args;
     let mut sets: Vec<(String, toml::Value)> = Vec::new();
@@ -199,7 +232,9 @@ pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
         }
     }
     if let Some(v) = a.output_every {
-        put("integrator.output_every", toml::Value::Integer(v as i64));
+        let v = i64::try_from(v)
+            .map_err(|_| format!("--output-every {v} is too large (at most {})", i64::MAX))?;
+        put("integrator.output_every", toml::Value::Integer(v));
     }
     if let Some(v) = &a.method {
         put("integrator.method", toml::Value::String(v.clone()));
@@ -323,10 +358,16 @@ pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
         Some(path) => format!("{} (with the flags): {e}", path.display()),
         None => e.to_string(),
     })?;
-    if s.integrator().method == Method::Rkmk4 && (a.rtol.is_some() || a.atol.is_some()) {
+    let set_tolerance = a.set.iter().any(|s| {
+        let path = s.split('=').next().unwrap_or("").trim();
+        path == "integrator.rtol" || path == "integrator.atol"
+    });
+    if s.integrator().method == Method::Rkmk4
+        && (a.rtol.is_some() || a.atol.is_some() || set_tolerance)
+    {
         return Err(
-            "--rtol and --atol set the error control of --method rkmk45; the fixed-step rkmk4 \
-             does not use them"
+            "--rtol and --atol (and --set integrator.rtol or integrator.atol) set the error \
+             control of --method rkmk45; the fixed-step rkmk4 does not use them"
                 .into(),
         );
     }

@@ -61,23 +61,13 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
-        Some(Command::DefaultConfig) => default_config(&cli.args),
-        Some(Command::Scenarios) => output::print_stdout(
-            &kirchhoff_dynamics::config::SCENARIOS
-                .iter()
-                .map(|(name, _)| format!("{name}\n"))
-                .collect::<String>(),
-        ),
-        Some(Command::Sweep(a)) => {
-            sweep::sweep(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
-        }
-        Some(Command::SweepMerge(a)) => {
-            sweep::merge(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
-        }
-        Some(Command::Simulate) | None => output::run(&cli.args),
-    };
-    match result {
+    // a write past a file-size limit (`ulimit -f`) fails with EFBIG, reported as a failed write
+    // (exit 3), instead of SIGXFSZ killing the run and leaving its temporary folder
+    let _ = signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false)),
+    );
+    match command(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             // stderr may be closed as well; there is nothing left to tell then
@@ -85,6 +75,36 @@ fn main() -> ExitCode {
             ExitCode::from(e.code as u8)
         }
     }
+}
+
+fn command(cli: Cli) -> Result<(), output::RunError> {
+    match cli.command {
+        Some(Command::DefaultConfig) => default_config(&cli.args),
+        Some(Command::Scenarios) => scenarios(&cli.args),
+        Some(Command::Sweep(a)) => {
+            sweep::sweep(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
+        }
+        Some(Command::SweepMerge(a)) => {
+            sweep::merge(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
+        }
+        Some(Command::Simulate) | None => output::run(&cli.args),
+    }
+}
+
+/// `scenarios`: the names, one a line; it takes no flag.
+fn scenarios(args: &RunArgs) -> Result<(), output::RunError> {
+    if format!("{args:?}") != format!("{:?}", Cli::parse_from(["kirchhoff"]).args) {
+        return Err(output::RunError::new(
+            output::Code::Invalid,
+            "scenarios lists the scenarios and takes no flag",
+        ));
+    }
+    output::print_stdout(
+        &kirchhoff_dynamics::config::SCENARIOS
+            .iter()
+            .map(|(name, _)| format!("{name}\n"))
+            .collect::<String>(),
+    )
 }
 
 fn default_config(args: &RunArgs) -> Result<(), output::RunError> {

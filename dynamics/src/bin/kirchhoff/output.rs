@@ -17,7 +17,8 @@ use crate::plots;
 use crate::record::{MAX_FIELD, Record};
 use crate::staging::{Staging, io_err};
 use kirchhoff_dynamics::config::{AnyScenario, Manifest, Status};
-use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError};
+use kirchhoff_dynamics::scenario::Method;
+use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use std::fmt::Write as _;
 use std::fs::File;
 use std::io::{BufWriter, IsTerminal, Write};
@@ -166,8 +167,12 @@ impl<R: Record> Summary<R> {
                 }
             }
         }
+        // a NaN is kept, not skipped (the drivers stop before recording one)
         for (k, p) in self.peak.iter_mut().enumerate() {
-            *p = p.max(s.wrench(k).abs());
+            let w = s.wrench(k).abs();
+            if w.is_nan() || w > *p {
+                *p = w;
+            }
         }
         let t = s.thrusts();
         if self.peak_thrust.len() < t.len() {
@@ -248,8 +253,30 @@ pub struct RunInfo {
     pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
 }
 
+/// A time (s) with the digits that matter ([`Seconds`]).
+pub fn seconds(t: f64) -> String {
+    Seconds(t).to_string()
+}
+
+/// Refuses limits that would switch the guards off (NaN compares false with every size).
+pub fn check_limits(args: &RunArgs) -> Result<(), RunError> {
+    for (flag, v) in [
+        ("--max-output-mb", args.max_output_mb),
+        ("--max-steps", args.max_steps),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(RunError::new(
+                Code::Invalid,
+                format!("{flag} {v}: a limit must be a finite number, at least 0"),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Refuses runs whose output would be unreasonably large before they start.
 fn check_size<R: Record>(info: &RunInfo, args: &RunArgs) -> Result<(), RunError> {
+    check_limits(args)?;
     let rows = info.expected_samples as u64;
     let bytes = rows * (R::header().len() * MAX_FIELD) as u64;
     if bytes as f64 > args.max_output_mb * 1e6 {
@@ -400,21 +427,27 @@ fn execute<R: Record + plots::Plotted>(
     let text = serde_json::to_string_pretty(&manifest)
         .map_err(|e| io_err("serialise", &manifest_path, e))?;
     std::fs::write(&manifest_path, text).map_err(|e| io_err("write", &manifest_path, e))?;
-    staging.commit()?;
 
+    // the summary is printed before the results are moved into place: when stdout cannot take
+    // it, nothing is replaced and the exit code (3) says the previous results are intact
     let text = summary_text(
         info, &summary, &manifest, horizon, stats, stopped, wall, &out,
     );
-    print_stdout(&text).map_err(|e| {
-        RunError::new(
+    if let Err(e) = print_stdout(&text) {
+        return Err(RunError::new(
             e.code,
             format!(
-                "{} (the results were written to {})",
+                "{}; nothing was moved into {}, which keeps its previous contents{}",
                 e.message,
-                out.display()
+                out.display(),
+                match &stopped {
+                    Some(why) => format!(" (the run had also stopped early: {why})"),
+                    None => String::new(),
+                }
             ),
-        )
-    })?;
+        ));
+    }
+    staging.commit()?;
     match stopped {
         None => Ok(()),
         Some(e) => Err(RunError::new(
@@ -423,17 +456,50 @@ fn execute<R: Record + plots::Plotted>(
                 "the simulation stopped: {e}; the {} samples up to t = {} s are in {}, marked \
                  incomplete in its manifest{}",
                 summary.samples,
-                summary.last.map_or(0.0, |s| s.t()),
+                seconds(summary.last.map_or(0.0, |s| s.t())),
                 out.display(),
-                if info.covered {
-                    ". The plant is the ideal one the theorem covers, so the exact closed loop \
-                     cannot diverge: the integrator did; a smaller --step (or --method rkmk45) \
-                     integrates it"
-                } else {
-                    ""
-                }
+                advice(&e, scenario, info.covered)
             ),
         )),
+    }
+}
+
+/// What to do about a run that stopped, from what stopped it and how it was integrated.
+fn advice(e: &IntegrationError, scenario: &AnyScenario, covered: bool) -> String {
+    let method = scenario.integrator().method;
+    let realistic = matches!(scenario, AnyScenario::Realistic(_));
+    match e {
+        IntegrationError::ReferenceNonFinite { .. } => {
+            ". The reference overflows f64: make its parameters (the helix or figure-eight, \
+             the inertia) smaller"
+                .into()
+        }
+        IntegrationError::StepTooSmall { .. } => ". Raise --rtol or --atol (the tolerances may \
+             be below what f64 can meet), or integrate with --method rkmk4 and a small --step"
+            .into(),
+        IntegrationError::NonFinite { .. } | IntegrationError::Diverged { .. } if covered => {
+            match method {
+                Method::Rkmk4 => ". The plant is the ideal one the theorem covers, so the exact \
+                     closed loop cannot diverge: the integrator did; a smaller --step (or \
+                     --method rkmk45) integrates it"
+                    .into(),
+                Method::Rkmk45 => ". The plant is the ideal one the theorem covers, so the exact \
+                     closed loop cannot diverge: the integrator did; smaller --rtol and --atol \
+                     integrate it"
+                    .into(),
+            }
+        }
+        IntegrationError::NonFinite { .. } | IntegrationError::Diverged { .. } if realistic => {
+            ". The theorem does not cover this vehicle (thruster limits and lag, sampling, noise, \
+             the damping and current the controller does not model); the trajectory, the thrusts \
+             and L_E in the output show where it left the path"
+                .into()
+        }
+        IntegrationError::NonFinite { .. } | IntegrationError::Diverged { .. } => ". The \
+             theorem does not cover this plant (its damping, current or disturbance is unknown \
+             to the controller); a smaller --step tells the integrator's part from the plant's"
+            .into(),
+        IntegrationError::Stopped { .. } => String::new(),
     }
 }
 
@@ -475,20 +541,21 @@ fn summary_text<R: Record>(
             "Kirchhoff: {} ({} samples, {} s simulated)",
             R::TITLE,
             s.samples,
-            horizon
+            seconds(horizon)
         ),
         Some(e) => writeln!(
             text,
-            "Kirchhoff: {}: STOPPED at t = {} s of {horizon} s ({} samples): {e}",
+            "Kirchhoff: {}: STOPPED at t = {} s of {} s ({} samples): {e}",
             R::TITLE,
-            e.time(),
+            seconds(e.time()),
+            seconds(horizon),
             s.samples
         ),
     };
     let which = if stopped.is_none() {
         "final".to_string()
     } else {
-        format!("last (t = {last_t} s)")
+        format!("last (t = {} s)", seconds(last_t))
     };
     if let (Some(first), Some(last)) = (&s.first, &s.last) {
         let (pos, att, mom) = last.errors();
@@ -530,12 +597,13 @@ fn summary_text<R: Record>(
             text,
             "  {label}{}rose between {} of the {pairs} consecutive sample pairs (beyond \
              {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from {:.2e}; the \
-             largest rise {rise:.1e} (from {from:.2e}, {}) at t = {t} s",
+             largest rise {rise:.1e} (from {from:.2e}, {}) at t = {} s",
             if info.covered { "NO: " } else { "" },
             s.rises,
-            s.first_rise.map_or(0.0, |f| f.1),
+            seconds(s.first_rise.map_or(0.0, |f| f.1)),
             s.first_rise.map_or(0.0, |f| f.0),
-            relative(rise, from)
+            relative(rise, from),
+            seconds(t)
         ),
     };
     let _ = if info.covered {
@@ -581,7 +649,8 @@ fn summary_text<R: Record>(
         (None, None) => writeln!(text, "  integrator            RKMK 5(4)"),
         (None, Some((steps, step))) => writeln!(
             text,
-            "  integrator            RKMK4, {steps} steps of {step} s"
+            "  integrator            RKMK4, {steps} steps of {} s",
+            seconds(step)
         ),
     };
     let _ = writeln!(

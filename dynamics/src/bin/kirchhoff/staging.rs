@@ -124,12 +124,15 @@ fn exchange(new: &Path, target: &Path) -> std::io::Result<()> {
     std::fs::rename(&old, new)
 }
 
-/// An existing output folder may be replaced only if it is empty or was written by kirchhoff.
+/// An existing output folder may be replaced only if it is empty or holds nothing but what a
+/// kirchhoff run wrote: a kirchhoff `manifest.json` and the regular files its `files` list
+/// names. Anything else in it (a user's file, a folder, a link) refuses the replacement,
+/// naming the first such entry, so that no file a run did not write is ever deleted.
 fn check_replaceable(target: &Path) -> Result<(), RunError> {
     let Ok(meta) = std::fs::symlink_metadata(target) else {
         return Ok(());
     };
-    let refuse = |why: &str| {
+    let refuse = |why: String| {
         Err(RunError::new(
             Code::Invalid,
             format!(
@@ -139,24 +142,58 @@ fn check_replaceable(target: &Path) -> Result<(), RunError> {
         ))
     };
     if !meta.is_dir() {
-        return refuse("it is not a folder");
+        return refuse("it is not a folder".into());
     }
-    let empty = std::fs::read_dir(target)
-        .map_err(|e| io_err("read", target, e))?
-        .next()
-        .is_none();
-    if empty {
+    let mut entries: Vec<(String, std::fs::FileType)> = Vec::new();
+    for e in std::fs::read_dir(target).map_err(|e| io_err("read", target, e))? {
+        let e = e.map_err(|e| io_err("read", target, e))?;
+        let kind = e
+            .file_type()
+            .map_err(|err| io_err("read", &e.path(), err))?;
+        entries.push((e.file_name().to_string_lossy().into_owned(), kind));
+    }
+    if entries.is_empty() {
         return Ok(());
     }
-    let manifest = std::fs::read_to_string(target.join("manifest.json")).unwrap_or_default();
-    match serde_json::from_str::<serde_json::Value>(&manifest) {
-        Ok(v)
-            if v["generator"]
-                .as_str()
-                .is_some_and(|g| g.starts_with("kirchhoff ")) =>
-        {
-            Ok(())
+    entries.sort_by(|a, b| a.0.cmp(&b.0));
+    let listed = match written_files(&target.join("manifest.json")) {
+        Some(files) => files,
+        None => {
+            return refuse(
+                "it is not the output of a kirchhoff run (no kirchhoff manifest.json)".into(),
+            );
         }
-        _ => refuse("it is not the output of a kirchhoff run (no kirchhoff manifest.json)"),
+    };
+    for (name, kind) in &entries {
+        if !kind.is_file() || !listed.iter().any(|f| f == name) {
+            return refuse(format!(
+                "it holds {}, which a kirchhoff run did not write",
+                target.join(name).display()
+            ));
+        }
     }
+    Ok(())
+}
+
+/// The files a kirchhoff manifest (of a run or of a sweep) says its run wrote, the manifest
+/// itself included; `None` when the file is missing, too large or not such a manifest.
+fn written_files(path: &Path) -> Option<Vec<String>> {
+    let meta = std::fs::symlink_metadata(path).ok()?;
+    if !meta.is_file() || meta.len() > kirchhoff_dynamics::config::MAX_CONFIG_BYTES {
+        return None;
+    }
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    if !v["generator"]
+        .as_str()
+        .is_some_and(|g| g.starts_with("kirchhoff "))
+    {
+        return None;
+    }
+    let mut files: Vec<String> = v["files"]
+        .as_array()?
+        .iter()
+        .map(|f| f.as_str().map(str::to_string))
+        .collect::<Option<_>>()?;
+    files.push("manifest.json".into());
+    Some(files)
 }
