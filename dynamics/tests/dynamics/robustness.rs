@@ -124,6 +124,69 @@ fn fixed_step_driver_fails_on_non_finite_states() {
     assert!(run.samples().is_err());
 }
 
+/// The paper's helix whose desired sample is replaced from `after` on: a feed-forward that is
+/// NaN (the reference is not finite) or a desired momentum so large that the wrench overflows
+/// (the reference finite).
+struct Spoiled {
+    helix: kirchhoff_dynamics::trajectory::HelixTrajectory,
+    after: f64,
+    nan_feed_forward: bool,
+}
+
+impl kirchhoff_dynamics::trajectory::Trajectory<kirchhoff_lie::SE3<f64>, 6> for Spoiled {
+    fn desired(&self, t: f64) -> kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6> {
+        let mut d = self.helix.desired(t);
+        if t > self.after {
+            if self.nan_feed_forward {
+                d.w.0[4] = f64::NAN;
+            } else {
+                d.p.0[3] = 1e300;
+            }
+        }
+        d
+    }
+}
+
+/// A run stops before it records a sample whose wrench, `L_E` or reference is not finite, and
+/// says which: no recorded sample has a NaN (a summary of its peaks would skip one).
+#[test]
+fn no_sample_with_a_non_finite_value_is_recorded() {
+    use kirchhoff_dynamics::sim::{ClosedLoop, simulate};
+    let mut s = Scenario::paper();
+    s.integrator.horizon = 0.5;
+    s.integrator.output_every = 1;
+    let run = s.build().unwrap();
+    for nan_feed_forward in [true, false] {
+        let trajectory = Spoiled {
+            helix: run.helix,
+            after: 0.05,
+            nan_feed_forward,
+        };
+        let cl = ClosedLoop {
+            plant: &run.plant,
+            tracker: &run.tracker,
+            trajectory: &trajectory,
+        };
+        let mut samples = Vec::new();
+        let e = simulate(&cl, run.x0, &run.settings, |x| samples.push(*x)).unwrap_err();
+        if nan_feed_forward {
+            assert!(
+                matches!(e, IntegrationError::ReferenceNonFinite { .. }),
+                "{e:?}"
+            );
+            assert!(e.to_string().contains("desired trajectory"), "{e}");
+        } else {
+            assert!(matches!(e, IntegrationError::NonFinite { .. }), "{e:?}");
+        }
+        assert!(e.time() > 0.05 && e.time() < 0.06, "{e}");
+        assert!(!samples.is_empty());
+        for x in &samples {
+            assert!(x.wrench.0.iter().all(|w| w.is_finite()), "t = {}", x.t);
+            assert!(x.lyapunov.is_finite() && x.dissipation.is_finite());
+        }
+    }
+}
+
 /// The divergence bound is stated and checked at every recorded sample.
 #[test]
 fn divergence_bound_is_the_stated_one() {
@@ -367,7 +430,8 @@ proptest! {
     ) {
         if let Ok(s) = StepSettings::new(step, horizon, every) {
             prop_assert!(s.steps() >= 1 && (s.steps() as f64) <= kirchhoff_dynamics::sim::MAX_STEPS);
-            prop_assert_eq!(s.time(s.steps()), if (s.steps() as f64 * step - horizon).abs() > 1e-9 * horizon { horizon } else { s.steps() as f64 * step });
+            // the last step ends exactly at the horizon
+            prop_assert_eq!(s.time(s.steps()), horizon);
         }
         if let Ok(a) = AdaptiveSettings::new(rtol, atol, horizon, step) {
             prop_assert!(a.initial_step() > 0.0 && a.min_step() > 0.0);

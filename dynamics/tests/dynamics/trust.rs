@@ -653,3 +653,199 @@ fn messages_name_the_field_and_the_value() {
     }
     assert!(!x.exists());
 }
+
+/// A random sweep setting: a spec file (its fields valid, out of range, of the wrong type or
+/// unknown), flags, a shard count, which shard folders are handed to the merge and how one of
+/// them is tampered with.
+#[derive(Clone, Debug)]
+struct Case {
+    spec: Vec<(&'static str, String)>,
+    flags: Vec<&'static str>,
+    shards: usize,
+    /// Indices into the shard folders; an index past the last is a shard of another sweep.
+    given: Vec<usize>,
+    tamper: Option<(usize, u8)>,
+}
+
+fn case() -> impl proptest::strategy::Strategy<Value = Case> {
+    use proptest::prelude::*;
+    let field = prop_oneof![
+        3 => (1usize..7).prop_map(|n| ("samples", n.to_string())),
+        3 => (0u64..4).prop_map(|n| ("seed", n.to_string())),
+        3 => prop_oneof![Just("1.0"), Just("3.0")].prop_map(|v| ("max_angle", v.to_string())),
+        2 => Just(("max_position", "0.2".to_string())),
+        2 => Just(("inertia_error", "0.1".to_string())),
+        2 => prop_oneof![Just("0.3"), Just("0.5")].prop_map(|v| ("horizon", v.to_string())),
+        2 => prop_oneof![Just("\"rkmk4\""), Just("\"rkmk45\"")]
+            .prop_map(|v| ("method", v.to_string())),
+        // refused: out of range, of the wrong type, unknown
+        1 => prop_oneof![
+            Just(("max_angle", "4.0".to_string())),
+            Just(("max_position", "-0.5".to_string())),
+            Just(("inertia_error", "1.5".to_string())),
+            Just(("horizon", "\"long\"".to_string())),
+            Just(("method", "\"euler\"".to_string())),
+            Just(("unknown_field", "1".to_string())),
+        ],
+    ];
+    let flag = prop_oneof![
+        3 => prop_oneof![
+            Just("--samples=4"),
+            Just("--seed=2"),
+            Just("--max-angle=2"),
+            Just("--horizon=0.4"),
+            Just("--set=gains.k_xp=[[30,0,0],[0,30,0],[0,0,30]]"),
+        ],
+        // refused
+        1 => prop_oneof![
+            Just("--max-angle=7"),
+            Just("--set=perturbation.position=[0,0,0]"),
+            Just("--set=helix.radius=-"),
+            Just("--step=0.01"),
+            Just("--scenario=cybership2-figure-eight"),
+        ],
+    ];
+    let given = prop_oneof![
+        // every shard, in some order
+        2 => Just(Vec::new()),
+        1 => proptest::collection::vec(0usize..5, 1..5),
+    ];
+    (
+        proptest::collection::vec(field, 0..4),
+        proptest::collection::vec(flag, 0..3),
+        1usize..4,
+        given,
+        proptest::option::weighted(0.3, (0usize..4, 0u8..4)),
+        any::<bool>(),
+    )
+        .prop_map(|(spec, flags, shards, given, tamper, reverse)| Case {
+            spec,
+            flags,
+            shards,
+            given: if given.is_empty() {
+                let mut all: Vec<usize> = (0..shards).collect();
+                if reverse {
+                    all.reverse();
+                }
+                all
+            } else {
+                given
+            },
+            tamper,
+        })
+}
+
+/// Runs `kirchhoff` with args; a panic or a signal fails the property.
+fn kirchhoff(args: &[String]) -> Output {
+    let o = run(bin().args(args));
+    assert!(
+        matches!(o.status.code(), Some(0..=4)),
+        "{args:?}: {:?} {}",
+        o.status,
+        stderr(&o)
+    );
+    o
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig {
+        cases: std::env::var("KIRCHHOFF_SWEEP_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(24),
+        ..proptest::prelude::ProptestConfig::default()
+    })]
+    /// Whatever spec file, flags and shard folders are given, `sweep` and `sweep-merge` never
+    /// panic, and a merge that exits 0 wrote exactly the unsharded sweep's table.
+    #[test]
+    fn sweeps_and_merges_exit_0_only_with_the_unsharded_result(c in case()) {
+        let s = Scratch::new("prop");
+        // later fields replace earlier ones (a key twice is not TOML)
+        let mut fields = std::collections::BTreeMap::from([
+            ("horizon", "0.3".to_string()),
+            ("samples", "3".to_string()),
+        ]);
+        fields.extend(c.spec.iter().cloned());
+        let spec: String = fields.iter().map(|(k, v)| format!("{k} = {v}\n")).collect();
+        let file = s.file("spec.toml", &spec);
+        let base: Vec<String> = ["sweep", "--spec", file.to_str().unwrap()]
+            .iter()
+            .map(|x| x.to_string())
+            .chain(c.flags.iter().map(|f| f.to_string()))
+            .collect();
+        let with = |extra: &[String]| [base.clone(), extra.to_vec()].concat();
+        let whole = s.join("whole");
+        let o = kirchhoff(&with(&["--out".into(), whole.display().to_string()]));
+        let unsharded = o.status.success().then(|| read(&whole.join("sweep.csv")));
+        let mut dirs = Vec::new();
+        for k in 0..c.shards {
+            let d = s.join(&format!("s{k}"));
+            let o = kirchhoff(&with(&[
+                format!("--shard={k}/{}", c.shards),
+                "--out".into(),
+                d.display().to_string(),
+            ]));
+            if o.status.success() {
+                dirs.push(d);
+            }
+        }
+        // a shard of another sweep (another seed)
+        let foreign = s.join("foreign");
+        let o = kirchhoff(&with(&[
+            "--seed=99".into(),
+            format!("--shard=0/{}", c.shards),
+            "--out".into(),
+            foreign.display().to_string(),
+        ]));
+        // the foreign sweep whole: what a merge of its shards alone must equal
+        let foreign_whole = s.join("foreign-whole");
+        let fw = kirchhoff(&with(&[
+            "--seed=99".into(),
+            "--out".into(),
+            foreign_whole.display().to_string(),
+        ]));
+        let foreign_unsharded = fw.status.success().then(|| read(&foreign_whole.join("sweep.csv")));
+        let mut given: Vec<PathBuf> = c
+            .given
+            .iter()
+            .filter_map(|&i| if i < dirs.len() { Some(dirs[i].clone()) } else if o.status.success() { Some(foreign.clone()) } else { None })
+            .collect();
+        if given.is_empty() {
+            given = dirs.clone();
+        }
+        if let Some((which, how)) = c.tamper
+            && let Some(d) = given.get(which % given.len().max(1)).cloned()
+        {
+            {
+                let t = s.join(&format!("tampered{which}"));
+                std::fs::create_dir_all(&t).unwrap();
+                for f in ["manifest.json", "sweep.csv"] {
+                    let _ = std::fs::copy(d.join(f), t.join(f));
+                }
+                if let Ok(csv) = std::fs::read_to_string(t.join("sweep.csv")) {
+                    let mut l: Vec<&str> = csv.lines().collect();
+                    match how {
+                        0 if l.len() > 1 => { l.push(l[1]); }
+                        1 if l.len() > 2 => l.swap(1, 2),
+                        2 if l.len() > 1 => { l.pop(); }
+                        _ => {}
+                    }
+                    std::fs::write(t.join("sweep.csv"), l.join("\n") + "\n").unwrap();
+                }
+                let k = which % given.len();
+                given[k] = t;
+            }
+        }
+        let merged = s.join("merged");
+        let mut args = vec!["sweep-merge".to_string()];
+        args.extend(given.iter().map(|d| d.display().to_string()));
+        args.extend(["--out".to_string(), merged.display().to_string()]);
+        let o = kirchhoff(&args);
+        if o.status.success() {
+            // the shards of one sweep: the foreign one's alone, or else this one's
+            let all_foreign = given.iter().all(|d| *d == foreign);
+            let u = if all_foreign { foreign_unsharded.as_ref() } else { unsharded.as_ref() };
+            proptest::prop_assert!(u.is_some(), "merged a sweep that cannot run unsharded: {c:?}");
+            proptest::prop_assert_eq!(&read(&merged.join("sweep.csv")), u.unwrap(), "{:?}", c);
+        } else {
+            proptest::prop_assert!(!merged.exists(), "a refused merge wrote {}", merged.display());
+        }
+    }
+}

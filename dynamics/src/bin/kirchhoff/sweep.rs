@@ -89,7 +89,8 @@ fn replaced(path: &str, realistic: bool) -> bool {
         || (realistic && REPLACED_REALISTIC.iter().any(|r| hit(r)))
 }
 
-/// Reads a sweep file: a regular file of at most [`config::MAX_CONFIG_BYTES`].
+/// Reads a sweep file: a regular file of at most
+/// [`MAX_CONFIG_BYTES`](kirchhoff_dynamics::config::MAX_CONFIG_BYTES).
 fn read_spec(p: &Path) -> Result<SweepSpec, RunError> {
     let text = kirchhoff_dynamics::config::read_limited(p).map_err(|e| invalid(e.to_string()))?;
     toml::from_str(&text).map_err(|e| invalid(format!("{}: {}", p.display(), e.message())))
