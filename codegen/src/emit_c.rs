@@ -236,7 +236,7 @@ pub fn files(functions: &[Traced], p: Precision) -> Result<(String, String), Err
     let intro = format!(
         "/* Kirchhoff's generated controller code ({}), written by kirchhoff-codegen from the\n \
          * generic code of kirchhoff-dynamics: C99, no allocation, no globals, no library calls.\n \
-         * Do not edit; regenerate with `cargo run -p kirchhoff-codegen -- export --lang c`. */\n",
+         * Do not edit; regenerate with `cargo run -p kirchhoff-generated-functions -- export --lang c`. */\n",
         c_type(p)
     );
     let mut h = format!(

@@ -15,22 +15,19 @@
 //! * [`emit`]: dead-code elimination, shared subexpressions bound once, operation counts, Rust
 //!   emission through `quote`, `syn` and `prettyplease`; [`emit_c`]: the same graphs as C99,
 //!   the same operations in the same order;
-//! * [`functions`]: the paper's SE(3) functions and the planar vessel's law, declared through
-//!   the public API (what `kirchhoff-generated` compiles);
-//! * [`build`]: the build-script helper;
-//! * [`embedded`]: the generated code run on an emulated Cortex-M4F, its flash and stack.
+//! * [`build`]: the build-script helper.
 //!
-//! `cargo run -p kirchhoff-codegen -- ops` prints the counts of the declared functions;
-//! `-- print` the source; `-- export --scalar f32 --out DIR` writes standalone files (`--lang c`
-//! for C); `-- footprint` the flash and stack of each function on a Cortex-M4F.
+//! The crate depends on `kirchhoff-lie` alone: the functions it generates are the user's. The
+//! paper's own (what `kirchhoff-generated` compiles) are declared in
+//! `kirchhoff-generated-functions`, whose `kirchhoff-generate` command prints their operation
+//! counts (`ops`), their source (`print`), standalone files (`export`, `--lang c` for C) and their
+//! footprint on a Cortex-M4F (`footprint`).
 
 pub mod build;
-pub mod embedded;
 pub mod emit;
 pub mod emit_c;
 pub mod expr;
 pub mod function;
-pub mod functions;
 pub mod kinds;
 
 pub use emit::{OpCount, Precision};
@@ -68,9 +65,9 @@ pub fn generate(functions: &[Function], precisions: &[Precision]) -> Result<Stri
     emit::file(&trace_all(functions)?, precisions)
 }
 
-/// The standalone file `cargo run -p kirchhoff-codegen -- export` writes for one precision
+/// The standalone file `cargo run -p kirchhoff-generated-functions -- export` writes for one precision
 /// (`no_std`, no dependencies): a header and [`generate`]'s source. The repository keeps the
-/// f64 export of [`functions::all`] as `generated/export/kirchhoff_generated_f64.rs`, for
+/// f64 export of the paper's functions (`kirchhoff_generated_functions::all`) as `generated/export/kirchhoff_generated_f64.rs`, for
 /// review; a test fails when it is stale.
 pub fn export(functions: &[Function], precision: Precision) -> Result<String, Error> {
     let name = precision.name();
@@ -98,8 +95,9 @@ pub fn export_c(functions: &[Function], precision: Precision) -> Result<(String,
     emit_c::files(&trace_all(functions)?, precision)
 }
 
-/// The table `cargo run -p kirchhoff-codegen -- ops` prints: every function's operation count,
-/// one line each. The README quotes it for [`functions::all`]; a test keeps the two equal.
+/// The table `cargo run -p kirchhoff-generated-functions -- ops` prints: every function's operation count,
+/// one line each, for any declaration set. The README quotes it for the paper's functions; a
+/// test keeps the two equal.
 pub fn ops_table(functions: &[Function]) -> Result<String, Error> {
     let line = |name: &str, c: [String; 6]| {
         format!(

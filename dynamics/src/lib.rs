@@ -58,21 +58,12 @@
 //! | [`controller`] | the tracker on any group, the Lyapunov function | `eq:tau_input`, `eq:f_input` |
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
-//! | [`scenario`] | the paper's scenario, every parameter in one place | `sec:simulation` |
-//! | [`planar`] | the planar scenario: CyberShip II along a figure-eight on SE(2) | |
 //! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
-//! | `config` (feature `config`) | scenario files (TOML) and run manifests (JSON), typed errors | |
 #![cfg_attr(not(feature = "std"), no_std)]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 
-/// The repository's README, whose examples run as doctests.
-#[cfg(doctest)]
-#[doc = include_str!("../../README.md")]
-pub struct Readme;
-
 pub mod allocation;
-#[cfg(feature = "config")]
-pub mod config;
 pub mod controller;
 pub mod error;
 pub mod gains;
@@ -80,16 +71,11 @@ pub mod inertia;
 pub mod integrator;
 pub mod linearization;
 pub mod model;
-pub mod planar;
-pub mod realistic;
 pub mod reference;
 pub mod sampled;
-pub mod scenario;
 #[cfg(feature = "serde")]
 pub mod serde_matrix;
 pub mod sim;
-#[cfg(feature = "std")]
-pub mod sweep;
 pub mod trajectory;
 pub mod validation;
 pub mod vehicle;

@@ -2,7 +2,7 @@
 //! on the right, `R exp(δθ^×)`, the position inertial, the momenta body-frame), by dual numbers
 //! of the generic code: the plant's `A`, `B`, the law's `K`, the continuous closed loop
 //! `A + BK` and the sampled one `e^{AT} + ∫₀ᵀ e^{As} ds B K` (`docs/math.md`, section 10). Used by
-//! the study of the inertial origin (`cargo run --release -p kirchhoff-dynamics --example
+//! the study of the inertial origin (`cargo run --release -p kirchhoff-sim --example
 //! origin_study`).
 
 use crate::controller::SE3Tracker;

@@ -214,8 +214,19 @@ impl fmt::Display for Number {
     }
 }
 
-/// Checks that a parameter is positive and finite; returns it.
-pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
+/// Checks that a parameter is positive and finite; returns it. The checks of this module are
+/// the ones the library's own parameter types use, for a user's types to refuse the same way.
+///
+/// ```
+/// use kirchhoff_dynamics::validation::{ParameterError, finite, positive};
+/// assert_eq!(positive("rate", 100.0), Ok(100.0));
+/// assert!(matches!(positive("rate", 0.0), Err(ParameterError::OutOfRange { what: "rate", .. })));
+/// assert!(matches!(
+///     finite("position", &[0.0, f64::NAN]),
+///     Err(ParameterError::NonFinite { index: Some(1), .. })
+/// ));
+/// ```
+pub fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
@@ -228,7 +239,7 @@ pub(crate) fn positive(what: &'static str, value: f64) -> Result<f64, ParameterE
 }
 
 /// Checks that a parameter is non-negative and finite; returns it.
-pub(crate) fn non_negative(what: &'static str, value: f64) -> Result<f64, ParameterError> {
+pub fn non_negative(what: &'static str, value: f64) -> Result<f64, ParameterError> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
@@ -242,7 +253,7 @@ pub(crate) fn non_negative(what: &'static str, value: f64) -> Result<f64, Parame
 
 /// Checks that every entry is finite, naming the first that is not (by index when there are
 /// several).
-pub(crate) fn finite(what: &'static str, values: &[f64]) -> Result<(), ParameterError> {
+pub fn finite(what: &'static str, values: &[f64]) -> Result<(), ParameterError> {
     match values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         Some((i, &value)) => Err(ParameterError::NonFinite {
             what,
@@ -359,7 +370,7 @@ pub(crate) fn finite_symmetric<const N: usize>(
 
 /// A current acts on a vehicle only through its damping (in an ideal fluid a uniform current
 /// exerts no force): refuses a nonzero `current` when every damping coefficient is zero.
-pub(crate) fn current_needs_damping<'a>(
+pub fn current_needs_damping<'a>(
     damping: impl IntoIterator<Item = &'a f64>,
     current: &[f64],
 ) -> Result<(), ParameterError> {

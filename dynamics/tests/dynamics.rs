@@ -3,16 +3,11 @@
 mod dynamics {
     pub mod allocation;
     pub mod clarabel;
-    pub mod cli;
     pub mod common;
     pub mod controller;
     pub mod error;
     pub mod integrator;
     pub mod model;
     pub mod planar;
-    pub mod robustness;
-    pub mod sampled;
-    pub mod scenario;
     pub mod trajectory;
-    pub mod trust;
 }

@@ -13,10 +13,10 @@ use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
-use kirchhoff_dynamics::scenario::Scenario;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
 use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3};
+use kirchhoff_sim::scenario::Scenario;
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -78,7 +78,7 @@ fn bench(c: &mut Criterion) {
     }
 
     let args = kirchhoff_generated::f64::TrackingArgs::from_storage(
-        &kirchhoff_codegen::functions::tracking_args(&x, &d, &t)
+        &kirchhoff_generated_functions::tracking_args(&x, &d, &t)
             .storage()
             .try_into()
             .expect("the generated struct's length"),
@@ -100,7 +100,7 @@ fn bench(c: &mut Criterion) {
 
     // the lanes form: time per state for L = 1 (the scalar function), 2, 4, 8, f64 and f32
     let storage: [f64; kirchhoff_generated::f64::TrackingArgs::LEN] =
-        kirchhoff_codegen::functions::tracking_args(&x, &d, &t)
+        kirchhoff_generated_functions::tracking_args(&x, &d, &t)
             .storage()
             .try_into()
             .expect("length");
@@ -141,7 +141,7 @@ fn bench(c: &mut Criterion) {
             let x = black_box(&x);
             let mut jac = [[0.0; 12]; 6];
             for j in 0..12 {
-                let xs = kirchhoff_codegen::functions::perturb(x, j);
+                let xs = kirchhoff_generated_functions::perturb(x, j);
                 let w = dt.wrench(&xs, black_box(&dd));
                 for (k, row) in jac.iter_mut().enumerate() {
                     row[j] = w.0[k].du;

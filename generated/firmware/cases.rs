@@ -5,10 +5,10 @@
 //! reference values from them.
 
 use kirchhoff_codegen::StoreArguments;
-use kirchhoff_codegen::functions::planar::planar_args;
-use kirchhoff_codegen::functions::{lyapunov_args, tracking_args};
-use kirchhoff_dynamics::planar::PlanarScenario;
-use kirchhoff_dynamics::scenario::Scenario;
+use kirchhoff_generated_functions::planar::planar_args;
+use kirchhoff_generated_functions::{lyapunov_args, tracking_args};
+use kirchhoff_sim::planar::PlanarScenario;
+use kirchhoff_sim::scenario::Scenario;
 
 /// Times of the samples (s): the large initial error, the transient, near convergence.
 pub const TIMES: [f64; 8] = [0.0, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 30.0];

@@ -20,7 +20,7 @@
 //!
 //! Each function's documentation states its operation count. To read the code, see
 //! `generated/export/kirchhoff_generated_f64.rs` in the repository (kept current by a test), or
-//! run `cargo run -p kirchhoff-codegen -- export --scalar f64 --out DIR`, which writes it anew.
+//! run `cargo run -p kirchhoff-generated-functions -- export --scalar f64 --out DIR`, which writes it anew.
 #![no_std]
 #![forbid(unsafe_code)]
 

@@ -1,4 +1,4 @@
-//! The C99 backend (`kirchhoff-codegen -- export --lang c`): the header and source compile with
+//! The C99 backend (`kirchhoff-generate export --lang c`): the header and source compile with
 //! the system C compiler under `-std=c99 -Wall -Wextra -Werror -pedantic -ffp-contract=off`,
 //! and every C function returns the same bits as the generated Rust function, in f64 and f32,
 //! on random arguments, for every declared function (the paper's and the planar law); in f64
@@ -8,8 +8,8 @@
 use super::common::{Args, desired, planar_args, state};
 use crate::rust_outputs;
 use kirchhoff_codegen::emit_c::{prefix, struct_name};
-use kirchhoff_codegen::functions::all;
 use kirchhoff_codegen::{Precision, Shape, StoreArguments, Traced};
+use kirchhoff_generated_functions::all;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, TestRunner};

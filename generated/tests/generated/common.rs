@@ -3,13 +3,13 @@
 
 pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
-use kirchhoff_codegen::functions::{ControlLaw, TrackingArgs, lyapunov_args, tracking_args};
 use kirchhoff_codegen::{Arguments, Body, StoreArguments};
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_generated::{f32 as g32, f64 as g64};
+use kirchhoff_generated_functions::{ControlLaw, TrackingArgs, lyapunov_args, tracking_args};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{SE3, SE3Cotangent, Scalar};
 use kirchhoff_proofs::rational::Q;
@@ -135,9 +135,9 @@ pub fn close(a: &[f64], b: &[f64], tol: f64) -> Result<(), String> {
 
 /// Random arguments of the planar law: a pose and momentum on Cybership II, a desired sample,
 /// random gains.
-pub fn planar_args() -> impl Strategy<Value = kirchhoff_codegen::functions::planar::PlanarArgs<f64>>
+pub fn planar_args() -> impl Strategy<Value = kirchhoff_generated_functions::planar::PlanarArgs<f64>>
 {
-    use kirchhoff_codegen::functions::planar::PlanarArgs;
+    use kirchhoff_generated_functions::planar::PlanarArgs;
     use kirchhoff_lie::nalgebra::{Matrix2, Vector2};
     use kirchhoff_lie::{Momentum, SE2, SE2Cotangent, SO2};
     let pose = (-3.2..3.2f64, -5.0..5.0f64, -5.0..5.0f64)

@@ -21,8 +21,8 @@ mod generic;
 
 use crate::rust_outputs;
 use kirchhoff_codegen::Body;
-use kirchhoff_codegen::embedded::{self, Report};
-use kirchhoff_codegen::functions::{ControlLaw, TrackingArgs};
+use kirchhoff_generated_functions::embedded::{self, Report};
+use kirchhoff_generated_functions::{ControlLaw, TrackingArgs};
 use std::sync::OnceLock;
 use std::time::Duration;
 
@@ -157,6 +157,6 @@ fn readme_quotes_the_measured_footprint() {
     let readme = include_str!("../../../README.md");
     assert!(
         readme.contains(&table),
-        "README.md's footprint table is stale; `cargo run -p kirchhoff-codegen -- footprint` prints:\n{table}"
+        "README.md's footprint table is stale; `cargo run -p kirchhoff-generated-functions -- footprint` prints:\n{table}"
     );
 }

@@ -2,10 +2,10 @@
 #![allow(clippy::needless_range_loop)] // columns of a Jacobian are indexed by direction
 
 use super::common::*;
-use kirchhoff_codegen::functions::perturb;
 use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::model::LiePoisson;
+use kirchhoff_generated_functions::perturb;
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{LieGroup, SE3, SE3Cotangent, SO3, Scalar, Twist};
 use proptest::prelude::*;

@@ -1,4 +1,4 @@
-//! The planar law, generated through the public API alone (`kirchhoff_codegen::functions::planar`):
+//! The planar law, generated through the public API alone (`kirchhoff_generated_functions::planar`):
 //! the generated f64 and f32 functions against the generic `Tracker::wrench` on SE(2), and the
 //! Jacobian against dual numbers of the generic code (the state moved by the library's own
 //! `exp` over dual numbers, an independent path from the generator's perturbation) and against
@@ -8,8 +8,8 @@
 use super::common::derivative;
 use super::common::{close, planar_args, ulps_of_scale};
 use kirchhoff_codegen::StoreArguments;
-use kirchhoff_codegen::functions::planar::PlanarArgs;
 use kirchhoff_generated::{f32 as g32, f64 as g64};
+use kirchhoff_generated_functions::planar::PlanarArgs;
 use kirchhoff_lie::{Dual, LieGroup, Momentum, SE2, SE2Cotangent, SO2, Twist};
 use proptest::prelude::*;
 

@@ -5,9 +5,9 @@ use super::common::Args;
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
 use kirchhoff_dynamics::model::Plant;
-use kirchhoff_dynamics::scenario::{Run, Scenario};
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Twist};
+use kirchhoff_sim::scenario::{Run, Scenario};
 
 /// The closed loop with the generated f64 law.
 struct Generated<'a>(&'a Run);

@@ -20,7 +20,7 @@ fn crate_has_no_dependencies_and_is_no_std() {
 #[test]
 fn generated_source_uses_no_std_alloc_or_indexing() {
     let code = kirchhoff_codegen::generate(
-        &kirchhoff_codegen::functions::all(),
+        &kirchhoff_generated_functions::all(),
         &[
             kirchhoff_codegen::Precision::F64,
             kirchhoff_codegen::Precision::F32,

@@ -4,11 +4,11 @@
 
 use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::error::equivariant_error;
-use kirchhoff_dynamics::scenario::Scenario;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::Matrix3;
 use kirchhoff_lie::{SE3Cotangent, Twist};
 use kirchhoff_proofs::strategies::{desired, gains, state};
+use kirchhoff_sim::scenario::Scenario;
 use proptest::prelude::*;
 
 proptest! {
@@ -54,7 +54,7 @@ fn args(
     t: &kirchhoff_dynamics::controller::SE3Tracker<f64>,
 ) -> kirchhoff_generated::f64::TrackingArgs {
     use kirchhoff_codegen::StoreArguments;
-    let s = kirchhoff_codegen::functions::tracking_args(x, d, t).storage();
+    let s = kirchhoff_generated_functions::tracking_args(x, d, t).storage();
     kirchhoff_generated::f64::TrackingArgs::from_storage(&s.try_into().expect("length"))
 }
 

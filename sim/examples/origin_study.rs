@@ -1,0 +1,97 @@
+//! How the paper's controller depends on the inertial origin, and what re-anchoring changes
+//! (`docs/math.md`, section 10): for the desired state of the default helix at `t = 0` placed
+//! `D` metres from the origin (along the helix's radius), the stiffest eigenvalue of the frozen-time linearised closed loop
+//! and the slowest control rate at which the sampled loop (zero-order hold) is stable, with the
+//! origin fixed and re-anchored at the desired position. Prints the README's table and writes
+//! `docs/img/origin.png`.
+//!
+//! `cargo run --release -p kirchhoff-sim --example origin_study`
+
+use kirchhoff_dynamics::linearization::{law, plant, sampled_limit, spectral_radius};
+use kirchhoff_dynamics::trajectory::Trajectory;
+use kirchhoff_lie::nalgebra::{DMatrix, Vector3};
+use kirchhoff_sim::scenario::Scenario;
+use plotters::prelude::*;
+
+/// Distances from the origin (m).
+const DISTANCES: [f64; 14] = [
+    0.0, 0.5, 1.0, 1.5, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 300.0, 500.0, 1000.0,
+];
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let run = Scenario::paper().build()?;
+    let d0 = run.helix.desired(0.0);
+    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
+    // the desired position at `distance` from the origin, along the helix's initial radius
+    let direction = d0.q.translation.normalize();
+    let study = |distance: f64, reanchor: bool| {
+        let mut d = d0;
+        d.q.translation = if reanchor {
+            Vector3::zeros()
+        } else {
+            direction * distance
+        };
+        let k = law(&run.tracker, &d.state(), &d);
+        let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
+        (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+    };
+    println!(
+        "| distance `|x_d|` (m) | stiffest `|λ|` (1/s), fixed origin | slowest stable rate (Hz), fixed origin | stiffest `|λ|`, re-anchored | slowest stable rate, re-anchored |"
+    );
+    println!("| ---: | ---: | ---: | ---: | ---: |");
+    let mut rows = Vec::new();
+    for &dist in &DISTANCES {
+        let (lf, rf) = study(dist, false);
+        let (la, ra) = study(dist, true);
+        println!("| {dist} | {lf:.3} | {rf:.1} | {la:.3} | {ra:.1} |");
+        rows.push((dist, rf, ra));
+    }
+    let font = include_bytes!("../assets/DejaVuSans.ttf");
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, font);
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/img/origin.png");
+    let root = BitMapBackend::new(path, (900, 560)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            "slowest stable control rate against the distance from the origin",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((0.5f64..1500.0).log_scale(), (10.0f64..1e9).log_scale())?;
+    chart
+        .configure_mesh()
+        .x_desc("distance of the desired position from the inertial origin (m)")
+        .y_desc("rate (Hz)")
+        .draw()?;
+    let pts = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+        rows.iter()
+            .filter(|r| r.0 > 0.0)
+            .map(|r| (r.0, f(r)))
+            .collect()
+    };
+    chart
+        .draw_series(LineSeries::new(pts(|r| r.1), RED.stroke_width(2)))?
+        .label("fixed origin (the paper)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
+    chart
+        .draw_series(LineSeries::new(pts(|r| r.2), BLUE.stroke_width(2)))?
+        .label("re-anchored at the desired position")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+    chart
+        .draw_series(LineSeries::new(
+            vec![(0.5, 100.0), (1500.0, 100.0)],
+            BLACK.stroke_width(1),
+        ))?
+        .label("100 Hz")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()?;
+    root.present()?;
+    println!("wrote {path}");
+    Ok(())
+}

@@ -1,0 +1,463 @@
+//! PNG and SVG plots with an embedded font (DejaVu Sans, `sim/assets/`), so they render on
+//! a machine without system fonts.
+
+use crate::record::Record;
+use kirchhoff_sim::planar::SE2Sample;
+use kirchhoff_sim::realistic::RealisticSample;
+use kirchhoff_sim::scenario::SE3Sample;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+
+const FONT: &[u8] = include_bytes!("../../../assets/DejaVuSans.ttf");
+const SIZE: (u32, u32) = (1000, 700);
+
+type Res = Result<(), String>;
+/// Reads one component of a sample.
+type Component<'a, R> = &'a dyn Fn(&R, usize) -> f64;
+
+/// A recorded sample with a plot of its path: the 3D trajectory on SE(3), the path seen from
+/// above on SE(2).
+pub trait Plotted: Record {
+    /// The path plot's file stem.
+    const PATH_PLOT: &'static str;
+    /// Draws the path.
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res;
+}
+
+impl Plotted for SE3Sample {
+    const PATH_PLOT: &'static str = "trajectory3d";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        trajectory3d(root, s)
+    }
+}
+
+impl Plotted for RealisticSample {
+    const PATH_PLOT: &'static str = "trajectory3d";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        let base: Vec<SE3Sample> = s.iter().map(|r| r.base).collect();
+        trajectory3d(root, &base)
+    }
+}
+
+impl Plotted for SE2Sample {
+    const PATH_PLOT: &'static str = "path";
+    fn path<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[Self]) -> Res {
+        top_down(root, s)
+    }
+}
+
+fn err<E: std::fmt::Display>(e: E) -> String {
+    format!("plotting failed: {e}")
+}
+
+/// Registers the embedded font as `sans-serif` (harmless if done twice).
+pub fn register_font() {
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+}
+
+/// Draws every plot as PNG and SVG (with the thrusts and their bounds, when the vehicle has
+/// thrusters); returns the file names, or an error naming the file.
+pub fn all<R: Plotted>(
+    out: &Path,
+    samples: &[R],
+    thrust_bounds: Option<&(Vec<f64>, Vec<f64>)>,
+) -> Result<Vec<String>, String> {
+    // registering twice (several runs in one process) is harmless
+    let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    let mut files = Vec::new();
+    macro_rules! both {
+        ($name:expr, $f:expr) => {{
+            for ext in ["png", "svg"] {
+                let name = format!("{}.{ext}", $name);
+                let p = out.join(&name);
+                let named = |e: String| format!("{}: {e}", p.display());
+                if ext == "png" {
+                    let root = BitMapBackend::new(&p, SIZE).into_drawing_area();
+                    root.fill(&WHITE).map_err(err).map_err(named)?;
+                    $f(&root).map_err(named)?;
+                    root.present().map_err(err).map_err(named)?;
+                } else {
+                    let root = SVGBackend::new(&p, SIZE).into_drawing_area();
+                    root.fill(&WHITE).map_err(err).map_err(named)?;
+                    $f(&root).map_err(named)?;
+                    root.present().map_err(err).map_err(named)?;
+                }
+                files.push(name);
+            }
+        }};
+    }
+    both!("lyapunov", |r| lyapunov(r, samples));
+    both!(R::PATH_PLOT, |r| R::path(r, samples));
+    both!("momenta", |r| momenta(r, samples));
+    both!("inputs", |r| inputs(r, samples));
+    if let Some(b) = thrust_bounds {
+        both!("thrusters", |r| thrusters(r, samples, b));
+    }
+    Ok(files)
+}
+
+fn time_range<R: Record>(s: &[R]) -> std::ops::Range<f64> {
+    0.0..s.last().map_or(1.0, |l| l.t().max(1e-9))
+}
+
+fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
+    let pts: Vec<(f64, f64)> = s
+        .iter()
+        .map(|x| (x.t(), x.lyapunov().max(1e-300).log10()))
+        .collect();
+    let (lo, hi) = pts
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let mut c = ChartBuilder::on(root)
+        .caption("Lyapunov function log10 L_E(t)", ("sans-serif", 26))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(time_range(s), (lo.floor() - 0.5)..(hi.ceil() + 0.5))
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("t (s)")
+        .y_desc("log10 L")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    c.draw_series(LineSeries::new(pts, BLUE.stroke_width(2)))
+        .map_err(err)?;
+    Ok(())
+}
+
+fn bounds(v: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (lo, hi) = v.fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(x), b.max(x)));
+    let pad = 0.05 * (hi - lo).max(1e-9);
+    (lo - pad)..(hi + pad)
+}
+
+fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sample]) -> Res {
+    let coord = |k: usize| {
+        s.iter()
+            .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
+    };
+    // the frame is z-down: the vertical axis shows height, -z
+    let (xr, yr) = (bounds(coord(0)), bounds(coord(1)));
+    let zr = bounds(coord(2).map(|z| -z));
+    let span = [xr.end - xr.start, yr.end - yr.start, zr.end - zr.start]
+        .into_iter()
+        .fold(0.0, f64::max);
+    let mut c = ChartBuilder::on(root)
+        .caption(
+            "Position: desired (red) and actual (blue, dashed), attitude frames; up is -z",
+            ("sans-serif", 22),
+        )
+        .margin(10)
+        .build_cartesian_3d(xr.clone(), zr.clone(), yr.clone())
+        .map_err(err)?;
+    c.with_projection(|mut p| {
+        p.yaw = 0.6;
+        p.pitch = 0.35;
+        p.scale = 0.85;
+        p.into_matrix()
+    });
+    c.configure_axes()
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(err)?;
+    // axis titles at the far end of each axis (plotters' 3D axes have no descriptions)
+    let (x1, y1, z1) = (xr.end, yr.end, zr.end);
+    let (x0, y0, z0) = (xr.start, yr.start, zr.start);
+    let title = ("sans-serif", 16).into_font().color(&BLACK);
+    for (text, at) in [
+        ("x [m]", (x1, z0, y0)),
+        ("y [m]", (x0, z0, y1)),
+        ("-z [m]", (x0, z1, y0)),
+    ] {
+        c.draw_series(std::iter::once(Text::new(text, at, title.clone())))
+            .map_err(err)?;
+    }
+    let p3 = |v: &kirchhoff_lie::nalgebra::Vector3<f64>| (v[0], -v[2], v[1]);
+    c.draw_series(LineSeries::new(
+        s.iter().map(|x| p3(&x.desired.q.translation)),
+        RED.stroke_width(2),
+    ))
+    .map_err(err)?;
+    c.draw_series(DashedLineSeries::new(
+        s.iter().map(|x| p3(&x.x.q.translation)),
+        8,
+        6,
+        BLUE.stroke_width(2),
+    ))
+    .map_err(err)?;
+    let every = (s.len() / 12).max(1);
+    let len = 0.06 * span;
+    let colors = [
+        RGBColor(230, 120, 0),
+        RGBColor(0, 150, 60),
+        RGBColor(130, 0, 160),
+    ];
+    for x in s.iter().step_by(every) {
+        for q in [&x.desired.q, &x.x.q] {
+            for (k, col) in colors.iter().enumerate() {
+                let a = q.translation;
+                let b = a + q.rotation.matrix().column(k) * len;
+                c.draw_series(LineSeries::new([p3(&a), p3(&b)], col.stroke_width(2)))
+                    .map_err(err)?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The planar path seen from above: desired (red) and actual (blue, dashed), with heading marks.
+fn top_down<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE2Sample]) -> Res {
+    let coord = |k: usize| {
+        s.iter()
+            .flat_map(move |x| [x.x.q.translation[k], x.desired.q.translation[k]])
+    };
+    let (xr, yr) = (bounds(coord(0)), bounds(coord(1)));
+    // equal scales on both axes
+    let span = (xr.end - xr.start).max(yr.end - yr.start);
+    let (cx, cy) = ((xr.start + xr.end) / 2.0, (yr.start + yr.end) / 2.0);
+    let half = 0.5 * span * 1.05;
+    let mut c = ChartBuilder::on(root)
+        .caption(
+            "Path from above: desired (red) and actual (blue, dashed); marks show the heading",
+            ("sans-serif", 22),
+        )
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(
+            (cx - half)..(cx + half),
+            (cy - half * 0.7)..(cy + half * 0.7),
+        )
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("x [m]")
+        .y_desc("y [m]")
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    let p2 = |v: &kirchhoff_lie::nalgebra::Vector2<f64>| (v[0], v[1]);
+    c.draw_series(LineSeries::new(
+        s.iter().map(|x| p2(&x.desired.q.translation)),
+        RED.stroke_width(2),
+    ))
+    .map_err(err)?;
+    c.draw_series(DashedLineSeries::new(
+        s.iter().map(|x| p2(&x.x.q.translation)),
+        8,
+        6,
+        BLUE.stroke_width(2),
+    ))
+    .map_err(err)?;
+    let every = (s.len() / 24).max(1);
+    let len = 0.04 * span;
+    for x in s.iter().step_by(every) {
+        for (q, col) in [(&x.desired.q, RED), (&x.x.q, BLUE)] {
+            let a = q.translation;
+            let b = a + q
+                .rotation
+                .act(&kirchhoff_lie::nalgebra::Vector2::new(len, 0.0));
+            c.draw_series(LineSeries::new([p2(&a), p2(&b)], col.stroke_width(3)))
+                .map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// One panel of components `range` against time, with their desired values or limits.
+fn component_panel<DB: DrawingBackend, R: Record>(
+    area: &DrawingArea<DB, Shift>,
+    s: &[R],
+    title: &str,
+    range: std::ops::Range<usize>,
+    actual: Component<'_, R>,
+    desired: Option<Component<'_, R>>,
+    limits: Option<&[f64]>,
+) -> Res {
+    let mut vals: Vec<f64> = s
+        .iter()
+        .flat_map(|x| range.clone().map(|k| actual(x, k)).collect::<Vec<_>>())
+        .collect();
+    if let Some(d) = desired {
+        vals.extend(
+            s.iter()
+                .flat_map(|x| range.clone().map(|k| d(x, k)).collect::<Vec<_>>()),
+        );
+    }
+    if let Some(l) = limits {
+        vals.extend(range.clone().flat_map(|k| [l[k], -l[k]]));
+    }
+    let mut c = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 20))
+        .margin(8)
+        .x_label_area_size(35)
+        .y_label_area_size(55)
+        .build_cartesian_2d(time_range(s), bounds(vals.into_iter()))
+        .map_err(err)?;
+    c.configure_mesh()
+        .label_style(("sans-serif", 14))
+        .x_desc("t (s)")
+        .draw()
+        .map_err(err)?;
+    const COLORS: [RGBColor; 3] = [
+        RGBColor(200, 30, 30),
+        RGBColor(30, 140, 30),
+        RGBColor(30, 30, 200),
+    ];
+    for (i, k) in range.clone().enumerate() {
+        let col = COLORS[i % 3];
+        if let Some(d) = desired {
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t(), d(x, k))),
+                RED.mix(0.8).stroke_width(2),
+            ))
+            .map_err(err)?;
+            c.draw_series(DashedLineSeries::new(
+                s.iter().map(|x| (x.t(), actual(x, k))),
+                6,
+                4,
+                BLUE.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("component {}", i + 1));
+        } else {
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t(), actual(x, k))),
+                col.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("component {}", i + 1))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
+        }
+        if let Some(l) = limits {
+            for sign in [1.0, -1.0] {
+                c.draw_series(DashedLineSeries::new(
+                    [(0.0, sign * l[k]), (time_range(s).end, sign * l[k])],
+                    10,
+                    6,
+                    col.stroke_width(1),
+                ))
+                .map_err(err)?;
+            }
+        }
+    }
+    if desired.is_none() {
+        c.configure_series_labels()
+            .label_font(("sans-serif", 14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
+    let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    let n = R::WRENCH_NAMES.len();
+    let actual = |x: &R, k: usize| x.momenta(k).0;
+    let desired = |x: &R, k: usize| x.momenta(k).1;
+    component_panel(
+        &a,
+        s,
+        "angular momentum: π_d (red), π (blue, dashed)",
+        0..R::ROTATIONAL,
+        &actual,
+        Some(&desired),
+        None,
+    )?;
+    component_panel(
+        &b,
+        s,
+        "linear momentum: p_d (red), p (blue, dashed)",
+        R::ROTATIONAL..n,
+        &actual,
+        Some(&desired),
+        None,
+    )
+}
+
+fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
+    let (a, b) = root.split_horizontally(SIZE.0 / 2);
+    let n = R::WRENCH_NAMES.len();
+    let w = |x: &R, k: usize| x.wrench(k);
+    component_panel(
+        &a,
+        s,
+        "torque τ (N m), limits dashed",
+        0..R::ROTATIONAL,
+        &w,
+        None,
+        Some(R::limits()),
+    )?;
+    component_panel(
+        &b,
+        s,
+        "force f (N), limits dashed",
+        R::ROTATIONAL..n,
+        &w,
+        None,
+        Some(R::limits()),
+    )
+}
+
+/// The thrusts against time, one panel per group of four, with the bounds dashed.
+fn thrusters<DB: DrawingBackend, R: Record>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[R],
+    bounds: &(Vec<f64>, Vec<f64>),
+) -> Res {
+    let n = s.first().map_or(0, |x| x.thrusts().len());
+    let lo = bounds.0.iter().fold(0.0f64, |m, x| m.min(*x));
+    let hi = bounds.1.iter().fold(0.0f64, |m, x| m.max(*x));
+    let pad = 0.08 * (hi - lo);
+    let panels = root.split_evenly((2, 1));
+    let colors = [RED, BLUE, GREEN, MAGENTA];
+    for (p, panel) in panels.iter().enumerate() {
+        let title = if p == 0 {
+            "thrusts T1-T4 (horizontal), N"
+        } else {
+            "thrusts T5-T8 (vertical), N"
+        };
+        let mut c = ChartBuilder::on(panel)
+            .caption(title, ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(35)
+            .y_label_area_size(55)
+            .build_cartesian_2d(time_range(s), (lo - pad)..(hi + pad))
+            .map_err(err)?;
+        c.configure_mesh()
+            .x_desc("t (s)")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+        for (j, i) in (4 * p..(4 * p + 4).min(n)).enumerate() {
+            let color = colors[j % colors.len()];
+            c.draw_series(LineSeries::new(
+                s.iter().map(|x| (x.t(), x.thrusts()[i])),
+                color.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("T{}", i + 1))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], color));
+        }
+        let t1 = time_range(s).end;
+        for b in [lo, hi] {
+            c.draw_series(DashedLineSeries::new(
+                vec![(0.0, b), (t1, b)],
+                6,
+                4,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(err)?;
+        }
+        c.configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE)
+            .label_font(("sans-serif", 14))
+            .draw()
+            .map_err(err)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,791 @@
+//! `kirchhoff sweep` and `kirchhoff sweep-merge`: many runs over sampled variations, on every
+//! core, in shards for a batch scheduler, merged into one table with its plots.
+
+use crate::config::RunArgs;
+use crate::output::{Code, RunError, print_stdout};
+use crate::record::MAX_FIELD;
+use crate::staging::{Staging, io_err};
+use clap::Args;
+use kirchhoff_sim::config::AnyScenario;
+use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
+use plotters::prelude::*;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::fs::File;
+use std::io::{BufRead as _, BufReader, BufWriter, IsTerminal as _, Write as _};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The flags of `sweep`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct SweepArgs {
+    /// A TOML sweep file: any field of the sweep (`kirchhoff sweep --print-spec` prints them).
+    #[arg(long, value_name = "FILE")]
+    pub spec: Option<PathBuf>,
+    /// Number of samples.
+    #[arg(long)]
+    pub samples: Option<usize>,
+    /// Seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Largest initial attitude error (rad, at most π).
+    #[arg(long)]
+    pub max_angle: Option<f64>,
+    /// Fly the realistic vehicle (thrusters, 100 Hz control, observer) instead of the ideal one.
+    #[arg(long)]
+    pub realistic: bool,
+    /// Run shard K of N (`K/N`, K from 0): every N-th sample from K.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Print the sweep's parameters as TOML and exit.
+    #[arg(long)]
+    pub print_spec: bool,
+}
+
+/// What a sweep writes as `manifest.json`.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepManifest {
+    /// The program and version.
+    pub generator: String,
+    /// The sweep.
+    pub spec: SweepSpec,
+    /// `(k, n)`: shard `k` of `n` (`(0, 1)` for a whole sweep).
+    pub shard: (usize, usize),
+    /// Rows written.
+    pub rows: usize,
+    /// Files written.
+    pub files: Vec<String>,
+}
+
+fn invalid(m: impl Into<String>) -> RunError {
+    RunError::new(Code::Invalid, m)
+}
+
+/// The parameters each sample replaces (its variation, the sweep's horizon and method, and for
+/// the realistic vehicle the noise seed and the output rate): a `--set` of any of them, or of a
+/// table holding one, would be ignored, so it is refused.
+const REPLACED: [&str; 4] = [
+    "perturbation",
+    "integrator.horizon",
+    "integrator.method",
+    "integrator.output_every",
+];
+/// See [`REPLACED`]; the realistic vehicle's as well.
+const REPLACED_REALISTIC: [&str; 1] = ["sampling.seed"];
+
+/// Whether a dotted path names a replaced parameter or a table that holds one.
+fn replaced(path: &str, realistic: bool) -> bool {
+    let keys: Vec<&str> = path.split('.').map(str::trim).collect();
+    let hit = |r: &str| {
+        let rk: Vec<&str> = r.split('.').collect();
+        let n = keys.len().min(rk.len());
+        keys[..n] == rk[..n]
+    };
+    REPLACED
+        .iter()
+        .filter(|r| realistic || **r != "integrator.output_every")
+        .any(|r| hit(r))
+        || (realistic && REPLACED_REALISTIC.iter().any(|r| hit(r)))
+}
+
+/// Reads a sweep file: a regular file of at most
+/// [`MAX_CONFIG_BYTES`](kirchhoff_sim::config::MAX_CONFIG_BYTES).
+fn read_spec(p: &Path) -> Result<SweepSpec, RunError> {
+    let text = kirchhoff_sim::config::read_limited(p).map_err(|e| invalid(e.to_string()))?;
+    toml::from_str(&text).map_err(|e| invalid(format!("{}: {}", p.display(), e.message())))
+}
+
+fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
+    let mut spec = match &a.spec {
+        None => SweepSpec::default(),
+        Some(p) => read_spec(p)?,
+    };
+    if let Some(v) = a.samples {
+        spec.samples = v;
+    }
+    if let Some(v) = a.seed {
+        spec.seed = v;
+    }
+    if let Some(v) = a.max_angle {
+        spec.max_angle = v;
+    }
+    if let Some(v) = run.horizon {
+        spec.horizon = v;
+    }
+    if a.realistic {
+        spec.realistic = true;
+    }
+    // the base scenario: the spec's, with a scenario file, --scenario and --set applied on top
+    // (the flags of simulate that define a scenario; each sample replaces what REPLACED names)
+    if run.config.is_some() || run.scenario.is_some() || !run.set.is_empty() {
+        use kirchhoff_sim::config::{HELIX, REALISTIC};
+        // a scenario file that names no scenario is of the default one, as for simulate
+        let named = match crate::config::named_scenario(run).map_err(invalid)? {
+            None if run.config.is_some() => Some(HELIX.to_string()),
+            n => n,
+        };
+        match named.as_deref() {
+            None => {}
+            Some(REALISTIC) => spec.realistic = true,
+            Some(HELIX) if spec.realistic => {
+                return Err(invalid(
+                    "the sweep flies bluerov2-realistic (--realistic, or realistic = true in the \
+                     spec), but the configuration is a bluerov2-helix scenario; give a \
+                     bluerov2-realistic one, or sweep the ideal model",
+                ));
+            }
+            Some(HELIX) => {}
+            Some(n) => {
+                return Err(invalid(format!(
+                    "a sweep varies the SE(3) scenarios (bluerov2-helix, bluerov2-realistic), \
+                     not {n}"
+                )));
+            }
+        }
+        for s in &run.set {
+            let path = s.split('=').next().unwrap_or("").trim();
+            if replaced(path, spec.realistic) {
+                return Err(invalid(format!(
+                    "--set {s}: each sample of a sweep replaces the perturbation, horizon and                      method{} (set their ranges with the sweep's own parameters, --print-spec                      lists them)",
+                    if spec.realistic {
+                        ", and the realistic vehicle's output rate and noise seed"
+                    } else {
+                        ""
+                    }
+                )));
+            }
+        }
+        let base_args = RunArgs {
+            horizon: None,
+            ..run.clone()
+        };
+        let base = if spec.realistic {
+            AnyScenario::Realistic(spec.base.realistic)
+        } else {
+            AnyScenario::Helix(spec.base.ideal)
+        };
+        match crate::config::scenario_over(&base_args, Some(&base)).map_err(invalid)? {
+            AnyScenario::Helix(s) => spec.base.ideal = s,
+            AnyScenario::Realistic(r) => spec.base.realistic = r,
+            AnyScenario::Planar(_) => {
+                return Err(invalid(
+                    "a sweep varies the SE(3) scenarios, not a planar one",
+                ));
+            }
+        }
+    }
+    spec.check().map_err(|e| invalid(format!("sweep: {e}")))?;
+    Ok(spec)
+}
+
+/// Refuses the flags of `simulate` that would be ignored: a sweep takes `--out`, `--horizon`
+/// (each run's), `--max-output-mb` and the flags that set its base scenario (`--config`,
+/// `--scenario`, `--set`); `sweep-merge` takes `--out` and `--max-output-mb` alone.
+fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
+    let base = what == "sweep";
+    let strip = |a: &RunArgs| {
+        format!(
+            "{:?}",
+            RunArgs {
+                out: None,
+                max_output_mb: defaults.max_output_mb,
+                horizon: if base { None } else { a.horizon },
+                config: if base { None } else { a.config.clone() },
+                scenario: if base { None } else { a.scenario.clone() },
+                set: if base { Vec::new() } else { a.set.clone() },
+                ..a.clone()
+            }
+        )
+    };
+    if strip(run) != strip(defaults) {
+        return Err(invalid(if base {
+            "a flag of simulate was given that does not apply to sweep (--out, --horizon, \
+             --max-output-mb and the base scenario's --config, --scenario and --set do; the \
+             variations are set by the sweep's own flags or --spec)"
+                .to_string()
+        } else {
+            format!(
+                "a flag of simulate was given that does not apply to {what} (only --out and \
+                 --max-output-mb do)"
+            )
+        }));
+    }
+    Ok(())
+}
+
+fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
+    let Some(s) = s else { return Ok((0, 1)) };
+    let parsed = s
+        .split_once('/')
+        .and_then(|(k, n)| Some((k.trim().parse().ok()?, n.trim().parse().ok()?)));
+    match parsed {
+        Some((k, n)) if n > 0 && k < n => Ok((k, n)),
+        _ => Err(invalid(format!("--shard {s}: expected K/N with 0 ≤ K < N"))),
+    }
+}
+
+/// Samples run between two writes of the table: the rows of one block are computed in parallel
+/// and written in index order, so memory stays flat in the number of samples.
+const BLOCK_PER_THREAD: usize = 64;
+
+/// The most bytes a row of `sweep.csv` takes: 31 numbers of at most [`MAX_FIELD`] characters
+/// (with their commas), `yes`/`no`, and a failure of at most [`SweepRow::MAX_FAILURE`].
+const MAX_ROW_BYTES: usize = 31 * MAX_FIELD + 4 + SweepRow::MAX_FAILURE + 1;
+
+/// What a sweep's summary and plots need of its rows, accumulated row by row (memory flat in
+/// the number of rows).
+pub struct Tally {
+    rows: usize,
+    converged: usize,
+    failed: usize,
+    /// Per bin of the initial angle: samples and converged samples.
+    angle_bins: Vec<(usize, usize)>,
+    /// Settling times of converged runs, binned over `[0, horizon]`.
+    settling_bins: Vec<usize>,
+    top_angle: f64,
+    horizon: f64,
+}
+
+/// Bins of the initial angle in the convergence plot.
+const ANGLE_BINS: usize = 12;
+/// Bins of the settling-time histogram.
+const SETTLING_BINS: usize = 20;
+
+impl Tally {
+    fn new(spec: &SweepSpec) -> Self {
+        Self {
+            rows: 0,
+            converged: 0,
+            failed: 0,
+            angle_bins: vec![(0, 0); ANGLE_BINS],
+            settling_bins: vec![0; SETTLING_BINS],
+            top_angle: spec.max_angle.max(1e-9),
+            horizon: spec.horizon,
+        }
+    }
+    fn push(&mut self, r: &SweepRow) {
+        self.rows += 1;
+        self.converged += usize::from(r.converged);
+        self.failed += usize::from(r.failure.is_some());
+        let b = ((r.angle / self.top_angle * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
+        self.angle_bins[b].0 += 1;
+        self.angle_bins[b].1 += usize::from(r.converged);
+        if let Some(t) = r.settling_time {
+            let b = ((t / self.horizon * SETTLING_BINS as f64) as usize).min(SETTLING_BINS - 1);
+            self.settling_bins[b] += 1;
+        }
+    }
+}
+
+/// `sweep.csv` streamed into the staging folder.
+struct Table {
+    path: PathBuf,
+    out: BufWriter<File>,
+}
+
+impl Table {
+    fn create(staging: &Staging) -> Result<Self, RunError> {
+        let path = staging.path("sweep.csv");
+        let file = File::create(&path).map_err(|e| io_err("create", &path, e))?;
+        let mut t = Self {
+            out: BufWriter::with_capacity(1 << 16, file),
+            path,
+        };
+        t.line(SweepRow::HEADER)?;
+        Ok(t)
+    }
+    fn line(&mut self, l: &str) -> Result<(), RunError> {
+        self.out
+            .write_all(l.as_bytes())
+            .and_then(|()| self.out.write_all(b"\n"))
+            .map_err(|e| io_err("write", &self.path, e))
+    }
+    fn finish(self) -> Result<(), RunError> {
+        let path = self.path;
+        self.out
+            .into_inner()
+            .map_err(|e| io_err("write", &path, e.error()))?
+            .sync_all()
+            .map_err(|e| io_err("write", &path, e))
+    }
+}
+
+/// Refuses a sweep whose table would exceed `--max-output-mb` before it starts.
+fn check_size(rows: usize, run: &RunArgs) -> Result<(), RunError> {
+    let bytes = rows as f64 * MAX_ROW_BYTES as f64;
+    if bytes > run.max_output_mb * 1e6 {
+        return Err(invalid(format!(
+            "the sweep would write {rows} rows, up to {:.0} MB of CSV, more than --max-output-mb \
+             {}; raise it, or run fewer samples (or one shard of them with --shard)",
+            bytes / 1e6,
+            run.max_output_mb
+        )));
+    }
+    Ok(())
+}
+
+/// Runs the sweep (or its shard) on every core and writes it (`--out`, default `out/sweep`;
+/// `--horizon` is each run's). Rows are written in index order as their block finishes.
+pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
+    only_applicable_flags(run, defaults, "sweep")?;
+    let spec = spec_of(a, run)?;
+    if a.print_spec {
+        if a.shard.is_some() || run.out.is_some() {
+            return Err(invalid(
+                "--print-spec prints the sweep and runs nothing: --shard and --out do not apply",
+            ));
+        }
+        let text = toml::to_string(&spec).map_err(|e| invalid(e.to_string()))?;
+        return print_stdout(&text);
+    }
+    let (k, n) = shard_of(&a.shard)?;
+    crate::output::check_limits(run)?;
+    let count = spec.shard(k, n).len();
+    check_size(count, run)?;
+    let out = run
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/sweep"));
+    let staging = Staging::prepare(&out)?;
+    // a progress bar on a terminal only (stderr redirected to a file or a pipe stays clean)
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(count as u64)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} samples, {elapsed} elapsed, about {eta} left",
+    ) {
+        bar.set_style(style);
+    }
+    let t0 = std::time::Instant::now();
+    let mut table = Table::create(&staging)?;
+    let mut tally = Tally::new(&spec);
+    let block = BLOCK_PER_THREAD * rayon::current_num_threads();
+    let done = AtomicUsize::new(0);
+    let mut indices = spec.shard(k, n);
+    loop {
+        let chunk: Vec<usize> = indices.by_ref().take(block).collect();
+        if chunk.is_empty() {
+            break;
+        }
+        // indexed parallel map: the rows come back in index order whatever the thread count
+        let rows: Vec<SweepRow> = chunk
+            .par_iter()
+            .map(|&i| {
+                let r = spec.sample(i);
+                bar.set_position(done.fetch_add(1, Ordering::Relaxed) as u64 + 1);
+                r
+            })
+            .collect();
+        for r in &rows {
+            table.line(&r.csv())?;
+            tally.push(r);
+        }
+    }
+    bar.finish_and_clear();
+    let wall = t0.elapsed();
+    table.finish()?;
+    let files = finish(&staging, &spec, (k, n), &tally, n == 1)?;
+    publish(
+        staging,
+        &summary(&spec, (k, n), &tally, Some(wall), &out, &files),
+        &out,
+    )
+}
+
+/// Prints the summary, then moves the results into place: a summary that cannot be printed
+/// leaves the previous results as they were (exit 3), as a failed write does.
+fn publish(staging: Staging, summary: &str, out: &Path) -> Result<(), RunError> {
+    print_stdout(summary).map_err(|e| {
+        RunError::new(
+            e.code,
+            format!(
+                "{}; nothing was moved into {}, which keeps its previous contents",
+                e.message,
+                out.display()
+            ),
+        )
+    })?;
+    staging.commit()
+}
+
+/// Writes the plots (of a whole sweep) and the manifest; returns the files written.
+fn finish(
+    staging: &Staging,
+    spec: &SweepSpec,
+    shard: (usize, usize),
+    tally: &Tally,
+    whole: bool,
+) -> Result<Vec<String>, RunError> {
+    let mut files = vec!["sweep.csv".to_string(), "manifest.json".to_string()];
+    if whole && tally.rows > 0 {
+        files.extend(plots(&staging.temp, tally).map_err(|e| RunError::new(Code::Io, e))?);
+    }
+    let manifest = SweepManifest {
+        generator: format!("kirchhoff {}", env!("CARGO_PKG_VERSION")),
+        spec: *spec,
+        shard,
+        rows: tally.rows,
+        files: files.clone(),
+    };
+    let path = staging.path("manifest.json");
+    let text =
+        serde_json::to_string_pretty(&manifest).map_err(|e| io_err("serialise", &path, e))?;
+    std::fs::write(&path, text).map_err(|e| io_err("write", &path, e))?;
+    Ok(files)
+}
+
+fn summary(
+    spec: &SweepSpec,
+    (k, n): (usize, usize),
+    tally: &Tally,
+    wall: Option<std::time::Duration>,
+    out: &Path,
+    files: &[String],
+) -> String {
+    let mut s = format!(
+        "Kirchhoff sweep: {} samples{} of {} ({}), seed {}\n",
+        tally.rows,
+        if n > 1 {
+            format!(" (shard {k}/{n})")
+        } else {
+            String::new()
+        },
+        spec.samples,
+        if spec.realistic {
+            "bluerov2-realistic"
+        } else {
+            "bluerov2-helix, ideal model"
+        },
+        spec.seed
+    );
+    s.push_str(&format!(
+        "  converged             {} of {} (position within {} m and attitude within {} rad from some time to the {} s horizon)\n",
+        tally.converged,
+        tally.rows,
+        spec.position_tolerance,
+        spec.attitude_tolerance,
+        crate::output::seconds(spec.horizon)
+    ));
+    s.push_str(&format!("  failed runs           {}\n", tally.failed));
+    if let Some(wall) = wall {
+        s.push_str(&format!(
+            "  wall time             {:.2} s on {} threads\n",
+            wall.as_secs_f64(),
+            rayon::current_num_threads()
+        ));
+    }
+    s.push_str(&format!(
+        "  wrote {}: {}\n",
+        out.display(),
+        files.join(", ")
+    ));
+    s
+}
+
+/// The flags of `sweep-merge`.
+#[derive(Args, Clone, Debug, Default)]
+pub struct MergeArgs {
+    /// The shards' output folders (every shard of one sweep).
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
+}
+
+/// One shard being merged: its manifest and its rows, read line by line.
+struct ShardReader {
+    manifest: SweepManifest,
+    csv: PathBuf,
+    lines: std::io::Lines<BufReader<File>>,
+}
+
+impl ShardReader {
+    fn open(dir: &Path) -> Result<Self, RunError> {
+        let m = dir.join("manifest.json");
+        let text = kirchhoff_sim::config::read_limited(&m).map_err(|e| invalid(e.to_string()))?;
+        let manifest: SweepManifest =
+            serde_json::from_str(&text).map_err(|e| invalid(format!("{}: {e}", m.display())))?;
+        let csv = dir.join("sweep.csv");
+        let file =
+            File::open(&csv).map_err(|e| invalid(format!("cannot read {}: {e}", csv.display())))?;
+        let mut lines = BufReader::new(file).lines();
+        match lines.next() {
+            Some(Ok(h)) if h == SweepRow::HEADER => {}
+            _ => {
+                return Err(invalid(format!(
+                    "{} does not start with the header of a sweep table",
+                    csv.display()
+                )));
+            }
+        }
+        Ok(Self {
+            manifest,
+            csv,
+            lines,
+        })
+    }
+    /// The next row, or `None` at the end of the table.
+    fn next(&mut self) -> Result<Option<String>, RunError> {
+        match self.lines.next() {
+            None => Ok(None),
+            Some(Ok(l)) => Ok(Some(l)),
+            Some(Err(e)) => Err(invalid(format!("cannot read {}: {e}", self.csv.display()))),
+        }
+    }
+}
+
+/// Joins the shards of one sweep into its `sweep.csv` (the unsharded run's, byte for byte),
+/// manifest and plots. Refuses shards of different sweeps, missing or repeated shards, and any
+/// shard whose rows are not exactly its own samples, once each and in order, as its manifest
+/// counts them (each row's index, and its variation, which `(seed, index)` determines, are
+/// checked).
+pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
+    only_applicable_flags(run, defaults, "sweep-merge")?;
+    let out = run
+        .out
+        .clone()
+        .ok_or_else(|| invalid("sweep-merge needs --out DIR for the merged sweep"))?;
+    let mut parts = a
+        .shards
+        .iter()
+        .map(|d| ShardReader::open(d))
+        .collect::<Result<Vec<_>, _>>()?;
+    let spec = parts[0].manifest.spec;
+    let n = parts[0].manifest.shard.1;
+    spec.check()
+        .map_err(|e| invalid(format!("the shards' sweep is not valid: {e}")))?;
+    if n == 0 || n > spec.samples.max(1) {
+        return Err(invalid(format!(
+            "a manifest says the sweep has {n} shards, which its {} samples cannot fill",
+            spec.samples
+        )));
+    }
+    let mut seen = vec![false; n];
+    for (p, dir) in parts.iter().zip(&a.shards) {
+        let m = &p.manifest;
+        if m.spec != spec || m.shard.1 != n {
+            return Err(invalid(format!(
+                "the shards are of different sweeps ({} is not of the sweep of {})",
+                dir.display(),
+                a.shards[0].display()
+            )));
+        }
+        let k = m.shard.0;
+        if k >= n {
+            return Err(invalid(format!(
+                "a manifest names shard {k}/{n}, which does not exist"
+            )));
+        }
+        if std::mem::replace(&mut seen[k], true) {
+            return Err(invalid(format!("shard {k}/{n} is given twice")));
+        }
+        let expected = spec.shard(k, n).len();
+        if m.rows != expected {
+            return Err(invalid(format!(
+                "{}: the manifest says {} rows, but shard {k}/{n} of {} samples has {expected}",
+                dir.display(),
+                m.rows,
+                spec.samples
+            )));
+        }
+    }
+    if let Some(k) = seen.iter().position(|s| !s) {
+        return Err(invalid(format!("shard {k}/{n} is missing")));
+    }
+    parts.sort_by_key(|p| p.manifest.shard.0);
+    crate::output::check_limits(run)?;
+    check_size(spec.samples, run)?;
+    let staging = Staging::prepare(&out)?;
+    let mut table = Table::create(&staging)?;
+    let mut tally = Tally::new(&spec);
+    // row i of the sweep is row i / n of shard i % n
+    for i in 0..spec.samples {
+        let p = &mut parts[i % n];
+        let line = p.next()?.ok_or_else(|| {
+            invalid(format!(
+                "{} ends before sample {i}, which its manifest counts",
+                p.csv.display()
+            ))
+        })?;
+        let row =
+            parse_row(&line).map_err(|e| invalid(format!("{}: {}", p.csv.display(), e.message)))?;
+        if row.index != i {
+            return Err(invalid(format!(
+                "{}: the row for sample {i} (shard {}/{n}) has index {}",
+                p.csv.display(),
+                i % n,
+                row.index
+            )));
+        }
+        if !spec.variation(i).same_variation(&row) {
+            return Err(invalid(format!(
+                "{}: the row of sample {i} is not that sample's variation (seed {}): it comes \
+                 from another sweep",
+                p.csv.display(),
+                spec.seed
+            )));
+        }
+        table.line(&line)?;
+        tally.push(&row);
+    }
+    for p in &mut parts {
+        if p.next()?.is_some() {
+            return Err(invalid(format!(
+                "{} has more rows than shard {}/{n} of {} samples",
+                p.csv.display(),
+                p.manifest.shard.0,
+                spec.samples
+            )));
+        }
+    }
+    table.finish()?;
+    let files = finish(&staging, &spec, (0, 1), &tally, true)?;
+    publish(
+        staging,
+        &summary(&spec, (0, 1), &tally, None, &out, &files),
+        &out,
+    )
+}
+
+/// A row of `sweep.csv` read back (for the merged summary and plots, and its checks).
+fn parse_row(line: &str) -> Result<SweepRow, RunError> {
+    let f: Vec<&str> = line.split(',').collect();
+    let bad = || invalid(format!("not a sweep row: {:.80}", line));
+    if f.len() != SweepRow::HEADER.split(',').count() {
+        return Err(bad());
+    }
+    let num = |i: usize| f[i].parse::<f64>().map_err(|_| bad());
+    let arr = |from: usize| -> Result<[f64; 3], RunError> {
+        Ok([num(from)?, num(from + 1)?, num(from + 2)?])
+    };
+    let row = SweepRow {
+        index: f[0].parse().map_err(|_| bad())?,
+        angle: num(1)?,
+        axis: arr(2)?,
+        position: arr(5)?,
+        momentum: {
+            let (a, b) = (arr(8)?, arr(11)?);
+            [a[0], a[1], a[2], b[0], b[1], b[2]]
+        },
+        inertia_scale: {
+            let (a, b) = (arr(14)?, arr(17)?);
+            [a[0], a[1], a[2], b[0], b[1], b[2]]
+        },
+        current: arr(20)?,
+        gain_scale: num(23)?,
+        converged: match f[24] {
+            "yes" => true,
+            "no" => false,
+            _ => return Err(bad()),
+        },
+        settling_time: if f[25].is_empty() {
+            None
+        } else {
+            Some(num(25)?)
+        },
+        peak_torque: num(26)?,
+        peak_force: num(27)?,
+        peak_thrust: if f[28].is_empty() {
+            None
+        } else {
+            Some(num(28)?)
+        },
+        final_position_error: num(29)?,
+        final_attitude_error: num(30)?,
+        largest_rise: num(31)?,
+        failure: (!f[32].is_empty()).then(|| f[32].to_string()),
+    };
+    // printing it again gives the line: nothing in it was lost or altered in reading
+    if row.csv() != line {
+        return Err(bad());
+    }
+    Ok(row)
+}
+
+fn plots(dir: &Path, tally: &Tally) -> Result<Vec<String>, String> {
+    let err = |e: &dyn std::fmt::Display| format!("plotting failed: {e}");
+    crate::plots::register_font();
+    // convergence rate against the initial angle
+    let bins = ANGLE_BINS;
+    let top = tally.top_angle;
+    let count = &tally.angle_bins;
+    let rows_len = tally.rows;
+    let path = dir.join("convergence.png");
+    {
+        let root = BitMapBackend::new(&path, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let mut c = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "converged fraction against the initial attitude error ({} samples)",
+                    rows_len
+                ),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..top, 0.0..1.05)
+            .map_err(|e| err(&e))?;
+        c.configure_mesh()
+            .x_desc("initial attitude error (rad)")
+            .y_desc("converged")
+            .draw()
+            .map_err(|e| err(&e))?;
+        let w = top / bins as f64;
+        c.draw_series(
+            count
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.0 > 0)
+                .map(|(i, c)| {
+                    Rectangle::new(
+                        [
+                            (i as f64 * w, 0.0),
+                            ((i as f64 + 0.9) * w, c.1 as f64 / c.0 as f64),
+                        ],
+                        BLUE.mix(0.6).filled(),
+                    )
+                }),
+        )
+        .map_err(|e| err(&e))?;
+        root.present().map_err(|e| err(&e))?;
+    }
+    // settling times of the converged runs, over [0, horizon]
+    let h = &tally.settling_bins;
+    let converged: usize = h.iter().sum();
+    let path2 = dir.join("settling.png");
+    {
+        let root = BitMapBackend::new(&path2, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let hi = tally.horizon;
+        let nb = SETTLING_BINS;
+        let ymax = h.iter().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
+        let mut c = ChartBuilder::on(&root)
+            .caption(
+                format!("settling times of the {converged} converged runs"),
+                ("sans-serif", 20),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..hi, 0.0..ymax)
+            .map_err(|e| err(&e))?;
+        c.configure_mesh()
+            .x_desc("settling time (s)")
+            .y_desc("runs")
+            .draw()
+            .map_err(|e| err(&e))?;
+        let w = hi / nb as f64;
+        c.draw_series(h.iter().enumerate().map(|(i, n)| {
+            Rectangle::new(
+                [(i as f64 * w, 0.0), ((i as f64 + 0.9) * w, *n as f64)],
+                RED.mix(0.6).filled(),
+            )
+        }))
+        .map_err(|e| err(&e))?;
+        root.present().map_err(|e| err(&e))?;
+    }
+    Ok(vec!["convergence.png".into(), "settling.png".into()])
+}

@@ -1,0 +1,573 @@
+//! Scenario files: TOML written by hand (`kirchhoff default-config` prints one) or the
+//! `manifest.json` of an earlier run, parsed into [`Scenario`] with typed errors.
+//!
+//! The schema is the library's own types (`Inertia`, `SE3Gains`, `Helix`, `ModelTerms`) with
+//! their serde forms; a file's tables are merged onto the default scenario, so any table or field
+//! may be left out, and the command line sets values at paths of the same schema ([`set`]).
+//! The format is chosen by the file's extension, `.toml` or `.json` in any case; anything else
+//! is refused rather than guessed. Files over [`MAX_CONFIG_BYTES`] are refused before parsing,
+//! and error messages quote at most [`MAX_QUOTE`] characters of the input.
+//!
+//! ```
+//! use kirchhoff_sim::config::{Format, parse};
+//! let s = parse("[helix]\nradius = 3.0\n", Format::Toml).unwrap();
+//! assert_eq!(s.helix.radius, 3.0);
+//! // a syntax error is located by line; a value of the wrong type names its table
+//! let e = parse("[helix]\nradius = = 3\n", Format::Toml).unwrap_err();
+//! assert!(e.to_string().contains("line 2"), "{e}");
+//! let e = parse("[helix]\nradius = \"big\"\n", Format::Toml).unwrap_err();
+//! assert!(e.to_string().contains("[helix]"), "{e}");
+//! ```
+
+use crate::planar::PlanarScenario;
+use crate::realistic::RealisticScenario;
+use crate::scenario::Scenario;
+use core::fmt;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// The largest scenario file read (1 MiB; a scenario is a few KB).
+pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
+/// The most characters of the input an error message quotes.
+pub const MAX_QUOTE: usize = 200;
+
+/// A scenario file's format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// TOML: a [`Scenario`] (every table and field optional, defaults from the paper).
+    Toml,
+    /// JSON: a [`Manifest`] written by a run.
+    Json,
+}
+
+impl Format {
+    /// The format named by a path's extension (`.toml`, `.json`, any case).
+    pub fn of_path(path: &Path) -> Result<Self, ConfigError> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("toml") => Ok(Self::Toml),
+            Some("json") => Ok(Self::Json),
+            _ => Err(ConfigError::UnknownFormat {
+                path: path.display().to_string(),
+            }),
+        }
+    }
+}
+
+/// How a run ended, as recorded in its manifest.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    /// Every sample up to the horizon was computed and written.
+    #[default]
+    Complete,
+    /// The run stopped early (diverged, or the integrator gave up); the files hold the samples
+    /// up to `t`.
+    Incomplete {
+        /// Time of the last sample written (s).
+        t: f64,
+        /// Why it stopped.
+        reason: String,
+    },
+}
+
+/// The scenarios the simulator knows, by name, with their group.
+pub const SCENARIOS: [(&str, &str); 3] = [
+    (HELIX, "SE(3)"),
+    ("cybership2-figure-eight", "SE(2)"),
+    (REALISTIC, "SE(3)"),
+];
+
+/// The paper's vehicle flown as a real one would be: thrusters, sampling, current.
+pub const REALISTIC: &str = "bluerov2-realistic";
+
+/// The paper's scenario, the default.
+pub const HELIX: &str = "bluerov2-helix";
+
+fn default_name() -> String {
+    HELIX.to_string()
+}
+
+/// A scenario of either kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+// one value per run: a copyable value is worth more than the 700 bytes a box would save
+#[allow(clippy::large_enum_variant)]
+pub enum AnyScenario {
+    /// `bluerov2-helix`: the paper's submersible on SE(3).
+    Helix(Scenario),
+    /// `cybership2-figure-eight`: a planar vessel on SE(2).
+    Planar(PlanarScenario),
+    /// `bluerov2-realistic`: the paper's vehicle with thrusters, sampled control and a current.
+    Realistic(RealisticScenario),
+}
+
+impl AnyScenario {
+    /// The scenario's name (one of [`SCENARIOS`]).
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Helix(_) => SCENARIOS[0].0,
+            Self::Planar(_) => SCENARIOS[1].0,
+            Self::Realistic(_) => SCENARIOS[2].0,
+        }
+    }
+    /// The group its vehicle moves on.
+    pub fn group(&self) -> &'static str {
+        match self {
+            Self::Helix(_) => SCENARIOS[0].1,
+            Self::Planar(_) => SCENARIOS[1].1,
+            Self::Realistic(_) => SCENARIOS[2].1,
+        }
+    }
+    /// The integrator's parameters.
+    pub fn integrator(&self) -> &crate::scenario::IntegratorParams {
+        match self {
+            Self::Helix(s) => &s.integrator,
+            Self::Planar(s) => &s.integrator,
+            Self::Realistic(s) => &s.integrator,
+        }
+    }
+    /// The scenario's parameters as a TOML table (without its name): what a scenario file's
+    /// tables and the command line's values are merged onto.
+    pub fn to_table(&self) -> toml::Table {
+        match self {
+            Self::Helix(s) => toml::Table::try_from(s),
+            Self::Planar(s) => toml::Table::try_from(s),
+            Self::Realistic(s) => toml::Table::try_from(s),
+        }
+        .expect("a scenario serialises")
+    }
+    /// The scenario as TOML (what `default-config` prints), with its name.
+    pub fn to_toml(&self) -> String {
+        // the struct itself, so that the tables keep the schema's order
+        let body = match self {
+            Self::Helix(s) => toml::to_string(s),
+            Self::Planar(s) => toml::to_string(s),
+            Self::Realistic(s) => toml::to_string(s),
+        }
+        .expect("a scenario serialises");
+        format!("scenario = {:?}\n\n{body}", self.name())
+    }
+}
+
+/// What a run writes as `manifest.json`: everything needed to repeat it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Manifest {
+    /// The program and version that wrote it.
+    pub generator: String,
+    /// Whether the run reached its horizon.
+    #[serde(default)]
+    pub status: Status,
+    /// The scenario's name (one of [`SCENARIOS`]).
+    #[serde(default = "default_name")]
+    pub name: String,
+    /// The group its vehicle moves on.
+    #[serde(default)]
+    pub group: String,
+    /// Every parameter, in the schema of the named scenario.
+    pub scenario: serde_json::Value,
+    /// Files written.
+    pub files: Vec<String>,
+}
+
+impl Manifest {
+    /// The manifest of a run of `scenario`.
+    pub fn new(scenario: &AnyScenario, status: Status, files: Vec<String>) -> Self {
+        let value = match scenario {
+            AnyScenario::Helix(s) => serde_json::to_value(s),
+            AnyScenario::Planar(s) => serde_json::to_value(s),
+            AnyScenario::Realistic(s) => serde_json::to_value(s),
+        }
+        .expect("a scenario serialises");
+        Self {
+            generator: format!("kirchhoff {}", env!("CARGO_PKG_VERSION")),
+            status,
+            name: scenario.name().into(),
+            group: scenario.group().into(),
+            scenario: value,
+            files,
+        }
+    }
+}
+
+/// Why a scenario file was refused.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConfigError {
+    /// The file could not be read.
+    Io {
+        /// The file.
+        path: String,
+        /// The system's message.
+        message: String,
+    },
+    /// The file is larger than [`MAX_CONFIG_BYTES`].
+    TooLarge {
+        /// The file.
+        path: String,
+    },
+    /// The extension is neither `.toml` nor `.json`.
+    UnknownFormat {
+        /// The file.
+        path: String,
+    },
+    /// The text is not a valid scenario.
+    Parse {
+        /// The file, when read from one.
+        path: Option<String>,
+        /// The format it was read as.
+        format: Format,
+        /// 1-based line and column, where the parser says.
+        at: Option<(usize, usize)>,
+        /// The parser's message, shortened to [`MAX_QUOTE`] characters.
+        message: String,
+    },
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Io { path, message } => write!(f, "cannot read {path}: {message}"),
+            Self::TooLarge { path } => write!(
+                f,
+                "{path} has more than the {MAX_CONFIG_BYTES} bytes a scenario or sweep file may \
+                 have"
+            ),
+            Self::UnknownFormat { path } => write!(
+                f,
+                "{path}: unknown format; a scenario file ends in .toml (a scenario) or .json (a \
+                 run's manifest)"
+            ),
+            Self::Parse {
+                path,
+                format,
+                at,
+                message,
+            } => {
+                if let Some(p) = path {
+                    write!(f, "{p}: ")?;
+                }
+                let kind = match format {
+                    Format::Toml => "TOML scenario",
+                    Format::Json => "JSON manifest",
+                };
+                match at {
+                    Some((line, col)) => {
+                        write!(f, "invalid {kind} at line {line}, column {col}: {message}")
+                    }
+                    None => write!(f, "invalid {kind}: {message}"),
+                }
+            }
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {}
+
+/// `s` cut to [`MAX_QUOTE`] characters (an ellipsis marks the cut).
+fn shorten(s: &str) -> String {
+    let s = s.trim();
+    match s.char_indices().nth(MAX_QUOTE) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
+}
+
+/// 1-based line and column of a byte offset.
+fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..offset.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+/// The default scenario of a name as a TOML table: what a scenario file's tables are merged
+/// onto.
+pub fn default_table(name: &str) -> Result<toml::Table, ConfigError> {
+    let s = match name {
+        HELIX => AnyScenario::Helix(Scenario::paper()),
+        "cybership2-figure-eight" => AnyScenario::Planar(PlanarScenario::cybership2()),
+        REALISTIC => AnyScenario::Realistic(RealisticScenario::bluerov2()),
+        _ => return Err(unknown_scenario(name)),
+    };
+    Ok(s.to_table())
+}
+
+fn unknown_scenario(name: &str) -> ConfigError {
+    ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message: shorten(&format!(
+            "unknown scenario {name:?}; the scenarios are {}",
+            SCENARIOS.map(|s| s.0).join(", ")
+        )),
+    }
+}
+
+/// Merges `over` onto `base`, table by table (a value in `over` replaces the one in `base`).
+pub fn merge(base: &mut toml::Table, over: toml::Table) {
+    for (k, v) in over {
+        match (base.get_mut(&k), v) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            (_, v) => {
+                base.insert(k, v);
+            }
+        }
+    }
+}
+
+/// Sets the value at a dotted path (`helix.radius`), creating tables on the way.
+pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<(), ConfigError> {
+    let parse_error = |message: String| ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message,
+    };
+    let mut keys = path.split('.').peekable();
+    let mut t = table;
+    while let Some(k) = keys.next() {
+        if k.is_empty() {
+            return Err(parse_error(format!(
+                "`{path}` is not a dotted path of the scenario"
+            )));
+        }
+        if keys.peek().is_none() {
+            t.insert(k.to_string(), value);
+            return Ok(());
+        }
+        let entry = t
+            .entry(k.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = match entry {
+            toml::Value::Table(inner) => inner,
+            _ => {
+                return Err(parse_error(format!(
+                    "`{k}` in `{path}` is a value, not a table"
+                )));
+            }
+        };
+    }
+    Err(parse_error(format!(
+        "`{path}` is not a dotted path of the scenario"
+    )))
+}
+
+/// The scenario of a merged table (every part of the schema is checked here: unknown keys,
+/// types, and the inertia, which is validated when read).
+pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, ConfigError> {
+    let error = |message: String| ConfigError::Parse {
+        path: None,
+        format: Format::Toml,
+        at: None,
+        message: shorten(&message),
+    };
+    // each table on its own first, so that an error names the table it is in
+    fn section<T: serde::de::DeserializeOwned>(
+        table: &toml::Table,
+        name: &str,
+    ) -> Result<(), String> {
+        match table.get(name) {
+            Some(v) => T::deserialize(v.clone())
+                .map(|_| ())
+                .map_err(|e| format!("[{name}]: {}", e.message())),
+            None => Ok(()),
+        }
+    }
+    use crate::scenario::{IntegratorParams, Perturbation};
+    // the tables of the paper's schema, shared by bluerov2-helix and bluerov2-realistic
+    let paper_sections = |table: &toml::Table| {
+        section::<kirchhoff_dynamics::inertia::Inertia<f64, 6>>(table, "vehicle")
+            .and_then(|()| section::<kirchhoff_dynamics::gains::SE3Gains<f64>>(table, "gains"))
+            .and_then(|()| section::<kirchhoff_dynamics::trajectory::Helix>(table, "helix"))
+            .and_then(|()| section::<Perturbation>(table, "perturbation"))
+            .and_then(|()| section::<IntegratorParams>(table, "integrator"))
+            .and_then(|()| {
+                section::<kirchhoff_dynamics::model::ModelTerms<f64>>(table, "model_terms")
+            })
+    };
+    let whole = toml::Value::Table(table.clone());
+    match name {
+        REALISTIC => {
+            use crate::realistic::{AllocationParams, SamplingParams, ThrusterParams};
+            paper_sections(&table)
+                .and_then(|()| section::<ThrusterParams>(&table, "thrusters"))
+                .and_then(|()| section::<AllocationParams>(&table, "allocation"))
+                .and_then(|()| section::<SamplingParams>(&table, "sampling"))
+                .map_err(error)?;
+            RealisticScenario::deserialize(whole)
+                .map(AnyScenario::Realistic)
+                .map_err(|e| error(e.message().to_string()))
+        }
+        HELIX => {
+            paper_sections(&table).map_err(error)?;
+            Scenario::deserialize(whole)
+                .map(AnyScenario::Helix)
+                .map_err(|e| error(e.message().to_string()))
+        }
+        "cybership2-figure-eight" => {
+            use crate::planar::PlanarPerturbation;
+            section::<kirchhoff_dynamics::inertia::Inertia<f64, 3>>(&table, "vessel")
+                .and_then(|()| section::<kirchhoff_dynamics::gains::SE2Gains<f64>>(&table, "gains"))
+                .and_then(|()| {
+                    section::<kirchhoff_dynamics::trajectory::FigureEight>(&table, "figure_eight")
+                })
+                .and_then(|()| section::<PlanarPerturbation>(&table, "perturbation"))
+                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
+                .and_then(|()| {
+                    section::<kirchhoff_dynamics::model::PlanarTerms<f64>>(&table, "model_terms")
+                })
+                .map_err(error)?;
+            PlanarScenario::deserialize(whole)
+                .map(AnyScenario::Planar)
+                .map_err(|e| error(e.message().to_string()))
+        }
+        _ => Err(unknown_scenario(name)),
+    }
+}
+
+/// Parses the paper's scenario (TOML, merged onto the default: any table or field may be left
+/// out) or a manifest of it (JSON).
+pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
+    let (name, user) = parse_table(text, format)?;
+    let name = name.unwrap_or_else(default_name);
+    let mut table = default_table(&name)?;
+    merge(&mut table, user);
+    match scenario_of(&name, table)? {
+        AnyScenario::Helix(s) => Ok(s),
+        other => Err(ConfigError::Parse {
+            path: None,
+            format,
+            at: None,
+            message: format!("a {} scenario, not {HELIX}", other.name()),
+        }),
+    }
+}
+
+/// The scenario name a file gives (a top-level `scenario = "…"` in TOML, `name` in a
+/// manifest), and its tables, not yet merged onto a default.
+pub fn parse_table(
+    text: &str,
+    format: Format,
+) -> Result<(Option<String>, toml::Table), ConfigError> {
+    match format {
+        Format::Toml => {
+            let mut user = toml::from_str::<toml::Table>(text).map_err(|e| ConfigError::Parse {
+                path: None,
+                format,
+                at: e.span().map(|s| line_col(text, s.start)),
+                message: shorten(e.message()),
+            })?;
+            let name = match user.remove("scenario") {
+                None => None,
+                Some(toml::Value::String(n)) => Some(n),
+                Some(_) => {
+                    return Err(ConfigError::Parse {
+                        path: None,
+                        format,
+                        at: None,
+                        message: "`scenario` must be a name, for example \"bluerov2-helix\"".into(),
+                    });
+                }
+            };
+            Ok((name, user))
+        }
+        Format::Json => {
+            let m = serde_json::from_str::<Manifest>(text).map_err(|e| {
+                // serde_json's Display appends " at line L column C"; keep only the message
+                let full = e.to_string();
+                let message = match full.rfind(" at line ") {
+                    Some(i) if e.line() > 0 => &full[..i],
+                    _ => &full,
+                };
+                ConfigError::Parse {
+                    path: None,
+                    format,
+                    at: (e.line() > 0).then(|| (e.line(), e.column())),
+                    message: shorten(message),
+                }
+            })?;
+            let table = toml::Table::try_from(&m.scenario).map_err(|e| ConfigError::Parse {
+                path: None,
+                format,
+                at: None,
+                message: shorten(&format!("the manifest's scenario: {e}")),
+            })?;
+            Ok((Some(m.name), table))
+        }
+    }
+}
+
+/// Reads and parses a file of the paper's scenario, its format chosen by [`Format::of_path`].
+pub fn load(path: &Path) -> Result<Scenario, ConfigError> {
+    let text = read(path)?;
+    parse(&text, Format::of_path(path)?).map_err(|e| with_path(e, path))
+}
+
+/// The scenario name and the tables of a file ([`parse_table`]).
+pub fn load_table(path: &Path) -> Result<(Option<String>, toml::Table), ConfigError> {
+    let format = Format::of_path(path)?;
+    let text = read(path)?;
+    parse_table(&text, format).map_err(|e| with_path(e, path))
+}
+
+fn read(path: &Path) -> Result<String, ConfigError> {
+    Format::of_path(path)?;
+    read_limited(path)
+}
+
+/// Reads a regular file of at most [`MAX_CONFIG_BYTES`] as UTF-8 text. Anything else is refused
+/// before it is read: a device, a FIFO or a socket (following links: a link to `/dev/zero` is a
+/// device), or a file whose first `MAX_CONFIG_BYTES + 1` bytes show it is larger (the length the
+/// file system reports is not trusted; nothing more than that is read).
+pub fn read_limited(path: &Path) -> Result<String, ConfigError> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| ConfigError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(ConfigError::Io {
+            path: path.display().to_string(),
+            message: "not a regular file (a scenario or sweep file is read from a file, not from \
+                      a device, a pipe or a folder)"
+                .into(),
+        });
+    }
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_CONFIG_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_CONFIG_BYTES {
+        return Err(ConfigError::TooLarge {
+            path: path.display().to_string(),
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| ConfigError::Io {
+        path: path.display().to_string(),
+        message: format!("not UTF-8 text ({e})"),
+    })
+}
+
+fn with_path(e: ConfigError, path: &Path) -> ConfigError {
+    match e {
+        ConfigError::Parse {
+            format,
+            at,
+            message,
+            ..
+        } => ConfigError::Parse {
+            path: Some(path.display().to_string()),
+            format,
+            at,
+            message,
+        },
+        e => e,
+    }
+}

@@ -1,0 +1,41 @@
+//! # kirchhoff-sim
+//!
+//! The simulator built on [`kirchhoff_dynamics`]: the paper's scenario with every parameter in
+//! one place, its planar and realistic variants, scenario files and run manifests, and sweeps
+//! over sampled variations. The `kirchhoff` command (feature `cli`, on by default) runs them and
+//! writes CSV, JSON and plots; everything it does is also a library call:
+//!
+//! ```
+//! use kirchhoff_sim::scenario::Scenario;
+//!
+//! let mut s = Scenario::paper(); // the BlueROV2 Heavy on the helix, from the 4.8 rad error
+//! s.integrator.horizon = 2.0;
+//! let run = s.build().unwrap(); // every parameter validated once, with typed errors
+//! let samples = run.samples().unwrap();
+//! assert_eq!(samples.len(), 201); // t = 0, every 10 ms, the horizon
+//! // L_E does not increase on the ideal plant the theorem covers
+//! assert!(samples.windows(2).all(|w| w[1].lyapunov <= w[0].lyapunov * (1.0 + 1e-9)));
+//! ```
+//!
+//! | module | what | paper |
+//! | --- | --- | --- |
+//! | [`scenario`] | the paper's scenario (`bluerov2-helix`), every parameter in one place | `sec:simulation` |
+//! | [`planar`] | CyberShip II along a figure-eight on SE(2) (`cybership2-figure-eight`) | |
+//! | [`realistic`] | the paper's vehicle with thrusters, sampled control, noise and a current (`bluerov2-realistic`) | |
+//! | [`config`] | scenario files (TOML) and run manifests (JSON), typed errors | |
+//! | [`sweep`] | many runs over sampled variations, deterministic in `(seed, index)`, in shards | |
+#![forbid(unsafe_code)]
+
+/// The repository's README, whose examples run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../../README.md")]
+pub struct Readme;
+
+pub mod config;
+pub mod planar;
+pub mod realistic;
+pub mod scenario;
+pub mod sweep;
+
+pub use kirchhoff_dynamics;
+pub use kirchhoff_lie;

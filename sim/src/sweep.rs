@@ -1,0 +1,535 @@
+//! Studies at scale: many closed-loop runs of the paper's scenario over sampled variations.
+//!
+//! Each sample is a function of `(seed, index)` alone ([`SweepSpec::sample`]): the initial
+//! attitude error (an angle uniform in `[0, max_angle]` about a uniformly random axis), the
+//! position and momentum errors (uniform in balls), the plant's inertia scaled per axis (the
+//! controller keeps the nominal one: model error it does not know), a current (with Wu's
+//! damping) and the gains scaled. So a sweep gives the same rows on any number of threads and
+//! in any shard ([`SweepSpec::shard`]).
+//!
+//! A sample converges when its position and attitude errors are below the tolerances from some
+//! time on until the horizon; its settling time is that time. A run that fails (diverges, stops
+//! being finite) is a row saying so.
+
+use crate::realistic::RealisticScenario;
+use crate::scenario::{Method, Perturbation, Scenario};
+use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::model::ModelTerms;
+use kirchhoff_dynamics::sim::IntegrationError;
+use kirchhoff_dynamics::validation::{ParameterError, non_negative, positive};
+use kirchhoff_dynamics::vehicle::bluerov2;
+use kirchhoff_lie::LieGroup;
+use kirchhoff_lie::nalgebra::Vector3;
+
+/// What varies and how a run is judged.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SweepSpec {
+    /// Number of samples.
+    pub samples: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Largest initial attitude error (rad, at most π).
+    pub max_angle: f64,
+    /// Largest initial position error (m).
+    pub max_position: f64,
+    /// Largest initial momentum (each component, kg m/s and kg m²/s).
+    pub max_momentum: f64,
+    /// The plant's mass and rotational inertia are scaled per axis by a factor uniform in
+    /// `[1 - inertia_error, 1 + inertia_error]` (the controller's model is the nominal one).
+    pub inertia_error: f64,
+    /// Largest current (m/s, uniformly random direction); a current comes with Wu's damping.
+    pub max_current: f64,
+    /// The gains are scaled by a factor uniform in `[1 - gain_error, 1 + gain_error]`.
+    pub gain_error: f64,
+    /// Horizon of each run (s).
+    pub horizon: f64,
+    /// Converged: position error below this (m) …
+    pub position_tolerance: f64,
+    /// … and attitude error below this (rad), from the settling time to the horizon.
+    pub attitude_tolerance: f64,
+    /// Run the realistic vehicle (thrusters, sampling, observer) instead of the ideal model.
+    pub realistic: bool,
+    /// The integrator of the ideal model's runs: `rkmk45` (error-controlled at the scenario's
+    /// tolerances, `rtol = 1e-7`; faster and closer to the exact flow than the 1 kHz RKMK4) or
+    /// `rkmk4` (the paper's fixed 1 ms step).
+    pub method: Method,
+    /// The scenarios each sample starts from (its variation replaces their perturbation,
+    /// horizon and method, scales their gains and the plant's inertia, and adds its current).
+    pub base: SweepBase,
+}
+
+/// The scenarios a sweep varies: the ideal model's runs start from `ideal`, the realistic
+/// vehicle's from `realistic`. By default the paper's (`bluerov2-helix`) and
+/// `bluerov2-realistic`; `kirchhoff sweep --config FILE` sets one from a scenario file.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SweepBase {
+    /// The scenario of the ideal model's runs.
+    pub ideal: Scenario,
+    /// The scenario of the realistic vehicle's runs.
+    pub realistic: RealisticScenario,
+}
+
+impl Default for SweepBase {
+    fn default() -> Self {
+        Self {
+            ideal: Scenario::paper(),
+            realistic: RealisticScenario::bluerov2(),
+        }
+    }
+}
+
+impl Default for SweepSpec {
+    /// 100 samples, seed 1, attitude errors up to π, no other variation, the paper's 30 s,
+    /// converged within 1 cm and 0.01 rad, the ideal model integrated by `rkmk45`.
+    fn default() -> Self {
+        Self {
+            samples: 100,
+            seed: 1,
+            max_angle: core::f64::consts::PI,
+            max_position: 0.0,
+            max_momentum: 0.0,
+            inertia_error: 0.0,
+            max_current: 0.0,
+            gain_error: 0.0,
+            horizon: 30.0,
+            position_tolerance: 0.01,
+            attitude_tolerance: 0.01,
+            realistic: false,
+            method: Method::Rkmk45,
+            base: SweepBase::default(),
+        }
+    }
+}
+
+/// One sample's variation and outcome: a row of `sweep.csv`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepRow {
+    /// The sample's index.
+    pub index: usize,
+    /// Initial attitude error angle (rad) and axis.
+    pub angle: f64,
+    /// The axis of the attitude error.
+    pub axis: [f64; 3],
+    /// Initial position error (m).
+    pub position: [f64; 3],
+    /// Initial momentum.
+    pub momentum: [f64; 6],
+    /// Scale of the plant's `J` and `M` diagonals (roll, pitch, yaw; surge, sway, heave).
+    pub inertia_scale: [f64; 6],
+    /// Current (m/s).
+    pub current: [f64; 3],
+    /// Scale of the gains.
+    pub gain_scale: f64,
+    /// Whether it converged.
+    pub converged: bool,
+    /// The settling time (s), if it converged.
+    pub settling_time: Option<f64>,
+    /// Peak wrench magnitude: largest `|τ|` (N m) and `|f|` (N).
+    pub peak_torque: f64,
+    /// See `peak_torque`.
+    pub peak_force: f64,
+    /// The largest thrust magnitude of any thruster (N), for the realistic vehicle.
+    pub peak_thrust: Option<f64>,
+    /// Final position (m) and attitude (rad) errors.
+    pub final_position_error: f64,
+    /// See `final_position_error`.
+    pub final_attitude_error: f64,
+    /// The largest rise of `L_E` between consecutive samples (0 if none).
+    pub largest_rise: f64,
+    /// Why the run failed, if it did.
+    pub failure: Option<String>,
+}
+
+/// SplitMix64's finaliser: a bijective mix of 64 bits.
+fn mix(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// A deterministic stream of uniform numbers for one sample: SplitMix64 started from a hash of
+/// `(seed, index)`, so that the streams of different samples do not overlap (a start of
+/// `seed + index · γ` would make sample `i + 1`'s stream sample `i`'s shifted by one draw).
+struct Stream(u64);
+
+impl Stream {
+    fn new(seed: u64, index: usize) -> Self {
+        Self(mix(mix(seed ^ 0x5851_F42D_4C95_7F2D)
+            .wrapping_add(mix(index as u64 ^ 0xD1B5_4A32_D192_ED03))))
+    }
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        mix(self.0)
+    }
+    /// Uniform in `[0, 1)`.
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in `[-1, 1]`.
+    fn symmetric(&mut self) -> f64 {
+        2.0 * self.uniform() - 1.0
+    }
+    /// Uniform on the unit sphere (Marsaglia).
+    fn direction(&mut self) -> [f64; 3] {
+        loop {
+            let (a, b) = (self.symmetric(), self.symmetric());
+            let s = a * a + b * b;
+            if s < 1.0 && s > 0.0 {
+                let r = 2.0 * libm::sqrt(1.0 - s);
+                return [a * r, b * r, 1.0 - 2.0 * s];
+            }
+        }
+    }
+    /// Uniform in the ball of radius `r`.
+    fn ball(&mut self, r: f64) -> [f64; 3] {
+        let d = self.direction();
+        let k = r * libm::cbrt(self.uniform());
+        d.map(|x| x * k)
+    }
+}
+
+impl SweepSpec {
+    /// The indices of shard `k` of `n` (`k < n`): every `n`-th sample from `k`.
+    pub fn shard(&self, k: usize, n: usize) -> impl ExactSizeIterator<Item = usize> {
+        (k..self.samples).step_by(n.max(1))
+    }
+
+    /// Sample `index`'s variation, from `(seed, index)` alone, without running it (the outcome
+    /// fields are those of a run not yet made).
+    pub fn variation(&self, index: usize) -> SweepRow {
+        let mut s = Stream::new(self.seed, index);
+        let angle = self.max_angle.min(core::f64::consts::PI) * s.uniform();
+        let axis = s.direction();
+        let position = s.ball(self.max_position);
+        let momentum: [f64; 6] = core::array::from_fn(|_| self.max_momentum * s.symmetric());
+        let inertia_scale: [f64; 6] =
+            core::array::from_fn(|_| 1.0 + self.inertia_error * s.symmetric());
+        let current = s.ball(self.max_current);
+        let gain_scale = 1.0 + self.gain_error * s.symmetric();
+        SweepRow {
+            index,
+            angle,
+            axis,
+            position,
+            momentum,
+            inertia_scale,
+            current,
+            gain_scale,
+            converged: false,
+            settling_time: None,
+            peak_torque: 0.0,
+            peak_force: 0.0,
+            peak_thrust: None,
+            final_position_error: f64::NAN,
+            final_attitude_error: f64::NAN,
+            largest_rise: 0.0,
+            failure: None,
+        }
+    }
+
+    /// Runs sample `index`: its [`variation`](Self::variation) and its outcome.
+    pub fn sample(&self, index: usize) -> SweepRow {
+        let mut row = self.variation(index);
+        if let Err(e) = self.run(&mut row) {
+            row.failure = Some(e);
+        }
+        row
+    }
+
+    /// Checks the spec once: every range finite and non-negative, the largest angle at most π,
+    /// the inertia error below 1, both base scenarios valid, and the one flown valid with the
+    /// sweep's horizon and method (at least one step; for the realistic vehicle a whole number
+    /// of control periods). A sample's run can still fail, which its row then says.
+    ///
+    /// ```
+    /// use kirchhoff_sim::sweep::SweepSpec;
+    /// use kirchhoff_dynamics::validation::ParameterError;
+    ///
+    /// assert!(SweepSpec::default().check().is_ok());
+    /// let wide = SweepSpec { inertia_error: 1.5, ..SweepSpec::default() };
+    /// assert!(matches!(
+    ///     wide.check(),
+    ///     Err(ParameterError::OutOfRange { what: "sweep inertia_error", .. })
+    /// ));
+    /// let mut soft = SweepSpec::default();
+    /// soft.base.ideal.gains.k_xd *= -1.0; // not positive definite
+    /// assert!(soft.check().is_err());
+    /// ```
+    pub fn check(&self) -> Result<(), ParameterError> {
+        for (what, v) in [
+            ("sweep max_angle", self.max_angle),
+            ("sweep max_position", self.max_position),
+            ("sweep max_momentum", self.max_momentum),
+            ("sweep inertia_error", self.inertia_error),
+            ("sweep max_current", self.max_current),
+            ("sweep gain_error", self.gain_error),
+            ("sweep position_tolerance", self.position_tolerance),
+            ("sweep attitude_tolerance", self.attitude_tolerance),
+        ] {
+            non_negative(what, v)?;
+        }
+        positive("sweep horizon", self.horizon)?;
+        if self.max_angle > core::f64::consts::PI {
+            return Err(ParameterError::OutOfRange {
+                what: "sweep max_angle",
+                value: self.max_angle,
+                requirement: "at most π (a rotation by more is one by less about the opposite axis)",
+            });
+        }
+        if self.inertia_error >= 1.0 {
+            return Err(ParameterError::OutOfRange {
+                what: "sweep inertia_error",
+                value: self.inertia_error,
+                requirement: "below 1 (the scales stay positive)",
+            });
+        }
+        self.base.ideal.build()?;
+        self.base.realistic.build()?;
+        if self.realistic {
+            self.realistic_scenario(0).build()?;
+        } else {
+            self.ideal_scenario().build()?;
+        }
+        Ok(())
+    }
+
+    /// The ideal base with the sweep's horizon and method.
+    fn ideal_scenario(&self) -> Scenario {
+        let mut sc = self.base.ideal;
+        sc.integrator.horizon = self.horizon;
+        sc.integrator.method = self.method;
+        sc
+    }
+
+    /// The realistic base with the sweep's horizon, its output rate and sample `index`'s
+    /// measurement noise (from `(seed, index)`).
+    fn realistic_scenario(&self, index: usize) -> RealisticScenario {
+        let mut r = self.base.realistic;
+        r.integrator.horizon = self.horizon;
+        r.integrator.output_every = 10;
+        r.sampling.seed = mix(self.seed ^ mix(index as u64 ^ 0xA076_1D64_78BD_642F));
+        r
+    }
+
+    /// The base scenario of the ideal model with a row's variation: the perturbation, gains,
+    /// current and horizon (the inertia error is applied to the plant alone, in
+    /// [`run`](Self::run)).
+    fn scenario(&self, row: &SweepRow) -> Scenario {
+        let mut sc = self.ideal_scenario();
+        vary(&mut sc.perturbation, &mut sc.gains, row);
+        sc.model_terms = with_current(&sc.model_terms, row.current);
+        sc
+    }
+
+    /// The plant's inertia of a row: `𝕀` scaled as `S 𝕀 S` with `S = diag(√scale)`, so that
+    /// the diagonal is scaled by the row's factors and the matrix stays symmetric and positive
+    /// definite.
+    fn plant_inertia(inertia: &Inertia<f64, 6>, row: &SweepRow) -> Result<Inertia<f64, 6>, String> {
+        let m = inertia.matrix();
+        let scaled = kirchhoff_lie::nalgebra::Matrix6::from_fn(|i, j| {
+            m[(i, j)] * libm::sqrt(row.inertia_scale[i] * row.inertia_scale[j])
+        });
+        Inertia::new(scaled).map_err(|e| e.to_string())
+    }
+
+    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
+        let tolerance = (self.position_tolerance, self.attitude_tolerance);
+        let mut judge = Judge::new(tolerance);
+        if self.realistic {
+            // each sample its own measurement noise, from (seed, index)
+            let mut r = self.realistic_scenario(row.index);
+            vary(&mut r.perturbation, &mut r.gains, row);
+            r.model_terms = with_current(&r.model_terms, row.current);
+            let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
+            let mut run = r.build().map_err(|e| e.to_string())?;
+            run.plant.ideal.inertia = plant_inertia;
+            let mut peak = 0.0f64;
+            let out = run.simulate(|s| {
+                judge.push(&s.base);
+                peak = s.control.thrusts.iter().fold(peak, |m, t| m.max(t.abs()));
+                false
+            });
+            row.peak_thrust = Some(peak);
+            judge.finish(row, out.map(|_| ()))
+        } else {
+            let sc = self.scenario(row);
+            let plant_inertia = Self::plant_inertia(&sc.vehicle, row)?;
+            let mut run = sc.build().map_err(|e| e.to_string())?;
+            run.plant.ideal.inertia = plant_inertia;
+            let out = run.simulate(|s| judge.push(s));
+            judge.finish(row, out.map(|_| ()))
+        }
+    }
+}
+
+/// A row's initial error replaces the perturbation; its gain scale scales the four gains.
+fn vary(p: &mut Perturbation, g: &mut SE3Gains<f64>, row: &SweepRow) {
+    p.rotation = (Vector3::from(row.axis) * row.angle).into();
+    p.position = row.position;
+    p.momentum = row.momentum;
+    let k = row.gain_scale;
+    g.k_rp *= k;
+    g.k_rd *= k;
+    g.k_xp *= k;
+    g.k_xd *= k;
+}
+
+/// The model terms with a row's current: none, the terms as they are; else the current with
+/// the terms' damping, or with Wu's when they have none (a current acts through the damping).
+fn with_current(terms: &ModelTerms<f64>, current: [f64; 3]) -> ModelTerms<f64> {
+    if current.iter().all(|c| *c == 0.0) {
+        return *terms;
+    }
+    let undamped = terms.linear_damping.iter().all(|d| *d == 0.0)
+        && terms.quadratic_damping.iter().all(|d| *d == 0.0);
+    let mut t = *terms;
+    if undamped {
+        let wu = bluerov2::damping();
+        t.linear_damping = wu.linear_damping;
+        t.quadratic_damping = wu.quadratic_damping;
+    }
+    t.current = Vector3::from(current);
+    t
+}
+
+/// Follows a run's samples: peaks, the last time outside the tolerances, rises of `L`.
+struct Judge {
+    tolerance: (f64, f64),
+    last_outside: Option<f64>,
+    last: Option<crate::scenario::SE3Sample>,
+    peak: (f64, f64),
+    rise: f64,
+}
+
+impl Judge {
+    fn new(tolerance: (f64, f64)) -> Self {
+        Self {
+            tolerance,
+            last_outside: None,
+            last: None,
+            peak: (0.0, 0.0),
+            rise: 0.0,
+        }
+    }
+    fn errors(s: &crate::scenario::SE3Sample) -> (f64, f64) {
+        let d = &s.desired.q;
+        (
+            (s.x.q.translation - d.translation).norm(),
+            d.rotation.inverse().compose(&s.x.q.rotation).log().0.norm(),
+        )
+    }
+    fn push(&mut self, s: &crate::scenario::SE3Sample) {
+        let (p, a) = Self::errors(s);
+        if p >= self.tolerance.0 || a >= self.tolerance.1 || !(p.is_finite() && a.is_finite()) {
+            self.last_outside = Some(s.t);
+        }
+        let (tau, f) = s.wrench.split();
+        self.peak = (self.peak.0.max(tau.norm()), self.peak.1.max(f.norm()));
+        if let Some(prev) = &self.last {
+            self.rise = self.rise.max(s.lyapunov - prev.lyapunov);
+        }
+        self.last = Some(*s);
+    }
+    fn finish(self, row: &mut SweepRow, out: Result<(), IntegrationError>) -> Result<(), String> {
+        row.peak_torque = self.peak.0;
+        row.peak_force = self.peak.1;
+        row.largest_rise = self.rise;
+        if let Some(l) = &self.last {
+            let (p, a) = Self::errors(l);
+            row.final_position_error = p;
+            row.final_attitude_error = a;
+        }
+        out.map_err(|e| e.to_string())?;
+        let end = self.last.map_or(0.0, |l| l.t);
+        match self.last_outside {
+            None => {
+                row.converged = true;
+                row.settling_time = Some(0.0);
+            }
+            Some(t) if t < end => {
+                row.converged = true;
+                row.settling_time = Some(t);
+            }
+            Some(_) => {}
+        }
+        Ok(())
+    }
+}
+
+impl SweepRow {
+    /// The CSV columns.
+    pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
+J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,converged,settling_time,peak_torque,\
+peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,failure";
+
+    /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
+    pub const MAX_FAILURE: usize = 400;
+
+    /// Whether two rows are of the same sample of the same sweep: the same index and the same
+    /// variation, bit for bit (the outcome is not compared).
+    pub fn same_variation(&self, other: &Self) -> bool {
+        let bits = |r: &Self| -> Vec<u64> {
+            core::iter::once(r.angle)
+                .chain(r.axis)
+                .chain(r.position)
+                .chain(r.momentum)
+                .chain(r.inertia_scale)
+                .chain(r.current)
+                .chain(core::iter::once(r.gain_scale))
+                // the table prints a negative zero as 0
+                .map(|x| (x + 0.0).to_bits())
+                .collect()
+        };
+        self.index == other.index && bits(self) == bits(other)
+    }
+
+    /// The row as CSV (numbers as `{:e}`, which reads back exactly; `failure` without commas,
+    /// quotes or line breaks, and at most [`MAX_FAILURE`](Self::MAX_FAILURE) bytes).
+    pub fn csv(&self) -> String {
+        let mut v: Vec<String> = vec![self.index.to_string(), format!("{:e}", self.angle)];
+        let nums = self
+            .axis
+            .iter()
+            .chain(&self.position)
+            .chain(&self.momentum)
+            .chain(&self.inertia_scale)
+            .chain(&self.current)
+            .chain(core::iter::once(&self.gain_scale));
+        // `+ 0.0` prints a negative zero as 0
+        v.extend(nums.map(|x| format!("{:e}", x + 0.0)));
+        v.push(if self.converged { "yes" } else { "no" }.into());
+        v.push(
+            self.settling_time
+                .map_or(String::new(), |t| format!("{t:e}")),
+        );
+        v.push(format!("{:e}", self.peak_torque));
+        v.push(format!("{:e}", self.peak_force));
+        v.push(self.peak_thrust.map_or(String::new(), |t| format!("{t:e}")));
+        for x in [
+            self.final_position_error,
+            self.final_attitude_error,
+            self.largest_rise,
+        ] {
+            v.push(format!("{x:e}"));
+        }
+        let failure = self
+            .failure
+            .as_deref()
+            .unwrap_or("")
+            .replace([',', '\n', '\r', '"'], " ");
+        v.push(if failure.len() > Self::MAX_FAILURE {
+            // cut at a character boundary, leaving room for the mark
+            let mut end = Self::MAX_FAILURE - '…'.len_utf8();
+            while !failure.is_char_boundary(end) {
+                end -= 1;
+            }
+            format!("{}…", &failure[..end])
+        } else {
+            failure
+        });
+        v.join(",")
+    }
+}

@@ -1,0 +1,10 @@
+//! The kirchhoff-sim test suite (one binary): the scenarios, their files and manifests, the
+//! realistic vehicle, and the `kirchhoff` command run as a user would.
+
+mod sim {
+    pub mod cli;
+    pub mod robustness;
+    pub mod sampled;
+    pub mod scenario;
+    pub mod trust;
+}
