@@ -9,6 +9,7 @@
 //! allocation, no global state and no library call (not even `<math.h>`: the functions use only
 //! `+ - * /`).
 
+use crate::Declarations;
 use crate::emit::{Precision, Printer, Syntax, field_doc, liveness};
 use crate::expr::{Expr, Node};
 use crate::function::{ArgsInfo, Error, Traced};
@@ -94,9 +95,28 @@ fn snake(name: &str) -> String {
     s
 }
 
+/// The C names of one declaration set in one precision.
+#[derive(Clone, Debug)]
+pub struct Names {
+    /// The precision.
+    pub precision: Precision,
+    /// The prefix of every symbol: `kirchhoff_f64_` (the set's prefix and the precision).
+    pub prefix: String,
+}
+
+impl Names {
+    /// The names of `set` in precision `p`.
+    pub fn of(set: &Declarations, p: Precision) -> Self {
+        Self {
+            precision: p,
+            prefix: format!("{}_{}_", set.symbol_prefix(), p.name()),
+        }
+    }
+}
+
 /// The C name of an argument struct: `kirchhoff_f64_tracking_args`.
-pub fn struct_name(info: &ArgsInfo, p: Precision) -> String {
-    format!("{}{}", prefix(p), snake(info.name))
+pub fn struct_name(info: &ArgsInfo, n: &Names) -> String {
+    format!("{}{}", n.prefix, snake(info.name))
 }
 
 fn block_comment(text: &str, indent: &str) -> String {
@@ -114,9 +134,9 @@ fn block_comment(text: &str, indent: &str) -> String {
 }
 
 /// The typedef of an argument struct: the Rust struct's fields, a matrix as `[rows][columns]`.
-fn struct_typedef(info: &ArgsInfo, p: Precision) -> String {
-    let ty = c_type(p);
-    let name = struct_name(info, p);
+fn struct_typedef(info: &ArgsInfo, n: &Names) -> String {
+    let ty = c_type(n.precision);
+    let name = struct_name(info, n);
     let mut s = block_comment(&info.doc, "");
     let _ = writeln!(s, "typedef struct {name} {{");
     for f in &info.fields {
@@ -131,28 +151,23 @@ fn struct_typedef(info: &ArgsInfo, p: Precision) -> String {
     s
 }
 
-/// The prefix of every C name of a precision: `kirchhoff_f64_`.
-pub fn prefix(p: Precision) -> String {
-    format!("kirchhoff_{}_", p.name())
-}
-
-fn signature(t: &Traced, p: Precision) -> String {
-    let ty = c_type(p);
-    let mut params = vec![format!("const {} *args", struct_name(&t.args, p))];
+fn signature(t: &Traced, n: &Names) -> String {
+    let ty = c_type(n.precision);
+    let mut params = vec![format!("const {} *args", struct_name(&t.args, n))];
     for ((shape, _), name) in t.outputs.iter().zip(output_names(t)) {
         params.push(output_declaration(ty, &name, *shape));
     }
-    format!("void {}{}({})", prefix(p), t.name, params.join(", "))
+    format!("void {}{}({})", n.prefix, t.name, params.join(", "))
 }
 
-fn comment(t: &Traced, p: Precision) -> String {
+fn comment(t: &Traced, n: &Names) -> String {
     let ops = t.ops();
     let shape_text = |shape: Shape| match shape {
         Shape::Scalar => "a number".to_string(),
         Shape::Vector(n) => format!("{n} numbers"),
         Shape::Matrix(r, k) => format!("a {r}x{k} matrix, row-major"),
     };
-    let mut s = format!("{}\n\nArguments: `{}`.\n", t.doc, struct_name(&t.args, p));
+    let mut s = format!("{}\n\nArguments: `{}`.\n", t.doc, struct_name(&t.args, n));
     for ((shape, _), name) in t.outputs.iter().zip(output_names(t)) {
         let _ = writeln!(s, "Output `{name}`: {}.", shape_text(*shape));
     }
@@ -171,7 +186,8 @@ fn comment(t: &Traced, p: Precision) -> String {
 }
 
 /// The C definition of one function in one precision.
-pub fn function(t: &Traced, p: Precision) -> String {
+pub fn function(t: &Traced, n: &Names) -> String {
+    let p = n.precision;
     let roots: Vec<Expr> = t
         .outputs
         .iter()
@@ -225,19 +241,27 @@ pub fn function(t: &Traced, p: Precision) -> String {
             let _ = writeln!(body, "    {dst} = {};", printer.term(*e));
         }
     }
-    format!("{}{} {{\n{body}}}\n", comment(t, p), signature(t, p))
+    format!("{}{} {{\n{body}}}\n", comment(t, n), signature(t, n))
 }
 
-/// The header and the source for one precision: `(kirchhoff_generated_f64.h, .c)`.
-pub fn files(functions: &[Traced], p: Precision) -> Result<(String, String), Error> {
+/// The header and the source of a declaration set for one precision, named after the set
+/// (`kirchhoff_generated_f64.h` and `.c`, [`Declarations::file_stem`]): its include guard and
+/// symbol prefix are the set's, so that two sets live in one firmware.
+pub fn files(
+    set: &Declarations,
+    functions: &[Traced],
+    p: Precision,
+) -> Result<(String, String), Error> {
     let structs = crate::emit::structs(functions)?;
-    let guard = format!("KIRCHHOFF_GENERATED_{}_H", p.name().to_uppercase());
-    let stem = crate::export_file_stem(p);
-    let intro = format!(
-        "/* Kirchhoff's generated controller code ({}), written by kirchhoff-codegen from the\n \
-         * generic code of kirchhoff-dynamics: C99, no allocation, no globals, no library calls.\n \
-         * Do not edit; regenerate with `cargo run -p kirchhoff-generated-functions -- export --lang c`. */\n",
-        c_type(p)
+    let n = Names::of(set, p);
+    let stem = set.file_stem(p);
+    let guard = format!("{}_H", stem.to_uppercase());
+    let intro = block_comment(
+        &set.header_text(
+            c_type(p),
+            "C99, no allocation, no globals, no library calls",
+        ),
+        "",
     );
     let mut h = format!(
         "{intro}#ifndef {guard}\n#define {guard}\n\n#ifdef __cplusplus\nextern \"C\" {{\n#endif\n\n"
@@ -245,16 +269,16 @@ pub fn files(functions: &[Traced], p: Precision) -> Result<(String, String), Err
     h.push_str(&block_comment(crate::emit::CONVENTIONS, ""));
     h.push('\n');
     for a in structs {
-        h.push_str(&struct_typedef(a, p));
+        h.push_str(&struct_typedef(a, &n));
     }
     for t in functions {
-        h.push_str(&comment(t, p));
-        let _ = writeln!(h, "{};\n", signature(t, p));
+        h.push_str(&comment(t, &n));
+        let _ = writeln!(h, "{};\n", signature(t, &n));
     }
     h.push_str("#ifdef __cplusplus\n}\n#endif\n\n#endif\n");
     let mut c = format!("{intro}#include \"{stem}.h\"\n\n");
     for t in functions {
-        c.push_str(&function(t, p));
+        c.push_str(&function(t, &n));
         c.push('\n');
     }
     Ok((h, c))

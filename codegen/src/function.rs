@@ -187,6 +187,16 @@ pub enum Error {
         /// Why.
         reason: &'static str,
     },
+    /// Two fields whose entries get the same local name in the generated code (`x: Vector3`
+    /// gives `x_0`, `x_1`, `x_2`, which a scalar `x_0` would shadow).
+    NameCollision {
+        /// The function.
+        function: String,
+        /// The local both would define.
+        local: String,
+        /// The two fields.
+        fields: (String, String),
+    },
     /// Two functions, or two different argument structs, with the same name.
     Duplicate {
         /// The name.
@@ -293,6 +303,16 @@ impl fmt::Display for Error {
                 name,
                 reason,
             } => write!(f, "{function}: the name `{name}` cannot be used: {reason}"),
+            Error::NameCollision {
+                function,
+                local,
+                fields,
+            } => write!(
+                f,
+                "{function}: fields `{}` and `{}` both give the generated local `{local}` (an \
+                 entry of a vector or matrix field is named `field_i`); rename one of them",
+                fields.0, fields.1
+            ),
             Error::Duplicate { name } => write!(
                 f,
                 "`{name}` is declared twice (functions and argument structs need distinct names)"
@@ -543,6 +563,19 @@ impl Function {
         check_type_name(&self.name, self.main.info.name)?;
         for f in &self.main.info.fields {
             check_name(&self.name, f.name)?;
+        }
+        // every entry's local (`x_0` of a vector `x`) must be distinct from every other's (a
+        // scalar field `x_0`)
+        let names = entry_names(&self.main.info);
+        let owners = entry_owners(&self.main.info);
+        for (i, a) in names.iter().enumerate() {
+            if let Some(j) = names[..i].iter().position(|b| b == a) {
+                return Err(Error::NameCollision {
+                    function: self.name.clone(),
+                    local: a.clone(),
+                    fields: (owners[j].to_string(), owners[i].to_string()),
+                });
+            }
         }
         for (form, which) in [
             (&self.jacobian_form, "Jacobian"),
@@ -849,26 +882,160 @@ pub fn entry_names(info: &ArgsInfo) -> Vec<String> {
     out
 }
 
+/// The field each entry of [`entry_names`] belongs to.
+fn entry_owners(info: &ArgsInfo) -> Vec<&'static str> {
+    info.fields
+        .iter()
+        .flat_map(|f| std::iter::repeat_n(f.name, f.shape.len()))
+        .collect()
+}
+
 fn inputs(info: &ArgsInfo) -> Vec<Expr> {
     entry_names(info).into_iter().map(Graph::input).collect()
 }
 
 const KEYWORDS: &[&str] = &[
     // Rust
-    "as", "async", "await", "break", "const", "continue", "crate", "dyn", "else", "enum", "extern",
-    "false", "fn", "for", "gen", "if", "impl", "in", "let", "loop", "match", "mod", "move", "mut",
-    "pub", "ref", "return", "self", "static", "struct", "super", "trait", "true", "type", "unsafe",
-    "use", "where", "while", "abstract", "become", "box", "do", "final", "macro", "override",
-    "priv", "try", "typeof", "unsized", "virtual", "yield", // C99
-    "auto", "case", "char", "default", "double", "float", "goto", "inline", "int", "long",
-    "register", "restrict", "short", "signed", "sizeof", "switch", "typedef", "union", "unsigned",
-    "void", "volatile", // the generated code's own names
-    "args", "out", "out0", "out1",
+    "as",
+    "async",
+    "await",
+    "break",
+    "const",
+    "continue",
+    "crate",
+    "dyn",
+    "else",
+    "enum",
+    "extern",
+    "false",
+    "fn",
+    "for",
+    "gen",
+    "if",
+    "impl",
+    "in",
+    "let",
+    "loop",
+    "match",
+    "mod",
+    "move",
+    "mut",
+    "pub",
+    "ref",
+    "return",
+    "self",
+    "static",
+    "struct",
+    "super",
+    "trait",
+    "true",
+    "type",
+    "unsafe",
+    "use",
+    "where",
+    "while",
+    "abstract",
+    "become",
+    "box",
+    "do",
+    "final",
+    "macro",
+    "override",
+    "priv",
+    "try",
+    "typeof",
+    "unsized",
+    "virtual",
+    "yield", // C99
+    "auto",
+    "case",
+    "char",
+    "default",
+    "double",
+    "float",
+    "goto",
+    "inline",
+    "int",
+    "long",
+    "register",
+    "restrict",
+    "short",
+    "signed",
+    "sizeof",
+    "switch",
+    "typedef",
+    "union",
+    "unsigned",
+    "void",
+    "volatile",
+    "_Bool",
+    "_Complex",
+    "_Imaginary",
+    "bool", // C++ (the C header is
+    // included from C++ too)
+    "alignas",
+    "alignof",
+    "and",
+    "and_eq",
+    "asm",
+    "bitand",
+    "bitor",
+    "catch",
+    "char8_t",
+    "char16_t",
+    "char32_t",
+    "class",
+    "co_await",
+    "co_return",
+    "co_yield",
+    "compl",
+    "concept",
+    "consteval",
+    "constexpr",
+    "constinit",
+    "const_cast",
+    "decltype",
+    "delete",
+    "dynamic_cast",
+    "explicit",
+    "export",
+    "friend",
+    "mutable",
+    "namespace",
+    "new",
+    "noexcept",
+    "not",
+    "not_eq",
+    "nullptr",
+    "operator",
+    "or",
+    "or_eq",
+    "private",
+    "protected",
+    "public",
+    "reinterpret_cast",
+    "requires",
+    "static_assert",
+    "static_cast",
+    "template",
+    "this",
+    "thread_local",
+    "throw",
+    "typeid",
+    "typename",
+    "using",
+    "wchar_t",
+    "xor",
+    "xor_eq", // the generated code's own names
+    "args",
+    "out",
+    "out0",
+    "out1",
 ];
 
 /// A function or field name: lower-case snake case, not a keyword of Rust or C, and not a name
 /// the generated code uses itself (`t12` temporaries, `args`, `out`).
-fn check_name(function: &str, name: &str) -> Result<(), Error> {
+pub(crate) fn check_name(function: &str, name: &str) -> Result<(), Error> {
     let bad = |reason| {
         Err(Error::InvalidName {
             function: function.into(),
@@ -885,7 +1052,7 @@ fn check_name(function: &str, name: &str) -> Result<(), Error> {
         return bad("names are lower-case ASCII letters, digits and `_`, starting with a letter");
     }
     if KEYWORDS.contains(&name) {
-        return bad("it is a keyword of Rust or C, or a name of the generated code");
+        return bad("it is a keyword of Rust, C or C++, or a name of the generated code");
     }
     if name.len() > 1 && name.starts_with('t') && name[1..].chars().all(|c| c.is_ascii_digit()) {
         return bad("names `t<digits>` are the generated code's temporaries");

@@ -344,3 +344,141 @@ fn generated_docs_state_storage_and_jacobian_columns() {
     );
     let _ = Momentum::<f64, 3>::zero();
 }
+
+arguments! {
+    /// A vector `x` and a scalar `x_0`: the vector's first entry would be the local `x_0` too.
+    pub struct Colliding {
+        /// A vector.
+        x: Vector3,
+        /// A scalar.
+        x_0: Scalar,
+    }
+}
+body!(CollidingBody, Colliding, Vector3, |a| a.x * a.x_0);
+
+arguments! {
+    /// A field named as a C++ keyword.
+    pub struct Cpp {
+        /// `new`, a C++ keyword.
+        new: Scalar,
+    }
+}
+body!(CppBody, Cpp, Vector3, |a| Vector3::new(a.new, a.new, a.new));
+
+/// Names that would compile in Rust but not in C or C++ (or shadow one another in the generated
+/// code) are refused at generation time, naming the fields.
+#[test]
+fn colliding_locals_and_cpp_keywords_are_refused() {
+    let e = err(Function::new::<CollidingBody>("f", ""));
+    assert!(matches!(e, Error::NameCollision { .. }), "{e:?}");
+    let text = e.to_string();
+    assert!(text.contains("`x`") && text.contains("`x_0`"), "{text}");
+    let e = err(Function::new::<CppBody>("f", ""));
+    assert!(
+        matches!(e, Error::InvalidName { ref name, .. } if name == "new"),
+        "{e:?}"
+    );
+    for keyword in ["class", "template", "namespace", "this", "bool"] {
+        let e = err(Function::new::<Rotated>(keyword, ""));
+        assert!(matches!(e, Error::InvalidName { .. }), "{keyword}: {e:?}");
+    }
+}
+
+/// A set's name gives the C files, the include guard and the symbol prefix, and its headers
+/// say where the declarations are and how to regenerate them: two sets compile into one
+/// program, from C and from C++.
+#[test]
+fn two_named_sets_live_in_one_c_program() {
+    use kirchhoff_codegen::{Declarations, export, export_c};
+    let first = Declarations::new("first_set", vec![Function::new::<Rotated>("rotate", "")])
+        .origin("tests/api.rs: first")
+        .regenerate("cargo test -p kirchhoff-codegen");
+    let second = Declarations::new("second_set", vec![Function::new::<Rotated>("rotate", "")]);
+    let dir = std::env::temp_dir().join(format!("kirchhoff-sets-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for set in [&first, &second] {
+        let (h, c) = export_c(set, Precision::F64).unwrap();
+        let stem = set.file_stem(Precision::F64);
+        assert!(
+            h.contains(&format!("#ifndef {}_H", stem.to_uppercase())),
+            "{h}"
+        );
+        assert!(
+            h.contains(&format!("void {}_f64_rotate(", set.name())),
+            "{h}"
+        );
+        assert!(c.contains(&format!("#include \"{stem}.h\"")), "{c}");
+        std::fs::write(dir.join(format!("{stem}.h")), h).unwrap();
+        std::fs::write(dir.join(format!("{stem}.c")), c).unwrap();
+    }
+    let (h, _) = export_c(&first, Precision::F64).unwrap();
+    assert!(h.contains("Declared in `tests/api.rs: first`"), "{h}");
+    assert!(
+        h.contains("regenerate with `cargo test -p kirchhoff-codegen`"),
+        "{h}"
+    );
+    let rust = export(&first, Precision::F32).unwrap();
+    assert!(rust.starts_with("//! `first_set` (f32)"), "{rust}");
+    let main = "#include \"first_set_f64.h\"\n#include \"second_set_f64.h\"\n\
+                int main(void) {\n    first_set_f64_pair a = {0};\n    \
+                second_set_f64_pair b = {0};\n    double o[3], p[3];\n    \
+                a.k = 1.0; b.k = 2.0;\n    first_set_f64_rotate(&a, o);\n    \
+                second_set_f64_rotate(&b, p);\n    return (int)(o[0] + p[0]);\n}\n";
+    std::fs::write(dir.join("main.c"), main).unwrap();
+    std::fs::copy(dir.join("main.c"), dir.join("main.cpp")).unwrap();
+    for (compiler, file, std) in [
+        ("cc", "main.c", "-std=c99"),
+        ("c++", "main.cpp", "-std=c++17"),
+    ] {
+        let mut cmd = std::process::Command::new(compiler);
+        cmd.current_dir(&dir)
+            .args([std, "-Wall", "-Werror", "-c"])
+            .arg(file);
+        let o = cmd.output().unwrap_or_else(|e| panic!("{compiler}: {e}"));
+        assert!(
+            o.status.success(),
+            "{compiler}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        for set in ["first_set_f64.c", "second_set_f64.c"] {
+            let lang = if compiler == "cc" { "c" } else { "c++" };
+            let o = std::process::Command::new(compiler)
+                .current_dir(&dir)
+                .args([std, "-Wall", "-Werror", "-x", lang, "-c", set, "-o"])
+                .arg(format!("{set}.{compiler}.o"))
+                .output()
+                .unwrap();
+            assert!(
+                o.status.success(),
+                "{compiler} {set}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    // a set's name is checked like every other name
+    let bad = Declarations::new("class", Vec::new());
+    assert!(export_c(&bad, Precision::F64).is_err());
+}
+
+/// `build::write_c_in` (and `write_c`, into `OUT_DIR`) writes a set's headers and sources.
+#[test]
+fn a_build_script_writes_c() {
+    use kirchhoff_codegen::{Declarations, build};
+    let dir = std::env::temp_dir().join(format!("kirchhoff-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let set = Declarations::new("mine", vec![Function::new::<Rotated>("rotate", "")]);
+    let paths = build::write_c_in(&dir, &set, &[Precision::F32, Precision::F64]);
+    let names: Vec<String> = paths
+        .unwrap()
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        ["mine_f32.h", "mine_f32.c", "mine_f64.h", "mine_f64.c"]
+    );
+    let h = std::fs::read_to_string(dir.join("mine_f32.h")).unwrap();
+    assert!(h.contains("void mine_f32_rotate("), "{h}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

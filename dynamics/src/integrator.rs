@@ -22,32 +22,9 @@ pub trait PhaseFlow<G: LieGroup<N>, const N: usize> {
     ) -> (Twist<G::Scalar, N>, Momentum<G::Scalar, N>);
 }
 
-/// Projects a configuration back onto its group after round-off drift.
-pub trait Renormalize {
-    /// The nearest element (to first order) of the group.
-    fn renormalized(&self) -> Self;
-}
-
-impl<S: Scalar> Renormalize for kirchhoff_lie::SO3<S> {
-    fn renormalized(&self) -> Self {
-        self.renormalized()
-    }
-}
-impl<S: Scalar> Renormalize for kirchhoff_lie::SE3<S> {
-    fn renormalized(&self) -> Self {
-        kirchhoff_lie::SE3::new(self.rotation.renormalized(), self.translation)
-    }
-}
-impl<S: Scalar> Renormalize for kirchhoff_lie::SO2<S> {
-    fn renormalized(&self) -> Self {
-        self.renormalized()
-    }
-}
-impl<S: Scalar> Renormalize for kirchhoff_lie::SE2<S> {
-    fn renormalized(&self) -> Self {
-        kirchhoff_lie::SE2::new(self.rotation.renormalized(), self.translation)
-    }
-}
+/// Projects a configuration back onto its group after round-off drift (defined in
+/// `kirchhoff-lie`, so that a group's own crate implements it).
+pub use kirchhoff_lie::Renormalize;
 
 /// `J_r(Ω)⁻¹ u = u + ½[Ω, u] + (1/12)[Ω, [Ω, u]] + O(|Ω|⁴ |u|)`.
 #[inline]

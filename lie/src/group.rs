@@ -139,3 +139,33 @@ pub trait LieJacobians<const N: usize>: LieGroup<N> {
         Self::left_jacobian_inverse(&-*u)
     }
 }
+
+/// Projects a configuration back onto its group after round-off drift: what the integrators of
+/// `kirchhoff-dynamics` apply after each step. A group of your own implements it in its crate
+/// (a Newton step towards the constraint, or the identity for a group without one, such as
+/// `ℝⁿ`).
+pub trait Renormalize {
+    /// The nearest element (to first order) of the group.
+    fn renormalized(&self) -> Self;
+}
+
+impl<S: crate::Scalar> Renormalize for crate::SO3<S> {
+    fn renormalized(&self) -> Self {
+        self.renormalized()
+    }
+}
+impl<S: crate::Scalar> Renormalize for crate::SE3<S> {
+    fn renormalized(&self) -> Self {
+        crate::SE3::new(self.rotation.renormalized(), self.translation)
+    }
+}
+impl<S: crate::Scalar> Renormalize for crate::SO2<S> {
+    fn renormalized(&self) -> Self {
+        self.renormalized()
+    }
+}
+impl<S: crate::Scalar> Renormalize for crate::SE2<S> {
+    fn renormalized(&self) -> Self {
+        crate::SE2::new(self.rotation.renormalized(), self.translation)
+    }
+}

@@ -18,8 +18,28 @@
 //! `Ad_(R,x) = [[R, 0], [x^× R, R]]`, `ad_(ω,v) = [[ω^×, 0], [v^×, ω^×]]`,
 //! `Ad* = Adᵀ`, `ad* = adᵀ`.
 //!
+//! ```
+//! use kirchhoff_lie::nalgebra::Vector3;
+//! use kirchhoff_lie::{LieGroup, LieJacobians, Momentum, SE3, SO3, Twist};
+//!
+//! // a pose from a twist (rotation first), and one from a rotation and a translation
+//! let g: SE3<f64> = SE3::exp(&Twist::join(Vector3::new(0.3, -0.2, 1.1), Vector3::new(1.0, 2.0, 0.5)));
+//! let h = SE3::new(SO3::exp(&Twist(Vector3::new(0.0, 0.0, 3.0))), Vector3::x());
+//! // compose, invert, log: exp(log(g)) = g
+//! let e = g.compose(&h).compose(&h.inverse());
+//! assert!((e.log().0 - g.log().0).norm() < 1e-12);
+//! // twists and momenta are distinct types; the pairing ⟨P, u⟩ is invariant: ⟨Ad*_g P, u⟩ = ⟨P, Ad_g u⟩
+//! let u = Twist::join(Vector3::new(0.1, 0.2, 0.3), Vector3::new(-1.0, 0.5, 2.0));
+//! let p = Momentum::join(Vector3::new(2.0, -1.0, 0.5), Vector3::new(0.3, 0.3, -4.0));
+//! assert!((g.coadjoint(&p).pair(&u) - p.pair(&g.adjoint(&u))).abs() < 1e-12);
+//! // the right Jacobian of exp: exp(ξ + δ) ≈ exp(ξ) exp(J_r(ξ) δ)
+//! let jr = SE3::<f64>::right_jacobian(&u);
+//! assert!(jr.iter().all(|x| x.is_finite()));
+//! ```
+//!
 //! `#![no_std]`, no allocation.
 #![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]
 
 pub mod algebra;
@@ -49,7 +69,7 @@ pub use cotangent::{
 };
 pub use dual::Dual;
 pub use error::LieError;
-pub use group::{LieGroup, LieJacobians};
+pub use group::{LieGroup, LieJacobians, Renormalize};
 pub use lanes::{Lanes, Pack};
 pub use nalgebra;
 pub use scalar::{Real, Scalar};

@@ -119,10 +119,22 @@ impl<S: Real> SO2<S> {
         }
         Ok(Self::from_angle(angle))
     }
-    /// The angle `θ ∈ (-π, π]`.
+    /// The angle `θ ∈ (-π, π]`: a half turn is `π`, whatever the sign of its zero imaginary
+    /// part (`atan2(-0, -1) = -π`, which is outside the range, is mapped to `π`).
+    ///
+    /// ```
+    /// use kirchhoff_lie::{LieGroup, SO2};
+    /// let half = SO2::from_angle(std::f64::consts::PI);
+    /// assert_eq!(half.inverse().angle(), std::f64::consts::PI);
+    /// ```
     #[inline]
     pub fn angle(&self) -> S {
-        self.im.atan2(self.re)
+        let a = self.im.atan2(self.re);
+        if a <= -S::from_f64(core::f64::consts::PI) {
+            a + S::from_f64(2.0 * core::f64::consts::PI)
+        } else {
+            a
+        }
     }
     /// The rotation of any nonzero finite complex number `re + i im`, normalised (divided by
     /// its larger component first, so that `|z|²` neither overflows nor underflows).

@@ -356,7 +356,9 @@ where
 }
 
 /// Runs the kit on `G`, Jacobians included, over `cases` random samples and at every edge
-/// tangent; panics with the first failure (shrunk to a minimal case) and what it checked.
+/// tangent; panics with the first failure (shrunk to a minimal case) and what it checked, at
+/// the caller's line.
+#[track_caller]
 pub fn test_suite<G: GroupUnderTest<N> + LieJacobians<N>, const N: usize>(cases: u32)
 where
     G::Scalar: Real,
@@ -376,6 +378,7 @@ where
 
 /// Runs the kit on a group without closed-form Jacobians (every check but those of
 /// [`LieJacobians`]).
+#[track_caller]
 pub fn test_group_axioms<G: GroupUnderTest<N>, const N: usize>(cases: u32)
 where
     G::Scalar: Real,
@@ -385,6 +388,7 @@ where
 
 type Check = Result<(), TestCaseError>;
 
+#[track_caller]
 fn run<G: GroupUnderTest<N>, const N: usize>(
     cases: u32,
     at_edge: impl Fn(&Twist<G::Scalar, N>, bool, &str) -> Check,

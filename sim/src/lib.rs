@@ -26,10 +26,26 @@
 //! | [`sweep`] | many runs over sampled variations, deterministic in `(seed, index)`, in shards | |
 #![forbid(unsafe_code)]
 
-/// The repository's README, whose examples run as doctests.
+/// The repository's README and guides, whose examples run as doctests.
 #[cfg(doctest)]
-#[doc = include_str!("../../README.md")]
-pub struct Readme;
+mod guides {
+    #[doc = include_str!("../../README.md")]
+    struct Readme;
+    #[doc = include_str!("../../docs/guide.md")]
+    struct Guide;
+    #[doc = include_str!("../../docs/cli.md")]
+    struct Cli;
+    #[doc = include_str!("../../docs/studies.md")]
+    struct Studies;
+    #[doc = include_str!("../../docs/embedding.md")]
+    struct Embedding;
+    #[doc = include_str!("../../docs/generator.md")]
+    struct Generator;
+    #[doc = include_str!("../../docs/performance.md")]
+    struct Performance;
+    #[doc = include_str!("../../docs/checking-the-paper.md")]
+    struct CheckingThePaper;
+}
 
 pub mod config;
 pub mod planar;

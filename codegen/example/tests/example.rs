@@ -65,3 +65,17 @@ fn generated_attitude_law_equals_its_body() {
         }
     }
 }
+
+/// The build script wrote the C header and source too, named after the set.
+#[test]
+fn the_build_script_writes_the_c_files() {
+    let h = include_str!(concat!(env!("OUT_DIR"), "/attitude_f32.h"));
+    assert!(h.contains("#ifndef ATTITUDE_F32_H"), "{h}");
+    assert!(h.contains("void attitude_f32_attitude_law("), "{h}");
+    assert!(
+        h.contains("Declared in `kirchhoff-codegen-example, src/attitude.rs`"),
+        "{h}"
+    );
+    let c = include_str!(concat!(env!("OUT_DIR"), "/attitude_f32.c"));
+    assert!(c.contains("#include \"attitude_f32.h\""), "{c}");
+}

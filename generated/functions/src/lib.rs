@@ -397,6 +397,15 @@ pub fn lyapunov_args(a: &TrackingArgs<f64>) -> LyapunovArgs<f64> {
     }
 }
 
+/// The paper's functions as one named set: files `kirchhoff_generated_f64.rs`, `.h` and `.c`,
+/// C symbols `kirchhoff_f64_…`.
+pub fn declarations() -> kirchhoff_codegen::Declarations {
+    kirchhoff_codegen::Declarations::new("kirchhoff_generated", all())
+        .symbol_prefix_of("kirchhoff")
+        .origin("kirchhoff_generated_functions::all() (generated/functions/src)")
+        .regenerate("cargo run -p kirchhoff-generated-functions -- export (see --help)")
+}
+
 /// A state as dual constants, seeded along direction `j` of the SE(3) functions' coordinates
 /// `(δθ, x, π, p)` (the generic code's dual-number Jacobians in tests and benchmarks): the one
 /// of `kirchhoff-dynamics`.

@@ -102,13 +102,14 @@ fn main() -> ExitCode {
         }
         Command::Export { scalar, lang, out } => {
             let p = precision(scalar);
-            let stem = kirchhoff_codegen::export_file_stem(p);
+            let set = kirchhoff_generated_functions::declarations();
+            let stem = set.file_stem(p);
             let files = match lang {
-                Lang::Rust => match kirchhoff_codegen::export(&functions, p) {
+                Lang::Rust => match kirchhoff_codegen::export(&set, p) {
                     Ok(c) => vec![(format!("{stem}.rs"), c)],
                     Err(e) => return fail(e),
                 },
-                Lang::C => match kirchhoff_codegen::export_c(&functions, p) {
+                Lang::C => match kirchhoff_codegen::export_c(&set, p) {
                     Ok((h, c)) => vec![(format!("{stem}.h"), h), (format!("{stem}.c"), c)],
                     Err(e) => return fail(e),
                 },

@@ -1,10 +1,10 @@
 //! The paper's declared functions through the generator: traced functions evaluate to what
 //! the generic code computes, their operation counts, the checked-in export and the tables the
-//! README quotes.
+//! guides quote.
 
 use kirchhoff_codegen::{Precision, StoreArguments, trace_all};
 use kirchhoff_dynamics::trajectory::Trajectory;
-use kirchhoff_generated_functions::{all, tracking_args};
+use kirchhoff_generated_functions::{all, declarations, tracking_args};
 use kirchhoff_sim::scenario::{Run, SE3Sample, Scenario};
 use proptest::prelude::*;
 use std::sync::OnceLock;
@@ -61,14 +61,14 @@ fn operation_counts() {
     }
 }
 
-/// The README's table of operation counts is the one `ops` prints (it fails when stale).
+/// docs/generator.md's table of operation counts is the one `ops` prints (it fails when stale).
 #[test]
 fn readme_quotes_the_current_operation_counts() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../docs/generator.md");
     let table = kirchhoff_codegen::ops_table(&all()).unwrap();
     assert!(
         readme.contains(&table),
-        "README.md's ops table is stale; `cargo run -p kirchhoff-generated-functions -- ops` prints:\n{table}"
+        "docs/generator.md's ops table is stale; `cargo run -p kirchhoff-generated-functions -- ops` prints:\n{table}"
     );
 }
 
@@ -76,12 +76,12 @@ fn readme_quotes_the_current_operation_counts() {
 /// when it is stale, so a change to the generic code shows its effect on the generated code).
 #[test]
 fn checked_in_export_is_current() {
-    let name = kirchhoff_codegen::export_file_name(Precision::F64);
+    let name = format!("{}.rs", declarations().file_stem(Precision::F64));
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../export")
         .join(&name);
     let kept = std::fs::read_to_string(&path).unwrap_or_default();
-    let now = kirchhoff_codegen::export(&all(), Precision::F64).unwrap();
+    let now = kirchhoff_codegen::export(&declarations(), Precision::F64).unwrap();
     assert!(
         kept == now,
         "generated/export/{name} is stale: run `cargo run -p kirchhoff-generated-functions -- export --scalar f64 --out generated/export`"
@@ -112,11 +112,11 @@ fn generated_source_is_formatted_rust_with_both_precisions() {
     assert!(code.contains("eq:tau_input"));
 }
 
-/// The README's section "Generating code for your own function" quotes the example crate's
+/// docs/generator.md ("Generating code for your own function") quotes the example crate's
 /// files as they are (the crate is built and tested with the workspace).
 #[test]
 fn readme_quotes_the_example_crate() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../docs/generator.md");
     for (file, text) in [
         (
             "src/attitude.rs",
@@ -133,7 +133,7 @@ fn readme_quotes_the_example_crate() {
     ] {
         assert!(
             readme.contains(&format!("```rust,ignore\n{text}```")),
-            "README.md does not quote codegen/example/{file}"
+            "docs/generator.md does not quote codegen/example/{file}"
         );
     }
     let test = include_str!("../../../codegen/example/tests/example.rs");
@@ -148,7 +148,7 @@ fn readme_quotes_the_example_crate() {
         .collect();
     assert!(
         readme.contains(&format!("```rust,ignore\n{call}```")),
-        "README.md does not quote the example's call"
+        "docs/generator.md does not quote the example's call"
     );
 }
 

@@ -7,9 +7,9 @@
 
 use super::common::{Args, desired, planar_args, state};
 use crate::rust_outputs;
-use kirchhoff_codegen::emit_c::{prefix, struct_name};
+use kirchhoff_codegen::emit_c::{Names, struct_name};
 use kirchhoff_codegen::{Precision, Shape, StoreArguments, Traced};
-use kirchhoff_generated_functions::all;
+use kirchhoff_generated_functions::{all, declarations};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::{Config, TestRunner};
@@ -23,7 +23,7 @@ fn driver(p: Precision) -> String {
         Precision::F64 => "double",
         Precision::F32 => "float",
     };
-    let stem = kirchhoff_codegen::export_file_stem(p);
+    let stem = declarations().file_stem(p);
     let mut s = format!(
         "#include <stdio.h>\n#include \"{stem}.h\"\n\nstatic {ty} next(void) {{\n    double v;\n    \
          if (scanf(\"%la\", &v) != 1) {{ fprintf(stderr, \"bad input\\n\"); return 0; }}\n    \
@@ -32,7 +32,11 @@ fn driver(p: Precision) -> String {
     );
     for t in traced() {
         let _ = writeln!(s, "    {{");
-        let _ = writeln!(s, "        {} args;", struct_name(&t.args, p));
+        let _ = writeln!(
+            s,
+            "        {} args;",
+            struct_name(&t.args, &Names::of(&declarations(), p))
+        );
         for f in &t.args.fields {
             let _ = match f.shape {
                 Shape::Scalar => writeln!(s, "        args.{} = next();", f.name),
@@ -59,7 +63,13 @@ fn driver(p: Precision) -> String {
             let _ = writeln!(s, "        {ty} {name}[{n}];");
             call.push(name.clone());
         }
-        let _ = writeln!(s, "        {}{}({});", prefix(p), t.name, call.join(", "));
+        let _ = writeln!(
+            s,
+            "        {}{}({});",
+            Names::of(&declarations(), p).prefix,
+            t.name,
+            call.join(", ")
+        );
         for ((shape, _), name) in t.outputs.iter().zip(&outs) {
             let _ = writeln!(
                 s,
@@ -76,8 +86,8 @@ fn driver(p: Precision) -> String {
 /// Compiles the exported C and the driver into an executable; panics with the compiler's
 /// message if it fails or is missing.
 fn compile(dir: &Path, p: Precision) -> PathBuf {
-    let (h, c) = kirchhoff_codegen::export_c(&all(), p).expect("the functions generate");
-    let stem = kirchhoff_codegen::export_file_stem(p);
+    let (h, c) = kirchhoff_codegen::export_c(&declarations(), p).expect("the functions generate");
+    let stem = declarations().file_stem(p);
     std::fs::write(dir.join(format!("{stem}.h")), h).unwrap();
     std::fs::write(dir.join(format!("{stem}.c")), c).unwrap();
     std::fs::write(dir.join(format!("driver_{}.c", p.name())), driver(p)).unwrap();
@@ -269,23 +279,23 @@ fn parse_hex(s: &str) -> f64 {
     if neg { -v } else { v }
 }
 
-/// The README's C program ("Embedding") compiles against the exported f32 files under the
+/// The C program of docs/embedding.md compiles against the exported f32 files under the
 /// strict flags and runs to exit status 0 (the law returns the feed-forward on the desired
 /// state).
 #[test]
 fn readme_c_example_compiles_and_runs() {
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../docs/embedding.md");
     let program = readme
         .split("## Embedding")
         .nth(1)
         .and_then(|s| s.split("```c\n").nth(1))
         .and_then(|s| s.split("```").next())
-        .expect("README.md's Embedding section has a C program");
+        .expect("docs/embedding.md has a C program");
     let dir = std::env::temp_dir().join(format!("kirchhoff-c-readme-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let p = Precision::F32;
-    let (h, c) = kirchhoff_codegen::export_c(&all(), p).unwrap();
-    let stem = kirchhoff_codegen::export_file_stem(p);
+    let (h, c) = kirchhoff_codegen::export_c(&declarations(), p).unwrap();
+    let stem = declarations().file_stem(p);
     std::fs::write(dir.join(format!("{stem}.h")), h).unwrap();
     std::fs::write(dir.join(format!("{stem}.c")), c).unwrap();
     std::fs::write(dir.join("main.c"), program).unwrap();
@@ -308,13 +318,13 @@ fn readme_c_example_compiles_and_runs() {
         .unwrap_or_else(|e| panic!("the C compiler `{cc}` cannot be run: {e}"));
     assert!(
         out.status.success(),
-        "the README's C program does not compile:\n{}",
+        "docs/embedding.md's C program does not compile:\n{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let status = Command::new(&exe).status().unwrap();
     assert!(
         status.success(),
-        "the README's C program exits with {status}"
+        "docs/embedding.md's C program exits with {status}"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

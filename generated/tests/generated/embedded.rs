@@ -7,9 +7,9 @@
 //! * the generic f32 tracker of `kirchhoff-dynamics` (`Tracker::wrench`) returns the same bits
 //!   on the target as on the host;
 //! * the target's f32 `u` is within `1e-4` of the wrench scale of the host's f64 generic law, and
-//!   the f32 Jacobian within `1e-4` of the Jacobian's scale of the f64 one (the bounds the README
+//!   the f32 Jacobian within `1e-4` of the Jacobian's scale of the f64 one (the bounds docs/embedding.md
 //!   states);
-//! * the footprint table in the README is the one measured now.
+//! * the footprint table in docs/embedding.md is the one measured now.
 //!
 //! It needs the target, `qemu-system-arm` and `llvm-tools` (CI installs them): a missing one
 //! fails the test with the command that installs it; it is never skipped.
@@ -154,9 +154,9 @@ fn target_f32_law_and_jacobian_are_within_the_stated_bounds_of_the_host_f64() {
 #[test]
 fn readme_quotes_the_measured_footprint() {
     let table = embedded::footprint_table().unwrap_or_else(|e| panic!("{e}"));
-    let readme = include_str!("../../../README.md");
+    let readme = include_str!("../../../docs/embedding.md");
     assert!(
         readme.contains(&table),
-        "README.md's footprint table is stale; `cargo run -p kirchhoff-generated-functions -- footprint` prints:\n{table}"
+        "docs/embedding.md's footprint table is stale; `cargo run -p kirchhoff-generated-functions -- footprint` prints:\n{table}"
     );
 }

@@ -375,3 +375,24 @@ fn planar_exp_at_every_finite_angle() {
         assert_eq!(SO2::try_from_angle(bad), Err(LieError::NonFinite));
     }
 }
+
+/// `log` of a half turn is `π`, in `(-π, π]`, for either sign of the zero imaginary part (the
+/// inverse of a half turn has `-0`), in SO(2) and SE(2), f64 and f32.
+#[test]
+fn a_half_turn_logs_to_plus_pi() {
+    use kirchhoff_lie::{SE2, SO2};
+    use std::f32::consts::PI as PI32;
+    for r in [
+        SO2::from_angle(PI),
+        SO2::from_angle(PI).inverse(),
+        SO2::from_angle(-PI),
+    ] {
+        assert_eq!(r.angle(), PI, "{r:?}");
+        assert_eq!(r.log().0[0], PI, "{r:?}");
+        let g = SE2::new(r, kirchhoff_lie::nalgebra::Vector2::new(1.0, 2.0));
+        assert_eq!(g.log().0[0], PI, "{g:?}");
+    }
+    // (-1, -0) exactly, in f64 and f32
+    assert_eq!(SO2::from_complex(-1.0, -0.0).unwrap().angle(), PI);
+    assert_eq!(SO2::from_complex(-1.0f32, -0.0).unwrap().angle(), PI32);
+}

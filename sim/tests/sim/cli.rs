@@ -1206,3 +1206,34 @@ fn sweeps_vary_the_scenario_given() {
         assert!(!out.exists(), "{args:?} wrote {}", out.display());
     }
 }
+
+/// The plots name each component by its body axis, and cut the start of a run that begins far
+/// from its trajectory (saying so) so that the rest is readable.
+#[test]
+fn plots_name_their_components_and_cut_the_start() {
+    let s = Scratch::new("plots");
+    let out = s.join("out");
+    let o = run(bin().args(["--horizon", "3", "--out"]).arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let inputs = std::fs::read_to_string(out.join("inputs.svg")).unwrap();
+    for axis in [
+        "roll (x)",
+        "pitch (y)",
+        "yaw (z)",
+        "surge (x)",
+        "sway (y)",
+        "heave (z)",
+    ] {
+        assert!(inputs.contains(axis), "inputs.svg has no {axis}");
+    }
+    assert!(
+        !inputs.contains("component"),
+        "inputs.svg still says component"
+    );
+    assert!(inputs.contains("start cut"), "the 4.8 rad start is not cut");
+    let momenta = std::fs::read_to_string(out.join("momenta.svg")).unwrap();
+    assert!(momenta.contains("roll (x)") && momenta.contains("heave (z)"));
+    // the force panel's start is within four times the rest: it is not cut
+    let force_caption = inputs.split("force f (N)").nth(1).unwrap_or("");
+    assert!(!force_caption[..40.min(force_caption.len())].contains("start cut"));
+}

@@ -810,6 +810,9 @@ proptest::proptest! {
         if given.is_empty() {
             given = dirs.clone();
         }
+        // the shards of one sweep: the foreign one's alone, or else this one's (a tampered copy
+        // stands for the shard it copies)
+        let all_foreign = given.iter().all(|d| *d == foreign);
         if let Some((which, how)) = c.tamper
             && let Some(d) = given.get(which % given.len().max(1)).cloned()
         {
@@ -839,8 +842,6 @@ proptest::proptest! {
         args.extend(["--out".to_string(), merged.display().to_string()]);
         let o = kirchhoff(&args);
         if o.status.success() {
-            // the shards of one sweep: the foreign one's alone, or else this one's
-            let all_foreign = given.iter().all(|d| *d == foreign);
             let u = if all_foreign { foreign_unsharded.as_ref() } else { unsharded.as_ref() };
             proptest::prop_assert!(u.is_some(), "merged a sweep that cannot run unsharded: {c:?}");
             proptest::prop_assert_eq!(&read(&merged.join("sweep.csv")), u.unwrap(), "{:?}", c);

@@ -265,7 +265,34 @@ fn top_down<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE2Sample]) 
     Ok(())
 }
 
-/// One panel of components `range` against time, with their desired values or limits.
+/// The y range of a panel: all the values, unless the first instants (a start far from the
+/// trajectory) reach more than four times beyond what follows; then what follows, and the
+/// caption says where the start was cut.
+fn panel_range(
+    values: &[(f64, f64)],
+    always: &[f64],
+    t_end: f64,
+) -> (std::ops::Range<f64>, Option<f64>) {
+    let all = bounds(values.iter().map(|v| v.1).chain(always.iter().copied()));
+    let later = bounds(
+        values
+            .iter()
+            .filter(|v| v.0 > 0.02 * t_end)
+            .map(|v| v.1)
+            .chain(always.iter().copied()),
+    );
+    let width = |r: &std::ops::Range<f64>| r.end - r.start;
+    if later.start.is_finite() && width(&all) > 4.0 * width(&later) {
+        let peak = values.iter().fold(0.0f64, |m, v| m.max(v.1.abs()));
+        (later, Some(peak))
+    } else {
+        (all, None)
+    }
+}
+
+/// One panel of components `range` against time, with their desired values or limits; each
+/// component in its colour, named in the legend.
+#[allow(clippy::too_many_arguments)]
 fn component_panel<DB: DrawingBackend, R: Record>(
     area: &DrawingArea<DB, Shift>,
     s: &[R],
@@ -275,25 +302,36 @@ fn component_panel<DB: DrawingBackend, R: Record>(
     desired: Option<Component<'_, R>>,
     limits: Option<&[f64]>,
 ) -> Res {
-    let mut vals: Vec<f64> = s
+    let mut vals: Vec<(f64, f64)> = s
         .iter()
-        .flat_map(|x| range.clone().map(|k| actual(x, k)).collect::<Vec<_>>())
+        .flat_map(|x| {
+            range
+                .clone()
+                .map(|k| (x.t(), actual(x, k)))
+                .collect::<Vec<_>>()
+        })
         .collect();
     if let Some(d) = desired {
         vals.extend(
             s.iter()
-                .flat_map(|x| range.clone().map(|k| d(x, k)).collect::<Vec<_>>()),
+                .flat_map(|x| range.clone().map(|k| (x.t(), d(x, k))).collect::<Vec<_>>()),
         );
     }
-    if let Some(l) = limits {
-        vals.extend(range.clone().flat_map(|k| [l[k], -l[k]]));
-    }
+    let always: Vec<f64> = limits
+        .map(|l| range.clone().flat_map(|k| [l[k], -l[k]]).collect())
+        .unwrap_or_default();
+    let (y, cut) = panel_range(&vals, &always, time_range(s).end);
+    let caption = match cut {
+        Some(peak) if peak < 1e4 => format!("{title}; start cut (peak {peak:.3})"),
+        Some(peak) => format!("{title}; start cut (peak {peak:.2e})"),
+        None => title.to_string(),
+    };
     let mut c = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 20))
+        .caption(caption, ("sans-serif", 17))
         .margin(8)
         .x_label_area_size(35)
         .y_label_area_size(55)
-        .build_cartesian_2d(time_range(s), bounds(vals.into_iter()))
+        .build_cartesian_2d(time_range(s), y)
         .map_err(err)?;
     c.configure_mesh()
         .label_style(("sans-serif", 14))
@@ -307,29 +345,23 @@ fn component_panel<DB: DrawingBackend, R: Record>(
     ];
     for (i, k) in range.clone().enumerate() {
         let col = COLORS[i % 3];
+        let name = R::AXES[k];
         if let Some(d) = desired {
             c.draw_series(LineSeries::new(
                 s.iter().map(|x| (x.t(), d(x, k))),
-                RED.mix(0.8).stroke_width(2),
+                col.mix(0.45).stroke_width(3),
             ))
             .map_err(err)?;
-            c.draw_series(DashedLineSeries::new(
-                s.iter().map(|x| (x.t(), actual(x, k))),
-                6,
-                4,
-                BLUE.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(format!("component {}", i + 1));
-        } else {
-            c.draw_series(LineSeries::new(
-                s.iter().map(|x| (x.t(), actual(x, k))),
-                col.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(format!("component {}", i + 1))
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
         }
+        c.draw_series(DashedLineSeries::new(
+            s.iter().map(|x| (x.t(), actual(x, k))),
+            if desired.is_some() { 6 } else { 1_000_000 },
+            4,
+            col.stroke_width(2),
+        ))
+        .map_err(err)?
+        .label(name)
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
         if let Some(l) = limits {
             for sign in [1.0, -1.0] {
                 c.draw_series(DashedLineSeries::new(
@@ -342,14 +374,12 @@ fn component_panel<DB: DrawingBackend, R: Record>(
             }
         }
     }
-    if desired.is_none() {
-        c.configure_series_labels()
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
-    }
+    c.configure_series_labels()
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
     Ok(())
 }
 
@@ -361,7 +391,7 @@ fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]
     component_panel(
         &a,
         s,
-        "angular momentum: π_d (red), π (blue, dashed)",
+        "π (dashed) and π_d (pale)",
         0..R::ROTATIONAL,
         &actual,
         Some(&desired),
@@ -370,7 +400,7 @@ fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]
     component_panel(
         &b,
         s,
-        "linear momentum: p_d (red), p (blue, dashed)",
+        "p (dashed) and p_d (pale)",
         R::ROTATIONAL..n,
         &actual,
         Some(&desired),

@@ -28,6 +28,8 @@ pub trait Record: Copy {
     fn wrench(&self, k: usize) -> f64;
     /// Their names (`tau1`, …, `f3`).
     const WRENCH_NAMES: &'static [&'static str];
+    /// The body axis of each component, for legends (`roll (x)`, …, `heave (z)`).
+    const AXES: &'static [&'static str];
     /// The actuators' limits on them.
     fn limits() -> &'static [f64];
     /// How many components are rotational (the plots put them in their own panel).
@@ -120,6 +122,14 @@ impl Record for SE3Sample {
         self.wrench.get(k)
     }
     const WRENCH_NAMES: &'static [&'static str] = &["tau1", "tau2", "tau3", "f1", "f2", "f3"];
+    const AXES: &'static [&'static str] = &[
+        "roll (x)",
+        "pitch (y)",
+        "yaw (z)",
+        "surge (x)",
+        "sway (y)",
+        "heave (z)",
+    ];
     fn limits() -> &'static [f64] {
         &kirchhoff_dynamics::vehicle::WRENCH_LIMITS
     }
@@ -174,6 +184,7 @@ impl Record for SE2Sample {
         self.wrench.get(k)
     }
     const WRENCH_NAMES: &'static [&'static str] = &["tau", "f1", "f2"];
+    const AXES: &'static [&'static str] = &["yaw", "surge (x)", "sway (y)"];
     fn limits() -> &'static [f64] {
         &kirchhoff_dynamics::vehicle::cybership2::WRENCH_LIMITS
     }
@@ -213,6 +224,7 @@ impl Record for RealisticSample {
         self.base.wrench(k)
     }
     const WRENCH_NAMES: &'static [&'static str] = SE3Sample::WRENCH_NAMES;
+    const AXES: &'static [&'static str] = SE3Sample::AXES;
     fn limits() -> &'static [f64] {
         SE3Sample::limits()
     }
