@@ -22,6 +22,36 @@
 //! `kirchhoff-generated-functions`, whose `kirchhoff-generate` command prints their operation
 //! counts (`ops`), their source (`print`), standalone files (`export`, `--lang c` for C) and their
 //! footprint on a Cortex-M4F (`footprint`).
+//!
+//! ```
+//! use kirchhoff_codegen::types::*;
+//! use kirchhoff_codegen::{Body, Function, Precision, Scalar, arguments};
+//!
+//! arguments! {
+//!     /// A spring-damper's inputs.
+//!     pub struct SpringArgs {
+//!         /// Position (m).
+//!         x: Vector3,
+//!         /// Velocity (m/s).
+//!         v: Vector3,
+//!         /// Stiffness (N/m).
+//!         k: Scalar,
+//!     }
+//! }
+//! /// `f = -k x - v / 2`.
+//! struct Spring;
+//! impl Body for Spring {
+//!     type Args<S: Scalar> = SpringArgs<S>;
+//!     type Output<S: Scalar> = Vector3<S>;
+//!     fn eval<S: Scalar>(a: &SpringArgs<S>) -> Vector3<S> {
+//!         // constants as S::from_f64 or S::half(); a scalar multiplies on the right
+//!         -(a.x * a.k) - a.v * S::half()
+//!     }
+//! }
+//! let f = Function::new::<Spring>("spring", "The spring-damper force.").jacobian(&["x", "v"]);
+//! let rust = kirchhoff_codegen::generate(&[f], &[Precision::F32]).unwrap();
+//! assert!(rust.contains("pub fn spring("));
+//! ```
 
 pub mod build;
 pub mod emit;

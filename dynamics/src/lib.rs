@@ -51,7 +51,7 @@
 //! | --- | --- | --- |
 //! | [`inertia`] | `𝕀`, validated symmetric positive definite; `[[J, D], [Dᵀ, M]]` on SE(3) | `sec:dynamics_sub` |
 //! | [`model`] | Lie–Poisson equations on any group; Kirchhoff's with damping, current, disturbance | `eq:se3_dynamics` |
-//! | [`vehicle`] | BlueROV2 Heavy preset | `sec:simulation` |
+//! | [`vehicle`] | BlueROV2 Heavy (inertia, damping, thrusters) and CyberShip II presets; thruster sets | `sec:simulation` |
 //! | [`trajectory`] | desired trajectories on any group, the helix, the consistency check | |
 //! | [`error`] | the equivariant error and its Lie–Poisson error system | `eq:err_def` … `eq:err_dynamics` |
 //! | [`gains`] | validated gains | the theorem |
@@ -59,6 +59,11 @@
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
 //! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
 //! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
+//! | [`allocation`] | wrench to thrusts: clipped pseudo-inverse, weighted box least squares | |
+//! | [`sampled`] | sampled-data control through thrusters: noise, delay, the disturbance observer, re-anchoring | |
+//! | [`linearization`] | perturbations for dual-number Jacobians; linearised loops and their spectra (feature `study`) | |
+//! | [`validation`] | typed parameter errors and the checks behind them | |
+//! | `serde_matrix` (feature `serde`) | matrices as lists of rows in files | |
 #![cfg_attr(not(feature = "std"), no_std)]
 #![cfg_attr(docsrs, feature(doc_cfg))]
 #![forbid(unsafe_code)]

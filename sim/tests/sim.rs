@@ -3,6 +3,7 @@
 
 mod sim {
     pub mod cli;
+    pub mod docs;
     pub mod robustness;
     pub mod sampled;
     pub mod scenario;

@@ -1,0 +1,59 @@
+//! The README and the user guide quote the examples that `cargo run --example` runs: the same
+//! code, up to formatting (the examples are `rustfmt`ed, the quotes are kept narrow).
+
+/// The first `rust` block after `heading` in `doc`.
+fn block<'a>(doc: &'a str, heading: &str) -> &'a str {
+    let at = doc.find(heading).expect("the heading");
+    let start = doc[at..].find("```rust\n").expect("a rust block") + at + "```rust\n".len();
+    let end = doc[start..].find("```").expect("its end") + start;
+    &doc[start..end]
+}
+
+/// Everything but white space, and without trailing commas before a closing brace (rustfmt adds
+/// them when it breaks a line).
+fn squeeze(code: &str) -> String {
+    let s: String = code.chars().filter(|c| !c.is_whitespace()).collect();
+    s.replace(",}", "}").replace(",)", ")")
+}
+
+fn quoted(doc: &str, heading: &str, example: &str, what: &str) {
+    let example = squeeze(example);
+    for line in block(doc, heading).lines() {
+        let l = squeeze(line);
+        assert!(
+            example.contains(&l),
+            "{what} quotes a line the example does not have: {line}"
+        );
+    }
+    // and the example has nothing the quote lacks, but its `fn main` and final print
+    let quote = squeeze(block(doc, heading));
+    let body = example
+        .split_once("fnmain(){")
+        .map(|(uses, rest)| format!("{uses}{}", rest.trim_end_matches("println!(\"ok\");}")))
+        .unwrap();
+    let uses_and_body = body.replace("//!", "");
+    assert!(
+        uses_and_body.ends_with(&quote[quote.len().saturating_sub(80)..]),
+        "{what}: the example goes on past the quote"
+    );
+}
+
+#[test]
+fn the_readme_quotes_the_quick_start_example() {
+    quoted(
+        include_str!("../../../README.md"),
+        "## Quick start in Rust",
+        include_str!("../../examples/quick_start.rs"),
+        "README.md",
+    );
+}
+
+#[test]
+fn the_guide_quotes_the_heading_example() {
+    quoted(
+        include_str!("../../../docs/guide.md"),
+        "## Writing your own controller",
+        include_str!("../../../dynamics/examples/heading.rs"),
+        "docs/guide.md",
+    );
+}
