@@ -13,15 +13,19 @@ fn block<'a>(doc: &'a str, heading: &str) -> &'a str {
 /// them when it breaks a line).
 fn squeeze(code: &str) -> String {
     let s: String = code.chars().filter(|c| !c.is_whitespace()).collect();
-    s.replace(",}", "}").replace(",)", ")")
+    s.replace(",}", "}")
+        .replace(",)", ")")
+        .replace(",{", "{")
+        .replace(",]", "]")
 }
 
 fn quoted(doc: &str, heading: &str, example: &str, what: &str) {
     let example = squeeze(example);
     for line in block(doc, heading).lines() {
         let l = squeeze(line);
+        let l = l.trim_end_matches(',');
         assert!(
-            example.contains(&l),
+            example.contains(l),
             "{what} quotes a line the example does not have: {line}"
         );
     }
@@ -56,4 +60,28 @@ fn the_guide_quotes_the_heading_example() {
         include_str!("../../../dynamics/examples/heading.rs"),
         "docs/guide.md",
     );
+}
+
+#[test]
+fn the_group_guide_quotes_the_yaw_depth_example() {
+    let doc = include_str!("../../../docs/adding-a-group.md");
+    // the guide hides the group's own code behind `# ` (it is shown in step 1 and 2)
+    let at = doc.find("## 3. Test it with the kit").unwrap();
+    let unhidden: String = doc[at..]
+        .lines()
+        .map(|l| l.strip_prefix("# ").unwrap_or(l))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let example = squeeze(include_str!("../../../lie/examples/yaw_depth.rs"));
+    for line in block(&unhidden, "```rust")
+        .lines()
+        .filter(|l| !l.starts_with("//"))
+    {
+        let l = squeeze(line);
+        let l = l.trim_end_matches(',');
+        assert!(
+            example.contains(l),
+            "docs/adding-a-group.md quotes a line the example does not have: {line}"
+        );
+    }
 }
