@@ -4,8 +4,9 @@
 //! the library's [`Scalar`] — a controller, its Jacobian, a Lyapunov function, an observer —
 //! on the library's types. A function is declared by its typed arguments
 //! ([`arguments!`]), a body generic over the scalar ([`Body`]) and the outputs and Jacobians
-//! wanted ([`Function`]); [`build::write`] generates it from a build script. See the README
-//! section "Generating code for your own function" for a complete example.
+//! wanted ([`Function`]); [`build::run`] generates it from a build script as Rust
+//! ([`build::run_c`] as C99, for a named set of functions, [`Declarations`]). The repository's
+//! `docs/generator.md` walks through a complete example crate.
 //!
 //! * [`function`]: the declaration API, tracing and generation-time errors ([`Error`]);
 //! * [`kinds`]: what an argument can be and how it is stored and perturbed;
