@@ -384,10 +384,11 @@ impl Watch {
     }
 }
 
-/// Refuses a sample that is not finite before it is recorded, saying what is not: the desired
+/// Refuses a sample that is not finite before it is recorded (every driver calls it, the
+/// realistic vehicle's too), saying what is not: the desired
 /// trajectory ([`IntegrationError::ReferenceNonFinite`]: an input too large for f64, not the
 /// integrator), or the state, wrench or `L_E` ([`IntegrationError::NonFinite`]).
-fn finite_sample<G: LieGroup<N>, const N: usize>(
+pub fn finite_sample<G: LieGroup<N>, const N: usize>(
     s: &Sample<G, N>,
     t: f64,
 ) -> Result<(), IntegrationError>

@@ -459,22 +459,13 @@ impl RealisticRun {
                 lyapunov: self.tracker.lyapunov(&e),
                 dissipation: self.tracker.dissipation(&e),
             };
-            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-            let reference = c.desired.q.rotation.matrix().iter().all(|v| v.is_finite())
-                && finite(c.desired.q.translation.as_slice())
-                && finite(c.desired.p.0.as_slice())
-                && finite(c.desired.w.0.as_slice());
-            if !reference {
-                stopped = Some(IntegrationError::ReferenceNonFinite { t: c.t });
+            // the drivers' check of the recorded sample, and the actuators' values
+            if let Err(e) = kirchhoff_dynamics::sim::finite_sample(&base, c.t) {
+                stopped = Some(e);
                 return true;
             }
-            if !(base.lyapunov.is_finite()
-                && finite(c.x.q.translation.as_slice())
-                && finite(c.x.p.0.as_slice())
-                && finite(c.applied.0.as_slice())
-                && finite(c.commanded.0.as_slice())
-                && finite(&c.thrusts))
-            {
+            let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+            if !(finite(c.commanded.0.as_slice()) && finite(&c.thrusts)) {
                 stopped = Some(IntegrationError::NonFinite { t: c.t });
                 return true;
             }
