@@ -109,7 +109,8 @@ impl<S: Real> SO2<S> {
     ///
     /// ```
     /// use kirchhoff_lie::{LieError, SO2};
-    /// assert!((SO2::try_from_angle(1e300_f64).unwrap().re().hypot(0.0)) <= 1.0);
+    /// let r = SO2::try_from_angle(1e300_f64).unwrap(); // any finite angle, reduced exactly
+    /// assert!((r.re().hypot(r.im()) - 1.0).abs() < 1e-15);
     /// assert_eq!(SO2::try_from_angle(f64::INFINITY), Err(LieError::NonFinite));
     /// assert_eq!(SO2::try_from_angle(f64::NAN), Err(LieError::NonFinite));
     /// ```
