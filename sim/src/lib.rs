@@ -22,6 +22,7 @@
 //! | [`scenario`] | the paper's scenario (`bluerov2-helix`), every parameter in one place | `sec:simulation` |
 //! | [`planar`] | CyberShip II along a figure-eight on SE(2) (`cybership2-figure-eight`) | |
 //! | [`realistic`] | the paper's vehicle with thrusters, sampled control, noise and a current (`bluerov2-realistic`) | |
+//! | [`record`] | what a run records of each sample: the CSV columns, the summary's numbers | |
 //! | [`config`] | scenario files (TOML) and run manifests (JSON), typed errors | |
 //! | [`sweep`] | many runs over sampled variations, deterministic in `(seed, index)`, in shards | |
 #![forbid(unsafe_code)]
@@ -50,6 +51,7 @@ mod guides {
 pub mod config;
 pub mod planar;
 pub mod realistic;
+pub mod record;
 pub mod scenario;
 pub mod sweep;
 

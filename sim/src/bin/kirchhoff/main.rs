@@ -15,7 +15,6 @@
 mod config;
 mod output;
 mod plots;
-mod record;
 mod staging;
 mod sweep;
 

@@ -14,7 +14,7 @@
 
 use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::plots;
-use crate::record::{MAX_FIELD, Record};
+use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
 use crate::staging::{Staging, io_err};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
@@ -71,9 +71,6 @@ const PLOT_SAMPLES: usize = 4000;
 /// A progress bar appears on a terminal once a run has taken this long (the environment
 /// variable `KIRCHHOFF_PROGRESS_AFTER_MS` overrides it, for example to see it on a short run).
 const PROGRESS_AFTER: Duration = Duration::from_secs(2);
-/// Two consecutive samples count as a rise of `L` when the second exceeds the first by more
-/// than this fraction of the larger.
-pub const RISE_TOLERANCE: f64 = 1e-12;
 
 /// Keeps at most about [`PLOT_SAMPLES`] evenly spaced samples of a stream, and the last one.
 pub struct Decimator<R> {
@@ -118,75 +115,6 @@ impl<R: Record> Decimator<R> {
             self.kept.push(l);
         }
         self.kept
-    }
-}
-
-/// The summary's numbers, accumulated sample by sample.
-pub struct Summary<R> {
-    /// Samples seen.
-    pub samples: usize,
-    /// The first sample.
-    pub first: Option<R>,
-    /// The last sample.
-    pub last: Option<R>,
-    /// Consecutive pairs where `L` rose by more than [`RISE_TOLERANCE`] of the larger.
-    pub rises: usize,
-    /// The largest such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
-    pub largest_rise: Option<(f64, f64, f64)>,
-    /// The first such rise: `(L_k, t_{k+1})`.
-    pub first_rise: Option<(f64, f64)>,
-    /// Peak `|wrench|` per component.
-    pub peak: Vec<f64>,
-    /// Peak thrust of each thruster, most negative and most positive (N).
-    pub peak_thrust: Vec<(f64, f64)>,
-}
-
-impl<R: Record> Summary<R> {
-    fn new() -> Self {
-        Self {
-            samples: 0,
-            first: None,
-            last: None,
-            rises: 0,
-            largest_rise: None,
-            first_rise: None,
-            peak: vec![0.0; R::WRENCH_NAMES.len()],
-            peak_thrust: Vec::new(),
-        }
-    }
-    fn push(&mut self, s: &R) {
-        if let Some(prev) = &self.last {
-            let (a, b) = (prev.lyapunov(), s.lyapunov());
-            if b - a > RISE_TOLERANCE * a.max(b) {
-                self.rises += 1;
-                if self.first_rise.is_none() {
-                    self.first_rise = Some((a, s.t()));
-                }
-                if self.largest_rise.is_none_or(|(r, _, _)| b - a > r) {
-                    self.largest_rise = Some((b - a, a, s.t()));
-                }
-            }
-        }
-        // a NaN is kept, not skipped (the drivers stop before recording one)
-        for (k, p) in self.peak.iter_mut().enumerate() {
-            let w = s.wrench(k).abs();
-            if w.is_nan() || w > *p {
-                *p = w;
-            }
-        }
-        let t = s.thrusts();
-        if self.peak_thrust.len() < t.len() {
-            self.peak_thrust.resize(t.len(), (0.0, 0.0));
-        }
-        for (p, x) in self.peak_thrust.iter_mut().zip(t) {
-            *p = (p.0.min(*x), p.1.max(*x));
-        }
-
-        if self.first.is_none() {
-            self.first = Some(*s);
-        }
-        self.last = Some(*s);
-        self.samples += 1;
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::config::RunArgs;
 use crate::output::{Code, RunError, print_stdout};
-use crate::record::MAX_FIELD;
+use kirchhoff_sim::record::MAX_FIELD;
 use crate::staging::{Staging, io_err};
 use clap::Args;
 use kirchhoff_sim::config::AnyScenario;

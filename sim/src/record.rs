@@ -2,9 +2,9 @@
 //! prints, the wrench against the actuator limits, and the momenta the plots show.
 
 use kirchhoff_lie::LieGroup;
-use kirchhoff_sim::planar::SE2Sample;
-use kirchhoff_sim::realistic::RealisticSample;
-use kirchhoff_sim::scenario::SE3Sample;
+use crate::planar::SE2Sample;
+use crate::realistic::RealisticSample;
+use crate::scenario::SE3Sample;
 use std::io::Write;
 
 /// The longest value `{:e}` prints for an f64 (`-2.2250738585072014e-308`), and a comma.
@@ -237,5 +237,87 @@ impl Record for RealisticSample {
     }
     fn saturation(&self) -> Option<(usize, usize)> {
         Some(self.saturation)
+    }
+}
+
+/// Two consecutive samples count as a rise of `L` when the second exceeds the first by more
+/// than this fraction of the larger.
+pub const RISE_TOLERANCE: f64 = 1e-12;
+
+/// The summary's numbers, accumulated sample by sample.
+pub struct Summary<R> {
+    /// Samples seen.
+    pub samples: usize,
+    /// The first sample.
+    pub first: Option<R>,
+    /// The last sample.
+    pub last: Option<R>,
+    /// Consecutive pairs where `L` rose by more than [`RISE_TOLERANCE`] of the larger.
+    pub rises: usize,
+    /// The largest such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
+    pub largest_rise: Option<(f64, f64, f64)>,
+    /// The first such rise: `(L_k, t_{k+1})`.
+    pub first_rise: Option<(f64, f64)>,
+    /// Peak `|wrench|` per component.
+    pub peak: Vec<f64>,
+    /// Peak thrust of each thruster, most negative and most positive (N).
+    pub peak_thrust: Vec<(f64, f64)>,
+}
+
+impl<R: Record> Summary<R> {
+    /// No samples yet.
+    pub fn new() -> Self {
+        Self {
+            samples: 0,
+            first: None,
+            last: None,
+            rises: 0,
+            largest_rise: None,
+            first_rise: None,
+            peak: vec![0.0; R::WRENCH_NAMES.len()],
+            peak_thrust: Vec::new(),
+        }
+    }
+    /// Takes one more sample.
+    pub fn push(&mut self, s: &R) {
+        if let Some(prev) = &self.last {
+            let (a, b) = (prev.lyapunov(), s.lyapunov());
+            if b - a > RISE_TOLERANCE * a.max(b) {
+                self.rises += 1;
+                if self.first_rise.is_none() {
+                    self.first_rise = Some((a, s.t()));
+                }
+                if self.largest_rise.is_none_or(|(r, _, _)| b - a > r) {
+                    self.largest_rise = Some((b - a, a, s.t()));
+                }
+            }
+        }
+        // a NaN is kept, not skipped (the drivers stop before recording one)
+        for (k, p) in self.peak.iter_mut().enumerate() {
+            let w = s.wrench(k).abs();
+            if w.is_nan() || w > *p {
+                *p = w;
+            }
+        }
+        let t = s.thrusts();
+        if self.peak_thrust.len() < t.len() {
+            self.peak_thrust.resize(t.len(), (0.0, 0.0));
+        }
+        for (p, x) in self.peak_thrust.iter_mut().zip(t) {
+            *p = (p.0.min(*x), p.1.max(*x));
+        }
+
+        if self.first.is_none() {
+            self.first = Some(*s);
+        }
+        self.last = Some(*s);
+        self.samples += 1;
+    }
+}
+
+
+impl<R: Record> Default for Summary<R> {
+    fn default() -> Self {
+        Self::new()
     }
 }

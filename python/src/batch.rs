@@ -1,0 +1,220 @@
+//! Batches of values over leading axes: reading numpy arrays, broadcasting one batch against
+//! another, running an element-wise map in Rust (the GIL released, on every core for large
+//! batches), and the `ValueError`s that name the argument, the index and the rule.
+
+use numpy::{AllowTypeChange, PyArray, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use rayon::prelude::*;
+
+/// Below this many elements a map runs on the calling thread, with the GIL held (releasing it
+/// and waking the pool cost more than the work).
+pub const SERIAL_BELOW: usize = 2048;
+/// Elements per task on the pool.
+const CHUNK: usize = 1024;
+
+/// `arg[i, j]`: an element's index in a batch of the given leading shape.
+pub fn index_name(arg: &str, shape: &[usize], flat: usize) -> String {
+    if shape.is_empty() {
+        return arg.to_string();
+    }
+    let mut idx = vec![0; shape.len()];
+    let mut k = flat;
+    for (d, n) in shape.iter().enumerate().rev() {
+        idx[d] = k % n.max(&1);
+        k /= n.max(&1);
+    }
+    let parts: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    format!("{arg}[{}]", parts.join(", "))
+}
+
+/// A `ValueError` about element `flat` of argument `arg`.
+pub fn bad(arg: &str, shape: &[usize], flat: usize, rule: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(format!("{}: {rule}", index_name(arg, shape, flat)))
+}
+
+/// An array argument read as f64, C-ordered, with its leading shape (everything before the
+/// trailing `tail` axes).
+pub struct Input<'py> {
+    array: PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+    /// The leading shape.
+    pub shape: Vec<usize>,
+    name: &'static str,
+}
+
+impl<'py> Input<'py> {
+    /// Reads `x` (any array-like) whose last axes must be `tail`.
+    pub fn read(name: &'static str, x: &Bound<'py, PyAny>, tail: &[usize]) -> PyResult<Self> {
+        let array: PyArrayLikeDyn<'py, f64, AllowTypeChange> = x.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "{name}: expected an array of numbers, got {}",
+                x.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+        })?;
+        let dims = array.shape().to_vec();
+        let ok = dims.len() >= tail.len() && dims[dims.len() - tail.len()..] == *tail;
+        if !ok {
+            return Err(PyValueError::new_err(format!(
+                "{name}: expected shape (..., {}), got {:?}",
+                tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", "),
+                dims
+            )));
+        }
+        let shape = dims[..dims.len() - tail.len()].to_vec();
+        Ok(Self { array, shape, name })
+    }
+
+    /// The number of elements.
+    pub fn len(&self) -> usize {
+        self.shape.iter().product()
+    }
+
+    /// The entries, C-ordered (borrowed when the array is contiguous, copied otherwise).
+    pub fn data(&self) -> std::borrow::Cow<'_, [f64]> {
+        match self.array.as_slice() {
+            Ok(s) => std::borrow::Cow::Borrowed(s),
+            Err(_) => std::borrow::Cow::Owned(self.array.as_array().iter().copied().collect()),
+        }
+    }
+
+    /// Refuses a non-finite entry, naming the first element that has one.
+    pub fn finite(&self, width: usize) -> PyResult<()> {
+        let data = self.data();
+        check_finite(self.name, &self.shape, &data, width, "is not finite")
+    }
+
+    /// The argument's name.
+    pub fn name(&self) -> &'static str {
+        self.name
+    }
+}
+
+/// Refuses the first element (of `width` entries) with a non-finite entry.
+pub fn check_finite(name: &str, shape: &[usize], data: &[f64], width: usize, rule: &str) -> PyResult<()> {
+    let width = width.max(1);
+    let first = if data.len() < SERIAL_BELOW * width {
+        data.chunks(width).position(|c| !c.iter().all(|v| v.is_finite()))
+    } else {
+        data.par_chunks(width)
+            .with_min_len(CHUNK)
+            .position_first(|c| !c.iter().all(|v| v.is_finite()))
+    };
+    match first {
+        Some(i) => Err(bad(name, shape, i, rule)),
+        None => Ok(()),
+    }
+}
+
+/// `out[k] = f(k)` for every `k < n`, on the pool for large `n`, with the GIL released.
+pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(py: Python<'_>, n: usize, f: F) -> Vec<T> {
+    if n < SERIAL_BELOW {
+        (0..n).map(f).collect()
+    } else {
+        py.detach(|| (0..n).into_par_iter().with_min_len(CHUNK).map(f).collect())
+    }
+}
+
+/// Fills `width` outputs per element, `f(k, out)` for every `k < n`.
+pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(py: Python<'_>, n: usize, width: usize, f: F) -> Vec<f64> {
+    let mut out = vec![0.0; n * width];
+    if width == 0 {
+        return out;
+    }
+    if n < SERIAL_BELOW {
+        out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o));
+    } else {
+        py.detach(|| {
+            out.par_chunks_mut(width)
+                .with_min_len(CHUNK)
+                .enumerate()
+                .for_each(|(k, o)| f(k, o))
+        });
+    }
+    out
+}
+
+/// An f64 array of shape `lead + tail` over `data`, without a copy.
+pub fn array<'py>(py: Python<'py>, data: Vec<f64>, lead: &[usize], tail: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
+    PyArray::from_vec(py, data).reshape(shape)
+}
+
+/// An f32 array of shape `lead + tail`.
+pub fn array_f32<'py>(py: Python<'py>, data: Vec<f32>, lead: &[usize], tail: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
+    PyArray::from_vec(py, data).reshape(shape)
+}
+
+/// The broadcast of two leading shapes (numpy's rules), and for each output element the flat
+/// index of its operand in either batch.
+#[derive(Clone, Debug)]
+pub struct Broadcast {
+    /// The output's leading shape.
+    pub shape: Vec<usize>,
+    a: Vec<usize>,
+    b: Vec<usize>,
+    same: bool,
+}
+
+impl Broadcast {
+    /// Broadcasts `a` against `b`; a `ValueError` names both when they do not broadcast.
+    pub fn new(names: (&str, &str), a: &[usize], b: &[usize]) -> PyResult<Self> {
+        let d = a.len().max(b.len());
+        let pad = |s: &[usize]| -> Vec<usize> {
+            std::iter::repeat_n(1, d - s.len()).chain(s.iter().copied()).collect()
+        };
+        let (pa, pb) = (pad(a), pad(b));
+        let mut shape = Vec::with_capacity(d);
+        for (x, y) in pa.iter().zip(&pb) {
+            shape.push(match (x, y) {
+                (x, y) if x == y => *x,
+                (1, y) => *y,
+                (x, 1) => *x,
+                _ => {
+                    return Err(PyValueError::new_err(format!(
+                        "{} (batch shape {a:?}) and {} (batch shape {b:?}) do not broadcast",
+                        names.0, names.1
+                    )));
+                }
+            });
+        }
+        // strides of each operand in the output's index space (0 along a broadcast axis)
+        let strides = |s: &[usize]| {
+            let mut st = vec![0; d];
+            let mut acc = 1;
+            for k in (0..d).rev() {
+                st[k] = if s[k] == 1 { 0 } else { acc };
+                acc *= s[k];
+            }
+            st
+        };
+        Ok(Self {
+            same: pa == pb,
+            a: strides(&pa),
+            b: strides(&pb),
+            shape,
+        })
+    }
+
+    /// The number of output elements.
+    pub fn len(&self) -> usize {
+        self.shape.iter().product()
+    }
+
+    /// The operands' flat indices of output element `k`.
+    #[inline]
+    pub fn at(&self, k: usize) -> (usize, usize) {
+        if self.same {
+            return (k, k);
+        }
+        let (mut ia, mut ib, mut rest) = (0, 0, k);
+        for d in (0..self.shape.len()).rev() {
+            let n = self.shape[d];
+            let i = rest % n;
+            rest /= n;
+            ia += i * self.a[d];
+            ib += i * self.b[d];
+        }
+        (ia, ib)
+    }
+}
