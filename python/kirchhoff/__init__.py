@@ -1,16 +1,50 @@
-"""Kirchhoff: geometric tracking control on Lie groups, from Python."""
+"""Kirchhoff: geometric tracking control on Lie groups, from Python.
 
+Conventions, the same as the Rust crates':
+
+* tangent coordinates are rotation first: ``u = (ω, v)`` for SE(3), ``(ω, v₁, v₂)`` for SE(2);
+  momenta and wrenches likewise, ``P = (π, p)``, ``W = (τ, f)``;
+* quaternions are ``[x, y, z, w]`` (scalar last, as scipy);
+* perturbations are on the right: ``X ⊕ u = X exp(u)``, ``exp(u + δ) ≈ exp(u) exp(J_r(u) δ)``;
+* ``Ad*_X = Ad_Xᵀ``, ``ad*_u = ad_uᵀ``, so ``⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩``;
+* every group type is one element or a batch over leading axes, broadcast as numpy broadcasts;
+  the loops run in Rust with the GIL released, on every core for large batches
+  (``RAYON_NUM_THREADS`` sets how many).
+
+Bad input raises ``ValueError`` naming the argument, the index of the first bad element and the
+rule it breaks; no function returns a NaN for finite input.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from kirchhoff import generated
 from kirchhoff._kirchhoff import (
     SE2,
     SE3,
     SO2,
     SO3,
+    Allocator,
+    BatchEnv,
+    Inertia,
     SE2Cotangent,
+    SE2Gains,
+    SE2Tracker,
     SE3Cotangent,
+    SE3Gains,
+    SE3Tracker,
     SO2Cotangent,
     SO3Cotangent,
+    SO3Gains,
+    SO3Tracker,
     __version__,
 )
+from kirchhoff import _kirchhoff as _k
 
 __all__ = [
     "SO2",
@@ -21,5 +55,120 @@ __all__ = [
     "SE2Cotangent",
     "SO3Cotangent",
     "SE3Cotangent",
+    "Inertia",
+    "SE3Gains",
+    "SO3Gains",
+    "SE2Gains",
+    "SE3Tracker",
+    "SO3Tracker",
+    "SE2Tracker",
+    "Allocator",
+    "BatchEnv",
+    "Desired",
+    "Run",
+    "SimulationStopped",
+    "scenarios",
+    "default_config",
+    "simulate",
+    "sweep",
+    "helix",
+    "figure_eight",
+    "tracker",
+    "generated",
     "__version__",
 ]
+
+
+def _json(config: dict[str, Any] | None) -> str | None:
+    return None if config is None else json.dumps(config, allow_nan=False)
+
+
+def scenarios() -> list[tuple[str, str]]:
+    """The scenarios' names and the groups their vehicles move on."""
+    return list(_k.scenarios())
+
+
+def default_config(name: str = "bluerov2-helix") -> dict[str, Any]:
+    """A scenario's every parameter as a dict, in the schema of the CLI's TOML files
+    (``kirchhoff default-config NAME``), with ``"scenario": name``. Change any value and pass
+    it to :func:`simulate`; keys left out keep their defaults."""
+    out: dict[str, Any] = json.loads(_k.default_config_json(name))
+    return out
+
+
+@dataclass(frozen=True)
+class Run:
+    """A simulated run: ``columns`` are those of the CLI's ``trajectory.csv`` (one numpy
+    array per column, bit for bit the numbers the CLI writes), ``manifest`` what it writes as
+    ``manifest.json`` (every parameter, the status), ``summary`` the numbers its summary
+    prints."""
+
+    columns: dict[str, np.ndarray]
+    manifest: dict[str, Any]
+    summary: dict[str, Any]
+
+    @property
+    def complete(self) -> bool:
+        """Whether the run reached its horizon."""
+        return self.summary["stopped"] is None
+
+
+class SimulationStopped(RuntimeError):
+    """A run stopped before its horizon (diverged, not finite, or the integrator gave up).
+    ``run`` holds what it computed up to then, marked incomplete in its manifest, as the CLI's
+    exit 1 keeps its output."""
+
+    def __init__(self, message: str, run: Run) -> None:
+        super().__init__(message)
+        self.run = run
+
+
+def simulate(config: dict[str, Any] | None = None) -> Run:
+    """Runs a scenario: a dict in the CLI's schema (``default_config(name)``, or only the keys
+    to change, with ``"scenario"`` naming the base; by default the paper's ``bluerov2-helix``).
+
+    Raises ``ValueError`` for an invalid configuration (nothing run) and
+    :class:`SimulationStopped`, carrying the partial run, when the run stops early."""
+    columns, manifest, summary, stopped = _k.simulate_json(_json(config))
+    run = Run(columns=dict(columns), manifest=json.loads(manifest), summary=json.loads(summary))
+    if stopped is not None:
+        raise SimulationStopped(f"the simulation stopped: {stopped}", run)
+    return run
+
+
+def sweep(spec: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Runs a sweep (a dict in the schema of a sweep file; by default 100 attitude errors up
+    to π on the paper's scenario), on every core, and returns the table of the CLI's
+    ``sweep.csv`` as columns: numbers as float arrays (absent values, such as the settling time
+    of a run that did not converge, as NaN), ``converged`` as bools and ``failure`` as strings
+    (empty when the run did not fail)."""
+    return dict(_k.sweep_json(json.dumps(spec or {}, allow_nan=False)))
+
+
+@dataclass(frozen=True)
+class Desired:
+    """A reference sampled at times: pose ``Q_d``, body twist ``U_d``, momentum ``P_d`` and
+    feed-forward wrench ``W_d = Ṗ_d − ad*_{U_d} P_d`` (arrays ``(..., N)``)."""
+
+    pose: Any
+    U_d: np.ndarray
+    P_d: np.ndarray
+    W_d: np.ndarray
+
+
+def helix(t: Any, config: dict[str, Any] | None = None) -> Desired:
+    """The paper's helix (or a helix scenario's, given as a dict) at the times ``t`` (any
+    shape)."""
+    q, u, p, w = _k.helix(np.asarray(t, dtype=np.float64), _json(config))
+    return Desired(q, u, p, w)
+
+
+def figure_eight(t: Any, config: dict[str, Any] | None = None) -> Desired:
+    """``cybership2-figure-eight``'s reference (or a planar scenario's) at the times ``t``."""
+    q, u, p, w = _k.figure_eight(np.asarray(t, dtype=np.float64), _json(config))
+    return Desired(q, u, p, w)
+
+
+def tracker(config: dict[str, Any] | None = None) -> SE3Tracker:
+    """The SE(3) tracker of a scenario: the paper's (``bluerov2-helix``) by default."""
+    return SE3Tracker.from_scenario(_json(config))

@@ -2,7 +2,9 @@
 //! another, running an element-wise map in Rust (the GIL released, on every core for large
 //! batches), and the `ValueError`s that name the argument, the index and the rule.
 
-use numpy::{AllowTypeChange, PyArray, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{
+    AllowTypeChange, PyArray, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -48,7 +50,9 @@ impl<'py> Input<'py> {
         let array: PyArrayLikeDyn<'py, f64, AllowTypeChange> = x.extract().map_err(|_| {
             PyTypeError::new_err(format!(
                 "{name}: expected an array of numbers, got {}",
-                x.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+                x.get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
         })?;
         let dims = array.shape().to_vec();
@@ -56,7 +60,10 @@ impl<'py> Input<'py> {
         if !ok {
             return Err(PyValueError::new_err(format!(
                 "{name}: expected shape (..., {}), got {:?}",
-                tail.iter().map(|d| d.to_string()).collect::<Vec<_>>().join(", "),
+                tail.iter()
+                    .map(|d| d.to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
                 dims
             )));
         }
@@ -82,18 +89,20 @@ impl<'py> Input<'py> {
         let data = self.data();
         check_finite(self.name, &self.shape, &data, width, "is not finite")
     }
-
-    /// The argument's name.
-    pub fn name(&self) -> &'static str {
-        self.name
-    }
 }
 
 /// Refuses the first element (of `width` entries) with a non-finite entry.
-pub fn check_finite(name: &str, shape: &[usize], data: &[f64], width: usize, rule: &str) -> PyResult<()> {
+pub fn check_finite(
+    name: &str,
+    shape: &[usize],
+    data: &[f64],
+    width: usize,
+    rule: &str,
+) -> PyResult<()> {
     let width = width.max(1);
     let first = if data.len() < SERIAL_BELOW * width {
-        data.chunks(width).position(|c| !c.iter().all(|v| v.is_finite()))
+        data.chunks(width)
+            .position(|c| !c.iter().all(|v| v.is_finite()))
     } else {
         data.par_chunks(width)
             .with_min_len(CHUNK)
@@ -115,7 +124,12 @@ pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(py: Python<'_>, n: usize, f
 }
 
 /// Fills `width` outputs per element, `f(k, out)` for every `k < n`.
-pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(py: Python<'_>, n: usize, width: usize, f: F) -> Vec<f64> {
+pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(
+    py: Python<'_>,
+    n: usize,
+    width: usize,
+    f: F,
+) -> Vec<f64> {
     let mut out = vec![0.0; n * width];
     if width == 0 {
         return out;
@@ -134,64 +148,88 @@ pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(py: Python<'_>, n: usize, wi
 }
 
 /// An f64 array of shape `lead + tail` over `data`, without a copy.
-pub fn array<'py>(py: Python<'py>, data: Vec<f64>, lead: &[usize], tail: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+pub fn array<'py>(
+    py: Python<'py>,
+    data: Vec<f64>,
+    lead: &[usize],
+    tail: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
     let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
     PyArray::from_vec(py, data).reshape(shape)
 }
 
 /// An f32 array of shape `lead + tail`.
-pub fn array_f32<'py>(py: Python<'py>, data: Vec<f32>, lead: &[usize], tail: &[usize]) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
+pub fn array_f32<'py>(
+    py: Python<'py>,
+    data: Vec<f32>,
+    lead: &[usize],
+    tail: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
     let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
     PyArray::from_vec(py, data).reshape(shape)
 }
 
-/// The broadcast of two leading shapes (numpy's rules), and for each output element the flat
-/// index of its operand in either batch.
+/// The broadcast of leading shapes (numpy's rules), and for each output element the flat
+/// index of its operand in each batch.
 #[derive(Clone, Debug)]
 pub struct Broadcast {
     /// The output's leading shape.
     pub shape: Vec<usize>,
-    a: Vec<usize>,
-    b: Vec<usize>,
+    /// Per operand, its strides in the output's index space (0 along a broadcast axis).
+    strides: Vec<Vec<usize>>,
+    /// Whether every operand has the output's shape.
     same: bool,
 }
 
 impl Broadcast {
     /// Broadcasts `a` against `b`; a `ValueError` names both when they do not broadcast.
     pub fn new(names: (&str, &str), a: &[usize], b: &[usize]) -> PyResult<Self> {
-        let d = a.len().max(b.len());
+        Self::many(&[names.0, names.1], &[a, b])
+    }
+
+    /// Broadcasts several shapes.
+    pub fn many(names: &[&str], shapes: &[&[usize]]) -> PyResult<Self> {
+        let d = shapes.iter().map(|s| s.len()).max().unwrap_or(0);
         let pad = |s: &[usize]| -> Vec<usize> {
-            std::iter::repeat_n(1, d - s.len()).chain(s.iter().copied()).collect()
+            std::iter::repeat_n(1, d - s.len())
+                .chain(s.iter().copied())
+                .collect()
         };
-        let (pa, pb) = (pad(a), pad(b));
-        let mut shape = Vec::with_capacity(d);
-        for (x, y) in pa.iter().zip(&pb) {
-            shape.push(match (x, y) {
-                (x, y) if x == y => *x,
-                (1, y) => *y,
-                (x, 1) => *x,
-                _ => {
+        let padded: Vec<Vec<usize>> = shapes.iter().map(|s| pad(s)).collect();
+        let mut shape = vec![1; d];
+        for (k, p) in padded.iter().enumerate() {
+            for (o, &x) in shape.iter_mut().zip(p) {
+                if *o == 1 {
+                    *o = x;
+                } else if x != 1 && x != *o {
+                    let list: Vec<String> = names
+                        .iter()
+                        .zip(shapes)
+                        .map(|(n, s)| format!("{n} (batch shape {s:?})"))
+                        .collect();
                     return Err(PyValueError::new_err(format!(
-                        "{} (batch shape {a:?}) and {} (batch shape {b:?}) do not broadcast",
-                        names.0, names.1
+                        "{} do not broadcast ({} is the first that does not)",
+                        list.join(", "),
+                        names[k]
                     )));
                 }
-            });
-        }
-        // strides of each operand in the output's index space (0 along a broadcast axis)
-        let strides = |s: &[usize]| {
-            let mut st = vec![0; d];
-            let mut acc = 1;
-            for k in (0..d).rev() {
-                st[k] = if s[k] == 1 { 0 } else { acc };
-                acc *= s[k];
             }
-            st
-        };
+        }
+        let strides = padded
+            .iter()
+            .map(|s| {
+                let mut st = vec![0; d];
+                let mut acc = 1;
+                for k in (0..d).rev() {
+                    st[k] = if s[k] == 1 { 0 } else { acc };
+                    acc *= s[k];
+                }
+                st
+            })
+            .collect();
         Ok(Self {
-            same: pa == pb,
-            a: strides(&pa),
-            b: strides(&pb),
+            same: padded.iter().all(|p| *p == shape),
+            strides,
             shape,
         })
     }
@@ -201,20 +239,25 @@ impl Broadcast {
         self.shape.iter().product()
     }
 
-    /// The operands' flat indices of output element `k`.
+    /// The flat index in operand `op` of output element `k`.
     #[inline]
-    pub fn at(&self, k: usize) -> (usize, usize) {
+    pub fn idx(&self, k: usize, op: usize) -> usize {
         if self.same {
-            return (k, k);
+            return k;
         }
-        let (mut ia, mut ib, mut rest) = (0, 0, k);
+        let st = &self.strides[op];
+        let (mut i, mut rest) = (0, k);
         for d in (0..self.shape.len()).rev() {
             let n = self.shape[d];
-            let i = rest % n;
+            i += (rest % n) * st[d];
             rest /= n;
-            ia += i * self.a[d];
-            ib += i * self.b[d];
         }
-        (ia, ib)
+        i
+    }
+
+    /// The two operands' flat indices of output element `k`.
+    #[inline]
+    pub fn at(&self, k: usize) -> (usize, usize) {
+        (self.idx(k, 0), self.idx(k, 1))
     }
 }

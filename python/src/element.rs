@@ -228,7 +228,8 @@ impl Element for SO3<f64> {
         put(self.matrix(), out);
     }
     fn read(p: &[f64]) -> Result<Self, String> {
-        SO3::from_matrix(Matrix3::from_row_slice(p)).map_err(|e| format!("R is not a rotation: {e}"))
+        SO3::from_matrix(Matrix3::from_row_slice(p))
+            .map_err(|e| format!("R is not a rotation: {e}"))
     }
     via_lie!(3);
 }
@@ -287,7 +288,10 @@ macro_rules! cotangent {
                 let k = <$g as Element>::PARAMS;
                 let q = <$g as Element>::read(&p[..k])?;
                 finite(&p[k..], "the momentum P")?;
-                Ok(Cotangent::new(q, Momentum(SVector::<f64, $n>::from_column_slice(&p[k..]))))
+                Ok(Cotangent::new(
+                    q,
+                    Momentum(SVector::<f64, $n>::from_column_slice(&p[k..])),
+                ))
             }
             via_lie!($m);
         }

@@ -6,7 +6,7 @@ use crate::element::{Acts, Element, Jacobian, Jacobians};
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix4, Quaternion, Vector2, Vector3};
 use kirchhoff_lie::{SE2, SE2Cotangent, SE3, SE3Cotangent, SO2, SO2Cotangent, SO3, SO3Cotangent};
 use numpy::PyArrayDyn;
-use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyIndexError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PySlice, PyTuple};
 
@@ -25,12 +25,17 @@ pub type Array<'py> = Bound<'py, PyArrayDyn<f64>>;
 impl<G: Element> Batch<G> {
     /// One element.
     pub fn one(g: G) -> Self {
-        Self { items: vec![g], shape: vec![] }
+        Self {
+            items: vec![g],
+            shape: vec![],
+        }
     }
 
     /// Refuses a batch with an element that overflowed f64.
     pub fn checked(self, what: &str) -> PyResult<Self> {
-        if G::UNBOUNDED && let Some(i) = self.items.iter().position(|g| !g.is_finite()) {
+        if G::UNBOUNDED
+            && let Some(i) = self.items.iter().position(|g| !g.is_finite())
+        {
             return Err(bad(what, &self.shape, i, "the result overflows f64"));
         }
         Ok(self)
@@ -43,7 +48,11 @@ impl<G: Element> Batch<G> {
         let d = u.data();
         let n = G::DOF;
         let items = map(py, u.len(), |k| G::exp(&d[k * n..(k + 1) * n]));
-        Self { items, shape: u.shape.clone() }.checked("exp(tangent)")
+        Self {
+            items,
+            shape: u.shape.clone(),
+        }
+        .checked("exp(tangent)")
     }
 
     /// Elements from their stored numbers, each checked.
@@ -61,24 +70,42 @@ impl<G: Element> Batch<G> {
         for (i, r) in read.into_iter().enumerate() {
             items.push(r.map_err(|rule| bad(arg, shape, i, rule))?);
         }
-        Ok(Self { items, shape: shape.to_vec() })
+        Ok(Self {
+            items,
+            shape: shape.to_vec(),
+        })
     }
 
     /// The rows `f` writes, `width` numbers per element.
-    pub fn rows<'py>(&self, py: Python<'py>, tail: &[usize], f: impl Fn(&G, &mut [f64]) + Sync + Send) -> PyResult<Array<'py>> {
+    pub fn rows<'py>(
+        &self,
+        py: Python<'py>,
+        tail: &[usize],
+        f: impl Fn(&G, &mut [f64]) + Sync + Send,
+    ) -> PyResult<Array<'py>> {
         let width = tail.iter().product();
         let out = fill(py, self.items.len(), width, |k, o| f(&self.items[k], o));
         array(py, out, &self.shape, tail)
     }
 
     /// Element by element with another batch, broadcast.
-    pub fn zip(&self, py: Python<'_>, other: &Self, names: (&str, &str), f: impl Fn(&G, &G) -> G + Sync + Send) -> PyResult<Self> {
+    pub fn zip(
+        &self,
+        py: Python<'_>,
+        other: &Self,
+        names: (&str, &str),
+        f: impl Fn(&G, &G) -> G + Sync + Send,
+    ) -> PyResult<Self> {
         let b = Broadcast::new(names, &self.shape, &other.shape)?;
         let items = map(py, b.len(), |k| {
             let (i, j) = b.at(k);
             f(&self.items[i], &other.items[j])
         });
-        Self { items, shape: b.shape.clone() }.checked(names.0)
+        Self {
+            items,
+            shape: b.shape.clone(),
+        }
+        .checked(names.0)
     }
 
     /// `f(X, row)` for the rows of an array argument, broadcast against the batch.
@@ -114,10 +141,15 @@ impl<G: Element> Batch<G> {
         if let Ok(i) = index.extract::<isize>() {
             let k = if i < 0 { i + n as isize } else { i };
             if k < 0 || k >= n as isize {
-                return Err(PyIndexError::new_err(format!("index {i} is out of range for a batch of {n}")));
+                return Err(PyIndexError::new_err(format!(
+                    "index {i} is out of range for a batch of {n}"
+                )));
             }
             let k = k as usize;
-            return Ok(Self { items: self.items[k * stride..(k + 1) * stride].to_vec(), shape: rest.to_vec() });
+            return Ok(Self {
+                items: self.items[k * stride..(k + 1) * stride].to_vec(),
+                shape: rest.to_vec(),
+            });
         }
         if let Ok(s) = index.cast::<PySlice>() {
             let ind = s.indices(n as isize)?;
@@ -132,7 +164,9 @@ impl<G: Element> Batch<G> {
             shape[0] = ind.slicelength;
             return Ok(Self { items, shape });
         }
-        Err(PyTypeError::new_err("a batch is indexed by an integer or a slice over its first axis"))
+        Err(PyTypeError::new_err(
+            "a batch is indexed by an integer or a slice over its first axis",
+        ))
     }
 }
 
@@ -163,14 +197,21 @@ pub fn tangent_map2<'py>(
     width: usize,
     f: impl Fn(&[f64], &[f64], &mut [f64]) + Sync + Send,
 ) -> PyResult<Array<'py>> {
-    let (x, y) = (Input::read(args.0, x, &[width])?, Input::read(args.1, y, &[width])?);
+    let (x, y) = (
+        Input::read(args.0, x, &[width])?,
+        Input::read(args.1, y, &[width])?,
+    );
     x.finite(width)?;
     y.finite(width)?;
     let b = Broadcast::new(args, &x.shape, &y.shape)?;
     let (dx, dy) = (x.data(), y.data());
     let out = fill(py, b.len(), width, |k, o| {
         let (i, j) = b.at(k);
-        f(&dx[i * width..(i + 1) * width], &dy[j * width..(j + 1) * width], o)
+        f(
+            &dx[i * width..(i + 1) * width],
+            &dy[j * width..(j + 1) * width],
+            o,
+        )
     });
     check_finite("the result", &b.shape, &out, width, "overflows f64")?;
     array(py, out, &b.shape, &[width])
@@ -198,7 +239,10 @@ macro_rules! group {
             fn identity(shape: Option<Vec<usize>>) -> Self {
                 let shape = shape.unwrap_or_default();
                 let n = shape.iter().product();
-                Self(Batch { items: vec![<$g as Element>::identity(); n], shape })
+                Self(Batch {
+                    items: vec![<$g as Element>::identity(); n],
+                    shape,
+                })
             }
             /// `exp(u)` of tangent coordinates of shape `(..., DOF)` (rotation first).
             #[staticmethod]
@@ -212,7 +256,8 @@ macro_rules! group {
             }
             /// The stored numbers, shape `(..., PARAMS)`.
             fn as_array<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-                self.0.rows(py, &[<$g as Element>::PARAMS], |g, o| g.write(o))
+                self.0
+                    .rows(py, &[<$g as Element>::PARAMS], |g, o| g.write(o))
             }
             /// `log(X)`, shape `(..., DOF)`.
             fn log<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
@@ -221,11 +266,18 @@ macro_rules! group {
             /// `X⁻¹`.
             fn inverse(&self, py: Python<'_>) -> PyResult<Self> {
                 let items = map(py, self.0.items.len(), |k| self.0.items[k].inverse());
-                Batch { items, shape: self.0.shape.clone() }.checked("inverse").map(Self)
+                Batch {
+                    items,
+                    shape: self.0.shape.clone(),
+                }
+                .checked("inverse")
+                .map(Self)
             }
             /// `X Y`, broadcast over the leading axes.
             fn compose(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<Self> {
-                self.0.zip(py, &other.0, ("self", "other"), |a, b| a.compose(b)).map(Self)
+                self.0
+                    .zip(py, &other.0, ("self", "other"), |a, b| a.compose(b))
+                    .map(Self)
             }
             fn __matmul__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<Self> {
                 self.compose(py, other)
@@ -236,11 +288,15 @@ macro_rules! group {
             /// `X ⊕ u = X exp(u)`.
             fn rplus(&self, py: Python<'_>, tangent: &Bound<'_, PyAny>) -> PyResult<Self> {
                 let e = Batch::<$g>::exp(py, tangent)?;
-                self.0.zip(py, &e, ("self", "tangent"), |a, b| a.compose(b)).map(Self)
+                self.0
+                    .zip(py, &e, ("self", "tangent"), |a, b| a.compose(b))
+                    .map(Self)
             }
             /// `Y ⊖ X = log(X⁻¹ Y)`, called on `Y`.
             fn rminus<'py>(&self, py: Python<'py>, other: PyRef<'_, Self>) -> PyResult<Array<'py>> {
-                let d = self.0.zip(py, &other.0, ("self", "other"), |y, x| x.inverse().compose(y))?;
+                let d = self.0.zip(py, &other.0, ("self", "other"), |y, x| {
+                    x.inverse().compose(y)
+                })?;
                 d.rows(py, &[<$g as Element>::DOF], |g, o| g.log(o))
             }
             /// `Ad_X`, shape `(..., DOF, DOF)`.
@@ -249,9 +305,16 @@ macro_rules! group {
                 self.0.rows(py, &[n, n], |g, o| g.adjoint(o))
             }
             /// `Ad_X u`, broadcast.
-            fn adjoint_apply<'py>(&self, py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn adjoint_apply<'py>(
+                &self,
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
-                self.0.with_rows(py, "tangent", tangent, n, &[n], |g, u, o| g.adjoint_apply(u, o))
+                self.0
+                    .with_rows(py, "tangent", tangent, n, &[n], |g, u, o| {
+                        g.adjoint_apply(u, o)
+                    })
             }
             /// `Ad*_X = Ad_Xᵀ`, shape `(..., DOF, DOF)`.
             fn coadjoint<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
@@ -266,9 +329,16 @@ macro_rules! group {
                 })
             }
             /// `Ad*_X P = Ad_Xᵀ P` of momenta or wrenches, broadcast.
-            fn coadjoint_apply<'py>(&self, py: Python<'py>, momentum: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn coadjoint_apply<'py>(
+                &self,
+                py: Python<'py>,
+                momentum: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
-                self.0.with_rows(py, "momentum", momentum, n, &[n], |g, p, o| g.coadjoint_apply(p, o))
+                self.0
+                    .with_rows(py, "momentum", momentum, n, &[n], |g, p, o| {
+                        g.coadjoint_apply(p, o)
+                    })
             }
             /// `ad_u`, shape `(..., DOF, DOF)`: `ad_u v = [u, v]`.
             #[staticmethod]
@@ -291,13 +361,35 @@ macro_rules! group {
             }
             /// `[u, v] = ad_u v`, broadcast.
             #[staticmethod]
-            fn bracket<'py>(py: Python<'py>, u: &Bound<'py, PyAny>, v: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
-                tangent_map2(py, ("u", "v"), u, v, <$g as Element>::DOF, <$g as Element>::bracket)
+            fn bracket<'py>(
+                py: Python<'py>,
+                u: &Bound<'py, PyAny>,
+                v: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
+                tangent_map2(
+                    py,
+                    ("u", "v"),
+                    u,
+                    v,
+                    <$g as Element>::DOF,
+                    <$g as Element>::bracket,
+                )
             }
             /// `ad*_u P`, broadcast (Lie–Poisson: `Ṗ = ad*_U P + W`).
             #[staticmethod]
-            fn coad_apply<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>, momentum: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
-                tangent_map2(py, ("tangent", "momentum"), tangent, momentum, <$g as Element>::DOF, <$g as Element>::coad_apply)
+            fn coad_apply<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+                momentum: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
+                tangent_map2(
+                    py,
+                    ("tangent", "momentum"),
+                    tangent,
+                    momentum,
+                    <$g as Element>::DOF,
+                    <$g as Element>::coad_apply,
+                )
             }
             /// The leading shape (`()` for one element).
             #[getter]
@@ -305,7 +397,11 @@ macro_rules! group {
                 PyTuple::new(py, &self.0.shape)
             }
             fn __len__(&self) -> PyResult<usize> {
-                self.0.shape.first().copied().ok_or_else(|| PyTypeError::new_err("a single element has no len()"))
+                self.0
+                    .shape
+                    .first()
+                    .copied()
+                    .ok_or_else(|| PyTypeError::new_err("a single element has no len()"))
             }
             fn __getitem__(&self, index: &Bound<'_, PyAny>) -> PyResult<Self> {
                 self.0.index(index).map(Self)
@@ -328,28 +424,46 @@ macro_rules! jacobian_methods {
         impl $py {
             /// `J_l(u)`: `exp(u + δ) ≈ exp(J_l(u) δ) exp(u)`.
             #[staticmethod]
-            fn left_jacobian<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn left_jacobian<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 jacobian::<$g>(py, tangent, Jacobian::Left)
             }
             /// `J_r(u)`: `exp(u + δ) ≈ exp(u) exp(J_r(u) δ)` (right perturbation).
             #[staticmethod]
-            fn right_jacobian<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn right_jacobian<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 jacobian::<$g>(py, tangent, Jacobian::Right)
             }
             /// `J_l(u)⁻¹`.
             #[staticmethod]
-            fn left_jacobian_inverse<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn left_jacobian_inverse<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 jacobian::<$g>(py, tangent, Jacobian::LeftInverse)
             }
             /// `J_r(u)⁻¹`.
             #[staticmethod]
-            fn right_jacobian_inverse<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn right_jacobian_inverse<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 jacobian::<$g>(py, tangent, Jacobian::RightInverse)
             }
             /// `X p` of points of shape `(..., POINT)`, broadcast.
-            fn act<'py>(&self, py: Python<'py>, points: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn act<'py>(
+                &self,
+                py: Python<'py>,
+                points: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 let n = <$g as Acts>::POINT;
-                self.0.with_rows(py, "points", points, n, &[n], |g, p, o| <$g as Acts>::act(g, p, o))
+                self.0.with_rows(py, "points", points, n, &[n], |g, p, o| {
+                    <$g as Acts>::act(g, p, o)
+                })
             }
             /// The matrix (homogeneous for SE(n)), shape `(..., MATRIX, MATRIX)`.
             fn as_matrix<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
@@ -360,19 +474,65 @@ macro_rules! jacobian_methods {
     };
 }
 
-fn jacobian<'py, G: Jacobians>(py: Python<'py>, tangent: &Bound<'py, PyAny>, which: Jacobian) -> PyResult<Array<'py>> {
+fn jacobian<'py, G: Jacobians>(
+    py: Python<'py>,
+    tangent: &Bound<'py, PyAny>,
+    which: Jacobian,
+) -> PyResult<Array<'py>> {
     let n = G::DOF;
-    tangent_map(py, "tangent", tangent, n, &[n, n], |u, o| G::jacobian(which, u, o))
+    tangent_map(py, "tangent", tangent, n, &[n, n], |u, o| {
+        G::jacobian(which, u, o)
+    })
 }
 
-group!(PySO2, "SO2", SO2<f64>, "Planar rotations, stored as `(cos θ, sin θ)`.");
-group!(PySE2, "SE2", SE2<f64>, "Planar poses, stored as `(cos θ, sin θ, x₁, x₂)`; tangent `(ω, v₁, v₂)`.");
-group!(PySO3, "SO3", SO3<f64>, "Rotations in 3D, stored as `R` row-major (9 numbers).");
-group!(PySE3, "SE3", SE3<f64>, "Poses in 3D, stored as `R` row-major then `x` (12 numbers); tangent `(ω, v)`, rotation first.");
-group!(PySO2Cotangent, "SO2Cotangent", SO2Cotangent<f64>, "`SO(2) ⋉ so(2)*`: `(R, P)`, stored as SO2's numbers then `P`.");
-group!(PySE2Cotangent, "SE2Cotangent", SE2Cotangent<f64>, "`SE(2) ⋉ se(2)*`: `(Q, P)`, stored as SE2's numbers then `P`.");
-group!(PySO3Cotangent, "SO3Cotangent", SO3Cotangent<f64>, "`SO(3) ⋉ so(3)*`: `(R, P)`, stored as SO3's numbers then `P`.");
-group!(PySE3Cotangent, "SE3Cotangent", SE3Cotangent<f64>, "`SE(3) ⋉ se(3)*`, the phase space of the paper: `(Q, P)`, stored as SE3's numbers then `P = (π, p)`.");
+group!(
+    PySO2,
+    "SO2",
+    SO2<f64>,
+    "Planar rotations, stored as `(cos θ, sin θ)`."
+);
+group!(
+    PySE2,
+    "SE2",
+    SE2<f64>,
+    "Planar poses, stored as `(cos θ, sin θ, x₁, x₂)`; tangent `(ω, v₁, v₂)`."
+);
+group!(
+    PySO3,
+    "SO3",
+    SO3<f64>,
+    "Rotations in 3D, stored as `R` row-major (9 numbers)."
+);
+group!(
+    PySE3,
+    "SE3",
+    SE3<f64>,
+    "Poses in 3D, stored as `R` row-major then `x` (12 numbers); tangent `(ω, v)`, rotation first."
+);
+group!(
+    PySO2Cotangent,
+    "SO2Cotangent",
+    SO2Cotangent<f64>,
+    "`SO(2) ⋉ so(2)*`: `(R, P)`, stored as SO2's numbers then `P`."
+);
+group!(
+    PySE2Cotangent,
+    "SE2Cotangent",
+    SE2Cotangent<f64>,
+    "`SE(2) ⋉ se(2)*`: `(Q, P)`, stored as SE2's numbers then `P`."
+);
+group!(
+    PySO3Cotangent,
+    "SO3Cotangent",
+    SO3Cotangent<f64>,
+    "`SO(3) ⋉ so(3)*`: `(R, P)`, stored as SO3's numbers then `P`."
+);
+group!(
+    PySE3Cotangent,
+    "SE3Cotangent",
+    SE3Cotangent<f64>,
+    "`SE(3) ⋉ se(3)*`, the phase space of the paper: `(Q, P)`, stored as SE3's numbers then `P = (π, p)`."
+);
 jacobian_methods!(PySO2, SO2<f64>);
 jacobian_methods!(PySE2, SE2<f64>);
 jacobian_methods!(PySO3, SO3<f64>);
@@ -387,7 +547,10 @@ impl PySO2 {
         a.finite(1)?;
         let d = a.data();
         let items = map(py, a.len(), |k| SO2::from_angle(d[k]));
-        Ok(Self(Batch { items, shape: a.shape.clone() }))
+        Ok(Self(Batch {
+            items,
+            shape: a.shape.clone(),
+        }))
     }
     /// Rotations from rotation matrices `(..., 2, 2)`, checked (`|RᵀR − I| ≤ 1e-9`, `det R > 0`).
     #[staticmethod]
@@ -396,7 +559,10 @@ impl PySO2 {
         let d = m.data();
         let read = map(py, m.len(), |k| {
             let r = &d[4 * k..4 * k + 4];
-            SO2::from_matrix(kirchhoff_lie::nalgebra::Matrix2::new(r[0], r[1], r[2], r[3])).map_err(|e| e.to_string())
+            SO2::from_matrix(kirchhoff_lie::nalgebra::Matrix2::new(
+                r[0], r[1], r[2], r[3],
+            ))
+            .map_err(|e| e.to_string())
         });
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
@@ -420,15 +586,25 @@ fn rotation_translation<G: Element, R: Element, const T: usize>(
         let (i, j) = b.at(k);
         make(&rotation.items[i], &d[j * T..(j + 1) * T])
     });
-    Ok(Batch { items, shape: b.shape.clone() })
+    Ok(Batch {
+        items,
+        shape: b.shape.clone(),
+    })
 }
 
 #[pymethods]
 impl PySE2 {
     /// Poses from rotations and translations `(..., 2)`, broadcast.
     #[staticmethod]
-    fn from_rotation_translation(py: Python<'_>, rotation: PyRef<'_, PySO2>, translation: &Bound<'_, PyAny>) -> PyResult<Self> {
-        rotation_translation::<_, _, 2>(py, &rotation.0, translation, |r, t| SE2::new(*r, Vector2::new(t[0], t[1]))).map(Self)
+    fn from_rotation_translation(
+        py: Python<'_>,
+        rotation: PyRef<'_, PySO2>,
+        translation: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        rotation_translation::<_, _, 2>(py, &rotation.0, translation, |r, t| {
+            SE2::new(*r, Vector2::new(t[0], t[1]))
+        })
+        .map(Self)
     }
     /// Poses from homogeneous matrices `(..., 3, 3)`, checked.
     #[staticmethod]
@@ -443,11 +619,15 @@ impl PySE2 {
     }
     /// The rotations.
     fn rotation(&self) -> PySO2 {
-        PySO2(Batch { items: self.0.items.iter().map(|g| g.rotation).collect(), shape: self.0.shape.clone() })
+        PySO2(Batch {
+            items: self.0.items.iter().map(|g| g.rotation).collect(),
+            shape: self.0.shape.clone(),
+        })
     }
     /// The translations, `(..., 2)`.
     fn translation<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-        self.0.rows(py, &[2], |g, o| o.copy_from_slice(g.translation.as_slice()))
+        self.0
+            .rows(py, &[2], |g, o| o.copy_from_slice(g.translation.as_slice()))
     }
 }
 
@@ -461,13 +641,16 @@ impl PySO3 {
         let d = q.data();
         let read = map(py, q.len(), |k| {
             let c = &d[4 * k..4 * k + 4];
-            SO3::from_quaternion(&Quaternion::new(c[3], c[0], c[1], c[2])).map_err(|e| e.to_string())
+            SO3::from_quaternion(&Quaternion::new(c[3], c[0], c[1], c[2]))
+                .map_err(|e| e.to_string())
         });
         Batch::collect(read, "quat", &q.shape).map(Self)
     }
     /// The unit quaternions `[x, y, z, w]` with `w ≥ 0`, shape `(..., 4)`.
     fn as_quat<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-        self.0.rows(py, &[4], |g, o| o.copy_from_slice(g.to_quaternion().coords.as_slice()))
+        self.0.rows(py, &[4], |g, o| {
+            o.copy_from_slice(g.to_quaternion().coords.as_slice())
+        })
     }
     /// Rotations from matrices `(..., 3, 3)`: checked (`|RᵀR − I|ᵢⱼ ≤ 1e-9`, `det R > 0`), or
     /// with `normalize=True` the nearest rotation of any well-conditioned matrix with `det > 0`.
@@ -478,7 +661,12 @@ impl PySO3 {
         let d = m.data();
         let read = map(py, m.len(), |k| {
             let r = Matrix3::from_row_slice(&d[9 * k..9 * k + 9]);
-            if normalize { SO3::from_matrix_normalized(r) } else { SO3::from_matrix(r) }.map_err(|e| e.to_string())
+            if normalize {
+                SO3::from_matrix_normalized(r)
+            } else {
+                SO3::from_matrix(r)
+            }
+            .map_err(|e| e.to_string())
         });
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
@@ -493,8 +681,15 @@ impl PySO3 {
 impl PySE3 {
     /// Poses from rotations and translations `(..., 3)`, broadcast.
     #[staticmethod]
-    fn from_rotation_translation(py: Python<'_>, rotation: PyRef<'_, PySO3>, translation: &Bound<'_, PyAny>) -> PyResult<Self> {
-        rotation_translation::<_, _, 3>(py, &rotation.0, translation, |r, t| SE3::new(*r, Vector3::new(t[0], t[1], t[2]))).map(Self)
+    fn from_rotation_translation(
+        py: Python<'_>,
+        rotation: PyRef<'_, PySO3>,
+        translation: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        rotation_translation::<_, _, 3>(py, &rotation.0, translation, |r, t| {
+            SE3::new(*r, Vector3::new(t[0], t[1], t[2]))
+        })
+        .map(Self)
     }
     /// Poses from homogeneous matrices `(..., 4, 4)`, checked.
     #[staticmethod]
@@ -509,11 +704,15 @@ impl PySE3 {
     }
     /// The rotations.
     fn rotation(&self) -> PySO3 {
-        PySO3(Batch { items: self.0.items.iter().map(|g| g.rotation).collect(), shape: self.0.shape.clone() })
+        PySO3(Batch {
+            items: self.0.items.iter().map(|g| g.rotation).collect(),
+            shape: self.0.shape.clone(),
+        })
     }
     /// The translations, `(..., 3)`.
     fn translation<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-        self.0.rows(py, &[3], |g, o| o.copy_from_slice(g.translation.as_slice()))
+        self.0
+            .rows(py, &[3], |g, o| o.copy_from_slice(g.translation.as_slice()))
     }
 }
 
@@ -523,23 +722,38 @@ macro_rules! cotangent_methods {
         impl $py {
             /// `(Q, P)` from group elements and momenta `(..., DOF / 2)`, broadcast.
             #[staticmethod]
-            fn from_parts(py: Python<'_>, q: PyRef<'_, $gpy>, p: &Bound<'_, PyAny>) -> PyResult<Self> {
+            fn from_parts(
+                py: Python<'_>,
+                q: PyRef<'_, $gpy>,
+                p: &Bound<'_, PyAny>,
+            ) -> PyResult<Self> {
                 rotation_translation::<_, _, $n>(py, &q.0, p, |q, p| {
-                    kirchhoff_lie::Cotangent::new(*q, kirchhoff_lie::Momentum(kirchhoff_lie::nalgebra::SVector::<f64, $n>::from_column_slice(p)))
+                    kirchhoff_lie::Cotangent::new(
+                        *q,
+                        kirchhoff_lie::Momentum(
+                            kirchhoff_lie::nalgebra::SVector::<f64, $n>::from_column_slice(p),
+                        ),
+                    )
                 })
                 .map(Self)
             }
             /// The group part `Q`.
             fn q(&self) -> $gpy {
-                $gpy(Batch { items: self.0.items.iter().map(|g| g.q).collect(), shape: self.0.shape.clone() })
+                $gpy(Batch {
+                    items: self.0.items.iter().map(|g| g.q).collect(),
+                    shape: self.0.shape.clone(),
+                })
             }
             /// The momentum part `P`, `(..., DOF / 2)`.
             fn p<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-                self.0.rows(py, &[$n], |g, o| o.copy_from_slice(g.p.0.as_slice()))
+                self.0
+                    .rows(py, &[$n], |g, o| o.copy_from_slice(g.p.0.as_slice()))
             }
             /// The right-invariant error `(Q Q_d⁻¹, Ad*_{Q_d⁻¹}(P − P_d))` (`eq:err_def`), broadcast.
             fn right_error(&self, py: Python<'_>, desired: PyRef<'_, Self>) -> PyResult<Self> {
-                self.0.zip(py, &desired.0, ("self", "desired"), |x, d| x.right_error(d)).map(Self)
+                self.0
+                    .zip(py, &desired.0, ("self", "desired"), |x, d| x.right_error(d))
+                    .map(Self)
             }
         }
     };
@@ -561,6 +775,3 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PySE3Cotangent>()?;
     Ok(())
 }
-
-#[allow(dead_code)]
-fn _unused(_: PyValueError) {}

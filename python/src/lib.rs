@@ -8,12 +8,20 @@
 use pyo3::prelude::*;
 
 mod batch;
+mod control;
 mod element;
+mod env;
+mod generated;
 mod groups;
+mod scenarios;
 
 #[pymodule]
 fn _kirchhoff(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     groups::register(m)?;
+    control::register(m)?;
+    scenarios::register(m)?;
+    generated::register(m)?;
+    env::register(m)?;
     Ok(())
 }

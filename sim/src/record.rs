@@ -1,10 +1,10 @@
 //! What a run records of each sample, per vehicle: the CSV columns, the errors the summary
 //! prints, the wrench against the actuator limits, and the momenta the plots show.
 
-use kirchhoff_lie::LieGroup;
 use crate::planar::SE2Sample;
 use crate::realistic::RealisticSample;
 use crate::scenario::SE3Sample;
+use kirchhoff_lie::LieGroup;
 use std::io::Write;
 
 /// The longest value `{:e}` prints for an f64 (`-2.2250738585072014e-308`), and a comma.
@@ -314,7 +314,6 @@ impl<R: Record> Summary<R> {
         self.samples += 1;
     }
 }
-
 
 impl<R: Record> Default for Summary<R> {
     fn default() -> Self {

@@ -14,10 +14,10 @@
 
 use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::plots;
-use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
 use crate::staging::{Staging, io_err};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
+use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
 use kirchhoff_sim::scenario::Method;
 use std::fmt::Write as _;
 use std::fs::File;

@@ -1,9 +1,9 @@
 //! PNG and SVG plots with an embedded font (DejaVu Sans, `sim/assets/`), so they render on
 //! a machine without system fonts.
 
-use kirchhoff_sim::record::Record;
 use kirchhoff_sim::planar::SE2Sample;
 use kirchhoff_sim::realistic::RealisticSample;
+use kirchhoff_sim::record::Record;
 use kirchhoff_sim::scenario::SE3Sample;
 use plotters::coord::Shift;
 use plotters::prelude::*;

@@ -3,10 +3,10 @@
 
 use crate::config::RunArgs;
 use crate::output::{Code, RunError, print_stdout};
-use kirchhoff_sim::record::MAX_FIELD;
 use crate::staging::{Staging, io_err};
 use clap::Args;
 use kirchhoff_sim::config::AnyScenario;
+use kirchhoff_sim::record::MAX_FIELD;
 use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
 use plotters::prelude::*;
 use rayon::prelude::*;

@@ -1,0 +1,78 @@
+"""The generated functions of ``kirchhoff-generated`` on batches, in float64 or float32.
+
+Each function takes the fields of its argument struct as keyword arrays (each ``(...,
+*field_shape)``, broadcast against each other) or one packed ``storage`` array ``(..., LEN)``,
+and returns its outputs with the same leading shape. ``control_law`` runs through the lanes
+forms (4 states at a time in float64, 8 in float32), bit for bit the scalar function per
+element (``lanes=1`` calls that); the others call the scalar function per element.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from kirchhoff import _kirchhoff as _k
+
+FUNCTIONS: tuple[str, ...] = tuple(_k.GENERATED_FUNCTIONS)
+
+__all__ = ["FUNCTIONS", "fields", "pack", "call", *FUNCTIONS]
+
+
+def fields(function: str) -> list[tuple[str, tuple[int, ...], str, str]]:
+    """The argument fields of a function, in storage order: ``(name, shape, layout, doc)``."""
+    return [(n, tuple(s), lay, d) for (n, s, lay, d) in _k.fields(function)]
+
+
+def pack(function: str, **values: Any) -> np.ndarray:
+    """Packs the fields of a function's arguments into storage ``(..., LEN)``, broadcasting
+    their leading axes. Every field must be given; an unknown one is refused."""
+    spec = fields(function)
+    names = [f[0] for f in spec]
+    unknown = sorted(set(values) - set(names))
+    missing = [n for n in names if n not in values]
+    if unknown or missing:
+        raise ValueError(f"{function}: unknown fields {unknown}, missing fields {missing}; its fields are {names}")
+    arrays = []
+    leads = []
+    for name, shape, _, _ in spec:
+        a = np.asarray(values[name], dtype=np.float64)
+        if a.shape[a.ndim - len(shape):] != shape or a.ndim < len(shape):
+            raise ValueError(f"{function}: field {name} must have shape (..., {', '.join(map(str, shape))}), got {a.shape}")
+        arrays.append(a)
+        leads.append(a.shape[: a.ndim - len(shape)])
+    lead = np.broadcast_shapes(*leads)
+    flat = [np.broadcast_to(a, lead + s).reshape(lead + (-1,)) for a, (_, s, _, _) in zip(arrays, spec)]
+    return np.ascontiguousarray(np.concatenate(flat, axis=-1))
+
+
+def call(function: str, storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, **values: Any) -> tuple[np.ndarray, ...]:
+    """Calls a generated function on packed storage or on its fields: returns its outputs
+    (value, then Jacobian or gradient)."""
+    if storage is None:
+        storage = pack(function, **values)
+    elif values:
+        raise ValueError(f"{function}: give either storage or fields, not both")
+    name = np.dtype(dtype).name
+    return tuple(_k.call(function, np.asarray(storage, dtype=np.float64), name, lanes))
+
+
+def _one(function: str):  # type: ignore[no-untyped-def]
+    def f(storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, **values: Any) -> Any:
+        out = call(function, storage, dtype=dtype, lanes=lanes, **values)
+        return out[0] if len(out) == 1 else out
+
+    f.__name__ = function
+    f.__doc__ = f"The generated ``{function}`` on a batch (see :func:`call`)."
+    return f
+
+
+control_law = _one("control_law")
+control_law_jacobian = _one("control_law_jacobian")
+lyapunov = _one("lyapunov")
+lyapunov_gradient = _one("lyapunov_gradient")
+closed_loop = _one("closed_loop")
+closed_loop_jacobian = _one("closed_loop_jacobian")
+planar_law = _one("planar_law")
+planar_law_jacobian = _one("planar_law_jacobian")

@@ -1,0 +1,287 @@
+//! The generated functions of `kirchhoff-generated` on arrays of their argument structs'
+//! storage, in f64 or f32: `control_law` through its lanes forms, the others one element at a
+//! time. The fields of each struct come from its declaration (`kirchhoff-generated-functions`),
+//! the one description the generator itself reads.
+
+use crate::batch::{Input, SERIAL_BELOW, array, array_f32};
+use kirchhoff_codegen::Arguments;
+use kirchhoff_codegen::kinds::Shape;
+use kirchhoff_generated as gen_;
+use kirchhoff_generated_functions as decl;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use rayon::prelude::*;
+
+/// The argument struct of each function.
+fn info(function: &str) -> PyResult<kirchhoff_codegen::function::ArgsInfo> {
+    Ok(match function {
+        "control_law" | "control_law_jacobian" | "closed_loop" | "closed_loop_jacobian" => {
+            <decl::TrackingArgs<f64> as Arguments<f64>>::info()
+        }
+        "lyapunov" | "lyapunov_gradient" => <decl::LyapunovArgs<f64> as Arguments<f64>>::info(),
+        "planar_law" | "planar_law_jacobian" => {
+            <decl::planar::PlanarArgs<f64> as Arguments<f64>>::info()
+        }
+        _ => {
+            return Err(PyValueError::new_err(format!(
+                "unknown generated function {function:?}; the functions are {}",
+                FUNCTIONS.join(", ")
+            )));
+        }
+    })
+}
+
+/// The generated functions callable from Python.
+pub const FUNCTIONS: [&str; 8] = [
+    "control_law",
+    "control_law_jacobian",
+    "lyapunov",
+    "lyapunov_gradient",
+    "closed_loop",
+    "closed_loop_jacobian",
+    "planar_law",
+    "planar_law_jacobian",
+];
+
+/// A field: `(name, shape, layout, doc)`.
+type Field = (String, Vec<usize>, String, String);
+
+/// The argument fields of a generated function, in storage order: `(name, shape, layout,
+/// doc)` (shape `()` for a number, `(n,)` for a vector, `(r, c)` for a row-major matrix).
+#[pyfunction]
+pub fn fields(function: &str) -> PyResult<Vec<Field>> {
+    let i = info(function)?;
+    Ok(i.fields
+        .iter()
+        .map(|f| {
+            let shape = match f.shape {
+                Shape::Scalar => vec![],
+                Shape::Vector(n) => vec![n],
+                Shape::Matrix(r, c) => vec![r, c],
+            };
+            (
+                f.name.to_string(),
+                shape,
+                f.layout.to_string(),
+                f.doc.clone(),
+            )
+        })
+        .collect())
+}
+
+/// Runs `f` on each row of `len` entries, `out` numbers per row, on the pool for large batches.
+fn rows<T: Copy + Default + Send + Sync>(
+    py: Python<'_>,
+    data: &[T],
+    len: usize,
+    out: usize,
+    f: impl Fn(&[T], &mut [T]) + Sync + Send,
+) -> Vec<T> {
+    let n = data.len() / len;
+    let mut o = vec![T::default(); n * out];
+    if n < SERIAL_BELOW {
+        o.chunks_mut(out)
+            .zip(data.chunks(len))
+            .for_each(|(o, a)| f(a, o));
+    } else {
+        py.detach(|| {
+            o.par_chunks_mut(out)
+                .zip(data.par_chunks(len))
+                .with_min_len(512)
+                .for_each(|(o, a)| f(a, o))
+        });
+    }
+    o
+}
+
+macro_rules! flat {
+    ($v:expr) => {
+        $v.as_flattened()
+    };
+}
+
+/// One generated function per scalar type: how many numbers it returns (value, then the
+/// Jacobian row-major) and their shapes.
+macro_rules! dispatch {
+    ($m:ident, $t:ty, $function:expr, $d:expr, $py:expr, $lanes:expr) => {{
+        use gen_::$m as g;
+        let py = $py;
+        let d: &[$t] = $d;
+        macro_rules! one {
+            ($args:ident, $n:expr, |$a:ident, $o:ident| $body:expr) => {
+                rows(py, d, g::$args::LEN, $n, |s, $o| {
+                    let $a = g::$args::from_storage(s.try_into().expect("storage"));
+                    $body
+                })
+            };
+        }
+        match $function {
+            "control_law" => (control_law_lanes!($m, $t, d, py, $lanes), vec![vec![6]]),
+            "control_law_jacobian" => (
+                one!(TrackingArgs, 6 + 72, |a, o| {
+                    let (u, j) = g::control_law_jacobian(&a);
+                    o[..6].copy_from_slice(&u);
+                    o[6..].copy_from_slice(flat!(j));
+                }),
+                vec![vec![6], vec![6, 12]],
+            ),
+            "lyapunov" => (
+                one!(LyapunovArgs, 1, |a, o| o[0] = g::lyapunov(&a)),
+                vec![vec![]],
+            ),
+            "lyapunov_gradient" => (
+                one!(LyapunovArgs, 13, |a, o| {
+                    let (l, j) = g::lyapunov_gradient(&a);
+                    o[0] = l;
+                    o[1..].copy_from_slice(&j);
+                }),
+                vec![vec![], vec![12]],
+            ),
+            "closed_loop" => (
+                one!(TrackingArgs, 12, |a, o| o
+                    .copy_from_slice(&g::closed_loop(&a))),
+                vec![vec![12]],
+            ),
+            "closed_loop_jacobian" => (
+                one!(TrackingArgs, 12 + 144, |a, o| {
+                    let (f, j) = g::closed_loop_jacobian(&a);
+                    o[..12].copy_from_slice(&f);
+                    o[12..].copy_from_slice(flat!(j));
+                }),
+                vec![vec![12], vec![12, 12]],
+            ),
+            "planar_law" => (
+                one!(PlanarArgs, 3, |a, o| o.copy_from_slice(&g::planar_law(&a))),
+                vec![vec![3]],
+            ),
+            "planar_law_jacobian" => (
+                one!(PlanarArgs, 3 + 18, |a, o| {
+                    let (u, j) = g::planar_law_jacobian(&a);
+                    o[..3].copy_from_slice(&u);
+                    o[3..].copy_from_slice(flat!(j));
+                }),
+                vec![vec![3], vec![3, 6]],
+            ),
+            _ => unreachable!("checked by info()"),
+        }
+    }};
+}
+
+/// `control_law` over rows, `lanes` rows at a time through the lanes form (1: the scalar
+/// function); the rows left over go through the scalar function.
+macro_rules! control_law_lanes {
+    (f64, $t:ty, $d:expr, $py:expr, $lanes:expr) => {
+        lanes_of!($t, $d, $py, $lanes, f64; 2 => f64x2, 4 => f64x4, 8 => f64x8)
+    };
+    (f32, $t:ty, $d:expr, $py:expr, $lanes:expr) => {
+        lanes_of!($t, $d, $py, $lanes, f32; 2 => f32x2, 4 => f32x4, 8 => f32x8)
+    };
+}
+
+macro_rules! lanes_of {
+    ($t:ty, $d:expr, $py:expr, $lanes:expr, $one:ident; $($w:literal => $m:ident),*) => {{
+        use gen_::$one as one;
+        let len = one::TrackingArgs::LEN;
+        let scalar = |s: &[$t], o: &mut [$t]| {
+            o.copy_from_slice(&one::control_law(&one::TrackingArgs::from_storage(s.try_into().expect("storage"))))
+        };
+        let n = $d.len() / len;
+        match $lanes {
+            $($w => {
+                // whole blocks of $w states through the lanes form, the rest one at a time
+                let full = n / $w * $w;
+                let mut out = rows($py, &$d[..full * len], len * $w, 6 * $w, |s, o| {
+                    let states: [one::TrackingArgs; $w] = core::array::from_fn(|l| {
+                        one::TrackingArgs::from_storage(s[l * len..(l + 1) * len].try_into().expect("storage"))
+                    });
+                    let u = gen_::$m::control_law(&gen_::$m::TrackingArgs::from_lanes(&states));
+                    for (k, c) in u.iter().enumerate() {
+                        for l in 0..$w {
+                            o[l * 6 + k] = c.0[l];
+                        }
+                    }
+                });
+                out.extend(rows($py, &$d[full * len..], len, 6, scalar));
+                out
+            })*
+            _ => rows($py, $d, len, 6, scalar),
+        }
+    }};
+}
+
+/// Calls a generated function on storage of shape `(..., LEN)`; returns its outputs (the
+/// value, then the Jacobian or gradient), each `(..., *shape)`, in f64 or f32.
+#[pyfunction]
+#[pyo3(signature = (function, storage, dtype = "float64", lanes = 0))]
+pub fn call<'py>(
+    py: Python<'py>,
+    function: &str,
+    storage: &Bound<'py, PyAny>,
+    dtype: &str,
+    lanes: usize,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    let i = info(function)?;
+    let len = i.len();
+    let x = Input::read("storage", storage, &[len])?;
+    x.finite(len)?;
+    let lead = x.shape.clone();
+    let split = |flat: Vec<f64>, shapes: &[Vec<usize>]| -> PyResult<Vec<Bound<'py, PyAny>>> {
+        split_rows(py, flat, &lead, shapes, |v, tail| {
+            array(py, v, &lead, tail).map(|a| a.into_any())
+        })
+    };
+    match dtype {
+        "float64" => {
+            let d = x.data();
+            let lanes = if lanes == 0 { 4 } else { lanes };
+            let (flat, shapes) = dispatch!(f64, f64, function, &d, py, lanes);
+            split(flat, &shapes)
+        }
+        "float32" => {
+            let d: Vec<f32> = x.data().iter().map(|v| *v as f32).collect();
+            let lanes = if lanes == 0 { 8 } else { lanes };
+            let (flat, shapes) = dispatch!(f32, f32, function, &d, py, lanes);
+            split_rows(py, flat, &lead, &shapes, |v, tail| {
+                array_f32(py, v, &lead, tail).map(|a| a.into_any())
+            })
+        }
+        other => Err(PyValueError::new_err(format!(
+            "dtype: {other:?} is neither float64 nor float32"
+        ))),
+    }
+}
+
+/// Splits rows of concatenated outputs into one array per output.
+fn split_rows<'py, T: Copy>(
+    _py: Python<'py>,
+    flat: Vec<T>,
+    lead: &[usize],
+    shapes: &[Vec<usize>],
+    make: impl Fn(Vec<T>, &[usize]) -> PyResult<Bound<'py, PyAny>>,
+) -> PyResult<Vec<Bound<'py, PyAny>>> {
+    let widths: Vec<usize> = shapes.iter().map(|s| s.iter().product()).collect();
+    let total: usize = widths.iter().sum();
+    let n: usize = lead.iter().product();
+    if shapes.len() == 1 {
+        return Ok(vec![make(flat, &shapes[0])?]);
+    }
+    let mut outs = Vec::new();
+    let mut start = 0;
+    for (s, w) in shapes.iter().zip(&widths) {
+        let mut v = Vec::with_capacity(n * w);
+        for r in 0..n {
+            v.extend_from_slice(&flat[r * total + start..r * total + start + w]);
+        }
+        outs.push(make(v, s)?);
+        start += w;
+    }
+    Ok(outs)
+}
+
+/// Adds the generated functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(fields, m)?)?;
+    m.add_function(wrap_pyfunction!(call, m)?)?;
+    m.add("GENERATED_FUNCTIONS", FUNCTIONS.to_vec())?;
+    Ok(())
+}

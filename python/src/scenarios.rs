@@ -1,0 +1,210 @@
+//! The simulator: the scenarios in the CLI's schema (as dicts), a run's columns, manifest and
+//! summary, and sweeps. The same library calls as the `kirchhoff` command, so the numbers are
+//! the command's to the bit.
+
+use crate::batch::array;
+use kirchhoff_dynamics::sim::IntegrationError;
+use kirchhoff_sim::config::{
+    AnyScenario, Manifest, SCENARIOS, Status, default_table, merge, scenario_of,
+};
+use kirchhoff_sim::record::{Record, Summary};
+use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use rayon::prelude::*;
+use std::ops::ControlFlow;
+
+/// A scenario from a JSON object in the CLI's TOML schema (`scenario` names it, by default
+/// `bluerov2-helix`; every other key is merged onto that scenario's defaults).
+pub fn scenario_of_json(json: Option<&str>) -> PyResult<AnyScenario> {
+    let mut user: toml::Table = match json {
+        Some(j) => {
+            serde_json::from_str(j).map_err(|e| PyValueError::new_err(format!("config: {e}")))?
+        }
+        None => toml::Table::new(),
+    };
+    let name = match user.remove("scenario") {
+        None => SCENARIOS[0].0.to_string(),
+        Some(toml::Value::String(s)) => s,
+        Some(v) => {
+            return Err(PyValueError::new_err(format!(
+                "config: `scenario` must be a name, not {v}"
+            )));
+        }
+    };
+    let mut table =
+        default_table(&name).map_err(|e| PyValueError::new_err(format!("config: {e}")))?;
+    merge(&mut table, user);
+    scenario_of(&name, table).map_err(|e| PyValueError::new_err(format!("config: {e}")))
+}
+
+/// The scenarios' names and the groups their vehicles move on.
+#[pyfunction]
+pub fn scenarios() -> Vec<(&'static str, &'static str)> {
+    SCENARIOS.to_vec()
+}
+
+/// A scenario's defaults as JSON in the CLI's schema, with its name.
+#[pyfunction]
+pub fn default_config_json(name: &str) -> PyResult<String> {
+    let table = default_table(name).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let mut v = serde_json::to_value(&table).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    if let serde_json::Value::Object(m) = &mut v {
+        m.insert("scenario".into(), serde_json::Value::String(name.into()));
+    }
+    Ok(v.to_string())
+}
+
+/// What a run returns to Python.
+struct Recorded {
+    header: Vec<String>,
+    rows: Vec<f64>,
+    manifest: String,
+    summary: serde_json::Value,
+    stopped: Option<String>,
+}
+
+fn record<R: Record>(
+    scenario: &AnyScenario,
+    simulate: impl FnOnce(&mut dyn FnMut(&R) -> ControlFlow<()>) -> Result<(), IntegrationError>,
+) -> Recorded {
+    let header = R::header();
+    let mut rows = Vec::new();
+    let mut summary = Summary::<R>::new();
+    let result = simulate(&mut |s: &R| {
+        s.values(&mut rows);
+        summary.push(s);
+        ControlFlow::Continue(())
+    });
+    let stopped = result.err();
+    let status = match &stopped {
+        None => Status::Complete,
+        Some(e) => Status::Incomplete {
+            t: summary.last.map_or(0.0, |s| s.t()),
+            reason: e.to_string(),
+        },
+    };
+    let manifest = serde_json::to_string(&Manifest::new(scenario, status, vec![]))
+        .expect("a manifest serialises");
+    let errors = summary.last.map(|s| s.errors());
+    let json = serde_json::json!({
+        "title": R::TITLE,
+        "samples": summary.samples,
+        "t_first": summary.first.map(|s| s.t()),
+        "t_last": summary.last.map(|s| s.t()),
+        "lyapunov_first": summary.first.map(|s| s.lyapunov()),
+        "lyapunov_last": summary.last.map(|s| s.lyapunov()),
+        "lyapunov_rises": summary.rises,
+        "largest_rise": summary.largest_rise.map(|(r, from, t)| serde_json::json!({"rise": r, "from": from, "t": t})),
+        "final_position_error": errors.map(|e| e.0),
+        "final_attitude_error": errors.map(|e| e.1),
+        "final_momentum_error": errors.map(|e| e.2),
+        "peak_wrench": R::WRENCH_NAMES.iter().zip(&summary.peak).map(|(n, p)| (n.to_string(), serde_json::json!(p))).collect::<serde_json::Map<_, _>>(),
+        "wrench_limits": R::WRENCH_NAMES.iter().zip(R::limits()).map(|(n, p)| (n.to_string(), serde_json::json!(p))).collect::<serde_json::Map<_, _>>(),
+        "peak_thrust": summary.peak_thrust.iter().map(|(lo, hi)| [*lo, *hi]).collect::<Vec<_>>(),
+        "saturation": summary.last.and_then(|s| s.saturation()),
+        "stopped": stopped.as_ref().map(|e| e.to_string()),
+    });
+    Recorded {
+        header,
+        rows,
+        manifest,
+        summary: json,
+        stopped: stopped.map(|e| e.to_string()),
+    }
+}
+
+/// Runs a scenario (JSON in the CLI's schema): `(columns, manifest JSON, summary JSON, why it
+/// stopped early or None)`. The columns are those of the command's `trajectory.csv`.
+#[pyfunction]
+#[pyo3(signature = (config_json = None))]
+pub fn simulate_json<'py>(
+    py: Python<'py>,
+    config_json: Option<&str>,
+) -> PyResult<(Bound<'py, PyDict>, String, String, Option<String>)> {
+    let scenario = scenario_of_json(config_json)?;
+    let invalid = |e: kirchhoff_dynamics::validation::ParameterError| {
+        PyValueError::new_err(format!("invalid configuration: {e}"))
+    };
+    let r = match &scenario {
+        AnyScenario::Helix(s) => {
+            let run = s.build().map_err(invalid)?;
+            py.detach(|| record(&scenario, |rec| run.simulate(rec).map(|_| ())))
+        }
+        AnyScenario::Planar(s) => {
+            let run = s.build().map_err(invalid)?;
+            py.detach(|| record(&scenario, |rec| run.simulate(rec).map(|_| ())))
+        }
+        AnyScenario::Realistic(s) => {
+            let run = s.build().map_err(invalid)?;
+            py.detach(|| {
+                record(&scenario, |rec| {
+                    run.simulate(|s| rec(s).is_break()).map(|_| ())
+                })
+            })
+        }
+    };
+    let columns = PyDict::new(py);
+    let width = r.header.len();
+    let n = r.rows.len() / width;
+    for (j, name) in r.header.iter().enumerate() {
+        let col: Vec<f64> = (0..n).map(|i| r.rows[i * width + j]).collect();
+        columns.set_item(name, array(py, col, &[n], &[])?)?;
+    }
+    Ok((columns, r.manifest, r.summary.to_string(), r.stopped))
+}
+
+/// Runs a sweep (JSON in the schema of a sweep file): the table of `sweep.csv` as columns
+/// (numbers as float arrays, absent values as NaN; `converged` as bools, `failure` as strings).
+#[pyfunction]
+pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
+    let spec: SweepSpec =
+        serde_json::from_str(spec_json).map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
+    spec.check()
+        .map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
+    let rows: Vec<String> = py.detach(|| {
+        (0..spec.samples)
+            .into_par_iter()
+            .map(|i| spec.sample(i).csv())
+            .collect()
+    });
+    let header: Vec<&str> = SweepRow::HEADER.split(',').collect();
+    let table = PyDict::new(py);
+    for (j, name) in header.iter().enumerate() {
+        let cells = rows.iter().map(|r| r.split(',').nth(j).unwrap_or(""));
+        match *name {
+            "failure" => {
+                table.set_item(name, PyList::new(py, cells)?)?;
+            }
+            "converged" => {
+                let v: Vec<bool> = cells.map(|c| c == "yes").collect();
+                table.set_item(name, numpy::PyArray::from_vec(py, v))?;
+            }
+            _ => {
+                let v = cells
+                    .map(|c| {
+                        if c.is_empty() {
+                            Ok(f64::NAN)
+                        } else {
+                            c.parse::<f64>()
+                        }
+                    })
+                    .collect::<Result<Vec<f64>, _>>()
+                    .map_err(|e| PyValueError::new_err(format!("sweep column {name}: {e}")))?;
+                let n = v.len();
+                table.set_item(name, array(py, v, &[n], &[])?)?;
+            }
+        }
+    }
+    Ok(table)
+}
+
+/// Adds the simulator's functions to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(default_config_json, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate_json, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_json, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,45 @@
+"""Shared helpers: the repository's Rust programs that the tests compare the package with."""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import subprocess
+from typing import Any
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def cargo(*args: str) -> None:
+    subprocess.run(["cargo", *args], cwd=ROOT, check=True)
+
+
+@pytest.fixture(scope="session")
+def rust_values() -> Any:
+    """Runs the `rust_values` example (kirchhoff-lie's own values) on a list of requests."""
+    cargo("build", "--quiet", "--locked", "-p", "kirchhoff-python", "--example", "rust_values")
+    exe = ROOT / "target" / "debug" / "examples" / "rust_values"
+
+    def run(requests: list[dict[str, Any]]) -> list[dict[str, list[float]]]:
+        out = subprocess.run([str(exe)], input=json.dumps(requests), capture_output=True, text=True, check=True)
+        result: list[dict[str, list[float]]] = json.loads(out.stdout)
+        return result
+
+    return run
+
+
+@pytest.fixture(scope="session")
+def cli() -> pathlib.Path:
+    """The `kirchhoff` command, built in release as the README builds it."""
+    cargo("build", "--quiet", "--locked", "--release", "-p", "kirchhoff-sim", "--bin", "kirchhoff")
+    return ROOT / "target" / "release" / "kirchhoff"
+
+
+@pytest.fixture(scope="session")
+def example_env() -> dict[str, str]:
+    env = dict(os.environ)
+    env["MPLBACKEND"] = "Agg"
+    return env
