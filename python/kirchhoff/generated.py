@@ -1,10 +1,12 @@
 """The generated functions of ``kirchhoff-generated`` on batches, in float64 or float32.
 
 Each function takes the fields of its argument struct as keyword arrays (each ``(...,
-*field_shape)``, broadcast against each other) or one packed ``storage`` array ``(..., LEN)``,
-and returns its outputs with the same leading shape. ``control_law`` runs through the lanes
-forms (4 states at a time in float64, 8 in float32), bit for bit the scalar function per
-element (``lanes=1`` calls that); the others call the scalar function per element.
+*field_shape)``, broadcast against each other in Rust) or one packed ``storage`` array ``(...,
+LEN)``,
+and returns its outputs with the same leading shape, each element bit for bit the scalar
+generated function on that element's arguments. ``control_law`` also runs through its lanes
+forms (``lanes=2, 4, 8``: that many states per call, bit for bit the same); the default,
+``lanes=0``, is the scalar function, the faster from Python (``docs/python.md``).
 """
 
 from __future__ import annotations
@@ -48,14 +50,21 @@ def pack(function: str, **values: Any) -> np.ndarray:
 
 
 def call(function: str, storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, **values: Any) -> tuple[np.ndarray, ...]:
-    """Calls a generated function on packed storage or on its fields: returns its outputs
-    (value, then Jacobian or gradient)."""
-    if storage is None:
-        storage = pack(function, **values)
-    elif values:
-        raise ValueError(f"{function}: give either storage or fields, not both")
-    name = np.dtype(dtype).name
-    return tuple(_k.call(function, np.asarray(storage, dtype=np.float64), name, lanes))
+    """Calls a generated function on packed storage ``(..., LEN)`` or on its fields (each
+    ``(..., *field_shape)``, broadcast in Rust: a constant such as the inertia is given once,
+    not per state); returns its outputs (value, then Jacobian or gradient)."""
+    if storage is not None:
+        if values:
+            raise ValueError(f"{function}: give either storage or fields, not both")
+        args = [storage]
+    else:
+        names = [f[0] for f in fields(function)]
+        unknown = sorted(set(values) - set(names))
+        missing = [n for n in names if n not in values]
+        if unknown or missing:
+            raise ValueError(f"{function}: unknown fields {unknown}, missing fields {missing}; its fields are {names}")
+        args = [values[n] for n in names]
+    return tuple(_k.call(function, args, np.dtype(dtype).name, lanes))
 
 
 def _one(function: str):  # type: ignore[no-untyped-def]

@@ -33,7 +33,7 @@ def _spaces(env: BatchEnv) -> tuple[spaces.Box, spaces.Box]:
     return observation, action
 
 
-class VectorEnv(gymnasium.vector.VectorEnv):  # type: ignore[misc]
+class VectorEnv(gymnasium.vector.VectorEnv):
     """``num_envs`` vehicles of a scenario (a dict in the CLI's schema; ``bluerov2-helix`` by
     default, ``{"scenario": "bluerov2-realistic"}`` for the damped vehicle in a current with
     its thrusters), stepped together in Rust. Keywords go to :class:`kirchhoff.BatchEnv`."""
@@ -57,7 +57,7 @@ class VectorEnv(gymnasium.vector.VectorEnv):  # type: ignore[misc]
         return obs, reward, terminated, truncated, {}
 
 
-class Env(gymnasium.Env):  # type: ignore[misc]
+class Env(gymnasium.Env):
     """One vehicle: the same dynamics as one env of :class:`VectorEnv`."""
 
     metadata: dict[str, Any] = {"render_modes": []}

@@ -47,14 +47,25 @@ pub struct Input<'py> {
 impl<'py> Input<'py> {
     /// Reads `x` (any array-like) whose last axes must be `tail`.
     pub fn read(name: &'static str, x: &Bound<'py, PyAny>, tail: &[usize]) -> PyResult<Self> {
-        let array: PyArrayLikeDyn<'py, f64, AllowTypeChange> = x.extract().map_err(|_| {
+        let type_error = || {
             PyTypeError::new_err(format!(
                 "{name}: expected an array of numbers, got {}",
                 x.get_type()
                     .name()
                     .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
-        })?;
+        };
+        let mut array: PyArrayLikeDyn<'py, f64, AllowTypeChange> =
+            x.extract().map_err(|_| type_error())?;
+        // a strided view is copied once by numpy (ndarray's iterator over dynamic dimensions
+        // costs far more per entry)
+        if !array.is_c_contiguous() {
+            let copy = x
+                .py()
+                .import("numpy")?
+                .call_method1("ascontiguousarray", (x, "float64"))?;
+            array = copy.extract().map_err(|_| type_error())?;
+        }
         let dims = array.shape().to_vec();
         let ok = dims.len() >= tail.len() && dims[dims.len() - tail.len()..] == *tail;
         if !ok {
@@ -91,6 +102,16 @@ impl<'py> Input<'py> {
     }
 }
 
+/// Whether every entry is finite: a branch-free OR over the exponent bits (all ones for an
+/// infinity or a NaN), which vectorises, unlike a short-circuiting test per entry.
+#[inline]
+pub fn all_finite(data: &[f64]) -> bool {
+    const EXP: u64 = 0x7ff0_0000_0000_0000;
+    data.iter()
+        .fold(0u64, |acc, v| acc | u64::from(v.to_bits() & EXP == EXP))
+        == 0
+}
+
 /// Refuses the first element (of `width` entries) with a non-finite entry.
 pub fn check_finite(
     name: &str,
@@ -99,25 +120,20 @@ pub fn check_finite(
     width: usize,
     rule: &str,
 ) -> PyResult<()> {
-    let width = width.max(1);
-    let first = if data.len() < SERIAL_BELOW * width {
-        data.chunks(width)
-            .position(|c| !c.iter().all(|v| v.is_finite()))
-    } else {
-        data.par_chunks(width)
-            .with_min_len(CHUNK)
-            .position_first(|c| !c.iter().all(|v| v.is_finite()))
-    };
-    match first {
-        Some(i) => Err(bad(name, shape, i, rule)),
-        None => Ok(()),
+    if all_finite(data) {
+        return Ok(());
     }
+    let width = width.max(1);
+    let first = data.chunks(width).position(|c| !all_finite(c)).unwrap_or(0);
+    Err(bad(name, shape, first, rule))
 }
 
 /// `out[k] = f(k)` for every `k < n`, on the pool for large `n`, with the GIL released.
 pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(py: Python<'_>, n: usize, f: F) -> Vec<T> {
     if n < SERIAL_BELOW {
         (0..n).map(f).collect()
+    } else if rayon::current_num_threads() == 1 {
+        py.detach(|| (0..n).map(f).collect())
     } else {
         py.detach(|| (0..n).into_par_iter().with_min_len(CHUNK).map(f).collect())
     }
@@ -136,6 +152,8 @@ pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(
     }
     if n < SERIAL_BELOW {
         out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o));
+    } else if rayon::current_num_threads() == 1 {
+        py.detach(|| out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o)));
     } else {
         py.detach(|| {
             out.par_chunks_mut(width)
@@ -179,6 +197,9 @@ pub struct Broadcast {
     strides: Vec<Vec<usize>>,
     /// Whether every operand has the output's shape.
     same: bool,
+    /// Per operand: its index is the output's (`Some(true)`), always 0 (`Some(false)`), or
+    /// computed from the strides (`None`).
+    fast: Vec<Option<bool>>,
 }
 
 impl Broadcast {
@@ -227,10 +248,23 @@ impl Broadcast {
                 st
             })
             .collect();
+        let fast = padded
+            .iter()
+            .map(|p| {
+                if *p == shape {
+                    Some(true)
+                } else if p.iter().all(|&d| d == 1) {
+                    Some(false)
+                } else {
+                    None
+                }
+            })
+            .collect();
         Ok(Self {
             same: padded.iter().all(|p| *p == shape),
             strides,
             shape,
+            fast,
         })
     }
 
@@ -244,6 +278,11 @@ impl Broadcast {
     pub fn idx(&self, k: usize, op: usize) -> usize {
         if self.same {
             return k;
+        }
+        match self.fast[op] {
+            Some(true) => return k,
+            Some(false) => return 0,
+            None => {}
         }
         let st = &self.strides[op];
         let (mut i, mut rest) = (0, k);

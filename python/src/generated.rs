@@ -1,9 +1,9 @@
-//! The generated functions of `kirchhoff-generated` on arrays of their argument structs'
-//! storage, in f64 or f32: `control_law` through its lanes forms, the others one element at a
-//! time. The fields of each struct come from its declaration (`kirchhoff-generated-functions`),
+//! The generated functions of `kirchhoff-generated` on arrays of their argument fields (or of
+//! their structs' storage), in f64 or f32: `control_law` also through its lanes forms
+//! (`lanes = 2, 4, 8`), the others one element at a time. The fields of each struct come from its declaration (`kirchhoff-generated-functions`),
 //! the one description the generator itself reads.
 
-use crate::batch::{Input, SERIAL_BELOW, array, array_f32};
+use crate::batch::{Broadcast, Input, SERIAL_BELOW, array, array_f32};
 use kirchhoff_codegen::Arguments;
 use kirchhoff_codegen::kinds::Shape;
 use kirchhoff_generated as gen_;
@@ -69,26 +69,66 @@ pub fn fields(function: &str) -> PyResult<Vec<Field>> {
         .collect())
 }
 
-/// Runs `f` on each row of `len` entries, `out` numbers per row, on the pool for large batches.
+/// Where the rows of arguments come from: `fill(k, row)` writes state `k`'s `len` entries.
+pub struct Rows<'a, T> {
+    /// The number of states.
+    pub n: usize,
+    /// Entries per state.
+    pub len: usize,
+    /// Writes the entries every state shares (the fields given once).
+    pub init: &'a (dyn Fn(&mut [T]) + Sync),
+    /// Writes one state's other entries.
+    pub fill: &'a (dyn Fn(usize, &mut [T]) + Sync),
+    /// The states' entries themselves, when they are stored one after another (no copy).
+    pub direct: Option<&'a [T]>,
+}
+
+/// Runs `f` on blocks of `block` states (`block * len` entries in, `block * out` out), the
+/// states from `start` to `end`, on the pool for large batches.
 fn rows<T: Copy + Default + Send + Sync>(
     py: Python<'_>,
-    data: &[T],
-    len: usize,
+    src: &Rows<'_, T>,
+    (start, end): (usize, usize),
+    block: usize,
     out: usize,
     f: impl Fn(&[T], &mut [T]) + Sync + Send,
 ) -> Vec<T> {
-    let n = data.len() / len;
-    let mut o = vec![T::default(); n * out];
-    if n < SERIAL_BELOW {
-        o.chunks_mut(out)
-            .zip(data.chunks(len))
-            .for_each(|(o, a)| f(a, o));
+    let blocks = (end - start) / block;
+    let mut o = vec![T::default(); blocks * block * out];
+    // a buffer of `block` rows per task, the shared entries written once
+    let buffer = || {
+        let mut row = vec![T::default(); block * src.len];
+        if src.direct.is_none() {
+            row.chunks_mut(src.len).for_each(|r| (src.init)(r));
+        }
+        row
+    };
+    let run = |row: &mut Vec<T>, i: usize, o: &mut [T]| {
+        if let Some(d) = src.direct {
+            let k = start + i * block;
+            return f(&d[k * src.len..(k + block) * src.len], o);
+        }
+        for l in 0..block {
+            (src.fill)(
+                start + i * block + l,
+                &mut row[l * src.len..(l + 1) * src.len],
+            );
+        }
+        f(row, o)
+    };
+    if blocks * block < SERIAL_BELOW || rayon::current_num_threads() == 1 {
+        py.detach(|| {
+            let mut row = buffer();
+            o.chunks_mut(block * out)
+                .enumerate()
+                .for_each(|(i, o)| run(&mut row, i, o))
+        });
     } else {
         py.detach(|| {
-            o.par_chunks_mut(out)
-                .zip(data.par_chunks(len))
-                .with_min_len(512)
-                .for_each(|(o, a)| f(a, o))
+            o.par_chunks_mut(block * out)
+                .enumerate()
+                .with_min_len(64)
+                .for_each_init(buffer, |row, (i, o)| run(row, i, o))
         });
     }
     o
@@ -106,10 +146,10 @@ macro_rules! dispatch {
     ($m:ident, $t:ty, $function:expr, $d:expr, $py:expr, $lanes:expr) => {{
         use gen_::$m as g;
         let py = $py;
-        let d: &[$t] = $d;
+        let d: &Rows<'_, $t> = $d;
         macro_rules! one {
             ($args:ident, $n:expr, |$a:ident, $o:ident| $body:expr) => {
-                rows(py, d, g::$args::LEN, $n, |s, $o| {
+                rows(py, d, (0, d.n), 1, $n, |s, $o| {
                     let $a = g::$args::from_storage(s.try_into().expect("storage"));
                     $body
                 })
@@ -185,12 +225,12 @@ macro_rules! lanes_of {
         let scalar = |s: &[$t], o: &mut [$t]| {
             o.copy_from_slice(&one::control_law(&one::TrackingArgs::from_storage(s.try_into().expect("storage"))))
         };
-        let n = $d.len() / len;
+        let n = $d.n;
         match $lanes {
             $($w => {
                 // whole blocks of $w states through the lanes form, the rest one at a time
                 let full = n / $w * $w;
-                let mut out = rows($py, &$d[..full * len], len * $w, 6 * $w, |s, o| {
+                let mut out = rows($py, $d, (0, full), $w, 6, |s, o| {
                     let states: [one::TrackingArgs; $w] = core::array::from_fn(|l| {
                         one::TrackingArgs::from_storage(s[l * len..(l + 1) * len].try_into().expect("storage"))
                     });
@@ -201,47 +241,136 @@ macro_rules! lanes_of {
                         }
                     }
                 });
-                out.extend(rows($py, &$d[full * len..], len, 6, scalar));
+                out.extend(rows($py, $d, (full, n), 1, 6, scalar));
                 out
             })*
-            _ => rows($py, $d, len, 6, scalar),
+            _ => rows($py, $d, (0, n), 1, 6, scalar),
         }
     }};
 }
 
-/// Calls a generated function on storage of shape `(..., LEN)`; returns its outputs (the
-/// value, then the Jacobian or gradient), each `(..., *shape)`, in f64 or f32.
+/// Calls a generated function on its argument fields, in storage order, each `(...,
+/// *field_shape)` and broadcast against the others (a constant such as the inertia is given
+/// once, not per state), or on one storage array `(..., LEN)`; returns its outputs (the value,
+/// then the Jacobian or gradient), each `(..., *shape)`, in f64 or f32.
 #[pyfunction]
-#[pyo3(signature = (function, storage, dtype = "float64", lanes = 0))]
+#[pyo3(signature = (function, args, dtype = "float64", lanes = 0))]
 pub fn call<'py>(
     py: Python<'py>,
     function: &str,
-    storage: &Bound<'py, PyAny>,
+    args: Vec<Bound<'py, PyAny>>,
     dtype: &str,
     lanes: usize,
 ) -> PyResult<Vec<Bound<'py, PyAny>>> {
     let i = info(function)?;
     let len = i.len();
-    let x = Input::read("storage", storage, &[len])?;
-    x.finite(len)?;
-    let lead = x.shape.clone();
-    let split = |flat: Vec<f64>, shapes: &[Vec<usize>]| -> PyResult<Vec<Bound<'py, PyAny>>> {
-        split_rows(py, flat, &lead, shapes, |v, tail| {
-            array(py, v, &lead, tail).map(|a| a.into_any())
-        })
+    // either the packed storage, or one array per field
+    let parts: Vec<(&'static str, usize)> = if args.len() == 1 {
+        vec![("storage", len)]
+    } else if args.len() == i.fields.len() {
+        i.fields.iter().map(|f| (f.name, f.shape.len())).collect()
+    } else {
+        return Err(PyValueError::new_err(format!(
+            "{function}: expected its {} fields or one storage array, got {} arrays",
+            i.fields.len(),
+            args.len()
+        )));
     };
+    let shapes: Vec<Vec<usize>> = if args.len() == 1 {
+        vec![vec![len]]
+    } else {
+        i.fields
+            .iter()
+            .map(|f| match f.shape {
+                Shape::Scalar => vec![],
+                Shape::Vector(n) => vec![n],
+                Shape::Matrix(r, c) => vec![r, c],
+            })
+            .collect()
+    };
+    let inputs = args
+        .iter()
+        .zip(&parts)
+        .zip(&shapes)
+        .map(|((a, (name, _)), s)| Input::read(name, a, s))
+        .collect::<PyResult<Vec<_>>>()?;
+    for (x, (_, w)) in inputs.iter().zip(&parts) {
+        x.finite(*w)?;
+    }
+    let names: Vec<&str> = parts.iter().map(|p| p.0).collect();
+    let leads: Vec<&[usize]> = inputs.iter().map(|x| x.shape.as_slice()).collect();
+    let b = Broadcast::many(&names, &leads)?;
+    let data: Vec<_> = inputs.iter().map(|x| x.data()).collect();
+    let widths: Vec<usize> = parts.iter().map(|p| p.1).collect();
+    let lead = b.shape.clone();
+    let n = b.len();
+    let (b, data) = (&b, &data);
+    // each field's place in a row; a field given once is written once per buffer
+    let mut at = 0;
+    let places: Vec<(usize, usize, usize)> = widths
+        .iter()
+        .enumerate()
+        .map(|(f, w)| {
+            at += w;
+            (f, at - w, *w)
+        })
+        .collect();
+    let (shared, varying): (Vec<_>, Vec<_>) =
+        places.iter().partition(|(f, _, _)| inputs[*f].len() == 1);
+    let (shared, varying) = (&shared, &varying);
+    macro_rules! source {
+        ($t:ty) => {
+            (
+                move |row: &mut [$t]| {
+                    for &&(f, at, w) in shared {
+                        for (r, v) in row[at..at + w].iter_mut().zip(&data[f][..w]) {
+                            *r = *v as $t;
+                        }
+                    }
+                },
+                move |k: usize, row: &mut [$t]| {
+                    for &&(f, at, w) in varying {
+                        let j = b.idx(k, f) * w;
+                        for (r, v) in row[at..at + w].iter_mut().zip(&data[f][j..j + w]) {
+                            *r = *v as $t;
+                        }
+                    }
+                },
+            )
+        };
+    }
     match dtype {
         "float64" => {
-            let d = x.data();
-            let lanes = if lanes == 0 { 4 } else { lanes };
-            let (flat, shapes) = dispatch!(f64, f64, function, &d, py, lanes);
-            split(flat, &shapes)
+            let (init, fill) = source!(f64);
+            // one storage array, one state per row: read in place
+            let direct = (data.len() == 1 && inputs[0].shape == lead).then(|| &*data[0]);
+            let src = Rows {
+                n,
+                len,
+                init: &init,
+                fill: &fill,
+                direct,
+            };
+            // the scalar function by default: from Python, packing states into lanes costs more
+            // than the lanes save (docs/python.md measures both)
+            let lanes = if lanes == 0 { 1 } else { lanes };
+            let (flat, shapes) = dispatch!(f64, f64, function, &src, py, lanes);
+            split_rows(flat, &lead, &shapes, |v, tail| {
+                array(py, v, &lead, tail).map(|a| a.into_any())
+            })
         }
         "float32" => {
-            let d: Vec<f32> = x.data().iter().map(|v| *v as f32).collect();
-            let lanes = if lanes == 0 { 8 } else { lanes };
-            let (flat, shapes) = dispatch!(f32, f32, function, &d, py, lanes);
-            split_rows(py, flat, &lead, &shapes, |v, tail| {
+            let (init, fill) = source!(f32);
+            let src = Rows {
+                n,
+                len,
+                init: &init,
+                fill: &fill,
+                direct: None,
+            };
+            let lanes = if lanes == 0 { 1 } else { lanes };
+            let (flat, shapes) = dispatch!(f32, f32, function, &src, py, lanes);
+            split_rows(flat, &lead, &shapes, |v, tail| {
                 array_f32(py, v, &lead, tail).map(|a| a.into_any())
             })
         }
@@ -253,7 +382,6 @@ pub fn call<'py>(
 
 /// Splits rows of concatenated outputs into one array per output.
 fn split_rows<'py, T: Copy>(
-    _py: Python<'py>,
     flat: Vec<T>,
     lead: &[usize],
     shapes: &[Vec<usize>],

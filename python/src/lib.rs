@@ -25,3 +25,6 @@ fn _kirchhoff(m: &Bound<'_, PyModule>) -> PyResult<()> {
     env::register(m)?;
     Ok(())
 }
+
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import os
 import pathlib
@@ -17,10 +18,16 @@ def cargo(*args: str) -> None:
     subprocess.run(["cargo", *args], cwd=ROOT, check=True)
 
 
-@pytest.fixture(scope="session")
+@functools.cache
+def build(*args: str) -> None:
+    """Builds once per test run."""
+    cargo("build", "--quiet", "--locked", *args)
+
+
+@pytest.fixture
 def rust_values() -> Any:
     """Runs the `rust_values` example (kirchhoff-lie's own values) on a list of requests."""
-    cargo("build", "--quiet", "--locked", "-p", "kirchhoff-python", "--example", "rust_values")
+    build("-p", "kirchhoff-python", "--example", "rust_values")
     exe = ROOT / "target" / "debug" / "examples" / "rust_values"
 
     def run(requests: list[dict[str, Any]]) -> list[dict[str, list[float]]]:
@@ -31,14 +38,14 @@ def rust_values() -> Any:
     return run
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def cli() -> pathlib.Path:
     """The `kirchhoff` command, built in release as the README builds it."""
-    cargo("build", "--quiet", "--locked", "--release", "-p", "kirchhoff-sim", "--bin", "kirchhoff")
+    build("--release", "-p", "kirchhoff-sim", "--bin", "kirchhoff")
     return ROOT / "target" / "release" / "kirchhoff"
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def example_env() -> dict[str, str]:
     env = dict(os.environ)
     env["MPLBACKEND"] = "Agg"

@@ -38,11 +38,14 @@ def tracking_fields(n: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
 def test_lanes_equal_the_scalar_function_bit_for_bit(dtype) -> None:  # type: ignore[no-untyped-def]
     rng = np.random.default_rng(4)
-    storage = g.pack("control_law", **tracking_fields(3003, rng))
+    f = tracking_fields(3003, rng)
+    storage = g.pack("control_law", **f)
     scalar = g.control_law(storage, dtype=dtype, lanes=1)
     assert scalar.dtype == dtype and scalar.shape == (3003, 6)
     for lanes in (0, 2, 4, 8):
         assert np.array_equal(g.control_law(storage, dtype=dtype, lanes=lanes), scalar)
+        # the fields, the constants given once and broadcast in Rust
+        assert np.array_equal(g.control_law(**f, dtype=dtype, lanes=lanes), scalar)
     # one at a time
     for i in (0, 1500, 3002):
         assert np.array_equal(g.control_law(storage[i], dtype=dtype), scalar[i])
@@ -95,5 +98,10 @@ def test_generated_errors() -> None:
         g.control_law(np.zeros((2, 97)))
     with pytest.raises(ValueError, match=r"storage\[1\]: is not finite"):
         g.control_law(np.stack([np.zeros(98), np.full(98, np.nan)]))
+    f = tracking_fields(4, np.random.default_rng(0))
+    with pytest.raises(ValueError, match="do not broadcast"):
+        g.control_law(**{**f, "x": np.zeros((5, 3))})
+    with pytest.raises(ValueError, match=r"k_rd: is not finite"):
+        g.control_law(**{**f, "k_rd": np.full((3, 3), np.inf)})
     with pytest.raises(ValueError, match="dtype"):
         g.control_law(np.zeros(98), dtype=np.int32)
