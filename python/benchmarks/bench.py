@@ -122,24 +122,34 @@ def main() -> None:
     one = w[0]
     reps = 20000
     t = best(lambda: [k.SO3.exp(one) for _ in range(reps)], repeat=3)
-    t_log = best(lambda: [r[0].log() for _ in range(reps)], repeat=3)
-    print(f"\nper call, one element: SO3.exp {t / reps * 1e9:.0f} ns, X.log() {t_log / reps * 1e9:.0f} ns")
+    r0 = r[0]
+    t_log = best(lambda: [r0.log() for _ in range(reps)], repeat=3)
+    t_mul = best(lambda: [r0 @ r0 for _ in range(reps)], repeat=3)
+    print(f"\nper call, one element: SO3.exp {t / reps * 1e9:.0f} ns, X.log() {t_log / reps * 1e9:.0f} ns, X @ X {t_mul / reps * 1e9:.0f} ns")
 
-    # the batched controller (generated, lanes of 4) on N states
+    # the batched controller (generated: the scalar function, the default, and lanes of 4) on N
+    # states, the constants given once
     tr = k.tracker()
     d = k.helix(rng.uniform(0, 30, size=n))
     x = d.pose.rplus(rng.normal(size=(n, 6)))
     p = d.P_d + rng.normal(size=(n, 6))
-    storage = g.pack(
-        "control_law", q=x.rotation().as_quat(), x=x.translation(), pi=p[:, :3], p=p[:, 3:],
+    fields = dict(
+        q=x.rotation().as_quat(), x=x.translation(), pi=p[:, :3], p=p[:, 3:],
         q_d=d.pose.rotation().as_quat(), x_d=d.pose.translation(), pi_d=d.P_d[:, :3], p_d=d.P_d[:, 3:],
         tau_d=d.W_d[:, :3], f_d=d.W_d[:, 3:], i_inv=tr.inertia.inverse(), k_rp=np.full(3, 400.0),
         k_rd=np.eye(3) * 20, k_xp=np.eye(3) * 20, k_xd=np.eye(3) * 40,
     )
-    tc = best(lambda: g.control_law(storage))
+    storage = g.pack("control_law", **fields)
+    tc = best(lambda: g.control_law(**fields))
+    t4 = best(lambda: g.control_law(**fields, lanes=4))
+    ts = best(lambda: g.control_law(storage))
     state = k.SE3Cotangent.from_parts(x, p)
     tg = best(lambda: tr.wrench(state, d.pose, d.P_d, d.W_d))
-    print(f"controller on {n} states: generated (lanes of 4) {tc / n * 1e9:.1f} ns per state, generic SE3Tracker.wrench {tg / n * 1e9:.1f} ns per state")
+    per = lambda t: f"{t / n * 1e9:.1f}"  # noqa: E731
+    print(
+        f"controller on {n} states, ns per state: generated {per(tc)} (lanes=4: {per(t4)}; from packed storage: {per(ts)}), "
+        f"generic SE3Tracker.wrench {per(tg)}"
+    )
     if a.rust:
         out = subprocess.run(
             ["cargo", "bench", "-p", "kirchhoff-generated", "--bench", "generated", "--", "u per state, f64 lanes/L = 4"],

@@ -165,6 +165,22 @@ pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(
     out
 }
 
+/// An array of shape `lead + tail` over `data`, without a copy (and without a second array
+/// object when the shape is one axis).
+fn shaped<'py, T: numpy::Element>(
+    py: Python<'py>,
+    data: Vec<T>,
+    lead: &[usize],
+    tail: &[usize],
+) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
+    let flat = PyArray::from_vec(py, data);
+    if shape.len() == 1 {
+        return Ok(flat.to_dyn().clone());
+    }
+    flat.reshape(shape)
+}
+
 /// An f64 array of shape `lead + tail` over `data`, without a copy.
 pub fn array<'py>(
     py: Python<'py>,
@@ -172,8 +188,7 @@ pub fn array<'py>(
     lead: &[usize],
     tail: &[usize],
 ) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
-    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
-    PyArray::from_vec(py, data).reshape(shape)
+    shaped(py, data, lead, tail)
 }
 
 /// An f32 array of shape `lead + tail`.
@@ -183,8 +198,7 @@ pub fn array_f32<'py>(
     lead: &[usize],
     tail: &[usize],
 ) -> PyResult<Bound<'py, PyArrayDyn<f32>>> {
-    let shape: Vec<usize> = lead.iter().chain(tail).copied().collect();
-    PyArray::from_vec(py, data).reshape(shape)
+    shaped(py, data, lead, tail)
 }
 
 /// The broadcast of leading shapes (numpy's rules), and for each output element the flat

@@ -26,9 +26,9 @@ def build(*args: str) -> None:
 
 @pytest.fixture
 def rust_values() -> Any:
-    """Runs the `rust_values` example (kirchhoff-lie's own values) on a list of requests."""
-    build("-p", "kirchhoff-python", "--example", "rust_values")
-    exe = ROOT / "target" / "debug" / "examples" / "rust_values"
+    """Runs kirchhoff-lie's `values` example (the crate's own values) on a list of requests."""
+    build("-p", "kirchhoff-lie", "--example", "values")
+    exe = ROOT / "target" / "debug" / "examples" / "values"
 
     def run(requests: list[dict[str, Any]]) -> list[dict[str, list[float]]]:
         out = subprocess.run([str(exe)], input=json.dumps(requests), capture_output=True, text=True, check=True)

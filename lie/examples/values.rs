@@ -1,9 +1,10 @@
-//! The Rust crates' values for the Python tests: reads a JSON list of `{"group", "u", "v"}`
-//! from stdin and prints, for each, what `kirchhoff-lie` computes of `X = exp(u)` and
-//! `Y = exp(v)` (stored numbers as `as_array` lays them out, matrices row-major), with
-//! round-trip floats. `python/tests/test_groups.py` compares the package with it bit for bit.
+//! The groups' values as JSON, for checking another implementation against this crate: reads a
+//! list of `{"group", "u", "v"}` from stdin and prints, for each, what `kirchhoff-lie` computes
+//! of `X = exp(u)` and `Y = exp(v)` (elements as the Python package's `as_array` lays them out,
+//! matrices row-major), with round-trip floats. The Python package's tests compare with it bit
+//! for bit (`python/tests/test_groups.py`).
 //!
-//! `echo '[{"group": "SO3", "u": [0.1, 0.2, 0.3], "v": [0, 0, 1]}]' | cargo run -p kirchhoff-python --example rust_values`
+//! `echo '[{"group": "SO3", "u": [0.1, 0.2, 0.3], "v": [0, 0, 1]}]' | cargo run -p kirchhoff-lie --example values`
 
 use kirchhoff_lie::nalgebra::{SMatrix, SVector};
 use kirchhoff_lie::{LieJacobians, SE2, SE3, SO2, SO3, Twist};
