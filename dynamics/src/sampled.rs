@@ -180,10 +180,13 @@ impl Gaussian {
     }
 }
 
-/// The plant under a constant wrench, for one integration step.
-struct Held<'a> {
-    plant: &'a Kirchhoff<f64>,
-    w: Wrench<f64, 6>,
+/// The plant under a wrench held constant over a step (zero-order hold): the vector field a
+/// sampled controller's plant is integrated along between two control samples.
+pub struct Held<'a> {
+    /// The plant.
+    pub plant: &'a Kirchhoff<f64>,
+    /// The wrench held.
+    pub w: Wrench<f64, 6>,
 }
 
 impl PhaseFlow<SE3<f64>, 6> for Held<'_> {

@@ -9,30 +9,19 @@ use crate::groups::{Array, Batch, PySE3Cotangent};
 use crate::scenarios::scenario_of_json;
 use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::error::equivariant_error;
-use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
-use kirchhoff_dynamics::model::{Kirchhoff, Plant};
+use kirchhoff_dynamics::integrator::rkmk4_step;
+use kirchhoff_dynamics::model::Kirchhoff;
+use kirchhoff_dynamics::sampled::Held;
 use kirchhoff_dynamics::trajectory::{HelixTrajectory, Trajectory};
 use kirchhoff_dynamics::vehicle::thrusters::Thrusters;
 use kirchhoff_lie::nalgebra::{SVector, Vector3};
-use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist, Wrench};
+use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
 use kirchhoff_sim::config::AnyScenario;
 use kirchhoff_sim::sweep::SweepSpec;
 use numpy::{PyArray, PyArrayDyn, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
-
-/// The plant under a wrench held over a step.
-struct Held<'a> {
-    plant: &'a Kirchhoff<f64>,
-    w: Wrench<f64, 6>,
-}
-
-impl PhaseFlow<SE3<f64>, 6> for Held<'_> {
-    fn rates(&self, _: f64, x: &SE3Cotangent<f64>) -> (Twist<f64, 6>, Momentum<f64, 6>) {
-        self.plant.rates(x, &self.w)
-    }
-}
 
 /// One env's state.
 #[derive(Clone, Copy, Debug)]
