@@ -12,7 +12,7 @@ use kirchhoff_dynamics::controller::{Tracker, TrackingGains};
 use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::gains::{SE2Gains, SE3Gains, SO3Gains};
 use kirchhoff_dynamics::inertia::Inertia;
-use kirchhoff_dynamics::trajectory::{CurveTrajectory, Trajectory};
+use kirchhoff_dynamics::trajectory::{CurveTrajectory, Trajectory, body_twist};
 use kirchhoff_lie::nalgebra::{Matrix2, SMatrix, SVector};
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE2, SE3, SO3, Twist};
 use kirchhoff_sim::config::AnyScenario;
@@ -444,12 +444,13 @@ impl PySE2Tracker {
     }
 }
 
-/// Samples a trajectory at the times of `t`: `(Q_d, U_d, P_d, W_d)`.
+/// Samples a trajectory at the times of `t`: `(Q_d, U_d, P_d, W_d)`, with the curve's body
+/// twist `U_d` (from which `P_d = 𝕀 U_d` was formed).
 fn sample<'py, G, T, const N: usize>(
     py: Python<'py>,
     t: &Bound<'py, PyAny>,
     traj: &T,
-    inertia: &Inertia<f64, N>,
+    twist: impl Fn(f64) -> SVector<f64, N> + Sync,
 ) -> PyResult<(Batch<G>, Array<'py>, Array<'py>, Array<'py>)>
 where
     G: crate::element::Element + LieGroup<N, Scalar = f64>,
@@ -458,22 +459,19 @@ where
     let t = Input::read("t", t, &[])?;
     t.finite(1)?;
     let d = t.data();
-    let samples: Vec<Desired<G, N>> = map(py, t.len(), |k| traj.desired(d[k]));
+    let samples: Vec<(Desired<G, N>, SVector<f64, N>)> =
+        map(py, t.len(), |k| (traj.desired(d[k]), twist(d[k])));
     let q = Batch {
-        items: samples.iter().map(|s| s.q).collect(),
+        items: samples.iter().map(|s| s.0.q).collect(),
         shape: t.shape.clone(),
     }
     .checked("the pose at t")?;
-    let row = |f: &dyn Fn(&Desired<G, N>) -> SVector<f64, N>| {
-        let mut v = Vec::with_capacity(samples.len() * N);
-        for s in &samples {
-            v.extend_from_slice(f(s).as_slice());
-        }
-        v
-    };
-    let u = row(&|s| inertia.velocity(&s.p).0);
-    let p = row(&|s| s.p.0);
-    let w = row(&|s| s.w.0);
+    let (mut u, mut p, mut w) = (Vec::new(), Vec::new(), Vec::new());
+    for (d, twist) in &samples {
+        u.extend_from_slice(twist.as_slice());
+        p.extend_from_slice(d.p.0.as_slice());
+        w.extend_from_slice(d.w.0.as_slice());
+    }
     for v in [&u, &p, &w] {
         check_finite("t", &t.shape, v, N, "the desired state overflows f64")?;
     }
@@ -503,7 +501,8 @@ pub fn helix<'py>(
         }
     };
     let traj = helix.trajectory(&inertia);
-    let (q, u, p, w) = sample(py, t, &traj, &inertia)?;
+    let u_d = helix.body_twist().0;
+    let (q, u, p, w) = sample(py, t, &traj, |_| u_d)?;
     Ok((PySE3(q), u, p, w))
 }
 
@@ -525,7 +524,8 @@ pub fn figure_eight<'py>(
         ));
     };
     let traj = CurveTrajectory::new(s.figure_eight, s.vessel);
-    let (q, u, p, w) = sample::<SE2<f64>, _, 3>(py, t, &traj, &s.vessel)?;
+    let curve = s.figure_eight;
+    let (q, u, p, w) = sample::<SE2<f64>, _, 3>(py, t, &traj, |t| body_twist(&curve, t).0)?;
     Ok((PySE2(q), u, p, w))
 }
 

@@ -19,9 +19,11 @@ def test_paper_tracker_on_the_helix() -> None:
     assert np.all(np.abs(tr.lyapunov(on_track, d.pose, d.P_d)) < 1e-25)
     assert np.all(np.abs(tr.dissipation(on_track, d.pose, d.P_d)) < 1e-25)
     assert np.allclose(tr.wrench(on_track, d.pose, d.P_d, d.W_d), d.W_d, atol=1e-12)
-    # P_d = 𝕀 U_d, and the helix's body twist is constant
+    # P_d = 𝕀 U_d, and the helix's body twist is the constant (0, 0, Ω, rΩ sin ψ₀, rΩ cos ψ₀, c)
     assert np.allclose(tr.inertia.momentum(d.U_d), d.P_d, atol=1e-12)
-    assert np.allclose(d.U_d, d.U_d[0], atol=1e-15)
+    assert np.all(d.U_d == d.U_d[0])
+    assert np.array_equal(d.U_d[0][[0, 1, 2, 5]], [0.0, 0.0, 0.2, 0.05])
+    assert np.isclose(d.U_d[0][3], 0.4, rtol=1e-15)
 
 
 def test_lyapunov_decreases_at_the_rate_of_the_dissipation() -> None:
