@@ -8,7 +8,7 @@ use crate::control::invalid;
 use crate::groups::{Array, Batch, PySE3Cotangent};
 use crate::scenarios::scenario_of_json;
 use kirchhoff_dynamics::controller::SE3Tracker;
-use kirchhoff_dynamics::error::equivariant_error;
+use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::integrator::rkmk4_step;
 use kirchhoff_dynamics::model::Kirchhoff;
 use kirchhoff_dynamics::sampled::Held;
@@ -42,8 +42,7 @@ enum Action {
 
 /// The observation of one env: the equivariant error `(log Q_E, P_E)` (12 numbers, rotation
 /// first).
-fn observe(x: &SE3Cotangent<f64>, traj: &HelixTrajectory, t: f64, out: &mut [f64]) {
-    let d = traj.desired(t);
+fn observe(x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>, out: &mut [f64]) {
     let e = x.right_error(&Cotangent::new(d.q, d.p));
     out[..6].copy_from_slice(e.q.log().0.as_slice());
     out[6..].copy_from_slice(e.p.0.as_slice());
@@ -79,12 +78,12 @@ impl BatchEnv {
             d0.q.translation + Vector3::from(v.position),
         );
         let x = Cotangent::new(q, d0.p + Momentum(SVector::from(v.momentum)));
-        (x, self.lyapunov(&x, 0.0))
+        (x, self.lyapunov(&x, &d0))
     }
-    fn lyapunov(&self, x: &SE3Cotangent<f64>, t: f64) -> f64 {
-        let d = self.helix.desired(t);
+    /// `L_E` of a state against a desired sample.
+    fn lyapunov(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> f64 {
         self.tracker
-            .lyapunov(&equivariant_error(x, &d, &self.tracker.inertia))
+            .lyapunov(&equivariant_error(x, d, &self.tracker.inertia))
     }
     /// One env's step: `(reward, terminated, truncated)`, the observation written.
     fn step_one(
@@ -105,7 +104,7 @@ impl BatchEnv {
                 l0,
                 done: false,
             };
-            observe(&v.x, &self.helix, 0.0, obs);
+            observe(&v.x, &self.helix.desired(0.0), obs);
             return (0.0, false, false);
         }
         let w = match self.action {
@@ -125,8 +124,10 @@ impl BatchEnv {
             v.x = rkmk4_step(&flow, v.t + k as f64 * h, &v.x, h);
         }
         v.t += self.dt;
-        let l = self.lyapunov(&v.x, v.t);
-        observe(&v.x, &self.helix, v.t, obs);
+        // one desired sample for both L_E and the observation
+        let d = self.helix.desired(v.t);
+        let l = self.lyapunov(&v.x, &d);
+        observe(&v.x, &d, obs);
         let finite = l.is_finite() && obs.iter().all(|o| o.is_finite());
         let terminated = !finite || l > self.divergence * v.l0.max(1.0);
         let truncated = !terminated && v.t >= self.horizon - 1e-9 * self.dt;
@@ -326,7 +327,7 @@ impl BatchEnv {
         }
         let mut obs = vec![0.0; n * 12];
         for (v, o) in st.iter().zip(obs.chunks_mut(12)) {
-            observe(&v.x, &self.helix, v.t, o);
+            observe(&v.x, &self.helix.desired(v.t), o);
         }
         array(py, obs, &[n], &[12])
     }
