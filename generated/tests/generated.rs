@@ -13,4 +13,5 @@ mod generated {
     pub mod planar;
     pub mod scenario;
     pub mod standalone;
+    pub mod vectors;
 }

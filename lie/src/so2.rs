@@ -121,17 +121,24 @@ impl<S: Real> SO2<S> {
         Ok(Self::from_angle(angle))
     }
     /// The angle `θ ∈ (-π, π]`: a half turn is `π`, whatever the sign of its zero imaginary
-    /// part (`atan2(-0, -1) = -π`, which is outside the range, is mapped to `π`).
+    /// part (`atan2(-0, -1) = -π`, which is outside the range, is mapped to `π`). A rotation
+    /// just below the negative real axis (a negative imaginary part, however small) has an
+    /// angle just above `-π`, which can round to `-π` itself.
     ///
     /// ```
     /// use kirchhoff_lie::{LieGroup, SO2};
-    /// let half = SO2::from_angle(std::f64::consts::PI);
-    /// assert_eq!(half.inverse().angle(), std::f64::consts::PI);
+    /// let half = SO2::from_complex(-1.0, 0.0).unwrap(); // a half turn exactly
+    /// assert_eq!(half.inverse().angle(), std::f64::consts::PI); // (-1, -0): still π
+    /// // just below the negative real axis the angle is near -π, however it rounds
+    /// assert!(SO2::from_complex(-1.0_f64, -1e-300).unwrap().angle() < 0.0);
+    /// assert!(SO2::from_complex(-1.0_f32, -1e-20).unwrap().angle() < 0.0);
     /// ```
     #[inline]
     pub fn angle(&self) -> S {
         let a = self.im.atan2(self.re);
-        if a <= -S::from_f64(core::f64::consts::PI) {
+        // only `im = -0` is the angle π itself: a negative `im` however small is an angle
+        // above -π, which `atan2` may round to -π
+        if self.im == S::zero() && a <= -S::from_f64(core::f64::consts::PI) {
             a + S::from_f64(2.0 * core::f64::consts::PI)
         } else {
             a

@@ -40,3 +40,4 @@ pub mod planar;
 pub mod printed;
 pub mod rational;
 pub mod strategies;
+pub mod vectors;

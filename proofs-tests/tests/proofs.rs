@@ -10,4 +10,5 @@ mod proofs {
     pub mod sec_prelims;
     pub mod sec_simulation;
     pub mod sec_tracking_control;
+    pub mod vectors;
 }

@@ -328,3 +328,98 @@ fn readme_c_example_compiles_and_runs() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The quantity of the tracker vectors a function's first output is checked against.
+fn vector_quantity(function: &str) -> (&'static str, &'static str) {
+    match function {
+        f if f.starts_with("control_law") => ("SE3", "wrench"),
+        f if f.starts_with("lyapunov") => ("SE3", "lyapunov"),
+        f if f.starts_with("closed_loop") => ("SE3", "closed_loop"),
+        f if f.starts_with("planar_law") => ("SE2", "wrench"),
+        other => panic!("a function this test does not know: {other}"),
+    }
+}
+
+#[test]
+fn c_functions_pass_the_tracker_vectors() {
+    use super::vectors::{se2_storage, se3_storage, tracker_files};
+    use kirchhoff_proofs::vectors::Precision as P;
+    let (se3, se2) = tracker_files();
+    let cases: Vec<_> = se3.quantities["wrench"]
+        .vectors
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let planar = &se2.quantities["wrench"].vectors;
+            (i, v.clone(), i % planar.len())
+        })
+        .collect();
+    let dir = std::env::temp_dir().join(format!("kirchhoff-c-vectors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let traced = traced();
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (p, rule) in [(Precision::F64, P::F64), (Precision::F32, P::F32)] {
+        let exe = compile(&dir, p);
+        let mut input = format!("{}\n", cases.len());
+        for (_, v, j) in &cases {
+            let (a, l) = se3_storage(v);
+            let pl = se2_storage(&se2.quantities["wrench"].vectors[*j]);
+            for t in &traced {
+                let s = match t.args.name {
+                    "TrackingArgs" => &a,
+                    "LyapunovArgs" => &l,
+                    _ => &pl,
+                };
+                for x in s {
+                    let _ = writeln!(input, "{}", hex(*x));
+                }
+            }
+        }
+        let input_path = dir.join(format!("vectors_{}.txt", p.name()));
+        std::fs::write(&input_path, input).unwrap();
+        let out = Command::new(&exe)
+            .stdin(Stdio::from(std::fs::File::open(&input_path).unwrap()))
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let c: Vec<f64> = String::from_utf8(out.stdout)
+            .unwrap()
+            .lines()
+            .map(parse_hex)
+            .collect();
+        let mut at = 0;
+        for (i, _, j) in &cases {
+            for t in &traced {
+                let (group, name) = vector_quantity(&t.name);
+                let file = if group == "SE3" { &se3 } else { &se2 };
+                let q = &file.quantities[name];
+                let v = &q.vectors[if group == "SE3" { *i } else { *j }];
+                let first = t.outputs[0].0.len();
+                if v.applies(rule) {
+                    let o = q.check(v, &c[at..at + first], rule);
+                    checked += 1;
+                    if !o.pass {
+                        failures.push(format!(
+                            "C {} [{}]: {:.1} ulps ({})",
+                            t.name,
+                            v.why,
+                            o.ulps,
+                            p.name()
+                        ));
+                    }
+                }
+                at += t.outputs.iter().map(|(s, _)| s.len()).sum::<usize>();
+            }
+        }
+        assert_eq!(at, c.len(), "{}: output count", p.name());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    println!("{checked} vector checks of the C functions");
+    assert!(checked >= 150, "only {checked}");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -376,23 +376,31 @@ fn planar_exp_at_every_finite_angle() {
     }
 }
 
-/// `log` of a half turn is `π`, in `(-π, π]`, for either sign of the zero imaginary part (the
-/// inverse of a half turn has `-0`), in SO(2) and SE(2), f64 and f32.
+/// `log` of a half turn (`(-1, ±0)` exactly; the inverse of one has `-0`) is `π`, in `(-π, π]`,
+/// in SO(2) and SE(2), f64 and f32; a rotation just short of a half turn, on either side, keeps
+/// its sign: f64's `±π` are inside `(-π, π]` (and `atan2` may round a negative angle just above
+/// `-π` to `-π` itself, which must not flip it to `+π`).
 #[test]
 fn a_half_turn_logs_to_plus_pi() {
+    use kirchhoff_lie::nalgebra::Vector2;
     use kirchhoff_lie::{SE2, SO2};
     use std::f32::consts::PI as PI32;
-    for r in [
-        SO2::from_angle(PI),
-        SO2::from_angle(PI).inverse(),
-        SO2::from_angle(-PI),
-    ] {
+    let half = SO2::from_complex(-1.0, 0.0).unwrap();
+    for r in [half, half.inverse(), SO2::from_complex(-1.0, -0.0).unwrap()] {
         assert_eq!(r.angle(), PI, "{r:?}");
         assert_eq!(r.log().0[0], PI, "{r:?}");
-        let g = SE2::new(r, kirchhoff_lie::nalgebra::Vector2::new(1.0, 2.0));
-        assert_eq!(g.log().0[0], PI, "{g:?}");
+        assert_eq!(SE2::new(r, Vector2::new(1.0, 2.0)).log().0[0], PI, "{r:?}");
     }
-    // (-1, -0) exactly, in f64 and f32
-    assert_eq!(SO2::from_complex(-1.0, -0.0).unwrap().angle(), PI);
     assert_eq!(SO2::from_complex(-1.0f32, -0.0).unwrap().angle(), PI32);
+    // f64's π is 1.2e-16 short of π: ±π are rotations inside (-π, π], their logs ±π
+    for (r, angle) in [
+        (SO2::from_angle(PI), PI),
+        (SO2::from_angle(-PI), -PI),
+        (SO2::from_angle(PI).inverse(), -PI),
+    ] {
+        assert_eq!(r.log().0[0], angle, "{r:?}");
+    }
+    // just below the negative real axis: the angle is near -π however atan2 rounds it
+    assert!(SO2::from_complex(-1.0, -1e-300).unwrap().angle() < 0.0);
+    assert!(SO2::from_complex(-1.0f32, -1e-20).unwrap().angle() < 0.0);
 }
