@@ -1364,7 +1364,6 @@ def self_check():
                 pdot = rate[n:]
                 pddot = [a + b for a, b in zip(mat_vec(transpose(g.ad(ud)), vals[3]), vals[4])]
                 q, qd = g.element(vals[0]), g.element(vals[2])
-                k = len(vals[0]) - 0
 
                 def lyap_at(h):
                     qh = g.compose(q, g.exp([h * a for a in u]))

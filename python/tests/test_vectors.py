@@ -53,7 +53,7 @@ def test_reference_vectors(quantity: Quantity) -> None:
 def test_the_rule_is_exact() -> None:
     q = Quantity("SO2", "maps", "exp", ["u"], [0, 0], {"f64": 1.0, "f32": 1.0})
     third = Fraction(1, 3)
-    v = Vector("a third", {"u": [0.0]}, [[third, Fraction(0)]], [1.0], [1.0])
+    v = Vector("a third", {"u": [0.0]}, [[third, Fraction(0)]], [1 / 3], [1 / 3])  # ulp 2^-54
     assert q.error_ulps(v, [1 / 3, 0.0]) <= 0.5
     assert q.passes(v, [math.nextafter(1 / 3, 1), 0.0])
     assert not q.passes(v, [math.nextafter(math.nextafter(1 / 3, 1), 1), 0.0])
