@@ -27,6 +27,7 @@
 //! | the printed `L_E` is not monotone | `printed_lyapunov_is_not_monotone` | `theorem_exact` (refutation) |
 //! | every equation label is cited in the code's documentation and in a test | `labels::every_equation_label_is_cited_in_the_code_and_in_a_test` | |
 //! | spectrum of the linearised closed loop along the helix (analysis, not proof) | `closed_loop_spectrum_along_the_default_helix` | |
+//! | the reference vectors (`vectors/`, 34 digits from mpmath; `docs/conformance.md`) | `vectors::reference_vectors_f64`, `_f32` ([`vectors`] loads them and decides the rule exactly) | |
 //!
 //! The exact checks evaluate each identity at [`exact::POINTS`] random rational points drawn
 //! from a set of [`exact::SAMPLE_SET`] values per parameter; [`exact`] explains why passing is
