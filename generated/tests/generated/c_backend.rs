@@ -174,23 +174,7 @@ fn c_functions_equal_the_rust_functions_bit_for_bit() {
                 }
             }
         }
-        // from a file: a pipe could fill both ways at once
-        let input_path = dir.join(format!("input_{}.txt", p.name()));
-        std::fs::write(&input_path, input).unwrap();
-        let out = Command::new(&exe)
-            .stdin(Stdio::from(std::fs::File::open(&input_path).unwrap()))
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let c: Vec<f64> = String::from_utf8(out.stdout)
-            .unwrap()
-            .lines()
-            .map(parse_hex)
-            .collect();
+        let c = run(&exe, &dir.join(format!("input_{}.txt", p.name())), &input);
         let mut rust: Vec<f64> = Vec::new();
         let mut graph: Vec<f64> = Vec::new();
         for (a, pl) in &args {
@@ -234,6 +218,26 @@ fn c_functions_equal_the_rust_functions_bit_for_bit() {
         }
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Runs the driver on `input` (written to `path` first: a pipe could fill both ways at once)
+/// and parses its outputs; panics with its message if it fails.
+fn run(exe: &Path, path: &Path, input: &str) -> Vec<f64> {
+    std::fs::write(path, input).unwrap();
+    let out = Command::new(exe)
+        .stdin(Stdio::from(std::fs::File::open(path).unwrap()))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(parse_hex)
+        .collect()
 }
 
 /// A value as C99's hex float (`%a`), exactly.
@@ -376,22 +380,7 @@ fn c_functions_pass_the_tracker_vectors() {
                 }
             }
         }
-        let input_path = dir.join(format!("vectors_{}.txt", p.name()));
-        std::fs::write(&input_path, input).unwrap();
-        let out = Command::new(&exe)
-            .stdin(Stdio::from(std::fs::File::open(&input_path).unwrap()))
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let c: Vec<f64> = String::from_utf8(out.stdout)
-            .unwrap()
-            .lines()
-            .map(parse_hex)
-            .collect();
+        let c = run(&exe, &dir.join(format!("vectors_{}.txt", p.name())), &input);
         let mut at = 0;
         for (i, _, j) in &cases {
             for t in &traced {
