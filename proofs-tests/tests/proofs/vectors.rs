@@ -313,6 +313,16 @@ fn near_half_turn(group: &str, q: &str, v: &Vector) -> bool {
     std::f64::consts::PI - angle < 2f64.powi(-20)
 }
 
+/// Whether a log's rotation part is the expected one's negation (the other side of the half
+/// turn) to f32's resolution of the matrix, `2⁻²⁰` rad.
+fn opposite_axis(v: &Vector, got: &[f64]) -> bool {
+    use num_traits::ToPrimitive;
+    v.expected[0][..3]
+        .iter()
+        .zip(got)
+        .all(|(e, g)| (g + e.to_f64().unwrap_or(f64::NAN)).abs() < 2f64.powi(-20))
+}
+
 /// Checks every vector in a precision; returns `(vectors checked, failures as text)`; in f32 the
 /// failures [`near_half_turn`] allows are counted apart.
 fn run(p: Precision) -> (usize, Vec<String>) {
@@ -322,6 +332,7 @@ fn run(p: Precision) -> (usize, Vec<String>) {
     let mut failures = Vec::new();
     let mut missing = Vec::new();
     let mut allowed = 0;
+    let mut at_pi = 0;
     for file in &files {
         for (name, q) in &file.quantities {
             let mut worst = 0.0f64;
@@ -333,8 +344,18 @@ fn run(p: Precision) -> (usize, Vec<String>) {
                 let o = q.check(v, &got, p);
                 worst = worst.max(o.ulps);
                 checked += 1;
-                if !o.pass && p == Precision::F32 && near_half_turn(&file.group, name, v) {
-                    allowed += 1;
+                if !o.pass
+                    && p == Precision::F32
+                    && near_half_turn(&file.group, name, v)
+                    && (opposite_axis(v, &got) || v.expected.len() > 1)
+                {
+                    // a log at exactly π (two correct values) has a scale without the inputs'
+                    // sensitivity (the generator skips it there), so it is counted apart
+                    if v.expected.len() > 1 {
+                        at_pi += 1;
+                    } else {
+                        allowed += 1;
+                    }
                 } else if !o.pass {
                     failures.push(format!(
                         "{} {} {name} [{}]: {:.1} ulps > {} ({p:?})",
@@ -362,6 +383,7 @@ fn run(p: Precision) -> (usize, Vec<String>) {
         "the quantities Kirchhoff does not provide"
     );
     println!("{p:?}: {allowed} logs within 2^-20 of a half turn have the opposite axis");
+    println!("{p:?}: {at_pi} logs of exactly a half turn are outside the tolerance");
     (checked, failures)
 }
 
