@@ -305,24 +305,26 @@ pub mod tracker {
     use kirchhoff_lie::nalgebra::{
         Matrix2, Matrix3, Quaternion, SMatrix, SVector, Vector2, Vector3,
     };
-    use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE2, SE3, SO2, SO3};
+    use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, SE2, SE3, SO2, SO3};
 
     /// An SO(3) element from `[x, y, z, w]`.
-    pub fn so3(x: &[f64]) -> SO3<f64> {
+    pub fn so3<S: Real>(x: &[S]) -> SO3<S> {
         SO3::from_quaternion(&Quaternion::new(x[3], x[0], x[1], x[2])).expect("a quaternion")
     }
 
     /// An SE(3) element from `[qx, qy, qz, qw, x, y, z]`.
-    pub fn se3(x: &[f64]) -> SE3<f64> {
+    pub fn se3<S: Real>(x: &[S]) -> SE3<S> {
         SE3::new(so3(&x[..4]), Vector3::new(x[4], x[5], x[6]))
     }
 
+    /// An SO(2) element from `[re, im]`.
+    pub fn so2<S: Real>(x: &[S]) -> SO2<S> {
+        SO2::from_complex(x[0], x[1]).expect("a unit complex number")
+    }
+
     /// An SE(2) element from `[re, im, x, y]`.
-    pub fn se2(x: &[f64]) -> SE2<f64> {
-        SE2::new(
-            SO2::from_complex(x[0], x[1]).expect("a unit complex number"),
-            Vector2::new(x[2], x[3]),
-        )
+    pub fn se2<S: Real>(x: &[S]) -> SE2<S> {
+        SE2::new(so2(&x[..2]), Vector2::new(x[2], x[3]))
     }
 
     fn sample<G: LieGroup<N, Scalar = f64>, const N: usize>(
@@ -357,7 +359,7 @@ pub mod tracker {
         Desired<SE3<f64>, 6>,
         SE3Tracker<f64>,
     ) {
-        let (x, d) = sample(v, se3);
+        let (x, d) = sample(v, se3::<f64>);
         let k = Matrix3::from_diagonal(&Vector3::from_column_slice(&v.inputs["k_rp"]));
         let gains = SE3Gains::new(k, m3(v, "k_rd"), m3(v, "k_xp"), m3(v, "k_xd")).expect("gains");
         (x, d, Tracker::new(inertia(v), gains))
@@ -371,7 +373,7 @@ pub mod tracker {
         Desired<SO3<f64>, 3>,
         SO3Tracker<f64>,
     ) {
-        let (x, d) = sample(v, so3);
+        let (x, d) = sample(v, so3::<f64>);
         let gains = SO3Gains::new(m3(v, "k_rp"), m3(v, "k_rd")).expect("gains");
         (x, d, Tracker::new(inertia(v), gains))
     }
@@ -384,7 +386,7 @@ pub mod tracker {
         Desired<SE2<f64>, 3>,
         SE2Tracker<f64>,
     ) {
-        let (x, d) = sample(v, se2);
+        let (x, d) = sample(v, se2::<f64>);
         let m2 = |k: &str| Matrix2::from_row_slice(&v.inputs[k]);
         let gains = SE2Gains::new(
             v.inputs["k_rp"][0],

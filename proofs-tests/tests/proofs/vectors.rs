@@ -6,7 +6,7 @@
 use kirchhoff_dynamics::controller::{SE2Tracker, SE3Tracker, SO3Tracker, Tracker};
 use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::model::{LiePoisson, Plant};
-use kirchhoff_lie::nalgebra::{Matrix3, Quaternion, SMatrix, SVector, Vector2, Vector3};
+use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, SVector, Vector2, Vector3};
 use kirchhoff_lie::{
     Cotangent, Dim, LieGroup, LieJacobians, Momentum, Real, SE2, SE3, SO2, SO3, TwiceDim, Twist,
 };
@@ -43,7 +43,7 @@ fn rows<S: Real, const R: usize, const C: usize>(m: &SMatrix<S, R, C>) -> Vec<f6
 impl<S: Real> Layout<1> for SO2<S> {
     const ELEMENT_LEN: usize = 2;
     fn element(x: &[S]) -> Self {
-        SO2::from_complex(x[0], x[1]).expect("a unit complex number")
+        tracker::so2(x)
     }
     fn out(&self) -> Vec<f64> {
         vec![self.re().to_f64(), self.im().to_f64()]
@@ -56,7 +56,7 @@ impl<S: Real> Layout<1> for SO2<S> {
 impl<S: Real> Layout<3> for SE2<S> {
     const ELEMENT_LEN: usize = 4;
     fn element(x: &[S]) -> Self {
-        SE2::new(SO2::element(&x[..2]), Vector2::new(x[2], x[3]))
+        tracker::se2(x)
     }
     fn out(&self) -> Vec<f64> {
         let mut v = self.rotation.out();
@@ -71,7 +71,7 @@ impl<S: Real> Layout<3> for SE2<S> {
 impl<S: Real> Layout<3> for SO3<S> {
     const ELEMENT_LEN: usize = 4;
     fn element(x: &[S]) -> Self {
-        SO3::from_quaternion(&Quaternion::new(x[3], x[0], x[1], x[2])).expect("a quaternion")
+        tracker::so3(x)
     }
     fn out(&self) -> Vec<f64> {
         rows(self.matrix())
@@ -87,7 +87,7 @@ impl<S: Real> Layout<3> for SO3<S> {
 impl<S: Real> Layout<6> for SE3<S> {
     const ELEMENT_LEN: usize = 7;
     fn element(x: &[S]) -> Self {
-        SE3::new(SO3::element(&x[..4]), Vector3::new(x[4], x[5], x[6]))
+        tracker::se3(x)
     }
     fn out(&self) -> Vec<f64> {
         let mut v = self.rotation.out();
