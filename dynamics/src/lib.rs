@@ -69,6 +69,7 @@
 #![forbid(unsafe_code)]
 
 pub mod allocation;
+pub mod body_frame;
 pub mod controller;
 pub mod error;
 pub mod gains;
@@ -77,6 +78,7 @@ pub mod integrator;
 pub mod linearization;
 pub mod model;
 pub mod reference;
+pub mod restoring;
 pub mod sampled;
 #[cfg(feature = "serde")]
 pub mod serde_matrix;

@@ -8,9 +8,11 @@
 //! [`LiePoisson`] is the ideal model for any group (branch-free: it can be traced). [`Kirchhoff`]
 //! adds optional terms to the SE(3) model that the paper's controller does not know about, to
 //! study robustness: Wu's linear and quadratic damping, a constant current (entering the damping
-//! through the relative velocity) and a constant disturbance wrench given in the inertial frame.
+//! through the relative velocity), a constant disturbance wrench given in the inertial frame, and
+//! gravity and buoyancy with offset centres ([`Restoring`], the gradient of a potential).
 
 use crate::inertia::Inertia;
+use crate::restoring::Restoring;
 use core::marker::PhantomData;
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{
@@ -98,6 +100,8 @@ pub struct ModelTerms<S: Scalar> {
     /// A constant disturbance torque in the inertial frame (N m).
     #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
     pub disturbance_torque: Vector3<S>,
+    /// Weight and buoyancy with their centres: the wrench `-∇V(Q)` (`eq:restoring`).
+    pub restoring: Restoring<S>,
 }
 
 impl<S: Scalar> Default for ModelTerms<S> {
@@ -108,6 +112,7 @@ impl<S: Scalar> Default for ModelTerms<S> {
             current: Vector3::zeros(),
             disturbance_force: Vector3::zeros(),
             disturbance_torque: Vector3::zeros(),
+            restoring: Restoring::default(),
         }
     }
 }
@@ -123,6 +128,7 @@ impl<S: Real> ModelTerms<S> {
             && self.current == Vector3::zeros()
             && self.disturbance_force == Vector3::zeros()
             && self.disturbance_torque == Vector3::zeros()
+            && self.restoring == Restoring::default()
     }
 
     /// The body-frame wrench of the extra terms at state `(Q, P)` with velocity `u`.
@@ -139,6 +145,7 @@ impl<S: Real> ModelTerms<S> {
                 r.tr_mul(&self.disturbance_torque),
                 r.tr_mul(&self.disturbance_force),
             )
+            + self.restoring.wrench(q)
     }
 }
 

@@ -9,5 +9,6 @@ mod dynamics {
     pub mod integrator;
     pub mod model;
     pub mod planar;
+    pub mod restoring;
     pub mod trajectory;
 }

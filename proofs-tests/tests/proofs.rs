@@ -3,6 +3,7 @@
 
 mod proofs {
     pub mod common;
+    pub mod future_work;
     pub mod labels;
     pub mod planar;
     pub mod sec_dynamics;

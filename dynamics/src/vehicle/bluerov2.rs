@@ -10,6 +10,7 @@
 
 use crate::inertia::Inertia;
 use crate::model::ModelTerms;
+use crate::restoring::Restoring;
 use crate::vehicle::thrusters::{Thruster, Thrusters};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::skew;
@@ -47,6 +48,31 @@ pub fn damping() -> ModelTerms<f64> {
         linear_damping: LINEAR_DAMPING,
         quadratic_damping: QUADRATIC_DAMPING,
         ..ModelTerms::default()
+    }
+}
+
+/// Wu's weight `W = m g = 11.5 kg · 9.81 m/s²` (N).
+pub const WEIGHT: f64 = 11.5 * 9.81;
+/// Wu's buoyancy (N): 2 N above the weight, the vehicle slightly positively buoyant.
+pub const BUOYANCY: f64 = WEIGHT + 2.0;
+/// Wu's centre of gravity (m, body frame, `z` down): 2 cm below the origin, the same `r_g` that
+/// gives the inertia's coupling `D = m S(r_g)`.
+pub const CENTER_OF_GRAVITY: [f64; 3] = [0.0, 0.0, 0.02];
+/// Wu's centre of buoyancy: the body origin.
+pub const CENTER_OF_BUOYANCY: [f64; 3] = [0.0, 0.0, 0.0];
+
+/// Wu's weight and buoyancy: `W = 112.8 N` at `r_g = (0, 0, 0.02)` m, `B = 114.8 N` at the
+/// origin (body frame `x` forward, `y` starboard, `z` down), so `c = W r_g - B r_b =
+/// (0, 0, 2.26)` N m: a righting moment of 2.26 N m/rad in roll and pitch, and a net 2 N
+/// upwards. (The benchmark simulator of von Benzon et al. (2022) has another Heavy:
+/// `m = 13.5 kg`, `∇ = 0.0134 m³`, `r_g = 0`, `r_b = (0, 0, -0.01)` m; give it as a scenario's
+/// `model_terms.restoring` to fly it.)
+pub fn restoring() -> Restoring<f64> {
+    Restoring {
+        weight: WEIGHT,
+        buoyancy: BUOYANCY,
+        center_of_gravity: Vector3::from(CENTER_OF_GRAVITY),
+        center_of_buoyancy: Vector3::from(CENTER_OF_BUOYANCY),
     }
 }
 

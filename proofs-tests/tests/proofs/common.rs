@@ -1,10 +1,15 @@
 //! Helpers: run an exact check and report it.
 
-use kirchhoff_proofs::exact::{Identity, check};
+use kirchhoff_proofs::exact::{Identity, IdentityOn, Space, Spatial, check_on};
 
-/// Proves an identity exactly at random points (panics with the verdict otherwise).
+/// Proves an SE(3) identity exactly at random points (panics with the verdict otherwise).
 pub fn prove<I: Identity>(name: &str, seed: u64) {
-    let v = check::<I>(seed);
+    prove_on::<Spatial, I>(name, seed)
+}
+
+/// Proves an identity on the points of any [`Space`] exactly at random points.
+pub fn prove_on<P: Space, I: IdentityOn<P>>(name: &str, seed: u64) {
+    let v = check_on::<P, I>(seed);
     println!(
         "{name}: zero at {}/{} exact points; degree ≤ {}; P(false identity passes) ≤ 10^{:.0}",
         v.zero_at,
@@ -26,16 +31,22 @@ pub fn prove<I: Identity>(name: &str, seed: u64) {
     );
 }
 
-/// Refutes a (printed) identity: an exact counterexample at the first point, and at most all.
+/// Refutes a (printed) SE(3) identity: an exact counterexample at the first point, and at most
+/// all.
 pub fn refute<I: Identity>(name: &str, seed: u64) {
-    let v = check::<I>(seed);
+    refute_on::<Spatial, I>(&format!("{name} (as printed)"), seed)
+}
+
+/// Refutes an identity on the points of any [`Space`]: nonzero at some exact point.
+pub fn refute_on<P: Space, I: IdentityOn<P>>(name: &str, seed: u64) {
+    let v = check_on::<P, I>(seed);
     println!(
-        "{name} (as printed): nonzero at {}/{} exact points",
+        "{name}: nonzero at {}/{} exact points",
         v.points - v.zero_at,
         v.points
     );
     assert!(
         v.zero_at < v.points,
-        "{name} as printed holds at every point: not an erratum"
+        "{name} holds at every point: no counterexample"
     );
 }

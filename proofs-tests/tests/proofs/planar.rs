@@ -8,24 +8,11 @@ use kirchhoff_dynamics::error::{
 };
 use kirchhoff_dynamics::reference::coordinate_free_law;
 use kirchhoff_lie::{LieGroup, Scalar};
-use kirchhoff_proofs::exact::{IdentityOn, Lift, Verdict, check_on, diff, du};
+use kirchhoff_proofs::exact::{IdentityOn, Lift, diff, du};
 use kirchhoff_proofs::planar::{Planar, PlanarPoint, se2_coords};
 
 fn prove_planar<I: IdentityOn<Planar>>(name: &str, seed: u64) {
-    let v: Verdict = check_on::<Planar, I>(seed);
-    println!(
-        "SE(2) {name}: zero at {}/{} exact points; degree ≤ {}; P(false identity passes) ≤ 10^{:.0}",
-        v.zero_at,
-        v.points,
-        v.degree,
-        v.log10_false_positive()
-    );
-    assert_eq!(v.zero_at, v.points, "SE(2) {name} fails exactly");
-    assert!(
-        v.log10_false_positive() < -20.0,
-        "SE(2) {name}: the degree bound {} is too large for a proof",
-        v.degree
-    );
+    super::common::prove_on::<Planar, I>(&format!("SE(2) {name}"), seed)
 }
 
 /// `P_E = 𝕀̄ U_E` with `𝕀̄ = Ad*_{Q_d⁻¹} 𝕀 Ad_{Q_d⁻¹}` symmetric (`eq:binert_definition`,
