@@ -24,6 +24,23 @@ use crate::error::Desired;
 use crate::inertia::Inertia;
 use kirchhoff_lie::{Cotangent, LieGroup, Scalar, Twist, Wrench};
 
+/// Which error a tracker measures: the paper's right-invariant `Q Q_d⁻¹` or the body-frame
+/// `Q_d⁻¹ Q` of [`BodyFrameTracker`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "kebab-case")
+)]
+pub enum ErrorFrame {
+    /// The paper's equivariant error about the inertial origin
+    /// ([`Tracker`](crate::controller::Tracker)).
+    #[default]
+    Spatial,
+    /// The left-invariant error, independent of the origin ([`BodyFrameTracker`]).
+    Body,
+}
+
 /// The body-frame tracker: inertia and gains, as [`Tracker`](crate::controller::Tracker).
 ///
 /// ```

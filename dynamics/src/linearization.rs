@@ -83,7 +83,7 @@ pub fn plant(
     (a, b)
 }
 
-/// The law's Jacobian `K = ∂W/∂(δθ, x, π, p)` (6 x 12) at a state and desired sample.
+/// The paper's law's Jacobian `K = ∂W/∂(δθ, x, π, p)` (6 x 12) at a state and desired sample.
 pub fn law(
     tracker: &SE3Tracker<f64>,
     x: &SE3Cotangent<f64>,
@@ -91,9 +91,18 @@ pub fn law(
 ) -> SMatrix<f64, 6, 12> {
     let dt = SE3Tracker::new(tracker.inertia.cast(), tracker.gains.cast());
     let dd = d.cast();
+    jacobian(x, |y| dt.wrench(y, &dd))
+}
+
+/// The Jacobian `∂W/∂(δθ, x, π, p)` (6 x 12) at `x` of any law written over dual numbers (the
+/// body-frame tracker's, a scheduled one, ...).
+pub fn jacobian(
+    x: &SE3Cotangent<f64>,
+    wrench: impl Fn(&SE3Cotangent<Dual<f64>>) -> Wrench<Dual<f64>, 6>,
+) -> SMatrix<f64, 6, 12> {
     let mut k = SMatrix::zeros();
     for j in 0..12 {
-        let w = dt.wrench(&perturb(x, j), &dd);
+        let w = wrench(&perturb(x, j));
         for i in 0..6 {
             k[(i, j)] = w.0[i].du;
         }

@@ -254,11 +254,30 @@ pub enum RestoringLaw {
 /// assert!(w.split().0.norm() < 1e-12 && (w.split().1.norm() - 2.0).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        deny_unknown_fields,
+        default,
+        bound = "S: serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct RestoringFeedback<S: Scalar> {
     /// The law.
     pub law: RestoringLaw,
     /// The controller's model of weight and buoyancy.
     pub model: Restoring<S>,
+}
+
+impl<S: Scalar> Default for RestoringFeedback<S> {
+    /// No restoring term (the law `Ignore`, no weight or buoyancy).
+    fn default() -> Self {
+        Self {
+            law: RestoringLaw::Ignore,
+            model: Restoring::default(),
+        }
+    }
 }
 
 impl RestoringFeedback<f64> {
@@ -292,7 +311,22 @@ impl<S: Scalar> RestoringFeedback<S> {
         }
     }
 
-    /// What the law adds to the Lyapunov function: `Ṽ(Q_E)` for `Credit`, zero otherwise.
+    /// The same for the body-frame tracker ([`BodyFrameTracker`](crate::body_frame::BodyFrameTracker)),
+    /// whose potential is a function of `E = Q_d⁻¹Q` in the body frame: `Credit` adds
+    /// `-W_rest(Q) - ∇Ṽ(E)` (`Ṽ(E) = c₃(1 - e₃ᵀR_E e₃)` equals `V`'s rotational part on a level
+    /// trajectory there too).
+    pub fn wrench_body(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> Wrench<S, 6> {
+        match self.law {
+            RestoringLaw::Credit => {
+                let e = d.q.inverse().compose(&x.q);
+                -self.model.wrench(&x.q) - self.model.credited_gradient(&e)
+            }
+            _ => self.wrench(x, d),
+        }
+    }
+
+    /// What the law adds to the Lyapunov function: `Ṽ(Q_E)` for `Credit`, zero otherwise
+    /// (for the body-frame tracker, evaluate it at `E`).
     pub fn potential(&self, q_e: &SE3<S>) -> S {
         match self.law {
             RestoringLaw::Credit => self.model.credited_potential(q_e),

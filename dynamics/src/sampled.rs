@@ -8,7 +8,9 @@
 //! RKMK4 in `substeps` steps, the thrusters following their commands through their response
 //! ([`Thrusters::respond`]); the plant receives the wrench the thrusters give.
 //!
-//! Two extensions of the paper's controller, both optional (`docs/math.md`, section 10, with
+//! The law is the paper's tracker or the body-frame one ([`ErrorFrame`]), plus the controller's
+//! term for weight and buoyancy ([`RestoringFeedback`]). Two further extensions of the paper's
+//! controller, both optional (`docs/math.md`, section 10, with
 //! their stability arguments and limits):
 //!
 //! * **Re-anchoring** (`reanchor`): at each sample both poses are translated by `-x_d(t_k)`,
@@ -19,15 +21,17 @@
 //!   origin, which the theorem does not cover.
 //! * **Disturbance rejection** (`observer_gain = λ > 0`): a momentum observer estimates the
 //!   wrench the model of the controller misses (damping, current, disturbances),
-//!   `d̂ = λ (P - P̂)`, `P̂̇ = ad*_{U} P + W + d̂`, so that `d̂̇ = λ (d - d̂)`; the controller
-//!   applies `W_law - d̂`. The observer is driven by the wrench the allocation achieves, not the
+//!   `d̂ = λ (P - P̂)`, `P̂̇ = ad*_{U} P + W + d̂` (plus the model's restoring wrench when the
+//!   controller compensates it), so that `d̂̇ = λ (d - d̂)`; the controller applies `W_law - d̂`. The observer is driven by the wrench the allocation achieves, not the
 //!   one asked for, so saturation does not wind it up.
 
 use crate::allocation::{Allocation, Allocator};
+use crate::body_frame::{BodyFrameTracker, ErrorFrame};
 use crate::controller::SE3Tracker;
 use crate::error::Desired;
 use crate::integrator::{PhaseFlow, rkmk4_step};
 use crate::model::{Kirchhoff, Plant};
+use crate::restoring::{RestoringFeedback, RestoringLaw};
 use crate::sim::{Flow, IntegrationError};
 use crate::trajectory::Trajectory;
 use crate::validation::{ParameterError, non_negative, positive};
@@ -76,6 +80,13 @@ pub struct SampledSettings {
     pub reanchor: bool,
     /// Bandwidth `λ` of the disturbance observer (1/s); `0` turns it off.
     pub observer_gain: f64,
+    /// The error the law measures: the paper's (`Spatial`) or the body-frame one (`Body`,
+    /// [`BodyFrameTracker`], no lever arm) with the same gains.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub frame: ErrorFrame,
+    /// What the controller does about weight and buoyancy, and the model of them it uses.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub restoring: RestoringFeedback<f64>,
 }
 
 impl SampledSettings {
@@ -107,6 +118,7 @@ impl SampledSettings {
         non_negative("sampling.noise.position", n.position)?;
         non_negative("sampling.noise.momentum", n.momentum)?;
         non_negative("sampling.observer_gain", self.observer_gain)?;
+        RestoringFeedback::new(self.restoring.law, self.restoring.model)?;
         if self.observer_gain * self.period() >= 1.0 {
             return Err(ParameterError::OutOfRange {
                 what: "sampling.observer_gain",
@@ -230,6 +242,7 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
         let mut p_hat = x0.p;
         // the observer predicts with the controller's model, not the plant's (unknown to it)
         let inertia = &self.tracker.inertia;
+        let body = BodyFrameTracker::new(self.tracker.inertia, self.tracker.gains);
         // built once: the thrusts are applied at every plant step
         let matrix = self.thrusters.allocation_matrix();
         for k in 0..=samples {
@@ -254,7 +267,10 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
             } else {
                 (m, desired)
             };
-            let law = self.tracker.wrench(&xm, &dm);
+            let law = match s.frame {
+                ErrorFrame::Spatial => self.tracker.wrench(&xm, &dm) + s.restoring.wrench(&xm, &dm),
+                ErrorFrame::Body => body.wrench(&xm, &dm) + s.restoring.wrench_body(&xm, &dm),
+            };
             let estimate = if s.observer_gain > 0.0 {
                 (m.p - p_hat) * s.observer_gain
             } else {
@@ -282,7 +298,12 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
             // the observer's prediction over the period, driven by the achieved wrench
             if s.observer_gain > 0.0 {
                 let u = inertia.velocity(&m.p);
-                let pdot = SE3::<f64>::coad(&u, &m.p) + allocation.wrench + estimate;
+                let mut pdot = SE3::<f64>::coad(&u, &m.p) + allocation.wrench + estimate;
+                // a controller that models weight and buoyancy predicts with them, so that the
+                // observer estimates only what its model misses (not the restoring wrench twice)
+                if s.restoring.law != RestoringLaw::Ignore {
+                    pdot += s.restoring.model.wrench(&m.q);
+                }
                 p_hat += pdot * period;
             }
             // the plant over the period, the thrusters following their held commands

@@ -2,6 +2,7 @@
 
 mod dynamics {
     pub mod allocation;
+    pub mod body_frame;
     pub mod clarabel;
     pub mod common;
     pub mod controller;

@@ -2,12 +2,15 @@
 //! (`docs/math.md`, section 10): for the desired state of the default helix at `t = 0` placed
 //! `D` metres from the origin (along the helix's radius), the stiffest eigenvalue of the frozen-time linearised closed loop
 //! and the slowest control rate at which the sampled loop (zero-order hold) is stable, with the
-//! origin fixed and re-anchored at the desired position. Prints the README's table and writes
-//! `docs/img/origin.png`.
+//! origin fixed and re-anchored at the desired position, and for the continuous-time candidates
+//! of `docs/math.md`, section 12: the damping scheduled on the distance (`K^x_d / (1 + |x_d|²)`,
+//! in metres) and the body-frame law (`kirchhoff_dynamics::body_frame`). Prints the README's
+//! table and writes `docs/img/origin.png`.
 //!
 //! `cargo run --release -p kirchhoff-sim --example origin_study`
 
-use kirchhoff_dynamics::linearization::{law, plant, sampled_limit, spectral_radius};
+use kirchhoff_dynamics::body_frame::BodyFrameTracker;
+use kirchhoff_dynamics::linearization::{jacobian, law, plant, sampled_limit, spectral_radius};
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::{DMatrix, Vector3};
 use kirchhoff_sim::scenario::Scenario;
@@ -24,27 +27,50 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
     // the desired position at `distance` from the origin, along the helix's initial radius
     let direction = d0.q.translation.normalize();
-    let study = |distance: f64, reanchor: bool| {
+    #[derive(Clone, Copy)]
+    enum Candidate {
+        Fixed,
+        Reanchored,
+        Scheduled,
+        Body,
+    }
+    let study = |distance: f64, candidate: Candidate| {
         let mut d = d0;
-        d.q.translation = if reanchor {
-            Vector3::zeros()
-        } else {
-            direction * distance
+        d.q.translation = match candidate {
+            Candidate::Reanchored => Vector3::zeros(),
+            _ => direction * distance,
         };
-        let k = law(&run.tracker, &d.state(), &d);
+        let k = match candidate {
+            Candidate::Fixed | Candidate::Reanchored => law(&run.tracker, &d.state(), &d),
+            Candidate::Scheduled => {
+                let mut t = run.tracker;
+                t.gains.k_xd /= 1.0 + distance * distance;
+                law(&t, &d.state(), &d)
+            }
+            Candidate::Body => {
+                let t = &run.tracker;
+                let b = BodyFrameTracker::new(t.inertia.cast(), t.gains.cast());
+                let dd = d.cast();
+                jacobian(&d.state(), |y| b.wrench(y, &dd))
+            }
+        };
         let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
         (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
     };
     println!(
-        "| distance `|x_d|` (m) | stiffest `|λ|` (1/s), fixed origin | slowest stable rate (Hz), fixed origin | stiffest `|λ|`, re-anchored | slowest stable rate, re-anchored |"
+        "| distance `|x_d|` (m) | stiffest `|λ|` (1/s), fixed origin | slowest stable rate (Hz), fixed origin | re-anchored per sample: `|λ|` | rate | damping scheduled: `|λ|` | rate | body-frame law: `|λ|` | rate |"
     );
-    println!("| ---: | ---: | ---: | ---: | ---: |");
+    println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     let mut rows = Vec::new();
     for &dist in &DISTANCES {
-        let (lf, rf) = study(dist, false);
-        let (la, ra) = study(dist, true);
-        println!("| {dist} | {lf:.3} | {rf:.1} | {la:.3} | {ra:.1} |");
-        rows.push((dist, rf, ra));
+        let (lf, rf) = study(dist, Candidate::Fixed);
+        let (la, ra) = study(dist, Candidate::Reanchored);
+        let (ls, rs) = study(dist, Candidate::Scheduled);
+        let (lb, rb) = study(dist, Candidate::Body);
+        println!(
+            "| {dist} | {lf:.3} | {rf:.1} | {la:.3} | {ra:.1} | {ls:.3} | {rs:.1} | {lb:.3} | {rb:.1} |"
+        );
+        rows.push((dist, rf, ra, rs, rb));
     }
     let font = include_bytes!("../assets/DejaVuSans.ttf");
     let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, font);
@@ -65,7 +91,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .x_desc("distance of the desired position from the inertial origin (m)")
         .y_desc("rate (Hz)")
         .draw()?;
-    let pts = |f: fn(&(f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+    let pts = |f: fn(&(f64, f64, f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
         rows.iter()
             .filter(|r| r.0 > 0.0)
             .map(|r| (r.0, f(r)))
@@ -77,8 +103,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], RED));
     chart
         .draw_series(LineSeries::new(pts(|r| r.2), BLUE.stroke_width(2)))?
-        .label("re-anchored at the desired position")
+        .label("re-anchored at the desired position at each sample")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
+    chart
+        .draw_series(LineSeries::new(pts(|r| r.3), MAGENTA.stroke_width(2)))?
+        .label("damping scheduled on |x_d|")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], MAGENTA));
+    chart
+        .draw_series(LineSeries::new(pts(|r| r.4), GREEN.stroke_width(2)))?
+        .label("body-frame law (continuous time)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREEN));
     chart
         .draw_series(LineSeries::new(
             vec![(0.5, 100.0), (1500.0, 100.0)],

@@ -8,11 +8,13 @@
 
 use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
 use kirchhoff_dynamics::allocation::{Allocator, BoxLeastSquares, PseudoInverse};
+use kirchhoff_dynamics::body_frame::ErrorFrame;
 use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::error::equivariant_error;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, ModelTerms};
+use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw};
 use kirchhoff_dynamics::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use kirchhoff_dynamics::sim::{Divergence, Flow, IntegrationError, Sample};
 use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory};
@@ -20,7 +22,7 @@ use kirchhoff_dynamics::validation::{ParameterError, finite, non_negative, posit
 use kirchhoff_dynamics::vehicle::bluerov2;
 use kirchhoff_dynamics::vehicle::thrusters::{Thruster, Thrusters};
 use kirchhoff_lie::nalgebra::Vector3;
-use kirchhoff_lie::{SE3Cotangent, Wrench};
+use kirchhoff_lie::{LieGroup, SE3Cotangent, Wrench};
 
 /// The eight thrusters: where they sit and push, their limits and response (the limits and
 /// response the same for all eight).
@@ -182,8 +184,34 @@ pub struct SamplingParams {
     pub observer_gain: f64,
 }
 
+/// The law the controller flies and what it does about weight and buoyancy.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerParams {
+    /// The error the law measures: `"spatial"` (the paper's, about the inertial origin) or
+    /// `"body"` (the body-frame law, no lever arm; [`BodyFrameTracker`](kirchhoff_dynamics::body_frame::BodyFrameTracker)).
+    pub frame: ErrorFrame,
+    /// `"ignore"`, `"compensate"` (at the measured attitude) or `"credit"` (compensate, keeping
+    /// the righting moment as a potential) ([`RestoringLaw`]).
+    pub restoring: RestoringLaw,
+    /// The weight, buoyancy and centres the controller believes; by default the plant's
+    /// (`model_terms.restoring`). Give it to study a controller whose model is wrong.
+    pub restoring_model: Option<Restoring<f64>>,
+}
+
+impl Default for ControllerParams {
+    /// The paper's error, compensating the restoring wrench with the plant's own parameters.
+    fn default() -> Self {
+        Self {
+            frame: ErrorFrame::Spatial,
+            restoring: RestoringLaw::Compensate,
+            restoring_model: None,
+        }
+    }
+}
+
 /// Every parameter of `bluerov2-realistic`: those of the paper's scenario (the same names and
-/// schema) and the thrusters, allocation and sampling.
+/// schema) and the thrusters, allocation, sampling and the controller's options.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RealisticScenario {
@@ -206,6 +234,9 @@ pub struct RealisticScenario {
     pub allocation: AllocationParams,
     /// The sampling.
     pub sampling: SamplingParams,
+    /// The law and its treatment of weight and buoyancy.
+    #[serde(default)]
+    pub controller: ControllerParams,
 }
 
 /// Either allocator.
@@ -290,6 +321,7 @@ impl RealisticScenario {
         };
         let mut terms = bluerov2::damping();
         terms.current = Vector3::new(0.1, 0.05, 0.0);
+        terms.restoring = bluerov2::restoring();
         Self {
             vehicle: paper.vehicle,
             gains,
@@ -321,6 +353,7 @@ impl RealisticScenario {
                 reanchor: true,
                 observer_gain: 10.0,
             },
+            controller: ControllerParams::default(),
         }
     }
 
@@ -389,6 +422,13 @@ impl RealisticScenario {
             seed: s.seed,
             reanchor: s.reanchor,
             observer_gain: s.observer_gain,
+            frame: self.controller.frame,
+            restoring: RestoringFeedback::new(
+                self.controller.restoring,
+                self.controller
+                    .restoring_model
+                    .unwrap_or(self.model_terms.restoring),
+            )?,
         };
         settings.check()?;
         Ok(RealisticRun {
@@ -492,5 +532,48 @@ impl RealisticRun {
             (Err(IntegrationError::Stopped { .. }), Some(why)) => Err(why),
             (out, _) => out,
         }
+    }
+}
+
+/// What a realistic run costs and how well it tracks: the measures of the restoring study
+/// (`cargo run --release -p kirchhoff-sim --example restoring_study`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cost {
+    /// The largest `|T_i|` over the run (N).
+    pub peak_thrust: f64,
+    /// `√(mean over time and thrusters of T_i²)` at the recorded samples (N).
+    pub rms_thrust: f64,
+    /// The RMS position error over the second half of the run (m).
+    pub rms_position_error: f64,
+    /// The largest attitude error over the second half of the run (rad).
+    pub max_attitude_error: f64,
+}
+
+impl RealisticRun {
+    /// Flies the run and measures its [`Cost`]; fails as [`simulate`](Self::simulate) does.
+    pub fn cost(&self) -> Result<Cost, IntegrationError> {
+        let half = self.samples as f64 / self.settings.rate / 2.0;
+        let (mut peak, mut sum_sq, mut rows) = (0.0f64, 0.0, 0usize);
+        let (mut pos_sq, mut late, mut att) = (0.0, 0usize, 0.0f64);
+        self.simulate(|s| {
+            for t in s.control.thrusts {
+                peak = peak.max(t.abs());
+                sum_sq += t * t;
+            }
+            rows += 1;
+            if s.base.t >= half {
+                let d = &s.base.desired.q;
+                pos_sq += (s.base.x.q.translation - d.translation).norm_squared();
+                let e = d.rotation.inverse().compose(&s.base.x.q.rotation);
+                att = att.max(e.log().0.norm());
+                late += 1;
+            }
+        })?;
+        Ok(Cost {
+            peak_thrust: peak,
+            rms_thrust: (sum_sq / (8 * rows.max(1)) as f64).sqrt(),
+            rms_position_error: (pos_sq / late.max(1) as f64).sqrt(),
+            max_attitude_error: att,
+        })
     }
 }

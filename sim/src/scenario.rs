@@ -224,6 +224,7 @@ impl Scenario {
             t.linear_damping.iter().chain(&t.quadratic_damping),
             t.current.as_slice(),
         )?;
+        t.restoring.check()?;
         let helix = h.trajectory(&inertia);
         let d0 = helix.desired(0.0);
         let q0 = SE3::new(

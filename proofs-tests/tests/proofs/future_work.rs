@@ -357,3 +357,60 @@ fn lever_arm_candidates_exact() {
     refute_on::<Spatial, MovingOrigin>("origin moving with x_d: L̇_c = -dissipation", 74);
     prove::<DampingSchedule>("damping scheduled on |x_d|: L̇_E = -dissipation", 75);
 }
+
+/// The body-frame law with the credited restoring potential: along the plant with the
+/// potential, `d/dt (L_B + Ṽ(E)) = -ξᵀ K_d ξ`.
+struct BodyCredited;
+impl IdentityOn<General> for BodyCredited {
+    fn residual<S: Scalar>(p: &RestoringPoint<S>) -> Vec<S> {
+        let b = &p.base;
+        let t = BodyFrameTracker::new(b.inertia, b.gains);
+        let feedback = RestoringFeedback {
+            law: RestoringLaw::Credit,
+            model: p.restoring,
+        };
+        let w = t.wrench(&b.x, &b.d) + feedback.wrench_body(&b.x, &b.d);
+        let (xl, dl) = b.lifted(&(w + p.restoring.wrench(&b.x.q)));
+        let (inertia, gains) = b.dual_parts();
+        let td = BodyFrameTracker::new(inertia, gains);
+        let el = td.error(&xl, &dl);
+        let fd = RestoringFeedback {
+            law: RestoringLaw::Credit,
+            model: dual_restoring(&p.restoring),
+        };
+        let l = td.lyapunov(&el) + fd.potential(&el.e);
+        vec![l.du + t.dissipation(&t.error(&b.x, &b.d))]
+    }
+}
+
+#[test]
+fn body_frame_law_with_restoring_exact() {
+    prove_on::<General, BodyCredited>("body-frame law, credited: d/dt (L_B + Ṽ) = -ξᵀ K_d ξ", 76);
+}
+
+/// What crediting amounts to: (b) with `K^R_p - K_c` (`K_c = 2c₃ e₃e₃ᵀ`) is the same wrench as
+/// (a) with `K^R_p`, at every state; the righting moment can only stand in for potential gain.
+struct CreditIsRetunedCompensation;
+impl IdentityOn<General> for CreditIsRetunedCompensation {
+    fn residual<S: Scalar>(p: &RestoringPoint<S>) -> Vec<S> {
+        let b = &p.base;
+        let compensate = RestoringFeedback {
+            law: RestoringLaw::Compensate,
+            model: p.restoring,
+        };
+        let credit = RestoringFeedback {
+            law: RestoringLaw::Credit,
+            model: p.restoring,
+        };
+        let a = tracker(b).wrench(&b.x, &b.d) + compensate.wrench(&b.x, &b.d);
+        let mut retuned = *b;
+        retuned.gains.k_rp[(2, 2)] -= p.restoring.righting_stiffness() * S::two();
+        let c = tracker(&retuned).wrench(&b.x, &b.d) + credit.wrench(&b.x, &b.d);
+        diff(a.0.as_slice(), c.0.as_slice())
+    }
+}
+
+#[test]
+fn credit_is_compensation_with_retuned_gains_exact() {
+    prove_on::<General, CreditIsRetunedCompensation>("(b) with K^R_p - K_c = (a) with K^R_p", 77);
+}

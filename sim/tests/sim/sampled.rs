@@ -20,6 +20,8 @@ fn settings(observer_gain: f64, reanchor: bool) -> SampledSettings {
         seed: 1,
         reanchor,
         observer_gain,
+        frame: Default::default(),
+        restoring: Default::default(),
     }
 }
 
@@ -204,6 +206,53 @@ fn origin_study(distance: Option<f64>) -> (f64, f64) {
     (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
 }
 
+/// The continuous-time candidates of the origin study: the body-frame law's linearised loop is
+/// the same at any distance from the origin (no re-anchoring, no sampling needed for it), while
+/// a damping schedule `K^x_d / (1 + |x_d|²)` only slows the growth to linear.
+#[test]
+fn the_body_frame_law_does_not_stiffen_with_the_distance() {
+    use kirchhoff_dynamics::body_frame::BodyFrameTracker;
+    use kirchhoff_dynamics::linearization::{jacobian, law, plant, sampled_limit, spectral_radius};
+    use kirchhoff_lie::nalgebra::DMatrix;
+    let run = Scenario::paper().build().unwrap();
+    let d0 = run.helix.desired(0.0);
+    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
+    let at = |distance: f64, body: bool| {
+        let mut d = d0;
+        d.q.translation = d0.q.translation.normalize() * distance;
+        let k = if body {
+            let t = BodyFrameTracker::new(run.tracker.inertia.cast(), run.tracker.gains.cast());
+            let dd = d.cast();
+            jacobian(&d.state(), |y| t.wrench(y, &dd))
+        } else {
+            let mut t = run.tracker;
+            t.gains.k_xd /= 1.0 + distance * distance;
+            law(&t, &d.state(), &d)
+        };
+        let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
+        (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+    };
+    let (l0, r0) = at(0.0, true);
+    for distance in [2.0, 100.0, 1000.0] {
+        let (l, r) = at(distance, true);
+        assert!(
+            (l / l0 - 1.0).abs() < 1e-9,
+            "|λ| {l} at {distance} m, {l0} at 0"
+        );
+        assert!(
+            (r / r0 - 1.0).abs() < 0.02,
+            "rate {r} Hz at {distance} m, {r0} at 0"
+        );
+    }
+    assert!(r0 < 40.0, "{r0} Hz");
+    let (s100, _) = at(100.0, false);
+    let (s1000, _) = at(1000.0, false);
+    assert!(
+        (s1000 / s100 / 10.0 - 1.0).abs() < 0.1,
+        "scheduled: {s100} -> {s1000}: linear"
+    );
+}
+
 /// The study of the README ("The inertial origin"): with a fixed origin the stiffest mode and the
 /// slowest stable sampling rate grow like the square of the distance, and 100 Hz suffices only
 /// within about a metre; re-anchored, both are those at the origin, at any distance.
@@ -343,4 +392,31 @@ fn thruster_layouts_are_validated_and_flown() {
     let l = last.unwrap();
     let e = (l.x.q.translation - l.desired.q.translation).norm();
     assert!(e < 0.01, "{e} m off the helix after 40 s");
+}
+
+/// The restoring study's rows (`docs/studies.md`): with Wu's weight and buoyancy every law and
+/// either error converges on the realistic vehicle, and the costs are those of the table.
+#[test]
+fn every_restoring_law_flies_the_realistic_vehicle() {
+    use kirchhoff_dynamics::body_frame::ErrorFrame;
+    use kirchhoff_dynamics::restoring::RestoringLaw;
+    use kirchhoff_sim::realistic::RealisticScenario;
+    for frame in [ErrorFrame::Spatial, ErrorFrame::Body] {
+        for law in [
+            RestoringLaw::Ignore,
+            RestoringLaw::Compensate,
+            RestoringLaw::Credit,
+        ] {
+            let mut s = RealisticScenario::bluerov2();
+            s.controller.frame = frame;
+            s.controller.restoring = law;
+            let c = s.build().unwrap().cost().unwrap();
+            println!("{frame:?} {law:?}: {c:?}");
+            assert!(
+                c.rms_position_error < 3e-3 && c.max_attitude_error < 1e-2,
+                "{c:?}"
+            );
+            assert!(c.peak_thrust < 40.2 && c.rms_thrust < 2.6, "{c:?}");
+        }
+    }
 }
