@@ -196,6 +196,7 @@ pub struct ControllerParams {
     pub restoring: RestoringLaw,
     /// The weight, buoyancy and centres the controller believes; by default the plant's
     /// (`model_terms.restoring`). Give it to study a controller whose model is wrong.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub restoring_model: Option<Restoring<f64>>,
 }
 
@@ -211,9 +212,10 @@ impl Default for ControllerParams {
 }
 
 /// Every parameter of `bluerov2-realistic`: those of the paper's scenario (the same names and
-/// schema) and the thrusters, allocation, sampling and the controller's options.
+/// schema) and the thrusters, allocation, sampling and the controller's options. A file gives
+/// only what it changes; the rest is [`bluerov2`](Self::bluerov2)'s.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct RealisticScenario {
     /// The vehicle's inertia.
     pub vehicle: Inertia<f64, 6>,
@@ -237,6 +239,12 @@ pub struct RealisticScenario {
     /// The law and its treatment of weight and buoyancy.
     #[serde(default)]
     pub controller: ControllerParams,
+}
+
+impl Default for RealisticScenario {
+    fn default() -> Self {
+        Self::bluerov2()
+    }
 }
 
 /// Either allocator.

@@ -43,6 +43,13 @@ pub struct SweepSpec {
     pub max_current: f64,
     /// The gains are scaled by a factor uniform in `[1 - gain_error, 1 + gain_error]`.
     pub gain_error: f64,
+    /// The plant's centres of gravity and buoyancy are moved by vectors uniform in the ball of
+    /// this radius (m), unknown to the controller, which keeps the base's model (realistic
+    /// vehicle only).
+    pub max_centre_error: f64,
+    /// The plant's buoyancy is off by an amount uniform in `±net_buoyancy_error` (N), so that
+    /// `W - B` is, unknown to the controller (realistic vehicle only).
+    pub net_buoyancy_error: f64,
     /// Horizon of each run (s).
     pub horizon: f64,
     /// Converged: position error below this (m) …
@@ -63,7 +70,7 @@ pub struct SweepSpec {
 /// The scenarios a sweep varies: the ideal model's runs start from `ideal`, the realistic
 /// vehicle's from `realistic`. By default the paper's (`bluerov2-helix`) and
 /// `bluerov2-realistic`; `kirchhoff sweep --config FILE` sets one from a scenario file.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SweepBase {
     /// The scenario of the ideal model's runs.
@@ -72,14 +79,6 @@ pub struct SweepBase {
     pub realistic: RealisticScenario,
 }
 
-impl Default for SweepBase {
-    fn default() -> Self {
-        Self {
-            ideal: Scenario::paper(),
-            realistic: RealisticScenario::bluerov2(),
-        }
-    }
-}
 
 impl Default for SweepSpec {
     /// 100 samples, seed 1, attitude errors up to π, no other variation, the paper's 30 s,
@@ -94,6 +93,8 @@ impl Default for SweepSpec {
             inertia_error: 0.0,
             max_current: 0.0,
             gain_error: 0.0,
+            max_centre_error: 0.0,
+            net_buoyancy_error: 0.0,
             horizon: 30.0,
             position_tolerance: 0.01,
             attitude_tolerance: 0.01,
@@ -123,6 +124,12 @@ pub struct SweepRow {
     pub current: [f64; 3],
     /// Scale of the gains.
     pub gain_scale: f64,
+    /// The error of the plant's centre of gravity (m).
+    pub centre_of_gravity_error: [f64; 3],
+    /// The error of the plant's centre of buoyancy (m).
+    pub centre_of_buoyancy_error: [f64; 3],
+    /// The error of the plant's buoyancy (N).
+    pub buoyancy_error: f64,
     /// Whether it converged.
     pub converged: bool,
     /// The settling time (s), if it converged.
@@ -209,6 +216,10 @@ impl SweepSpec {
             core::array::from_fn(|_| 1.0 + self.inertia_error * s.symmetric());
         let current = s.ball(self.max_current);
         let gain_scale = 1.0 + self.gain_error * s.symmetric();
+        // drawn after the earlier variations, so that those are as before for any spec
+        let centre_of_gravity_error = s.ball(self.max_centre_error);
+        let centre_of_buoyancy_error = s.ball(self.max_centre_error);
+        let buoyancy_error = self.net_buoyancy_error * s.symmetric();
         SweepRow {
             index,
             angle,
@@ -218,6 +229,9 @@ impl SweepSpec {
             inertia_scale,
             current,
             gain_scale,
+            centre_of_gravity_error,
+            centre_of_buoyancy_error,
+            buoyancy_error,
             converged: false,
             settling_time: None,
             peak_torque: 0.0,
@@ -266,6 +280,8 @@ impl SweepSpec {
             ("sweep inertia_error", self.inertia_error),
             ("sweep max_current", self.max_current),
             ("sweep gain_error", self.gain_error),
+            ("sweep max_centre_error", self.max_centre_error),
+            ("sweep net_buoyancy_error", self.net_buoyancy_error),
             ("sweep position_tolerance", self.position_tolerance),
             ("sweep attitude_tolerance", self.attitude_tolerance),
         ] {
@@ -284,6 +300,13 @@ impl SweepSpec {
                 what: "sweep inertia_error",
                 value: self.inertia_error,
                 requirement: "below 1 (the scales stay positive)",
+            });
+        }
+        if !self.realistic && (self.max_centre_error > 0.0 || self.net_buoyancy_error > 0.0) {
+            return Err(ParameterError::Inconsistent {
+                what: "sweep max_centre_error, net_buoyancy_error",
+                reason: "need the realistic vehicle (--realistic): the ideal model's controller \
+                         has no model of weight and buoyancy to be wrong",
             });
         }
         self.base.ideal.build()?;
@@ -343,6 +366,13 @@ impl SweepSpec {
             let mut r = self.realistic_scenario(row.index);
             vary(&mut r.perturbation, &mut r.gains, row);
             r.model_terms = with_current(&r.model_terms, row.current);
+            // the controller keeps the base's weight and buoyancy; the plant's are off
+            let nominal = r.model_terms.restoring;
+            r.controller.restoring_model = Some(r.controller.restoring_model.unwrap_or(nominal));
+            let plant = &mut r.model_terms.restoring;
+            plant.center_of_gravity += Vector3::from(row.centre_of_gravity_error);
+            plant.center_of_buoyancy += Vector3::from(row.centre_of_buoyancy_error);
+            plant.buoyancy += row.buoyancy_error;
             let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
             let mut run = r.build().map_err(|e| e.to_string())?;
             run.plant.ideal.inertia = plant_inertia;
@@ -462,7 +492,7 @@ impl Judge {
 impl SweepRow {
     /// The CSV columns.
     pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
-J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,converged,settling_time,peak_torque,\
+J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,drg1,drg2,drg3,drb1,drb2,drb3,dB,converged,settling_time,peak_torque,\
 peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,failure";
 
     /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
@@ -479,6 +509,9 @@ peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,fa
                 .chain(r.inertia_scale)
                 .chain(r.current)
                 .chain(core::iter::once(r.gain_scale))
+                .chain(r.centre_of_gravity_error)
+                .chain(r.centre_of_buoyancy_error)
+                .chain(core::iter::once(r.buoyancy_error))
                 // the table prints a negative zero as 0
                 .map(|x| (x + 0.0).to_bits())
                 .collect()
@@ -497,7 +530,10 @@ peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,fa
             .chain(&self.momentum)
             .chain(&self.inertia_scale)
             .chain(&self.current)
-            .chain(core::iter::once(&self.gain_scale));
+            .chain(core::iter::once(&self.gain_scale))
+            .chain(&self.centre_of_gravity_error)
+            .chain(&self.centre_of_buoyancy_error)
+            .chain(core::iter::once(&self.buoyancy_error));
         // `+ 0.0` prints a negative zero as 0
         v.extend(nums.map(|x| format!("{:e}", x + 0.0)));
         v.push(if self.converged { "yes" } else { "no" }.into());

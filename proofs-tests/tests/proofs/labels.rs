@@ -25,6 +25,10 @@ const LABELS: [(&str, u32); 16] = [
     ("eq:dot_potential", 17),
 ];
 
+/// Labels of the equations this project adds beyond the paper (`docs/math.md`, sections 11 and
+/// 12): held to the same rule.
+const OWN_LABELS: [&str; 3] = ["eq:restoring", "eq:body_law", "eq:body_lyapunov"];
+
 /// The text of every `.rs` file below `dirs` (relative to the workspace root), but this one.
 fn sources(dirs: &[&str]) -> String {
     fn walk(dir: &Path, out: &mut String) {
@@ -62,7 +66,7 @@ fn every_equation_label_is_cited_in_the_code_and_in_a_test() {
     ])
     .to_lowercase();
     let mut missing = Vec::new();
-    for (label, _) in LABELS {
+    for label in LABELS.map(|l| l.0).into_iter().chain(OWN_LABELS) {
         if !code.contains(&format!("`{label}`")) {
             missing.push(format!(
                 "{label}: not in the documentation of lie/, dynamics/ or codegen/"
@@ -87,6 +91,12 @@ fn the_math_notes_give_every_label_with_its_printed_number() {
     let mut missing = Vec::new();
     for (label, number) in LABELS {
         let row = format!("| `{label}` | ({number}) |");
+        if !table.contains(&row) {
+            missing.push(row);
+        }
+    }
+    for label in OWN_LABELS {
+        let row = format!("| `{label}` | (not in the paper) |");
         if !table.contains(&row) {
             missing.push(row);
         }

@@ -420,3 +420,45 @@ fn every_restoring_law_flies_the_realistic_vehicle() {
         }
     }
 }
+
+/// A sweep's restoring errors move the plant's centres and buoyancy, not the controller's
+/// model; they need the realistic vehicle.
+#[test]
+fn sweeps_vary_the_restoring_parameters_unknown_to_the_controller() {
+    use kirchhoff_sim::sweep::SweepSpec;
+    let spec = SweepSpec {
+        samples: 4,
+        horizon: 10.0,
+        max_centre_error: 0.02,
+        net_buoyancy_error: 5.0,
+        realistic: true,
+        ..SweepSpec::default()
+    };
+    spec.check().unwrap();
+    let rows: Vec<_> = (0..4).map(|i| spec.sample(i)).collect();
+    for r in &rows {
+        let g = kirchhoff_lie::nalgebra::Vector3::from(r.centre_of_gravity_error).norm();
+        assert!(
+            g > 0.0 && g <= 0.02 && r.buoyancy_error.abs() <= 5.0,
+            "{r:?}"
+        );
+        assert!(r.failure.is_none(), "{r:?}");
+    }
+    // the rows differ by their restoring errors: the plant changed
+    assert_ne!(rows[0].final_position_error, rows[1].final_position_error);
+    // without restoring errors the earlier variations are as before (drawn first)
+    let plain = SweepSpec {
+        max_centre_error: 0.0,
+        net_buoyancy_error: 0.0,
+        ..spec
+    };
+    assert_eq!(plain.variation(2).angle, spec.variation(2).angle);
+    let ideal = SweepSpec {
+        realistic: false,
+        ..spec
+    };
+    assert!(
+        ideal.check().is_err(),
+        "the ideal model has no restoring model to be wrong"
+    );
+}

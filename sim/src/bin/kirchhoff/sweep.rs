@@ -674,27 +674,30 @@ fn parse_row(line: &str) -> Result<SweepRow, RunError> {
         },
         current: arr(20)?,
         gain_scale: num(23)?,
-        converged: match f[24] {
+        centre_of_gravity_error: arr(24)?,
+        centre_of_buoyancy_error: arr(27)?,
+        buoyancy_error: num(30)?,
+        converged: match f[31] {
             "yes" => true,
             "no" => false,
             _ => return Err(bad()),
         },
-        settling_time: if f[25].is_empty() {
+        settling_time: if f[32].is_empty() {
             None
         } else {
-            Some(num(25)?)
+            Some(num(32)?)
         },
-        peak_torque: num(26)?,
-        peak_force: num(27)?,
-        peak_thrust: if f[28].is_empty() {
+        peak_torque: num(33)?,
+        peak_force: num(34)?,
+        peak_thrust: if f[35].is_empty() {
             None
         } else {
-            Some(num(28)?)
+            Some(num(35)?)
         },
-        final_position_error: num(29)?,
-        final_attitude_error: num(30)?,
-        largest_rise: num(31)?,
-        failure: (!f[32].is_empty()).then(|| f[32].to_string()),
+        final_position_error: num(36)?,
+        final_attitude_error: num(37)?,
+        largest_rise: num(38)?,
+        failure: (!f[39].is_empty()).then(|| f[39].to_string()),
     };
     // printing it again gives the line: nothing in it was lost or altered in reading
     if row.csv() != line {
