@@ -46,11 +46,7 @@ fn main() {
     let tracker = Tracker::new(inertia, Heading { k_p: 8.0, k_d: 6.0 });
     let plant = LiePoisson::<SO2<f64>, 1>::new(inertia);
     let reference = CurveTrajectory::new(Sweep, inertia);
-    let loop_ = ClosedLoop {
-        plant: &plant,
-        tracker: &tracker,
-        trajectory: &reference,
-    };
+    let loop_ = ClosedLoop::new(&plant, &tracker, &reference);
     let x0 = SO2Cotangent::new(SO2::from_angle(2.0), Momentum::zero());
     let mut l = Vec::new();
     simulate(

@@ -42,11 +42,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Momentum::zero(),
     );
     let settings = StepSettings::new(1e-3, 20.0, 1000)?;
-    let cl = ClosedLoop {
-        plant: &plant,
-        tracker: &tracker,
-        trajectory: &reference,
-    };
+    let cl = ClosedLoop::new(&plant, &tracker, &reference);
     let mut last_l = f64::INFINITY;
     let mut monotone = true;
     println!("    t      L_E          attitude error (rad)");

@@ -19,7 +19,7 @@
 //! `𝕀̄`), and the law cancels the gyroscopic term `ad*_U P` rather than shaping it. On the
 //! trajectory (`E = I`, `ξ = 0`) it is the feed-forward `W_d`.
 
-use crate::controller::TrackingGains;
+use crate::controller::{Controller, TrackingGains};
 use crate::error::Desired;
 use crate::inertia::Inertia;
 use kirchhoff_lie::{Cotangent, LieGroup, Scalar, Twist, Wrench};
@@ -126,5 +126,19 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> BodyFrameTracker<G,
     #[inline]
     pub fn dissipation(&self, err: &BodyError<G, N>) -> G::Scalar {
         self.gains.damping(&err.xi).pair(&err.xi)
+    }
+}
+
+impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Controller<G, N>
+    for BodyFrameTracker<G, N, K>
+{
+    #[inline]
+    fn wrench(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> Wrench<G::Scalar, N> {
+        BodyFrameTracker::wrench(self, x, d)
+    }
+    /// `(L_B, ξᵀ K_d ξ)`.
+    fn certificate(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> (G::Scalar, G::Scalar) {
+        let e = self.error(x, d);
+        (self.lyapunov(&e), self.dissipation(&e))
     }
 }

@@ -91,6 +91,29 @@ impl<S: Scalar> TrackingGains<SE2<S>, 3> for SE2Gains<S> {
     }
 }
 
+/// A tracking controller on `G ⋉ g*`: its wrench at a state and desired sample, and the
+/// certificate of its closed loop on the model it is designed for, `(L, D)` with
+/// `L̇ = -D ≤ 0`. What [`ClosedLoop`](crate::sim::ClosedLoop) flies and records; implement it
+/// to fly a controller of your own.
+pub trait Controller<G: LieGroup<N>, const N: usize> {
+    /// The body-frame wrench.
+    fn wrench(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> Wrench<G::Scalar, N>;
+    /// The Lyapunov function and the dissipation at `(x, d)`.
+    fn certificate(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> (G::Scalar, G::Scalar);
+}
+
+impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Controller<G, N> for Tracker<G, N, K> {
+    #[inline]
+    fn wrench(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> Wrench<G::Scalar, N> {
+        Tracker::wrench(self, x, d)
+    }
+    /// `(L_E, U_Eᵀ K_d U_E)`.
+    fn certificate(&self, x: &Cotangent<G, N>, d: &Desired<G, N>) -> (G::Scalar, G::Scalar) {
+        let e = equivariant_error(x, d, &self.inertia);
+        (self.lyapunov(&e), self.dissipation(&e))
+    }
+}
+
 /// The equivariant tracking controller on `G ⋉ g*` with inertia `𝕀` and gains `K`
 /// (a [`TrackingGains`] of `G`: the potential `Φ` and the damping `K_d`).
 #[derive(Clone, Copy, Debug)]

@@ -334,3 +334,61 @@ impl<S: Scalar> RestoringFeedback<S> {
         }
     }
 }
+
+/// A tracker on SE(3) with a restoring term: the paper's
+/// ([`SE3Tracker`](crate::controller::SE3Tracker)) or the body-frame one, plus
+/// [`RestoringFeedback`]; its certificate adds the credited `Ṽ` for `Credit`.
+#[derive(Clone, Copy, Debug)]
+pub struct WithRestoring<C, S: Scalar> {
+    /// The tracker.
+    pub tracker: C,
+    /// Its term for weight and buoyancy.
+    pub feedback: RestoringFeedback<S>,
+}
+
+impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>>
+    crate::controller::Controller<SE3<S>, 6>
+    for WithRestoring<crate::controller::Tracker<SE3<S>, 6, K>, S>
+{
+    fn wrench(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> Wrench<S, 6> {
+        // the tracker's wrench itself when nothing is added (no `+ 0` to change a `-0`)
+        match self.feedback.law {
+            RestoringLaw::Ignore => self.tracker.wrench(x, d),
+            _ => self.tracker.wrench(x, d) + self.feedback.wrench(x, d),
+        }
+    }
+    /// `(L_E + Ṽ(Q_E), U_Eᵀ K_d U_E)`.
+    fn certificate(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> (S, S) {
+        let (l, diss) = self.tracker.certificate(x, d);
+        match self.feedback.law {
+            RestoringLaw::Credit => (
+                l + self.feedback.potential(&x.q.compose(&d.q.inverse())),
+                diss,
+            ),
+            _ => (l, diss),
+        }
+    }
+}
+
+impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>>
+    crate::controller::Controller<SE3<S>, 6>
+    for WithRestoring<crate::body_frame::BodyFrameTracker<SE3<S>, 6, K>, S>
+{
+    fn wrench(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> Wrench<S, 6> {
+        match self.feedback.law {
+            RestoringLaw::Ignore => self.tracker.wrench(x, d),
+            _ => self.tracker.wrench(x, d) + self.feedback.wrench_body(x, d),
+        }
+    }
+    /// `(L_B + Ṽ(E), ξᵀ K_d ξ)`.
+    fn certificate(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> (S, S) {
+        let (l, diss) = self.tracker.certificate(x, d);
+        match self.feedback.law {
+            RestoringLaw::Credit => (
+                l + self.feedback.potential(&d.q.inverse().compose(&x.q)),
+                diss,
+            ),
+            _ => (l, diss),
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! The closed loop and the simulation drivers: fixed-step RKMK4 ([`simulate`]) and
 //! error-controlled RKMK 5(4) ([`simulate_adaptive`]).
 
-use crate::controller::{Tracker, TrackingGains};
+use crate::controller::Controller;
 use crate::error::Desired;
 use crate::integrator::{PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
 use crate::model::Plant;
@@ -10,21 +10,43 @@ use crate::validation::{ParameterError, positive};
 use core::ops::ControlFlow;
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, Scalar, Twist, Wrench};
 
-/// Plant + tracker + desired trajectory: the closed-loop vector field.
+/// Plant + controller + desired trajectory: the closed-loop vector field. The controller is any
+/// [`Controller`]: the paper's [`Tracker`](crate::controller::Tracker), the
+/// [`BodyFrameTracker`](crate::body_frame::BodyFrameTracker), one with a restoring term
+/// ([`WithRestoring`](crate::restoring::WithRestoring)) or a user's; the recorded `L` and
+/// dissipation are its certificate's.
 pub struct ClosedLoop<'a, P, K, T, G: LieGroup<N>, const N: usize> {
     /// The simulated system (may contain terms the controller does not model).
     pub plant: &'a P,
     /// The controller.
-    pub tracker: &'a Tracker<G, N, K>,
+    pub tracker: &'a K,
     /// The reference.
     pub trajectory: &'a T,
+    group: core::marker::PhantomData<fn() -> G>,
+}
+
+impl<'a, P, K, T, G: LieGroup<N>, const N: usize> ClosedLoop<'a, P, K, T, G, N>
+where
+    P: Plant<G, N>,
+    K: Controller<G, N>,
+    T: Trajectory<G, N>,
+{
+    /// The closed loop of a plant, a controller and a reference.
+    pub fn new(plant: &'a P, controller: &'a K, trajectory: &'a T) -> Self {
+        Self {
+            plant,
+            tracker: controller,
+            trajectory,
+            group: core::marker::PhantomData,
+        }
+    }
 }
 
 impl<G, P, K, T, const N: usize> PhaseFlow<G, N> for ClosedLoop<'_, P, K, T, G, N>
 where
     G: LieGroup<N>,
     P: Plant<G, N>,
-    K: TrackingGains<G, N>,
+    K: Controller<G, N>,
     T: Trajectory<G, N>,
 {
     #[inline]
@@ -247,7 +269,7 @@ where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
     P: Plant<G, N>,
-    K: TrackingGains<G, N>,
+    K: Controller<G, N>,
     T: Trajectory<G, N>,
     F: Flow,
 {
@@ -286,7 +308,7 @@ where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
     P: Plant<G, N>,
-    K: TrackingGains<G, N>,
+    K: Controller<G, N>,
     T: Trajectory<G, N>,
     F: Flow,
 {
@@ -337,7 +359,7 @@ impl Watch {
     where
         G: LieGroup<N>,
         G::Scalar: Real,
-        K: TrackingGains<G, N>,
+        K: Controller<G, N>,
         T: Trajectory<G, N>,
         F: Flow,
     {
@@ -362,7 +384,7 @@ impl Watch {
     where
         G: LieGroup<N>,
         G::Scalar: Real,
-        K: TrackingGains<G, N>,
+        K: Controller<G, N>,
         T: Trajectory<G, N>,
         F: Flow,
     {
@@ -430,18 +452,18 @@ fn sample<G, P, K, T, const N: usize>(
 ) -> Sample<G, N>
 where
     G: LieGroup<N>,
-    K: TrackingGains<G, N>,
+    K: Controller<G, N>,
     T: Trajectory<G, N>,
 {
     let desired = closed_loop.trajectory.desired(t);
-    let out = closed_loop.tracker.control(x, &desired);
+    let (lyapunov, dissipation) = closed_loop.tracker.certificate(x, &desired);
     Sample {
         t,
         x: *x,
         desired,
-        wrench: out.wrench,
-        lyapunov: closed_loop.tracker.lyapunov(&out.error),
-        dissipation: closed_loop.tracker.dissipation(&out.error),
+        wrench: closed_loop.tracker.wrench(x, &desired),
+        lyapunov,
+        dissipation,
     }
 }
 
@@ -759,7 +781,7 @@ where
     G: LieGroup<N> + Renormalize,
     G::Scalar: Real,
     P: Plant<G, N>,
-    K: TrackingGains<G, N>,
+    K: Controller<G, N>,
     T: Trajectory<G, N>,
     F: Flow,
 {

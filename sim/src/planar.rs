@@ -178,11 +178,7 @@ impl PlanarRun {
         &self,
         record: impl FnMut(&SE2Sample) -> F,
     ) -> Result<(SE2Cotangent<f64>, Option<AdaptiveStats>), IntegrationError> {
-        let cl = ClosedLoop {
-            plant: &self.plant,
-            tracker: &self.tracker,
-            trajectory: &self.reference,
-        };
+        let cl = ClosedLoop::new(&self.plant, &self.tracker, &self.reference);
         simulate_with(&cl, self.x0, &self.settings, self.adaptive.as_ref(), record)
     }
 

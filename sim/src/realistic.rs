@@ -6,15 +6,16 @@
 //! (saturation, sampling, delay, noise, re-anchoring and unmodelled damping are outside it);
 //! what the run shows is measured.
 
-use crate::scenario::{IntegratorParams, Method, Perturbation, SE3Sample, Scenario};
+use crate::scenario::{
+    ControllerParams, IntegratorParams, Method, Perturbation, SE3Sample, Scenario,
+};
 use kirchhoff_dynamics::allocation::{Allocator, BoxLeastSquares, PseudoInverse};
-use kirchhoff_dynamics::body_frame::ErrorFrame;
 use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::error::equivariant_error;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, ModelTerms};
-use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw};
+use kirchhoff_dynamics::restoring::RestoringLaw;
 use kirchhoff_dynamics::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
 use kirchhoff_dynamics::sim::{Divergence, Flow, IntegrationError, Sample};
 use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory};
@@ -184,33 +185,6 @@ pub struct SamplingParams {
     pub observer_gain: f64,
 }
 
-/// The law the controller flies and what it does about weight and buoyancy.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ControllerParams {
-    /// The error the law measures: `"spatial"` (the paper's, about the inertial origin) or
-    /// `"body"` (the body-frame law, no lever arm; [`BodyFrameTracker`](kirchhoff_dynamics::body_frame::BodyFrameTracker)).
-    pub frame: ErrorFrame,
-    /// `"ignore"`, `"compensate"` (at the measured attitude) or `"credit"` (compensate, keeping
-    /// the righting moment as a potential) ([`RestoringLaw`]).
-    pub restoring: RestoringLaw,
-    /// The weight, buoyancy and centres the controller believes; by default the plant's
-    /// (`model_terms.restoring`). Give it to study a controller whose model is wrong.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub restoring_model: Option<Restoring<f64>>,
-}
-
-impl Default for ControllerParams {
-    /// The paper's error, compensating the restoring wrench with the plant's own parameters.
-    fn default() -> Self {
-        Self {
-            frame: ErrorFrame::Spatial,
-            restoring: RestoringLaw::Compensate,
-            restoring_model: None,
-        }
-    }
-}
-
 /// Every parameter of `bluerov2-realistic`: those of the paper's scenario (the same names and
 /// schema) and the thrusters, allocation, sampling and the controller's options. A file gives
 /// only what it changes; the rest is [`bluerov2`](Self::bluerov2)'s.
@@ -236,8 +210,8 @@ pub struct RealisticScenario {
     pub allocation: AllocationParams,
     /// The sampling.
     pub sampling: SamplingParams,
-    /// The law and its treatment of weight and buoyancy.
-    #[serde(default)]
+    /// The law and its treatment of weight and buoyancy (by default the paper's error,
+    /// compensating the plant's restoring wrench).
     pub controller: ControllerParams,
 }
 
@@ -361,7 +335,10 @@ impl RealisticScenario {
                 reanchor: true,
                 observer_gain: 10.0,
             },
-            controller: ControllerParams::default(),
+            controller: ControllerParams {
+                restoring: RestoringLaw::Compensate,
+                ..ControllerParams::default()
+            },
         }
     }
 
@@ -374,6 +351,7 @@ impl RealisticScenario {
             perturbation: self.perturbation,
             integrator: self.integrator,
             model_terms: self.model_terms,
+            controller: self.controller,
         }
     }
 
@@ -431,12 +409,7 @@ impl RealisticScenario {
             reanchor: s.reanchor,
             observer_gain: s.observer_gain,
             frame: self.controller.frame,
-            restoring: RestoringFeedback::new(
-                self.controller.restoring,
-                self.controller
-                    .restoring_model
-                    .unwrap_or(self.model_terms.restoring),
-            )?,
+            restoring: self.controller.feedback(&self.model_terms)?,
         };
         settings.check()?;
         Ok(RealisticRun {

@@ -14,10 +14,13 @@
 //! The initial wrench exceeds the thrusters' limits (the perturbation is a 4.8 rad rotation);
 //! the summary reports it.
 
-use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
+use kirchhoff_dynamics::body_frame::{BodyFrameTracker, ErrorFrame};
+use kirchhoff_dynamics::controller::{Controller, SE3Tracker, Tracker};
+use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, LiePoisson, ModelTerms};
+use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw, WithRestoring};
 use kirchhoff_dynamics::sim::{
     AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
     StepSettings, simulate_adaptive, simulate_with,
@@ -26,7 +29,7 @@ use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory, Trajectory};
 use kirchhoff_dynamics::validation::{ParameterError, current_needs_damping, finite};
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
-use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
+use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist, Wrench};
 
 /// The initial perturbation from the desired state at `t = 0`.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -120,6 +123,91 @@ pub enum Method {
     Rkmk45,
 }
 
+/// The law the controller flies and what it does about weight and buoyancy.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerParams {
+    /// The error the law measures: `"spatial"` (the paper's, about the inertial origin) or
+    /// `"body"` (the body-frame law, no lever arm; [`BodyFrameTracker`]).
+    pub frame: ErrorFrame,
+    /// `"ignore"`, `"compensate"` (at the measured attitude) or `"credit"` (compensate, keeping
+    /// the righting moment as a potential) ([`RestoringLaw`]).
+    pub restoring: RestoringLaw,
+    /// The weight, buoyancy and centres the controller believes; by default the plant's
+    /// (`model_terms.restoring`). Give it to study a controller whose model is wrong.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub restoring_model: Option<Restoring<f64>>,
+}
+
+impl Default for ControllerParams {
+    /// The paper's law: its error, nothing for weight and buoyancy.
+    fn default() -> Self {
+        Self {
+            frame: ErrorFrame::Spatial,
+            restoring: RestoringLaw::Ignore,
+            restoring_model: None,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// The validated restoring term, with the plant's weight and buoyancy unless
+    /// `restoring_model` is given.
+    pub fn feedback(
+        &self,
+        plant: &ModelTerms<f64>,
+    ) -> Result<RestoringFeedback<f64>, ParameterError> {
+        RestoringFeedback::new(
+            self.restoring,
+            self.restoring_model.unwrap_or(plant.restoring),
+        )
+    }
+
+    /// The controller of a run: the tracker in the chosen frame with the restoring term.
+    pub fn controller(
+        &self,
+        tracker: &SE3Tracker<f64>,
+        plant: &ModelTerms<f64>,
+    ) -> Result<ScenarioController, ParameterError> {
+        let feedback = self.feedback(plant)?;
+        Ok(match self.frame {
+            ErrorFrame::Spatial => ScenarioController::Spatial(WithRestoring {
+                tracker: *tracker,
+                feedback,
+            }),
+            ErrorFrame::Body => ScenarioController::Body(WithRestoring {
+                tracker: BodyFrameTracker::new(tracker.inertia, tracker.gains),
+                feedback,
+            }),
+        })
+    }
+}
+
+/// A scenario's controller: the paper's tracker or the body-frame one, with a restoring term.
+#[derive(Clone, Copy, Debug)]
+pub enum ScenarioController {
+    /// The paper's error.
+    Spatial(WithRestoring<SE3Tracker<f64>, f64>),
+    /// The body-frame error.
+    Body(WithRestoring<BodyFrameTracker<SE3<f64>, 6, SE3Gains<f64>>, f64>),
+}
+
+impl Controller<SE3<f64>, 6> for ScenarioController {
+    #[inline]
+    fn wrench(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> Wrench<f64, 6> {
+        match self {
+            Self::Spatial(c) => c.wrench(x, d),
+            Self::Body(c) => c.wrench(x, d),
+        }
+    }
+    fn certificate(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> (f64, f64) {
+        match self {
+            Self::Spatial(c) => c.certificate(x, d),
+            Self::Body(c) => c.certificate(x, d),
+        }
+    }
+}
+
 /// Every parameter of a run.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -136,6 +224,8 @@ pub struct Scenario {
     pub integrator: IntegratorParams,
     /// Extra model terms (all zero: the paper's ideal fluid).
     pub model_terms: ModelTerms<f64>,
+    /// The law the controller flies (by default the paper's).
+    pub controller: ControllerParams,
 }
 
 impl Default for Scenario {
@@ -169,6 +259,7 @@ impl Scenario {
             },
             integrator: IntegratorParams::rkmk4(1e-3, 30.0, 10),
             model_terms: ModelTerms::default(),
+            controller: ControllerParams::default(),
         }
     }
 
@@ -234,12 +325,14 @@ impl Scenario {
         );
         let x0 = SE3Cotangent::new(q0, Momentum::from_fn(|k| p.momentum[k]));
         let terms = *t;
+        let tracker = Tracker { inertia, gains };
         Ok(Run {
             plant: Kirchhoff {
                 ideal: LiePoisson::new(inertia),
                 terms: (!terms.is_zero()).then_some(terms),
             },
-            tracker: Tracker { inertia, gains },
+            tracker,
+            controller: self.controller.controller(&tracker, &terms)?,
             helix,
             x0,
             settings,
@@ -253,8 +346,10 @@ impl Scenario {
 pub struct Run {
     /// The simulated vehicle.
     pub plant: Kirchhoff<f64>,
-    /// The controller (designed for the ideal model).
+    /// The paper's tracker (designed for the ideal model).
     pub tracker: SE3Tracker<f64>,
+    /// What flies: the tracker in the scenario's frame with its restoring term.
+    pub controller: ScenarioController,
     /// The reference.
     pub helix: HelixTrajectory,
     /// The initial state.
@@ -299,12 +394,8 @@ impl Run {
 
     fn closed_loop(
         &self,
-    ) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Gains<f64>, HelixTrajectory, SE3<f64>, 6> {
-        ClosedLoop {
-            plant: &self.plant,
-            tracker: &self.tracker,
-            trajectory: &self.helix,
-        }
+    ) -> ClosedLoop<'_, Kirchhoff<f64>, ScenarioController, HelixTrajectory, SE3<f64>, 6> {
+        ClosedLoop::new(&self.plant, &self.controller, &self.helix)
     }
 
     /// Simulates and keeps every output sample.

@@ -44,11 +44,10 @@ pub struct SweepSpec {
     /// The gains are scaled by a factor uniform in `[1 - gain_error, 1 + gain_error]`.
     pub gain_error: f64,
     /// The plant's centres of gravity and buoyancy are moved by vectors uniform in the ball of
-    /// this radius (m), unknown to the controller, which keeps the base's model (realistic
-    /// vehicle only).
+    /// this radius (m), unknown to the controller, which keeps the base's model.
     pub max_centre_error: f64,
     /// The plant's buoyancy is off by an amount uniform in `±net_buoyancy_error` (N), so that
-    /// `W - B` is, unknown to the controller (realistic vehicle only).
+    /// `W - B` is, unknown to the controller.
     pub net_buoyancy_error: f64,
     /// Horizon of each run (s).
     pub horizon: f64,
@@ -78,7 +77,6 @@ pub struct SweepBase {
     /// The scenario of the realistic vehicle's runs.
     pub realistic: RealisticScenario,
 }
-
 
 impl Default for SweepSpec {
     /// 100 samples, seed 1, attitude errors up to π, no other variation, the paper's 30 s,
@@ -302,13 +300,6 @@ impl SweepSpec {
                 requirement: "below 1 (the scales stay positive)",
             });
         }
-        if !self.realistic && (self.max_centre_error > 0.0 || self.net_buoyancy_error > 0.0) {
-            return Err(ParameterError::Inconsistent {
-                what: "sweep max_centre_error, net_buoyancy_error",
-                reason: "need the realistic vehicle (--realistic): the ideal model's controller \
-                         has no model of weight and buoyancy to be wrong",
-            });
-        }
         self.base.ideal.build()?;
         self.base.realistic.build()?;
         if self.realistic {
@@ -344,6 +335,7 @@ impl SweepSpec {
         let mut sc = self.ideal_scenario();
         vary(&mut sc.perturbation, &mut sc.gains, row);
         sc.model_terms = with_current(&sc.model_terms, row.current);
+        with_restoring_error(&mut sc.model_terms, &mut sc.controller, row);
         sc
     }
 
@@ -366,13 +358,7 @@ impl SweepSpec {
             let mut r = self.realistic_scenario(row.index);
             vary(&mut r.perturbation, &mut r.gains, row);
             r.model_terms = with_current(&r.model_terms, row.current);
-            // the controller keeps the base's weight and buoyancy; the plant's are off
-            let nominal = r.model_terms.restoring;
-            r.controller.restoring_model = Some(r.controller.restoring_model.unwrap_or(nominal));
-            let plant = &mut r.model_terms.restoring;
-            plant.center_of_gravity += Vector3::from(row.centre_of_gravity_error);
-            plant.center_of_buoyancy += Vector3::from(row.centre_of_buoyancy_error);
-            plant.buoyancy += row.buoyancy_error;
+            with_restoring_error(&mut r.model_terms, &mut r.controller, row);
             let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
             let mut run = r.build().map_err(|e| e.to_string())?;
             run.plant.ideal.inertia = plant_inertia;
@@ -423,6 +409,21 @@ fn with_current(terms: &ModelTerms<f64>, current: [f64; 3]) -> ModelTerms<f64> {
     }
     t.current = Vector3::from(current);
     t
+}
+
+/// A row's restoring errors move the plant's centres and buoyancy; the controller keeps the
+/// base's model of them.
+fn with_restoring_error(
+    terms: &mut ModelTerms<f64>,
+    controller: &mut crate::scenario::ControllerParams,
+    row: &SweepRow,
+) {
+    let nominal = terms.restoring;
+    controller.restoring_model = Some(controller.restoring_model.unwrap_or(nominal));
+    let plant = &mut terms.restoring;
+    plant.center_of_gravity += Vector3::from(row.centre_of_gravity_error);
+    plant.center_of_buoyancy += Vector3::from(row.centre_of_buoyancy_error);
+    plant.buoyancy += row.buoyancy_error;
 }
 
 /// Follows a run's samples: peaks, the last time outside the tolerances, rises of `L`.

@@ -81,11 +81,7 @@ fn planar_vessel_tracks_a_figure_eight() {
     let q0 =
         d0.q.compose(&SE2::new(SO2::from_angle(2.5), Vector2::new(1.0, -1.5)));
     let x0 = SE2Cotangent::new(q0, Momentum::zero());
-    let cl = ClosedLoop {
-        plant: &plant,
-        tracker: &tracker,
-        trajectory: &eight,
-    };
+    let cl = ClosedLoop::new(&plant, &tracker, &eight);
     let settings = StepSettings::new(0.01, 160.0, 10).unwrap();
     let mut samples = Vec::new();
     simulate(&cl, x0, &settings, |s| samples.push(*s)).expect("the planar loop integrates");
@@ -127,11 +123,7 @@ fn planar_vessel_with_damping_and_current_keeps_an_offset() {
     };
     let eight = CurveTrajectory::new(EIGHT, inertia);
     let x0 = SE2Cotangent::new(eight.desired(0.0).q, Momentum::zero());
-    let cl = ClosedLoop {
-        plant: &plant,
-        tracker: &tracker,
-        trajectory: &eight,
-    };
+    let cl = ClosedLoop::new(&plant, &tracker, &eight);
     let settings = StepSettings::new(0.01, 150.0, 100).unwrap();
     let mut last = None;
     simulate(&cl, x0, &settings, |s| last = Some(*s)).expect("bounded");

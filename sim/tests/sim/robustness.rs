@@ -162,11 +162,7 @@ fn no_sample_with_a_non_finite_value_is_recorded() {
             after: 0.05,
             nan_feed_forward,
         };
-        let cl = ClosedLoop {
-            plant: &run.plant,
-            tracker: &run.tracker,
-            trajectory: &trajectory,
-        };
+        let cl = ClosedLoop::new(&run.plant, &run.tracker, &trajectory);
         let mut samples = Vec::new();
         let e = simulate(&cl, run.x0, &run.settings, |x| samples.push(*x)).unwrap_err();
         if nan_feed_forward {

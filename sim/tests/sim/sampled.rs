@@ -422,7 +422,7 @@ fn every_restoring_law_flies_the_realistic_vehicle() {
 }
 
 /// A sweep's restoring errors move the plant's centres and buoyancy, not the controller's
-/// model; they need the realistic vehicle.
+/// model.
 #[test]
 fn sweeps_vary_the_restoring_parameters_unknown_to_the_controller() {
     use kirchhoff_sim::sweep::SweepSpec;
@@ -453,12 +453,4 @@ fn sweeps_vary_the_restoring_parameters_unknown_to_the_controller() {
         ..spec
     };
     assert_eq!(plain.variation(2).angle, spec.variation(2).angle);
-    let ideal = SweepSpec {
-        realistic: false,
-        ..spec
-    };
-    assert!(
-        ideal.check().is_err(),
-        "the ideal model has no restoring model to be wrong"
-    );
 }

@@ -134,3 +134,31 @@ fn adaptive_samples_end_at_the_horizon() {
     assert!((t[10] - 1.0).abs() < 1e-12 && t[11] == 1.05, "{t:?}");
     assert!(stats.accepted > 0);
 }
+
+/// The paper's scenario with `controller.frame = "body"` flies the body-frame law: it
+/// converges, and the recorded `L` (now `L_B`) does not increase beyond the integrator's error.
+#[test]
+fn the_paper_scenario_flies_the_body_frame_law_as_an_option() {
+    use kirchhoff_dynamics::body_frame::ErrorFrame;
+    let mut s = kirchhoff_sim::scenario::Scenario::paper();
+    s.controller.frame = ErrorFrame::Body;
+    let run = s.build().unwrap();
+    let samples = run.samples().unwrap();
+    for w in samples.windows(2) {
+        assert!(
+            w[1].lyapunov <= w[0].lyapunov * (1.0 + 1e-9) + 1e-12,
+            "L_B rose from {} to {} at t = {}",
+            w[0].lyapunov,
+            w[1].lyapunov,
+            w[1].t
+        );
+    }
+    let last = samples.last().unwrap();
+    let e = (last.x.q.translation - last.desired.q.translation).norm();
+    assert!(e < 1e-3, "{e} m off the helix");
+    // and the paper's law is the default, with its outputs
+    assert_eq!(
+        kirchhoff_sim::scenario::Scenario::paper().controller.frame,
+        ErrorFrame::Spatial
+    );
+}
