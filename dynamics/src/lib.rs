@@ -70,6 +70,7 @@
 
 pub mod allocation;
 pub mod body_frame;
+pub mod certified;
 pub mod controller;
 pub mod error;
 pub mod gains;

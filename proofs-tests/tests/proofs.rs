@@ -2,6 +2,7 @@
 //! label it checks. Exact checks print their Schwartz–Zippel bound (`--nocapture`).
 
 mod proofs {
+    pub mod certified;
     pub mod common;
     pub mod future_work;
     pub mod labels;

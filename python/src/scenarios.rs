@@ -177,7 +177,7 @@ pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, 
             "failure" => {
                 table.set_item(name, PyList::new(py, cells)?)?;
             }
-            "converged" => {
+            "converged" | "certified" => {
                 let v: Vec<bool> = cells.map(|c| c == "yes").collect();
                 table.set_item(name, numpy::PyArray::from_vec(py, v))?;
             }

@@ -98,7 +98,7 @@ def test_sweep_equals_the_cli_bit_for_bit(cli, tmp_path) -> None:  # type: ignor
     for name, cells in want.items():
         if name == "failure":
             assert cells == table[name]
-        elif name == "converged":
+        elif name in ("converged", "certified"):
             assert [c == "yes" for c in cells] == list(table[name])
         else:
             values = np.array([float(c) if c else np.nan for c in cells])

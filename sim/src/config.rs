@@ -171,6 +171,10 @@ pub struct Manifest {
     pub scenario: serde_json::Value,
     /// Files written.
     pub files: Vec<String>,
+    /// The theorem's certified level `c*` of the run's gains and its initial `L`: the run
+    /// starts inside the certified set when `initial < level` (`docs/math.md`, section 13).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<kirchhoff_dynamics::certified::Certificate>,
 }
 
 impl Manifest {
@@ -189,6 +193,7 @@ impl Manifest {
             group: scenario.group().into(),
             scenario: value,
             files,
+            certificate: None,
         }
     }
 }

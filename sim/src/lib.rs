@@ -53,6 +53,7 @@ pub mod planar;
 pub mod realistic;
 pub mod record;
 pub mod scenario;
+pub mod stats;
 pub mod sweep;
 
 pub use kirchhoff_dynamics;

@@ -193,6 +193,9 @@ pub struct SamplingParams {
 pub struct RealisticScenario {
     /// The vehicle's inertia.
     pub vehicle: Inertia<f64, 6>,
+    /// The plant's inertia when it is not the controller's (`vehicle`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plant_vehicle: Option<Inertia<f64, 6>>,
     /// The controller's gains.
     pub gains: SE3Gains<f64>,
     /// The helix.
@@ -306,6 +309,7 @@ impl RealisticScenario {
         terms.restoring = bluerov2::restoring();
         Self {
             vehicle: paper.vehicle,
+            plant_vehicle: None,
             gains,
             helix: paper.helix,
             perturbation: paper.perturbation,
@@ -346,6 +350,7 @@ impl RealisticScenario {
     pub fn base(&self) -> Scenario {
         Scenario {
             vehicle: self.vehicle,
+            plant_vehicle: self.plant_vehicle,
             gains: self.gains,
             helix: self.helix,
             perturbation: self.perturbation,

@@ -214,6 +214,10 @@ impl Controller<SE3<f64>, 6> for ScenarioController {
 pub struct Scenario {
     /// The vehicle's inertia (validated when read).
     pub vehicle: Inertia<f64, 6>,
+    /// The plant's inertia when it is not the one the controller is designed for (`vehicle`):
+    /// a model error the controller does not know (sweeps set it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plant_vehicle: Option<Inertia<f64, 6>>,
     /// The gains (validated by [`build`](Self::build)).
     pub gains: SE3Gains<f64>,
     /// The reference helix.
@@ -240,6 +244,7 @@ impl Scenario {
         let k = |v: f64| Matrix3::identity() * v;
         Self {
             vehicle: vehicle::inertia(),
+            plant_vehicle: None,
             gains: SE3Gains {
                 k_rp: k(400.0),
                 k_rd: k(20.0),
@@ -267,6 +272,10 @@ impl Scenario {
     pub fn build(&self) -> Result<Run, ParameterError> {
         // re-validated: fields may have been set after reading
         let inertia = Inertia::new(*self.vehicle.matrix())?;
+        let plant_inertia = match &self.plant_vehicle {
+            Some(p) => Inertia::new(*p.matrix())?,
+            None => inertia,
+        };
         let g = &self.gains;
         let gains = SE3Gains::new(g.k_rp, g.k_rd, g.k_xp, g.k_xd)?;
         let h = &self.helix;
@@ -328,7 +337,7 @@ impl Scenario {
         let tracker = Tracker { inertia, gains };
         Ok(Run {
             plant: Kirchhoff {
-                ideal: LiePoisson::new(inertia),
+                ideal: LiePoisson::new(plant_inertia),
                 terms: (!terms.is_zero()).then_some(terms),
             },
             tracker,

@@ -13,6 +13,7 @@
 
 use crate::realistic::RealisticScenario;
 use crate::scenario::{Method, Perturbation, Scenario};
+use kirchhoff_dynamics::certified::CertifiedLevel;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::ModelTerms;
@@ -32,6 +33,10 @@ pub struct SweepSpec {
     pub seed: u64,
     /// Largest initial attitude error (rad, at most π).
     pub max_angle: f64,
+    /// How the attitude error is drawn: `"uniform-angle"` (the angle uniform in
+    /// `[0, max_angle]`, the axis uniform) or `"haar"` (the rotation uniform on SO(3) by its Haar
+    /// measure, conditioned on an angle of at most `max_angle`: large angles are likelier).
+    pub attitude_distribution: AttitudeDistribution,
     /// Largest initial position error (m).
     pub max_position: f64,
     /// Largest initial momentum (each component, kg m/s and kg m²/s).
@@ -66,6 +71,18 @@ pub struct SweepSpec {
     pub base: SweepBase,
 }
 
+/// How a sweep draws its initial attitude errors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum AttitudeDistribution {
+    /// The angle uniform in `[0, max_angle]`, the axis uniform on the sphere.
+    #[default]
+    UniformAngle,
+    /// Uniform on SO(3) (Haar), restricted to angles of at most `max_angle`: the angle has the
+    /// density `∝ 1 - cos θ` ([`haar_angle`](crate::stats::haar_angle)), the axis uniform.
+    Haar,
+}
+
 /// The scenarios a sweep varies: the ideal model's runs start from `ideal`, the realistic
 /// vehicle's from `realistic`. By default the paper's (`bluerov2-helix`) and
 /// `bluerov2-realistic`; `kirchhoff sweep --config FILE` sets one from a scenario file.
@@ -86,6 +103,7 @@ impl Default for SweepSpec {
             samples: 100,
             seed: 1,
             max_angle: core::f64::consts::PI,
+            attitude_distribution: AttitudeDistribution::UniformAngle,
             max_position: 0.0,
             max_momentum: 0.0,
             inertia_error: 0.0,
@@ -144,6 +162,10 @@ pub struct SweepRow {
     pub final_attitude_error: f64,
     /// The largest rise of `L_E` between consecutive samples (0 if none).
     pub largest_rise: f64,
+    /// `L` at the initial state (about the controller's origin).
+    pub initial_lyapunov: f64,
+    /// The certified level `c*` of the sample's gains ([`CertifiedLevel`]).
+    pub certified_level: f64,
     /// Why the run failed, if it did.
     pub failure: Option<String>,
 }
@@ -206,7 +228,11 @@ impl SweepSpec {
     /// fields are those of a run not yet made).
     pub fn variation(&self, index: usize) -> SweepRow {
         let mut s = Stream::new(self.seed, index);
-        let angle = self.max_angle.min(core::f64::consts::PI) * s.uniform();
+        let u = s.uniform();
+        let angle = match self.attitude_distribution {
+            AttitudeDistribution::UniformAngle => self.max_angle.min(core::f64::consts::PI) * u,
+            AttitudeDistribution::Haar => crate::stats::haar_angle(u, self.max_angle),
+        };
         let axis = s.direction();
         let position = s.ball(self.max_position);
         let momentum: [f64; 6] = core::array::from_fn(|_| self.max_momentum * s.symmetric());
@@ -238,6 +264,8 @@ impl SweepSpec {
             final_position_error: f64::NAN,
             final_attitude_error: f64::NAN,
             largest_rise: 0.0,
+            initial_lyapunov: f64::NAN,
+            certified_level: f64::NAN,
             failure: None,
         }
     }
@@ -350,35 +378,62 @@ impl SweepSpec {
         Inertia::new(scaled).map_err(|e| e.to_string())
     }
 
-    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
-        let tolerance = (self.position_tolerance, self.attitude_tolerance);
-        let mut judge = Judge::new(tolerance);
+    /// The scenario a row flies: the base with the row's variation (its perturbation, gains,
+    /// current, restoring errors, the plant's inertia, the horizon and method, and for the
+    /// realistic vehicle its noise seed). `kirchhoff sweep --replay INDEX` simulates it.
+    pub fn scenario_of(&self, row: &SweepRow) -> Result<SampleScenario, String> {
         if self.realistic {
             // each sample its own measurement noise, from (seed, index)
             let mut r = self.realistic_scenario(row.index);
             vary(&mut r.perturbation, &mut r.gains, row);
             r.model_terms = with_current(&r.model_terms, row.current);
             with_restoring_error(&mut r.model_terms, &mut r.controller, row);
-            let plant_inertia = Self::plant_inertia(&r.vehicle, row)?;
-            let mut run = r.build().map_err(|e| e.to_string())?;
-            run.plant.ideal.inertia = plant_inertia;
-            let mut peak = 0.0f64;
-            let out = run.simulate(|s| {
-                judge.push(&s.base);
-                peak = s.control.thrusts.iter().fold(peak, |m, t| m.max(t.abs()));
-                false
-            });
-            row.peak_thrust = Some(peak);
-            judge.finish(row, out.map(|_| ()))
+            let plant = r.plant_vehicle.unwrap_or(r.vehicle);
+            r.plant_vehicle = Some(Self::plant_inertia(&plant, row)?);
+            Ok(SampleScenario::Realistic(r))
         } else {
-            let sc = self.scenario(row);
-            let plant_inertia = Self::plant_inertia(&sc.vehicle, row)?;
-            let mut run = sc.build().map_err(|e| e.to_string())?;
-            run.plant.ideal.inertia = plant_inertia;
-            let out = run.simulate(|s| judge.push(s));
-            judge.finish(row, out.map(|_| ()))
+            let mut sc = self.scenario(row);
+            let plant = sc.plant_vehicle.unwrap_or(sc.vehicle);
+            sc.plant_vehicle = Some(Self::plant_inertia(&plant, row)?);
+            Ok(SampleScenario::Ideal(sc))
         }
     }
+
+    fn run(&self, row: &mut SweepRow) -> Result<(), String> {
+        let tolerance = (self.position_tolerance, self.attitude_tolerance);
+        let mut judge = Judge::new(tolerance);
+        match self.scenario_of(row)? {
+            SampleScenario::Realistic(r) => {
+                let run = r.build().map_err(|e| e.to_string())?;
+                row.certified_level = run.tracker.gains.certified_level();
+                let mut peak = 0.0f64;
+                let out = run.simulate(|s| {
+                    judge.push(&s.base);
+                    peak = s.control.thrusts.iter().fold(peak, |m, t| m.max(t.abs()));
+                    false
+                });
+                row.peak_thrust = Some(peak);
+                judge.finish(row, out.map(|_| ()))
+            }
+            SampleScenario::Ideal(sc) => {
+                let run = sc.build().map_err(|e| e.to_string())?;
+                row.certified_level = run.tracker.gains.certified_level();
+                let out = run.simulate(|s| judge.push(s));
+                judge.finish(row, out.map(|_| ()))
+            }
+        }
+    }
+}
+
+/// The scenario of one sample of a sweep.
+#[derive(Clone, Copy, Debug, PartialEq)]
+// one per replay
+#[allow(clippy::large_enum_variant)]
+pub enum SampleScenario {
+    /// On the ideal model.
+    Ideal(Scenario),
+    /// On the realistic vehicle.
+    Realistic(RealisticScenario),
 }
 
 /// A row's initial error replaces the perturbation; its gain scale scales the four gains.
@@ -433,6 +488,7 @@ struct Judge {
     last: Option<crate::scenario::SE3Sample>,
     peak: (f64, f64),
     rise: f64,
+    first_lyapunov: f64,
 }
 
 impl Judge {
@@ -443,6 +499,7 @@ impl Judge {
             last: None,
             peak: (0.0, 0.0),
             rise: 0.0,
+            first_lyapunov: f64::NAN,
         }
     }
     fn errors(s: &crate::scenario::SE3Sample) -> (f64, f64) {
@@ -459,8 +516,9 @@ impl Judge {
         }
         let (tau, f) = s.wrench.split();
         self.peak = (self.peak.0.max(tau.norm()), self.peak.1.max(f.norm()));
-        if let Some(prev) = &self.last {
-            self.rise = self.rise.max(s.lyapunov - prev.lyapunov);
+        match &self.last {
+            Some(prev) => self.rise = self.rise.max(s.lyapunov - prev.lyapunov),
+            None => self.first_lyapunov = s.lyapunov,
         }
         self.last = Some(*s);
     }
@@ -468,6 +526,7 @@ impl Judge {
         row.peak_torque = self.peak.0;
         row.peak_force = self.peak.1;
         row.largest_rise = self.rise;
+        row.initial_lyapunov = self.first_lyapunov;
         if let Some(l) = &self.last {
             let (p, a) = Self::errors(l);
             row.final_position_error = p;
@@ -491,10 +550,17 @@ impl Judge {
 }
 
 impl SweepRow {
+    /// Whether the theorem certifies the sample: `L(0) < c*`, so that it converges on the model
+    /// the controller is designed for.
+    pub fn certified(&self) -> bool {
+        self.initial_lyapunov < self.certified_level
+    }
+
     /// The CSV columns.
     pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
 J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,drg1,drg2,drg3,drb1,drb2,drb3,dB,converged,settling_time,peak_torque,\
-peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,failure";
+peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,L0,c_star,\
+certified,failure";
 
     /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
     pub const MAX_FAILURE: usize = 400;
@@ -549,9 +615,12 @@ peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,fa
             self.final_position_error,
             self.final_attitude_error,
             self.largest_rise,
+            self.initial_lyapunov,
+            self.certified_level,
         ] {
             v.push(format!("{x:e}"));
         }
+        v.push(if self.certified() { "yes" } else { "no" }.into());
         let failure = self
             .failure
             .as_deref()
@@ -569,4 +638,173 @@ peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,fa
         });
         v.join(",")
     }
+}
+
+/// Bins of the initial angle (in the summary, the convergence plot and the manifest).
+pub const ANGLE_BINS: usize = 12;
+/// Bins of the settling-time histogram.
+pub const SETTLING_BINS: usize = 20;
+/// How many of the worst samples of each kind a tally keeps.
+pub const WORST: usize = 3;
+
+/// What a sweep's summary, plots and manifest need of its rows, accumulated row by row (memory
+/// flat in the number of rows): counts with their Clopper–Pearson intervals, overall and per
+/// angle bin, the certificate's coverage, and the indices of the worst samples (to replay them
+/// alone).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tally {
+    /// Rows.
+    pub rows: usize,
+    /// Converged rows.
+    pub converged: usize,
+    /// Failed runs.
+    pub failed: usize,
+    /// Certified rows (`L(0) < c*`).
+    pub certified: usize,
+    /// Certified rows that converged.
+    pub certified_converged: usize,
+    /// Per bin of the initial angle over `[0, max_angle]`: samples and converged samples.
+    pub angle_bins: Vec<(usize, usize)>,
+    /// Settling times of converged runs, binned over `[0, horizon]`.
+    pub settling_bins: Vec<usize>,
+    /// The slowest converged samples: `(settling time, index)`, slowest first.
+    pub slowest: Vec<(f64, usize)>,
+    /// The samples of the largest peak wrench `√(|τ|² + |f|²)`: `(peak, index)`, largest first.
+    pub largest_wrench: Vec<(f64, usize)>,
+    /// The first failed or unconverged samples, by index.
+    pub not_converged: Vec<usize>,
+    /// The largest angle sampled (the bins' range).
+    pub top_angle: f64,
+    /// Each run's horizon (s).
+    pub horizon: f64,
+}
+
+/// Keeps the `WORST` largest `(value, index)`, largest first (ties by the smaller index).
+fn keep_worst(list: &mut Vec<(f64, usize)>, value: f64, index: usize) {
+    list.push((value, index));
+    list.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+    list.truncate(WORST);
+}
+
+impl Tally {
+    /// An empty tally for a sweep.
+    pub fn new(spec: &SweepSpec) -> Self {
+        Self {
+            rows: 0,
+            converged: 0,
+            failed: 0,
+            certified: 0,
+            certified_converged: 0,
+            angle_bins: vec![(0, 0); ANGLE_BINS],
+            settling_bins: vec![0; SETTLING_BINS],
+            slowest: Vec::new(),
+            largest_wrench: Vec::new(),
+            not_converged: Vec::new(),
+            top_angle: spec.max_angle.max(1e-9),
+            horizon: spec.horizon,
+        }
+    }
+
+    /// Adds a row.
+    pub fn push(&mut self, r: &SweepRow) {
+        self.rows += 1;
+        self.converged += usize::from(r.converged);
+        self.failed += usize::from(r.failure.is_some());
+        self.certified += usize::from(r.certified());
+        self.certified_converged += usize::from(r.certified() && r.converged);
+        let b = ((r.angle / self.top_angle * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
+        self.angle_bins[b].0 += 1;
+        self.angle_bins[b].1 += usize::from(r.converged);
+        if let Some(t) = r.settling_time {
+            let b = ((t / self.horizon * SETTLING_BINS as f64) as usize).min(SETTLING_BINS - 1);
+            self.settling_bins[b] += 1;
+            keep_worst(&mut self.slowest, t, r.index);
+        }
+        let peak = r.peak_torque.hypot(r.peak_force);
+        if peak.is_finite() {
+            keep_worst(&mut self.largest_wrench, peak, r.index);
+        }
+        if !r.converged && self.not_converged.len() < 10 {
+            self.not_converged.push(r.index);
+        }
+    }
+
+    /// The report of the tally, for the manifest.
+    pub fn report(&self) -> TallyReport {
+        let interval = |k, n| crate::stats::clopper_pearson(k, n, 0.95);
+        let w = self.top_angle / ANGLE_BINS as f64;
+        TallyReport {
+            rows: self.rows,
+            converged: self.converged,
+            converged_interval: interval(self.converged, self.rows),
+            failed: self.failed,
+            certified: self.certified,
+            certified_converged: self.certified_converged,
+            certified_interval: interval(self.certified, self.rows),
+            coverage: (self.converged > 0)
+                .then(|| self.certified_converged as f64 / self.converged as f64),
+            coverage_interval: interval(self.certified_converged, self.converged),
+            angle_bins: self
+                .angle_bins
+                .iter()
+                .enumerate()
+                .map(|(i, &(n, k))| AngleBin {
+                    from: i as f64 * w,
+                    to: (i + 1) as f64 * w,
+                    samples: n,
+                    converged: k,
+                    interval: interval(k, n),
+                })
+                .collect(),
+            slowest: self.slowest.iter().map(|&(t, i)| (i, t)).collect(),
+            largest_wrench: self.largest_wrench.iter().map(|&(p, i)| (i, p)).collect(),
+            not_converged: self.not_converged.clone(),
+        }
+    }
+}
+
+/// The statistics of a sweep, written to its manifest (intervals are 95 % Clopper–Pearson).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TallyReport {
+    /// Rows.
+    pub rows: usize,
+    /// Converged rows.
+    pub converged: usize,
+    /// The converged fraction's interval.
+    pub converged_interval: (f64, f64),
+    /// Failed runs.
+    pub failed: usize,
+    /// Certified rows (`L(0) < c*`).
+    pub certified: usize,
+    /// Certified rows that converged.
+    pub certified_converged: usize,
+    /// The certified fraction's interval.
+    pub certified_interval: (f64, f64),
+    /// The fraction of the converged samples the certificate covers.
+    pub coverage: Option<f64>,
+    /// Its interval.
+    pub coverage_interval: (f64, f64),
+    /// Per bin of the initial angle.
+    pub angle_bins: Vec<AngleBin>,
+    /// The slowest converged samples, `(index, settling time)`.
+    pub slowest: Vec<(usize, f64)>,
+    /// The samples of the largest peak wrench, `(index, peak)`.
+    pub largest_wrench: Vec<(usize, f64)>,
+    /// The first failed or unconverged samples.
+    pub not_converged: Vec<usize>,
+}
+
+/// One bin of the initial angle.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct AngleBin {
+    /// Its range (rad).
+    pub from: f64,
+    /// See `from`.
+    pub to: f64,
+    /// Samples in it.
+    pub samples: usize,
+    /// Of which converged.
+    pub converged: usize,
+    /// The converged fraction's interval.
+    pub interval: (f64, f64),
 }

@@ -7,5 +7,6 @@ mod sim {
     pub mod robustness;
     pub mod sampled;
     pub mod scenario;
+    pub mod statistics;
     pub mod trust;
 }

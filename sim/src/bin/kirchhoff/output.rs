@@ -15,6 +15,7 @@
 use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::plots;
 use crate::staging::{Staging, io_err};
+use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
 use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
@@ -179,6 +180,8 @@ pub struct RunInfo {
     pub outside: &'static str,
     /// The thrusters' bounds, for a vehicle flown through thrusters.
     pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
+    /// The certified level `c*` of the controller's gains.
+    pub certified_level: f64,
 }
 
 /// A time (s) with the digits that matter ([`Seconds`]).
@@ -237,6 +240,11 @@ type Outcome<X> = Result<(X, Option<AdaptiveStats>), IntegrationError>;
 /// Runs the simulation described by the flags.
 pub fn run(args: &RunArgs) -> Result<(), RunError> {
     let scenario = scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
+    run_scenario(args, &scenario)
+}
+
+/// Simulates a given scenario and writes it (the output flags of `args` apply).
+pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunError> {
     let invalid = |e: kirchhoff_dynamics::validation::ParameterError| {
         RunError::new(Code::Invalid, format!("invalid configuration: {e}"))
     };
@@ -253,13 +261,14 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
                 covered: run.plant.terms.is_none(),
                 outside: "it has damping, current or a disturbance the controller does not model",
                 thrust_bounds: None,
+                certified_level: run.tracker.gains.certified_level(),
             };
-            execute(args, &scenario, &info, |record| {
+            execute(args, scenario, &info, |record| {
                 run.simulate(record).map(|(_, st)| ((), st))
             })
         }};
     }
-    match &scenario {
+    match scenario {
         AnyScenario::Helix(s) => launch!(s.build()),
         AnyScenario::Planar(s) => launch!(s.build()),
         AnyScenario::Realistic(s) => {
@@ -276,8 +285,9 @@ pub fn run(args: &RunArgs) -> Result<(), RunError> {
                           delay, re-anchoring of the origin, and the damping and current the \
                           controller does not model are all outside it; what follows is measured",
                 thrust_bounds: Some((lo.to_vec(), hi.to_vec())),
+                certified_level: run.tracker.gains.certified_level(),
             };
-            execute(args, &scenario, &info, |record| {
+            execute(args, scenario, &info, |record| {
                 run.simulate(|s| record(s).is_break()).map(|_| ((), None))
             })
         }
@@ -350,7 +360,11 @@ fn execute<R: Record + plots::Plotted>(
             reason: e.to_string(),
         },
     };
-    let manifest = Manifest::new(scenario, status, files);
+    let mut manifest = Manifest::new(scenario, status, files);
+    manifest.certificate = summary.first.as_ref().map(|f| Certificate {
+        level: info.certified_level,
+        initial: f.lyapunov(),
+    });
     let manifest_path = staging.path("manifest.json");
     let text = serde_json::to_string_pretty(&manifest)
         .map_err(|e| io_err("serialise", &manifest_path, e))?;
@@ -506,6 +520,26 @@ fn summary_text<R: Record>(
             text,
             "  Lyapunov function     {l0:.3e} -> {l1:.3e} ({change})"
         );
+        if let Some(c) = &manifest.certificate {
+            let scope = if info.covered {
+                ""
+            } else {
+                " (on the model the controller is designed for; this run is outside the theorem)"
+            };
+            let _ = if c.inside() {
+                writeln!(
+                    text,
+                    "  certified set         L(0) = {:.3e} < c* = {:.3e}: the initial state is inside {{L < c*}}, from which the theorem certifies convergence{scope}",
+                    c.initial, c.level
+                )
+            } else {
+                writeln!(
+                    text,
+                    "  certified set         L(0) = {:.3e} >= c* = {:.3e}: the initial state is outside {{L < c*}}; convergence is measured, not certified",
+                    c.initial, c.level
+                )
+            };
+        }
     }
     let pairs = s.samples.saturating_sub(1);
     // where no proof covers the run, the line reports what was measured, not a guarantee

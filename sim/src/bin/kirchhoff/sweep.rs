@@ -7,6 +7,8 @@ use crate::staging::{Staging, io_err};
 use clap::Args;
 use kirchhoff_sim::config::AnyScenario;
 use kirchhoff_sim::record::MAX_FIELD;
+use kirchhoff_sim::stats::fraction_with_interval;
+use kirchhoff_sim::sweep::{ANGLE_BINS, SETTLING_BINS, SampleScenario, Tally, TallyReport};
 use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
 use plotters::prelude::*;
 use rayon::prelude::*;
@@ -40,6 +42,14 @@ pub struct SweepArgs {
     /// Print the sweep's parameters as TOML and exit.
     #[arg(long)]
     pub print_spec: bool,
+    /// Run sample INDEX alone and write its full trajectory (`trajectory.csv`, the manifest of
+    /// its scenario, the plots) as `simulate` does, to `--out` (default out/sweep-replay-INDEX)
+    #[arg(long, value_name = "INDEX")]
+    pub replay: Option<usize>,
+    /// Print each sample's progress line to stderr even when it is not a terminal (every few
+    /// seconds: samples done, rate, estimated time to finish)
+    #[arg(long)]
+    pub progress: bool,
 }
 
 /// What a sweep writes as `manifest.json`.
@@ -56,6 +66,10 @@ pub struct SweepManifest {
     pub rows: usize,
     /// Files written.
     pub files: Vec<String>,
+    /// The statistics of the rows (fractions with 95 % Clopper–Pearson intervals, the
+    /// certificate's coverage, the worst samples).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub statistics: Option<TallyReport>,
 }
 
 fn invalid(m: impl Into<String>) -> RunError {
@@ -180,8 +194,9 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
 }
 
 /// Refuses the flags of `simulate` that would be ignored: a sweep takes `--out`, `--horizon`
-/// (each run's), `--max-output-mb` and the flags that set its base scenario (`--config`,
-/// `--scenario`, `--set`); `sweep-merge` takes `--out` and `--max-output-mb` alone.
+/// (each run's), `--max-output-mb`, `--no-plots` and the flags that set its base scenario
+/// (`--config`, `--scenario`, `--set`); `sweep-merge` takes `--out`, `--max-output-mb` and
+/// `--no-plots` alone.
 fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
     let base = what == "sweep";
     let strip = |a: &RunArgs| {
@@ -190,6 +205,7 @@ fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Resul
             RunArgs {
                 out: None,
                 max_output_mb: defaults.max_output_mb,
+                no_plots: defaults.no_plots,
                 horizon: if base { None } else { a.horizon },
                 config: if base { None } else { a.config.clone() },
                 scenario: if base { None } else { a.scenario.clone() },
@@ -201,8 +217,8 @@ fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Resul
     if strip(run) != strip(defaults) {
         return Err(invalid(if base {
             "a flag of simulate was given that does not apply to sweep (--out, --horizon, \
-             --max-output-mb and the base scenario's --config, --scenario and --set do; the \
-             variations are set by the sweep's own flags or --spec)"
+             --max-output-mb, --no-plots and the base scenario's --config, --scenario and --set \
+             do; the variations are set by the sweep's own flags or --spec)"
                 .to_string()
         } else {
             format!(
@@ -229,54 +245,9 @@ fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
 /// and written in index order, so memory stays flat in the number of samples.
 const BLOCK_PER_THREAD: usize = 64;
 
-/// The most bytes a row of `sweep.csv` takes: 31 numbers of at most [`MAX_FIELD`] characters
-/// (with their commas), `yes`/`no`, and a failure of at most [`SweepRow::MAX_FAILURE`].
-const MAX_ROW_BYTES: usize = 31 * MAX_FIELD + 4 + SweepRow::MAX_FAILURE + 1;
-
-/// What a sweep's summary and plots need of its rows, accumulated row by row (memory flat in
-/// the number of rows).
-pub struct Tally {
-    rows: usize,
-    converged: usize,
-    failed: usize,
-    /// Per bin of the initial angle: samples and converged samples.
-    angle_bins: Vec<(usize, usize)>,
-    /// Settling times of converged runs, binned over `[0, horizon]`.
-    settling_bins: Vec<usize>,
-    top_angle: f64,
-    horizon: f64,
-}
-
-/// Bins of the initial angle in the convergence plot.
-const ANGLE_BINS: usize = 12;
-/// Bins of the settling-time histogram.
-const SETTLING_BINS: usize = 20;
-
-impl Tally {
-    fn new(spec: &SweepSpec) -> Self {
-        Self {
-            rows: 0,
-            converged: 0,
-            failed: 0,
-            angle_bins: vec![(0, 0); ANGLE_BINS],
-            settling_bins: vec![0; SETTLING_BINS],
-            top_angle: spec.max_angle.max(1e-9),
-            horizon: spec.horizon,
-        }
-    }
-    fn push(&mut self, r: &SweepRow) {
-        self.rows += 1;
-        self.converged += usize::from(r.converged);
-        self.failed += usize::from(r.failure.is_some());
-        let b = ((r.angle / self.top_angle * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
-        self.angle_bins[b].0 += 1;
-        self.angle_bins[b].1 += usize::from(r.converged);
-        if let Some(t) = r.settling_time {
-            let b = ((t / self.horizon * SETTLING_BINS as f64) as usize).min(SETTLING_BINS - 1);
-            self.settling_bins[b] += 1;
-        }
-    }
-}
+/// The most bytes a row of `sweep.csv` takes: 40 numbers of at most [`MAX_FIELD`] characters
+/// (with their commas), two `yes`/`no`, and a failure of at most [`SweepRow::MAX_FAILURE`].
+const MAX_ROW_BYTES: usize = 40 * MAX_FIELD + 2 * 4 + SweepRow::MAX_FAILURE + 1;
 
 /// `sweep.csv` streamed into the staging folder.
 struct Table {
@@ -339,6 +310,9 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         let text = toml::to_string(&spec).map_err(|e| invalid(e.to_string()))?;
         return print_stdout(&text);
     }
+    if let Some(index) = a.replay {
+        return replay(&spec, index, a, run);
+    }
     let (k, n) = shard_of(&a.shard)?;
     crate::output::check_limits(run)?;
     let count = spec.shard(k, n).len();
@@ -360,6 +334,8 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         bar.set_style(style);
     }
     let t0 = std::time::Instant::now();
+    // the first line after the first block, then at most one a second
+    let mut last_line = t0 - std::time::Duration::from_secs(2);
     let mut table = Table::create(&staging)?;
     let mut tally = Tally::new(&spec);
     let block = BLOCK_PER_THREAD * rayon::current_num_threads();
@@ -383,16 +359,68 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
             table.line(&r.csv())?;
             tally.push(r);
         }
+        if a.progress && (last_line.elapsed().as_secs_f64() >= 1.0 || tally.rows == count) {
+            last_line = std::time::Instant::now();
+            eprintln!(
+                "{}",
+                progress_line(tally.rows, count, t0.elapsed().as_secs_f64())
+            );
+        }
     }
     bar.finish_and_clear();
     let wall = t0.elapsed();
     table.finish()?;
-    let files = finish(&staging, &spec, (k, n), &tally, n == 1)?;
+    let files = finish(&staging, &spec, (k, n), &tally, n == 1, !run.no_plots)?;
     publish(
         staging,
         &summary(&spec, (k, n), &tally, Some(wall), &out, &files),
         &out,
     )
+}
+
+/// `--progress`'s line: samples done, the rate, the estimated time to finish.
+fn progress_line(done: usize, count: usize, elapsed: f64) -> String {
+    let rate = done as f64 / elapsed.max(1e-9);
+    let left = (count - done) as f64 / rate.max(1e-300);
+    format!(
+        "sweep: {done}/{count} samples ({:.1} %), {rate:.0} samples/s, {:.0} s elapsed, about {:.0} s left",
+        100.0 * done as f64 / count.max(1) as f64,
+        elapsed,
+        left
+    )
+}
+
+/// The process's peak resident memory (MiB), where the system reports it (Linux).
+fn peak_memory_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+/// `--replay INDEX`: sample INDEX's scenario, simulated and written as `simulate` writes a run.
+fn replay(spec: &SweepSpec, index: usize, a: &SweepArgs, run: &RunArgs) -> Result<(), RunError> {
+    if a.shard.is_some() {
+        return Err(invalid("--replay runs one sample: --shard does not apply"));
+    }
+    if index >= spec.samples {
+        return Err(invalid(format!(
+            "--replay {index}: the sweep has samples 0 to {}",
+            spec.samples.saturating_sub(1)
+        )));
+    }
+    let row = spec.variation(index);
+    let scenario = match spec.scenario_of(&row).map_err(invalid)? {
+        SampleScenario::Ideal(s) => AnyScenario::Helix(s),
+        SampleScenario::Realistic(r) => AnyScenario::Realistic(r),
+    };
+    let mut args = run.clone();
+    args.out = Some(
+        run.out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(format!("out/sweep-replay-{index}"))),
+    );
+    crate::output::run_scenario(&args, &scenario)
 }
 
 /// Prints the summary, then moves the results into place: a summary that cannot be printed
@@ -418,9 +446,10 @@ fn finish(
     shard: (usize, usize),
     tally: &Tally,
     whole: bool,
+    plotted: bool,
 ) -> Result<Vec<String>, RunError> {
     let mut files = vec!["sweep.csv".to_string(), "manifest.json".to_string()];
-    if whole && tally.rows > 0 {
+    if whole && tally.rows > 0 && plotted {
         files.extend(plots(&staging.temp, tally).map_err(|e| RunError::new(Code::Io, e))?);
     }
     let manifest = SweepManifest {
@@ -429,6 +458,7 @@ fn finish(
         shard,
         rows: tally.rows,
         files: files.clone(),
+        statistics: Some(tally.report()),
     };
     let path = staging.path("manifest.json");
     let text =
@@ -461,21 +491,87 @@ fn summary(
         },
         spec.seed
     );
+    let report = tally.report();
     s.push_str(&format!(
-        "  converged             {} of {} (position within {} m and attitude within {} rad from some time to the {} s horizon)\n",
+        "  converged             {} of {}: {} (95 % Clopper–Pearson; position within {} m and attitude within {} rad from some time to the {} s horizon)\n",
         tally.converged,
         tally.rows,
+        fraction_with_interval(tally.converged, tally.rows),
         spec.position_tolerance,
         spec.attitude_tolerance,
         crate::output::seconds(spec.horizon)
     ));
+    s.push_str(&format!(
+        "  certified             {} of {}: {} with L(0) < c* (the theorem's sublevel set: every state in it converges{}); {} of them converged\n",
+        tally.certified,
+        tally.rows,
+        fraction_with_interval(tally.certified, tally.rows),
+        if spec.realistic {
+            " on the ideal model; the realistic vehicle is outside the theorem"
+        } else {
+            ""
+        },
+        tally.certified_converged,
+    ));
+    if tally.converged > 0 {
+        s.push_str(&format!(
+            "  certificate covers    {} of the {} converged samples: {}\n",
+            tally.certified_converged,
+            tally.converged,
+            fraction_with_interval(tally.certified_converged, tally.converged),
+        ));
+    }
+    s.push_str("  converged by angle   ");
+    for b in &report.angle_bins {
+        if b.samples > 0 {
+            s.push_str(&format!(
+                " {:.2}-{:.2} rad: {}/{} [{:.3}, {:.3}];",
+                b.from, b.to, b.converged, b.samples, b.interval.0, b.interval.1
+            ));
+        }
+    }
+    s.push('\n');
+    let list = |v: &[(usize, f64)], unit: &str| {
+        v.iter()
+            .map(|(i, x)| format!("{i} ({x:.3}{unit})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if !report.slowest.is_empty() {
+        s.push_str(&format!(
+            "  slowest               {}\n",
+            list(&report.slowest, " s")
+        ));
+    }
+    if !report.largest_wrench.is_empty() {
+        s.push_str(&format!(
+            "  largest peak wrench   {} (√(|τ|² + |f|²))\n",
+            list(&report.largest_wrench, "")
+        ));
+    }
+    s.push_str(&format!(
+        "  not converged         {}\n",
+        if report.not_converged.is_empty() {
+            "none".to_string()
+        } else {
+            let v: Vec<String> = report.not_converged.iter().map(|i| i.to_string()).collect();
+            format!("{} (the first, by index)", v.join(", "))
+        }
+    ));
     s.push_str(&format!("  failed runs           {}\n", tally.failed));
+    s.push_str("  replay a sample       kirchhoff sweep … --replay INDEX (its full trajectory)\n");
     if let Some(wall) = wall {
         s.push_str(&format!(
             "  wall time             {:.2} s on {} threads\n",
             wall.as_secs_f64(),
             rayon::current_num_threads()
         ));
+        if let Some(mib) = peak_memory_mib() {
+            s.push_str(&format!(
+                "  peak memory           {mib:.1} MiB (resident; rows are written as their block of {} finishes)\n",
+                BLOCK_PER_THREAD * rayon::current_num_threads()
+            ));
+        }
     }
     s.push_str(&format!(
         "  wrote {}: {}\n",
@@ -640,7 +736,7 @@ pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         }
     }
     table.finish()?;
-    let files = finish(&staging, &spec, (0, 1), &tally, true)?;
+    let files = finish(&staging, &spec, (0, 1), &tally, true, !run.no_plots)?;
     publish(
         staging,
         &summary(&spec, (0, 1), &tally, None, &out, &files),
@@ -697,7 +793,9 @@ fn parse_row(line: &str) -> Result<SweepRow, RunError> {
         final_position_error: num(36)?,
         final_attitude_error: num(37)?,
         largest_rise: num(38)?,
-        failure: (!f[39].is_empty()).then(|| f[39].to_string()),
+        initial_lyapunov: num(39)?,
+        certified_level: num(40)?,
+        failure: (!f[42].is_empty()).then(|| f[42].to_string()),
     };
     // printing it again gives the line: nothing in it was lost or altered in reading
     if row.csv() != line {
@@ -750,6 +848,19 @@ fn plots(dir: &Path, tally: &Tally) -> Result<Vec<String>, String> {
                         ],
                         BLUE.mix(0.6).filled(),
                     )
+                }),
+        )
+        .map_err(|e| err(&e))?;
+        // 95 % Clopper–Pearson intervals of each bin's fraction
+        c.draw_series(
+            count
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.0 > 0)
+                .map(|(i, c)| {
+                    let (lo, hi) = kirchhoff_sim::stats::clopper_pearson(c.1, c.0, 0.95);
+                    let x = (i as f64 + 0.45) * w;
+                    PathElement::new(vec![(x, lo), (x, hi)], BLACK.stroke_width(2))
                 }),
         )
         .map_err(|e| err(&e))?;
