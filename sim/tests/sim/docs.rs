@@ -85,3 +85,16 @@ fn the_group_guide_quotes_the_yaw_depth_example() {
         );
     }
 }
+
+/// The README's Slurm section is the job file itself, verbatim.
+#[test]
+fn the_readme_shows_the_slurm_job_file() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let job = std::fs::read_to_string(root.join("sim/scripts/sweep.sbatch")).unwrap();
+    let section = &readme[readme.find("## Sweeps on a cluster").expect("the section")..];
+    assert!(
+        section.contains(&format!("```bash\n{job}```")),
+        "the README's Slurm block is not sim/scripts/sweep.sbatch"
+    );
+}

@@ -77,8 +77,14 @@ fn haar_sampling_has_the_haar_angle_distribution() {
     // θ = 0.5 at u = (0.5 - sin 0.5)/π
     let pi = std::f64::consts::PI;
     let u = (0.5 - 0.5f64.sin()) / pi;
-    let (below, above) = (haar_angle(u * (1.0 - 1e-6), pi), haar_angle(u * (1.0 + 1e-6), pi));
-    assert!(below < 0.5 && above > 0.5 && (above - below) < 1e-6, "{below} {above}");
+    let (below, above) = (
+        haar_angle(u * (1.0 - 1e-6), pi),
+        haar_angle(u * (1.0 + 1e-6), pi),
+    );
+    assert!(
+        below < 0.5 && above > 0.5 && (above - below) < 1e-6,
+        "{below} {above}"
+    );
     let tiny = haar_angle(1e-12, std::f64::consts::PI);
     // θ³/6 ≈ u π for small θ
     let want = (6.0 * 1e-12 * std::f64::consts::PI).cbrt();

@@ -222,8 +222,8 @@ fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Resul
                 .to_string()
         } else {
             format!(
-                "a flag of simulate was given that does not apply to {what} (only --out and \
-                 --max-output-mb do)"
+                "a flag of simulate was given that does not apply to {what} (only --out, \
+                 --max-output-mb and --no-plots do)"
             )
         }));
     }
