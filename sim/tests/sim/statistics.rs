@@ -250,9 +250,10 @@ fn runs_and_sweeps_report_the_certificate_and_the_intervals() {
     );
 }
 
-/// Memory flat in the number of samples: ten times the samples, the same peak resident memory
-/// (rows are written as their block finishes; the tally keeps counts and a few indices); and
-/// `--progress` prints the rate and the estimated time left when stderr is not a terminal.
+/// Memory flat in the number of samples: a million short samples take the peak resident memory
+/// of ten thousand (rows are written as their block finishes; the tally keeps counts and a few
+/// indices); and `--progress` prints the rate and the estimated time left when stderr is not a
+/// terminal. (About a minute in the test profile; 21 s in release, `docs/performance.md`.)
 #[test]
 fn a_sweep_keeps_its_memory_flat_and_shows_its_progress() {
     let dir = Scratch::new("flat");
@@ -286,7 +287,9 @@ fn a_sweep_keeps_its_memory_flat_and_shows_its_progress() {
             .parse::<f64>()
             .unwrap()
     };
-    let (small, large) = (peak(1_000), peak(10_000));
-    println!("peak memory: {small} MiB at 1000 samples, {large} MiB at 10000");
+    let (small, large) = (peak(10_000), peak(1_000_000));
+    println!("peak memory: {small} MiB at 10,000 samples, {large} MiB at 1,000,000");
+    let rows = std::fs::read_to_string(dir.join("1000000/manifest.json")).unwrap();
+    assert!(rows.contains("\"rows\": 1000000"), "{rows}");
     assert!(large <= small + 2.0, "{small} MiB -> {large} MiB");
 }
