@@ -346,48 +346,63 @@ pub struct WithRestoring<C, S: Scalar> {
     pub feedback: RestoringFeedback<S>,
 }
 
-impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>>
-    crate::controller::Controller<SE3<S>, 6>
-    for WithRestoring<crate::controller::Tracker<SE3<S>, 6, K>, S>
+/// Which error pose a tracker's potential is a function of, and so where the credited `Ṽ` is
+/// evaluated and how its gradient enters: the paper's `Q_E = Q Q_d⁻¹` (gradient through
+/// `Ad*_{Q_d}`) or the body-frame `E = Q_d⁻¹ Q` (gradient as it is).
+pub trait ErrorPose<S: Scalar>: crate::controller::Controller<SE3<S>, 6> {
+    /// The error pose.
+    fn error_pose(x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> SE3<S>;
+    /// The restoring term of `feedback` for this tracker.
+    fn restoring_term(
+        feedback: &RestoringFeedback<S>,
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+    ) -> Wrench<S, 6>;
+}
+
+impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>> ErrorPose<S>
+    for crate::controller::Tracker<SE3<S>, 6, K>
 {
+    fn error_pose(x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> SE3<S> {
+        x.q.compose(&d.q.inverse())
+    }
+    fn restoring_term(
+        feedback: &RestoringFeedback<S>,
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+    ) -> Wrench<S, 6> {
+        feedback.wrench(x, d)
+    }
+}
+
+impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>> ErrorPose<S>
+    for crate::body_frame::BodyFrameTracker<SE3<S>, 6, K>
+{
+    fn error_pose(x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> SE3<S> {
+        d.q.inverse().compose(&x.q)
+    }
+    fn restoring_term(
+        feedback: &RestoringFeedback<S>,
+        x: &SE3Cotangent<S>,
+        d: &Desired<SE3<S>, 6>,
+    ) -> Wrench<S, 6> {
+        feedback.wrench_body(x, d)
+    }
+}
+
+impl<S: Scalar, C: ErrorPose<S>> crate::controller::Controller<SE3<S>, 6> for WithRestoring<C, S> {
     fn wrench(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> Wrench<S, 6> {
         // the tracker's wrench itself when nothing is added (no `+ 0` to change a `-0`)
         match self.feedback.law {
             RestoringLaw::Ignore => self.tracker.wrench(x, d),
-            _ => self.tracker.wrench(x, d) + self.feedback.wrench(x, d),
+            _ => self.tracker.wrench(x, d) + C::restoring_term(&self.feedback, x, d),
         }
     }
-    /// `(L_E + Ṽ(Q_E), U_Eᵀ K_d U_E)`.
+    /// The tracker's `(L, D)`, with the credited `Ṽ` added to `L` for `Credit`.
     fn certificate(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> (S, S) {
         let (l, diss) = self.tracker.certificate(x, d);
         match self.feedback.law {
-            RestoringLaw::Credit => (
-                l + self.feedback.potential(&x.q.compose(&d.q.inverse())),
-                diss,
-            ),
-            _ => (l, diss),
-        }
-    }
-}
-
-impl<S: Scalar, K: crate::controller::TrackingGains<SE3<S>, 6>>
-    crate::controller::Controller<SE3<S>, 6>
-    for WithRestoring<crate::body_frame::BodyFrameTracker<SE3<S>, 6, K>, S>
-{
-    fn wrench(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> Wrench<S, 6> {
-        match self.feedback.law {
-            RestoringLaw::Ignore => self.tracker.wrench(x, d),
-            _ => self.tracker.wrench(x, d) + self.feedback.wrench_body(x, d),
-        }
-    }
-    /// `(L_B + Ṽ(E), ξᵀ K_d ξ)`.
-    fn certificate(&self, x: &SE3Cotangent<S>, d: &Desired<SE3<S>, 6>) -> (S, S) {
-        let (l, diss) = self.tracker.certificate(x, d);
-        match self.feedback.law {
-            RestoringLaw::Credit => (
-                l + self.feedback.potential(&d.q.inverse().compose(&x.q)),
-                diss,
-            ),
+            RestoringLaw::Credit => (l + self.feedback.potential(&C::error_pose(x, d)), diss),
             _ => (l, diss),
         }
     }

@@ -27,6 +27,10 @@
 //! | the printed `L_E` is not monotone | `printed_lyapunov_is_not_monotone` | `theorem_exact` (refutation) |
 //! | every equation label is cited in the code's documentation and in a test | `labels::every_equation_label_is_cited_in_the_code_and_in_a_test` | |
 //! | spectrum of the linearised closed loop along the helix (analysis, not proof) | `closed_loop_spectrum_along_the_default_helix` | |
+//! | beyond the paper: `eq:restoring` (`W_rest = -∇V`), the energy with the potential, the advected form | `dynamics::restoring::fossen_restoring_cross_check` (Fossen's `g(η)`) | `future_work::eq_restoring_exact`, `advected_form_exact` |
+//! | the restoring laws: ignored (refuted), compensated, credited, the moment left uncancelled on level trajectories, credit = retuned compensation | `sampled::every_restoring_law_flies_the_realistic_vehicle` (in `kirchhoff-sim`) | `future_work::restoring_laws_exact`, `credit_is_compensation_with_retuned_gains_exact` |
+//! | the lever arm: the body-frame law (`eq:body_law`, `eq:body_lyapunov`), its independence of the origin, the moving origin (refuted), the damping schedule | `dynamics::body_frame` (flown 1000 m away) | `future_work::lever_arm_candidates_exact`, `body_frame_law_with_restoring_exact` |
+//! | the certified level `c* = λ₁ + λ₂` (half turns about the eigenvectors of `K^R_p`) | `statistics::every_certified_sample_converges_on_the_ideal_model` (in `kirchhoff-sim`) | `certified::certified_level_exact` |
 //! | the reference vectors (`vectors/`, 34 digits from mpmath; `docs/conformance.md`) | `vectors::reference_vectors_f64`, `_f32` ([`vectors`] loads them and decides the rule exactly) | |
 //!
 //! The exact checks evaluate each identity at [`exact::POINTS`] random rational points drawn

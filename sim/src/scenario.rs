@@ -268,6 +268,26 @@ impl Scenario {
         }
     }
 
+    /// Whether the theorem covers the run: the plant is the controller's model, or differs from
+    /// it only by weight and buoyancy that the controller compensates or credits with the
+    /// plant's own parameters (and the plant's inertia is the controller's).
+    pub fn theorem_covers(&self) -> bool {
+        let t = &self.model_terms;
+        let others = ModelTerms {
+            restoring: Restoring::default(),
+            ..*t
+        };
+        let restoring_handled = t.restoring == Restoring::default()
+            || (self.controller.restoring != RestoringLaw::Ignore
+                && self
+                    .controller
+                    .restoring_model
+                    .is_none_or(|m| m == t.restoring));
+        others.is_zero()
+            && restoring_handled
+            && self.plant_vehicle.is_none_or(|p| p == self.vehicle)
+    }
+
     /// Validates every parameter and builds the run.
     pub fn build(&self) -> Result<Run, ParameterError> {
         // re-validated: fields may have been set after reading

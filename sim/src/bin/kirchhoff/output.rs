@@ -250,7 +250,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
     };
     // the same for either kind of run
     macro_rules! launch {
-        ($built:expr) => {{
+        ($built:expr, $covered:expr) => {{
             let run = $built.map_err(invalid)?;
             let info = RunInfo {
                 expected_samples: run.expected_samples(),
@@ -258,8 +258,9 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                     .adaptive
                     .is_none()
                     .then(|| (run.settings.steps(), run.settings.step())),
-                covered: run.plant.terms.is_none(),
-                outside: "it has damping, current or a disturbance the controller does not model",
+                covered: $covered,
+                outside: "it has damping, current, a disturbance or weight and buoyancy the \
+                          controller does not model",
                 thrust_bounds: None,
                 certified_level: run.tracker.gains.certified_level(),
             };
@@ -269,8 +270,8 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
         }};
     }
     match scenario {
-        AnyScenario::Helix(s) => launch!(s.build()),
-        AnyScenario::Planar(s) => launch!(s.build()),
+        AnyScenario::Helix(s) => launch!(s.build(), s.theorem_covers()),
+        AnyScenario::Planar(s) => launch!(s.build(), s.model_terms.is_zero()),
         AnyScenario::Realistic(s) => {
             let run = s.build().map_err(invalid)?;
             let (lo, hi) = run.thrusters.bounds();
@@ -571,8 +572,8 @@ fn summary_text<R: Record>(
     let _ = if info.covered {
         writeln!(
             text,
-            "  theorem               covers this plant (ideal fluid, as the controller assumes): \
-             L_E is non-increasing along the exact flow"
+            "  theorem               covers this plant (the model the controller assumes, with any \
+             weight and buoyancy compensated): L is non-increasing along the exact flow"
         )
     } else {
         writeln!(
