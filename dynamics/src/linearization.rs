@@ -171,3 +171,54 @@ pub fn sampled_limit(
     }
     lo
 }
+
+#[cfg(feature = "study")]
+/// The laws of the study of the inertial origin (`docs/math.md`, sections 10 and 12).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OriginCandidate {
+    /// The paper's law about a fixed origin.
+    Fixed,
+    /// The paper's law with the origin at the desired position (re-anchored at a sample).
+    Reanchored,
+    /// The paper's law with `K^x_d / (1 + |x_d|²)` (`|x_d|` in metres).
+    DampingScheduled,
+    /// The body-frame law ([`BodyFrameTracker`](crate::body_frame::BodyFrameTracker)).
+    BodyFrame,
+}
+
+#[cfg(feature = "study")]
+/// The frozen-time linearised loop at the desired sample `d` placed `distance` from the origin
+/// along `direction` (unit): `(stiffest |λ|, slowest stable control rate in Hz)` of `candidate`.
+pub fn origin_study(
+    tracker: &SE3Tracker<f64>,
+    plant_model: &LiePoisson<SE3<f64>, 6>,
+    d: &Desired<SE3<f64>, 6>,
+    direction: &Vector3<f64>,
+    distance: f64,
+    candidate: OriginCandidate,
+) -> (f64, f64) {
+    let (a, b) = plant(plant_model, &d.state(), &d.w);
+    let mut d = *d;
+    d.q.translation = match candidate {
+        OriginCandidate::Reanchored => Vector3::zeros(),
+        _ => direction * distance,
+    };
+    let k = match candidate {
+        OriginCandidate::Fixed | OriginCandidate::Reanchored => law(tracker, &d.state(), &d),
+        OriginCandidate::DampingScheduled => {
+            let mut t = *tracker;
+            t.gains.k_xd /= 1.0 + distance * distance;
+            law(&t, &d.state(), &d)
+        }
+        OriginCandidate::BodyFrame => {
+            let t = crate::body_frame::BodyFrameTracker::new(
+                tracker.inertia.cast(),
+                tracker.gains.cast(),
+            );
+            let dd = d.cast();
+            jacobian(&d.state(), |y| t.wrench(y, &dd))
+        }
+    };
+    let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
+    (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+}

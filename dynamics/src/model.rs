@@ -128,7 +128,7 @@ impl<S: Real> ModelTerms<S> {
             && self.current == Vector3::zeros()
             && self.disturbance_force == Vector3::zeros()
             && self.disturbance_torque == Vector3::zeros()
-            && self.restoring == Restoring::default()
+            && self.restoring.is_zero()
     }
 
     /// The body-frame wrench of the extra terms at state `(Q, P)` with velocity `u`.

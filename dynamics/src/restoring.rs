@@ -86,6 +86,11 @@ pub fn gravity_direction<S: Scalar>(q: &SE3<S>) -> Vector3<S> {
 }
 
 impl<S: Scalar> Restoring<S> {
+    /// Whether there is neither weight nor buoyancy (whatever the centres): no wrench.
+    pub fn is_zero(&self) -> bool {
+        self.weight == S::zero() && self.buoyancy == S::zero()
+    }
+
     /// `c = W r_g - B r_b` (N m): the restoring moment is `c × Γ`.
     #[inline]
     pub fn moment_vector(&self) -> Vector3<S> {
@@ -142,12 +147,8 @@ impl<S: Scalar> Restoring<S> {
 }
 
 impl Restoring<f64> {
-    /// Whether there is neither weight nor buoyancy.
-    pub fn is_zero(&self) -> bool {
-        self.weight == 0.0 && self.buoyancy == 0.0
-    }
-
-    /// Checks the parameters: finite, weight and buoyancy non-negative.
+    /// Checks the parameters: finite, weight and buoyancy non-negative, and `c = W r_g - B r_b`
+    /// finite (so the wrench and the potential are).
     pub fn check(&self) -> Result<(), ParameterError> {
         non_negative("restoring.weight", self.weight)?;
         non_negative("restoring.buoyancy", self.buoyancy)?;
@@ -159,30 +160,15 @@ impl Restoring<f64> {
             "restoring.center_of_buoyancy",
             self.center_of_buoyancy.as_slice(),
         )?;
-        for v in [self.potential_scale(), self.righting_stiffness()] {
-            if !v.is_finite() {
-                return Err(ParameterError::OutOfRange {
-                    what: "restoring",
-                    value: v,
-                    requirement: "small enough that W r_g - B r_b is finite",
-                });
-            }
+        let c = self.moment_vector();
+        if let Some(&v) = c.iter().find(|v| !v.is_finite()) {
+            return Err(ParameterError::OutOfRange {
+                what: "restoring",
+                value: v,
+                requirement: "small enough that W r_g - B r_b is finite",
+            });
         }
         Ok(())
-    }
-
-    fn potential_scale(&self) -> f64 {
-        self.moment_vector().amax() + (self.weight - self.buoyancy).abs()
-    }
-
-    /// In another scalar type.
-    pub fn cast<T: Scalar>(&self) -> Restoring<T> {
-        Restoring {
-            weight: T::from_f64(self.weight),
-            buoyancy: T::from_f64(self.buoyancy),
-            center_of_gravity: self.center_of_gravity.map(T::from_f64),
-            center_of_buoyancy: self.center_of_buoyancy.map(T::from_f64),
-        }
     }
 }
 
@@ -404,6 +390,58 @@ impl<S: Scalar, C: ErrorPose<S>> crate::controller::Controller<SE3<S>, 6> for Wi
         match self.feedback.law {
             RestoringLaw::Credit => (l + self.feedback.potential(&C::error_pose(x, d)), diss),
             _ => (l, diss),
+        }
+    }
+}
+
+/// An SE(3) tracker in either frame with its restoring term: what a scenario or a sampled loop
+/// flies ([`ErrorFrame`](crate::body_frame::ErrorFrame) picks the tracker; both take the same
+/// inertia and gains).
+#[derive(Clone, Copy, Debug)]
+pub enum SE3Controller {
+    /// The paper's error.
+    Spatial(WithRestoring<crate::controller::SE3Tracker<f64>, f64>),
+    /// The body-frame error.
+    Body(
+        WithRestoring<
+            crate::body_frame::BodyFrameTracker<SE3<f64>, 6, crate::gains::SE3Gains<f64>>,
+            f64,
+        >,
+    ),
+}
+
+impl SE3Controller {
+    /// The tracker's inertia and gains in `frame`, with `feedback`.
+    pub fn new(
+        frame: crate::body_frame::ErrorFrame,
+        tracker: &crate::controller::SE3Tracker<f64>,
+        feedback: RestoringFeedback<f64>,
+    ) -> Self {
+        match frame {
+            crate::body_frame::ErrorFrame::Spatial => Self::Spatial(WithRestoring {
+                tracker: *tracker,
+                feedback,
+            }),
+            crate::body_frame::ErrorFrame::Body => Self::Body(WithRestoring {
+                tracker: crate::body_frame::BodyFrameTracker::new(tracker.inertia, tracker.gains),
+                feedback,
+            }),
+        }
+    }
+}
+
+impl crate::controller::Controller<SE3<f64>, 6> for SE3Controller {
+    #[inline]
+    fn wrench(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> Wrench<f64, 6> {
+        match self {
+            Self::Spatial(c) => c.wrench(x, d),
+            Self::Body(c) => c.wrench(x, d),
+        }
+    }
+    fn certificate(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> (f64, f64) {
+        match self {
+            Self::Spatial(c) => c.certificate(x, d),
+            Self::Body(c) => c.certificate(x, d),
         }
     }
 }

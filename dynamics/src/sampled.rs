@@ -26,12 +26,13 @@
 //!   one asked for, so saturation does not wind it up.
 
 use crate::allocation::{Allocation, Allocator};
-use crate::body_frame::{BodyFrameTracker, ErrorFrame};
+use crate::body_frame::ErrorFrame;
+use crate::controller::Controller;
 use crate::controller::SE3Tracker;
 use crate::error::Desired;
 use crate::integrator::{PhaseFlow, rkmk4_step};
 use crate::model::{Kirchhoff, Plant};
-use crate::restoring::{RestoringFeedback, RestoringLaw};
+use crate::restoring::{RestoringFeedback, RestoringLaw, SE3Controller};
 use crate::sim::{Flow, IntegrationError};
 use crate::trajectory::Trajectory;
 use crate::validation::{ParameterError, non_negative, positive};
@@ -81,7 +82,7 @@ pub struct SampledSettings {
     /// Bandwidth `λ` of the disturbance observer (1/s); `0` turns it off.
     pub observer_gain: f64,
     /// The error the law measures: the paper's (`Spatial`) or the body-frame one (`Body`,
-    /// [`BodyFrameTracker`], no lever arm) with the same gains.
+    /// [`BodyFrameTracker`](crate::body_frame::BodyFrameTracker), no lever arm) with the same gains.
     #[cfg_attr(feature = "serde", serde(default))]
     pub frame: ErrorFrame,
     /// What the controller does about weight and buoyancy, and the model of them it uses.
@@ -242,7 +243,7 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
         let mut p_hat = x0.p;
         // the observer predicts with the controller's model, not the plant's (unknown to it)
         let inertia = &self.tracker.inertia;
-        let body = BodyFrameTracker::new(self.tracker.inertia, self.tracker.gains);
+        let controller = SE3Controller::new(s.frame, self.tracker, s.restoring);
         // built once: the thrusts are applied at every plant step
         let matrix = self.thrusters.allocation_matrix();
         for k in 0..=samples {
@@ -267,10 +268,7 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
             } else {
                 (m, desired)
             };
-            let law = match s.frame {
-                ErrorFrame::Spatial => self.tracker.wrench(&xm, &dm) + s.restoring.wrench(&xm, &dm),
-                ErrorFrame::Body => body.wrench(&xm, &dm) + s.restoring.wrench_body(&xm, &dm),
-            };
+            let law = controller.wrench(&xm, &dm);
             let estimate = if s.observer_gain > 0.0 {
                 (m.p - p_hat) * s.observer_gain
             } else {

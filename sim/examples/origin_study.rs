@@ -9,10 +9,8 @@
 //!
 //! `cargo run --release -p kirchhoff-sim --example origin_study`
 
-use kirchhoff_dynamics::body_frame::BodyFrameTracker;
-use kirchhoff_dynamics::linearization::{jacobian, law, plant, sampled_limit, spectral_radius};
+use kirchhoff_dynamics::linearization::{OriginCandidate, origin_study};
 use kirchhoff_dynamics::trajectory::Trajectory;
-use kirchhoff_lie::nalgebra::{DMatrix, Vector3};
 use kirchhoff_sim::scenario::Scenario;
 use plotters::prelude::*;
 
@@ -24,38 +22,17 @@ const DISTANCES: [f64; 14] = [
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let run = Scenario::paper().build()?;
     let d0 = run.helix.desired(0.0);
-    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
     // the desired position at `distance` from the origin, along the helix's initial radius
     let direction = d0.q.translation.normalize();
-    #[derive(Clone, Copy)]
-    enum Candidate {
-        Fixed,
-        Reanchored,
-        Scheduled,
-        Body,
-    }
-    let study = |distance: f64, candidate: Candidate| {
-        let mut d = d0;
-        d.q.translation = match candidate {
-            Candidate::Reanchored => Vector3::zeros(),
-            _ => direction * distance,
-        };
-        let k = match candidate {
-            Candidate::Fixed | Candidate::Reanchored => law(&run.tracker, &d.state(), &d),
-            Candidate::Scheduled => {
-                let mut t = run.tracker;
-                t.gains.k_xd /= 1.0 + distance * distance;
-                law(&t, &d.state(), &d)
-            }
-            Candidate::Body => {
-                let t = &run.tracker;
-                let b = BodyFrameTracker::new(t.inertia.cast(), t.gains.cast());
-                let dd = d.cast();
-                jacobian(&d.state(), |y| b.wrench(y, &dd))
-            }
-        };
-        let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
-        (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+    let study = |distance: f64, candidate: OriginCandidate| {
+        origin_study(
+            &run.tracker,
+            &run.plant.ideal,
+            &d0,
+            &direction,
+            distance,
+            candidate,
+        )
     };
     println!(
         "| distance `|x_d|` (m) | stiffest `|λ|` (1/s), fixed origin | slowest stable rate (Hz), fixed origin | re-anchored per sample: `|λ|` | rate | damping scheduled: `|λ|` | rate | body-frame law: `|λ|` | rate |"
@@ -63,10 +40,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     let mut rows = Vec::new();
     for &dist in &DISTANCES {
-        let (lf, rf) = study(dist, Candidate::Fixed);
-        let (la, ra) = study(dist, Candidate::Reanchored);
-        let (ls, rs) = study(dist, Candidate::Scheduled);
-        let (lb, rb) = study(dist, Candidate::Body);
+        let (lf, rf) = study(dist, OriginCandidate::Fixed);
+        let (la, ra) = study(dist, OriginCandidate::Reanchored);
+        let (ls, rs) = study(dist, OriginCandidate::DampingScheduled);
+        let (lb, rb) = study(dist, OriginCandidate::BodyFrame);
         println!(
             "| {dist} | {lf:.3} | {rf:.1} | {la:.3} | {ra:.1} | {ls:.3} | {rs:.1} | {lb:.3} | {rb:.1} |"
         );

@@ -14,13 +14,12 @@
 //! The initial wrench exceeds the thrusters' limits (the perturbation is a 4.8 rad rotation);
 //! the summary reports it.
 
-use kirchhoff_dynamics::body_frame::{BodyFrameTracker, ErrorFrame};
-use kirchhoff_dynamics::controller::{Controller, SE3Tracker, Tracker};
-use kirchhoff_dynamics::error::Desired;
+use kirchhoff_dynamics::body_frame::ErrorFrame;
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, LiePoisson, ModelTerms};
-use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw, WithRestoring};
+use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw, SE3Controller};
 use kirchhoff_dynamics::sim::{
     AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
     StepSettings, simulate_adaptive, simulate_with,
@@ -29,7 +28,7 @@ use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory, Trajectory};
 use kirchhoff_dynamics::validation::{ParameterError, current_needs_damping, finite};
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Vector3};
-use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist, Wrench};
+use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
 
 /// The initial perturbation from the desired state at `t = 0`.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -128,7 +127,7 @@ pub enum Method {
 #[serde(deny_unknown_fields, default)]
 pub struct ControllerParams {
     /// The error the law measures: `"spatial"` (the paper's, about the inertial origin) or
-    /// `"body"` (the body-frame law, no lever arm; [`BodyFrameTracker`]).
+    /// `"body"` (the body-frame law, no lever arm; [`BodyFrameTracker`](kirchhoff_dynamics::body_frame::BodyFrameTracker)).
     pub frame: ErrorFrame,
     /// `"ignore"`, `"compensate"` (at the measured attitude) or `"credit"` (compensate, keeping
     /// the righting moment as a potential) ([`RestoringLaw`]).
@@ -168,43 +167,12 @@ impl ControllerParams {
         &self,
         tracker: &SE3Tracker<f64>,
         plant: &ModelTerms<f64>,
-    ) -> Result<ScenarioController, ParameterError> {
-        let feedback = self.feedback(plant)?;
-        Ok(match self.frame {
-            ErrorFrame::Spatial => ScenarioController::Spatial(WithRestoring {
-                tracker: *tracker,
-                feedback,
-            }),
-            ErrorFrame::Body => ScenarioController::Body(WithRestoring {
-                tracker: BodyFrameTracker::new(tracker.inertia, tracker.gains),
-                feedback,
-            }),
-        })
-    }
-}
-
-/// A scenario's controller: the paper's tracker or the body-frame one, with a restoring term.
-#[derive(Clone, Copy, Debug)]
-pub enum ScenarioController {
-    /// The paper's error.
-    Spatial(WithRestoring<SE3Tracker<f64>, f64>),
-    /// The body-frame error.
-    Body(WithRestoring<BodyFrameTracker<SE3<f64>, 6, SE3Gains<f64>>, f64>),
-}
-
-impl Controller<SE3<f64>, 6> for ScenarioController {
-    #[inline]
-    fn wrench(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> Wrench<f64, 6> {
-        match self {
-            Self::Spatial(c) => c.wrench(x, d),
-            Self::Body(c) => c.wrench(x, d),
-        }
-    }
-    fn certificate(&self, x: &SE3Cotangent<f64>, d: &Desired<SE3<f64>, 6>) -> (f64, f64) {
-        match self {
-            Self::Spatial(c) => c.certificate(x, d),
-            Self::Body(c) => c.certificate(x, d),
-        }
+    ) -> Result<SE3Controller, ParameterError> {
+        Ok(SE3Controller::new(
+            self.frame,
+            tracker,
+            self.feedback(plant)?,
+        ))
     }
 }
 
@@ -277,7 +245,7 @@ impl Scenario {
             restoring: Restoring::default(),
             ..*t
         };
-        let restoring_handled = t.restoring == Restoring::default()
+        let restoring_handled = t.restoring.is_zero()
             || (self.controller.restoring != RestoringLaw::Ignore
                 && self
                     .controller
@@ -378,7 +346,7 @@ pub struct Run {
     /// The paper's tracker (designed for the ideal model).
     pub tracker: SE3Tracker<f64>,
     /// What flies: the tracker in the scenario's frame with its restoring term.
-    pub controller: ScenarioController,
+    pub controller: SE3Controller,
     /// The reference.
     pub helix: HelixTrajectory,
     /// The initial state.
@@ -423,7 +391,7 @@ impl Run {
 
     fn closed_loop(
         &self,
-    ) -> ClosedLoop<'_, Kirchhoff<f64>, ScenarioController, HelixTrajectory, SE3<f64>, 6> {
+    ) -> ClosedLoop<'_, Kirchhoff<f64>, SE3Controller, HelixTrajectory, SE3<f64>, 6> {
         ClosedLoop::new(&self.plant, &self.controller, &self.helix)
     }
 

@@ -89,10 +89,18 @@ fn the_body_frame_law_converges_with_l_b_decreasing_anywhere() {
         );
     }
     assert!(ls.last().unwrap() / ls[0] < 1e-6);
-    // 1000 m from the origin, at the same 1 kHz: the same run
+    // 1000 m from the origin, at the same 1 kHz: the same run, to the rounding of the shift
     let (far, e_far) = fly(1000.0);
     assert!(e_far < 1e-4, "{e_far} m off at 1000 m");
-    for (a, b) in ls.iter().zip(&far) {
-        assert!((a - b).abs() <= 1e-6 * (1.0 + a.abs()), "{a} vs {b}");
-    }
+    let worst = ls
+        .iter()
+        .zip(&far)
+        .map(|(a, b)| (a - b).abs() / ls[0])
+        .fold(0.0, f64::max);
+    println!("L_B 1000 m away differs from L_B at the origin by {worst:e} of L_B(0)");
+    // the shift costs the rounding of positions near 1000 m (an ulp is 1.1e-13 m), no more
+    assert!(
+        worst < 1e-11,
+        "L_B 1000 m away apart by {worst:e} of L_B(0)"
+    );
 }

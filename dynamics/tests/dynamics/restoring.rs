@@ -102,9 +102,10 @@ proptest! {
     }
 }
 
-/// The free plant with the potential conserves `H + V` (RKMK4 at a small step: the drift is the
-/// method's, shrinking like `h⁴`), and the advected form follows the same motion: `Γ`
-/// integrated by `Γ̇ = Γ × ω` stays `Rᵀe₃`.
+/// The free plant with the potential conserves `H + V` (RKMK4: the drift is the method's,
+/// shrinking like `h⁴`), and the advected form, integrated on its own in `(P, Γ)` by classical
+/// RK4, follows the same motion: its `P` and `Γ` stay with the plant's `P` and `Rᵀe₃` to the two
+/// methods' fourth-order difference.
 #[test]
 fn energy_with_the_potential_is_conserved_and_the_advected_form_agrees() {
     let inertia = bluerov();
@@ -116,8 +117,12 @@ fn energy_with_the_potential_is_conserved_and_the_advected_form_agrees() {
         terms: Some(terms),
         ..Kirchhoff::ideal(inertia)
     };
+    let advected = Advected {
+        inertia,
+        restoring: terms.restoring,
+    };
     let energy = |x: &SE3Cotangent<f64>| inertia.energy(&x.p) + terms.restoring.potential(&x.q);
-    let drift = |h: f64| {
+    let run = |h: f64| {
         // tipped 1 rad, spinning and moving
         let mut x = SE3Cotangent::new(
             SE3::new(
@@ -131,40 +136,48 @@ fn energy_with_the_potential_is_conserved_and_the_advected_form_agrees() {
             w: Wrench::zero(),
         };
         let e0 = energy(&x);
-        let advected = Advected {
-            inertia,
-            restoring: terms.restoring,
+        // the advected state, by RK4 in ℝ⁶ × ℝ³
+        let (mut p, mut gamma) = (x.p, gravity_direction(&x.q));
+        let f = |p: &Momentum<f64, 6>, g: &Vector3<f64>| {
+            let (_, pdot, gdot) = advected.rates(p, g, &Wrench::zero());
+            (pdot, gdot)
         };
-        let mut gamma = gravity_direction(&x.q);
-        let steps = (10.0 / h) as usize;
-        let mut worst: f64 = 0.0;
-        let mut gamma_gap: f64 = 0.0;
+        let steps = (10.0 / h).round() as usize;
+        let (mut drift, mut gap) = (0.0f64, 0.0f64);
         for k in 0..steps {
-            // Γ by its own equation (RK4 in ℝ³, the same step)
-            let f =
-                |g: &Vector3<f64>, p: &Momentum<f64, 6>| advected.rates(p, g, &Wrench::zero()).2;
-            let p = x.p;
-            let k1 = f(&gamma, &p);
-            let k2 = f(&(gamma + k1 * (h / 2.0)), &p);
-            let k3 = f(&(gamma + k2 * (h / 2.0)), &p);
-            let k4 = f(&(gamma + k3 * h), &p);
+            let (p1, g1) = f(&p, &gamma);
+            let (p2, g2) = f(&(p + p1 * (h / 2.0)), &(gamma + g1 * (h / 2.0)));
+            let (p3, g3) = f(&(p + p2 * (h / 2.0)), &(gamma + g2 * (h / 2.0)));
+            let (p4, g4) = f(&(p + p3 * h), &(gamma + g3 * h));
+            p += (p1 + p2 * 2.0 + p3 * 2.0 + p4) * (h / 6.0);
+            gamma += (g1 + g2 * 2.0 + g3 * 2.0 + g4) * (h / 6.0);
             x = rkmk4_step(&flow, k as f64 * h, &x, h);
-            gamma += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
-            worst = worst.max((energy(&x) - e0).abs());
-            gamma_gap = gamma_gap.max((gamma - gravity_direction(&x.q)).norm());
+            drift = drift.max((energy(&x) - e0).abs() / e0.abs());
+            gap = gap
+                .max((p - x.p).0.amax())
+                .max((gamma - gravity_direction(&x.q)).amax());
         }
-        (worst / e0.abs(), gamma_gap)
+        (drift, gap)
     };
-    let (coarse, _) = drift(1e-2);
-    let (fine, gap) = drift(1e-3);
+    let (coarse, coarse_gap) = run(1e-2);
+    let (fine, fine_gap) = run(1e-3);
+    println!(
+        "energy drift {coarse:e} -> {fine:e}; advected vs direct {coarse_gap:e} -> {fine_gap:e}"
+    );
     assert!(fine < 1e-8, "relative energy drift {fine:e} at h = 1 ms");
-    // fourth order: ten times smaller step, at least 1000 times smaller drift
+    // fourth order: ten times smaller step, at least 1000 times smaller difference
     assert!(
         fine < coarse * 1e-3,
         "drift {coarse:e} -> {fine:e}: not fourth order"
     );
-    // Γ from Γ̇ = Γ × ω with ω frozen over each step: first-order agreement
-    assert!(gap < 5e-2, "Γ integrated apart from Rᵀe₃ by {gap:e}");
+    assert!(
+        fine_gap < 1e-8,
+        "advected and direct forms apart by {fine_gap:e}"
+    );
+    assert!(
+        fine_gap < coarse_gap * 1e-3,
+        "advected vs direct {coarse_gap:e} -> {fine_gap:e}: not fourth order"
+    );
 }
 
 #[test]

@@ -190,20 +190,23 @@ fn thrusts_stay_within_bounds_and_runs_are_reproducible_with_delay_and_noise() {
     );
 }
 
-/// The frozen-time linearisation of the paper's loop at the helix's desired state placed
+/// The frozen-time linearisation of `candidate`'s loop at the helix's desired state placed
 /// `distance` metres from the origin: `(stiffest |λ|, slowest stable control rate)`.
-fn origin_study(distance: Option<f64>) -> (f64, f64) {
-    use kirchhoff_dynamics::linearization::{law, plant, sampled_limit, spectral_radius};
-    use kirchhoff_lie::nalgebra::DMatrix;
+fn origin_study(
+    distance: f64,
+    candidate: kirchhoff_dynamics::linearization::OriginCandidate,
+) -> (f64, f64) {
     let run = Scenario::paper().build().unwrap();
     let d0 = run.helix.desired(0.0);
-    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
-    let mut d = d0;
-    // `None`: re-anchored, the desired position at the origin
-    d.q.translation = d0.q.translation.normalize() * distance.unwrap_or(0.0);
-    let k = law(&run.tracker, &d.state(), &d);
-    let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
-    (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+    let direction = d0.q.translation.normalize();
+    kirchhoff_dynamics::linearization::origin_study(
+        &run.tracker,
+        &run.plant.ideal,
+        &d0,
+        &direction,
+        distance,
+        candidate,
+    )
 }
 
 /// The continuous-time candidates of the origin study: the body-frame law's linearised loop is
@@ -211,26 +214,9 @@ fn origin_study(distance: Option<f64>) -> (f64, f64) {
 /// a damping schedule `K^x_d / (1 + |x_d|²)` only slows the growth to linear.
 #[test]
 fn the_body_frame_law_does_not_stiffen_with_the_distance() {
-    use kirchhoff_dynamics::body_frame::BodyFrameTracker;
-    use kirchhoff_dynamics::linearization::{jacobian, law, plant, sampled_limit, spectral_radius};
-    use kirchhoff_lie::nalgebra::DMatrix;
-    let run = Scenario::paper().build().unwrap();
-    let d0 = run.helix.desired(0.0);
-    let (a, b) = plant(&run.plant.ideal, &d0.state(), &d0.w);
+    use kirchhoff_dynamics::linearization::OriginCandidate::{BodyFrame, DampingScheduled};
     let at = |distance: f64, body: bool| {
-        let mut d = d0;
-        d.q.translation = d0.q.translation.normalize() * distance;
-        let k = if body {
-            let t = BodyFrameTracker::new(run.tracker.inertia.cast(), run.tracker.gains.cast());
-            let dd = d.cast();
-            jacobian(&d.state(), |y| t.wrench(y, &dd))
-        } else {
-            let mut t = run.tracker;
-            t.gains.k_xd /= 1.0 + distance * distance;
-            law(&t, &d.state(), &d)
-        };
-        let closed = DMatrix::from_iterator(12, 12, (a + b * k).iter().copied());
-        (spectral_radius(&closed), 1.0 / sampled_limit(&a, &b, &k))
+        origin_study(distance, if body { BodyFrame } else { DampingScheduled })
     };
     let (l0, r0) = at(0.0, true);
     for distance in [2.0, 100.0, 1000.0] {
@@ -258,16 +244,17 @@ fn the_body_frame_law_does_not_stiffen_with_the_distance() {
 /// within about a metre; re-anchored, both are those at the origin, at any distance.
 #[test]
 fn the_origin_study_of_the_readme() {
-    let (l0, r0) = origin_study(None);
-    let (l1, r1) = origin_study(Some(1.0));
-    let (l10, r10) = origin_study(Some(10.0));
-    let (l100, r100) = origin_study(Some(100.0));
+    use kirchhoff_dynamics::linearization::OriginCandidate::{Fixed, Reanchored};
+    let (l0, r0) = origin_study(0.0, Reanchored);
+    let (l1, r1) = origin_study(1.0, Fixed);
+    let (l10, r10) = origin_study(10.0, Fixed);
+    let (l100, r100) = origin_study(100.0, Fixed);
     assert!(
         (37.0..39.0).contains(&l0) && (35.0..38.0).contains(&r0),
         "{l0} {r0}"
     );
     assert!(
-        r1 > 100.0 && origin_study(Some(0.9)).1 < 100.0,
+        r1 > 100.0 && origin_study(0.9, Fixed).1 < 100.0,
         "100 Hz is the limit near 1 m: {r1}"
     );
     for (l, r) in [(l10, r10), (l100, r100)] {
