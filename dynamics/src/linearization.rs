@@ -94,6 +94,42 @@ pub fn law(
     jacobian(x, |y| dt.wrench(y, &dd))
 }
 
+/// The slowest decay rate `min -Re λ` (1/s) of the frozen-time linearised closed loop `A + B K`
+/// of the ideal plant at the desired sample `d`, under the paper's law or the body-frame law
+/// (same inertia and gains). NaN where the eigenvalues cannot be computed or one has a
+/// non-negative real part. A sweep uses it to warn of a horizon too short to converge in.
+pub fn slowest_rate(
+    tracker: &SE3Tracker<f64>,
+    frame: crate::body_frame::ErrorFrame,
+    plant_model: &LiePoisson<SE3<f64>, 6>,
+    d: &Desired<SE3<f64>, 6>,
+) -> f64 {
+    let x = d.state();
+    let (a, b) = plant(plant_model, &x, &d.w);
+    let k = match frame {
+        crate::body_frame::ErrorFrame::Spatial => law(tracker, &x, d),
+        crate::body_frame::ErrorFrame::Body => {
+            let t = crate::body_frame::BodyFrameTracker::new(
+                tracker.inertia.cast(),
+                tracker.gains.cast(),
+            );
+            let dd = d.cast();
+            jacobian(&x, |y| t.wrench(y, &dd))
+        }
+    };
+    let closed = a + b * k;
+    let slowest = closed
+        .complex_eigenvalues()
+        .iter()
+        .map(|z| -z.re)
+        .fold(f64::INFINITY, f64::min);
+    if slowest > 0.0 && slowest.is_finite() {
+        slowest
+    } else {
+        f64::NAN
+    }
+}
+
 /// The Jacobian `∂W/∂(δθ, x, π, p)` (6 x 12) at `x` of any law written over dual numbers (the
 /// body-frame tracker's, a scheduled one, ...).
 pub fn jacobian(
@@ -141,7 +177,8 @@ pub fn sampled(
 #[cfg(feature = "study")]
 /// The largest control period for which the sampled loop is stable (spectral radius below
 /// `1 + 1e-9`: the slow modes' eigenvalues are within round-off of 1 at tiny periods):
-/// scanned on a logarithmic grid from `1e-10` s and refined by bisection to 1 %; `f64::INFINITY`
+/// scanned on a logarithmic grid from `1e-10` s and refined by bisection to a relative `1e-8`
+/// (so that every digit the studies print was computed); `f64::INFINITY`
 /// if stable up to 10 s, `0` if unstable at `1e-10` s.
 pub fn sampled_limit(
     a: &SMatrix<f64, 12, 12>,
@@ -161,7 +198,7 @@ pub fn sampled_limit(
             return f64::INFINITY;
         }
     }
-    while hi / lo > 1.01 {
+    while hi / lo > 1.0 + 1e-8 {
         let mid = libm::sqrt(lo * hi);
         if stable(mid) {
             lo = mid;

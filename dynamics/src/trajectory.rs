@@ -50,6 +50,15 @@ use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE2, SE3, SO2, SO3, Twist, W
 pub trait Trajectory<G: LieGroup<N>, const N: usize> {
     /// The desired state and feed-forward at `t`.
     fn desired(&self, t: G::Scalar) -> Desired<G, N>;
+
+    /// The lever arm's bound `sup_{t ≥ 0} |x_d(t)|` (m), where the trajectory declares one: the
+    /// hypothesis under which the paper's law certifies convergence
+    /// ([`certified::Hypotheses`](crate::certified::Hypotheses)). `None`, the default, says that
+    /// the lever arm grows without bound or that no bound is declared. A group without
+    /// translation has none to bound: its trajectories declare `Some(0.0)`.
+    fn lever_arm_bound(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// A smooth curve `t ↦ Q_d(t)` on an `N`-dimensional group, written once for every real scalar
@@ -59,6 +68,12 @@ pub trait Curve<const N: usize> {
     type Group<T: Real>: LieGroup<N, Scalar = T>;
     /// `Q_d(t)`.
     fn at<T: Real>(&self, t: T) -> Self::Group<T>;
+
+    /// `sup_{t ≥ 0} |x_d(t)|` (m) where the curve declares it, as
+    /// [`Trajectory::lever_arm_bound`]; `None` by default.
+    fn lever_arm_bound(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// The body twist `U_d = (Q_d⁻¹ Q̇_d)^∨` of a curve at `t`: the derivative part of
@@ -105,6 +120,19 @@ impl Helix {
         )
     }
 
+    /// `sup_{t ≥ 0} |x_d(t)| = |r|` on a level helix (`c = 0`); `None` when it climbs or
+    /// descends (`|x_d(t)|² = r² + c²t²` grows without bound).
+    ///
+    /// ```
+    /// use kirchhoff_dynamics::trajectory::Helix;
+    /// let level = Helix { radius: 20.0, rate: 0.02, climb_rate: 0.0, heading_offset: 1.5708 };
+    /// assert_eq!(level.lever_arm_bound(), Some(20.0));
+    /// assert_eq!(Helix { climb_rate: 0.5, ..level }.lever_arm_bound(), None);
+    /// ```
+    pub fn lever_arm_bound(&self) -> Option<f64> {
+        (self.climb_rate == 0.0 && self.radius.is_finite()).then_some(self.radius.abs())
+    }
+
     /// The trajectory of this helix for a body with inertia `𝕀` (which fixes `P_d`, `W_d`).
     pub fn trajectory(&self, inertia: &Inertia<f64, 6>) -> HelixTrajectory {
         let u = self.body_twist();
@@ -149,6 +177,9 @@ impl Curve<6> for Helix {
             t,
         )
     }
+    fn lever_arm_bound(&self) -> Option<f64> {
+        Helix::lever_arm_bound(self)
+    }
 }
 
 /// A [`Helix`] for a given inertia: its constant `P_d = 𝕀 U_d` and `W_d = -ad*_{U_d} P_d`
@@ -168,6 +199,9 @@ impl Curve<6> for HelixTrajectory {
     fn at<T: Real>(&self, t: T) -> SE3<T> {
         self.helix.pose(self.heading, t)
     }
+    fn lever_arm_bound(&self) -> Option<f64> {
+        self.helix.lever_arm_bound()
+    }
 }
 
 impl Trajectory<SE3<f64>, 6> for HelixTrajectory {
@@ -178,6 +212,11 @@ impl Trajectory<SE3<f64>, 6> for HelixTrajectory {
             p: self.p_d,
             w: self.w_d,
         }
+    }
+    /// `|r|` on a level helix (`c = 0`); `None` on a climbing one, whose `|x_d|` grows like
+    /// `|c| t`.
+    fn lever_arm_bound(&self) -> Option<f64> {
+        self.helix.lever_arm_bound()
     }
 }
 
@@ -210,6 +249,10 @@ impl Curve<3> for FigureEight {
         let v = (f(self.half_length) * c1, f(2.0 * self.half_width) * c2);
         SE2::new(SO2::from_angle(v.1.atan2(v.0)), p)
     }
+    /// `√(a² + b²)`: `|x_d|² = a² sin² Ωt + b² sin² 2Ωt`.
+    fn lever_arm_bound(&self) -> Option<f64> {
+        Some(libm::hypot(self.half_length, self.half_width))
+    }
 }
 
 /// The trajectory of a [`Curve`] for a body with inertia `𝕀`: `U_d` by dual numbers,
@@ -230,6 +273,9 @@ impl<C: Curve<N>, const N: usize> CurveTrajectory<C, N> {
 }
 
 impl<C: Curve<N>, const N: usize> Trajectory<C::Group<f64>, N> for CurveTrajectory<C, N> {
+    fn lever_arm_bound(&self) -> Option<f64> {
+        self.curve.lever_arm_bound()
+    }
     fn desired(&self, t: f64) -> Desired<C::Group<f64>, N> {
         let ud = body_twist(&self.curve, Dual::variable(t));
         let u = Twist::<f64, N>::from_fn(|i| ud.get(i).re);

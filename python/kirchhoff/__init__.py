@@ -140,8 +140,10 @@ def sweep(spec: dict[str, Any] | None = None) -> dict[str, Any]:
     """Runs a sweep (a dict in the schema of a sweep file; by default 100 attitude errors up
     to π on the paper's scenario), on every core, and returns the table of the CLI's
     ``sweep.csv`` as columns: numbers as float arrays (absent values, such as the settling time
-    of a run that did not converge, as NaN), ``converged`` and ``certified`` (``L0 < c_star``)
-    as bools and ``failure`` as strings (empty when the run did not fail)."""
+    of a run that did not converge, as NaN), ``converged`` and ``certified`` (``L0 < c_star`` with the
+    certificate's hypotheses holding) as bools, ``hypotheses`` (``"hold"``,
+    ``"unbounded_lever_arm"`` or ``"outside_theorem"``) and ``failure`` as strings (empty when the
+    run did not fail)."""
     return dict(_k.sweep_json(json.dumps(spec or {}, allow_nan=False)))
 
 

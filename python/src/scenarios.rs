@@ -174,7 +174,7 @@ pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, 
     for (j, name) in header.iter().enumerate() {
         let cells = rows.iter().map(|r| r.split(',').nth(j).unwrap_or(""));
         match *name {
-            "failure" => {
+            "failure" | "hypotheses" => {
                 table.set_item(name, PyList::new(py, cells)?)?;
             }
             "converged" | "certified" => {

@@ -96,7 +96,7 @@ def test_sweep_equals_the_cli_bit_for_bit(cli, tmp_path) -> None:  # type: ignor
     want = read_csv(out / "sweep.csv")
     assert list(want) == list(table)
     for name, cells in want.items():
-        if name == "failure":
+        if name in ("failure", "hypotheses"):
             assert cells == table[name]
         elif name in ("converged", "certified"):
             assert [c == "yes" for c in cells] == list(table[name])

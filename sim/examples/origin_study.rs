@@ -19,6 +19,16 @@ const DISTANCES: [f64; 14] = [
     0.0, 0.5, 1.0, 1.5, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 300.0, 500.0, 1000.0,
 ];
 
+/// A rate to six significant digits (whole hertz above 10⁵): the bisection's `1e-8` leaves all of
+/// them computed.
+fn rate(hz: f64) -> String {
+    if !hz.is_finite() || hz >= 1e5 {
+        return format!("{hz:.0}");
+    }
+    let decimals = (5 - hz.log10().floor() as i32).max(0) as usize;
+    format!("{hz:.decimals$}")
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let run = Scenario::paper().build()?;
     let d0 = run.helix.desired(0.0);
@@ -45,7 +55,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let (ls, rs) = study(dist, OriginCandidate::DampingScheduled);
         let (lb, rb) = study(dist, OriginCandidate::BodyFrame);
         println!(
-            "| {dist} | {lf:.3} | {rf:.1} | {la:.3} | {ra:.1} | {ls:.3} | {rs:.1} | {lb:.3} | {rb:.1} |"
+            "| {dist} | {lf:.3} | {} | {la:.3} | {} | {ls:.3} | {} | {lb:.3} | {} |",
+            rate(rf),
+            rate(ra),
+            rate(rs),
+            rate(rb)
         );
         rows.push((dist, rf, ra, rs, rb));
     }

@@ -19,25 +19,69 @@ if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
 fi
 
 work=$(mktemp -d)
-started=()
+chmod 755 "$work"   # munged, running as munge, reaches its own folder inside
+daemons=()          # the PIDs this script started, read from the daemons' own pid files
+
+# running: the process exists and is not a zombie (a zombie has exited; only its entry is left)
+alive() {
+    local state
+    state=$(sed -n 's/.*) \(.\) .*/\1/p' "/proc/$1/stat" 2>/dev/null) || return 1
+    [ -n "$state" ] && [ "$state" != Z ]
+}
+# the PID in a daemon's pid file, once the daemon has written it and is running
+started() {
+    local file=$1 pid=""
+    for _ in $(seq 100); do
+        pid=$(cat "$file" 2>/dev/null || true)
+        if [ -n "$pid" ] && alive "$pid"; then
+            daemons+=("$pid")
+            return 0
+        fi
+        sleep 0.1
+    done
+    echo "$(basename "$file" .pid) did not start" >&2
+    return 1
+}
+logs() {
+    for f in "$work/slurmctld.log" "$work/slurmd.log" "$work/munge/munged.log"; do
+        if [ -s "$f" ]; then
+            echo "== the last lines of $f" >&2
+            tail -n 20 "$f" >&2
+        fi
+    done
+}
+# stops the daemons started here, newest first, and waits until each has exited before
+# anything is removed (slurmctld saves its state when it stops)
 cleanup() {
-    for pid in "${started[@]}"; do kill "$pid" 2>/dev/null || true; done
-    rm -rf "$work"
+    local status=$? pid i
+    set +e
+    [ "$status" -ne 0 ] && logs
+    for ((i = ${#daemons[@]} - 1; i >= 0; i--)); do
+        pid=${daemons[i]}
+        kill -TERM "$pid" 2>/dev/null
+        for _ in $(seq 300); do alive "$pid" || break; sleep 0.1; done
+        if alive "$pid"; then
+            kill -KILL "$pid" 2>/dev/null
+            for _ in $(seq 50); do alive "$pid" || break; sleep 0.1; done
+        fi
+    done
+    rm -rf "$work" || echo "could not remove $work" >&2
+    exit "$status"
 }
 trap cleanup EXIT
 
-# munge: a key, its folders owned by munge, the daemon as munge
-mkdir -p /etc/munge /run/munge /var/lib/munge /var/log/munge
-if [ ! -s /etc/munge/munge.key ]; then
-    head -c 1024 /dev/urandom > /etc/munge/munge.key
-fi
-chown -R munge:munge /etc/munge /run/munge /var/lib/munge /var/log/munge
-chmod 400 /etc/munge/munge.key
-if ! pgrep -x munged >/dev/null; then
-    runuser -u munge -- munged
-    sleep 1
-    started+=("$(pgrep -x munged)")
-fi
+# munge: a daemon of this test's own, with its key, socket, pid file and log in the scratch
+# folder (no system munged is used or touched)
+mkdir -p "$work/munge"
+head -c 1024 /dev/urandom > "$work/munge/munge.key"
+chown -R munge:munge "$work/munge"
+chmod 755 "$work/munge"   # clients reach the socket; the key itself is 400
+chmod 400 "$work/munge/munge.key"
+socket="$work/munge/munge.socket"
+runuser -u munge -- munged --socket="$socket" --key-file="$work/munge/munge.key" \
+    --pid-file="$work/munge/munged.pid" --log-file="$work/munge/munged.log" \
+    --seed-file="$work/munge/munged.seed"
+started "$work/munge/munged.pid"
 
 host=$(hostname)
 mkdir -p "$work/state" "$work/spool"
@@ -47,6 +91,7 @@ SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
+AuthInfo=socket=$socket
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
 JobAcctGatherType=jobacct_gather/none
@@ -63,17 +108,17 @@ PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$work/slurm.conf"
 slurmctld -f "$SLURM_CONF"
+started "$work/slurmctld.pid"
 slurmd -f "$SLURM_CONF"
-sleep 1
-started+=("$(cat "$work/slurmd.pid")" "$(cat "$work/slurmctld.pid")")
-for _ in $(seq 60); do
+started "$work/slurmd.pid"
+state=""
+for _ in $(seq 120); do
     state=$(sinfo -h -o %t 2>/dev/null || true)
     [ "$state" = idle ] && break
-    sleep 1
+    sleep 0.5
 done
 if [ "$state" != idle ]; then
     echo "the node did not come up (state '$state')" >&2
-    tail -20 "$work/slurmctld.log" "$work/slurmd.log" >&2
     exit 1
 fi
 

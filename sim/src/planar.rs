@@ -61,6 +61,17 @@ impl Default for PlanarScenario {
 }
 
 impl PlanarScenario {
+    /// Whether the certificate's hypotheses hold: the plant is the controller's model (no
+    /// damping, current or disturbance), and the figure-eight's lever arm is bounded.
+    pub fn hypotheses(&self) -> kirchhoff_dynamics::certified::Hypotheses {
+        use kirchhoff_dynamics::trajectory::Curve;
+        kirchhoff_dynamics::certified::Hypotheses::of(
+            self.model_terms.is_zero(),
+            kirchhoff_dynamics::body_frame::ErrorFrame::Spatial,
+            self.figure_eight.lever_arm_bound(),
+        )
+    }
+
     /// CyberShip II along a figure-eight (the module's defaults).
     pub fn cybership2() -> Self {
         Self {

@@ -15,6 +15,7 @@
 //! the summary reports it.
 
 use kirchhoff_dynamics::body_frame::ErrorFrame;
+use kirchhoff_dynamics::certified::Hypotheses;
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
@@ -254,6 +255,17 @@ impl Scenario {
         others.is_zero()
             && restoring_handled
             && self.plant_vehicle.is_none_or(|p| p == self.vehicle)
+    }
+
+    /// Whether the certificate's hypotheses hold for the run: the theorem covers the plant
+    /// ([`theorem_covers`](Self::theorem_covers)), and the law is the body-frame one or the
+    /// helix has a bounded lever arm (it is level).
+    pub fn hypotheses(&self) -> Hypotheses {
+        Hypotheses::of(
+            self.theorem_covers(),
+            self.controller.frame,
+            self.helix.lever_arm_bound(),
+        )
     }
 
     /// Validates every parameter and builds the run.

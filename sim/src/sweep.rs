@@ -13,11 +13,12 @@
 
 use crate::realistic::RealisticScenario;
 use crate::scenario::{Method, Perturbation, Scenario};
-use kirchhoff_dynamics::certified::CertifiedLevel;
+use kirchhoff_dynamics::certified::{CertifiedLevel, Hypotheses};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::ModelTerms;
 use kirchhoff_dynamics::sim::IntegrationError;
+use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_dynamics::validation::{ParameterError, non_negative, positive};
 use kirchhoff_dynamics::vehicle::bluerov2;
 use kirchhoff_lie::LieGroup;
@@ -166,6 +167,9 @@ pub struct SweepRow {
     pub initial_lyapunov: f64,
     /// The certified level `c*` of the sample's gains ([`CertifiedLevel`]).
     pub certified_level: f64,
+    /// Whether the certificate's hypotheses hold for the sample's run ([`Hypotheses`]); `None`
+    /// when its scenario could not be built.
+    pub hypotheses: Option<Hypotheses>,
     /// Why the run failed, if it did.
     pub failure: Option<String>,
 }
@@ -266,8 +270,37 @@ impl SweepSpec {
             largest_rise: 0.0,
             initial_lyapunov: f64::NAN,
             certified_level: f64::NAN,
+            hypotheses: None,
             failure: None,
         }
+    }
+
+    /// The horizon the base scenario's slowest linearised mode needs to shrink the largest
+    /// sampled error to the tolerance, `ln(e₀/tol)/σ` (s), with the rate `σ` (1/s) of
+    /// [`slowest_rate`](kirchhoff_dynamics::linearization::slowest_rate) at the desired state at
+    /// `t = 0`, and `e₀/tol` the larger of `max_angle/attitude_tolerance` and
+    /// `max_position/position_tolerance`. `None` where the rate cannot be computed. A frozen-time
+    /// estimate, for a warning: samples that have not settled by the horizon are reported as not
+    /// converged within it.
+    pub fn needed_horizon(&self) -> Option<(f64, f64)> {
+        let (vehicle, gains, helix, frame) = if self.realistic {
+            let r = &self.base.realistic;
+            (r.vehicle, r.gains, r.helix, r.controller.frame)
+        } else {
+            let i = &self.base.ideal;
+            (i.vehicle, i.gains, i.helix, i.controller.frame)
+        };
+        let tracker = kirchhoff_dynamics::controller::Tracker {
+            inertia: vehicle,
+            gains,
+        };
+        let d = helix.trajectory(&vehicle).desired(0.0);
+        let plant = kirchhoff_dynamics::model::LiePoisson::new(vehicle);
+        let rate = kirchhoff_dynamics::linearization::slowest_rate(&tracker, frame, &plant, &d);
+        let ratio = (self.max_angle / self.attitude_tolerance)
+            .max(self.max_position / self.position_tolerance)
+            .max(1.0);
+        (rate.is_finite() && rate > 0.0).then(|| (libm::log(ratio) / rate, rate))
     }
 
     /// Runs sample `index`: its [`variation`](Self::variation) and its outcome.
@@ -404,6 +437,7 @@ impl SweepSpec {
         let mut judge = Judge::new(tolerance);
         match self.scenario_of(row)? {
             SampleScenario::Realistic(r) => {
+                row.hypotheses = Some(Hypotheses::OutsideTheorem);
                 let run = r.build().map_err(|e| e.to_string())?;
                 row.certified_level = run.tracker.gains.certified_level();
                 let mut peak = 0.0f64;
@@ -416,6 +450,7 @@ impl SweepSpec {
                 judge.finish(row, out.map(|_| ()))
             }
             SampleScenario::Ideal(sc) => {
+                row.hypotheses = Some(sc.hypotheses());
                 let run = sc.build().map_err(|e| e.to_string())?;
                 row.certified_level = run.tracker.gains.certified_level();
                 let out = run.simulate(|s| judge.push(s));
@@ -550,17 +585,27 @@ impl Judge {
 }
 
 impl SweepRow {
-    /// Whether the theorem certifies the sample: `L(0) < c*`, so that it converges on the model
-    /// the controller is designed for.
-    pub fn certified(&self) -> bool {
+    /// Whether the sample starts inside the sublevel set `{L < c*}`.
+    pub fn inside(&self) -> bool {
         self.initial_lyapunov < self.certified_level
+    }
+
+    /// Whether the theorem certifies the sample's convergence: `L(0) < c*`, and the
+    /// certificate's hypotheses hold for its run ([`Hypotheses`]).
+    pub fn certified(&self) -> bool {
+        self.inside() && self.hypotheses.is_some_and(Hypotheses::hold)
+    }
+
+    /// Whether the run ended at its horizon without converging (and without failing).
+    pub fn unconverged_within_horizon(&self) -> bool {
+        !self.converged && self.failure.is_none()
     }
 
     /// The CSV columns.
     pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
 J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,drg1,drg2,drg3,drb1,drb2,drb3,dB,converged,settling_time,peak_torque,\
 peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,L0,c_star,\
-certified,failure";
+certified,hypotheses,failure";
 
     /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
     pub const MAX_FAILURE: usize = 400;
@@ -621,6 +666,7 @@ certified,failure";
             v.push(format!("{x:e}"));
         }
         v.push(if self.certified() { "yes" } else { "no" }.into());
+        v.push(self.hypotheses.map_or("", Hypotheses::name).into());
         let failure = self
             .failure
             .as_deref()
@@ -659,10 +705,18 @@ pub struct Tally {
     pub converged: usize,
     /// Failed runs.
     pub failed: usize,
-    /// Certified rows (`L(0) < c*`).
+    /// Rows that start inside `{L < c*}`.
+    pub inside: usize,
+    /// Rows whose certificate's hypotheses hold.
+    pub hypotheses_hold: usize,
+    /// Rows of the paper's law on a trajectory with an unbounded lever arm.
+    pub unbounded_lever_arm: usize,
+    /// Certified rows: inside `{L < c*}` with the hypotheses holding.
     pub certified: usize,
     /// Certified rows that converged.
     pub certified_converged: usize,
+    /// Rows that ran to the horizon without converging (and did not fail).
+    pub unconverged_within_horizon: usize,
     /// Per bin of the initial angle over `[0, max_angle]`: samples and converged samples.
     pub angle_bins: Vec<(usize, usize)>,
     /// Settling times of converged runs, binned over `[0, horizon]`.
@@ -693,8 +747,12 @@ impl Tally {
             rows: 0,
             converged: 0,
             failed: 0,
+            inside: 0,
+            hypotheses_hold: 0,
+            unbounded_lever_arm: 0,
             certified: 0,
             certified_converged: 0,
+            unconverged_within_horizon: 0,
             angle_bins: vec![(0, 0); ANGLE_BINS],
             settling_bins: vec![0; SETTLING_BINS],
             slowest: Vec::new(),
@@ -710,8 +768,13 @@ impl Tally {
         self.rows += 1;
         self.converged += usize::from(r.converged);
         self.failed += usize::from(r.failure.is_some());
+        self.inside += usize::from(r.inside());
+        self.hypotheses_hold += usize::from(r.hypotheses.is_some_and(Hypotheses::hold));
+        self.unbounded_lever_arm +=
+            usize::from(r.hypotheses == Some(Hypotheses::UnboundedLeverArm));
         self.certified += usize::from(r.certified());
         self.certified_converged += usize::from(r.certified() && r.converged);
+        self.unconverged_within_horizon += usize::from(r.unconverged_within_horizon());
         let b = ((r.angle / self.top_angle * ANGLE_BINS as f64) as usize).min(ANGLE_BINS - 1);
         self.angle_bins[b].0 += 1;
         self.angle_bins[b].1 += usize::from(r.converged);
@@ -738,6 +801,10 @@ impl Tally {
             converged: self.converged,
             converged_interval: interval(self.converged, self.rows),
             failed: self.failed,
+            unconverged_within_horizon: self.unconverged_within_horizon,
+            inside: self.inside,
+            hypotheses_hold: self.hypotheses_hold,
+            unbounded_lever_arm: self.unbounded_lever_arm,
             certified: self.certified,
             certified_converged: self.certified_converged,
             certified_interval: interval(self.certified, self.rows),
@@ -774,7 +841,19 @@ pub struct TallyReport {
     pub converged_interval: (f64, f64),
     /// Failed runs.
     pub failed: usize,
-    /// Certified rows (`L(0) < c*`).
+    /// Runs that reached the horizon without converging (and did not fail).
+    #[serde(default)]
+    pub unconverged_within_horizon: usize,
+    /// Rows that start inside `{L < c*}`.
+    #[serde(default)]
+    pub inside: usize,
+    /// Rows whose certificate's hypotheses hold.
+    #[serde(default)]
+    pub hypotheses_hold: usize,
+    /// Rows of the paper's law on a trajectory with an unbounded lever arm.
+    #[serde(default)]
+    pub unbounded_lever_arm: usize,
+    /// Certified rows: inside `{L < c*}`, with the hypotheses holding.
     pub certified: usize,
     /// Certified rows that converged.
     pub certified_converged: usize,

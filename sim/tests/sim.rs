@@ -4,6 +4,7 @@
 mod sim {
     pub mod cli;
     pub mod docs;
+    pub mod lever_arm;
     pub mod robustness;
     pub mod sampled;
     pub mod scenario;

@@ -11,7 +11,10 @@
 //!   states);
 //! * the footprint table in docs/embedding.md is the one measured now.
 //!
-//! It needs the target, `qemu-system-arm` and `llvm-tools` (CI installs them): a missing one
+//! It needs the target, `qemu-system-arm` and `llvm-tools`, which a fresh machine with only Rust
+//! does not have, so the tests are `#[ignore]`d by `cargo test --workspace` and run by
+//! `bash .ci/run` (which installs all three) as
+//! `cargo test --workspace --test generated -- --ignored embedded`. Run that way, a missing tool
 //! fails the test with the command that installs it; it is never skipped.
 
 #[path = "../../firmware/cases.rs"]
@@ -56,6 +59,7 @@ fn storage<'a>(c: &'a cases::Case, which: &str) -> &'a [f64] {
 }
 
 #[test]
+#[ignore = "needs the thumbv7em-none-eabihf target, qemu-system-arm and llvm-tools; bash .ci/run runs it"]
 fn generated_functions_give_the_same_bits_on_the_target_as_on_the_host() {
     let (report, _) = firmware();
     let cases = cases::cases();
@@ -91,6 +95,7 @@ fn generated_functions_give_the_same_bits_on_the_target_as_on_the_host() {
 }
 
 #[test]
+#[ignore = "needs the thumbv7em-none-eabihf target, qemu-system-arm and llvm-tools; bash .ci/run runs it"]
 fn generic_f32_tracker_gives_the_same_bits_on_the_target() {
     let (report, _) = firmware();
     let cases = cases::cases();
@@ -114,6 +119,7 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
 }
 
 #[test]
+#[ignore = "needs the thumbv7em-none-eabihf target, qemu-system-arm and llvm-tools; bash .ci/run runs it"]
 fn target_f32_law_and_jacobian_are_within_the_stated_bounds_of_the_host_f64() {
     let (report, _) = firmware();
     let mut worst = (0.0f64, 0.0f64);
@@ -152,6 +158,7 @@ fn target_f32_law_and_jacobian_are_within_the_stated_bounds_of_the_host_f64() {
 }
 
 #[test]
+#[ignore = "needs the thumbv7em-none-eabihf target, qemu-system-arm and llvm-tools; bash .ci/run runs it"]
 fn readme_quotes_the_measured_footprint() {
     let table = embedded::footprint_table().unwrap_or_else(|e| panic!("{e}"));
     let readme = include_str!("../../../docs/embedding.md");

@@ -5,7 +5,7 @@
 
 use super::common::{prove, prove_on, refute_on};
 use kirchhoff_dynamics::body_frame::BodyFrameTracker;
-use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
+use kirchhoff_dynamics::controller::{SE3Tracker, Tracker, TrackingGains};
 use kirchhoff_dynamics::error::{ErrorState, equivariant_error};
 use kirchhoff_dynamics::restoring::{
     Advected, Restoring, RestoringFeedback, RestoringLaw, gravity_direction,
@@ -113,17 +113,22 @@ fn eq_restoring_exact() {
     prove_on::<General, EnergyWithPotential>("d/dt (H + V) = ⟨W, U⟩", 61);
 }
 
+/// `Γ = Rᵀe₃` at the point's attitude, and the advected form of its plant.
+fn advected<S: Scalar>(p: &RestoringPoint<S>) -> (Vector3<S>, Advected<S>) {
+    let advected = Advected {
+        inertia: p.base.inertia,
+        restoring: p.restoring,
+    };
+    (gravity_direction(&p.base.x.q), advected)
+}
+
 /// The advected-parameter form equals the direct one: its `Ṗ` is the plant's along the motion,
 /// and `Γ = Rᵀe₃` moves by `Γ̇ = Γ × ω`.
 struct AdvectedForm;
 impl IdentityOn<General> for AdvectedForm {
     fn residual<S: Scalar>(p: &RestoringPoint<S>) -> Vec<S> {
         let b = &p.base;
-        let gamma = gravity_direction(&b.x.q);
-        let advected = Advected {
-            inertia: b.inertia,
-            restoring: p.restoring,
-        };
+        let (gamma, advected) = advected(p);
         let (u, pdot, gdot) = advected.rates(&b.x.p, &gamma, &b.w);
         let (xl, _) = lifted(&b.x, &b.d, &(b.w + p.restoring.wrench(&b.x.q)), &b.inertia);
         let mut r = diff(pdot.0.as_slice(), &du(xl.p.0.as_slice()));
@@ -143,9 +148,35 @@ impl IdentityOn<General> for AdvectedForm {
     }
 }
 
+/// Without input, the advected form's `p·Γ` moves at `(W - B)|Γ|²`: it is a Casimir of the
+/// `se(3) ⋉ ℝ³` bracket only when `W = B`, so for `W ≠ B` the `(P, Γ)` system is not
+/// Lie–Poisson on that dual (`docs/math.md`, section 11); and the height moves by `ż = Γ·v`,
+/// the advection that makes it Lie–Poisson on `(se(3) ⋉ ℝ⁴)*`.
+struct AdvectedMomentumAlongGravity;
+impl IdentityOn<General> for AdvectedMomentumAlongGravity {
+    fn residual<S: Scalar>(p: &RestoringPoint<S>) -> Vec<S> {
+        let b = &p.base;
+        let (gamma, advected) = advected(p);
+        let (u, pdot, gdot) = advected.rates(&b.x.p, &gamma, &Wrench::zero());
+        let (_, lin) = b.x.p.split();
+        let (_, lin_dot) = pdot.split();
+        let rate = lin_dot.dot(&gamma) + lin.dot(&gdot);
+        let (_, v) = u.split();
+        let (xl, _) = lifted(&b.x, &b.d, &p.restoring.wrench(&b.x.q), &b.inertia);
+        vec![
+            rate - (p.restoring.weight - p.restoring.buoyancy) * gamma.dot(&gamma),
+            xl.q.translation[2].du - gamma.dot(&v),
+        ]
+    }
+}
+
 #[test]
 fn advected_form_exact() {
     prove_on::<General, AdvectedForm>("advected form (P, Γ) = direct form", 62);
+    prove_on::<General, AdvectedMomentumAlongGravity>(
+        "advected form: d/dt (p·Γ) = (W - B)|Γ|², ż = Γ·v",
+        79,
+    );
 }
 
 /// The controller's term for the restoring wrench.
@@ -262,6 +293,25 @@ impl kirchhoff_proofs::exact::Identity for BodyTheorem {
     }
 }
 
+/// The body-frame closed loop's error system is autonomous: along the ideal plant under
+/// `eq:body_law`, `𝕀 ξ̇ = -K_d ξ - ∇Φ(E)` (with `Ė = E ξ^∧`), whatever the desired sample. No
+/// `Q_d`, `U_d` or lever arm enters it, so LaSalle's principle gives convergence from
+/// `{L_B < c*}` on any trajectory (`docs/math.md`, section 13).
+struct BodyAutonomous;
+impl kirchhoff_proofs::exact::Identity for BodyAutonomous {
+    fn residual<S: Scalar>(p: &Point<S>) -> Vec<S> {
+        let t = BodyFrameTracker::new(p.inertia, p.gains);
+        let (xl, dl) = p.lifted(&t.wrench(&p.x, &p.d));
+        let (inertia, gains) = p.dual_parts();
+        let td = BodyFrameTracker::new(inertia, gains);
+        let xi_dot = kirchhoff_lie::Twist::<S, 6>::from_fn(|i| td.error(&xl, &dl).xi.get(i).du);
+        let e = t.error(&p.x, &p.d);
+        let r =
+            p.inertia.momentum(&xi_dot) + p.gains.damping(&e.xi) + p.gains.potential_gradient(&e.e);
+        r.0.iter().copied().collect()
+    }
+}
+
 /// On the trajectory the body-frame law is the feed-forward `W_d`, and `L_B = 0`.
 struct BodyOnTrajectory;
 impl kirchhoff_proofs::exact::Identity for BodyOnTrajectory {
@@ -349,6 +399,10 @@ impl kirchhoff_proofs::exact::Identity for DampingSchedule {
 fn lever_arm_candidates_exact() {
     prove::<BodyTheorem>("eq:body_law, eq:body_lyapunov: L̇_B = -ξᵀ K_d ξ", 70);
     prove::<BodyOnTrajectory>("eq:body_law on the trajectory: W = W_d, L_B = 0", 71);
+    prove::<BodyAutonomous>(
+        "eq:body_law: the error system 𝕀ξ̇ = -K_d ξ - ∇Φ(E) is autonomous",
+        78,
+    );
     prove::<OriginInvariant<false>>("body-frame law: independent of the inertial origin", 72);
     refute_on::<Spatial, OriginInvariant<true>>(
         "the paper's law independent of the inertial origin",

@@ -948,10 +948,12 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
             .arg(s.join(dir))
             .args(extra));
         assert!(o.status.success(), "{}", stderr(&o));
-        assert_eq!(
-            stderr(&o),
-            "",
-            "no progress bar when stderr is not a terminal"
+        // a 4 s horizon is shorter than the slowest mode needs: the one line on stderr says so
+        let err = stderr(&o);
+        assert!(
+            err.starts_with("warning: the 4 s horizon is shorter than the ")
+                && err.lines().count() == 1,
+            "no progress bar when stderr is not a terminal, only the horizon's warning: {err}"
         );
         std::fs::read(s.join(dir).join("sweep.csv")).unwrap()
     };

@@ -226,7 +226,7 @@ fn the_body_frame_law_does_not_stiffen_with_the_distance() {
             "|λ| {l} at {distance} m, {l0} at 0"
         );
         assert!(
-            (r / r0 - 1.0).abs() < 0.02,
+            (r / r0 - 1.0).abs() < 1e-6,
             "rate {r} Hz at {distance} m, {r0} at 0"
         );
     }

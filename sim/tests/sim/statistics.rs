@@ -3,6 +3,7 @@
 //! alone, and sweeps whose memory does not grow with the number of samples.
 
 use super::cli::{Scratch, bin, run, stderr, stdout};
+use kirchhoff_dynamics::certified::Hypotheses;
 use kirchhoff_sim::stats::{clopper_pearson, haar_angle, incomplete_beta};
 use kirchhoff_sim::sweep::{AttitudeDistribution, SampleScenario, SweepSpec, Tally};
 
@@ -91,12 +92,14 @@ fn haar_sampling_has_the_haar_angle_distribution() {
     assert!((tiny / want - 1.0).abs() < 1e-6, "{tiny} vs {want}");
 }
 
-/// On the ideal model every sample the theorem certifies (`L(0) < c*`) converges: 160 samples
-/// with attitude errors by the Haar measure, position errors up to 2 m and momenta, the gains
-/// scaled by up to 50 % (so `c*` varies).
+/// On the ideal model every sample the theorem certifies (`L(0) < c*`, its hypotheses holding)
+/// converges: 160 samples on the level helix (a bounded lever arm) with attitude errors by the
+/// Haar measure, position errors up to 2 m and momenta, the gains scaled by up to 50 % (so `c*`
+/// varies). On the paper's climbing helix the same samples are inside `{L < c*}` but not
+/// certified.
 #[test]
 fn every_certified_sample_converges_on_the_ideal_model() {
-    let spec = SweepSpec {
+    let mut spec = SweepSpec {
         samples: 160,
         seed: 11,
         attitude_distribution: AttitudeDistribution::Haar,
@@ -105,10 +108,19 @@ fn every_certified_sample_converges_on_the_ideal_model() {
         gain_error: 0.5,
         ..SweepSpec::default()
     };
+    let climbing = spec;
+    spec.base.ideal.helix.climb_rate = 0.0;
     spec.check().unwrap();
     let mut tally = Tally::new(&spec);
     for i in 0..spec.samples {
         let r = spec.sample(i);
+        assert_eq!(r.hypotheses, Some(Hypotheses::Hold));
+        match climbing.scenario_of(&climbing.variation(i)).unwrap() {
+            SampleScenario::Ideal(sc) => {
+                assert_eq!(sc.hypotheses(), Hypotheses::UnboundedLeverArm)
+            }
+            SampleScenario::Realistic(_) => unreachable!("an ideal sweep"),
+        }
         assert!(r.certified_level > 0.0 && r.initial_lyapunov > 0.0, "{r:?}");
         if r.certified() {
             assert!(r.converged, "certified sample {i} did not converge: {r:?}");

@@ -15,7 +15,7 @@
 use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::plots;
 use crate::staging::{Staging, io_err};
-use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel};
+use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel, Hypotheses};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
 use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
@@ -182,6 +182,8 @@ pub struct RunInfo {
     pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
     /// The certified level `c*` of the controller's gains.
     pub certified_level: f64,
+    /// Whether the certificate's hypotheses hold for the run.
+    pub hypotheses: Hypotheses,
 }
 
 /// A time (s) with the digits that matter ([`Seconds`]).
@@ -250,7 +252,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
     };
     // the same for either kind of run
     macro_rules! launch {
-        ($built:expr, $covered:expr) => {{
+        ($built:expr, $covered:expr, $hypotheses:expr) => {{
             let run = $built.map_err(invalid)?;
             let info = RunInfo {
                 expected_samples: run.expected_samples(),
@@ -263,6 +265,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                           controller does not model",
                 thrust_bounds: None,
                 certified_level: run.tracker.gains.certified_level(),
+                hypotheses: $hypotheses,
             };
             execute(args, scenario, &info, |record| {
                 run.simulate(record).map(|(_, st)| ((), st))
@@ -270,8 +273,8 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
         }};
     }
     match scenario {
-        AnyScenario::Helix(s) => launch!(s.build(), s.theorem_covers()),
-        AnyScenario::Planar(s) => launch!(s.build(), s.model_terms.is_zero()),
+        AnyScenario::Helix(s) => launch!(s.build(), s.theorem_covers(), s.hypotheses()),
+        AnyScenario::Planar(s) => launch!(s.build(), s.model_terms.is_zero(), s.hypotheses()),
         AnyScenario::Realistic(s) => {
             let run = s.build().map_err(invalid)?;
             let (lo, hi) = run.thrusters.bounds();
@@ -287,6 +290,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                           controller does not model are all outside it; what follows is measured",
                 thrust_bounds: Some((lo.to_vec(), hi.to_vec())),
                 certified_level: run.tracker.gains.certified_level(),
+                hypotheses: Hypotheses::OutsideTheorem,
             };
             execute(args, scenario, &info, |record| {
                 run.simulate(|s| record(s).is_break()).map(|_| ((), None))
@@ -365,6 +369,7 @@ fn execute<R: Record + plots::Plotted>(
     manifest.certificate = summary.first.as_ref().map(|f| Certificate {
         level: info.certified_level,
         initial: f.lyapunov(),
+        hypotheses: Some(info.hypotheses),
     });
     let manifest_path = staging.path("manifest.json");
     let text = serde_json::to_string_pretty(&manifest)
@@ -465,6 +470,40 @@ fn number(v: f64) -> String {
     }
 }
 
+/// The summary's certificate line: what `L(0)` against `c*` guarantees for this run, under the
+/// hypotheses that hold for it (`docs/math.md`, section 13).
+pub fn certificate_line(c: &Certificate) -> String {
+    let head = format!(
+        "  certified set         L(0) = {:.3e} {} c* = {:.3e}: ",
+        c.initial,
+        if c.inside() { "<" } else { ">=" },
+        c.level
+    );
+    let body = match (
+        c.inside(),
+        c.hypotheses.unwrap_or(Hypotheses::OutsideTheorem),
+    ) {
+        (false, _) => {
+            "the initial state is outside {L < c*}; convergence is measured, not certified"
+                .to_string()
+        }
+        (true, Hypotheses::Hold) => "the initial state is inside {L < c*}, and the theorem's \
+             hypotheses hold for this run (the plant is the controller's model; the body-frame \
+             law, or a bounded lever arm |x_d|): the theorem certifies convergence"
+            .to_string(),
+        (true, Hypotheses::UnboundedLeverArm) => "inside {L < c*}; guaranteed: L non-increasing, \
+             {L <= L(0)} invariant; convergence NOT certified: the paper's law needs a bounded \
+             lever arm |x_d|, and this helix climbs (docs/errata.md, \"The lever arm and \
+             convergence\"; controller.frame = \"body\" needs no bound)"
+            .to_string(),
+        (true, Hypotheses::OutsideTheorem) => "the initial state is inside {L < c*} of the model \
+             the controller is designed for; this run is outside the theorem, so nothing is \
+             certified"
+            .to_string(),
+    };
+    head + &body
+}
+
 #[allow(clippy::too_many_arguments)]
 fn summary_text<R: Record>(
     info: &RunInfo,
@@ -522,24 +561,7 @@ fn summary_text<R: Record>(
             "  Lyapunov function     {l0:.3e} -> {l1:.3e} ({change})"
         );
         if let Some(c) = &manifest.certificate {
-            let scope = if info.covered {
-                ""
-            } else {
-                " (on the model the controller is designed for; this run is outside the theorem)"
-            };
-            let _ = if c.inside() {
-                writeln!(
-                    text,
-                    "  certified set         L(0) = {:.3e} < c* = {:.3e}: the initial state is inside {{L < c*}}, from which the theorem certifies convergence{scope}",
-                    c.initial, c.level
-                )
-            } else {
-                writeln!(
-                    text,
-                    "  certified set         L(0) = {:.3e} >= c* = {:.3e}: the initial state is outside {{L < c*}}; convergence is measured, not certified",
-                    c.initial, c.level
-                )
-            };
+            let _ = writeln!(text, "{}", certificate_line(c));
         }
     }
     let pairs = s.samples.saturating_sub(1);

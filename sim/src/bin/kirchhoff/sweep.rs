@@ -5,6 +5,7 @@ use crate::config::RunArgs;
 use crate::output::{Code, RunError, print_stdout};
 use crate::staging::{Staging, io_err};
 use clap::Args;
+use kirchhoff_dynamics::certified::Hypotheses;
 use kirchhoff_sim::config::AnyScenario;
 use kirchhoff_sim::record::MAX_FIELD;
 use kirchhoff_sim::stats::fraction_with_interval;
@@ -246,8 +247,9 @@ fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
 const BLOCK_PER_THREAD: usize = 64;
 
 /// The most bytes a row of `sweep.csv` takes: 40 numbers of at most [`MAX_FIELD`] characters
-/// (with their commas), two `yes`/`no`, and a failure of at most [`SweepRow::MAX_FAILURE`].
-const MAX_ROW_BYTES: usize = 40 * MAX_FIELD + 2 * 4 + SweepRow::MAX_FAILURE + 1;
+/// (with their commas), two `yes`/`no`, the hypotheses' status (at most 20 bytes) and a failure
+/// of at most [`SweepRow::MAX_FAILURE`].
+const MAX_ROW_BYTES: usize = 40 * MAX_FIELD + 2 * 4 + 20 + SweepRow::MAX_FAILURE + 1;
 
 /// `sweep.csv` streamed into the staging folder.
 struct Table {
@@ -322,6 +324,9 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/sweep"));
     let staging = Staging::prepare(&out)?;
+    if let Some(w) = horizon_warning(&spec) {
+        eprintln!("warning: {w}");
+    }
     // a progress bar on a terminal only (stderr redirected to a file or a pipe stays clean)
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(count as u64)
@@ -501,16 +506,44 @@ fn summary(
         spec.attitude_tolerance,
         crate::output::seconds(spec.horizon)
     ));
+    if let Some(w) = horizon_warning(spec) {
+        s.push_str(&format!("  warning               {w}\n"));
+    }
     s.push_str(&format!(
-        "  certified             {} of {}: {} with L(0) < c* (the theorem's sublevel set: every state in it converges{}); {} of them converged\n",
+        "  within the horizon    {} not converged within the {} s horizon (the run ended before its errors stayed within tolerance; neither diverged nor failed)\n",
+        tally.unconverged_within_horizon,
+        crate::output::seconds(spec.horizon),
+    ));
+    s.push_str(&format!(
+        "  inside {{L < c*}}       {} of {}: {}\n",
+        tally.inside,
+        tally.rows,
+        fraction_with_interval(tally.inside, tally.rows),
+    ));
+    s.push_str(&format!(
+        "  hypotheses            hold for {} of {} samples{}\n",
+        tally.hypotheses_hold,
+        tally.rows,
+        if spec.realistic {
+            ": the realistic vehicle is outside the theorem".to_string()
+        } else if tally.unbounded_lever_arm > 0 {
+            format!(
+                "; {} fly the paper's law on a helix whose lever arm |x_d| grows without bound, \
+                 for which L(0) < c* guarantees only that L is non-increasing, not convergence \
+                 (docs/errata.md; the body-frame law or a level helix has the certificate)",
+                tally.unbounded_lever_arm
+            )
+        } else if tally.hypotheses_hold < tally.rows {
+            "; the others fly a plant the controller does not model".to_string()
+        } else {
+            String::new()
+        }
+    ));
+    s.push_str(&format!(
+        "  certified             {} of {}: {} with L(0) < c* and the hypotheses holding (the theorem certifies their convergence); {} of them converged\n",
         tally.certified,
         tally.rows,
         fraction_with_interval(tally.certified, tally.rows),
-        if spec.realistic {
-            " on the ideal model; the realistic vehicle is outside the theorem"
-        } else {
-            ""
-        },
         tally.certified_converged,
     ));
     if tally.converged > 0 {
@@ -744,6 +777,21 @@ pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
     )
 }
 
+/// The warning for a horizon shorter than the base scenario's slowest linearised mode needs
+/// ([`SweepSpec::needed_horizon`]), or `None`.
+pub fn horizon_warning(spec: &SweepSpec) -> Option<String> {
+    let (needed, rate) = spec.needed_horizon()?;
+    (spec.horizon < needed).then(|| {
+        format!(
+            "the {} s horizon is shorter than the {needed:.3} s the base scenario's slowest \
+             linearised mode (decay rate {rate:.4} /s at t = 0) needs to shrink the largest \
+             sampled error to the tolerance: samples still settling at the horizon are counted \
+             as not converged within it",
+            crate::output::seconds(spec.horizon)
+        )
+    })
+}
+
 /// A row of `sweep.csv` read back (for the merged summary and plots, and its checks).
 fn parse_row(line: &str) -> Result<SweepRow, RunError> {
     let f: Vec<&str> = line.split(',').collect();
@@ -795,7 +843,11 @@ fn parse_row(line: &str) -> Result<SweepRow, RunError> {
         largest_rise: num(38)?,
         initial_lyapunov: num(39)?,
         certified_level: num(40)?,
-        failure: (!f[42].is_empty()).then(|| f[42].to_string()),
+        hypotheses: match f[42] {
+            "" => None,
+            h => Some(Hypotheses::from_name(h).ok_or_else(bad)?),
+        },
+        failure: (!f[43].is_empty()).then(|| f[43].to_string()),
     };
     // printing it again gives the line: nothing in it was lost or altered in reading
     if row.csv() != line {
