@@ -215,6 +215,11 @@ fn a_horizon_too_short_is_said() {
         text.contains("  within the horizon    4 not converged within the 0.5 s horizon"),
         "{text}"
     );
+    assert!(
+        text.contains("  hypotheses            hold for 0 of 4 samples; 4 fly the paper's law on a helix whose lever arm |x_d| grows without bound"),
+        "{text}"
+    );
+    assert!(text.contains("  certified             0 of 4"), "{text}");
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     let rows: Vec<_> = csv
         .lines()
