@@ -121,7 +121,7 @@ impl Hypotheses {
 
     /// The name used in sweep rows and manifests (`hold`, `unbounded_lever_arm`,
     /// `outside_theorem`).
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Self::Hold => "hold",
             Self::UnboundedLeverArm => "unbounded_lever_arm",

@@ -117,17 +117,19 @@ pub fn slowest_rate(
             jacobian(&x, |y| t.wrench(y, &dd))
         }
     };
-    let closed = a + b * k;
-    let slowest = closed
-        .complex_eigenvalues()
+    let eigenvalues = (a + b * k).complex_eigenvalues();
+    // `f64::min` passes over a NaN: an eigenvalue that is not finite makes the rate NaN
+    if eigenvalues
+        .iter()
+        .any(|z| !(z.re.is_finite() && z.im.is_finite()))
+    {
+        return f64::NAN;
+    }
+    let slowest = eigenvalues
         .iter()
         .map(|z| -z.re)
         .fold(f64::INFINITY, f64::min);
-    if slowest > 0.0 && slowest.is_finite() {
-        slowest
-    } else {
-        f64::NAN
-    }
+    if slowest > 0.0 { slowest } else { f64::NAN }
 }
 
 /// The Jacobian `∂W/∂(δθ, x, π, p)` (6 x 12) at `x` of any law written over dual numbers (the

@@ -54,8 +54,9 @@ pub trait Trajectory<G: LieGroup<N>, const N: usize> {
     /// The lever arm's bound `sup_{t ≥ 0} |x_d(t)|` (m), where the trajectory declares one: the
     /// hypothesis under which the paper's law certifies convergence
     /// ([`certified::Hypotheses`](crate::certified::Hypotheses)). `None`, the default, says that
-    /// the lever arm grows without bound or that no bound is declared. A group without
-    /// translation has none to bound: its trajectories declare `Some(0.0)`.
+    /// the lever arm grows without bound or that no bound is declared. On a group without
+    /// translation (SO(2), SO(3)) there is none to bound, and a trajectory may declare
+    /// `Some(0.0)`.
     fn lever_arm_bound(&self) -> Option<f64> {
         None
     }

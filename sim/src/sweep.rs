@@ -13,7 +13,7 @@
 
 use crate::realistic::RealisticScenario;
 use crate::scenario::{Method, Perturbation, Scenario};
-use kirchhoff_dynamics::certified::{CertifiedLevel, Hypotheses};
+use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel, Hypotheses};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::ModelTerms;
@@ -585,15 +585,24 @@ impl Judge {
 }
 
 impl SweepRow {
-    /// Whether the sample starts inside the sublevel set `{L < c*}`.
+    /// The sample's certificate: `c*`, `L(0)` and the hypotheses' status.
+    pub fn certificate(&self) -> Certificate {
+        Certificate {
+            level: self.certified_level,
+            initial: self.initial_lyapunov,
+            hypotheses: self.hypotheses,
+        }
+    }
+
+    /// Whether the sample starts inside the sublevel set `{L < c*}` ([`Certificate::inside`]).
     pub fn inside(&self) -> bool {
-        self.initial_lyapunov < self.certified_level
+        self.certificate().inside()
     }
 
     /// Whether the theorem certifies the sample's convergence: `L(0) < c*`, and the
-    /// certificate's hypotheses hold for its run ([`Hypotheses`]).
+    /// certificate's hypotheses hold for its run ([`Certificate::certifies`]).
     pub fn certified(&self) -> bool {
-        self.inside() && self.hypotheses.is_some_and(Hypotheses::hold)
+        self.certificate().certifies()
     }
 
     /// Whether the run ended at its horizon without converging (and without failing).

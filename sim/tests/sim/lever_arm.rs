@@ -87,7 +87,7 @@ fn the_paper_law_stalls_where_the_body_frame_law_converges() {
     let bound = l45.min(l4) - 2.0 * (l45 - l4).abs();
     println!("L(0) = {l0}, L(20 s): RKMK 5(4) {l45}, RKMK4 {l4}; bound {bound}");
     assert!(
-        (l45 - l4).abs() < 1e-6 * l0,
+        (l45 - l4).abs() < 1e-8 * l0,
         "the integrations disagree: {l45} and {l4}"
     );
     assert!(

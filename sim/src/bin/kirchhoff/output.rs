@@ -173,17 +173,23 @@ pub struct RunInfo {
     pub expected_samples: usize,
     /// Fixed steps, or `None` for the error-controlled method.
     pub steps: Option<(usize, f64)>,
-    /// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the plant: the ideal
-    /// model, as the controller assumes.
-    pub covered: bool,
     /// What the theorem leaves out of this run, when it does not cover it.
     pub outside: &'static str,
     /// The thrusters' bounds, for a vehicle flown through thrusters.
     pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
     /// The certified level `c*` of the controller's gains.
     pub certified_level: f64,
-    /// Whether the certificate's hypotheses hold for the run.
+    /// Whether the certificate's hypotheses hold for the run (and whether the theorem covers its
+    /// plant at all: [`covered`](Self::covered)).
     pub hypotheses: Hypotheses,
+}
+
+impl RunInfo {
+    /// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the plant: the ideal
+    /// model, as the controller assumes.
+    pub fn covered(&self) -> bool {
+        self.hypotheses != Hypotheses::OutsideTheorem
+    }
 }
 
 /// A time (s) with the digits that matter ([`Seconds`]).
@@ -252,7 +258,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
     };
     // the same for either kind of run
     macro_rules! launch {
-        ($built:expr, $covered:expr, $hypotheses:expr) => {{
+        ($built:expr, $hypotheses:expr) => {{
             let run = $built.map_err(invalid)?;
             let info = RunInfo {
                 expected_samples: run.expected_samples(),
@@ -260,7 +266,6 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                     .adaptive
                     .is_none()
                     .then(|| (run.settings.steps(), run.settings.step())),
-                covered: $covered,
                 outside: "it has damping, current, a disturbance or weight and buoyancy the \
                           controller does not model",
                 thrust_bounds: None,
@@ -273,8 +278,8 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
         }};
     }
     match scenario {
-        AnyScenario::Helix(s) => launch!(s.build(), s.theorem_covers(), s.hypotheses()),
-        AnyScenario::Planar(s) => launch!(s.build(), s.model_terms.is_zero(), s.hypotheses()),
+        AnyScenario::Helix(s) => launch!(s.build(), s.hypotheses()),
+        AnyScenario::Planar(s) => launch!(s.build(), s.hypotheses()),
         AnyScenario::Realistic(s) => {
             let run = s.build().map_err(invalid)?;
             let (lo, hi) = run.thrusters.bounds();
@@ -284,7 +289,6 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                     run.samples * run.settings.substeps,
                     run.settings.period() / run.settings.substeps as f64,
                 )),
-                covered: false,
                 outside: "thruster saturation and lag, sampled-data control, measurement noise and \
                           delay, re-anchoring of the origin, and the damping and current the \
                           controller does not model are all outside it; what follows is measured",
@@ -406,7 +410,7 @@ fn execute<R: Record + plots::Plotted>(
                 summary.samples,
                 seconds(summary.last.map_or(0.0, |s| s.t())),
                 out.display(),
-                advice(&e, scenario, info.covered)
+                advice(&e, scenario, info.covered())
             ),
         )),
     }
@@ -485,23 +489,25 @@ pub fn certificate_line(c: &Certificate) -> String {
     ) {
         (false, _) => {
             "the initial state is outside {L < c*}; convergence is measured, not certified"
-                .to_string()
         }
-        (true, Hypotheses::Hold) => "the initial state is inside {L < c*}, and the theorem's \
+        (true, Hypotheses::Hold) => {
+            "the initial state is inside {L < c*}, and the theorem's \
              hypotheses hold for this run (the plant is the controller's model; the body-frame \
              law, or a bounded lever arm |x_d|): the theorem certifies convergence"
-            .to_string(),
-        (true, Hypotheses::UnboundedLeverArm) => "inside {L < c*}; guaranteed: L non-increasing, \
+        }
+        (true, Hypotheses::UnboundedLeverArm) => {
+            "inside {L < c*}; guaranteed: L non-increasing, \
              {L <= L(0)} invariant; convergence NOT certified: the paper's law needs a bounded \
              lever arm |x_d|, and this helix climbs (docs/errata.md, \"The lever arm and \
              convergence\"; controller.frame = \"body\" needs no bound)"
-            .to_string(),
-        (true, Hypotheses::OutsideTheorem) => "the initial state is inside {L < c*} of the model \
+        }
+        (true, Hypotheses::OutsideTheorem) => {
+            "the initial state is inside {L < c*} of the model \
              the controller is designed for; this run is outside the theorem, so nothing is \
              certified"
-            .to_string(),
+        }
     };
-    head + &body
+    head + body
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -566,7 +572,7 @@ fn summary_text<R: Record>(
     }
     let pairs = s.samples.saturating_sub(1);
     // where no proof covers the run, the line reports what was measured, not a guarantee
-    let label = if info.covered {
+    let label = if info.covered() {
         "L non-increasing      "
     } else {
         "L along the run       measured (not guaranteed): "
@@ -576,14 +582,14 @@ fn summary_text<R: Record>(
             text,
             "  {label}{}no rise between any of the {pairs} consecutive sample pairs (tolerance \
              {RISE_TOLERANCE:.0e} of the larger value)",
-            if info.covered { "yes: " } else { "" }
+            if info.covered() { "yes: " } else { "" }
         ),
         Some((rise, from, t)) => writeln!(
             text,
             "  {label}{}rose between {} of the {pairs} consecutive sample pairs (beyond \
              {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from {:.2e}; the \
              largest rise {rise:.1e} (from {from:.2e}, {}) at t = {} s",
-            if info.covered { "NO: " } else { "" },
+            if info.covered() { "NO: " } else { "" },
             s.rises,
             seconds(s.first_rise.map_or(0.0, |f| f.1)),
             s.first_rise.map_or(0.0, |f| f.0),
@@ -591,7 +597,7 @@ fn summary_text<R: Record>(
             seconds(t)
         ),
     };
-    let _ = if info.covered {
+    let _ = if info.covered() {
         writeln!(
             text,
             "  theorem               covers this plant (the model the controller assumes, with any \

@@ -247,9 +247,13 @@ fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
 const BLOCK_PER_THREAD: usize = 64;
 
 /// The most bytes a row of `sweep.csv` takes: 40 numbers of at most [`MAX_FIELD`] characters
-/// (with their commas), two `yes`/`no`, the hypotheses' status (at most 20 bytes) and a failure
+/// (with their commas), two `yes`/`no`, the hypotheses' status (its longest name) and a failure
 /// of at most [`SweepRow::MAX_FAILURE`].
-const MAX_ROW_BYTES: usize = 40 * MAX_FIELD + 2 * 4 + 20 + SweepRow::MAX_FAILURE + 1;
+const MAX_ROW_BYTES: usize = 40 * MAX_FIELD
+    + 2 * 4
+    + (Hypotheses::UnboundedLeverArm.name().len() + 1)
+    + SweepRow::MAX_FAILURE
+    + 1;
 
 /// `sweep.csv` streamed into the staging folder.
 struct Table {
