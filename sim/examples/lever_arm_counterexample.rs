@@ -70,5 +70,26 @@ fn main() -> Result<()> {
             a.0, a.1, f.1, a.2, b.1, b.2
         );
     }
+    // what the table shows, checked: the integrators agree, the paper's L stays above 70 % of
+    // L(0) (it levels off near 73 %), and the body-frame L_B has fallen by ten orders
+    let (l0, lb0) = (a[0].1, b[0].1);
+    if let Some(x) = a
+        .iter()
+        .zip(&f)
+        .find(|(a, f)| (a.1 - f.1).abs() > 1e-8 * l0)
+    {
+        return Err(format!(
+            "the integrators disagree at t = {}: {} and {}",
+            x.0.0, x.0.1, x.1.1
+        )
+        .into());
+    }
+    let (l_end, lb_end) = (a[a.len() - 1].1, b[b.len() - 1].1);
+    if horizon >= 20.0 && !(l_end > 0.7 * l0 && lb_end < 1e-10 * lb0) {
+        return Err(format!(
+            "no stall against convergence: L {l0} -> {l_end}, L_B {lb0} -> {lb_end}"
+        )
+        .into());
+    }
     Ok(())
 }
