@@ -27,8 +27,11 @@
 //! }
 //! ```
 
-use crate::function::{Error, Function};
-use crate::{Declarations, Precision, export_c, generate};
+use crate::declarations::Declarations;
+use crate::emit::Precision;
+use crate::error::Error;
+use crate::export::{export_c, generate};
+use crate::function::Function;
 use std::path::{Path, PathBuf};
 
 fn out_dir(file: &str) -> Result<PathBuf, Error> {

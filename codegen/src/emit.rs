@@ -6,9 +6,12 @@
 //! in its user. Inputs are destructured from plain arrays, so the code has no indexing and no
 //! possible panic.
 
+use crate::args::{ArgsInfo, FieldInfo, entry_names};
+use crate::error::Error;
 use crate::expr::{Expr, Graph, Node};
-use crate::function::{ArgsInfo, Error, FieldInfo, Traced, entry_names};
 use crate::kinds::Shape;
+use crate::ops::{Live, OpCount, count, liveness};
+use crate::trace::Traced;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
@@ -35,59 +38,6 @@ impl Precision {
             Precision::F32 => "f32",
         }
     }
-}
-
-/// Operations in an emitted function (each shared subexpression counted once).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct OpCount {
-    /// Additions and subtractions.
-    pub add: usize,
-    /// Multiplications.
-    pub mul: usize,
-    /// Divisions.
-    pub div: usize,
-    /// Negations.
-    pub neg: usize,
-    /// Calls of functions (`sqrt`, `sin`, ...); the generated code has none.
-    pub call: usize,
-}
-
-impl OpCount {
-    /// All operations.
-    pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.neg + self.call
-    }
-}
-
-/// The reachable part of a graph with use counts.
-pub(crate) struct Live {
-    pub(crate) uses: Vec<u32>,
-    pub(crate) live: Vec<bool>,
-}
-
-pub(crate) fn liveness(g: &Graph, roots: &[Expr]) -> Live {
-    let uses = g.uses(roots);
-    let live = uses.iter().map(|u| *u > 0).collect();
-    Live { uses, live }
-}
-
-/// Counts the operations needed for `roots`.
-pub fn count(g: &Graph, roots: &[Expr]) -> OpCount {
-    let l = liveness(g, roots);
-    let mut c = OpCount::default();
-    for (i, n) in g.nodes().iter().enumerate() {
-        if !l.live[i] {
-            continue;
-        }
-        match n {
-            Node::Add(..) | Node::Sub(..) => c.add += 1,
-            Node::Mul(..) => c.mul += 1,
-            Node::Div(..) => c.div += 1,
-            Node::Neg(..) => c.neg += 1,
-            Node::Const(_) | Node::Input(_) => {}
-        }
-    }
-    c
 }
 
 fn ident(s: &str) -> Ident {

@@ -9,11 +9,14 @@
 //! allocation, no global state and no library call (not even `<math.h>`: the functions use only
 //! `+ - * /`).
 
-use crate::Declarations;
-use crate::emit::{Precision, Printer, Syntax, field_doc, liveness};
+use crate::args::ArgsInfo;
+use crate::declarations::Declarations;
+use crate::emit::{Precision, Printer, Syntax, field_doc};
+use crate::error::Error;
 use crate::expr::{Expr, Node};
-use crate::function::{ArgsInfo, Error, Traced};
 use crate::kinds::Shape;
+use crate::ops::liveness;
+use crate::trace::Traced;
 use std::fmt::Write as _;
 
 struct CSyntax(Precision);

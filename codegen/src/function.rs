@@ -2,7 +2,7 @@
 //! outputs and Jacobians wanted.
 //!
 //! 1. Declare the arguments with [`arguments!`](crate::arguments): a struct of the library's
-//!    types ([`Kind`]s), generic over the scalar, whose field docs become the generated docs.
+//!    types ([`Kind`](crate::Kind)s), generic over the scalar, whose field docs become the generated docs.
 //! 2. Write the body: a [`Body`] is a type whose `eval` is generic Rust over
 //!    [`Scalar`] (the field operations only, so that it can be traced).
 //! 3. Declare the [`Function`]: its name and doc, optionally a Jacobian with respect to chosen
@@ -38,100 +38,13 @@
 //! }
 //! ```
 
-use crate::emit::count;
+use crate::args::{ArgsInfo, Arguments, PerturbArguments, entry_names, entry_owners, inputs};
+use crate::error::{Error, check_name, check_type_name};
 use crate::expr::{Expr, Graph, Node, TraceError};
-use crate::kinds::{Kind, Output, Shape};
-use kirchhoff_lie::{Dual, Real, Scalar};
-use std::fmt;
-
-/// One field of an argument struct, as the generator sees it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct FieldInfo {
-    /// The field's name (the generated field has the same name).
-    pub name: &'static str,
-    /// Its documentation.
-    pub doc: String,
-    /// Its storage.
-    pub shape: Shape,
-    /// Its tangent dimension (Jacobian columns).
-    pub dof: usize,
-    /// Whether it is a group element.
-    pub group: bool,
-    /// What the stored entries are.
-    pub layout: &'static str,
-    /// The type in the body, as written in the declaration.
-    pub kind: &'static str,
-}
-
-impl FieldInfo {
-    /// The field of a kind.
-    pub fn of<S: Scalar, K: Kind<S>>(name: &'static str, doc: String, kind: &'static str) -> Self {
-        Self {
-            name,
-            doc,
-            shape: K::SHAPE,
-            dof: K::DOF,
-            group: K::GROUP,
-            layout: K::LAYOUT,
-            kind,
-        }
-    }
-}
-
-/// An argument struct, as the generator sees it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct ArgsInfo {
-    /// The struct's name (the generated struct has the same name).
-    pub name: &'static str,
-    /// Its documentation.
-    pub doc: String,
-    /// Its fields, in storage order.
-    pub fields: Vec<FieldInfo>,
-}
-
-impl ArgsInfo {
-    /// The number of stored entries.
-    pub fn len(&self) -> usize {
-        self.fields.iter().map(|f| f.shape.len()).sum()
-    }
-    /// Whether there are no entries.
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-    /// The index of a field.
-    pub fn field(&self, name: &str) -> Option<usize> {
-        self.fields.iter().position(|f| f.name == name)
-    }
-    /// The range of a field's entries in storage.
-    pub fn range(&self, k: usize) -> std::ops::Range<usize> {
-        let start: usize = self.fields[..k].iter().map(|f| f.shape.len()).sum();
-        start..start + self.fields[k].shape.len()
-    }
-}
-
-/// The arguments of a body: a struct of [`Kind`]s read from flat storage. Written by
-/// [`arguments!`](crate::arguments), not by hand.
-pub trait Arguments<S: Scalar>: Sized + Clone {
-    /// The struct's description.
-    fn info() -> ArgsInfo;
-    /// The value of the stored entries (all fields, in order).
-    fn read(entries: &[S]) -> Self;
-    /// Field `k`'s tangent coordinates, if it is a plain kind.
-    fn coordinates(&self, k: usize) -> Option<Vec<S>>;
-}
-
-/// Arguments over dual numbers, perturbed one field and one tangent direction at a time.
-pub trait PerturbArguments<S: Scalar>: Arguments<Dual<S>> {
-    /// Field `k` moved along its tangent direction `j` (see [`Perturb`](crate::kinds::Perturb)).
-    fn perturb(&self, k: usize, j: usize) -> Self;
-}
-
-/// Arguments whose values can be stored: how a caller fills a generated struct from library
-/// values (`Args::from_storage` of the generated code takes these entries).
-pub trait StoreArguments<S: Real>: Arguments<S> {
-    /// The stored entries, in order.
-    fn storage(&self) -> Vec<S>;
-}
+use crate::kinds::{Output, Shape};
+use crate::ops::count;
+use crate::trace::Traced;
+use kirchhoff_lie::{Dual, Scalar};
 
 /// A function body: generic Rust over the scalar, traced by the generator.
 ///
@@ -174,207 +87,6 @@ pub trait Affine: Body {
     fn expansion_point<S: Scalar>(args: &Self::Args<S>) -> Self::Args<S>;
 }
 
-/// Why a function cannot be generated. Each names the function, and the argument where there
-/// is one.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Error {
-    /// A name that cannot be used in generated Rust and C.
-    InvalidName {
-        /// The function.
-        function: String,
-        /// The name.
-        name: String,
-        /// Why.
-        reason: &'static str,
-    },
-    /// Two fields whose entries get the same local name in the generated code (`x: Vector3`
-    /// gives `x_0`, `x_1`, `x_2`, which a scalar `x_0` would shadow).
-    NameCollision {
-        /// The function.
-        function: String,
-        /// The local both would define.
-        local: String,
-        /// The two fields.
-        fields: (String, String),
-    },
-    /// Two functions, or two different argument structs, with the same name.
-    Duplicate {
-        /// The name.
-        name: String,
-    },
-    /// A Jacobian or an affine recomposition asked for an argument the struct does not have.
-    UnknownArgument {
-        /// The function.
-        function: String,
-        /// The argument asked for.
-        argument: String,
-        /// The arguments there are.
-        available: Vec<&'static str>,
-    },
-    /// An argument named twice in one request.
-    RepeatedArgument {
-        /// The function.
-        function: String,
-        /// The argument.
-        argument: String,
-    },
-    /// A Jacobian with respect to no argument.
-    EmptyJacobian {
-        /// The function.
-        function: String,
-    },
-    /// An affine recomposition that cannot apply: a group argument, an argument the Jacobian
-    /// is not taken with respect to, no Jacobian, or columns that depend on the argument.
-    NotAffine {
-        /// The function.
-        function: String,
-        /// The argument.
-        argument: String,
-        /// Why.
-        reason: &'static str,
-    },
-    /// A form (for the Jacobian or the recomposition) with other arguments or output.
-    FormMismatch {
-        /// The function.
-        function: String,
-        /// Which form.
-        form: &'static str,
-    },
-    /// A branch on a symbolic value (`==` or `is_zero` of a traced scalar).
-    SymbolicBranch {
-        /// The function.
-        function: String,
-        /// The operation.
-        operation: &'static str,
-        /// The arguments the compared values depend on.
-        arguments: Vec<&'static str>,
-    },
-    /// A division by the constant zero.
-    DivisionByZero {
-        /// The function.
-        function: String,
-        /// The arguments the numerator depends on.
-        arguments: Vec<&'static str>,
-    },
-    /// A non-finite constant.
-    NonFinite {
-        /// The function.
-        function: String,
-        /// The value.
-        value: f64,
-    },
-    /// The body panicked while it was traced.
-    Panicked {
-        /// The function.
-        function: String,
-        /// The panic's message.
-        message: String,
-    },
-    /// The generated file cannot be written.
-    Io {
-        /// The file.
-        path: String,
-        /// The system's message.
-        message: String,
-    },
-    /// The emitted code does not parse (a defect of the generator).
-    Syntax {
-        /// The parser's message.
-        message: String,
-    },
-}
-
-fn list(a: &[&str]) -> String {
-    if a.is_empty() {
-        "no argument (constants only)".into()
-    } else {
-        a.iter()
-            .map(|s| format!("`{s}`"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    }
-}
-
-impl fmt::Display for Error {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Error::InvalidName {
-                function,
-                name,
-                reason,
-            } => write!(f, "{function}: the name `{name}` cannot be used: {reason}"),
-            Error::NameCollision {
-                function,
-                local,
-                fields,
-            } => write!(
-                f,
-                "{function}: fields `{}` and `{}` both give the generated local `{local}` (an \
-                 entry of a vector or matrix field is named `field_i`); rename one of them",
-                fields.0, fields.1
-            ),
-            Error::Duplicate { name } => write!(
-                f,
-                "`{name}` is declared twice (functions and argument structs need distinct names)"
-            ),
-            Error::UnknownArgument {
-                function,
-                argument,
-                available,
-            } => write!(
-                f,
-                "{function}: no argument `{argument}` (the arguments are {})",
-                list(available)
-            ),
-            Error::RepeatedArgument { function, argument } => {
-                write!(f, "{function}: argument `{argument}` is named twice")
-            }
-            Error::EmptyJacobian { function } => {
-                write!(f, "{function}: a Jacobian with respect to no argument")
-            }
-            Error::NotAffine {
-                function,
-                argument,
-                reason,
-            } => write!(
-                f,
-                "{function}: cannot recompose the value as affine in `{argument}`: {reason}"
-            ),
-            Error::FormMismatch { function, form } => write!(
-                f,
-                "{function}: the {form} form has other arguments or another output than the function"
-            ),
-            Error::SymbolicBranch {
-                function,
-                operation,
-                arguments,
-            } => write!(
-                f,
-                "{function}: the body branches on a traced value (`{operation}` of values depending on {}); generated code cannot take a branch decided by its inputs",
-                list(arguments)
-            ),
-            Error::DivisionByZero {
-                function,
-                arguments,
-            } => write!(
-                f,
-                "{function}: division by zero (the numerator depends on {})",
-                list(arguments)
-            ),
-            Error::NonFinite { function, value } => {
-                write!(f, "{function}: the constant {value} is not finite")
-            }
-            Error::Panicked { function, message } => {
-                write!(f, "{function}: the body panicked while traced: {message}")
-            }
-            Error::Io { path, message } => write!(f, "cannot write {path}: {message}"),
-            Error::Syntax { message } => write!(f, "generated code does not parse: {message}"),
-        }
-    }
-}
-
-impl std::error::Error for Error {}
-
 type ValueFn = fn(&[Expr]) -> Vec<Expr>;
 type DualFn = fn(&[Dual<Expr>], usize, usize) -> Vec<Dual<Expr>>;
 type ExpansionFn = fn(&[Expr]) -> Arguments0;
@@ -402,6 +114,18 @@ fn expansion_of<B: Affine>(e: &[Expr]) -> Arguments0 {
     (0..B::Args::<Expr>::info().fields.len())
         .map(|k| a0.coordinates(k))
         .collect()
+}
+
+/// The ways `trace` has of computing a function's value; it emits the cheapest (the value and
+/// the Jacobian counted together).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum ValueForm {
+    /// The body, traced over the plain scalar.
+    Body,
+    /// The primal part of the dual trace the Jacobian comes from.
+    JacobianPrimal,
+    /// Recomposed from the Jacobian about the expansion point ([`Function::affine`]).
+    Recomposed,
 }
 
 #[derive(Clone)]
@@ -647,8 +371,9 @@ impl Function {
         let run = || {
             Graph::trace_checked(|| {
                 let inputs = inputs(info);
-                let mut candidates = vec![(self.main.value)(&inputs)];
-                let n = candidates[0].len();
+                let value = (self.main.value)(&inputs);
+                let n = value.len();
+                let mut candidates = vec![(ValueForm::Body, value)];
                 let mut jac = None;
                 let mut affine = None;
                 if !wrt.is_empty() {
@@ -664,7 +389,10 @@ impl Function {
                             owner.push((k, j));
                         }
                     }
-                    candidates.push(columns[0].iter().map(|c| c.re).collect());
+                    candidates.push((
+                        ValueForm::JacobianPrimal,
+                        columns[0].iter().map(|c| c.re).collect(),
+                    ));
                     if let Some((names, f, at)) = &self.affine {
                         let a0 = at(&inputs);
                         let mut e0 = inputs.clone();
@@ -683,14 +411,15 @@ impl Function {
                             }
                         }
                         let f0 = (f.value)(&e0);
-                        candidates.push(
+                        candidates.push((
+                            ValueForm::Recomposed,
                             (0..n)
                                 .map(|r| {
                                     dz.iter()
                                         .fold(f0[r], |acc, (c, d)| acc + columns[*c][r].du * *d)
                                 })
                                 .collect(),
-                        );
+                        ));
                         let used: Vec<Expr> = dz
                             .iter()
                             .flat_map(|(c, _)| columns[*c].iter().map(|d| d.du))
@@ -720,43 +449,40 @@ impl Function {
         if let Some(e) = errors.first() {
             return Err(self.trace_error(e, &graph));
         }
-        let mut affine_used = false;
-        if let Some((columns, state)) = &affine {
-            if graph.depends_on(columns, state) {
-                let (names, _, _) = self.affine.as_ref().expect("affine was asked for");
-                return Err(Error::NotAffine {
-                    function: self.name.clone(),
-                    argument: names.join(", "),
-                    reason: "its Jacobian columns depend on it",
-                });
-            }
-            affine_used = true;
+        if let Some((columns, state)) = &affine
+            && graph.depends_on(columns, state)
+        {
+            let (names, _, _) = self.affine.as_ref().expect("affine was asked for");
+            return Err(Error::NotAffine {
+                function: self.name.clone(),
+                argument: names.join(", "),
+                reason: "its Jacobian columns depend on it",
+            });
         }
         let total = |f: &Vec<Expr>| {
             let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
             count(&graph, &roots).total()
         };
         let (chosen, f) = candidates
-            .iter()
-            .enumerate()
+            .into_iter()
             .min_by_key(|(_, f)| total(f))
-            .map(|(i, f)| (i, f.clone()))
-            .unwrap_or_default();
+            .unwrap_or((ValueForm::Body, Vec::new()));
         let n = f.len();
         let mut doc = self.doc.clone();
         let mut outputs = vec![(self.main.output, f)];
         if let Some(jac) = jac {
             let m = jac.len() / n.max(1);
             doc.push_str(&self.jacobian_doc(&wrt));
-            if chosen > 0 {
-                doc.push_str(if chosen == 1 {
+            doc.push_str(match chosen {
+                ValueForm::Body => "",
+                ValueForm::JacobianPrimal => {
                     " The value is the primal part of the form the Jacobian is traced from."
-                } else {
+                }
+                ValueForm::Recomposed => {
                     " The value is recomposed from the Jacobian about the expansion point: it \
                      is affine in those arguments."
-                });
-            }
-            let _ = affine_used;
+                }
+            });
             let shape = if self.main.output == Shape::Scalar {
                 Shape::Vector(m)
             } else {
@@ -863,380 +589,4 @@ pub fn doc_text(lines: &[&str]) -> String {
         .map(|l| l.strip_prefix(' ').unwrap_or(l))
         .collect();
     v.join("\n").trim().to_string()
-}
-
-/// The names of an argument struct's entries, in storage order: `x` for a scalar, `x_0`, `x_1`,
-/// … for a vector, `m_0_1` for a matrix entry. The graph's inputs and the generated code's
-/// locals have these names.
-pub fn entry_names(info: &ArgsInfo) -> Vec<String> {
-    let mut out = Vec::new();
-    for f in &info.fields {
-        match f.shape {
-            Shape::Scalar => out.push(f.name.to_string()),
-            Shape::Vector(n) => out.extend((0..n).map(|i| format!("{}_{i}", f.name))),
-            Shape::Matrix(r, c) => {
-                out.extend((0..r * c).map(|k| format!("{}_{}_{}", f.name, k / c, k % c)))
-            }
-        }
-    }
-    out
-}
-
-/// The field each entry of [`entry_names`] belongs to.
-fn entry_owners(info: &ArgsInfo) -> Vec<&'static str> {
-    info.fields
-        .iter()
-        .flat_map(|f| std::iter::repeat_n(f.name, f.shape.len()))
-        .collect()
-}
-
-fn inputs(info: &ArgsInfo) -> Vec<Expr> {
-    entry_names(info).into_iter().map(Graph::input).collect()
-}
-
-const KEYWORDS: &[&str] = &[
-    // Rust
-    "as",
-    "async",
-    "await",
-    "break",
-    "const",
-    "continue",
-    "crate",
-    "dyn",
-    "else",
-    "enum",
-    "extern",
-    "false",
-    "fn",
-    "for",
-    "gen",
-    "if",
-    "impl",
-    "in",
-    "let",
-    "loop",
-    "match",
-    "mod",
-    "move",
-    "mut",
-    "pub",
-    "ref",
-    "return",
-    "self",
-    "static",
-    "struct",
-    "super",
-    "trait",
-    "true",
-    "type",
-    "unsafe",
-    "use",
-    "where",
-    "while",
-    "abstract",
-    "become",
-    "box",
-    "do",
-    "final",
-    "macro",
-    "override",
-    "priv",
-    "try",
-    "typeof",
-    "unsized",
-    "virtual",
-    "yield", // C99
-    "auto",
-    "case",
-    "char",
-    "default",
-    "double",
-    "float",
-    "goto",
-    "inline",
-    "int",
-    "long",
-    "register",
-    "restrict",
-    "short",
-    "signed",
-    "sizeof",
-    "switch",
-    "typedef",
-    "union",
-    "unsigned",
-    "void",
-    "volatile",
-    "_Bool",
-    "_Complex",
-    "_Imaginary",
-    "bool", // C++ (the C header is
-    // included from C++ too)
-    "alignas",
-    "alignof",
-    "and",
-    "and_eq",
-    "asm",
-    "bitand",
-    "bitor",
-    "catch",
-    "char8_t",
-    "char16_t",
-    "char32_t",
-    "class",
-    "co_await",
-    "co_return",
-    "co_yield",
-    "compl",
-    "concept",
-    "consteval",
-    "constexpr",
-    "constinit",
-    "const_cast",
-    "decltype",
-    "delete",
-    "dynamic_cast",
-    "explicit",
-    "export",
-    "friend",
-    "mutable",
-    "namespace",
-    "new",
-    "noexcept",
-    "not",
-    "not_eq",
-    "nullptr",
-    "operator",
-    "or",
-    "or_eq",
-    "private",
-    "protected",
-    "public",
-    "reinterpret_cast",
-    "requires",
-    "static_assert",
-    "static_cast",
-    "template",
-    "this",
-    "thread_local",
-    "throw",
-    "typeid",
-    "typename",
-    "using",
-    "wchar_t",
-    "xor",
-    "xor_eq", // the generated code's own names
-    "args",
-    "out",
-    "out0",
-    "out1",
-];
-
-/// A function or field name: lower-case snake case, not a keyword of Rust or C, and not a name
-/// the generated code uses itself (`t12` temporaries, `args`, `out`).
-pub(crate) fn check_name(function: &str, name: &str) -> Result<(), Error> {
-    let bad = |reason| {
-        Err(Error::InvalidName {
-            function: function.into(),
-            name: name.into(),
-            reason,
-        })
-    };
-    let mut chars = name.chars();
-    if !chars.next().is_some_and(|c| c.is_ascii_lowercase())
-        || !name
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
-    {
-        return bad("names are lower-case ASCII letters, digits and `_`, starting with a letter");
-    }
-    if KEYWORDS.contains(&name) {
-        return bad("it is a keyword of Rust, C or C++, or a name of the generated code");
-    }
-    if name.len() > 1 && name.starts_with('t') && name[1..].chars().all(|c| c.is_ascii_digit()) {
-        return bad("names `t<digits>` are the generated code's temporaries");
-    }
-    Ok(())
-}
-
-/// A struct name: CamelCase ASCII.
-fn check_type_name(function: &str, name: &str) -> Result<(), Error> {
-    if !name.chars().next().is_some_and(|c| c.is_ascii_uppercase())
-        || !name.chars().all(|c| c.is_ascii_alphanumeric())
-    {
-        return Err(Error::InvalidName {
-            function: function.into(),
-            name: name.into(),
-            reason: "argument structs are CamelCase ASCII",
-        });
-    }
-    Ok(())
-}
-
-/// A traced function: arguments, outputs, and the graph.
-#[derive(Debug)]
-pub struct Traced {
-    /// Rust name.
-    pub name: String,
-    /// Doc comment (what it computes, the Jacobian's columns).
-    pub doc: String,
-    /// The argument struct; its entries are the graph's inputs, in order.
-    pub args: ArgsInfo,
-    /// Outputs: the value, then the Jacobian if asked for (returned as a tuple if two).
-    pub outputs: Vec<(Shape, Vec<Expr>)>,
-    /// The expression graph.
-    pub graph: Graph,
-    /// Whether a positional wrapper is emitted.
-    pub positional: bool,
-    /// The lane widths it is also emitted in.
-    pub lanes: Vec<usize>,
-}
-
-impl Traced {
-    /// The operations of the emitted function.
-    pub fn ops(&self) -> crate::OpCount {
-        let roots: Vec<Expr> = self
-            .outputs
-            .iter()
-            .flat_map(|(_, v)| v.iter().copied())
-            .collect();
-        count(&self.graph, &roots)
-    }
-
-    /// Evaluates the outputs at stored argument entries (in `f64`, the operations of the graph
-    /// before emission): for tests.
-    pub fn evaluate(&self, entries: &[f64]) -> Vec<Vec<f64>> {
-        self.outputs
-            .iter()
-            .map(|(_, v)| self.graph.evaluate(v, entries))
-            .collect()
-    }
-}
-
-/// Declares an argument struct for [`Body::Args`]: a struct generic over the scalar whose
-/// fields are [`Kind`]s, with the traits the generator needs. Field types are written without
-/// the scalar (`SO3`, `Vector3`, `SMatrix<3, 4>`, `Momentum<6>`, `Scalar` for the scalar
-/// itself); every field needs a doc comment, which the generated struct repeats.
-///
-/// ```
-/// use kirchhoff_codegen::arguments;
-/// use kirchhoff_codegen::types::*;
-/// arguments! {
-///     /// An attitude and a rate.
-///     pub struct Attitude {
-///         /// Attitude `R`.
-///         r: SO3,
-///         /// Body rate `ω` (rad/s).
-///         omega: Vector3,
-///     }
-/// }
-/// let a: Attitude<f64> = kirchhoff_codegen::Arguments::read(&[0.0, 0.0, 0.0, 1.0, 1.0, 2.0, 3.0]);
-/// assert_eq!(a.omega.y, 2.0);
-/// ```
-#[macro_export]
-macro_rules! arguments {
-    (
-        $(#[doc = $doc:literal])*
-        $vis:vis struct $name:ident {
-            $(
-                $(#[doc = $fdoc:literal])+
-                $field:ident : $kind:ident $(<$($p:tt),*>)?
-            ),* $(,)?
-        }
-    ) => {
-        $(#[doc = $doc])*
-        $vis struct $name<S: $crate::Scalar> {
-            $(
-                $(#[doc = $fdoc])+
-                pub $field: $crate::__kind!(S; $kind $(<$($p),*>)?),
-            )*
-        }
-
-        impl<S: $crate::Scalar> ::core::clone::Clone for $name<S> {
-            fn clone(&self) -> Self {
-                *self
-            }
-        }
-        impl<S: $crate::Scalar> ::core::marker::Copy for $name<S> {}
-        impl<S: $crate::Scalar> ::core::fmt::Debug for $name<S> {
-            fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
-                f.debug_struct(stringify!($name))
-                    $(.field(stringify!($field), &self.$field))*
-                    .finish()
-            }
-        }
-
-        impl<S: $crate::Scalar> $crate::Arguments<S> for $name<S> {
-            fn info() -> $crate::ArgsInfo {
-                $crate::ArgsInfo {
-                    name: stringify!($name),
-                    doc: $crate::function::doc_text(&[$($doc),*]),
-                    fields: vec![$(
-                        $crate::FieldInfo::of::<S, $crate::__kind!(S; $kind $(<$($p),*>)?)>(
-                            stringify!($field),
-                            $crate::function::doc_text(&[$($fdoc),+]),
-                            stringify!($kind $(<$($p),*>)?),
-                        )
-                    ),*],
-                }
-            }
-            #[allow(unused_assignments)]
-            fn read(e: &[S]) -> Self {
-                let mut at = 0usize;
-                $(
-                    let $field = {
-                        let n = <$crate::__kind!(S; $kind $(<$($p),*>)?) as $crate::Kind<S>>::SHAPE.len();
-                        let v = <$crate::__kind!(S; $kind $(<$($p),*>)?) as $crate::Kind<S>>::read(&e[at..at + n]);
-                        at += n;
-                        v
-                    };
-                )*
-                Self { $($field),* }
-            }
-            #[allow(unused_assignments)]
-            fn coordinates(&self, k: usize) -> Option<Vec<S>> {
-                let mut i = 0usize;
-                $(
-                    if k == i {
-                        return $crate::Kind::<S>::coordinates(&self.$field);
-                    }
-                    i += 1;
-                )*
-                None
-            }
-        }
-
-        impl<S: $crate::Scalar> $crate::PerturbArguments<S> for $name<$crate::kirchhoff_lie::Dual<S>> {
-            #[allow(unused_assignments)]
-            fn perturb(&self, k: usize, j: usize) -> Self {
-                let mut a = *self;
-                let mut i = 0usize;
-                $(
-                    if k == i {
-                        a.$field = $crate::kinds::Perturb::<S>::perturb(&self.$field, j);
-                    }
-                    i += 1;
-                )*
-                a
-            }
-        }
-
-        impl<S: $crate::kirchhoff_lie::Real> $crate::StoreArguments<S> for $name<S> {
-            fn storage(&self) -> Vec<S> {
-                let mut out = Vec::new();
-                $( $crate::kinds::Store::<S>::store(&self.$field, &mut out); )*
-                out
-            }
-        }
-    };
-}
-
-/// The type of a field of [`arguments!`]: `Scalar` is the scalar, `T<P…>` is `T<S, P…>`.
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __kind {
-    ($s:ident; Scalar) => { $s };
-    ($s:ident; $kind:ident) => { $kind<$s> };
-    ($s:ident; $kind:ident <$($p:tt),*>) => { $kind<$s, $($p),*> };
 }

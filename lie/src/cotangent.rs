@@ -104,7 +104,7 @@ impl<G: LieGroup<N>, const N: usize> Cotangent<G, N> {
     }
 }
 
-fn block2<S: crate::Scalar, const N: usize, const M: usize>(
+fn block2<S: crate::scalar::Scalar, const N: usize, const M: usize>(
     a: &SMatrix<S, N, N>,
     b: &SMatrix<S, N, N>,
     c: &SMatrix<S, N, N>,

@@ -148,24 +148,3 @@ pub trait Renormalize {
     /// The nearest element (to first order) of the group.
     fn renormalized(&self) -> Self;
 }
-
-impl<S: crate::Scalar> Renormalize for crate::SO3<S> {
-    fn renormalized(&self) -> Self {
-        self.renormalized()
-    }
-}
-impl<S: crate::Scalar> Renormalize for crate::SE3<S> {
-    fn renormalized(&self) -> Self {
-        crate::SE3::new(self.rotation.renormalized(), self.translation)
-    }
-}
-impl<S: crate::Scalar> Renormalize for crate::SO2<S> {
-    fn renormalized(&self) -> Self {
-        self.renormalized()
-    }
-}
-impl<S: crate::Scalar> Renormalize for crate::SE2<S> {
-    fn renormalized(&self) -> Self {
-        crate::SE2::new(self.rotation.renormalized(), self.translation)
-    }
-}

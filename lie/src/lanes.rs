@@ -30,8 +30,12 @@
 
 use crate::algebra::{Momentum, Twist};
 use crate::cotangent::Cotangent;
+use crate::group::LieGroup;
 use crate::scalar::Scalar;
-use crate::{LieGroup, SE2, SE3, SO2, SO3};
+use crate::se2::SE2;
+use crate::se3::SE3;
+use crate::so2::SO2;
+use crate::so3::SO3;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 use nalgebra::SMatrix;
 use num_traits::{One, Zero};

@@ -29,7 +29,7 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist};
-use crate::group::{LieGroup, LieJacobians};
+use crate::group::{LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use crate::so2::SO2;
@@ -292,4 +292,11 @@ fn blocks<S: Scalar>(c: Vector2<S>, d: Matrix2<S>) -> Matrix3<S> {
         d[(1, 0)],
         d[(1, 1)],
     )
+}
+
+/// The projection the integrators apply after each step ([`Renormalize`]).
+impl<S: Scalar> Renormalize for SE2<S> {
+    fn renormalized(&self) -> Self {
+        SE2::new(self.rotation.renormalized(), self.translation)
+    }
 }

@@ -19,7 +19,7 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist, skew};
-use crate::group::{LieGroup, LieJacobians};
+use crate::group::{LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use crate::so3::SO3;
@@ -244,5 +244,12 @@ impl<S: Scalar> LieJacobians<6> for SE3<S> {
         let ji = SO3::left_jacobian_inverse(&Twist(w));
         let q = Self::jacobian_coupling(u);
         blocks(&ji, &Matrix3::zeros(), &(-(ji * q * ji)), &ji)
+    }
+}
+
+/// The projection the integrators apply after each step ([`Renormalize`]).
+impl<S: Scalar> Renormalize for SE3<S> {
+    fn renormalized(&self) -> Self {
+        SE3::new(self.rotation.renormalized(), self.translation)
     }
 }

@@ -22,7 +22,7 @@
 
 use crate::algebra::{Momentum, Twist};
 use crate::error::LieError;
-use crate::group::{LieGroup, LieJacobians};
+use crate::group::{LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use nalgebra::{Matrix1, Matrix2, Vector2};
 
@@ -274,5 +274,12 @@ impl<S: Scalar> LieJacobians<1> for SO2<S> {
         S: Real,
     {
         Matrix1::identity()
+    }
+}
+
+/// The projection the integrators apply after each step ([`Renormalize`]).
+impl<S: Scalar> Renormalize for SO2<S> {
+    fn renormalized(&self) -> Self {
+        self.renormalized()
     }
 }

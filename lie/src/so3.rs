@@ -6,7 +6,7 @@
 
 use crate::algebra::{Momentum, Twist, skew};
 use crate::error::LieError;
-use crate::group::{LieGroup, LieJacobians};
+use crate::group::{LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use nalgebra::{Matrix3, Quaternion, Vector3};
@@ -440,5 +440,12 @@ impl<S: Scalar> SO3<S> {
         let r = &self.m;
         let inv_t = cofactor(r) / det3(r);
         Self::from_matrix_unchecked((r + inv_t) * S::half())
+    }
+}
+
+/// The projection the integrators apply after each step ([`Renormalize`]).
+impl<S: Scalar> Renormalize for SO3<S> {
+    fn renormalized(&self) -> Self {
+        self.renormalized()
     }
 }

@@ -34,9 +34,13 @@
 extern crate std;
 
 use crate::algebra::{Momentum, Twist};
+use crate::cotangent::{Cotangent, Dim, TwiceDim};
 use crate::group::{LieGroup, LieJacobians};
 use crate::scalar::{Real, Scalar};
-use crate::{Cotangent, SE2, SE3, SO2, SO3};
+use crate::se2::SE2;
+use crate::se3::SE3;
+use crate::so2::SO2;
+use crate::so3::SO3;
 use nalgebra::{DMatrix, SMatrix, Vector2, Vector3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
@@ -631,7 +635,7 @@ impl<S: Real> GroupUnderTest<6> for SE3<S> {
 impl<G, const N: usize, const M: usize> GroupUnderTest<M> for Cotangent<G, N>
 where
     G: GroupUnderTest<N> + LieJacobians<N>,
-    crate::Dim<N>: crate::TwiceDim<M>,
+    Dim<N>: TwiceDim<M>,
     G::Scalar: Real,
 {
     fn elements() -> BoxedStrategy<Self> {

@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use rayon::prelude::*;
 
 /// The argument struct of each function.
-fn info(function: &str) -> PyResult<kirchhoff_codegen::function::ArgsInfo> {
+fn info(function: &str) -> PyResult<kirchhoff_codegen::ArgsInfo> {
     Ok(match function {
         "control_law" | "control_law_jacobian" | "closed_loop" | "closed_loop_jacobian" => {
             <decl::TrackingArgs<f64> as Arguments<f64>>::info()

@@ -2,6 +2,7 @@
 //! realistic vehicle, and the `kirchhoff` command run as a user would.
 
 mod sim {
+    pub mod architecture;
     pub mod cli;
     pub mod docs;
     pub mod lever_arm;

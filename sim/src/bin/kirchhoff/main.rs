@@ -13,6 +13,7 @@
 //! (the previous results are intact); 4 another run is writing the same output folder.
 
 mod config;
+mod error;
 mod output;
 mod plots;
 mod staging;
@@ -76,7 +77,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn command(cli: Cli) -> Result<(), output::RunError> {
+fn command(cli: Cli) -> Result<(), error::RunError> {
     match cli.command {
         Some(Command::DefaultConfig) => default_config(&cli.args),
         Some(Command::Scenarios) => scenarios(&cli.args),
@@ -91,14 +92,14 @@ fn command(cli: Cli) -> Result<(), output::RunError> {
 }
 
 /// `scenarios`: the names, one a line; it takes no flag.
-fn scenarios(args: &RunArgs) -> Result<(), output::RunError> {
+fn scenarios(args: &RunArgs) -> Result<(), error::RunError> {
     if format!("{args:?}") != format!("{:?}", Cli::parse_from(["kirchhoff"]).args) {
-        return Err(output::RunError::new(
-            output::Code::Invalid,
+        return Err(error::RunError::new(
+            error::Code::Invalid,
             "scenarios lists the scenarios and takes no flag",
         ));
     }
-    output::print_stdout(
+    error::print_stdout(
         &kirchhoff_sim::config::SCENARIOS
             .iter()
             .map(|(name, _)| format!("{name}\n"))
@@ -106,8 +107,8 @@ fn scenarios(args: &RunArgs) -> Result<(), output::RunError> {
     )
 }
 
-fn default_config(args: &RunArgs) -> Result<(), output::RunError> {
-    use output::{Code, RunError};
+fn default_config(args: &RunArgs) -> Result<(), error::RunError> {
+    use error::{Code, RunError};
     if let Some(flag) = config::run_only_flags(args) {
         return Err(RunError::new(
             Code::Invalid,
@@ -115,5 +116,5 @@ fn default_config(args: &RunArgs) -> Result<(), output::RunError> {
         ));
     }
     let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
-    output::print_stdout(&scenario.to_toml())
+    error::print_stdout(&scenario.to_toml())
 }

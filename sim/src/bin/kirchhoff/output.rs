@@ -13,8 +13,9 @@
 //!   the lock `.NAME.lock` (released by the system when a run ends, however it ends).
 
 use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
+use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::plots;
-use crate::staging::{Staging, io_err};
+use crate::staging::Staging;
 use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel, Hypotheses};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
@@ -26,46 +27,6 @@ use std::io::{BufWriter, IsTerminal, Write};
 use std::ops::ControlFlow;
 use std::path::Path;
 use std::time::{Duration, Instant};
-
-/// The exit code of each kind of failure.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Code {
-    /// The run stopped before its horizon; what it computed was written, marked incomplete.
-    Stopped = 1,
-    /// Invalid arguments or configuration: nothing written.
-    Invalid = 2,
-    /// The output could not be written: the previous results are intact.
-    Io = 3,
-    /// Another run holds the output folder's lock.
-    Busy = 4,
-}
-
-/// A failed run: what to print and the exit code.
-#[derive(Debug)]
-pub struct RunError {
-    /// The exit code.
-    pub code: Code,
-    /// The message for stderr.
-    pub message: String,
-}
-
-impl RunError {
-    /// An error with its code.
-    pub fn new(code: Code, message: impl Into<String>) -> Self {
-        Self {
-            code,
-            message: message.into(),
-        }
-    }
-}
-
-/// Prints to stdout, reporting a closed or full stdout as an error instead of panicking.
-pub fn print_stdout(text: &str) -> Result<(), RunError> {
-    let mut out = std::io::stdout().lock();
-    out.write_all(text.as_bytes())
-        .and_then(|()| out.flush())
-        .map_err(|e| RunError::new(Code::Io, format!("cannot write to stdout: {e}")))
-}
 
 /// At most this many samples are kept for the plots (decimated evenly; the rest stream to CSV).
 const PLOT_SAMPLES: usize = 4000;

@@ -1,7 +1,7 @@
 //! The output folder, written through a temporary folder beside it and swapped in whole, under
 //! a lock (see the module documentation of `output`).
 
-use crate::output::{Code, RunError};
+use crate::error::{Code, RunError, io_err};
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
@@ -13,10 +13,6 @@ pub struct Staging {
     /// Held for the whole run; the system releases it when the process ends.
     _lock: File,
     committed: bool,
-}
-
-pub fn io_err(what: &str, path: &Path, e: impl std::fmt::Display) -> RunError {
-    RunError::new(Code::Io, format!("cannot {what} {}: {e}", path.display()))
 }
 
 impl Staging {

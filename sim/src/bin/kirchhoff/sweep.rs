@@ -2,8 +2,8 @@
 //! core, in shards for a batch scheduler, merged into one table with its plots.
 
 use crate::config::RunArgs;
-use crate::output::{Code, RunError, print_stdout};
-use crate::staging::{Staging, io_err};
+use crate::error::{Code, RunError, io_err, print_stdout};
+use crate::staging::Staging;
 use clap::Args;
 use kirchhoff_dynamics::certified::Hypotheses;
 use kirchhoff_sim::config::AnyScenario;

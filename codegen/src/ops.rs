@@ -1,0 +1,57 @@
+//! Operation counts of a traced graph: what is live from the outputs, and how many of each
+//! operation the emitted code performs (each shared subexpression counted once).
+
+use crate::expr::{Expr, Graph, Node};
+
+/// Operations in an emitted function (each shared subexpression counted once).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Divisions.
+    pub div: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Calls of functions (`sqrt`, `sin`, ...); the generated code has none.
+    pub call: usize,
+}
+
+impl OpCount {
+    /// All operations.
+    pub fn total(&self) -> usize {
+        self.add + self.mul + self.div + self.neg + self.call
+    }
+}
+
+/// The reachable part of a graph with use counts.
+pub(crate) struct Live {
+    pub(crate) uses: Vec<u32>,
+    pub(crate) live: Vec<bool>,
+}
+
+pub(crate) fn liveness(g: &Graph, roots: &[Expr]) -> Live {
+    let uses = g.uses(roots);
+    let live = uses.iter().map(|u| *u > 0).collect();
+    Live { uses, live }
+}
+
+/// Counts the operations needed for `roots`.
+pub fn count(g: &Graph, roots: &[Expr]) -> OpCount {
+    let l = liveness(g, roots);
+    let mut c = OpCount::default();
+    for (i, n) in g.nodes().iter().enumerate() {
+        if !l.live[i] {
+            continue;
+        }
+        match n {
+            Node::Add(..) | Node::Sub(..) => c.add += 1,
+            Node::Mul(..) => c.mul += 1,
+            Node::Div(..) => c.div += 1,
+            Node::Neg(..) => c.neg += 1,
+            Node::Const(_) | Node::Input(_) => {}
+        }
+    }
+    c
+}

@@ -1,0 +1,46 @@
+//! A traced function: its arguments, outputs and expression graph, as the emitters take it.
+
+use crate::args::ArgsInfo;
+use crate::expr::{Expr, Graph};
+use crate::kinds::Shape;
+use crate::ops::{OpCount, count};
+
+/// A traced function: arguments, outputs, and the graph.
+#[derive(Debug)]
+pub struct Traced {
+    /// Rust name.
+    pub name: String,
+    /// Doc comment (what it computes, the Jacobian's columns).
+    pub doc: String,
+    /// The argument struct; its entries are the graph's inputs, in order.
+    pub args: ArgsInfo,
+    /// Outputs: the value, then the Jacobian if asked for (returned as a tuple if two).
+    pub outputs: Vec<(Shape, Vec<Expr>)>,
+    /// The expression graph.
+    pub graph: Graph,
+    /// Whether a positional wrapper is emitted.
+    pub positional: bool,
+    /// The lane widths it is also emitted in.
+    pub lanes: Vec<usize>,
+}
+
+impl Traced {
+    /// The operations of the emitted function.
+    pub fn ops(&self) -> OpCount {
+        let roots: Vec<Expr> = self
+            .outputs
+            .iter()
+            .flat_map(|(_, v)| v.iter().copied())
+            .collect();
+        count(&self.graph, &roots)
+    }
+
+    /// Evaluates the outputs at stored argument entries (in `f64`, the operations of the graph
+    /// before emission): for tests.
+    pub fn evaluate(&self, entries: &[f64]) -> Vec<Vec<f64>> {
+        self.outputs
+            .iter()
+            .map(|(_, v)| self.graph.evaluate(v, entries))
+            .collect()
+    }
+}
