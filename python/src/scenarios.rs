@@ -8,7 +8,8 @@ use kirchhoff_sim::config::{
     AnyScenario, Manifest, SCENARIOS, Status, default_table, merge, scenario_of,
 };
 use kirchhoff_sim::record::{Record, Summary};
-use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
+use kirchhoff_sim::report::RunReport;
+use kirchhoff_sim::sweep::{ColumnType, SweepRow, SweepSpec, Value};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -85,27 +86,15 @@ fn record<R: Record>(
             reason: e.to_string(),
         },
     };
-    let manifest = serde_json::to_string(&Manifest::new(scenario, status, vec![]))
-        .expect("a manifest serialises");
-    let errors = summary.last.map(|s| s.errors());
-    let json = serde_json::json!({
-        "title": R::TITLE,
-        "samples": summary.samples,
-        "t_first": summary.first.map(|s| s.t()),
-        "t_last": summary.last.map(|s| s.t()),
-        "lyapunov_first": summary.first.map(|s| s.lyapunov()),
-        "lyapunov_last": summary.last.map(|s| s.lyapunov()),
-        "lyapunov_rises": summary.rises,
-        "largest_rise": summary.largest_rise.map(|(r, from, t)| serde_json::json!({"rise": r, "from": from, "t": t})),
-        "final_position_error": errors.map(|e| e.0),
-        "final_attitude_error": errors.map(|e| e.1),
-        "final_momentum_error": errors.map(|e| e.2),
-        "peak_wrench": R::WRENCH_NAMES.iter().zip(&summary.peak).map(|(n, p)| (n.to_string(), serde_json::json!(p))).collect::<serde_json::Map<_, _>>(),
-        "wrench_limits": R::WRENCH_NAMES.iter().zip(R::limits()).map(|(n, p)| (n.to_string(), serde_json::json!(p))).collect::<serde_json::Map<_, _>>(),
-        "peak_thrust": summary.peak_thrust.iter().map(|(lo, hi)| [*lo, *hi]).collect::<Vec<_>>(),
-        "saturation": summary.last.and_then(|s| s.saturation()),
-        "stopped": stopped.as_ref().map(|e| e.to_string()),
-    });
+    let report = RunReport::new(
+        scenario,
+        &summary,
+        stopped.as_ref().map(|e| e as &dyn std::fmt::Display),
+    );
+    let mut manifest = Manifest::new(scenario, status, vec![]);
+    manifest.certificate = report.certificate;
+    let manifest = serde_json::to_string(&manifest).expect("a manifest serialises");
+    let json = serde_json::to_value(&report).expect("a report serialises");
     Recorded {
         header,
         rows,
@@ -163,37 +152,38 @@ pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, 
         serde_json::from_str(spec_json).map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
     spec.check()
         .map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
-    let rows: Vec<String> = py.detach(|| {
+    let rows: Vec<SweepRow> = py.detach(|| {
         (0..spec.samples)
             .into_par_iter()
-            .map(|i| spec.sample(i).csv())
+            .map(|i| spec.sample(i))
             .collect()
     });
-    let header: Vec<&str> = SweepRow::HEADER.split(',').collect();
     let table = PyDict::new(py);
-    for (j, name) in header.iter().enumerate() {
-        let cells = rows.iter().map(|r| r.split(',').nth(j).unwrap_or(""));
-        match *name {
-            "failure" | "hypotheses" => {
-                table.set_item(name, PyList::new(py, cells)?)?;
-            }
-            "converged" | "certified" => {
-                let v: Vec<bool> = cells.map(|c| c == "yes").collect();
-                table.set_item(name, numpy::PyArray::from_vec(py, v))?;
-            }
-            _ => {
-                let v = cells
-                    .map(|c| {
-                        if c.is_empty() {
-                            Ok(f64::NAN)
-                        } else {
-                            c.parse::<f64>()
-                        }
+    for column in SweepRow::COLUMNS {
+        let values = rows.iter().map(|r| column.value(r));
+        match column.ty() {
+            ColumnType::Text => {
+                let v: Vec<String> = values
+                    .map(|x| match x {
+                        Value::Text(t) => t,
+                        _ => String::new(),
                     })
-                    .collect::<Result<Vec<f64>, _>>()
-                    .map_err(|e| PyValueError::new_err(format!("sweep column {name}: {e}")))?;
+                    .collect();
+                table.set_item(column.name, PyList::new(py, v)?)?;
+            }
+            ColumnType::Flag => {
+                let v: Vec<bool> = values.map(|x| x == Value::Flag(true)).collect();
+                table.set_item(column.name, numpy::PyArray::from_vec(py, v))?;
+            }
+            ColumnType::Number => {
+                let v: Vec<f64> = values
+                    .map(|x| match x {
+                        Value::Number(n) => n,
+                        _ => f64::NAN,
+                    })
+                    .collect();
                 let n = v.len();
-                table.set_item(name, array(py, v, &[n], &[])?)?;
+                table.set_item(column.name, array(py, v, &[n], &[])?)?;
             }
         }
     }

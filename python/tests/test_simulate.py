@@ -49,6 +49,10 @@ def test_simulate_equals_the_cli_bit_for_bit(config, cli, tmp_path) -> None:  # 
     assert run.summary["samples"] == len(table["t"])
     cli_manifest = json.loads((out / "manifest.json").read_text())
     assert cli_manifest["scenario"] == run.manifest["scenario"]
+    # the summary is the command's report, the certificate the manifest's
+    assert run.summary["certificate"] == cli_manifest["certificate"] == run.manifest["certificate"]
+    assert run.summary["theorem_covers"] == (config.get("scenario") != "bluerov2-realistic")
+    assert set(run.summary["wrench_names"]) == set(run.summary["peak_wrench"])
 
 
 def test_a_stopped_run_raises_with_its_partial_result() -> None:

@@ -121,6 +121,24 @@ impl AnyScenario {
             Self::Realistic(_) => SCENARIOS[2].1,
         }
     }
+    /// Whether the certificate's hypotheses hold for the run (the realistic vehicle is outside
+    /// the theorem).
+    pub fn hypotheses(&self) -> kirchhoff_dynamics::certified::Hypotheses {
+        match self {
+            Self::Helix(s) => s.hypotheses(),
+            Self::Planar(s) => s.hypotheses(),
+            Self::Realistic(_) => kirchhoff_dynamics::certified::Hypotheses::OutsideTheorem,
+        }
+    }
+    /// The certified level `c*` of the controller's gains.
+    pub fn certified_level(&self) -> f64 {
+        use kirchhoff_dynamics::certified::CertifiedLevel;
+        match self {
+            Self::Helix(s) => s.gains.certified_level(),
+            Self::Planar(s) => s.gains.certified_level(),
+            Self::Realistic(s) => s.gains.certified_level(),
+        }
+    }
     /// The integrator's parameters.
     pub fn integrator(&self) -> &crate::scenario::IntegratorParams {
         match self {

@@ -23,6 +23,7 @@
 //! | [`planar`] | CyberShip II along a figure-eight on SE(2) (`cybership2-figure-eight`) | |
 //! | [`realistic`] | the paper's vehicle with thrusters, sampled control, noise and a current (`bluerov2-realistic`) | |
 //! | [`record`] | what a run records of each sample: the CSV columns, the summary's numbers | |
+//! | [`report`] | a run's summary as one struct, printed by the command and returned by Python | |
 //! | [`config`] | scenario files (TOML) and run manifests (JSON), typed errors | |
 //! | [`sweep`] | many runs over sampled variations, deterministic in `(seed, index)`, in shards | |
 #![forbid(unsafe_code)]
@@ -52,6 +53,7 @@ pub mod config;
 pub mod planar;
 pub mod realistic;
 pub mod record;
+pub mod report;
 pub mod scenario;
 pub mod stats;
 pub mod sweep;

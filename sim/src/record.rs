@@ -256,8 +256,8 @@ pub struct Summary<R> {
     pub rises: usize,
     /// The largest such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
     pub largest_rise: Option<(f64, f64, f64)>,
-    /// The first such rise: `(L_k, t_{k+1})`.
-    pub first_rise: Option<(f64, f64)>,
+    /// The first such rise: `(L_{k+1} - L_k, L_k, t_{k+1})`.
+    pub first_rise: Option<(f64, f64, f64)>,
     /// Peak `|wrench|` per component.
     pub peak: Vec<f64>,
     /// Peak thrust of each thruster, most negative and most positive (N).
@@ -285,7 +285,7 @@ impl<R: Record> Summary<R> {
             if b - a > RISE_TOLERANCE * a.max(b) {
                 self.rises += 1;
                 if self.first_rise.is_none() {
-                    self.first_rise = Some((a, s.t()));
+                    self.first_rise = Some((b - a, a, s.t()));
                 }
                 if self.largest_rise.is_none_or(|(r, _, _)| b - a > r) {
                     self.largest_rise = Some((b - a, a, s.t()));

@@ -221,20 +221,10 @@ fn a_horizon_too_short_is_said() {
     );
     assert!(text.contains("  certified             0 of 4"), "{text}");
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
-    let rows: Vec<_> = csv
-        .lines()
-        .skip(1)
-        .map(|l| {
-            kirchhoff_sim::sweep::SweepRow::HEADER
-                .split(',')
-                .zip(l.split(','))
-                .collect::<Vec<_>>()
-        })
-        .collect();
-    for r in rows {
-        let get = |k: &str| r.iter().find(|(h, _)| *h == k).unwrap().1;
-        assert_eq!((get("converged"), get("failure")), ("no", ""));
-        assert_eq!(get("hypotheses"), "unbounded_lever_arm");
+    for line in csv.lines().skip(1) {
+        let r = kirchhoff_sim::sweep::SweepRow::parse(line).unwrap();
+        assert!(r.unconverged_within_horizon(), "{r:?}");
+        assert_eq!(r.hypotheses, Some(Hypotheses::UnboundedLeverArm));
     }
     // the paper's 30 s needs no warning
     let o = run(bin()

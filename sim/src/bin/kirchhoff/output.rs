@@ -16,10 +16,11 @@ use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
 use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::plots;
 use crate::staging::Staging;
-use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel, Hypotheses};
+use kirchhoff_dynamics::certified::{Certificate, Hypotheses};
 use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
 use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
+use kirchhoff_sim::report::RunReport;
 use kirchhoff_sim::scenario::Method;
 use std::fmt::Write as _;
 use std::fs::File;
@@ -138,19 +139,6 @@ pub struct RunInfo {
     pub outside: &'static str,
     /// The thrusters' bounds, for a vehicle flown through thrusters.
     pub thrust_bounds: Option<(Vec<f64>, Vec<f64>)>,
-    /// The certified level `c*` of the controller's gains.
-    pub certified_level: f64,
-    /// Whether the certificate's hypotheses hold for the run (and whether the theorem covers its
-    /// plant at all: [`covered`](Self::covered)).
-    pub hypotheses: Hypotheses,
-}
-
-impl RunInfo {
-    /// Whether the theorem's guarantee (`L̇_E = -U_Eᵀ K_d U_E ≤ 0`) covers the plant: the ideal
-    /// model, as the controller assumes.
-    pub fn covered(&self) -> bool {
-        self.hypotheses != Hypotheses::OutsideTheorem
-    }
 }
 
 /// A time (s) with the digits that matter ([`Seconds`]).
@@ -219,7 +207,7 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
     };
     // the same for either kind of run
     macro_rules! launch {
-        ($built:expr, $hypotheses:expr) => {{
+        ($built:expr) => {{
             let run = $built.map_err(invalid)?;
             let info = RunInfo {
                 expected_samples: run.expected_samples(),
@@ -230,8 +218,6 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                 outside: "it has damping, current, a disturbance or weight and buoyancy the \
                           controller does not model",
                 thrust_bounds: None,
-                certified_level: run.tracker.gains.certified_level(),
-                hypotheses: $hypotheses,
             };
             execute(args, scenario, &info, |record| {
                 run.simulate(record).map(|(_, st)| ((), st))
@@ -239,8 +225,8 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
         }};
     }
     match scenario {
-        AnyScenario::Helix(s) => launch!(s.build(), s.hypotheses()),
-        AnyScenario::Planar(s) => launch!(s.build(), s.hypotheses()),
+        AnyScenario::Helix(s) => launch!(s.build()),
+        AnyScenario::Planar(s) => launch!(s.build()),
         AnyScenario::Realistic(s) => {
             let run = s.build().map_err(invalid)?;
             let (lo, hi) = run.thrusters.bounds();
@@ -254,8 +240,6 @@ pub fn run_scenario(args: &RunArgs, scenario: &AnyScenario) -> Result<(), RunErr
                           delay, re-anchoring of the origin, and the damping and current the \
                           controller does not model are all outside it; what follows is measured",
                 thrust_bounds: Some((lo.to_vec(), hi.to_vec())),
-                certified_level: run.tracker.gains.certified_level(),
-                hypotheses: Hypotheses::OutsideTheorem,
             };
             execute(args, scenario, &info, |record| {
                 run.simulate(|s| record(s).is_break()).map(|_| ((), None))
@@ -330,12 +314,13 @@ fn execute<R: Record + plots::Plotted>(
             reason: e.to_string(),
         },
     };
+    let report = RunReport::new(
+        scenario,
+        &summary,
+        stopped.as_ref().map(|e| e as &dyn std::fmt::Display),
+    );
     let mut manifest = Manifest::new(scenario, status, files);
-    manifest.certificate = summary.first.as_ref().map(|f| Certificate {
-        level: info.certified_level,
-        initial: f.lyapunov(),
-        hypotheses: Some(info.hypotheses),
-    });
+    manifest.certificate = report.certificate;
     let manifest_path = staging.path("manifest.json");
     let text = serde_json::to_string_pretty(&manifest)
         .map_err(|e| io_err("serialise", &manifest_path, e))?;
@@ -343,9 +328,7 @@ fn execute<R: Record + plots::Plotted>(
 
     // the summary is printed before the results are moved into place: when stdout cannot take
     // it, nothing is replaced and the exit code (3) says the previous results are intact
-    let text = summary_text(
-        info, &summary, &manifest, horizon, stats, stopped, wall, &out,
-    );
+    let text = summary_text(info, &report, &manifest.files, stats, wall, &out);
     if let Err(e) = print_stdout(&text) {
         return Err(RunError::new(
             e.code,
@@ -371,7 +354,7 @@ fn execute<R: Record + plots::Plotted>(
                 summary.samples,
                 seconds(summary.last.map_or(0.0, |s| s.t())),
                 out.display(),
-                advice(&e, scenario, info.covered())
+                advice(&e, scenario, report.theorem_covers)
             ),
         )),
     }
@@ -419,8 +402,16 @@ fn advice(e: &IntegrationError, scenario: &AnyScenario, covered: bool) -> String
 /// `rise` as a percentage of `from`, or as a multiple when it is more than ten times it.
 fn relative(rise: f64, from: f64) -> String {
     let r = rise / from.max(f64::MIN_POSITIVE);
-    if r < 10.0 {
-        format!("{:.0} %", 100.0 * r)
+    let percent = 100.0 * r;
+    if percent < 0.1 {
+        format!("{percent:.2e} %")
+    } else if percent < 10.0 {
+        // three significant digits: a rise of 0.11 % is not "0 %"
+        format!("{percent:.2} %")
+    } else if percent < 100.0 {
+        format!("{:.1} %", percent)
+    } else if r < 10.0 {
+        format!("{percent:.0} %")
     } else {
         format!("{r:.1e} times it")
     }
@@ -471,47 +462,49 @@ pub fn certificate_line(c: &Certificate) -> String {
     head + body
 }
 
-#[allow(clippy::too_many_arguments)]
-fn summary_text<R: Record>(
+/// The summary a run prints: its [`RunReport`], and how it was integrated and written.
+fn summary_text(
     info: &RunInfo,
-    s: &Summary<R>,
-    manifest: &Manifest,
-    horizon: f64,
+    r: &RunReport,
+    files: &[String],
     stats: Option<AdaptiveStats>,
-    stopped: Option<IntegrationError>,
     wall: Duration,
     out: &Path,
 ) -> String {
     let mut text = String::new();
-    let last_t = s.last.map_or(0.0, |l| l.t());
-    let _ = match &stopped {
+    let last_t = r.t_last.unwrap_or(0.0);
+    let _ = match &r.stopped {
         None => writeln!(
             text,
             "Kirchhoff: {} ({} samples, {} s simulated)",
-            R::TITLE,
-            s.samples,
-            seconds(horizon)
+            r.title,
+            r.samples,
+            seconds(r.horizon)
         ),
         Some(e) => writeln!(
             text,
             "Kirchhoff: {}: STOPPED at t = {} s of {} s ({} samples): {e}",
-            R::TITLE,
-            seconds(e.time()),
-            seconds(horizon),
-            s.samples
+            r.title,
+            seconds(last_t),
+            seconds(r.horizon),
+            r.samples
         ),
     };
-    let which = if stopped.is_none() {
+    let which = if r.stopped.is_none() {
         "final".to_string()
     } else {
         format!("last (t = {} s)", seconds(last_t))
     };
-    if let (Some(first), Some(last)) = (&s.first, &s.last) {
-        let (pos, att, mom) = last.errors();
+    if let (Some(l0), Some(l1), Some(pos), Some(att), Some(mom)) = (
+        r.lyapunov_first,
+        r.lyapunov_last,
+        r.final_position_error,
+        r.final_attitude_error,
+        r.final_momentum_error,
+    ) {
         let _ = writeln!(text, "  {which} position error  {pos:.3e} m");
         let _ = writeln!(text, "  {which} attitude error  {att:.3e} rad");
         let _ = writeln!(text, "  {which} momentum error  {mom:.3e}");
-        let (l0, l1) = (first.lyapunov(), last.lyapunov());
         let change = if l1 <= l0 {
             format!(
                 "{:.1} orders of magnitude",
@@ -527,38 +520,41 @@ fn summary_text<R: Record>(
             text,
             "  Lyapunov function     {l0:.3e} -> {l1:.3e} ({change})"
         );
-        if let Some(c) = &manifest.certificate {
+        if let Some(c) = &r.certificate {
             let _ = writeln!(text, "{}", certificate_line(c));
         }
     }
-    let pairs = s.samples.saturating_sub(1);
+    let pairs = r.samples.saturating_sub(1);
+    let covered = r.theorem_covers;
     // where no proof covers the run, the line reports what was measured, not a guarantee
-    let label = if info.covered() {
+    let label = if covered {
         "L non-increasing      "
     } else {
         "L along the run       measured (not guaranteed): "
     };
-    let _ = match s.largest_rise {
-        None => writeln!(
-            text,
-            "  {label}{}no rise between any of the {pairs} consecutive sample pairs (tolerance \
-             {RISE_TOLERANCE:.0e} of the larger value)",
-            if info.covered() { "yes: " } else { "" }
-        ),
-        Some((rise, from, t)) => writeln!(
+    let _ = match (r.largest_rise, r.first_rise) {
+        (Some(largest), Some(first)) => writeln!(
             text,
             "  {label}{}rose between {} of the {pairs} consecutive sample pairs (beyond \
              {RISE_TOLERANCE:.0e} of the larger value), the first at t = {} s from {:.2e}; the \
-             largest rise {rise:.1e} (from {from:.2e}, {}) at t = {} s",
-            if info.covered() { "NO: " } else { "" },
-            s.rises,
-            seconds(s.first_rise.map_or(0.0, |f| f.1)),
-            s.first_rise.map_or(0.0, |f| f.0),
-            relative(rise, from),
-            seconds(t)
+             largest rise {:.1e} (from {:.2e}, {}) at t = {} s",
+            if covered { "NO: " } else { "" },
+            r.lyapunov_rises,
+            seconds(first.t),
+            first.from,
+            largest.rise,
+            largest.from,
+            relative(largest.rise, largest.from),
+            seconds(largest.t)
+        ),
+        _ => writeln!(
+            text,
+            "  {label}{}no rise between any of the {pairs} consecutive sample pairs (tolerance \
+             {RISE_TOLERANCE:.0e} of the larger value)",
+            if covered { "yes: " } else { "" }
         ),
     };
-    let _ = if info.covered() {
+    let _ = if covered {
         writeln!(
             text,
             "  theorem               covers this plant (the model the controller assumes, with any \
@@ -572,7 +568,7 @@ fn summary_text<R: Record>(
         )
     };
     if let Some((lo, hi)) = &info.thrust_bounds {
-        if let Some((sat, all)) = s.last.and_then(|l| l.saturation()) {
+        if let Some((sat, all)) = r.saturation {
             let period = last_t / all.saturating_sub(1).max(1) as f64;
             let _ = writeln!(
                 text,
@@ -582,14 +578,25 @@ fn summary_text<R: Record>(
             );
         }
         let _ = write!(text, "  peak thrust / bound   ");
-        for (i, (p, (l, h))) in s.peak_thrust.iter().zip(lo.iter().zip(hi)).enumerate() {
-            let _ = write!(text, " T{}={:.1}..{:.1} of {l:.1}..{h:.1}", i + 1, p.0, p.1);
+        for (i, (p, (l, h))) in r.peak_thrust.iter().zip(lo.iter().zip(hi)).enumerate() {
+            let _ = write!(
+                text,
+                " T{}={:.1}..{:.1} of {l:.1}..{h:.1}",
+                i + 1,
+                p[0],
+                p[1]
+            );
         }
         let _ = writeln!(text);
     }
     let _ = write!(text, "  peak |wrench| / limit ");
-    for ((name, peak), limit) in R::WRENCH_NAMES.iter().zip(&s.peak).zip(R::limits()) {
-        let _ = write!(text, " {name}={}/{limit:.1}", number(*peak));
+    for name in &r.wrench_names {
+        let _ = write!(
+            text,
+            " {name}={}/{:.1}",
+            number(r.peak_wrench[name]),
+            r.wrench_limits[name]
+        );
     }
     let _ = writeln!(text);
     let _ = match (stats, info.steps) {
@@ -614,8 +621,8 @@ fn summary_text<R: Record>(
         text,
         "  wrote {}: {}{}",
         out.display(),
-        manifest.files.join(", "),
-        if stopped.is_some() {
+        files.join(", "),
+        if r.stopped.is_some() {
             " (incomplete)"
         } else {
             ""

@@ -5,9 +5,7 @@ use crate::config::RunArgs;
 use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::staging::Staging;
 use clap::Args;
-use kirchhoff_dynamics::certified::Hypotheses;
 use kirchhoff_sim::config::AnyScenario;
-use kirchhoff_sim::record::MAX_FIELD;
 use kirchhoff_sim::stats::fraction_with_interval;
 use kirchhoff_sim::sweep::{ANGLE_BINS, SETTLING_BINS, SampleScenario, Tally, TallyReport};
 use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
@@ -246,14 +244,8 @@ fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
 /// and written in index order, so memory stays flat in the number of samples.
 const BLOCK_PER_THREAD: usize = 64;
 
-/// The most bytes a row of `sweep.csv` takes: 40 numbers of at most [`MAX_FIELD`] characters
-/// (with their commas), two `yes`/`no`, the hypotheses' status (its longest name) and a failure
-/// of at most [`SweepRow::MAX_FAILURE`].
-const MAX_ROW_BYTES: usize = 40 * MAX_FIELD
-    + 2 * 4
-    + (Hypotheses::UnboundedLeverArm.name().len() + 1)
-    + SweepRow::MAX_FAILURE
-    + 1;
+/// The most bytes a row of `sweep.csv` takes ([`SweepRow::MAX_BYTES`]).
+const MAX_ROW_BYTES: usize = SweepRow::MAX_BYTES;
 
 /// `sweep.csv` streamed into the staging folder.
 struct Table {
@@ -269,7 +261,7 @@ impl Table {
             out: BufWriter::with_capacity(1 << 16, file),
             path,
         };
-        t.line(SweepRow::HEADER)?;
+        t.line(&SweepRow::header())?;
         Ok(t)
     }
     fn line(&mut self, l: &str) -> Result<(), RunError> {
@@ -644,7 +636,7 @@ impl ShardReader {
             File::open(&csv).map_err(|e| invalid(format!("cannot read {}: {e}", csv.display())))?;
         let mut lines = BufReader::new(file).lines();
         match lines.next() {
-            Some(Ok(h)) if h == SweepRow::HEADER => {}
+            Some(Ok(h)) if h == SweepRow::header() => {}
             _ => {
                 return Err(invalid(format!(
                     "{} does not start with the header of a sweep table",
@@ -796,68 +788,9 @@ pub fn horizon_warning(spec: &SweepSpec) -> Option<String> {
     })
 }
 
-/// A row of `sweep.csv` read back (for the merged summary and plots, and its checks).
+/// A row of `sweep.csv` read back ([`SweepRow::parse`]).
 fn parse_row(line: &str) -> Result<SweepRow, RunError> {
-    let f: Vec<&str> = line.split(',').collect();
-    let bad = || invalid(format!("not a sweep row: {:.80}", line));
-    if f.len() != SweepRow::HEADER.split(',').count() {
-        return Err(bad());
-    }
-    let num = |i: usize| f[i].parse::<f64>().map_err(|_| bad());
-    let arr = |from: usize| -> Result<[f64; 3], RunError> {
-        Ok([num(from)?, num(from + 1)?, num(from + 2)?])
-    };
-    let row = SweepRow {
-        index: f[0].parse().map_err(|_| bad())?,
-        angle: num(1)?,
-        axis: arr(2)?,
-        position: arr(5)?,
-        momentum: {
-            let (a, b) = (arr(8)?, arr(11)?);
-            [a[0], a[1], a[2], b[0], b[1], b[2]]
-        },
-        inertia_scale: {
-            let (a, b) = (arr(14)?, arr(17)?);
-            [a[0], a[1], a[2], b[0], b[1], b[2]]
-        },
-        current: arr(20)?,
-        gain_scale: num(23)?,
-        centre_of_gravity_error: arr(24)?,
-        centre_of_buoyancy_error: arr(27)?,
-        buoyancy_error: num(30)?,
-        converged: match f[31] {
-            "yes" => true,
-            "no" => false,
-            _ => return Err(bad()),
-        },
-        settling_time: if f[32].is_empty() {
-            None
-        } else {
-            Some(num(32)?)
-        },
-        peak_torque: num(33)?,
-        peak_force: num(34)?,
-        peak_thrust: if f[35].is_empty() {
-            None
-        } else {
-            Some(num(35)?)
-        },
-        final_position_error: num(36)?,
-        final_attitude_error: num(37)?,
-        largest_rise: num(38)?,
-        initial_lyapunov: num(39)?,
-        certified_level: num(40)?,
-        hypotheses: match f[42] {
-            "" => None,
-            h => Some(Hypotheses::from_name(h).ok_or_else(bad)?),
-        },
-        failure: (!f[43].is_empty()).then(|| f[43].to_string()),
-    };
-    // printing it again gives the line: nothing in it was lost or altered in reading
-    if row.csv() != line {
-        return Err(bad());
-    }
-    Ok(row)
+    SweepRow::parse(line).ok_or_else(|| invalid(format!("not a sweep row: {:.80}", line)))
 }
 
 fn plots(dir: &Path, tally: &Tally) -> Result<Vec<String>, String> {

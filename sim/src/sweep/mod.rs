@@ -11,9 +11,12 @@
 //! time on until the horizon; its settling time is that time. A run that fails (diverges, stops
 //! being finite) is a row saying so.
 
+mod row;
+pub use row::{Column, ColumnType, SweepRow, Value};
+
 use crate::realistic::RealisticScenario;
 use crate::scenario::{Method, Perturbation, Scenario};
-use kirchhoff_dynamics::certified::{Certificate, CertifiedLevel, Hypotheses};
+use kirchhoff_dynamics::certified::{CertifiedLevel, Hypotheses};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::ModelTerms;
@@ -122,58 +125,6 @@ impl Default for SweepSpec {
     }
 }
 
-/// One sample's variation and outcome: a row of `sweep.csv`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SweepRow {
-    /// The sample's index.
-    pub index: usize,
-    /// Initial attitude error angle (rad) and axis.
-    pub angle: f64,
-    /// The axis of the attitude error.
-    pub axis: [f64; 3],
-    /// Initial position error (m).
-    pub position: [f64; 3],
-    /// Initial momentum.
-    pub momentum: [f64; 6],
-    /// Scale of the plant's `J` and `M` diagonals (roll, pitch, yaw; surge, sway, heave).
-    pub inertia_scale: [f64; 6],
-    /// Current (m/s).
-    pub current: [f64; 3],
-    /// Scale of the gains.
-    pub gain_scale: f64,
-    /// The error of the plant's centre of gravity (m).
-    pub centre_of_gravity_error: [f64; 3],
-    /// The error of the plant's centre of buoyancy (m).
-    pub centre_of_buoyancy_error: [f64; 3],
-    /// The error of the plant's buoyancy (N).
-    pub buoyancy_error: f64,
-    /// Whether it converged.
-    pub converged: bool,
-    /// The settling time (s), if it converged.
-    pub settling_time: Option<f64>,
-    /// Peak wrench magnitude: largest `|τ|` (N m) and `|f|` (N).
-    pub peak_torque: f64,
-    /// See `peak_torque`.
-    pub peak_force: f64,
-    /// The largest thrust magnitude of any thruster (N), for the realistic vehicle.
-    pub peak_thrust: Option<f64>,
-    /// Final position (m) and attitude (rad) errors.
-    pub final_position_error: f64,
-    /// See `final_position_error`.
-    pub final_attitude_error: f64,
-    /// The largest rise of `L_E` between consecutive samples (0 if none).
-    pub largest_rise: f64,
-    /// `L` at the initial state (about the controller's origin).
-    pub initial_lyapunov: f64,
-    /// The certified level `c*` of the sample's gains ([`CertifiedLevel`]).
-    pub certified_level: f64,
-    /// Whether the certificate's hypotheses hold for the sample's run ([`Hypotheses`]); `None`
-    /// when its scenario could not be built.
-    pub hypotheses: Option<Hypotheses>,
-    /// Why the run failed, if it did.
-    pub failure: Option<String>,
-}
-
 /// SplitMix64's finaliser: a bijective mix of 64 bits.
 fn mix(mut z: u64) -> u64 {
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -260,18 +211,7 @@ impl SweepSpec {
             centre_of_gravity_error,
             centre_of_buoyancy_error,
             buoyancy_error,
-            converged: false,
-            settling_time: None,
-            peak_torque: 0.0,
-            peak_force: 0.0,
-            peak_thrust: None,
-            final_position_error: f64::NAN,
-            final_attitude_error: f64::NAN,
-            largest_rise: 0.0,
-            initial_lyapunov: f64::NAN,
-            certified_level: f64::NAN,
-            hypotheses: None,
-            failure: None,
+            ..SweepRow::empty(index)
         }
     }
 
@@ -581,117 +521,6 @@ impl Judge {
             Some(_) => {}
         }
         Ok(())
-    }
-}
-
-impl SweepRow {
-    /// The sample's certificate: `c*`, `L(0)` and the hypotheses' status.
-    pub fn certificate(&self) -> Certificate {
-        Certificate {
-            level: self.certified_level,
-            initial: self.initial_lyapunov,
-            hypotheses: self.hypotheses,
-        }
-    }
-
-    /// Whether the sample starts inside the sublevel set `{L < c*}` ([`Certificate::inside`]).
-    pub fn inside(&self) -> bool {
-        self.certificate().inside()
-    }
-
-    /// Whether the theorem certifies the sample's convergence: `L(0) < c*`, and the
-    /// certificate's hypotheses hold for its run ([`Certificate::certifies`]).
-    pub fn certified(&self) -> bool {
-        self.certificate().certifies()
-    }
-
-    /// Whether the run ended at its horizon without converging (and without failing).
-    pub fn unconverged_within_horizon(&self) -> bool {
-        !self.converged && self.failure.is_none()
-    }
-
-    /// The CSV columns.
-    pub const HEADER: &'static str = "index,angle,axis1,axis2,axis3,dx1,dx2,dx3,pi1,pi2,pi3,p1,p2,p3,\
-J1,J2,J3,M1,M2,M3,current1,current2,current3,gain_scale,drg1,drg2,drg3,drb1,drb2,drb3,dB,converged,settling_time,peak_torque,\
-peak_force,peak_thrust,final_position_error,final_attitude_error,largest_rise,L0,c_star,\
-certified,hypotheses,failure";
-
-    /// The most bytes of a failure a row keeps (longer messages are cut, marked by `…`).
-    pub const MAX_FAILURE: usize = 400;
-
-    /// Whether two rows are of the same sample of the same sweep: the same index and the same
-    /// variation, bit for bit (the outcome is not compared).
-    pub fn same_variation(&self, other: &Self) -> bool {
-        let bits = |r: &Self| -> Vec<u64> {
-            core::iter::once(r.angle)
-                .chain(r.axis)
-                .chain(r.position)
-                .chain(r.momentum)
-                .chain(r.inertia_scale)
-                .chain(r.current)
-                .chain(core::iter::once(r.gain_scale))
-                .chain(r.centre_of_gravity_error)
-                .chain(r.centre_of_buoyancy_error)
-                .chain(core::iter::once(r.buoyancy_error))
-                // the table prints a negative zero as 0
-                .map(|x| (x + 0.0).to_bits())
-                .collect()
-        };
-        self.index == other.index && bits(self) == bits(other)
-    }
-
-    /// The row as CSV (numbers as `{:e}`, which reads back exactly; `failure` without commas,
-    /// quotes or line breaks, and at most [`MAX_FAILURE`](Self::MAX_FAILURE) bytes).
-    pub fn csv(&self) -> String {
-        let mut v: Vec<String> = vec![self.index.to_string(), format!("{:e}", self.angle)];
-        let nums = self
-            .axis
-            .iter()
-            .chain(&self.position)
-            .chain(&self.momentum)
-            .chain(&self.inertia_scale)
-            .chain(&self.current)
-            .chain(core::iter::once(&self.gain_scale))
-            .chain(&self.centre_of_gravity_error)
-            .chain(&self.centre_of_buoyancy_error)
-            .chain(core::iter::once(&self.buoyancy_error));
-        // `+ 0.0` prints a negative zero as 0
-        v.extend(nums.map(|x| format!("{:e}", x + 0.0)));
-        v.push(if self.converged { "yes" } else { "no" }.into());
-        v.push(
-            self.settling_time
-                .map_or(String::new(), |t| format!("{t:e}")),
-        );
-        v.push(format!("{:e}", self.peak_torque));
-        v.push(format!("{:e}", self.peak_force));
-        v.push(self.peak_thrust.map_or(String::new(), |t| format!("{t:e}")));
-        for x in [
-            self.final_position_error,
-            self.final_attitude_error,
-            self.largest_rise,
-            self.initial_lyapunov,
-            self.certified_level,
-        ] {
-            v.push(format!("{x:e}"));
-        }
-        v.push(if self.certified() { "yes" } else { "no" }.into());
-        v.push(self.hypotheses.map_or("", Hypotheses::name).into());
-        let failure = self
-            .failure
-            .as_deref()
-            .unwrap_or("")
-            .replace([',', '\n', '\r', '"'], " ");
-        v.push(if failure.len() > Self::MAX_FAILURE {
-            // cut at a character boundary, leaving room for the mark
-            let mut end = Self::MAX_FAILURE - '…'.len_utf8();
-            while !failure.is_char_boundary(end) {
-                end -= 1;
-            }
-            format!("{}…", &failure[..end])
-        } else {
-            failure
-        });
-        v.join(",")
     }
 }
 
