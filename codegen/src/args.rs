@@ -98,7 +98,7 @@ pub trait StoreArguments<S: Real>: Arguments<S> {
 /// The names of an argument struct's entries, in storage order: `x` for a scalar, `x_0`, `x_1`,
 /// … for a vector, `m_0_1` for a matrix entry. The graph's inputs and the generated code's
 /// locals have these names.
-pub fn entry_names(info: &ArgsInfo) -> Vec<String> {
+pub(crate) fn entry_names(info: &ArgsInfo) -> Vec<String> {
     let mut out = Vec::new();
     for f in &info.fields {
         match f.shape {

@@ -315,7 +315,7 @@ fn args_struct(info: &ArgsInfo, precision: Precision, lanes: Option<usize>) -> T
 }
 
 /// The Rust tokens of one function in one precision, and its operation count.
-pub fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
+pub(crate) fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCount) {
     function_in(t, precision, None)
 }
 
@@ -390,16 +390,8 @@ fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (Token
     let name = ident(&t.name);
     let args_ty = ident(t.args.name);
     let doc = format!(
-        "{}\n\nArguments: [`{}`].\n\nOperations: {} ({} additions and subtractions, {} \
-         multiplications, {} divisions, {} negations, {} function calls).",
-        t.doc,
-        t.args.name,
-        ops.total(),
-        ops.add,
-        ops.mul,
-        ops.div,
-        ops.neg,
-        ops.call
+        "{}\n\nArguments: [`{}`].\n\nOperations: {ops}.",
+        t.doc, t.args.name
     );
     let d = docs(&doc);
     let attrs = quote! {

@@ -174,22 +174,12 @@ fn comment(t: &Traced, n: &Names) -> String {
     for ((shape, _), name) in t.outputs.iter().zip(output_names(t)) {
         let _ = writeln!(s, "Output `{name}`: {}.", shape_text(*shape));
     }
-    let _ = write!(
-        s,
-        "\nOperations: {} ({} additions and subtractions, {} multiplications, {} divisions, \
-         {} negations, {} function calls).",
-        ops.total(),
-        ops.add,
-        ops.mul,
-        ops.div,
-        ops.neg,
-        ops.call
-    );
+    let _ = write!(s, "\nOperations: {ops}.");
     block_comment(&s, "")
 }
 
 /// The C definition of one function in one precision.
-pub fn function(t: &Traced, n: &Names) -> String {
+pub(crate) fn function(t: &Traced, n: &Names) -> String {
     let p = n.precision;
     let roots: Vec<Expr> = t
         .outputs

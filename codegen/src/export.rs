@@ -48,21 +48,21 @@ pub fn export_c(set: &Declarations, precision: Precision) -> Result<(String, Str
 /// one line each, for any declaration set. The README quotes it for the paper's functions; a
 /// test keeps the two equal.
 pub fn ops_table(functions: &[Function]) -> Result<String, Error> {
-    let line = |name: &str, c: [String; 6]| {
+    let line = |name: &str, c: [String; 5]| {
         format!(
-            "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5} {:>6}\n",
-            name, c[0], c[1], c[2], c[3], c[4], c[5]
+            "{:<24} {:>6} {:>6} {:>6} {:>5} {:>5}\n",
+            name, c[0], c[1], c[2], c[3], c[4]
         )
     };
     let mut out = line(
         "function",
-        ["total", "add", "mul", "div", "neg", "calls"].map(String::from),
+        ["total", "add", "mul", "div", "neg"].map(String::from),
     );
     for t in trace_all(functions)? {
         let c = t.ops();
         out.push_str(&line(
             &t.name,
-            [c.total(), c.add, c.mul, c.div, c.neg, c.call].map(|n| n.to_string()),
+            [c.total(), c.add, c.mul, c.div, c.neg].map(|n| n.to_string()),
         ));
     }
     Ok(out)

@@ -21,7 +21,7 @@ use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssi
 /// A node of the expression graph. Nodes compare and hash structurally, by the indices of their
 /// operands (hash-consing); [`Expr`]'s own `==` is the traced, user-facing comparison.
 #[derive(Clone, Copy, Debug)]
-pub enum Node {
+pub(crate) enum Node {
     /// A constant (bit pattern of an `f64`, so that the node can be hashed).
     Const(u64),
     /// Input number `i`.
@@ -72,7 +72,15 @@ impl std::hash::Hash for Node {
 /// [`TraceError`], so that the generator refuses the function instead of emitting code that
 /// took one side of the branch. Comparing a value with itself, or two constants, is exact.
 #[derive(Clone, Copy)]
-pub struct Expr(pub u32);
+pub struct Expr(pub(crate) u32);
+
+impl Expr {
+    /// Whether two handles are the same node of the graph (nodes are hash-consed, so equal
+    /// expressions built twice are one node). Unlike `==`, it records no branch.
+    pub fn same_node(self, other: Expr) -> bool {
+        self.0 == other.0
+    }
+}
 
 impl PartialEq for Expr {
     fn eq(&self, o: &Expr) -> bool {
@@ -178,7 +186,7 @@ impl Graph {
     }
 
     /// The nodes, operands first.
-    pub fn nodes(&self) -> &[Node] {
+    pub(crate) fn nodes(&self) -> &[Node] {
         &self.nodes
     }
 
@@ -188,7 +196,7 @@ impl Graph {
     }
 
     /// The node behind `e`.
-    pub fn node(&self, e: Expr) -> Node {
+    pub(crate) fn node(&self, e: Expr) -> Node {
         self.nodes[e.0 as usize]
     }
 

@@ -14,14 +14,28 @@ pub struct OpCount {
     pub div: usize,
     /// Negations.
     pub neg: usize,
-    /// Calls of functions (`sqrt`, `sin`, ...); the generated code has none.
-    pub call: usize,
 }
 
 impl OpCount {
     /// All operations.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.neg + self.call
+        self.add + self.mul + self.div + self.neg
+    }
+}
+
+/// `470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations)`: what
+/// the generated docs say of a function.
+impl core::fmt::Display for OpCount {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "{} ({} additions and subtractions, {} multiplications, {} divisions, {} negations)",
+            self.total(),
+            self.add,
+            self.mul,
+            self.div,
+            self.neg
+        )
     }
 }
 

@@ -9,12 +9,12 @@ use kirchhoff_lie::{Dual, Scalar};
 /// refuses).
 macro_rules! same {
     ($a:expr, $b:expr $(, $m:literal)?) => {
-        assert_eq!(($a).0, ($b).0 $(, $m)?)
+        assert!(($a).same_node($b) $(, $m)?)
     };
 }
 macro_rules! differ {
     ($a:expr, $b:expr $(, $m:literal)?) => {
-        assert_ne!(($a).0, ($b).0 $(, $m)?)
+        assert!(!($a).same_node($b) $(, $m)?)
     };
 }
 

@@ -2,10 +2,10 @@
 //! (`cargo run --release -p kirchhoff-dynamics --example heading`). `docs/guide.md` quotes this
 //! file; a test keeps the two equal.
 
+use kirchhoff_dynamics::closed_loop::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::controller::{Tracker, TrackingGains};
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
-use kirchhoff_dynamics::sim::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::trajectory::{Curve, CurveTrajectory};
 use kirchhoff_lie::nalgebra::{Matrix1, Vector1};
 use kirchhoff_lie::{Momentum, Real, SO2, SO2Cotangent, Scalar, Twist, Wrench};

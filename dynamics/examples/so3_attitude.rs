@@ -7,11 +7,11 @@
 //!
 //! Run with `cargo run --release -p kirchhoff-dynamics --example so3_attitude`.
 
+use kirchhoff_dynamics::closed_loop::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::controller::Tracker;
 use kirchhoff_dynamics::gains::SO3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
-use kirchhoff_dynamics::sim::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::trajectory::{Curve, CurveTrajectory, Trajectory};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, Real, SO3, SO3Cotangent, Twist};

@@ -20,8 +20,8 @@
 //! trajectory (`E = I`, `ξ = 0`) it is the feed-forward `W_d`.
 
 use crate::controller::{Controller, TrackingGains};
-use crate::error::Desired;
 use crate::inertia::Inertia;
+use crate::tracking_error::Desired;
 use kirchhoff_lie::{Cotangent, LieGroup, Scalar, Twist, Wrench};
 
 /// Which error a tracker measures: the paper's right-invariant `Q Q_d⁻¹` or the body-frame
@@ -52,11 +52,11 @@ pub enum ErrorFrame {
 /// use kirchhoff_lie::{Momentum, SE3Cotangent};
 /// let k = |v: f64| Matrix3::identity() * v;
 /// let tracker = BodyFrameTracker::new(
-///     vehicle::inertia(),
+///     vehicle::bluerov2::inertia(),
 ///     SE3Gains::new(k(20.0), k(4.0), k(20.0), k(40.0)).unwrap(),
 /// );
 /// let helix = Helix { radius: 2.0, rate: 0.2, climb_rate: 0.05, heading_offset: 1.5708 }
-///     .trajectory(&vehicle::inertia());
+///     .trajectory(&vehicle::bluerov2::inertia());
 /// let d = helix.desired(3.0);
 /// // on the trajectory the law is the feed-forward
 /// let on = tracker.wrench(&d.state(), &d);

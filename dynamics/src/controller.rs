@@ -13,9 +13,9 @@
 //! ½ x_Eᵀ K^x_p x_E` (the halves are the correction of the printed `L_E`) and
 //! `∇Φ = (ℙ_so(3)(K^R_p R_E)^∨, R_Eᵀ K^x_p x_E)`.
 
-use crate::error::{Desired, ErrorState, equivariant_error, error_hamiltonian};
 use crate::gains::{SE2Gains, SE3Gains, SO3Gains};
 use crate::inertia::Inertia;
+use crate::tracking_error::{Desired, ErrorState, equivariant_error, error_hamiltonian};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector2, Vector3};
 use kirchhoff_lie::{
     Cotangent, LieGroup, Momentum, Pack, SE2, SE3, SO3, Scalar, Twist, Wrench, skew_part_vee,
@@ -93,7 +93,7 @@ impl<S: Scalar> TrackingGains<SE2<S>, 3> for SE2Gains<S> {
 
 /// A tracking controller on `G ⋉ g*`: its wrench at a state and desired sample, and the
 /// certificate of its closed loop on the model it is designed for, `(L, D)` with
-/// `L̇ = -D ≤ 0`. What [`ClosedLoop`](crate::sim::ClosedLoop) flies and records; implement it
+/// `L̇ = -D ≤ 0`. What [`ClosedLoop`](crate::closed_loop::ClosedLoop) flies and records; implement it
 /// to fly a controller of your own.
 pub trait Controller<G: LieGroup<N>, const N: usize> {
     /// The body-frame wrench.
@@ -186,7 +186,7 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
     }
 
     /// The coordinate-free tracking law (`docs/math.md`, section 6); for SE(3) it equals
-    /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`](crate::reference::se3_component_law)).
+    /// `eq:tau_input`, `eq:f_input` ([`se3_component_law`](crate::equal_forms::se3_component_law)).
     ///
     /// Evaluated as `W = W_d - ad*_{U_d} ΔP - ad*_{ΔU} P_d - Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` with
     /// `ΔP = P - P_d`, `ΔU = 𝕀⁻¹ ΔP`, `U_d = 𝕀⁻¹ P_d`: the same law, since
@@ -209,7 +209,7 @@ impl<G: LieGroup<N>, const N: usize, K: TrackingGains<G, N>> Tracker<G, N, K> {
 
     /// [`wrench`](Self::wrench) with the error pose `Q_E = Q Q_d⁻¹` supplied by the caller, who
     /// may form it more cheaply in another representation (for SE(3) from unit quaternions,
-    /// [`se3::error_pose`](crate::error::se3::error_pose); the code generator does). `Q` itself
+    /// [`se3::error_pose`](crate::tracking_error::se3::error_pose); the code generator does). `Q` itself
     /// is not read: the shaped wrench `Ad*_{Q_d}[K_d U_E + ∇Φ(Q_E)]` needs only `Q_d` and `Q_E`.
     #[inline]
     pub fn wrench_with_error(

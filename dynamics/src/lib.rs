@@ -11,7 +11,7 @@
 //!
 //! A controller is a [`Tracker`](controller::Tracker) (an inertia and gains that give a
 //! potential and a damping, [`TrackingGains`](controller::TrackingGains)); at each instant it
-//! takes the state `(Q, P)` and a [`Desired`](error::Desired) sample `(Q_d, P_d, W_d)` and
+//! takes the state `(Q, P)` and a [`Desired`](tracking_error::Desired) sample `(Q_d, P_d, W_d)` and
 //! returns the wrench:
 //!
 //! ```
@@ -22,7 +22,7 @@
 //! use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 //! use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
 //!
-//! let inertia = vehicle::inertia(); // BlueROV2 Heavy, with added mass
+//! let inertia = vehicle::bluerov2::inertia(); // BlueROV2 Heavy, with added mass
 //! let k = |v: f64| Matrix3::identity() * v;
 //! let gains = SE3Gains::new(k(400.0), k(20.0), k(20.0), k(40.0)).unwrap();
 //! let tracker = SE3Tracker::new(inertia, gains);
@@ -43,9 +43,9 @@
 //! To simulate, put a plant ([`LiePoisson`](model::LiePoisson) on any group, or
 //! [`Kirchhoff`](model::Kirchhoff) with damping, current and disturbances), the tracker and a
 //! [`Trajectory`](trajectory::Trajectory) (for any group from a curve written once,
-//! [`CurveTrajectory`](trajectory::CurveTrajectory)) into a [`ClosedLoop`](sim::ClosedLoop) and
-//! call [`simulate`](sim::simulate) or [`simulate_adaptive`](sim::simulate_adaptive). The forms
-//! in [`reference`](mod@reference) equal these and are there to check them against.
+//! [`CurveTrajectory`](trajectory::CurveTrajectory)) into a [`ClosedLoop`](closed_loop::ClosedLoop) and
+//! call [`simulate`](closed_loop::simulate) or [`simulate_adaptive`](closed_loop::simulate_adaptive). The forms
+//! in [`equal_forms`] equal these and are there to check them against.
 //!
 //! | module | what | paper |
 //! | --- | --- | --- |
@@ -53,12 +53,15 @@
 //! | [`model`] | Lie–Poisson equations on any group; Kirchhoff's with damping, current, disturbance | `eq:se3_dynamics` |
 //! | [`vehicle`] | BlueROV2 Heavy (inertia, damping, thrusters) and CyberShip II presets; thruster sets | `sec:simulation` |
 //! | [`trajectory`] | desired trajectories on any group, the helix, the consistency check | |
-//! | [`error`] | the equivariant error and its Lie–Poisson error system | `eq:err_def` … `eq:err_dynamics` |
+//! | [`tracking_error`] | the equivariant error and its Lie–Poisson error system | `eq:err_def` … `eq:err_dynamics` |
 //! | [`gains`] | validated gains | the theorem |
 //! | [`controller`] | the tracker on any group, the Lyapunov function | `eq:tau_input`, `eq:f_input` |
 //! | [`integrator`] | RKMK4 and the embedded RKMK 5(4) (Dormand–Prince) on `G × g*` | |
-//! | [`sim`] | closed loop, fixed-step and error-controlled drivers, divergence | |
-//! | [`reference`](mod@reference) | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
+//! | [`closed_loop`] | closed loop, fixed-step and error-controlled drivers, divergence | |
+//! | [`equal_forms`] | the paper's component forms and other equal forms of the law, to check against | `eq:tau_input`, `eq:err_states`, … |
+//! | [`body_frame`] | the body-frame (left-invariant) tracker, independent of the inertial origin | `eq:body_law`, `eq:body_lyapunov` |
+//! | [`certified`] | the certified level `c*`, the certificate and its hypotheses | |
+//! | [`restoring`] | weight and buoyancy: the restoring wrench, its advected form, the laws for it | `eq:restoring` |
 //! | [`allocation`] | wrench to thrusts: clipped pseudo-inverse, weighted box least squares | |
 //! | [`sampled`] | sampled-data control through thrusters: noise, delay, the disturbance observer, re-anchoring | |
 //! | [`linearization`] | perturbations for dual-number Jacobians; linearised loops and their spectra (feature `study`) | |
@@ -71,19 +74,19 @@
 pub mod allocation;
 pub mod body_frame;
 pub mod certified;
+pub mod closed_loop;
 pub mod controller;
-pub mod error;
+pub mod equal_forms;
 pub mod gains;
 pub mod inertia;
 pub mod integrator;
 pub mod linearization;
 pub mod model;
-pub mod reference;
 pub mod restoring;
 pub mod sampled;
 #[cfg(feature = "serde")]
 pub mod serde_matrix;
-pub mod sim;
+pub mod tracking_error;
 pub mod trajectory;
 pub mod validation;
 pub mod vehicle;

@@ -6,8 +6,8 @@
 //! origin_study`).
 
 use crate::controller::SE3Tracker;
-use crate::error::Desired;
 use crate::model::LiePoisson;
+use crate::tracking_error::Desired;
 #[cfg(feature = "study")]
 use kirchhoff_lie::nalgebra::DMatrix;
 use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, Vector3};

@@ -27,7 +27,7 @@
 //!   with `c = c₃ e₃` its torque cancels nothing: the restoring moment itself supplies the
 //!   roll and pitch stiffness `c₃`, and the law only compensates the net buoyancy `(W - B) Γ`.
 
-use crate::error::Desired;
+use crate::tracking_error::Desired;
 use crate::validation::{ParameterError, finite, non_negative};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Scalar, Twist, Wrench, skew_part_vee};
@@ -58,12 +58,19 @@ pub struct Restoring<S: Scalar> {
     pub weight: S,
     /// The buoyancy `B = ρ g ∇` (N).
     pub buoyancy: S,
-    /// The centre of gravity `r_g` (m, body frame, `z` down).
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
-    pub center_of_gravity: Vector3<S>,
-    /// The centre of buoyancy `r_b` (m, body frame, `z` down).
-    #[cfg_attr(feature = "serde", serde(with = "crate::serde_matrix::list"))]
-    pub center_of_buoyancy: Vector3<S>,
+    /// The centre of gravity `r_g` (m, body frame, `z` down). Files written before the spelling
+    /// was settled say `center_of_gravity`, which is read too.
+    #[cfg_attr(
+        feature = "serde",
+        serde(with = "crate::serde_matrix::list", alias = "center_of_gravity")
+    )]
+    pub centre_of_gravity: Vector3<S>,
+    /// The centre of buoyancy `r_b` (m, body frame, `z` down); `center_of_buoyancy` is read too.
+    #[cfg_attr(
+        feature = "serde",
+        serde(with = "crate::serde_matrix::list", alias = "center_of_buoyancy")
+    )]
+    pub centre_of_buoyancy: Vector3<S>,
 }
 
 impl<S: Scalar> Default for Restoring<S> {
@@ -72,8 +79,8 @@ impl<S: Scalar> Default for Restoring<S> {
         Self {
             weight: S::zero(),
             buoyancy: S::zero(),
-            center_of_gravity: Vector3::zeros(),
-            center_of_buoyancy: Vector3::zeros(),
+            centre_of_gravity: Vector3::zeros(),
+            centre_of_buoyancy: Vector3::zeros(),
         }
     }
 }
@@ -94,7 +101,7 @@ impl<S: Scalar> Restoring<S> {
     /// `c = W r_g - B r_b` (N m): the restoring moment is `c × Γ`.
     #[inline]
     pub fn moment_vector(&self) -> Vector3<S> {
-        self.center_of_gravity * self.weight - self.center_of_buoyancy * self.buoyancy
+        self.centre_of_gravity * self.weight - self.centre_of_buoyancy * self.buoyancy
     }
 
     /// `V(R, x) = (B - W) e₃ᵀx - e₃ᵀ R c` (J), zero at the identity.
@@ -153,12 +160,12 @@ impl Restoring<f64> {
         non_negative("restoring.weight", self.weight)?;
         non_negative("restoring.buoyancy", self.buoyancy)?;
         finite(
-            "restoring.center_of_gravity",
-            self.center_of_gravity.as_slice(),
+            "restoring.centre_of_gravity",
+            self.centre_of_gravity.as_slice(),
         )?;
         finite(
-            "restoring.center_of_buoyancy",
-            self.center_of_buoyancy.as_slice(),
+            "restoring.centre_of_buoyancy",
+            self.centre_of_buoyancy.as_slice(),
         )?;
         let c = self.moment_vector();
         if let Some(&v) = c.iter().find(|v| !v.is_finite()) {
@@ -232,7 +239,7 @@ pub enum RestoringLaw {
 /// use kirchhoff_lie::{Momentum, SE3Cotangent};
 /// let f = RestoringFeedback::new(RestoringLaw::Credit, bluerov2::restoring()).unwrap();
 /// let d = Helix { radius: 2.0, rate: 0.2, climb_rate: 0.05, heading_offset: 1.5708 }
-///     .trajectory(&vehicle::inertia())
+///     .trajectory(&vehicle::bluerov2::inertia())
 ///     .desired(0.0);
 /// let x = SE3Cotangent::new(d.q, Momentum::zero());
 /// // on the (level) helix the credited law only cancels the net buoyancy: no torque
@@ -274,7 +281,7 @@ impl RestoringFeedback<f64> {
         model.check()?;
         if law == RestoringLaw::Credit && model.righting_stiffness() < 0.0 {
             return Err(ParameterError::OutOfRange {
-                what: "restoring.center_of_gravity",
+                what: "restoring.centre_of_gravity",
                 value: model.righting_stiffness(),
                 requirement: "below the centre of buoyancy for the credit law: \
                               e3·(W r_g - B r_b) >= 0",

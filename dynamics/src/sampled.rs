@@ -27,13 +27,13 @@
 
 use crate::allocation::{Allocation, Allocator};
 use crate::body_frame::ErrorFrame;
+use crate::closed_loop::{Flow, IntegrationError};
 use crate::controller::Controller;
 use crate::controller::SE3Tracker;
-use crate::error::Desired;
 use crate::integrator::{PhaseFlow, rkmk4_step};
 use crate::model::{Kirchhoff, Plant};
 use crate::restoring::{RestoringFeedback, RestoringLaw, SE3Controller};
-use crate::sim::{Flow, IntegrationError};
+use crate::tracking_error::Desired;
 use crate::trajectory::Trajectory;
 use crate::validation::{ParameterError, non_negative, positive};
 use crate::vehicle::thrusters::{Thrusters, wrench_of};

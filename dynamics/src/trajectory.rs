@@ -41,8 +41,8 @@
 //! # let _ = d;
 //! ```
 
-use crate::error::Desired;
 use crate::inertia::Inertia;
+use crate::tracking_error::Desired;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector2, Vector3};
 use kirchhoff_lie::{Dual, LieGroup, Momentum, Real, SE2, SE3, SO2, SO3, Twist, Wrench};
 

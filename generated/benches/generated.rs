@@ -10,9 +10,9 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use kirchhoff_codegen::StoreArguments;
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
 use kirchhoff_lie::{Dual, Momentum, SE3, SE3Cotangent, SO3};

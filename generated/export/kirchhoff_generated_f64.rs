@@ -828,7 +828,7 @@ pub mod f64 {
     ///
     /// Arguments: [`TrackingArgs`].
     ///
-    /// Operations: 470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// Operations: 470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
     pub fn control_law(args: &TrackingArgs) -> [f64; 6] {
@@ -1020,7 +1020,7 @@ pub mod f64 {
     ///
     /// Arguments: [`TrackingArgs`].
     ///
-    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations, 0 function calls).
+    /// Operations: 1345 (619 additions and subtractions, 699 multiplications, 0 divisions, 27 negations).
     #[inline]
     #[must_use]
     pub fn control_law_jacobian(args: &TrackingArgs) -> ([f64; 6], [[f64; 12]; 6]) {
@@ -1533,7 +1533,7 @@ pub mod f64 {
     ///
     /// Arguments: [`LyapunovArgs`].
     ///
-    /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
@@ -1702,7 +1702,7 @@ pub mod f64 {
     ///
     /// Arguments: [`LyapunovArgs`].
     ///
-    /// Operations: 632 (297 additions and subtractions, 335 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// Operations: 632 (297 additions and subtractions, 335 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
@@ -2014,7 +2014,7 @@ pub mod f64 {
     ///
     /// Arguments: [`TrackingArgs`].
     ///
-    /// Operations: 610 (294 additions and subtractions, 316 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// Operations: 610 (294 additions and subtractions, 316 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
@@ -2309,7 +2309,7 @@ pub mod f64 {
     ///
     /// Arguments: [`TrackingArgs`].
     ///
-    /// Operations: 1711 (820 additions and subtractions, 876 multiplications, 0 divisions, 15 negations, 0 function calls).
+    /// Operations: 1711 (820 additions and subtractions, 876 multiplications, 0 divisions, 15 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
@@ -3033,7 +3033,7 @@ pub mod f64 {
     ///
     /// Arguments: [`PlanarArgs`].
     ///
-    /// Operations: 117 (53 additions and subtractions, 64 multiplications, 0 divisions, 0 negations, 0 function calls).
+    /// Operations: 117 (53 additions and subtractions, 64 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
@@ -3125,7 +3125,7 @@ pub mod f64 {
     ///
     /// Arguments: [`PlanarArgs`].
     ///
-    /// Operations: 298 (126 additions and subtractions, 166 multiplications, 0 divisions, 6 negations, 0 function calls).
+    /// Operations: 298 (126 additions and subtractions, 166 multiplications, 0 divisions, 6 negations).
     #[inline]
     #[must_use]
     #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]

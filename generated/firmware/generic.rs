@@ -3,9 +3,9 @@
 //! (`no_std`, no allocation).
 
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_generated::f32::TrackingArgs;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6, Quaternion, Vector3};
 use kirchhoff_lie::{Momentum, SE3, SE3Cotangent, SO3};

@@ -16,9 +16,9 @@
 
 use crate::degree::Deg;
 use crate::rational::Q;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, Vector2, Vector3};
 use kirchhoff_lie::{
     Cotangent, Dual, LieGroup, Momentum, SE2, SE3, SE3Cotangent, SO2, SO3, Scalar, Twist, Wrench,

@@ -5,9 +5,9 @@
 //! unit modulus over ℚ; inertias are drawn as for SE(3) ([`inertia`]).
 
 use crate::exact::{Space, constant, inertia, lifted};
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE2Gains;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_lie::nalgebra::{Matrix2, Vector2};
 use kirchhoff_lie::{Dual, Momentum, SE2, SE2Cotangent, SO2, Scalar, Wrench};
 

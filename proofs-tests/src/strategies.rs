@@ -1,8 +1,8 @@
 //! Reusable proptest strategies: rotations, poses, momenta, gains satisfying the theorem,
 //! desired samples and helix trajectories (f64).
 
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory};
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
@@ -74,6 +74,6 @@ pub fn helix() -> impl Strategy<Value = HelixTrajectory> {
             climb_rate: c,
             heading_offset: h,
         }
-        .trajectory(&vehicle::inertia())
+        .trajectory(&vehicle::bluerov2::inertia())
     })
 }

@@ -299,9 +299,9 @@ fn read(path: &Path) -> Result<File, String> {
 pub mod tracker {
     use super::Vector;
     use kirchhoff_dynamics::controller::{SE2Tracker, SE3Tracker, SO3Tracker, Tracker};
-    use kirchhoff_dynamics::error::Desired;
     use kirchhoff_dynamics::gains::{SE2Gains, SE3Gains, SO3Gains};
     use kirchhoff_dynamics::inertia::Inertia;
+    use kirchhoff_dynamics::tracking_error::Desired;
     use kirchhoff_lie::nalgebra::{
         Matrix2, Matrix3, Quaternion, SMatrix, SVector, Vector2, Vector3,
     };

@@ -9,9 +9,9 @@ use crate::groups::{
 use crate::scenarios::scenario_of_json;
 use kirchhoff_dynamics::allocation::Allocator as _;
 use kirchhoff_dynamics::controller::{Tracker, TrackingGains};
-use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::gains::{SE2Gains, SE3Gains, SO3Gains};
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::{Desired, equivariant_error};
 use kirchhoff_dynamics::trajectory::{CurveTrajectory, Trajectory, body_twist};
 use kirchhoff_lie::nalgebra::{Matrix2, SMatrix, SVector};
 use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE2, SE3, SO3, Twist};

@@ -3,7 +3,7 @@
 //! the command's to the bit.
 
 use crate::batch::array;
-use kirchhoff_dynamics::sim::IntegrationError;
+use kirchhoff_dynamics::closed_loop::IntegrationError;
 use kirchhoff_sim::config::{
     AnyScenario, Manifest, SCENARIOS, Status, default_table, merge, scenario_of,
 };

@@ -25,7 +25,7 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("component law eq:tau_input (f64)", |b| {
         b.iter(|| {
-            kirchhoff_dynamics::reference::se3_component_law(
+            kirchhoff_dynamics::equal_forms::se3_component_law(
                 black_box(&x),
                 black_box(&d),
                 &run.tracker.inertia,
@@ -104,7 +104,7 @@ fn lanes<const L: usize>(
     g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
     run: &kirchhoff_sim::scenario::Run,
     x: &kirchhoff_lie::SE3Cotangent<f64>,
-    d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
+    d: &kirchhoff_dynamics::tracking_error::Desired<kirchhoff_lie::SE3<f64>, 6>,
 ) {
     use kirchhoff_lie::Pack;
     let t = Pack::pack(&[run.tracker; L]);

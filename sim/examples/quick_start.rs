@@ -11,7 +11,7 @@ use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist};
 use std::f64::consts::FRAC_PI_2;
 
 fn main() {
-    let inertia = vehicle::inertia(); // BlueROV2 Heavy, with added mass
+    let inertia = vehicle::bluerov2::inertia(); // BlueROV2 Heavy, with added mass
     let k = |v: f64| Matrix3::identity() * v;
     let gains = SE3Gains::new(k(400.0), k(20.0), k(20.0), k(40.0)).unwrap(); // validated
     let tracker = SE3Tracker::new(inertia, gains);

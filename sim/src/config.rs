@@ -333,6 +333,11 @@ fn unknown_scenario(name: &str) -> ConfigError {
 /// Merges `over` onto `base`, table by table (a value in `over` replaces the one in `base`).
 pub fn merge(base: &mut toml::Table, over: toml::Table) {
     for (k, v) in over {
+        // keys of files written before their spelling was settled
+        let k = match RENAMED.iter().find(|(old, _)| *old == k) {
+            Some((_, new)) => new.to_string(),
+            None => k,
+        };
         match (base.get_mut(&k), v) {
             (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
             (_, v) => {
@@ -341,6 +346,13 @@ pub fn merge(base: &mut toml::Table, over: toml::Table) {
         }
     }
 }
+
+/// Keys that older scenario files and manifests spell differently: `(old, new)`. [`merge`]
+/// reads the old spelling as the new one.
+pub const RENAMED: &[(&str, &str)] = &[
+    ("center_of_gravity", "centre_of_gravity"),
+    ("center_of_buoyancy", "centre_of_buoyancy"),
+];
 
 /// Sets the value at a dotted path (`helix.radius`), creating tables on the way.
 pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<(), ConfigError> {

@@ -8,7 +8,7 @@
 //! ```
 //! use kirchhoff_sim::scenario::Scenario;
 //!
-//! let mut s = Scenario::paper(); // the BlueROV2 Heavy on the helix, from the 4.8 rad error
+//! let mut s = Scenario::paper(); // the BlueROV2 Heavy on the helix, from the 1.5 rad attitude error
 //! s.integrator.horizon = 2.0;
 //! let run = s.build().unwrap(); // every parameter validated once, with typed errors
 //! let samples = run.samples().unwrap();

@@ -10,14 +10,14 @@
 //! RKMK4 at 100 Hz for 160 s; ideal fluid.
 
 use crate::scenario::IntegratorParams;
+use kirchhoff_dynamics::closed_loop::{
+    AdaptiveSettings, AdaptiveStats, ClosedLoop, Flow, IntegrationError, Sample, StepSettings,
+    simulate_with,
+};
 use kirchhoff_dynamics::controller::{SE2Tracker, Tracker};
 use kirchhoff_dynamics::gains::SE2Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{LiePoisson, PlanarTerms, PlanarVessel};
-use kirchhoff_dynamics::sim::{
-    AdaptiveSettings, AdaptiveStats, ClosedLoop, Flow, IntegrationError, Sample, StepSettings,
-    simulate_with,
-};
 use kirchhoff_dynamics::trajectory::{CurveTrajectory, FigureEight, Trajectory};
 use kirchhoff_dynamics::validation::{ParameterError, current_needs_damping, finite};
 use kirchhoff_dynamics::vehicle::cybership2;

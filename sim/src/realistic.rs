@@ -10,14 +10,14 @@ use crate::scenario::{
     ControllerParams, IntegratorParams, Method, Perturbation, SE3Sample, Scenario,
 };
 use kirchhoff_dynamics::allocation::{Allocator, BoxLeastSquares, PseudoInverse};
+use kirchhoff_dynamics::closed_loop::{Divergence, Flow, IntegrationError, Sample};
 use kirchhoff_dynamics::controller::SE3Tracker;
-use kirchhoff_dynamics::error::equivariant_error;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, ModelTerms};
 use kirchhoff_dynamics::restoring::RestoringLaw;
 use kirchhoff_dynamics::sampled::{Noise, SampledLoop, SampledSample, SampledSettings};
-use kirchhoff_dynamics::sim::{Divergence, Flow, IntegrationError, Sample};
+use kirchhoff_dynamics::tracking_error::equivariant_error;
 use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory};
 use kirchhoff_dynamics::validation::{ParameterError, finite, non_negative, positive};
 use kirchhoff_dynamics::vehicle::bluerov2;
@@ -285,7 +285,8 @@ pub struct RealisticSample {
 }
 
 impl RealisticScenario {
-    /// The default: the paper's vehicle, helix and perturbation (the 4.8 rad rotation); Wu's
+    /// The default: the paper's vehicle, helix and perturbation (a rotation vector of norm
+    /// 4.8 rad, which is 1.5 rad about the opposite axis); Wu's
     /// damping and a current of (0.1, 0.05, 0) m/s; T200s at 16 V with a 50 ms response; box
     /// least squares, attitude first; 100 Hz with a 2.5 ms plant step, noise of 1 mrad, 2 mm
     /// and 0.01 kg m/s; the observer at 10 /s; re-anchoring; 60 s, a row every 10 samples
@@ -294,8 +295,8 @@ impl RealisticScenario {
     /// The gains are `K^R_p = 20 I`, `K^R_d = 4 I` (the paper's `K^x_p = 20 I`, `K^x_d = 40 I`):
     /// the paper's `K^R_p = 400 I` offsets the lever arm of a fixed origin, which re-anchoring
     /// removes; with it the attitude loop (about 38 rad/s) is faster than the thrusters' 50 ms
-    /// response, and the run oscillates at the thrusters' limits (measured: a 1.4-1.9 m
-    /// position error for a minute).
+    /// response, and the run oscillates at the thrusters' limits (`docs/studies.md` measures
+    /// it).
     pub fn bluerov2() -> Self {
         let paper = Scenario::paper();
         let k = |v: f64| kirchhoff_lie::nalgebra::Matrix3::identity() * v;
@@ -486,7 +487,7 @@ impl RealisticRun {
                 dissipation: self.tracker.dissipation(&e),
             };
             // the drivers' check of the recorded sample, and the actuators' values
-            if let Err(e) = kirchhoff_dynamics::sim::finite_sample(&base, c.t) {
+            if let Err(e) = kirchhoff_dynamics::closed_loop::finite_sample(&base, c.t) {
                 stopped = Some(e);
                 return true;
             }

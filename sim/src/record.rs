@@ -131,7 +131,7 @@ impl Record for SE3Sample {
         "heave (z)",
     ];
     fn limits() -> &'static [f64] {
-        &kirchhoff_dynamics::vehicle::WRENCH_LIMITS
+        &kirchhoff_dynamics::vehicle::bluerov2::WRENCH_LIMITS
     }
     const ROTATIONAL: usize = 3;
     fn momenta(&self, k: usize) -> (f64, f64) {

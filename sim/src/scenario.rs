@@ -11,20 +11,20 @@
 //! about the inertial origin moves the vehicle's mass on a lever arm `|x_d| ≥ 2 m`; its effective
 //! inertia is about `J + M |x_d|² ≈ 70 kg m²`, not `J = 0.28`. The lever arm also makes the loop
 //! stiff: an explicit step needs roughly `h < 2.8 J/(K^x_d |x_d|²)` (about 4 ms here at 30 s).
-//! The initial wrench exceeds the thrusters' limits (the perturbation is a 4.8 rad rotation);
-//! the summary reports it.
+//! The initial wrench exceeds the thrusters' limits (the perturbation's rotation vector has
+//! norm 4.8 rad: 1.5 rad about the opposite axis); the summary reports it.
 
 use kirchhoff_dynamics::body_frame::ErrorFrame;
 use kirchhoff_dynamics::certified::Hypotheses;
+use kirchhoff_dynamics::closed_loop::{
+    AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
+    StepSettings, simulate_adaptive, simulate_with,
+};
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::{Kirchhoff, LiePoisson, ModelTerms};
 use kirchhoff_dynamics::restoring::{Restoring, RestoringFeedback, RestoringLaw, SE3Controller};
-use kirchhoff_dynamics::sim::{
-    AdaptiveSettings, AdaptiveStats, ClosedLoop, Divergence, Flow, IntegrationError, Sample,
-    StepSettings, simulate_adaptive, simulate_with,
-};
 use kirchhoff_dynamics::trajectory::{Helix, HelixTrajectory, Trajectory};
 use kirchhoff_dynamics::validation::{ParameterError, current_needs_damping, finite};
 use kirchhoff_dynamics::vehicle;
@@ -212,7 +212,7 @@ impl Scenario {
     pub fn paper() -> Self {
         let k = |v: f64| Matrix3::identity() * v;
         Self {
-            vehicle: vehicle::inertia(),
+            vehicle: vehicle::bluerov2::inertia(),
             plant_vehicle: None,
             gains: SE3Gains {
                 k_rp: k(400.0),

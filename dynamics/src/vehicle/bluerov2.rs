@@ -57,9 +57,9 @@ pub const WEIGHT: f64 = 11.5 * 9.81;
 pub const BUOYANCY: f64 = WEIGHT + 2.0;
 /// Wu's centre of gravity (m, body frame, `z` down): 2 cm below the origin, the same `r_g` that
 /// gives the inertia's coupling `D = m S(r_g)`.
-pub const CENTER_OF_GRAVITY: [f64; 3] = [0.0, 0.0, 0.02];
+pub const CENTRE_OF_GRAVITY: [f64; 3] = [0.0, 0.0, 0.02];
 /// Wu's centre of buoyancy: the body origin.
-pub const CENTER_OF_BUOYANCY: [f64; 3] = [0.0, 0.0, 0.0];
+pub const CENTRE_OF_BUOYANCY: [f64; 3] = [0.0, 0.0, 0.0];
 
 /// Wu's weight and buoyancy: `W = 112.8 N` at `r_g = (0, 0, 0.02)` m, `B = 114.8 N` at the
 /// origin (body frame `x` forward, `y` starboard, `z` down), so `c = W r_g - B r_b =
@@ -71,8 +71,8 @@ pub fn restoring() -> Restoring<f64> {
     Restoring {
         weight: WEIGHT,
         buoyancy: BUOYANCY,
-        center_of_gravity: Vector3::from(CENTER_OF_GRAVITY),
-        center_of_buoyancy: Vector3::from(CENTER_OF_BUOYANCY),
+        centre_of_gravity: Vector3::from(CENTRE_OF_GRAVITY),
+        centre_of_buoyancy: Vector3::from(CENTRE_OF_BUOYANCY),
     }
 }
 

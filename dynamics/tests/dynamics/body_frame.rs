@@ -19,7 +19,7 @@ struct Loop {
 }
 
 impl Loop {
-    fn desired(&self, t: f64) -> kirchhoff_dynamics::error::Desired<SE3<f64>, 6> {
+    fn desired(&self, t: f64) -> kirchhoff_dynamics::tracking_error::Desired<SE3<f64>, 6> {
         let mut d = self.helix.desired(t);
         d.q.translation += self.shift;
         d

@@ -4,8 +4,8 @@
 pub use kirchhoff_proofs::exact::lift_pose;
 pub use kirchhoff_proofs::strategies::{desired, gains, rotation, spd, state};
 
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_lie::{Dual, LieGroup, Momentum, SE3, SE3Cotangent, Wrench};
 use proptest::prelude::*;
@@ -17,7 +17,7 @@ pub fn six(r: f64) -> impl Strategy<Value = [f64; 6]> {
 
 /// The BlueROV2 inertia.
 pub fn bluerov() -> Inertia<f64, 6> {
-    vehicle::inertia()
+    vehicle::bluerov2::inertia()
 }
 
 /// A momentum with a derivative part.

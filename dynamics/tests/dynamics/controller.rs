@@ -3,9 +3,9 @@
 
 use super::common::*;
 use kirchhoff_dynamics::controller::{Tracker, half_trace_potential};
-use kirchhoff_dynamics::error::{equivariant_error, equivariant_error_with, se3};
+use kirchhoff_dynamics::equal_forms::{coordinate_free_law, se3_body_frame_law, se3_component_law};
 use kirchhoff_dynamics::gains::{SE3Gains, SO3Gains};
-use kirchhoff_dynamics::reference::{coordinate_free_law, se3_body_frame_law, se3_component_law};
+use kirchhoff_dynamics::tracking_error::{equivariant_error, equivariant_error_with, se3};
 use kirchhoff_dynamics::validation::ParameterError;
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{LieGroup, SO3, Twist};

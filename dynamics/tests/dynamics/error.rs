@@ -3,7 +3,7 @@
 //! corrected) and the error dynamics (`eq:P_E_dot`, `eq:err_dynamics`).
 
 use super::common::*;
-use kirchhoff_dynamics::error::{
+use kirchhoff_dynamics::tracking_error::{
     equivariant_error, error_dynamics, error_hamiltonian, error_inertia, error_input,
 };
 use kirchhoff_lie::{LieGroup, SE3, SE3Cotangent};
@@ -14,7 +14,7 @@ proptest! {
     #[test]
     fn err_def_equals_err_states(x in state(), d in desired()) {
         let e = x.right_error(&d.state());
-        let (re, xe, pie, pe) = kirchhoff_dynamics::reference::se3_error_states(&x, &d);
+        let (re, xe, pie, pe) = kirchhoff_dynamics::equal_forms::se3_error_states(&x, &d);
         assert_close(&se3_coords(&e.q), &re.iter().chain(xe.iter()).copied().collect::<Vec<_>>(), 1e-13, "Q_E");
         let (a, b) = e.p.split();
         assert_close(&a.iter().chain(b.iter()).copied().collect::<Vec<_>>(), &pie.iter().chain(pe.iter()).copied().collect::<Vec<_>>(), 1e-13, "P_E");
@@ -37,7 +37,7 @@ proptest! {
         let h = 0.5 * e.xi.p.0.dot(&(ibar_inv * e.xi.p.0));
         prop_assert!((h - error_hamiltonian(&e)).abs() < 1e-10 * (1.0 + h));
         // the components of U_E are those of eq:err_inputs
-        let (we, ve) = kirchhoff_dynamics::reference::se3_error_velocity(&x, &d, &inertia);
+        let (we, ve) = kirchhoff_dynamics::equal_forms::se3_error_velocity(&x, &d, &inertia);
         let (a, b) = e.u.split();
         prop_assert!((a - we).norm() + (b - ve).norm() < 1e-12 * (1.0 + e.u.0.norm()));
     }
@@ -50,7 +50,7 @@ proptest! {
         let w = kirchhoff_lie::Momentum::from_fn(|i| w[i]);
         let e = equivariant_error(&x, &d, &inertia);
         let free = error_input(&e, &d, &w);
-        let comp = kirchhoff_dynamics::reference::se3_error_input(&x, &d, &inertia, &w);
+        let comp = kirchhoff_dynamics::equal_forms::se3_error_input(&x, &d, &inertia, &w);
         assert_close(&free.0.iter().copied().collect::<Vec<_>>(), &comp.0.iter().copied().collect::<Vec<_>>(), 1e-12, "W_E");
         let printed = kirchhoff_proofs::printed::error_input_as_printed(&x, &d, &inertia, &w);
         let (_, fe) = comp.split();

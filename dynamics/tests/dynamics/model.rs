@@ -66,10 +66,10 @@ proptest! {
     /// Damping only removes energy: `dh/dt = Uᵀ W_damping ≤ 0` (no current, no disturbance).
     #[test]
     fn damping_dissipates(x in state()) {
-        let plant = Kirchhoff { terms: Some(vehicle::damping()), ..Kirchhoff::ideal(bluerov()) };
+        let plant = Kirchhoff { terms: Some(vehicle::bluerov2::damping()), ..Kirchhoff::ideal(bluerov()) };
         let (u, pdot) = plant.rates(&x, &Momentum::zero());
         prop_assert!(pdot.pair(&u) <= 1e-12 * (1.0 + x.p.0.norm_squared()));
-        let terms = vehicle::damping();
+        let terms = vehicle::bluerov2::damping();
         let d = terms.wrench(&x.q, &u);
         prop_assert!(d.pair(&u) < 0.0 || u.0.norm() == 0.0);
     }
@@ -160,6 +160,6 @@ fn inertia_validation() {
     // the preset is valid and its inverse is the inverse
     let i = bluerov();
     assert!((i.matrix() * i.inverse() - Matrix6::identity()).abs().max() < 1e-14);
-    assert_eq!(i.matrix()[(0, 4)], -vehicle::D_VECTOR[2]);
-    assert_eq!(i.matrix()[(1, 3)], vehicle::D_VECTOR[2]);
+    assert_eq!(i.matrix()[(0, 4)], -vehicle::bluerov2::D_VECTOR[2]);
+    assert_eq!(i.matrix()[(1, 3)], vehicle::bluerov2::D_VECTOR[2]);
 }

@@ -2,10 +2,10 @@
 //! 3-DOF model, and the same generic tracker that flies the submersible drives it along a
 //! figure-eight written once as a curve.
 
+use kirchhoff_dynamics::closed_loop::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::controller::SE2Tracker;
 use kirchhoff_dynamics::gains::SE2Gains;
 use kirchhoff_dynamics::model::{LiePoisson, PlanarTerms, PlanarVessel, Plant};
-use kirchhoff_dynamics::sim::{ClosedLoop, StepSettings, simulate};
 use kirchhoff_dynamics::trajectory::{CurveTrajectory, FigureEight, Trajectory};
 use kirchhoff_dynamics::vehicle::cybership2;
 use kirchhoff_lie::nalgebra::{Matrix2, Matrix3, Vector2, Vector3};

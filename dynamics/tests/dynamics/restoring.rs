@@ -78,8 +78,8 @@ fn restoring_strategy() -> impl Strategy<Value = Restoring<f64>> {
         .prop_map(|(w, b, g, c)| Restoring {
             weight: w,
             buoyancy: b,
-            center_of_gravity: Vector3::from(g),
-            center_of_buoyancy: Vector3::from(c),
+            centre_of_gravity: Vector3::from(g),
+            centre_of_buoyancy: Vector3::from(c),
         })
 }
 
@@ -95,7 +95,7 @@ proptest! {
         let q = SE3::new(zyx(phi, theta, psi), Vector3::from(x));
         let ours = r.wrench(&q);
         let g = fossen_g(
-            r.weight, r.buoyancy, r.center_of_gravity.into(), r.center_of_buoyancy.into(), phi, theta,
+            r.weight, r.buoyancy, r.centre_of_gravity.into(), r.centre_of_buoyancy.into(), phi, theta,
         );
         let fossen = Vector6::from_fn(|i, _| -g[(i + 3) % 6]);
         prop_assert!((ours.0 - fossen).abs().max() < 1e-12 * (1.0 + fossen.abs().max()));
@@ -199,7 +199,7 @@ fn the_heavy_is_slightly_positively_buoyant_with_a_righting_moment() {
     );
     assert!(r.wrench(&rolled).0[0] < -2.2);
     // the coupling D = m S(r_g) of the inertia comes from the same r_g
-    assert!((bluerov2::D_VECTOR[2] - 11.5 * bluerov2::CENTER_OF_GRAVITY[2]).abs() < 1e-12);
+    assert!((bluerov2::D_VECTOR[2] - 11.5 * bluerov2::CENTRE_OF_GRAVITY[2]).abs() < 1e-12);
     assert!(r.check().is_ok());
 }
 
@@ -215,22 +215,22 @@ fn restoring_parameters_are_validated() {
         })
     ));
     let mut r = bluerov2::restoring();
-    r.center_of_buoyancy[1] = f64::NAN;
+    r.centre_of_buoyancy[1] = f64::NAN;
     assert!(matches!(
         r.check(),
         Err(ParameterError::NonFinite {
-            what: "restoring.center_of_buoyancy",
+            what: "restoring.centre_of_buoyancy",
             index: Some(1),
             ..
         })
     ));
     let mut r = bluerov2::restoring();
     r.weight = f64::MAX;
-    r.center_of_gravity[0] = 10.0;
+    r.centre_of_gravity[0] = 10.0;
     assert!(r.check().is_err(), "W r_g overflows");
     // the credit law needs the centre of gravity below the centre of buoyancy
     let mut top_heavy = bluerov2::restoring();
-    top_heavy.center_of_gravity[2] = -0.02;
+    top_heavy.centre_of_gravity[2] = -0.02;
     assert!(RestoringFeedback::new(RestoringLaw::Credit, top_heavy).is_err());
     assert!(RestoringFeedback::new(RestoringLaw::Compensate, top_heavy).is_ok());
 }

@@ -2,8 +2,8 @@
 //! construction (dual numbers) agrees with the helix's closed form.
 
 use super::common::*;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::trajectory::{
     Curve, CurveTrajectory, Helix, HelixTrajectory, Trajectory, body_twist, trajectory_residual,
 };

@@ -31,11 +31,11 @@ use kirchhoff_codegen::types::{
 };
 use kirchhoff_codegen::{Affine, Body, Function, arguments};
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
-use kirchhoff_dynamics::error::{Desired, se3};
+use kirchhoff_dynamics::equal_forms::se3_body_frame_law;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::LiePoisson;
-use kirchhoff_dynamics::reference::se3_body_frame_law;
+use kirchhoff_dynamics::tracking_error::{Desired, se3};
 use kirchhoff_lie::{LieGroup, Momentum, Scalar, Wrench};
 
 arguments! {

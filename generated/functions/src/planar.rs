@@ -9,9 +9,9 @@
 use kirchhoff_codegen::types::{Matrix2, Matrix3, Momentum, SE2, SE2Cotangent, Wrench};
 use kirchhoff_codegen::{Body, Function, arguments};
 use kirchhoff_dynamics::controller::{SE2Tracker, Tracker};
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE2Gains;
 use kirchhoff_dynamics::inertia::Inertia;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_lie::Scalar;
 
 arguments! {

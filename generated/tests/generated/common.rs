@@ -5,8 +5,8 @@ pub use kirchhoff_proofs::strategies::{desired, spd, state};
 
 use kirchhoff_codegen::{Arguments, Body, StoreArguments};
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker};
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::gains::SE3Gains;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::vehicle;
 use kirchhoff_generated::{f32 as g32, f64 as g64};
 use kirchhoff_generated_functions::{ControlLaw, TrackingArgs, lyapunov_args, tracking_args};
@@ -113,7 +113,7 @@ pub fn tracker() -> impl Strategy<Value = SE3Tracker<f64>> {
         spd(5.0),
     )
         .prop_map(|(k, a, b, c)| Tracker {
-            inertia: vehicle::inertia(),
+            inertia: vehicle::bluerov2::inertia(),
             gains: SE3Gains::new(Matrix3::from_diagonal(&Vector3::from(k)), a, b, c)
                 .expect("valid gains"),
         })

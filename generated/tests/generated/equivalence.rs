@@ -3,8 +3,8 @@
 
 use super::common::*;
 use kirchhoff_dynamics::controller::SE3Tracker;
-use kirchhoff_dynamics::error::{Desired, equivariant_error};
 use kirchhoff_dynamics::model::LiePoisson;
+use kirchhoff_dynamics::tracking_error::{Desired, equivariant_error};
 use kirchhoff_generated_functions::perturb;
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{LieGroup, SE3, SE3Cotangent, SO3, Scalar, Twist};

@@ -2,9 +2,9 @@
 //! to round-off; the f32 law along it agrees with f64.
 
 use super::common::Args;
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::integrator::{PhaseFlow, rkmk4_step};
 use kirchhoff_dynamics::model::Plant;
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Twist};
 use kirchhoff_sim::scenario::{Run, Scenario};

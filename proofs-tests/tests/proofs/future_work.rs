@@ -6,10 +6,10 @@
 use super::common::{prove, prove_on, refute_on};
 use kirchhoff_dynamics::body_frame::BodyFrameTracker;
 use kirchhoff_dynamics::controller::{SE3Tracker, Tracker, TrackingGains};
-use kirchhoff_dynamics::error::{ErrorState, equivariant_error};
 use kirchhoff_dynamics::restoring::{
     Advected, Restoring, RestoringFeedback, RestoringLaw, gravity_direction,
 };
+use kirchhoff_dynamics::tracking_error::{ErrorState, equivariant_error};
 use kirchhoff_lie::nalgebra::Vector3;
 use kirchhoff_lie::{Dual, SE3, SE3Cotangent, SO3, Scalar, Wrench};
 use kirchhoff_proofs::exact::{
@@ -36,8 +36,8 @@ fn restoring<S: Scalar>(next: &mut impl FnMut() -> S, vertical: bool) -> Restori
     Restoring {
         weight: next(),
         buoyancy: next(),
-        center_of_gravity: g,
-        center_of_buoyancy: b,
+        centre_of_gravity: g,
+        centre_of_buoyancy: b,
     }
 }
 
@@ -72,8 +72,8 @@ fn dual_restoring<S: Scalar>(r: &Restoring<S>) -> Restoring<Dual<S>> {
     Restoring {
         weight: constant(r.weight),
         buoyancy: constant(r.buoyancy),
-        center_of_gravity: r.center_of_gravity.map(constant),
-        center_of_buoyancy: r.center_of_buoyancy.map(constant),
+        centre_of_gravity: r.centre_of_gravity.map(constant),
+        centre_of_buoyancy: r.centre_of_buoyancy.map(constant),
     }
 }
 
@@ -332,9 +332,9 @@ fn shifted<S: Scalar>(x: &SE3Cotangent<S>, c: &Vector3<S>) -> SE3Cotangent<S> {
 }
 
 fn shifted_desired<S: Scalar>(
-    d: &kirchhoff_dynamics::error::Desired<SE3<S>, 6>,
+    d: &kirchhoff_dynamics::tracking_error::Desired<SE3<S>, 6>,
     c: &Vector3<S>,
-) -> kirchhoff_dynamics::error::Desired<SE3<S>, 6> {
+) -> kirchhoff_dynamics::tracking_error::Desired<SE3<S>, 6> {
     let mut e = *d;
     e.q.translation -= c;
     e

@@ -3,10 +3,10 @@
 //! generic code (`equivariant_error`, `error_input`, `Tracker`) on a second group.
 
 use kirchhoff_dynamics::controller::{Tracker, TrackingGains};
-use kirchhoff_dynamics::error::{
+use kirchhoff_dynamics::equal_forms::coordinate_free_law;
+use kirchhoff_dynamics::tracking_error::{
     equivariant_error, error_dynamics, error_hamiltonian, error_inertia, error_input,
 };
-use kirchhoff_dynamics::reference::coordinate_free_law;
 use kirchhoff_lie::{LieGroup, Scalar};
 use kirchhoff_proofs::exact::{IdentityOn, Lift, diff, du};
 use kirchhoff_proofs::planar::{Planar, PlanarPoint, se2_coords};

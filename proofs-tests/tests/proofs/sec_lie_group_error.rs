@@ -2,14 +2,16 @@
 //! `eq:binert_definition`, `eq:err_inputs` (corrected), `eq:P_E_dot`, `eq:err_dynamics`.
 
 use super::common::{prove, refute};
-use kirchhoff_dynamics::error::{equivariant_error, error_dynamics, error_inertia, error_input};
+use kirchhoff_dynamics::tracking_error::{
+    equivariant_error, error_dynamics, error_inertia, error_input,
+};
 use kirchhoff_lie::{LieGroup, Momentum, SE3, SE3Cotangent, Scalar, Wrench};
 use kirchhoff_proofs::exact::{Identity, Point, diff, du, se3_coords};
 use kirchhoff_proofs::strategies::{desired, momentum, state};
 use proptest::prelude::*;
 
 fn states<S: Scalar>(p: &Point<S>) -> Vec<S> {
-    let (re, xe, pie, pe) = kirchhoff_dynamics::reference::se3_error_states(&p.x, &p.d);
+    let (re, xe, pie, pe) = kirchhoff_dynamics::equal_forms::se3_error_states(&p.x, &p.d);
     re.transpose()
         .iter()
         .chain(xe.iter())
@@ -91,7 +93,7 @@ impl Identity for PEDot {
         ));
         r.extend(diff(
             w_e.0.as_slice(),
-            kirchhoff_dynamics::reference::se3_error_input(&p.x, &p.d, &p.inertia, &p.w)
+            kirchhoff_dynamics::equal_forms::se3_error_input(&p.x, &p.d, &p.inertia, &p.w)
                 .0
                 .as_slice(),
         ));
@@ -153,7 +155,7 @@ proptest! {
     /// Float: `P_E = 𝕀̄ U_E` on the BlueROV2 (tolerance scaled by `|𝕀̄| |U_E|`).
     #[test]
     fn eq_error_hamiltonian(x in state(), d in desired()) {
-        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let inertia = kirchhoff_dynamics::vehicle::bluerov2::inertia();
         let e = equivariant_error(&x, &d, &inertia);
         let ibar = error_inertia(&d.q, &inertia);
         let scale = ibar.abs().max() * e.u.0.abs().max();
@@ -163,7 +165,7 @@ proptest! {
     /// Float: the error dynamics under random inputs (dual numbers over f64).
     #[test]
     fn eq_err_dynamics(x in state(), d in desired(), w in momentum(20.0)) {
-        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let inertia = kirchhoff_dynamics::vehicle::bluerov2::inertia();
         let e = equivariant_error(&x, &d, &inertia);
         let (_, pdot) = error_dynamics(&e, &error_input(&e, &d, &w));
         let p = Point { x, y: x, d, inertia, gains: kirchhoff_dynamics::gains::SE3Gains::new(
@@ -185,7 +187,7 @@ proptest! {
     #[test]
     fn eq_err_states(x in state(), d in desired()) {
         let e = x.right_error(&d.state());
-        let (re, xe, pie, pe) = kirchhoff_dynamics::reference::se3_error_states(&x, &d);
+        let (re, xe, pie, pe) = kirchhoff_dynamics::equal_forms::se3_error_states(&x, &d);
         prop_assert!((e.q.rotation.matrix() - re).abs().max() < 1e-13);
         prop_assert!((e.q.translation - xe).abs().max() < 1e-12);
         let (a, b) = e.p.split();

@@ -3,7 +3,7 @@
 //! the linearised closed loop along the default helix.
 
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::equivariant_error;
+use kirchhoff_dynamics::tracking_error::equivariant_error;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_lie::nalgebra::Matrix3;
 use kirchhoff_lie::{SE3Cotangent, Twist};
@@ -35,7 +35,7 @@ proptest! {
     /// Generated code equals generic code (the full comparison is in `kirchhoff-generated`).
     #[test]
     fn generated_equals_generic(x in state(), d in desired(), g in gains()) {
-        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let inertia = kirchhoff_dynamics::vehicle::bluerov2::inertia();
         let g = kirchhoff_dynamics::gains::SE3Gains { k_rp: Matrix3::from_diagonal(&g.k_rp.diagonal()), ..g };
         let t = Tracker { inertia, gains: g };
         let u = kirchhoff_generated::f64::control_law(&args(&x, &d, &t));
@@ -50,7 +50,7 @@ proptest! {
 /// filled through the declaration's storage (the layout is the generator's).
 fn args(
     x: &SE3Cotangent<f64>,
-    d: &kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6>,
+    d: &kirchhoff_dynamics::tracking_error::Desired<kirchhoff_lie::SE3<f64>, 6>,
     t: &kirchhoff_dynamics::controller::SE3Tracker<f64>,
 ) -> kirchhoff_generated::f64::TrackingArgs {
     use kirchhoff_codegen::StoreArguments;
@@ -75,7 +75,7 @@ fn printed_lyapunov_is_not_monotone() {
         .iter()
         .map(|s| {
             let e = equivariant_error(&s.x, &s.desired, &run.tracker.inertia);
-            let h = kirchhoff_dynamics::error::error_hamiltonian(&e);
+            let h = kirchhoff_dynamics::tracking_error::error_hamiltonian(&e);
             h + 2.0 * (s.lyapunov - h)
         })
         .collect();

@@ -3,8 +3,8 @@
 
 use super::common::{prove, refute};
 use kirchhoff_dynamics::controller::Tracker;
-use kirchhoff_dynamics::error::{equivariant_error, error_hamiltonian};
-use kirchhoff_dynamics::reference::{coordinate_free_law, se3_body_frame_law, se3_component_law};
+use kirchhoff_dynamics::equal_forms::{coordinate_free_law, se3_body_frame_law, se3_component_law};
+use kirchhoff_dynamics::tracking_error::{equivariant_error, error_hamiltonian};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{Dual, LieGroup, SO3, Scalar, Twist, skew_part_vee};
 use kirchhoff_proofs::exact::{Identity, Point, diff};
@@ -55,7 +55,7 @@ fn eq_tau_input_exact() {
 fn along_closed_loop<S: Scalar>(
     p: &Point<S>,
     f: impl Fn(
-        &kirchhoff_dynamics::error::ErrorState<kirchhoff_lie::SE3<Dual<S>>, 6>,
+        &kirchhoff_dynamics::tracking_error::ErrorState<kirchhoff_lie::SE3<Dual<S>>, 6>,
         &kirchhoff_dynamics::controller::SE3Tracker<Dual<S>>,
     ) -> Dual<S>,
 ) -> (S, S) {
@@ -168,7 +168,7 @@ proptest! {
     /// Float: the coordinate-free law equals the component law at random states and gains.
     #[test]
     fn eq_tau_input(x in state(), d in desired(), g in gains()) {
-        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let inertia = kirchhoff_dynamics::vehicle::bluerov2::inertia();
         let t = Tracker { inertia, gains: g };
         let w = t.control(&x, &d).wrench;
         let c = se3_component_law(&x, &d, &inertia, &g);
@@ -180,7 +180,7 @@ proptest! {
     #[test]
     fn theorem_dissipation(x in state(), h in kirchhoff_proofs::strategies::helix(), t in 0.0..100.0f64, g in gains()) {
         use kirchhoff_dynamics::trajectory::Trajectory;
-        let inertia = kirchhoff_dynamics::vehicle::inertia();
+        let inertia = kirchhoff_dynamics::vehicle::bluerov2::inertia();
         let d = h.desired(t);
         let p = Point { x, y: x, d, inertia, gains: g, w: kirchhoff_lie::Momentum::zero() };
         let (ldot, diss) = along_closed_loop(&p, |e, t| t.lyapunov(e));

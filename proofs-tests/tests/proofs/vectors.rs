@@ -4,8 +4,8 @@
 //! do not provide are listed, and the list is checked to be exactly those.
 
 use kirchhoff_dynamics::controller::{SE2Tracker, SE3Tracker, SO3Tracker, Tracker};
-use kirchhoff_dynamics::error::Desired;
 use kirchhoff_dynamics::model::{LiePoisson, Plant};
+use kirchhoff_dynamics::tracking_error::Desired;
 use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, SVector, Vector2, Vector3};
 use kirchhoff_lie::{
     Cotangent, Dim, LieGroup, LieJacobians, Momentum, Real, SE2, SE3, SO2, SO3, TwiceDim, Twist,

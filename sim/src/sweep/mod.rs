@@ -17,10 +17,10 @@ pub use row::{Column, ColumnType, SweepRow, Value};
 use crate::realistic::RealisticScenario;
 use crate::scenario::{Method, Perturbation, Scenario};
 use kirchhoff_dynamics::certified::{CertifiedLevel, Hypotheses};
+use kirchhoff_dynamics::closed_loop::IntegrationError;
 use kirchhoff_dynamics::gains::SE3Gains;
 use kirchhoff_dynamics::inertia::Inertia;
 use kirchhoff_dynamics::model::ModelTerms;
-use kirchhoff_dynamics::sim::IntegrationError;
 use kirchhoff_dynamics::trajectory::Trajectory;
 use kirchhoff_dynamics::validation::{ParameterError, non_negative, positive};
 use kirchhoff_dynamics::vehicle::bluerov2;
@@ -451,8 +451,8 @@ fn with_restoring_error(
     let nominal = terms.restoring;
     controller.restoring_model = Some(controller.restoring_model.unwrap_or(nominal));
     let plant = &mut terms.restoring;
-    plant.center_of_gravity += Vector3::from(row.centre_of_gravity_error);
-    plant.center_of_buoyancy += Vector3::from(row.centre_of_buoyancy_error);
+    plant.centre_of_gravity += Vector3::from(row.centre_of_gravity_error);
+    plant.centre_of_buoyancy += Vector3::from(row.centre_of_buoyancy_error);
     plant.buoyancy += row.buoyancy_error;
 }
 

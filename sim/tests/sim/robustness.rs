@@ -3,9 +3,11 @@
 //! drivers fed states and steps that cannot be integrated. Nothing panics; an `Ok` is a valid
 //! value; a failed run says when.
 
+use kirchhoff_dynamics::closed_loop::{
+    AdaptiveSettings, Divergence, IntegrationError, StepSettings,
+};
 use kirchhoff_dynamics::gains::{SE3Gains, SO3Gains};
 use kirchhoff_dynamics::inertia::Inertia;
-use kirchhoff_dynamics::sim::{AdaptiveSettings, Divergence, IntegrationError, StepSettings};
 use kirchhoff_dynamics::validation::ParameterError;
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix6};
 use kirchhoff_sim::config::{Format, parse};
@@ -51,7 +53,7 @@ fn is_valid_inertia(i: &Inertia<f64, 6>) -> bool {
 
 #[test]
 fn inertia_at_extreme_scales() {
-    let m = *kirchhoff_dynamics::vehicle::inertia().matrix();
+    let m = *kirchhoff_dynamics::vehicle::bluerov2::inertia().matrix();
     // representable inverses are accepted at any scale where the inverse is accurate
     for s in [1e-150, 1e-20, 1.0, 1e20, 1e150] {
         let i = Inertia::new(m * s).unwrap_or_else(|e| panic!("scale {s:e}: {e}"));
@@ -134,7 +136,10 @@ struct Spoiled {
 }
 
 impl kirchhoff_dynamics::trajectory::Trajectory<kirchhoff_lie::SE3<f64>, 6> for Spoiled {
-    fn desired(&self, t: f64) -> kirchhoff_dynamics::error::Desired<kirchhoff_lie::SE3<f64>, 6> {
+    fn desired(
+        &self,
+        t: f64,
+    ) -> kirchhoff_dynamics::tracking_error::Desired<kirchhoff_lie::SE3<f64>, 6> {
         let mut d = self.helix.desired(t);
         if t > self.after {
             if self.nan_feed_forward {
@@ -151,7 +156,7 @@ impl kirchhoff_dynamics::trajectory::Trajectory<kirchhoff_lie::SE3<f64>, 6> for 
 /// says which: no recorded sample has a NaN (a summary of its peaks would skip one).
 #[test]
 fn no_sample_with_a_non_finite_value_is_recorded() {
-    use kirchhoff_dynamics::sim::{ClosedLoop, simulate};
+    use kirchhoff_dynamics::closed_loop::{ClosedLoop, simulate};
     let mut s = Scenario::paper();
     s.integrator.horizon = 0.5;
     s.integrator.output_every = 1;
@@ -425,7 +430,7 @@ proptest! {
         rtol in extreme(), atol in extreme(),
     ) {
         if let Ok(s) = StepSettings::new(step, horizon, every) {
-            prop_assert!(s.steps() >= 1 && (s.steps() as f64) <= kirchhoff_dynamics::sim::MAX_STEPS);
+            prop_assert!(s.steps() >= 1 && (s.steps() as f64) <= kirchhoff_dynamics::closed_loop::MAX_STEPS);
             // the last step ends exactly at the horizon
             prop_assert_eq!(s.time(s.steps()), horizon);
         }

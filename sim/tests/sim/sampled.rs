@@ -75,7 +75,7 @@ struct Shifted<'a>(
 );
 
 impl Trajectory<SE3<f64>, 6> for Shifted<'_> {
-    fn desired(&self, t: f64) -> kirchhoff_dynamics::error::Desired<SE3<f64>, 6> {
+    fn desired(&self, t: f64) -> kirchhoff_dynamics::tracking_error::Desired<SE3<f64>, 6> {
         let mut d = self.0.desired(t);
         d.q.translation += self.1;
         d

@@ -43,8 +43,8 @@ fn with_damping_and_current_the_error_stays_bounded() {
     // has no integral action: the error settles to an offset (about 0.2 m here) instead of zero,
     // and L is no longer a Lyapunov function of the true system.
     let mut s = Scenario::paper();
-    s.model_terms.linear_damping = kirchhoff_dynamics::vehicle::LINEAR_DAMPING;
-    s.model_terms.quadratic_damping = kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING;
+    s.model_terms.linear_damping = kirchhoff_dynamics::vehicle::bluerov2::LINEAR_DAMPING;
+    s.model_terms.quadratic_damping = kirchhoff_dynamics::vehicle::bluerov2::QUADRATIC_DAMPING;
     s.model_terms.current = kirchhoff_lie::nalgebra::Vector3::new(0.1, 0.0, 0.0);
     let run = s.build().unwrap();
     let last = *run
@@ -62,7 +62,7 @@ fn with_damping_and_current_the_error_stays_bounded() {
 /// of the vector field, and keeps `L_E` non-increasing up to its local error.
 #[test]
 fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
-    use kirchhoff_dynamics::sim::{AdaptiveSettings, IntegrationError, StepSettings};
+    use kirchhoff_dynamics::closed_loop::{AdaptiveSettings, IntegrationError, StepSettings};
     use kirchhoff_sim::scenario::SE3Sample;
     let run = Scenario::paper().build().expect("valid");
     let fixed = run.samples().expect("the scenario integrates");
@@ -125,7 +125,8 @@ fn adaptive_run_is_more_accurate_for_fewer_evaluations() {
 #[test]
 fn adaptive_samples_end_at_the_horizon() {
     let run = Scenario::paper().build().expect("valid");
-    let settings = kirchhoff_dynamics::sim::AdaptiveSettings::new(1e-6, 1e-8, 1.05, 0.1).unwrap();
+    let settings =
+        kirchhoff_dynamics::closed_loop::AdaptiveSettings::new(1e-6, 1e-8, 1.05, 0.1).unwrap();
     let mut t = Vec::new();
     let (_, stats) = run
         .simulate_adaptive(&settings, |s| t.push(s.t))
@@ -161,4 +162,31 @@ fn the_paper_scenario_flies_the_body_frame_law_as_an_option() {
         kirchhoff_sim::scenario::Scenario::paper().controller.frame,
         ErrorFrame::Spatial
     );
+}
+
+/// A manifest written before the restoring keys were spelled `centre_of_…` (and before the
+/// certificate recorded its hypotheses) still loads and replays: the realistic vehicle's 0.5 s,
+/// whose manifest and CSV the command wrote then (`tests/data/old-realistic`), gives the same
+/// CSV byte for byte.
+#[test]
+fn an_old_manifest_replays_to_the_same_csv() {
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/old-realistic");
+    let manifest = std::fs::read_to_string(data.join("manifest.json")).unwrap();
+    assert!(manifest.contains("\"center_of_gravity\"") && !manifest.contains("hypotheses"));
+    let dir = super::cli::Scratch::new("old-manifest");
+    let out = dir.join("replay");
+    let o = super::cli::run(
+        super::cli::bin()
+            .args(["--config"])
+            .arg(data.join("manifest.json"))
+            .args(["--no-plots", "--out"])
+            .arg(&out),
+    );
+    assert!(o.status.success(), "{}", super::cli::stderr(&o));
+    assert_eq!(
+        std::fs::read(out.join("trajectory.csv")).unwrap(),
+        std::fs::read(data.join("trajectory.csv")).unwrap()
+    );
+    let new = std::fs::read_to_string(out.join("manifest.json")).unwrap();
+    assert!(new.contains("\"centre_of_gravity\"") && !new.contains("center_of"));
 }

@@ -284,7 +284,7 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
             "model_terms.linear_damping",
             vector(
                 "wu-damping",
-                &kirchhoff_dynamics::vehicle::LINEAR_DAMPING,
+                &kirchhoff_dynamics::vehicle::bluerov2::LINEAR_DAMPING,
                 6,
             )?,
         );
@@ -292,7 +292,7 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
             "model_terms.quadratic_damping",
             vector(
                 "wu-damping",
-                &kirchhoff_dynamics::vehicle::QUADRATIC_DAMPING,
+                &kirchhoff_dynamics::vehicle::bluerov2::QUADRATIC_DAMPING,
                 6,
             )?,
         );

@@ -17,7 +17,7 @@ use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::plots;
 use crate::staging::Staging;
 use kirchhoff_dynamics::certified::{Certificate, Hypotheses};
-use kirchhoff_dynamics::sim::{AdaptiveStats, IntegrationError, Seconds};
+use kirchhoff_dynamics::closed_loop::{AdaptiveStats, IntegrationError, Seconds};
 use kirchhoff_sim::config::{AnyScenario, Manifest, Status};
 use kirchhoff_sim::record::{MAX_FIELD, RISE_TOLERANCE, Record, Summary};
 use kirchhoff_sim::report::RunReport;

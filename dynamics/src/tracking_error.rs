@@ -10,7 +10,7 @@
 //! ```
 //!
 //! Everything here is generic over the group and branch-free. The paper's SE(3) component forms
-//! (`eq:err_states`, the corrected `eq:err_inputs`) are in [`reference`](crate::reference),
+//! (`eq:err_states`, the corrected `eq:err_inputs`) are in [`reference`](crate::equal_forms),
 //! checked against these.
 
 use crate::inertia::Inertia;
@@ -130,7 +130,7 @@ pub fn error_hamiltonian<G: LieGroup<N>, const N: usize>(e: &ErrorState<G, N>) -
 }
 
 /// The error input `W_E = ad*_{U_E} Ad*_{Q_d⁻¹} P_d + Ad*_{Q_d⁻¹}(W - W_d)` (`eq:P_E_dot`; the
-/// component form `eq:err_inputs` as printed omits a term, see [`se3_error_input`](crate::reference::se3_error_input)).
+/// component form `eq:err_inputs` as printed omits a term, see [`se3_error_input`](crate::equal_forms::se3_error_input)).
 #[inline]
 pub fn error_input<G: LieGroup<N>, const N: usize>(
     e: &ErrorState<G, N>,

@@ -11,14 +11,14 @@
 //! | [`coordinate_free_law`] | [`Tracker::wrench`] on any group | the law before simplification |
 //! | [`se3_component_law`] | [`Tracker::wrench`] on SE(3) | `eq:tau_input`, `eq:f_input` |
 //! | [`se3_body_frame_law`] | [`Tracker::wrench`] on SE(3) | (gains in the desired body frame) |
-//! | [`se3_error_states`] | [`equivariant_error`](crate::error::equivariant_error()) | `eq:err_states` |
+//! | [`se3_error_states`] | [`equivariant_error`](crate::tracking_error::equivariant_error()) | `eq:err_states` |
 //! | [`se3_error_velocity`] | `U_E` of the error state | `eq:err_inputs` (velocities) |
-//! | [`se3_error_input`] | [`error_input`](crate::error::error_input) | `eq:err_inputs`, corrected |
+//! | [`se3_error_input`] | [`error_input`](crate::tracking_error::error_input) | `eq:err_inputs`, corrected |
 
 use crate::controller::{Tracker, TrackingGains};
-use crate::error::{Desired, equivariant_error};
 use crate::gains::SE3Gains;
 use crate::inertia::Inertia;
+use crate::tracking_error::{Desired, equivariant_error};
 use kirchhoff_lie::nalgebra::{Matrix3, Vector3};
 use kirchhoff_lie::{Cotangent, LieGroup, SE3, SE3Cotangent, Scalar, Wrench, skew_part_vee};
 

@@ -2,9 +2,9 @@
 //! error-controlled RKMK 5(4) ([`simulate_adaptive`]).
 
 use crate::controller::Controller;
-use crate::error::Desired;
 use crate::integrator::{PhaseFlow, Renormalize, rkmk4_step, rkmk45_step};
 use crate::model::Plant;
+use crate::tracking_error::Desired;
 use crate::trajectory::Trajectory;
 use crate::validation::{ParameterError, positive};
 use core::ops::ControlFlow;
@@ -172,7 +172,7 @@ impl StepSettings {
     /// `1e-9`), records every `output_every`-th step, and always records the horizon.
     ///
     /// ```
-    /// use kirchhoff_dynamics::sim::StepSettings;
+    /// use kirchhoff_dynamics::closed_loop::StepSettings;
     /// let s = StepSettings::new(0.0007, 0.001, 1).unwrap();
     /// assert_eq!(s.steps(), 2); // 0.0007 s, then 0.0003 s
     /// assert!(StepSettings::new(0.0, 1.0, 1).is_err());
@@ -690,7 +690,7 @@ impl core::error::Error for IntegrationError {}
 /// and from `1e12` on (`1e-300`, not 300 digits). Formats without allocating.
 ///
 /// ```
-/// use kirchhoff_dynamics::sim::Seconds;
+/// use kirchhoff_dynamics::closed_loop::Seconds;
 /// assert_eq!(Seconds(77.71000000000001).to_string(), "77.71");
 /// assert_eq!(Seconds(0.7000000000000001).to_string(), "0.7");
 /// assert_eq!(Seconds(1e-300).to_string(), "1e-300");
