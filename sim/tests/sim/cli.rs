@@ -255,20 +255,37 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
 fn flags_before_the_subcommand_apply() {
     let s = Scratch::new("flags-first");
     let mine = s.join("mine");
+    // each subcommand takes its own flags, after it; a run's flags without a subcommand
     let o = run(bin()
         .arg("--out")
         .arg(&mine)
         .args(["--horizon", "0.1", "--no-plots", "simulate"]));
-    assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(csv_times(&mine).len(), 11);
-    assert_eq!(names(&mine), ["manifest.json", "trajectory.csv"]);
-    // default-config applies the scenario flags, and refuses those of a run
-    let o = run(bin().args(["--horizon", "5", "default-config"]));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("the subcommand 'simulate' cannot be used with") && !mine.exists(),
+        "{}",
+        stderr(&o)
+    );
+    for args in [
+        &["simulate", "--horizon", "0.1", "--no-plots", "--out"][..],
+        &["--horizon", "0.1", "--no-plots", "--out"][..],
+    ] {
+        let o = run(bin().args(args).arg(&mine));
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert_eq!(csv_times(&mine).len(), 11);
+        assert_eq!(names(&mine), ["manifest.json", "trajectory.csv"]);
+    }
+    // default-config applies the scenario flags, and clap refuses those of a run by name
+    let o = run(bin().args(["default-config", "--horizon", "5"]));
     assert!(o.status.success());
     assert!(stdout(&o).contains("horizon = 5.0"), "{}", stdout(&o));
     let o = run(bin().arg("default-config").arg("--out").arg(&mine));
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--out applies to simulate"));
+    assert!(
+        stderr(&o).contains("unexpected argument '--out' found"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
@@ -734,7 +751,7 @@ fn the_planar_scenario_runs_from_the_cli() {
         "--radius is a parameter of the bluerov2-helix scenario",
     );
     fails_without_writing(&["--scenario", "nope"], None, 2, "unknown scenario");
-    let o = run(bin().args(["--scenario", "cybership2-figure-eight", "default-config"]));
+    let o = run(bin().args(["default-config", "--scenario", "cybership2-figure-eight"]));
     assert!(stdout(&o).starts_with("scenario = \"cybership2-figure-eight\""));
     // without --out, each scenario writes to out/NAME (here below the scratch folder)
     let o = run(bin()
@@ -892,7 +909,7 @@ fn the_realistic_scenario_flies_an_hour_on_the_path() {
 fn the_realistic_scenario_is_listed_and_checked() {
     let o = run(bin().arg("scenarios"));
     assert!(stdout(&o).contains("bluerov2-realistic"), "{}", stdout(&o));
-    let o = run(bin().args(["--scenario", "bluerov2-realistic", "default-config"]));
+    let o = run(bin().args(["default-config", "--scenario", "bluerov2-realistic"]));
     let toml = stdout(&o);
     for t in [
         "[thrusters]",
@@ -1062,7 +1079,7 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
         .arg(s.join("x")));
     assert_eq!(o.status.code(), Some(2), "{}", stdout(&o));
     assert!(
-        stderr(&o).contains("does not apply to sweep"),
+        stderr(&o).contains("unexpected argument '--step' found"),
         "{}",
         stderr(&o)
     );
@@ -1073,7 +1090,7 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
 /// before anything is written.
 #[test]
 fn thruster_layouts_come_from_the_scenario_file() {
-    let o = run(bin().args(["--scenario", "bluerov2-realistic", "default-config"]));
+    let o = run(bin().args(["default-config", "--scenario", "bluerov2-realistic"]));
     let toml = stdout(&o);
     assert_eq!(toml.matches("[[thrusters.layout]]").count(), 8, "{toml}");
     let vertical = "direction = [0.0, 0.0, -1.0]";
@@ -1194,7 +1211,7 @@ fn sweeps_vary_the_scenario_given() {
         (
             "method",
             &["--method", "rkmk4"][..],
-            "does not apply to sweep",
+            "unexpected argument '--method' found",
         ),
         (
             "replaced",

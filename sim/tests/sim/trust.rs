@@ -185,7 +185,7 @@ fn sweep_merge_checks_every_row_it_joins() {
             &[&d[0], &d[1], &d[2]],
             &["--horizon", "5"],
         ),
-        "does not apply to sweep-merge",
+        "unexpected argument '--horizon' found",
     );
 }
 
@@ -587,7 +587,10 @@ fn inputs_are_honoured_or_refused() {
             .arg(&x)),
         "allocation.torque_weight = -5",
     );
-    refused(&run(bin().args(["scenarios", "--horizon", "3"])), "no flag");
+    refused(
+        &run(bin().args(["scenarios", "--horizon", "3"])),
+        "unexpected argument '--horizon' found",
+    );
     assert!(!x.exists());
 }
 
@@ -612,7 +615,7 @@ fn messages_name_the_field_and_the_value() {
     refused(&o, "sampling.delay = 65");
     assert!(!stderr(&o).contains("NaN"), "{}", stderr(&o));
     // a thruster far beyond f64's reach, from the default scenario file edited
-    let o = run(bin().args(["--scenario", "bluerov2-realistic", "default-config"]));
+    let o = run(bin().args(["default-config", "--scenario", "bluerov2-realistic"]));
     let mut t: toml::Table = toml::from_str(&stdout(&o)).unwrap();
     t["thrusters"]["layout"][0]["position"] = toml::Value::try_from([1e300, 0.0, 0.0]).unwrap();
     let far = s.file("far.toml", &toml::to_string(&t).unwrap());

@@ -1,6 +1,8 @@
 //! Command-line flags and config files, merged over the default scenario (flags win).
 //!
-//! Every flag is global: it may stand before or after the subcommand.
+//! Each subcommand takes its own flags (clap refuses the others, naming them): a run takes
+//! [`RunArgs`], `default-config` the scenario's [`ScenarioArgs`], a sweep the base scenario's
+//! [`BaseArgs`] and the [`OutputArgs`].
 
 use clap::Args;
 use kirchhoff_sim::config;
@@ -12,114 +14,160 @@ use std::path::PathBuf;
 /// The folder the outputs go to when `--out` is not given: `out/NAME` for scenario `NAME`.
 pub const DEFAULT_OUT_PARENT: &str = "out";
 
-/// Every flag of a run. Matrices take 3 numbers (a diagonal) or 9 (row-major).
+/// The flags that name a scenario and set it as a whole: a run's, and a sweep's base scenario.
 #[derive(Args, Clone, Debug, Default)]
-#[command(next_help_heading = "Run")]
-pub struct RunArgs {
+#[command(next_help_heading = "Scenario")]
+pub struct BaseArgs {
     /// The scenario: bluerov2-helix (the paper's, the default), cybership2-figure-eight or
     /// bluerov2-realistic (`kirchhoff scenarios` lists them).
-    #[arg(long, value_name = "NAME", global = true)]
+    #[arg(long, value_name = "NAME")]
     pub scenario: Option<String>,
     /// A TOML scenario (`.toml`), or the `manifest.json` of an earlier run (`.json`).
-    #[arg(long, value_name = "FILE", global = true)]
+    #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
-    /// Output directory [default: out/NAME for scenario NAME, out/bluerov2-helix]. It is
-    /// replaced as a whole when the run ends; an existing folder that is not a kirchhoff output
-    /// is never replaced.
-    #[arg(long, value_name = "DIR", global = true)]
-    pub out: Option<PathBuf>,
-    /// Skip the PNG/SVG plots.
-    #[arg(long, global = true)]
-    pub no_plots: bool,
-    /// Refuse to start a run whose CSV would exceed this many megabytes (estimated).
-    #[arg(long, value_name = "MB", default_value_t = 2000.0, global = true)]
-    pub max_output_mb: f64,
-    /// Refuse to start a run of more integration steps than this.
-    #[arg(long, value_name = "N", default_value_t = 1e10, global = true)]
-    pub max_steps: f64,
-    /// Integration step (s).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub step: Option<f64>,
-    /// Simulated time (s).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub horizon: Option<f64>,
-    /// Write every n-th step.
-    #[arg(long, global = true)]
-    pub output_every: Option<usize>,
-    /// Integration method: rkmk4 (fixed step) or rkmk45 (error-controlled).
-    #[arg(long, value_parser = ["rkmk4", "rkmk45"], global = true)]
-    pub method: Option<String>,
-    /// Relative tolerance of rkmk45.
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub rtol: Option<f64>,
-    /// Absolute tolerance of rkmk45.
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub atol: Option<f64>,
-    /// [bluerov2-helix] Rotational inertia J (kg m²).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub j: Option<Vec<f64>>,
-    /// [bluerov2-helix] Coupling D (kg m), 9 numbers.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub d: Option<Vec<f64>>,
-    /// [bluerov2-helix] Mass with added mass M (kg).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub m: Option<Vec<f64>>,
-    /// [bluerov2-helix] Gain K^R_p.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub k_rp: Option<Vec<f64>>,
-    /// [bluerov2-helix] Gain K^R_d.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub k_rd: Option<Vec<f64>>,
-    /// [bluerov2-helix] Gain K^x_p.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub k_xp: Option<Vec<f64>>,
-    /// [bluerov2-helix] Gain K^x_d.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub k_xd: Option<Vec<f64>>,
-    /// [bluerov2-helix] Helix radius (m).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub radius: Option<f64>,
-    /// [bluerov2-helix] Helix angular rate (rad/s).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub rate: Option<f64>,
-    /// [bluerov2-helix] Helix vertical rate (m/s, z down).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub climb_rate: Option<f64>,
-    /// [bluerov2-helix] Heading offset (rad).
-    #[arg(long, allow_hyphen_values = true, global = true)]
-    pub heading_offset: Option<f64>,
-    /// [bluerov2-helix] Initial position offset x, y, z (m).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub perturb_position: Option<Vec<f64>>,
-    /// [bluerov2-helix] Initial rotation offset (rotation vector, rad), applied on the right.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub perturb_rotation: Option<Vec<f64>>,
-    /// [bluerov2-helix] Initial body momentum π, p (6 numbers).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub initial_momentum: Option<Vec<f64>>,
-    /// [bluerov2-helix] Linear damping (6 numbers, rotation first).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub linear_damping: Option<Vec<f64>>,
-    /// [bluerov2-helix] Quadratic damping (6 numbers, rotation first).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub quadratic_damping: Option<Vec<f64>>,
-    /// [bluerov2-helix] Use Wu's BlueROV2 damping (unknown to the controller).
-    #[arg(long, global = true)]
-    pub wu_damping: bool,
-    /// [bluerov2-helix] Inertial current (m/s).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub current: Option<Vec<f64>>,
-    /// [bluerov2-helix] Inertial disturbance force (N).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
-    pub disturbance_force: Option<Vec<f64>>,
     /// Any parameter by its path in the scenario file, `PATH=VALUE` with a TOML value, for
     /// example `--set helix.radius=3` or `--set gains.k_rp=[[400,0,0],[0,300,0],[0,0,200]]`
     /// (repeatable; applied after the other flags).
-    #[arg(long, value_name = "PATH=VALUE", global = true)]
+    #[arg(long, value_name = "PATH=VALUE")]
     pub set: Vec<String>,
+    /// Simulated time (s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub horizon: Option<f64>,
+}
+
+/// Where a command writes, and how much it may.
+#[derive(Args, Clone, Debug)]
+#[command(next_help_heading = "Output")]
+pub struct OutputArgs {
+    /// Output directory [simulate: out/NAME for scenario NAME; sweep: out/sweep; sweep --replay: out/sweep-replay-INDEX]. It is
+    /// replaced as a whole when the run ends; an existing folder that is not a kirchhoff output
+    /// is never replaced.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Skip the PNG/SVG plots.
+    #[arg(long)]
+    pub no_plots: bool,
+    /// Refuse to start a run whose CSV would exceed this many megabytes (estimated).
+    #[arg(long, value_name = "MB", default_value_t = 2000.0)]
+    pub max_output_mb: f64,
+}
+
+impl Default for OutputArgs {
+    /// The flags' defaults.
+    fn default() -> Self {
+        Self {
+            out: None,
+            no_plots: false,
+            max_output_mb: 2000.0,
+        }
+    }
+}
+
+/// The flags that set a scenario's parameters. Matrices take 3 numbers (a diagonal) or 9
+/// (row-major).
+#[derive(Args, Clone, Debug, Default)]
+#[command(next_help_heading = "Scenario parameters")]
+pub struct ScenarioArgs {
+    #[command(flatten)]
+    pub base: BaseArgs,
+    /// Integration step (s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub step: Option<f64>,
+    /// Write every n-th step.
+    #[arg(long)]
+    pub output_every: Option<usize>,
+    /// Integration method: rkmk4 (fixed step) or rkmk45 (error-controlled).
+    #[arg(long, value_parser = ["rkmk4", "rkmk45"])]
+    pub method: Option<String>,
+    /// Relative tolerance of rkmk45.
+    #[arg(long, allow_hyphen_values = true)]
+    pub rtol: Option<f64>,
+    /// Absolute tolerance of rkmk45.
+    #[arg(long, allow_hyphen_values = true)]
+    pub atol: Option<f64>,
+    /// [bluerov2-helix] Rotational inertia J (kg m²).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub j: Option<Vec<f64>>,
+    /// [bluerov2-helix] Coupling D (kg m), 9 numbers.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub d: Option<Vec<f64>>,
+    /// [bluerov2-helix] Mass with added mass M (kg).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub m: Option<Vec<f64>>,
+    /// [bluerov2-helix] Gain K^R_p.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_rp: Option<Vec<f64>>,
+    /// [bluerov2-helix] Gain K^R_d.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_rd: Option<Vec<f64>>,
+    /// [bluerov2-helix] Gain K^x_p.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_xp: Option<Vec<f64>>,
+    /// [bluerov2-helix] Gain K^x_d.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub k_xd: Option<Vec<f64>>,
+    /// [bluerov2-helix] Helix radius (m).
+    #[arg(long, allow_hyphen_values = true)]
+    pub radius: Option<f64>,
+    /// [bluerov2-helix] Helix angular rate (rad/s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub rate: Option<f64>,
+    /// [bluerov2-helix] Helix vertical rate (m/s, z down).
+    #[arg(long, allow_hyphen_values = true)]
+    pub climb_rate: Option<f64>,
+    /// [bluerov2-helix] Heading offset (rad).
+    #[arg(long, allow_hyphen_values = true)]
+    pub heading_offset: Option<f64>,
+    /// [bluerov2-helix] Initial position offset x, y, z (m).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb_position: Option<Vec<f64>>,
+    /// [bluerov2-helix] Initial rotation offset (rotation vector, rad), applied on the right.
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub perturb_rotation: Option<Vec<f64>>,
+    /// [bluerov2-helix] Initial body momentum π, p (6 numbers).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub initial_momentum: Option<Vec<f64>>,
+    /// [bluerov2-helix] Linear damping (6 numbers, rotation first).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub linear_damping: Option<Vec<f64>>,
+    /// [bluerov2-helix] Quadratic damping (6 numbers, rotation first).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub quadratic_damping: Option<Vec<f64>>,
+    /// [bluerov2-helix] Use Wu's BlueROV2 damping (unknown to the controller).
+    #[arg(long)]
+    pub wu_damping: bool,
+    /// [bluerov2-helix] Inertial current (m/s).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub current: Option<Vec<f64>>,
+    /// [bluerov2-helix] Inertial disturbance force (N).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub disturbance_force: Option<Vec<f64>>,
     /// [bluerov2-helix] Inertial disturbance torque (N m).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, global = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     pub disturbance_torque: Option<Vec<f64>>,
+}
+
+/// Every flag of a run (`simulate`, and `kirchhoff` without a subcommand).
+#[derive(Args, Clone, Debug)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+    /// Refuse to start a run of more integration steps than this.
+    #[arg(long, value_name = "N", default_value_t = 1e10)]
+    pub max_steps: f64,
+}
+
+impl Default for RunArgs {
+    /// The flags' defaults.
+    fn default() -> Self {
+        Self {
+            scenario: ScenarioArgs::default(),
+            output: OutputArgs::default(),
+            max_steps: 1e10,
+        }
+    }
 }
 
 /// A matrix flag's value: 3 numbers (a diagonal) or 9 (row-major), as TOML rows.
@@ -172,12 +220,12 @@ fn assignment(s: &str) -> Result<(String, toml::Value), String> {
 
 /// Loads the config (if any) and applies the flags, each a value at a path of the one schema
 /// (the library's types); the result is read, and so checked, once.
-pub fn scenario(args: &RunArgs) -> Result<AnyScenario, String> {
+pub fn scenario(args: &ScenarioArgs) -> Result<AnyScenario, String> {
     scenario_over(args, None)
 }
 
 /// The scenario file's name and tables, `--scenario` checked against it.
-fn named_config(args: &RunArgs) -> Result<(Option<String>, toml::Table), String> {
+fn named_config(args: &BaseArgs) -> Result<(Option<String>, toml::Table), String> {
     let (file_name, user) = match &args.config {
         None => (None, toml::Table::new()),
         Some(path) => config::load_table(path).map_err(|e| e.to_string())?,
@@ -192,14 +240,17 @@ fn named_config(args: &RunArgs) -> Result<(Option<String>, toml::Table), String>
 }
 
 /// The name of the scenario the flags (`--scenario`, or the file's own) give, if any.
-pub fn named_scenario(args: &RunArgs) -> Result<Option<String>, String> {
+pub fn named_scenario(args: &BaseArgs) -> Result<Option<String>, String> {
     named_config(args).map(|(name, _)| name)
 }
 
 /// As [`scenario`], but merged onto `base` instead of the named scenario's defaults (a sweep's
 /// base scenario); the file and the flags must name `base`'s scenario, if they name one.
-pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnyScenario, String> {
-    let (named, user) = named_config(args)?;
+pub fn scenario_over(
+    args: &ScenarioArgs,
+    base: Option<&AnyScenario>,
+) -> Result<AnyScenario, String> {
+    let (named, user) = named_config(&args.base)?;
     let name = match (named, base) {
         (Some(n), Some(b)) if n != b.name() => {
             return Err(format!(
@@ -223,7 +274,7 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
     // flags of every scenario
     for (path, v) in [
         ("integrator.step", a.step),
-        ("integrator.horizon", a.horizon),
+        ("integrator.horizon", a.base.horizon),
         ("integrator.rtol", a.rtol),
         ("integrator.atol", a.atol),
     ] {
@@ -248,7 +299,7 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
         } else {
             Err(format!(
                 "--{flag} is a parameter of the {} scenario; set those of {name} with --set \
-                 (kirchhoff --scenario {name} default-config lists them)",
+                 (kirchhoff default-config --scenario {name} lists them)",
                 config::HELIX
             ))
         }
@@ -347,18 +398,18 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
             put(path, vector(flag, v, n)?);
         }
     }
-    for s in &a.set {
+    for s in &a.base.set {
         let (path, v) = assignment(s)?;
         put(&path, v);
     }
     for (path, v) in sets {
         config::set(&mut table, &path, v).map_err(|e| e.to_string())?;
     }
-    let s = config::scenario_of(&name, table).map_err(|e| match &args.config {
+    let s = config::scenario_of(&name, table).map_err(|e| match &args.base.config {
         Some(path) => format!("{} (with the flags): {e}", path.display()),
         None => e.to_string(),
     })?;
-    let set_tolerance = a.set.iter().any(|s| {
+    let set_tolerance = a.base.set.iter().any(|s| {
         let path = s.split('=').next().unwrap_or("").trim();
         path == "integrator.rtol" || path == "integrator.atol"
     });
@@ -372,15 +423,4 @@ pub fn scenario_over(args: &RunArgs, base: Option<&AnyScenario>) -> Result<AnySc
         );
     }
     Ok(s)
-}
-
-/// The flags that only a run uses, refused by other subcommands.
-pub fn run_only_flags(args: &RunArgs) -> Option<&'static str> {
-    if args.out.is_some() {
-        Some("--out")
-    } else if args.no_plots {
-        Some("--no-plots")
-    } else {
-        None
-    }
 }

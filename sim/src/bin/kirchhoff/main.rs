@@ -27,6 +27,7 @@ use std::process::ExitCode;
 #[derive(Parser)]
 #[command(
     name = "kirchhoff",
+    args_conflicts_with_subcommands = true,
     version,
     about = "Equivariant tracking control on Lie groups: the paper's submersible on SE(3) \
              (bluerov2-helix, the default) and a planar vessel on SE(2) (cybership2-figure-eight)",
@@ -45,10 +46,10 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Simulate a scenario (the default command).
-    Simulate,
+    Simulate(RunArgs),
     /// Print the scenario as TOML (the default, with any scenario flags applied): a starting
     /// point for `--config`.
-    DefaultConfig,
+    DefaultConfig(config::ScenarioArgs),
     /// List the scenarios, one name per line.
     Scenarios,
     /// Run many closed-loop simulations of a scenario over sampled variations, on every core
@@ -79,42 +80,22 @@ fn main() -> ExitCode {
 
 fn command(cli: Cli) -> Result<(), error::RunError> {
     match cli.command {
-        Some(Command::DefaultConfig) => default_config(&cli.args),
-        Some(Command::Scenarios) => scenarios(&cli.args),
-        Some(Command::Sweep(a)) => {
-            sweep::sweep(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
-        }
-        Some(Command::SweepMerge(a)) => {
-            sweep::merge(&a, &cli.args, &Cli::parse_from(["kirchhoff"]).args)
-        }
-        Some(Command::Simulate) | None => output::run(&cli.args),
+        Some(Command::DefaultConfig(a)) => default_config(&a),
+        Some(Command::Scenarios) => error::print_stdout(
+            &kirchhoff_sim::config::SCENARIOS
+                .iter()
+                .map(|(name, _)| format!("{name}\n"))
+                .collect::<String>(),
+        ),
+        Some(Command::Sweep(a)) => sweep::sweep(&a),
+        Some(Command::SweepMerge(a)) => sweep::merge(&a),
+        Some(Command::Simulate(a)) => output::run(&a),
+        None => output::run(&cli.args),
     }
 }
 
-/// `scenarios`: the names, one a line; it takes no flag.
-fn scenarios(args: &RunArgs) -> Result<(), error::RunError> {
-    if format!("{args:?}") != format!("{:?}", Cli::parse_from(["kirchhoff"]).args) {
-        return Err(error::RunError::new(
-            error::Code::Invalid,
-            "scenarios lists the scenarios and takes no flag",
-        ));
-    }
-    error::print_stdout(
-        &kirchhoff_sim::config::SCENARIOS
-            .iter()
-            .map(|(name, _)| format!("{name}\n"))
-            .collect::<String>(),
-    )
-}
-
-fn default_config(args: &RunArgs) -> Result<(), error::RunError> {
+fn default_config(args: &config::ScenarioArgs) -> Result<(), error::RunError> {
     use error::{Code, RunError};
-    if let Some(flag) = config::run_only_flags(args) {
-        return Err(RunError::new(
-            Code::Invalid,
-            format!("{flag} applies to simulate, not to default-config"),
-        ));
-    }
     let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
     error::print_stdout(&scenario.to_toml())
 }

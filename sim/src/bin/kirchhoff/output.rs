@@ -12,7 +12,7 @@
 //! - one run at a time per output folder: a second one is refused (exit 4) while the first holds
 //!   the lock `.NAME.lock` (released by the system when a run ends, however it ends).
 
-use crate::config::{DEFAULT_OUT_PARENT, RunArgs, scenario};
+use crate::config::{DEFAULT_OUT_PARENT, OutputArgs, RunArgs, scenario};
 use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::plots;
 use crate::staging::Staging;
@@ -147,11 +147,12 @@ pub fn seconds(t: f64) -> String {
 }
 
 /// Refuses limits that would switch the guards off (NaN compares false with every size).
-pub fn check_limits(args: &RunArgs) -> Result<(), RunError> {
-    for (flag, v) in [
-        ("--max-output-mb", args.max_output_mb),
-        ("--max-steps", args.max_steps),
-    ] {
+pub fn check_limits(output: &OutputArgs, max_steps: Option<f64>) -> Result<(), RunError> {
+    let limits = [
+        ("--max-output-mb", Some(output.max_output_mb)),
+        ("--max-steps", max_steps),
+    ];
+    for (flag, v) in limits.into_iter().filter_map(|(f, v)| Some((f, v?))) {
         if !(v.is_finite() && v >= 0.0) {
             return Err(RunError::new(
                 Code::Invalid,
@@ -164,17 +165,17 @@ pub fn check_limits(args: &RunArgs) -> Result<(), RunError> {
 
 /// Refuses runs whose output would be unreasonably large before they start.
 fn check_size<R: Record>(info: &RunInfo, args: &RunArgs) -> Result<(), RunError> {
-    check_limits(args)?;
+    check_limits(&args.output, Some(args.max_steps))?;
     let rows = info.expected_samples as u64;
     let bytes = rows * (R::header().len() * MAX_FIELD) as u64;
-    if bytes as f64 > args.max_output_mb * 1e6 {
+    if bytes as f64 > args.output.max_output_mb * 1e6 {
         return Err(RunError::new(
             Code::Invalid,
             format!(
                 "the run would write {rows} rows, up to {:.0} MB of CSV, more than --max-output-mb \
                  {}; raise it, or write fewer rows with --output-every",
                 bytes as f64 / 1e6,
-                args.max_output_mb
+                args.output.max_output_mb
             ),
         ));
     }
@@ -196,7 +197,7 @@ type Outcome<X> = Result<(X, Option<AdaptiveStats>), IntegrationError>;
 
 /// Runs the simulation described by the flags.
 pub fn run(args: &RunArgs) -> Result<(), RunError> {
-    let scenario = scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
+    let scenario = scenario(&args.scenario).map_err(|e| RunError::new(Code::Invalid, e))?;
     run_scenario(args, &scenario)
 }
 
@@ -258,6 +259,7 @@ fn execute<R: Record + plots::Plotted>(
 ) -> Result<(), RunError> {
     check_size::<R>(info, args)?;
     let out = args
+        .output
         .out
         .clone()
         .unwrap_or_else(|| Path::new(DEFAULT_OUT_PARENT).join(scenario.name()));
@@ -301,7 +303,7 @@ fn execute<R: Record + plots::Plotted>(
 
     let mut files = vec!["trajectory.csv".to_string(), "manifest.json".to_string()];
     let plotted = decimated.finish();
-    if !args.no_plots && plotted.len() >= 2 {
+    if !args.output.no_plots && plotted.len() >= 2 {
         files.extend(
             plots::all(&staging.temp, &plotted, info.thrust_bounds.as_ref())
                 .map_err(|e| RunError::new(Code::Io, e))?,

@@ -1,7 +1,7 @@
 //! `kirchhoff sweep` and `kirchhoff sweep-merge`: many runs over sampled variations, on every
 //! core, in shards for a batch scheduler, merged into one table with its plots.
 
-use crate::config::RunArgs;
+use crate::config::{BaseArgs, OutputArgs, RunArgs, ScenarioArgs};
 use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::staging::Staging;
 use clap::Args;
@@ -19,7 +19,15 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The flags of `sweep`.
 #[derive(Args, Clone, Debug, Default)]
+#[command(mut_arg("out", |a| a.help("Output directory [default: out/sweep; with --replay, out/sweep-replay-INDEX]. It is replaced as a whole when the sweep ends; an existing folder that is not a kirchhoff output is never replaced")))]
 pub struct SweepArgs {
+    /// The base scenario (each sample replaces its perturbation, horizon and method) and each
+    /// run's horizon.
+    #[command(flatten)]
+    pub base: BaseArgs,
+    /// Where it writes.
+    #[command(flatten)]
+    pub output: OutputArgs,
     /// A TOML sweep file: any field of the sweep (`kirchhoff sweep --print-spec` prints them).
     #[arg(long, value_name = "FILE")]
     pub spec: Option<PathBuf>,
@@ -109,7 +117,8 @@ fn read_spec(p: &Path) -> Result<SweepSpec, RunError> {
     toml::from_str(&text).map_err(|e| invalid(format!("{}: {}", p.display(), e.message())))
 }
 
-fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
+fn spec_of(a: &SweepArgs) -> Result<SweepSpec, RunError> {
+    let run = &a.base;
     let mut spec = match &a.spec {
         None => SweepSpec::default(),
         Some(p) => read_spec(p)?,
@@ -160,7 +169,9 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
             let path = s.split('=').next().unwrap_or("").trim();
             if replaced(path, spec.realistic) {
                 return Err(invalid(format!(
-                    "--set {s}: each sample of a sweep replaces the perturbation, horizon and                      method{} (set their ranges with the sweep's own parameters, --print-spec                      lists them)",
+                    "--set {s}: each sample of a sweep replaces the perturbation, horizon and \
+                     method{} (set their ranges with the sweep's own parameters, --print-spec \
+                     lists them)",
                     if spec.realistic {
                         ", and the realistic vehicle's output rate and noise seed"
                     } else {
@@ -169,9 +180,12 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
                 )));
             }
         }
-        let base_args = RunArgs {
-            horizon: None,
-            ..run.clone()
+        let base_args = ScenarioArgs {
+            base: BaseArgs {
+                horizon: None,
+                ..run.clone()
+            },
+            ..ScenarioArgs::default()
         };
         let base = if spec.realistic {
             AnyScenario::Realistic(spec.base.realistic)
@@ -190,43 +204,6 @@ fn spec_of(a: &SweepArgs, run: &RunArgs) -> Result<SweepSpec, RunError> {
     }
     spec.check().map_err(|e| invalid(format!("sweep: {e}")))?;
     Ok(spec)
-}
-
-/// Refuses the flags of `simulate` that would be ignored: a sweep takes `--out`, `--horizon`
-/// (each run's), `--max-output-mb`, `--no-plots` and the flags that set its base scenario
-/// (`--config`, `--scenario`, `--set`); `sweep-merge` takes `--out`, `--max-output-mb` and
-/// `--no-plots` alone.
-fn only_applicable_flags(run: &RunArgs, defaults: &RunArgs, what: &str) -> Result<(), RunError> {
-    let base = what == "sweep";
-    let strip = |a: &RunArgs| {
-        format!(
-            "{:?}",
-            RunArgs {
-                out: None,
-                max_output_mb: defaults.max_output_mb,
-                no_plots: defaults.no_plots,
-                horizon: if base { None } else { a.horizon },
-                config: if base { None } else { a.config.clone() },
-                scenario: if base { None } else { a.scenario.clone() },
-                set: if base { Vec::new() } else { a.set.clone() },
-                ..a.clone()
-            }
-        )
-    };
-    if strip(run) != strip(defaults) {
-        return Err(invalid(if base {
-            "a flag of simulate was given that does not apply to sweep (--out, --horizon, \
-             --max-output-mb, --no-plots and the base scenario's --config, --scenario and --set \
-             do; the variations are set by the sweep's own flags or --spec)"
-                .to_string()
-        } else {
-            format!(
-                "a flag of simulate was given that does not apply to {what} (only --out, \
-                 --max-output-mb and --no-plots do)"
-            )
-        }));
-    }
-    Ok(())
 }
 
 fn shard_of(s: &Option<String>) -> Result<(usize, usize), RunError> {
@@ -281,7 +258,7 @@ impl Table {
 }
 
 /// Refuses a sweep whose table would exceed `--max-output-mb` before it starts.
-fn check_size(rows: usize, run: &RunArgs) -> Result<(), RunError> {
+fn check_size(rows: usize, run: &OutputArgs) -> Result<(), RunError> {
     let bytes = rows as f64 * MAX_ROW_BYTES as f64;
     if bytes > run.max_output_mb * 1e6 {
         return Err(invalid(format!(
@@ -296,9 +273,9 @@ fn check_size(rows: usize, run: &RunArgs) -> Result<(), RunError> {
 
 /// Runs the sweep (or its shard) on every core and writes it (`--out`, default `out/sweep`;
 /// `--horizon` is each run's). Rows are written in index order as their block finishes.
-pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
-    only_applicable_flags(run, defaults, "sweep")?;
-    let spec = spec_of(a, run)?;
+pub fn sweep(a: &SweepArgs) -> Result<(), RunError> {
+    let run = &a.output;
+    let spec = spec_of(a)?;
     if a.print_spec {
         if a.shard.is_some() || run.out.is_some() {
             return Err(invalid(
@@ -309,10 +286,10 @@ pub fn sweep(a: &SweepArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         return print_stdout(&text);
     }
     if let Some(index) = a.replay {
-        return replay(&spec, index, a, run);
+        return replay(&spec, index, a);
     }
     let (k, n) = shard_of(&a.shard)?;
-    crate::output::check_limits(run)?;
+    crate::output::check_limits(run, None)?;
     let count = spec.shard(k, n).len();
     check_size(count, run)?;
     let out = run
@@ -400,7 +377,8 @@ fn peak_memory_mib() -> Option<f64> {
 }
 
 /// `--replay INDEX`: sample INDEX's scenario, simulated and written as `simulate` writes a run.
-fn replay(spec: &SweepSpec, index: usize, a: &SweepArgs, run: &RunArgs) -> Result<(), RunError> {
+fn replay(spec: &SweepSpec, index: usize, a: &SweepArgs) -> Result<(), RunError> {
+    let run = &a.output;
     if a.shard.is_some() {
         return Err(invalid("--replay runs one sample: --shard does not apply"));
     }
@@ -415,8 +393,11 @@ fn replay(spec: &SweepSpec, index: usize, a: &SweepArgs, run: &RunArgs) -> Resul
         SampleScenario::Ideal(s) => AnyScenario::Helix(s),
         SampleScenario::Realistic(r) => AnyScenario::Realistic(r),
     };
-    let mut args = run.clone();
-    args.out = Some(
+    let mut args = RunArgs {
+        output: run.clone(),
+        ..RunArgs::default()
+    };
+    args.output.out = Some(
         run.out
             .clone()
             .unwrap_or_else(|| PathBuf::from(format!("out/sweep-replay-{index}"))),
@@ -612,7 +593,11 @@ fn summary(
 
 /// The flags of `sweep-merge`.
 #[derive(Args, Clone, Debug, Default)]
+#[command(mut_arg("out", |a| a.help("Output directory of the merged sweep [default: out/sweep]")))]
 pub struct MergeArgs {
+    /// Where it writes.
+    #[command(flatten)]
+    pub output: OutputArgs,
     /// The shards' output folders (every shard of one sweep).
     #[arg(required = true)]
     pub shards: Vec<PathBuf>,
@@ -665,8 +650,8 @@ impl ShardReader {
 /// shard whose rows are not exactly its own samples, once each and in order, as its manifest
 /// counts them (each row's index, and its variation, which `(seed, index)` determines, are
 /// checked).
-pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), RunError> {
-    only_applicable_flags(run, defaults, "sweep-merge")?;
+pub fn merge(a: &MergeArgs) -> Result<(), RunError> {
+    let run = &a.output;
     let out = run
         .out
         .clone()
@@ -719,7 +704,7 @@ pub fn merge(a: &MergeArgs, run: &RunArgs, defaults: &RunArgs) -> Result<(), Run
         return Err(invalid(format!("shard {k}/{n} is missing")));
     }
     parts.sort_by_key(|p| p.manifest.shard.0);
-    crate::output::check_limits(run)?;
+    crate::output::check_limits(run, None)?;
     check_size(spec.samples, run)?;
     let staging = Staging::prepare(&out)?;
     let mut table = Table::create(&staging)?;
