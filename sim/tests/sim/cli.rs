@@ -214,10 +214,12 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
         "trajectory.csv",
         "manifest.json",
         "lyapunov.png",
+        "tracking_error.png",
         "trajectory3d.png",
         "momenta.png",
         "inputs.png",
         "lyapunov.svg",
+        "tracking_error.svg",
     ] {
         let m = std::fs::metadata(out.join(f)).unwrap_or_else(|_| panic!("{f} missing"));
         assert!(m.len() > 100, "{f} is empty");
@@ -711,6 +713,7 @@ fn the_planar_scenario_runs_from_the_cli() {
         "path.png",
         "path.svg",
         "lyapunov.png",
+        "tracking_error.png",
         "inputs.png",
         "momenta.png",
     ] {
@@ -1253,6 +1256,69 @@ fn plots_name_their_components_and_cut_the_start() {
     let momenta = std::fs::read_to_string(out.join("momenta.svg")).unwrap();
     assert!(momenta.contains("roll (x)") && momenta.contains("heave (z)"));
     // the force panel's start is within four times the rest: it is not cut
-    let force_caption = inputs.split("force f (N)").nth(1).unwrap_or("");
+    let force_caption = inputs
+        .split("force f, limits dashed")
+        .nth(1)
+        .expect("the force panel's caption");
     assert!(!force_caption[..40.min(force_caption.len())].contains("start cut"));
+    // every axis has its unit, every colour its legend, no tick reads -0
+    let errors = std::fs::read_to_string(out.join("tracking_error.svg")).unwrap();
+    let path = std::fs::read_to_string(out.join("trajectory3d.svg")).unwrap();
+    for (svg, text) in [
+        (&inputs, "τ (N m)"),
+        (&inputs, "f (N)"),
+        (&momenta, "π (kg m²/s)"),
+        (&momenta, "p (kg m/s)"),
+        (&errors, "position error |x - x_d| (m)"),
+        (&errors, "attitude error |log(R_d^T R)| (rad)"),
+        (&path, "body x axis (surge)"),
+        (&path, "body z axis (heave)"),
+        (&path, "desired position x_d"),
+        (&path, "-z (m)"),
+    ] {
+        assert!(svg.contains(text), "no {text:?}");
+    }
+    for (name, svg) in [
+        ("inputs", &inputs),
+        ("momenta", &momenta),
+        ("trajectory3d", &path),
+    ] {
+        let texts = svg_texts(svg);
+        assert!(texts.len() > 10, "{name}: {texts:?}");
+        assert!(
+            !texts.iter().any(|t| t == "-0" || t == "-0.0"),
+            "{name} has a -0 tick"
+        );
+    }
+}
+
+/// The texts of an SVG's `<text>` elements.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..];
+            Some(body[..body.find("</text>")?].trim().to_string())
+        })
+        .collect()
+}
+
+/// Tick labels keep the decimals their spacing needs, and never read -0 or a round-off.
+#[test]
+fn tick_labels_read_well() {
+    // the command's formatter is private to the binary; its rules, seen through a plot: a run
+    // whose momentum axis crosses zero labels it 0
+    let s = Scratch::new("ticks");
+    let out = s.join("out");
+    let o = run(bin().args(["--horizon", "2", "--out"]).arg(&out));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let texts = svg_texts(&std::fs::read_to_string(out.join("momenta.svg")).unwrap());
+    assert!(
+        texts.iter().any(|t| t == "0"),
+        "no 0 tick on the momenta: {texts:?}"
+    );
+    assert!(
+        !texts.iter().any(|t| t.contains("e-1") || t == "-0"),
+        "a round-off tick: {texts:?}"
+    );
 }

@@ -47,6 +47,22 @@ impl Plotted for SE2Sample {
     }
 }
 
+/// A tick label: up to six decimals (trailing zeros dropped), scientific beyond `10⁴` or below `10⁻³`, and never `-0` nor
+/// the round-off of a tick meant to be 0 (`-1.4e-17`: below `10⁻¹²` is 0).
+pub fn tick(v: &f64) -> String {
+    let a = v.abs();
+    if a < 1e-12 {
+        return "0".into();
+    }
+    let s = if !(1e-3..1e4).contains(&a) {
+        format!("{v:.1e}")
+    } else {
+        let t = format!("{v:.6}");
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    };
+    if s == "-0" { "0".into() } else { s }
+}
+
 fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plotting failed: {e}")
 }
@@ -88,6 +104,7 @@ pub fn all<R: Plotted>(
         }};
     }
     both!("lyapunov", |r| lyapunov(r, samples));
+    both!("tracking_error", |r| tracking_error(r, samples));
     both!(R::PATH_PLOT, |r| R::path(r, samples));
     both!("momenta", |r| momenta(r, samples));
     both!("inputs", |r| inputs(r, samples));
@@ -118,11 +135,55 @@ fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R
         .map_err(err)?;
     c.configure_mesh()
         .x_desc("t (s)")
-        .y_desc("log10 L")
+        .y_desc("log10 L (L in J)")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 16))
         .draw()
         .map_err(err)?;
     c.draw_series(LineSeries::new(pts, BLUE.stroke_width(2)))
+        .map_err(err)?;
+    Ok(())
+}
+
+/// The position error (m) and the attitude error (rad) against time, on a log scale.
+fn tracking_error<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
+    let log = |v: f64| v.max(1e-300).log10();
+    let pos: Vec<(f64, f64)> = s.iter().map(|x| (x.t(), log(x.errors().0))).collect();
+    let att: Vec<(f64, f64)> = s.iter().map(|x| (x.t(), log(x.errors().1))).collect();
+    let (lo, hi) = pos
+        .iter()
+        .chain(&att)
+        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
+    let mut c = ChartBuilder::on(root)
+        .caption("Tracking error against time", ("sans-serif", 26))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(time_range(s), (lo.floor() - 0.5)..(hi.ceil() + 0.5))
+        .map_err(err)?;
+    c.configure_mesh()
+        .x_desc("t (s)")
+        .y_desc("log10 of the error")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 16))
+        .draw()
+        .map_err(err)?;
+    let red = RGBColor(200, 30, 30);
+    c.draw_series(LineSeries::new(pos, red.stroke_width(2)))
+        .map_err(err)?
+        .label("position error |x - x_d| (m)")
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], red.stroke_width(2)));
+    c.draw_series(LineSeries::new(att, BLUE.stroke_width(2)))
+        .map_err(err)?
+        .label("attitude error |log(R_d^T R)| (rad)")
+        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
+    c.configure_series_labels()
+        .label_font(("sans-serif", 16))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
         .map_err(err)?;
     Ok(())
 }
@@ -159,6 +220,9 @@ fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sampl
         p.into_matrix()
     });
     c.configure_axes()
+        .x_formatter(&tick)
+        .y_formatter(&tick)
+        .z_formatter(&tick)
         .label_style(("sans-serif", 14))
         .draw()
         .map_err(err)?;
@@ -167,9 +231,9 @@ fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sampl
     let (x0, y0, z0) = (xr.start, yr.start, zr.start);
     let title = ("sans-serif", 16).into_font().color(&BLACK);
     for (text, at) in [
-        ("x [m]", (x1, z0, y0)),
-        ("y [m]", (x0, z0, y1)),
-        ("-z [m]", (x0, z1, y0)),
+        ("x (m)", (x1, z0, y0)),
+        ("y (m)", (x0, z0, y1)),
+        ("-z (m)", (x0, z1, y0)),
     ] {
         c.draw_series(std::iter::once(Text::new(text, at, title.clone())))
             .map_err(err)?;
@@ -179,14 +243,18 @@ fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sampl
         s.iter().map(|x| p3(&x.desired.q.translation)),
         RED.stroke_width(2),
     ))
-    .map_err(err)?;
+    .map_err(err)?
+    .label("desired position x_d")
+    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED.stroke_width(2)));
     c.draw_series(DashedLineSeries::new(
         s.iter().map(|x| p3(&x.x.q.translation)),
         8,
         6,
         BLUE.stroke_width(2),
     ))
-    .map_err(err)?;
+    .map_err(err)?
+    .label("actual position x (dashed)")
+    .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
     let every = (s.len() / 12).max(1);
     let len = 0.06 * span;
     let colors = [
@@ -194,16 +262,39 @@ fn trajectory3d<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE3Sampl
         RGBColor(0, 150, 60),
         RGBColor(130, 0, 160),
     ];
-    for x in s.iter().step_by(every) {
-        for q in [&x.desired.q, &x.x.q] {
-            for (k, col) in colors.iter().enumerate() {
+    for (k, col) in colors.iter().enumerate() {
+        let mut first = true;
+        for x in s.iter().step_by(every) {
+            for q in [&x.desired.q, &x.x.q] {
                 let a = q.translation;
                 let b = a + q.rotation.matrix().column(k) * len;
-                c.draw_series(LineSeries::new([p3(&a), p3(&b)], col.stroke_width(2)))
+                let drawn = c
+                    .draw_series(LineSeries::new([p3(&a), p3(&b)], col.stroke_width(2)))
                     .map_err(err)?;
+                if first {
+                    let col = *col;
+                    drawn
+                        .label(
+                            [
+                                "body x axis (surge)",
+                                "body y axis (sway)",
+                                "body z axis (heave)",
+                            ][k],
+                        )
+                        .legend(move |(x, y)| {
+                            PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2))
+                        });
+                    first = false;
+                }
             }
         }
     }
+    c.configure_series_labels()
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
     Ok(())
 }
 
@@ -232,8 +323,10 @@ fn top_down<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, s: &[SE2Sample]) 
         )
         .map_err(err)?;
     c.configure_mesh()
-        .x_desc("x [m]")
-        .y_desc("y [m]")
+        .x_desc("x (m)")
+        .y_desc("y (m)")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 16))
         .draw()
         .map_err(err)?;
@@ -297,6 +390,7 @@ fn component_panel<DB: DrawingBackend, R: Record>(
     area: &DrawingArea<DB, Shift>,
     s: &[R],
     title: &str,
+    unit: &str,
     range: std::ops::Range<usize>,
     actual: Component<'_, R>,
     desired: Option<Component<'_, R>>,
@@ -336,6 +430,9 @@ fn component_panel<DB: DrawingBackend, R: Record>(
     c.configure_mesh()
         .label_style(("sans-serif", 14))
         .x_desc("t (s)")
+        .y_desc(unit)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .draw()
         .map_err(err)?;
     const COLORS: [RGBColor; 3] = [
@@ -349,7 +446,7 @@ fn component_panel<DB: DrawingBackend, R: Record>(
         if let Some(d) = desired {
             c.draw_series(LineSeries::new(
                 s.iter().map(|x| (x.t(), d(x, k))),
-                col.mix(0.45).stroke_width(3),
+                col.mix(0.75).stroke_width(3),
             ))
             .map_err(err)?;
         }
@@ -391,7 +488,8 @@ fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]
     component_panel(
         &a,
         s,
-        "π (dashed) and π_d (pale)",
+        "π (dashed) and π_d (solid, lighter)",
+        "π (kg m²/s)",
         0..R::ROTATIONAL,
         &actual,
         Some(&desired),
@@ -400,7 +498,8 @@ fn momenta<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]
     component_panel(
         &b,
         s,
-        "p (dashed) and p_d (pale)",
+        "p (dashed) and p_d (solid, lighter)",
+        "p (kg m/s)",
         R::ROTATIONAL..n,
         &actual,
         Some(&desired),
@@ -415,7 +514,8 @@ fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R])
     component_panel(
         &a,
         s,
-        "torque τ (N m), limits dashed",
+        "torque τ, limits dashed",
+        "τ (N m)",
         0..R::ROTATIONAL,
         &w,
         None,
@@ -424,7 +524,8 @@ fn inputs<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R])
     component_panel(
         &b,
         s,
-        "force f (N), limits dashed",
+        "force f, limits dashed",
+        "f (N)",
         R::ROTATIONAL..n,
         &w,
         None,
@@ -459,6 +560,9 @@ fn thrusters<DB: DrawingBackend, R: Record>(
             .map_err(err)?;
         c.configure_mesh()
             .x_desc("t (s)")
+            .y_desc("thrust (N)")
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(err)?;

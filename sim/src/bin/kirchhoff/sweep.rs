@@ -790,54 +790,55 @@ fn plots(dir: &Path, tally: &Tally) -> Result<Vec<String>, String> {
     {
         let root = BitMapBackend::new(&path, (900, 560)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| err(&e))?;
+        // each bin's fraction and its 95 % Clopper–Pearson interval; the axis spans the
+        // intervals, so that they show even when every fraction is near 1
+        let points: Vec<(f64, f64, f64, f64)> = count
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.0 > 0)
+            .map(|(i, c)| {
+                let (lo, hi) = kirchhoff_sim::stats::clopper_pearson(c.1, c.0, 0.95);
+                (
+                    (i as f64 + 0.5) * top / bins as f64,
+                    c.1 as f64 / c.0 as f64,
+                    lo,
+                    hi,
+                )
+            })
+            .collect();
+        let low = points.iter().fold(1.0f64, |m, p| m.min(p.2));
+        let pad = 0.08 * (1.0 - low).max(1e-3);
         let mut c = ChartBuilder::on(&root)
             .caption(
                 format!(
-                    "converged fraction against the initial attitude error ({} samples)",
+                    "converged fraction against the initial attitude error ({} samples), with 95 % intervals",
                     rows_len
                 ),
-                ("sans-serif", 20),
+                ("sans-serif", 18),
             )
             .margin(15)
             .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..top, 0.0..1.05)
+            .y_label_area_size(65)
+            .build_cartesian_2d(0.0..top, (low - pad).max(0.0)..(1.0 + pad))
             .map_err(|e| err(&e))?;
         c.configure_mesh()
             .x_desc("initial attitude error (rad)")
-            .y_desc("converged")
+            .y_desc("converged fraction")
+            .x_label_formatter(&crate::plots::tick)
+            .y_label_formatter(&crate::plots::tick)
             .draw()
             .map_err(|e| err(&e))?;
-        let w = top / bins as f64;
-        c.draw_series(
-            count
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.0 > 0)
-                .map(|(i, c)| {
-                    Rectangle::new(
-                        [
-                            (i as f64 * w, 0.0),
-                            ((i as f64 + 0.9) * w, c.1 as f64 / c.0 as f64),
-                        ],
-                        BLUE.mix(0.6).filled(),
-                    )
-                }),
-        )
-        .map_err(|e| err(&e))?;
-        // 95 % Clopper–Pearson intervals of each bin's fraction
-        c.draw_series(
-            count
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.0 > 0)
-                .map(|(i, c)| {
-                    let (lo, hi) = kirchhoff_sim::stats::clopper_pearson(c.1, c.0, 0.95);
-                    let x = (i as f64 + 0.45) * w;
-                    PathElement::new(vec![(x, lo), (x, hi)], BLACK.stroke_width(2))
-                }),
-        )
-        .map_err(|e| err(&e))?;
+        let w = 0.15 * top / bins as f64;
+        for &(x, f, lo, hi) in &points {
+            c.draw_series([
+                PathElement::new(vec![(x, lo), (x, hi)], BLACK.stroke_width(2)),
+                PathElement::new(vec![(x - w, lo), (x + w, lo)], BLACK.stroke_width(2)),
+                PathElement::new(vec![(x - w, hi), (x + w, hi)], BLACK.stroke_width(2)),
+            ])
+            .map_err(|e| err(&e))?;
+            c.draw_series(std::iter::once(Circle::new((x, f), 5, BLUE.filled())))
+                .map_err(|e| err(&e))?;
+        }
         root.present().map_err(|e| err(&e))?;
     }
     // settling times of the converged runs, over [0, horizon]
