@@ -25,6 +25,7 @@
 //! | [`record`] | what a run records of each sample: the CSV columns, the summary's numbers | |
 //! | [`report`] | a run's summary as one struct, printed by the command and returned by Python | |
 //! | [`config`] | scenario files (TOML) and run manifests (JSON), typed errors | |
+//! | [`schema`] | what each field of a scenario file and a sweep spec means (units, allowed values) | |
 //! | [`sweep`] | many runs over sampled variations, deterministic in `(seed, index)`, in shards | |
 #![forbid(unsafe_code)]
 
@@ -55,6 +56,7 @@ pub mod realistic;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod schema;
 pub mod stats;
 pub mod sweep;
 

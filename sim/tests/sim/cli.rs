@@ -755,7 +755,7 @@ fn the_planar_scenario_runs_from_the_cli() {
     );
     fails_without_writing(&["--scenario", "nope"], None, 2, "unknown scenario");
     let o = run(bin().args(["default-config", "--scenario", "cybership2-figure-eight"]));
-    assert!(stdout(&o).starts_with("scenario = \"cybership2-figure-eight\""));
+    assert!(stdout(&o).contains("\nscenario = \"cybership2-figure-eight\"\n"));
     // without --out, each scenario writes to out/NAME (here below the scratch folder)
     let o = run(bin()
         .args([

@@ -97,5 +97,5 @@ fn command(cli: Cli) -> Result<(), error::RunError> {
 fn default_config(args: &config::ScenarioArgs) -> Result<(), error::RunError> {
     use error::{Code, RunError};
     let scenario = config::scenario(args).map_err(|e| RunError::new(Code::Invalid, e))?;
-    error::print_stdout(&scenario.to_toml())
+    error::print_stdout(&kirchhoff_sim::schema::commented(&scenario.to_toml()))
 }

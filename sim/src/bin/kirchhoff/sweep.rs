@@ -283,7 +283,7 @@ pub fn sweep(a: &SweepArgs) -> Result<(), RunError> {
             ));
         }
         let text = toml::to_string(&spec).map_err(|e| invalid(e.to_string()))?;
-        return print_stdout(&text);
+        return print_stdout(&kirchhoff_sim::schema::commented(&text));
     }
     if let Some(index) = a.replay {
         return replay(&spec, index, a);
