@@ -56,6 +56,11 @@ fn write_if_changed(path: &Path, text: &str) -> Result<(), Error> {
 
 /// Generates `functions` in `f64` and `f32` into `$OUT_DIR/file` (written only if it
 /// changed), and returns its path.
+///
+/// # Errors
+///
+/// [`Error`] when a function cannot be generated (it names the function and the argument), or when
+/// the file cannot be written (`OUT_DIR` unset, a failed write).
 pub fn write(file: &str, functions: &[Function]) -> Result<PathBuf, Error> {
     let code = generate(functions, &[Precision::F64, Precision::F32])?;
     let path = out_dir(file)?.join(file);
@@ -75,11 +80,21 @@ pub fn run(file: &str, functions: &[Function]) {
 /// Writes the C99 header and source of `set` in each precision into `$OUT_DIR`
 /// (`{name}_f64.h`, `{name}_f64.c`, …, written only if they changed); returns their paths,
 /// header then source for each precision.
+///
+/// # Errors
+///
+/// [`Error`] when a function cannot be generated, the set's name is invalid, or a file cannot be
+/// written.
 pub fn write_c(set: &Declarations, precisions: &[Precision]) -> Result<Vec<PathBuf>, Error> {
     write_c_in(&out_dir(set.name())?, set, precisions)
 }
 
 /// [`write_c`] into another folder (an embedded project's source tree).
+///
+/// # Errors
+///
+/// [`Error`] when a function cannot be generated, the set's name is invalid, or a file cannot be
+/// written in `dir`.
 pub fn write_c_in(
     dir: &Path,
     set: &Declarations,

@@ -67,6 +67,11 @@ impl Declarations {
         format!("{}_{}", self.name, precision.name())
     }
     /// Checks the name and the prefix (snake case, not a keyword of Rust, C or C++).
+    ///
+    /// # Errors
+    ///
+    /// [`Error::InvalidName`] when the name or the prefix is not lower-case snake case, or is a
+    /// keyword of Rust, C or C++.
     pub fn check(&self) -> Result<(), Error> {
         check_name(&self.name, &self.name)?;
         check_name(&self.name, self.symbol_prefix())

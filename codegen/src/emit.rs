@@ -506,6 +506,10 @@ entries; the Jacobian is `n x m` for `n` outputs and `m` columns.";
 
 /// The whole generated file: one module per precision with every argument struct and function,
 /// formatted.
+///
+/// # Errors
+///
+/// [`Error`] when two functions declare argument structs of one name with different fields.
 pub fn file(functions: &[Traced], precisions: &[Precision]) -> Result<String, Error> {
     let structs = structs(functions)?;
     let mut mods = Vec::new();

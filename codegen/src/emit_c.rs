@@ -240,6 +240,10 @@ pub(crate) fn function(t: &Traced, n: &Names) -> String {
 /// The header and the source of a declaration set for one precision, named after the set
 /// (`kirchhoff_generated_f64.h` and `.c`, [`Declarations::file_stem`]): its include guard and
 /// symbol prefix are the set's, so that two sets live in one firmware.
+///
+/// # Errors
+///
+/// [`Error`] when two functions declare argument structs of one name with different fields.
 pub fn files(
     set: &Declarations,
     functions: &[Traced],

@@ -9,12 +9,20 @@ use crate::function::Function;
 use crate::trace::Traced;
 
 /// Traces every function (in order; the first error is returned).
+///
+/// # Errors
+///
+/// The first function's [`Error`] that cannot be traced ([`Function::trace`]).
 pub fn trace_all(functions: &[Function]) -> Result<Vec<Traced>, Error> {
     functions.iter().map(Function::trace).collect()
 }
 
 /// The generated Rust source of `functions`: a module per precision (`f64`, `f32`) with the
 /// argument structs and the functions.
+///
+/// # Errors
+///
+/// [`Error`] when a function cannot be traced or two argument structs of one name differ.
 pub fn generate(functions: &[Function], precisions: &[Precision]) -> Result<String, Error> {
     emit::file(&trace_all(functions)?, precisions)
 }
@@ -22,6 +30,10 @@ pub fn generate(functions: &[Function], precisions: &[Precision]) -> Result<Stri
 /// The standalone Rust file of a set for one precision (`no_std`, no dependencies): a header
 /// and [`generate`]'s source. The repository keeps the f64 export of the paper's functions as
 /// `generated/export/kirchhoff_generated_f64.rs`, for review; a test fails when it is stale.
+///
+/// # Errors
+///
+/// [`Error`] for an invalid set name, or a function that cannot be traced.
 pub fn export(set: &Declarations, precision: Precision) -> Result<String, Error> {
     set.check()?;
     let stem = set.file_stem(precision);
@@ -39,6 +51,10 @@ pub fn export(set: &Declarations, precision: Precision) -> Result<String, Error>
 
 /// The C99 header and source of a set in one precision (`{name}_f64.h` and `.c`,
 /// [`Declarations::file_stem`]); see [`emit_c`].
+///
+/// # Errors
+///
+/// [`Error`] for an invalid set name, or a function that cannot be traced.
 pub fn export_c(set: &Declarations, precision: Precision) -> Result<(String, String), Error> {
     set.check()?;
     emit_c::files(set, &trace_all(&set.functions)?, precision)
@@ -47,6 +63,10 @@ pub fn export_c(set: &Declarations, precision: Precision) -> Result<(String, Str
 /// The table `cargo run -p kirchhoff-generated-functions -- ops` prints: every function's operation count,
 /// one line each, for any declaration set. The README quotes it for the paper's functions; a
 /// test keeps the two equal.
+///
+/// # Errors
+///
+/// The first function's [`Error`] that cannot be traced.
 pub fn ops_table(functions: &[Function]) -> Result<String, Error> {
     let line = |name: &str, c: [String; 5]| {
         format!(

@@ -365,6 +365,17 @@ impl Function {
     }
 
     /// Traces the function: the graph of its outputs, simplified and factored.
+    ///
+    /// # Errors
+    ///
+    /// [`Error`] naming the function and the argument: an invalid name, a Jacobian with respect to
+    /// an unknown argument, a branch on a traced value, a division by the constant zero, a
+    /// non-finite constant, a body that panics, or an affine recomposition whose columns depend on
+    /// the argument.
+    ///
+    /// # Panics
+    ///
+    /// Never: a body's panic is caught and returned as [`Error::Panicked`].
     pub fn trace(&self) -> Result<Traced, Error> {
         let wrt = self.check()?;
         let info = &self.main.info;

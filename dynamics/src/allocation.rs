@@ -60,6 +60,12 @@ pub struct PseudoInverse<const M: usize> {
 impl<const M: usize> PseudoInverse<M> {
     /// For thrusters that can produce every wrench direction ([`Thrusters::full_rank`];
     /// [`ParameterError::ThrustersRankDeficient`] otherwise).
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`]
+    /// ([`ThrustersRankDeficient`](ParameterError::ThrustersRankDeficient))
+    /// when the thrusters cannot produce every wrench direction.
     pub fn new(thrusters: Thrusters<M>) -> Result<Self, ParameterError> {
         let (bbt, min_eigenvalue, max_eigenvalue) = thrusters.full_rank()?;
         let inv = bbt

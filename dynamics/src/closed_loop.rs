@@ -132,6 +132,11 @@ impl Default for Divergence {
 
 impl Divergence {
     /// Validated bounds.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the parameter when
+    /// it is not finite, or not positive where it must be.
     pub fn new(growth: f64, floor: f64) -> Result<Self, ParameterError> {
         if !(growth.is_finite() && growth > 1.0) {
             return Err(ParameterError::OutOfRange {
@@ -177,6 +182,11 @@ impl StepSettings {
     /// assert_eq!(s.steps(), 2); // 0.0007 s, then 0.0003 s
     /// assert!(StepSettings::new(0.0, 1.0, 1).is_err());
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the parameter when
+    /// it is not finite, or not positive where it must be.
     pub fn new(step: f64, horizon: f64, output_every: usize) -> Result<Self, ParameterError> {
         let step = positive("step", step)?;
         if !(horizon.is_finite() && horizon >= step) {
@@ -259,6 +269,12 @@ impl StepSettings {
 /// every step) or a recorded sample's `L_E` does, with [`IntegrationError::Diverged`] when a
 /// recorded `L_E` passes [`Divergence::bound`], and with [`IntegrationError::Stopped`] when
 /// `record` breaks. The sample at which `L_E` passed the bound has been recorded.
+///
+/// # Errors
+///
+/// [`IntegrationError`] when the run stops
+/// before its horizon: its state, wrench or `L_E` stops being finite, its reference does, or `L_E`
+/// passes the divergence bound (with the time and the value).
 pub fn simulate<G, P, K, T, F, const N: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
     x0: Cotangent<G, N>,
@@ -297,6 +313,11 @@ where
 
 /// Simulates with [`simulate`] or, given error-controlled settings, [`simulate_adaptive`];
 /// returns the state at the horizon and the error control's statistics, if any.
+///
+/// # Errors
+///
+/// [`IntegrationError`] when the run stops
+/// before its horizon (as [`simulate`] and [`simulate_adaptive`]).
 pub fn simulate_with<G, P, K, T, F, const N: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
     x0: Cotangent<G, N>,
@@ -410,6 +431,11 @@ impl Watch {
 /// realistic vehicle's too), saying what is not: the desired
 /// trajectory ([`IntegrationError::ReferenceNonFinite`]: an input too large for f64, not the
 /// integrator), or the state, wrench or `L_E` ([`IntegrationError::NonFinite`]).
+///
+/// # Errors
+///
+/// [`IntegrationError`] when a sample's state,
+/// wrench or `L_E` is not finite, or `L_E` passes the divergence bound.
 pub fn finite_sample<G: LieGroup<N>, const N: usize>(
     s: &Sample<G, N>,
     t: f64,
@@ -487,6 +513,11 @@ impl AdaptiveSettings {
     /// extension of the step that contains them). The first step tried is
     /// `min(1e-3, output_interval, horizon)` and the smallest allowed `1e-12 · horizon` (or the
     /// first step, if smaller).
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the parameter when
+    /// it is not finite, or not positive where it must be.
     pub fn new(
         rtol: f64,
         atol: f64,
@@ -524,6 +555,11 @@ impl AdaptiveSettings {
     }
 
     /// Checks the tolerances alone (positive and finite), as [`new`](Self::new) does.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] when a tolerance is not
+    /// finite and positive.
     pub fn check_tolerances(rtol: f64, atol: f64) -> Result<(), ParameterError> {
         positive("rtol", rtol)?;
         positive("atol", atol)?;
@@ -533,6 +569,11 @@ impl AdaptiveSettings {
     /// The same with the first step tried and the smallest step allowed:
     /// `0 < min_step ≤ initial_step`, and `min_step ≥ 1e-15 · horizon` (smaller steps do not
     /// advance the time in f64).
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] when a step is not finite
+    /// and positive, or the smallest exceeds the first.
     pub fn with_steps(mut self, initial_step: f64, min_step: f64) -> Result<Self, ParameterError> {
         let initial_step = positive("initial_step", initial_step)?;
         let min_step = positive("min_step", min_step)?;
@@ -771,6 +812,12 @@ impl core::fmt::Display for Seconds {
 /// ([`DenseStep::at`](crate::integrator::DenseStep::at), order 4).
 ///
 /// Fails as [`simulate`] does, and with [`IntegrationError::StepTooSmall`].
+///
+/// # Errors
+///
+/// [`IntegrationError`] when the run stops
+/// before its horizon: a non-finite state or reference, a divergence, or a step below the smallest
+/// allowed (the error control gave up).
 pub fn simulate_adaptive<G, P, K, T, F, const N: usize>(
     closed_loop: &ClosedLoop<'_, P, K, T, G, N>,
     x0: Cotangent<G, N>,

@@ -11,6 +11,11 @@ use kirchhoff_lie::nalgebra::{Matrix2, Matrix3, SMatrix};
 use kirchhoff_lie::{Lanes, Pack, Scalar};
 
 /// Checks `K^R_p` (symmetric, `λᵢ + λⱼ > 0`, `i ≠ j`).
+///
+/// # Errors
+///
+/// [`ParameterError`] when the matrix is not
+/// finite, not symmetric, or has two eigenvalues whose sum is not positive.
 pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> {
     finite_symmetric(k, "K^R_p")?;
     let l = sorted_eigenvalues(k, "K^R_p")?;
@@ -26,6 +31,11 @@ pub fn check_rotation_stiffness(k: &Matrix3<f64>) -> Result<(), ParameterError> 
 }
 
 /// Checks a symmetric positive-definite gain (of any size).
+///
+/// # Errors
+///
+/// [`ParameterError`] when the matrix is not
+/// finite, not symmetric or not positive definite.
 pub fn check_positive_definite<const N: usize>(
     k: &SMatrix<f64, N, N>,
     gain: &'static str,
@@ -70,6 +80,12 @@ pub struct SE3Gains<S: Scalar> {
 
 impl SE3Gains<f64> {
     /// Validated gains.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the gain when one
+    /// is not finite, not symmetric, or not positive definite (the attitude stiffness: `λᵢ + λⱼ >
+    /// 0`).
     pub fn new(
         k_rp: Matrix3<f64>,
         k_rd: Matrix3<f64>,
@@ -110,6 +126,12 @@ pub struct SO3Gains<S: Scalar> {
 
 impl SO3Gains<f64> {
     /// Validated gains.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the gain when one
+    /// is not finite, not symmetric, or not positive definite (the attitude stiffness: `λᵢ + λⱼ >
+    /// 0`).
     pub fn new(k_rp: Matrix3<f64>, k_rd: Matrix3<f64>) -> Result<Self, ParameterError> {
         check_rotation_stiffness(&k_rp)?;
         check_positive_definite(&k_rd, "K^R_d")?;
@@ -177,6 +199,12 @@ pub struct SE2Gains<S: Scalar> {
 
 impl SE2Gains<f64> {
     /// Validated gains.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the gain when one
+    /// is not finite, not symmetric, or not positive definite (the attitude stiffness: `λᵢ + λⱼ >
+    /// 0`).
     pub fn new(
         k_rp: f64,
         k_rd: f64,

@@ -19,6 +19,11 @@ pub struct Inertia<S: Scalar, const N: usize> {
 impl<const N: usize> Inertia<f64, N> {
     /// Validates `m` (finite, symmetric to `1e-12` relative, positive definite with a condition
     /// number at most [`MAX_CONDITION`], entries whose inverse is representable) and inverts it.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] when the matrix is not
+    /// finite, not symmetric, not positive definite, or too ill-conditioned to invert.
     pub fn new(m: SMatrix<f64, N, N>) -> Result<Self, ParameterError> {
         finite("inertia", m.transpose().as_slice())?;
         let scale = m.abs().max();
@@ -67,6 +72,11 @@ impl<const N: usize> Inertia<f64, N> {
 
 impl Inertia<f64, 6> {
     /// `[[J, D], [Dᵀ, M]]` from its blocks, validated.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] when the assembled matrix
+    /// is not finite, not symmetric, not positive definite, or too ill-conditioned to invert.
     pub fn from_blocks(
         j: Matrix3<f64>,
         d: Matrix3<f64>,

@@ -156,6 +156,11 @@ impl<S: Scalar> Restoring<S> {
 impl Restoring<f64> {
     /// Checks the parameters: finite, weight and buoyancy non-negative, and `c = W r_g - B r_b`
     /// finite (so the wrench and the potential are).
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the field when a
+    /// weight, buoyancy or centre is not finite, or a weight or buoyancy is negative.
     pub fn check(&self) -> Result<(), ParameterError> {
         non_negative("restoring.weight", self.weight)?;
         non_negative("restoring.buoyancy", self.buoyancy)?;
@@ -277,6 +282,11 @@ impl RestoringFeedback<f64> {
     /// A validated feedback: the model's parameters are checked, and `Credit` needs
     /// `c₃ = e₃ᵀ(W r_g - B r_b) ≥ 0` (the centre of gravity below the centre of buoyancy),
     /// without which `Ṽ` has a maximum at the identity.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] for an invalid model, or
+    /// crediting a top-heavy vehicle (`c₃ < 0`).
     pub fn new(law: RestoringLaw, model: Restoring<f64>) -> Result<Self, ParameterError> {
         model.check()?;
         if law == RestoringLaw::Credit && model.righting_stiffness() < 0.0 {

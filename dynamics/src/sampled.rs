@@ -98,6 +98,11 @@ impl SampledSettings {
     /// Checks the settings: a positive finite rate, at least one substep, a delay of at most
     /// [`MAX_DELAY`], finite non-negative noise and gain, and `λ T < 1` (the observer's
     /// discretisation is stable).
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the field when a
+    /// rate, noise, gain or delay is not finite or out of its range.
     pub fn check(&self) -> Result<(), ParameterError> {
         positive("sampling.rate", self.rate)?;
         if self.substeps == 0 {
@@ -225,6 +230,11 @@ impl<A: Allocator<8>, T: Trajectory<SE3<f64>, 6>> SampledLoop<'_, A, T> {
     /// Runs from `x0` for `samples` control periods, calling `record` at every sample (before
     /// the hold); returns the final state. Fails with the time when the state stops being
     /// finite or `record` breaks.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon: a non-finite state, reference or thrust, or a divergence.
     pub fn simulate<F: Flow>(
         &self,
         x0: &SE3Cotangent<f64>,

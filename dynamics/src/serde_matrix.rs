@@ -12,6 +12,10 @@ pub mod rows {
     use super::*;
 
     /// Serialises `m` row by row.
+    ///
+    /// # Errors
+    ///
+    /// The serializer's error.
     pub fn serialize<T, S, const R: usize, const C: usize>(
         m: &SMatrix<T, R, C>,
         s: S,
@@ -27,6 +31,10 @@ pub mod rows {
     }
 
     /// Reads `R` rows of `C` numbers.
+    ///
+    /// # Errors
+    ///
+    /// The deserializer's error, also when the rows are not all of the matrix's shape.
     pub fn deserialize<'de, T, D, const R: usize, const C: usize>(
         d: D,
     ) -> Result<SMatrix<T, R, C>, D::Error>
@@ -51,6 +59,10 @@ pub mod list {
     use super::*;
 
     /// Serialises `v` as a list.
+    ///
+    /// # Errors
+    ///
+    /// The serializer's error.
     pub fn serialize<T, S, const N: usize>(v: &SVector<T, N>, s: S) -> Result<S::Ok, S::Error>
     where
         T: Scalar + Copy + Serialize,
@@ -60,6 +72,10 @@ pub mod list {
     }
 
     /// Reads `N` numbers.
+    ///
+    /// # Errors
+    ///
+    /// The deserializer's error, also when the rows are not all of the matrix's shape.
     pub fn deserialize<'de, T, D, const N: usize>(d: D) -> Result<SVector<T, N>, D::Error>
     where
         T: Scalar + Copy + Deserialize<'de>,

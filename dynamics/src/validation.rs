@@ -226,6 +226,11 @@ impl fmt::Display for Number {
 ///     Err(ParameterError::NonFinite { index: Some(1), .. })
 /// ));
 /// ```
+///
+/// # Errors
+///
+/// [`ParameterError`] when `value` is not finite
+/// and positive.
 pub fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
@@ -239,6 +244,11 @@ pub fn positive(what: &'static str, value: f64) -> Result<f64, ParameterError> {
 }
 
 /// Checks that a parameter is non-negative and finite; returns it.
+///
+/// # Errors
+///
+/// [`ParameterError`] when `value` is not finite
+/// and at least zero.
 pub fn non_negative(what: &'static str, value: f64) -> Result<f64, ParameterError> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
@@ -253,6 +263,11 @@ pub fn non_negative(what: &'static str, value: f64) -> Result<f64, ParameterErro
 
 /// Checks that every entry is finite, naming the first that is not (by index when there are
 /// several).
+///
+/// # Errors
+///
+/// [`ParameterError`] naming the first value that
+/// is NaN or infinite.
 pub fn finite(what: &'static str, values: &[f64]) -> Result<(), ParameterError> {
     match values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         Some((i, &value)) => Err(ParameterError::NonFinite {
@@ -370,6 +385,11 @@ pub(crate) fn finite_symmetric<const N: usize>(
 
 /// A current acts on a vehicle only through its damping (in an ideal fluid a uniform current
 /// exerts no force): refuses a nonzero `current` when every damping coefficient is zero.
+///
+/// # Errors
+///
+/// [`ParameterError`] when the current is not zero
+/// and every damping coefficient is.
 pub fn current_needs_damping<'a>(
     damping: impl IntoIterator<Item = &'a f64>,
     current: &[f64],

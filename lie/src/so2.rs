@@ -114,6 +114,10 @@ impl<S: Real> SO2<S> {
     /// assert_eq!(SO2::try_from_angle(f64::INFINITY), Err(LieError::NonFinite));
     /// assert_eq!(SO2::try_from_angle(f64::NAN), Err(LieError::NonFinite));
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`] when the angle is NaN or infinite.
     pub fn try_from_angle(angle: S) -> Result<Self, LieError> {
         if !angle.is_finite() {
             return Err(LieError::NonFinite);
@@ -153,6 +157,10 @@ impl<S: Real> SO2<S> {
     /// assert!((r.re() - 0.6).abs() < 1e-15 && (r.im() - 0.8).abs() < 1e-15);
     /// assert!(SO2::from_complex(0.0_f64, 0.0).is_err());
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`] for a NaN or infinite part, [`LieError::ZeroComplex`] for zero.
     pub fn from_complex(re: S, im: S) -> Result<Self, LieError> {
         if !(re.is_finite() && im.is_finite()) {
             return Err(LieError::NonFinite);
@@ -171,6 +179,11 @@ impl<S: Real> SO2<S> {
     }
     /// A rotation from a matrix, checked: finite entries, `|RᵀR - I|ᵢⱼ ≤`
     /// [`Real::ORTHONORMAL_TOL`] and `det R > 0`. Stored as the first column.
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`], [`LieError::NotOrthonormal`] beyond the scalar's tolerance, or
+    /// [`LieError::NotRightHanded`] for a reflection.
     pub fn from_matrix(m: Matrix2<S>) -> Result<Self, LieError> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);

@@ -144,6 +144,11 @@ pub(crate) fn det3<S: Scalar>(a: &Matrix3<S>) -> S {
 impl<S: Real> SO3<S> {
     /// A rotation from a matrix, checked: finite entries, `|RᵀR - I|ᵢⱼ ≤`
     /// [`Real::ORTHONORMAL_TOL`] and `det R > 0`. The matrix is stored as given.
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`], [`LieError::NotOrthonormal`] beyond the scalar's tolerance, or
+    /// [`LieError::NotRightHanded`] for a reflection.
     pub fn from_matrix(m: Matrix3<S>) -> Result<Self, LieError> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);
@@ -185,6 +190,12 @@ impl<S: Real> SO3<S> {
     /// let n = SO3::from_matrix_normalized(m).unwrap();
     /// assert!((n.matrix() - r.matrix()).abs().max() < 1e-8);
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`], [`LieError::NotRightHanded`] (`det ≤ 0`) or
+    /// [`LieError::IllConditioned`] when the nearest rotation cannot be determined in this
+    /// precision.
     pub fn from_matrix_normalized(m: Matrix3<S>) -> Result<Self, LieError> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);
@@ -241,6 +252,10 @@ impl<S: Real> SO3<S> {
     /// let s = SO3::from_quaternion(&(q * 1e-200)).unwrap();
     /// assert!((r.matrix() - s.matrix()).abs().max() < 1e-15);
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::NonFinite`] for a NaN or infinite entry, [`LieError::ZeroQuaternion`] for zero.
     pub fn from_quaternion(q: &Quaternion<S>) -> Result<Self, LieError> {
         if !q.coords.iter().all(|x| x.is_finite()) {
             return Err(LieError::NonFinite);

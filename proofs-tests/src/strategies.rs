@@ -45,6 +45,10 @@ pub fn spd(scale: f64) -> impl Strategy<Value = Matrix3<f64>> {
 
 /// Gains satisfying the theorem, `K^R_p` symmetric (not diagonal) with one eigenvalue possibly
 /// negative but every pairwise sum positive.
+///
+/// # Panics
+///
+/// Never for the values it draws: they are positive definite by construction.
 pub fn gains() -> impl Strategy<Value = SE3Gains<f64>> {
     (
         rotation(),

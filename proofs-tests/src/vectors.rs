@@ -128,6 +128,10 @@ fn pow2(e: i64) -> BigRational {
 
 impl Quantity {
     /// The tolerance rule on one vector's output (`got` in the file's layout, as f64).
+    ///
+    /// # Panics
+    ///
+    /// When an expected value is not finite (the vector files hold finite values).
     pub fn check(&self, v: &Vector, got: &[f64], p: Precision) -> Outcome {
         let tol = match p {
             Precision::F64 => self.f64_ulps,
@@ -200,6 +204,10 @@ pub fn folder() -> PathBuf {
 }
 
 /// Every file, sorted by path.
+///
+/// # Errors
+///
+/// A message naming the file that cannot be read or parsed.
 pub fn load() -> Result<Vec<File>, String> {
     let mut paths = Vec::new();
     for dir in std::fs::read_dir(folder()).map_err(|e| e.to_string())? {
@@ -308,6 +316,10 @@ pub mod tracker {
     use kirchhoff_lie::{Cotangent, LieGroup, Momentum, Real, SE2, SE3, SO2, SO3};
 
     /// An SO(3) element from `[x, y, z, w]`.
+    ///
+    /// # Panics
+    ///
+    /// When the entries are not a rotation (a malformed vector).
     pub fn so3<S: Real>(x: &[S]) -> SO3<S> {
         SO3::from_quaternion(&Quaternion::new(x[3], x[0], x[1], x[2])).expect("a quaternion")
     }
@@ -318,6 +330,10 @@ pub mod tracker {
     }
 
     /// An SO(2) element from `[re, im]`.
+    ///
+    /// # Panics
+    ///
+    /// When the entries are not a unit complex number (a malformed vector).
     pub fn so2<S: Real>(x: &[S]) -> SO2<S> {
         SO2::from_complex(x[0], x[1]).expect("a unit complex number")
     }
@@ -352,6 +368,10 @@ pub mod tracker {
     }
 
     /// The SE(3) tracker's vector (`K^R_p` is given by its diagonal).
+    ///
+    /// # Panics
+    ///
+    /// When a field of the vector is missing or invalid (a malformed vector).
     pub fn se3_case(
         v: &Vector,
     ) -> (
@@ -366,6 +386,10 @@ pub mod tracker {
     }
 
     /// The SO(3) tracker's vector.
+    ///
+    /// # Panics
+    ///
+    /// When a field of the vector is missing or invalid (a malformed vector).
     pub fn so3_case(
         v: &Vector,
     ) -> (
@@ -379,6 +403,10 @@ pub mod tracker {
     }
 
     /// The SE(2) tracker's vector.
+    ///
+    /// # Panics
+    ///
+    /// When a field of the vector is missing or invalid (a malformed vector).
     pub fn se2_case(
         v: &Vector,
     ) -> (

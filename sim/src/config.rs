@@ -42,6 +42,10 @@ pub enum Format {
 
 impl Format {
     /// The format named by a path's extension (`.toml`, `.json`, any case).
+    ///
+    /// # Errors
+    ///
+    /// [`ConfigError::UnknownFormat`] for an extension other than `.toml` or `.json`.
     pub fn of_path(path: &Path) -> Result<Self, ConfigError> {
         let ext = path
             .extension()
@@ -149,6 +153,10 @@ impl AnyScenario {
     }
     /// The scenario's parameters as a TOML table (without its name): what a scenario file's
     /// tables and the command line's values are merged onto.
+    ///
+    /// # Panics
+    ///
+    /// Never: every scenario serialises to TOML.
     pub fn to_table(&self) -> toml::Table {
         match self {
             Self::Helix(s) => toml::Table::try_from(s),
@@ -158,6 +166,10 @@ impl AnyScenario {
         .expect("a scenario serialises")
     }
     /// The scenario as TOML (what `default-config` prints), with its name.
+    ///
+    /// # Panics
+    ///
+    /// Never: every scenario serialises to TOML.
     pub fn to_toml(&self) -> String {
         // the struct itself, so that the tables keep the schema's order
         let body = match self {
@@ -197,6 +209,10 @@ pub struct Manifest {
 
 impl Manifest {
     /// The manifest of a run of `scenario`.
+    ///
+    /// # Panics
+    ///
+    /// Never: every scenario serialises.
     pub fn new(scenario: &AnyScenario, status: Status, files: Vec<String>) -> Self {
         let value = match scenario {
             AnyScenario::Helix(s) => serde_json::to_value(s),
@@ -308,6 +324,10 @@ fn line_col(text: &str, offset: usize) -> (usize, usize) {
 
 /// The default scenario of a name as a TOML table: what a scenario file's tables are merged
 /// onto.
+///
+/// # Errors
+///
+/// [`ConfigError::Parse`] for a name that is not one of [`SCENARIOS`].
 pub fn default_table(name: &str) -> Result<toml::Table, ConfigError> {
     let s = match name {
         HELIX => AnyScenario::Helix(Scenario::paper()),
@@ -355,6 +375,11 @@ pub const RENAMED: &[(&str, &str)] = &[
 ];
 
 /// Sets the value at a dotted path (`helix.radius`), creating tables on the way.
+///
+/// # Errors
+///
+/// [`ConfigError::Parse`] when the path is not a dotted path of the table, or goes through a value
+/// that is not a table.
 pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<(), ConfigError> {
     let parse_error = |message: String| ConfigError::Parse {
         path: None,
@@ -393,6 +418,11 @@ pub fn set(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()
 
 /// The scenario of a merged table (every part of the schema is checked here: unknown keys,
 /// types, and the inertia, which is validated when read).
+///
+/// # Errors
+///
+/// [`ConfigError::Parse`] naming the table and the field of a value that does not fit the schema,
+/// or an unknown scenario.
 pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, ConfigError> {
     let error = |message: String| ConfigError::Parse {
         path: None,
@@ -466,6 +496,11 @@ pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, Config
 
 /// Parses the paper's scenario (TOML, merged onto the default: any table or field may be left
 /// out) or a manifest of it (JSON).
+///
+/// # Errors
+///
+/// [`ConfigError::Parse`] naming the line and the field of what does not parse or fit the schema,
+/// or a scenario that is not `bluerov2-helix`.
 pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
     let (name, user) = parse_table(text, format)?;
     let name = name.unwrap_or_else(default_name);
@@ -484,6 +519,10 @@ pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
 
 /// The scenario name a file gives (a top-level `scenario = "…"` in TOML, `name` in a
 /// manifest), and its tables, not yet merged onto a default.
+///
+/// # Errors
+///
+/// [`ConfigError::Parse`] with the line and column of what does not parse.
 pub fn parse_table(
     text: &str,
     format: Format,
@@ -537,12 +576,21 @@ pub fn parse_table(
 }
 
 /// Reads and parses a file of the paper's scenario, its format chosen by [`Format::of_path`].
+///
+/// # Errors
+///
+/// [`ConfigError`]: the file cannot be read (missing, not a regular file, over the size limit), has
+/// no known format, or does not parse or fit the schema.
 pub fn load(path: &Path) -> Result<Scenario, ConfigError> {
     let text = read(path)?;
     parse(&text, Format::of_path(path)?).map_err(|e| with_path(e, path))
 }
 
 /// The scenario name and the tables of a file ([`parse_table`]).
+///
+/// # Errors
+///
+/// [`ConfigError`]: the file cannot be read, has no known format, or does not parse.
 pub fn load_table(path: &Path) -> Result<(Option<String>, toml::Table), ConfigError> {
     let format = Format::of_path(path)?;
     let text = read(path)?;
@@ -558,6 +606,11 @@ fn read(path: &Path) -> Result<String, ConfigError> {
 /// before it is read: a device, a FIFO or a socket (following links: a link to `/dev/zero` is a
 /// device), or a file whose first `MAX_CONFIG_BYTES + 1` bytes show it is larger (the length the
 /// file system reports is not trusted; nothing more than that is read).
+///
+/// # Errors
+///
+/// [`ConfigError::Io`] when the file cannot be read or is not a regular file,
+/// [`ConfigError::TooLarge`] over the limit.
 pub fn read_limited(path: &Path) -> Result<String, ConfigError> {
     use std::io::Read as _;
     let io = |e: std::io::Error| ConfigError::Io {

@@ -98,6 +98,11 @@ impl PlanarScenario {
     }
 
     /// Validates every parameter and builds the run.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the first
+    /// parameter that is not finite or breaks its rule.
     pub fn build(&self) -> Result<PlanarRun, ParameterError> {
         let inertia = Inertia::new(*self.vessel.matrix())?;
         let g = &self.gains;
@@ -185,6 +190,12 @@ pub struct PlanarRun {
 impl PlanarRun {
     /// Simulates with the scenario's method, calling `record` at every output sample (as
     /// [`Run::simulate`](crate::scenario::Run::simulate)).
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon (a non-finite state or reference, a divergence, the error control giving
+    /// up).
     pub fn simulate<F: Flow>(
         &self,
         record: impl FnMut(&SE2Sample) -> F,
@@ -194,6 +205,11 @@ impl PlanarRun {
     }
 
     /// Simulates and keeps every output sample.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon.
     pub fn samples(&self) -> Result<Vec<SE2Sample>, IntegrationError> {
         let mut v = Vec::with_capacity(self.expected_samples());
         self.simulate(|s| v.push(*s))?;

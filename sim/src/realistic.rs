@@ -93,6 +93,12 @@ impl ThrusterParams {
     /// The validated thrusters: limits positive, response non-negative, positions and
     /// directions finite, directions not zero (normalised), and every wrench direction
     /// producible.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] when a thruster's
+    /// position or direction is not finite, a direction is zero, or the eight cannot produce every
+    /// wrench direction.
     pub fn thrusters(&self) -> Result<Thrusters<8>, ParameterError> {
         positive("thrusters.max_forward", self.max_forward)?;
         positive("thrusters.max_reverse", self.max_reverse)?;
@@ -362,6 +368,12 @@ impl RealisticScenario {
     }
 
     /// Validates every parameter and builds the run.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the first
+    /// parameter that is not finite or breaks its rule (including a control period that is not a
+    /// whole number of plant steps).
     pub fn build(&self) -> Result<RealisticRun, ParameterError> {
         let run = self.base().build()?;
         let i = &self.integrator;
@@ -443,6 +455,11 @@ impl RealisticRun {
     /// Fails as the ideal model's drivers do: when a recorded sample is not finite (before it
     /// is recorded), when its `L_E` passes the [`Divergence`] bound (after), or when `record`
     /// breaks.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon (a non-finite state, reference or thrust, or a divergence).
     pub fn simulate<F: Flow>(
         &self,
         mut record: impl FnMut(&RealisticSample) -> F,
@@ -538,6 +555,11 @@ pub struct Cost {
 
 impl RealisticRun {
     /// Flies the run and measures its [`Cost`]; fails as [`simulate`](Self::simulate) does.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon.
     pub fn cost(&self) -> Result<Cost, IntegrationError> {
         let half = self.samples as f64 / self.settings.rate / 2.0;
         let (mut peak, mut sum_sq, mut rows) = (0.0f64, 0.0, 0usize);

@@ -48,6 +48,10 @@ pub trait Record: Copy {
     }
 
     /// Writes one CSV row, through `buf` (cleared first, so one buffer serves a whole run).
+    ///
+    /// # Errors
+    ///
+    /// The writer's I/O error.
     fn row(&self, buf: &mut Vec<f64>, out: &mut impl Write) -> std::io::Result<()> {
         buf.clear();
         self.values(buf);

@@ -86,6 +86,11 @@ impl IntegratorParams {
     /// The validated fixed-step settings (the output times of either method) and, for
     /// `rkmk45`, the error-controlled ones. The tolerances are validated whatever the method,
     /// so that every manifest replays.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the integrator's
+    /// field that is not finite or out of its range.
     pub fn settings(&self) -> Result<(StepSettings, Option<AdaptiveSettings>), ParameterError> {
         let i = self;
         let mut settings = StepSettings::new(i.step, i.horizon, i.output_every)?;
@@ -153,6 +158,11 @@ impl Default for ControllerParams {
 impl ControllerParams {
     /// The validated restoring term, with the plant's weight and buoyancy unless
     /// `restoring_model` is given.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] for an invalid restoring
+    /// model, or crediting a top-heavy vehicle.
     pub fn feedback(
         &self,
         plant: &ModelTerms<f64>,
@@ -164,6 +174,11 @@ impl ControllerParams {
     }
 
     /// The controller of a run: the tracker in the chosen frame with the restoring term.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] for an invalid restoring
+    /// model, or crediting a top-heavy vehicle.
     pub fn controller(
         &self,
         tracker: &SE3Tracker<f64>,
@@ -269,6 +284,11 @@ impl Scenario {
     }
 
     /// Validates every parameter and builds the run.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the first
+    /// parameter that is not finite or breaks its rule.
     pub fn build(&self) -> Result<Run, ParameterError> {
         // re-validated: fields may have been set after reading
         let inertia = Inertia::new(*self.vehicle.matrix())?;
@@ -378,6 +398,12 @@ impl Run {
     /// the horizon and, for the error-controlled method, its step statistics. Fails when the
     /// run diverges ([`Divergence`]), the error control gives up, or `record` breaks; the
     /// samples recorded until then are valid.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon (a non-finite state or reference, a divergence, the error control giving
+    /// up).
     pub fn simulate<F: Flow>(
         &self,
         record: impl FnMut(&SE3Sample) -> F,
@@ -393,6 +419,11 @@ impl Run {
 
     /// Simulates with the error-controlled RKMK 5(4) and the given settings, whatever the
     /// scenario's method, calling `record` at every output sample.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon.
     pub fn simulate_adaptive<F: Flow>(
         &self,
         adaptive: &AdaptiveSettings,
@@ -408,6 +439,11 @@ impl Run {
     }
 
     /// Simulates and keeps every output sample.
+    ///
+    /// # Errors
+    ///
+    /// [`IntegrationError`] when the run stops
+    /// before its horizon.
     pub fn samples(&self) -> Result<Vec<SE3Sample>, IntegrationError> {
         let mut v = Vec::with_capacity(self.expected_samples());
         self.simulate(|s| v.push(*s))?;

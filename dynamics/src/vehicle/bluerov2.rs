@@ -32,6 +32,10 @@ pub const QUADRATIC_DAMPING: [f64; 6] = [1.55, 1.55, 1.55, 18.18, 21.66, 36.99];
 pub const WRENCH_LIMITS: [f64; 6] = [44.5, 28.8, 30.2, 113.0, 113.0, 160.0];
 
 /// The paper's inertia `[[J, D], [Dᵀ, M]]`.
+///
+/// # Panics
+///
+/// Never: the preset's blocks are symmetric positive definite (the crate's tests check it).
 pub fn inertia() -> Inertia<f64, 6> {
     let d = skew(&Vector3::from(D_VECTOR));
     Inertia::from_blocks(

@@ -36,6 +36,10 @@ pub const WRENCH_LIMITS: [f64; 3] = [1.5, 2.0, 1.5];
 
 /// The inertia, rotation first `(r, u, v)`:
 /// `[[I_z - N_ṙ, 0, m x_g], [0, m - X_u̇, 0], [m x_g, 0, m - Y_v̇]]`.
+///
+/// # Panics
+///
+/// Never: the preset's matrix is symmetric positive definite (the crate's tests check it).
 pub fn inertia() -> Inertia<f64, 3> {
     let c = MASS * X_G;
     Inertia::new(Matrix3::new(

@@ -59,6 +59,12 @@ impl<const M: usize> Thrusters<M> {
     /// Checks that the thrusters can produce every wrench direction: the eigenvalues of
     /// `B Bᵀ` positive and within [`MAX_CONDITION`] of each other; returns `B Bᵀ` and its
     /// smallest and largest eigenvalues.
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`]
+    /// ([`ThrustersRankDeficient`](crate::validation::ParameterError::ThrustersRankDeficient)) when
+    /// the allocation matrix does not have rank 6.
     pub fn full_rank(&self) -> Result<(Matrix6<f64>, f64, f64), ParameterError> {
         let b = self.allocation_matrix();
         let bbt = b * b.transpose();

@@ -52,6 +52,10 @@ pub fn firmware_dir() -> PathBuf {
 }
 
 /// Builds the firmware (release, LTO) into `target/firmware`; returns the ELF's path.
+///
+/// # Errors
+///
+/// The command that installs what is missing (the target, `llvm-tools`), or the build's own error.
 pub fn build_firmware() -> Result<PathBuf, String> {
     let target_dir = repository().join("target/firmware");
     let out = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
@@ -84,6 +88,11 @@ pub fn build_firmware() -> Result<PathBuf, String> {
 /// Runs the firmware on `qemu-system-arm -machine mps2-an386` (at most `timeout`) and parses
 /// its output; an error if the emulator is missing, the firmware fails or prints something
 /// unexpected.
+///
+/// # Errors
+///
+/// The command that installs `qemu-system-arm` when it cannot run, or what went wrong: a timeout, a
+/// failed exit, output that does not parse.
 pub fn run_firmware(elf: &Path, timeout: Duration) -> Result<Report, String> {
     let mut child = Command::new("qemu-system-arm")
         .args([
@@ -253,6 +262,10 @@ pub fn runtime_bytes(symbols: &[(String, usize)]) -> usize {
 /// The footprint table (`cargo run -p kirchhoff-generated-functions -- footprint` prints it; the README
 /// quotes it): operations, and flash and stack bytes of every generated function in f32 and
 /// f64 on the Cortex-M4F. Builds and runs the firmware.
+///
+/// # Errors
+///
+/// What [`build_firmware`] and [`run_firmware`] return when the firmware cannot be built or run.
 pub fn footprint_table() -> Result<String, String> {
     let elf = build_firmware()?;
     let report = run_firmware(&elf, Duration::from_secs(120))?;

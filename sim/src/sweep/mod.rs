@@ -271,6 +271,11 @@ impl SweepSpec {
     /// soft.base.ideal.gains.k_xd *= -1.0; // not positive definite
     /// assert!(soft.check().is_err());
     /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`ParameterError`] naming the sweep's field
+    /// (`sweep max_angle`, …) or the base scenario's that breaks its rule.
     pub fn check(&self) -> Result<(), ParameterError> {
         for (what, v) in [
             ("sweep max_angle", self.max_angle),
@@ -354,6 +359,10 @@ impl SweepSpec {
     /// The scenario a row flies: the base with the row's variation (its perturbation, gains,
     /// current, restoring errors, the plant's inertia, the horizon and method, and for the
     /// realistic vehicle its noise seed). `kirchhoff sweep --replay INDEX` simulates it.
+    ///
+    /// # Errors
+    ///
+    /// A message when the row's inertia scaling makes the plant's inertia invalid.
     pub fn scenario_of(&self, row: &SweepRow) -> Result<SampleScenario, String> {
         if self.realistic {
             // each sample its own measurement noise, from (seed, index)
