@@ -118,16 +118,28 @@ fn time_range<R: Record>(s: &[R]) -> std::ops::Range<f64> {
     0.0..s.last().map_or(1.0, |l| l.t().max(1e-9))
 }
 
-fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
-    let pts: Vec<(f64, f64)> = s
+/// `log10` of a positive quantity, a zero as `-300`.
+fn log10(v: f64) -> f64 {
+    v.max(1e-300).log10()
+}
+
+/// A curve of `(t, value)` points, its colour and its legend's label (if any).
+type Curve<'a> = (Vec<(f64, f64)>, RGBColor, Option<&'a str>);
+
+/// Curves of `log10` values against time, the labelled ones named in a legend.
+fn log_plot<DB: DrawingBackend, R: Record>(
+    root: &DrawingArea<DB, Shift>,
+    s: &[R],
+    caption: &str,
+    y_desc: &str,
+    curves: Vec<Curve<'_>>,
+) -> Res {
+    let (lo, hi) = curves
         .iter()
-        .map(|x| (x.t(), x.lyapunov().max(1e-300).log10()))
-        .collect();
-    let (lo, hi) = pts
-        .iter()
+        .flat_map(|c| &c.0)
         .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
     let mut c = ChartBuilder::on(root)
-        .caption("Lyapunov function log10 L_E(t)", ("sans-serif", 26))
+        .caption(caption, ("sans-serif", 26))
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(60)
@@ -135,57 +147,70 @@ fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R
         .map_err(err)?;
     c.configure_mesh()
         .x_desc("t (s)")
-        .y_desc("log10 L (L in J)")
+        .y_desc(y_desc)
         .x_label_formatter(&tick)
         .y_label_formatter(&tick)
         .label_style(("sans-serif", 16))
         .draw()
         .map_err(err)?;
-    c.draw_series(LineSeries::new(pts, BLUE.stroke_width(2)))
-        .map_err(err)?;
+    let mut legend = false;
+    for (points, col, label) in curves {
+        let drawn = c
+            .draw_series(LineSeries::new(points, col.stroke_width(2)))
+            .map_err(err)?;
+        if let Some(label) = label {
+            drawn
+                .label(label)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], col.stroke_width(2)));
+            legend = true;
+        }
+    }
+    if legend {
+        c.configure_series_labels()
+            .label_font(("sans-serif", 16))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+    }
     Ok(())
+}
+
+fn lyapunov<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
+    let points = s.iter().map(|x| (x.t(), log10(x.lyapunov()))).collect();
+    log_plot(
+        root,
+        s,
+        "Lyapunov function log10 L_E(t)",
+        "log10 L (L in J)",
+        vec![(points, BLUE, None)],
+    )
 }
 
 /// The position error (m) and the attitude error (rad) against time, on a log scale.
 fn tracking_error<DB: DrawingBackend, R: Record>(root: &DrawingArea<DB, Shift>, s: &[R]) -> Res {
-    let log = |v: f64| v.max(1e-300).log10();
-    let pos: Vec<(f64, f64)> = s.iter().map(|x| (x.t(), log(x.errors().0))).collect();
-    let att: Vec<(f64, f64)> = s.iter().map(|x| (x.t(), log(x.errors().1))).collect();
-    let (lo, hi) = pos
-        .iter()
-        .chain(&att)
-        .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p.1), b.max(p.1)));
-    let mut c = ChartBuilder::on(root)
-        .caption("Tracking error against time", ("sans-serif", 26))
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(time_range(s), (lo.floor() - 0.5)..(hi.ceil() + 0.5))
-        .map_err(err)?;
-    c.configure_mesh()
-        .x_desc("t (s)")
-        .y_desc("log10 of the error")
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 16))
-        .draw()
-        .map_err(err)?;
-    let red = RGBColor(200, 30, 30);
-    c.draw_series(LineSeries::new(pos, red.stroke_width(2)))
-        .map_err(err)?
-        .label("position error |x - x_d| (m)")
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], red.stroke_width(2)));
-    c.draw_series(LineSeries::new(att, BLUE.stroke_width(2)))
-        .map_err(err)?
-        .label("attitude error |log(R_d^T R)| (rad)")
-        .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], BLUE.stroke_width(2)));
-    c.configure_series_labels()
-        .label_font(("sans-serif", 16))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    let error = |k: usize| -> Vec<(f64, f64)> {
+        s.iter()
+            .map(|x| {
+                let e = x.errors();
+                (x.t(), log10(if k == 0 { e.0 } else { e.1 }))
+            })
+            .collect()
+    };
+    log_plot(
+        root,
+        s,
+        "Tracking error against time",
+        "log10 of the error",
+        vec![
+            (
+                error(0),
+                RGBColor(200, 30, 30),
+                Some("position error |x - x_d| (m)"),
+            ),
+            (error(1), BLUE, Some("attitude error |log(R_d^T R)| (rad)")),
+        ],
+    )
 }
 
 fn bounds(v: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
