@@ -81,9 +81,20 @@ proptest! {
     fn jacobians_equal_dual_numbers_and_finite_differences(x in state(), d in desired(), t in tracker()) {
         let a = Args::new(&x, &d, &t);
         let (u, jac) = a.control_law_jacobian();
-        // the value here is recomposed from the Jacobian (u is affine in x, π, p)
-        close(&u, t.control(&x, &d).wrench.0.as_slice(), 1e-13).map_err(TestCaseError::fail)?;
-        close(&u, &a.control_law(), 1e-14).map_err(TestCaseError::fail)?;
+        // the value here is recomposed from the Jacobian (u is affine in x, π, p); it, the
+        // generated u and the generic one are each within the bounds of
+        // `control_law_is_within_ulps_of_the_exact_value` (64, 32 and 64 ulps of the scale) of
+        // the exact u. Two forms are not compared with each other: their errors add.
+        let exact = a.exact_control_law();
+        let generic = t.control(&x, &d).wrench;
+        for (what, value, bound) in [
+            ("recomposed u", &u[..], 64.0),
+            ("generated u", &a.control_law()[..], 32.0),
+            ("generic u", generic.0.as_slice(), 64.0),
+        ] {
+            let e = ulps_of_scale(value, &exact, f64::EPSILON);
+            prop_assert!(e <= bound, "{what}: {e:.1} ulps of the exact u");
+        }
         let (dd, dt) = (d.cast(), t.cast());
         let h = 1e-3;
         for j in 0..12 {
@@ -115,8 +126,22 @@ proptest! {
         let a = Args::new(&x, &d, &t);
         let (f, jac) = kirchhoff_generated::f64::closed_loop_jacobian(&a.tracking());
         let f1 = kirchhoff_generated::f64::closed_loop(&a.tracking());
-        close(&f, &f1, 1e-14).map_err(TestCaseError::fail)?;
-        close(&f, &closed_loop(&x, &d, &t), 1e-13).map_err(TestCaseError::fail)?;
+        // each form against the exact vector field (the generic code over ℚ), in ulps of its
+        // scale; worst seen in 3,000 random cases: 26 (the value beside the Jacobian), 61 (the
+        // closed loop alone), 12 (the generic code)
+        let exact: Vec<f64> = kirchhoff_proofs::rational::Q::scope(|| {
+            use kirchhoff_proofs::rational::Q;
+            let xq = kirchhoff_lie::Cotangent::new(x.q.cast::<Q>(), x.p.cast::<Q>());
+            closed_loop(&xq, &d.cast::<Q>(), &t.cast::<Q>()).iter().map(|v| v.to_f64()).collect()
+        });
+        for (what, value, bound) in [
+            ("closed_loop_jacobian's value", &f[..], 64.0),
+            ("closed_loop", &f1[..], 128.0),
+            ("generic closed loop", &closed_loop(&x, &d, &t)[..], 32.0),
+        ] {
+            let e = ulps_of_scale(value, &exact, f64::EPSILON);
+            prop_assert!(e <= bound, "{what}: {e:.1} ulps of the exact vector field");
+        }
         let (dd, dt) = (d.cast(), t.cast());
         for j in 0..12 {
             let col: Vec<f64> = (0..12).map(|r| jac[r][j]).collect();
