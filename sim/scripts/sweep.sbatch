@@ -7,6 +7,7 @@
 #SBATCH --job-name=kirchhoff-sweep
 #SBATCH --cpus-per-task=2
 set -euo pipefail
-: "${SPEC:?the sweep's spec file}" "${SHARDS:?the number of shards, the array's size}"
+: "${SPEC:?set SPEC to the spec file of the sweep}"
+: "${SHARDS:?set SHARDS to the number of shards, the size of the array}"
 "${KIRCHHOFF:-kirchhoff}" sweep --spec "$SPEC" \
     --shard "${SLURM_ARRAY_TASK_ID}/${SHARDS}" --out "${OUT:-shards}/${SLURM_ARRAY_TASK_ID}"

@@ -143,6 +143,21 @@ impl PlanarScenario {
                 requirement: "non-negative",
             });
         }
+        // the damping dissipates when its symmetric part is positive semidefinite (Fossen's D
+        // need not be symmetric); the SE(3) scenario's diagonal damping is non-negative likewise
+        let sym = (t.linear_damping + t.linear_damping.transpose()) * 0.5;
+        let lowest = kirchhoff_dynamics::validation::symmetric_eigenvalues(&sym)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        let scale = sym.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if lowest < -1e-12 * scale {
+            return Err(ParameterError::OutOfRange {
+                what: "model_terms.linear_damping",
+                value: lowest,
+                requirement: "a symmetric part that is positive semidefinite (the lowest \
+                              eigenvalue is given): the damping must dissipate",
+            });
+        }
         current_needs_damping(
             t.linear_damping.iter().chain(&t.quadratic_damping),
             t.current.as_slice(),

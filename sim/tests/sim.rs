@@ -5,6 +5,7 @@ mod sim {
     pub mod architecture;
     pub mod cli;
     pub mod docs;
+    pub mod hostile;
     pub mod lever_arm;
     pub mod robustness;
     pub mod sampled;

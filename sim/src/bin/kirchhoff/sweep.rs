@@ -190,7 +190,11 @@ fn spec_of(a: &SweepArgs) -> Result<SweepSpec, RunError> {
         let base = if spec.realistic {
             AnyScenario::Realistic(spec.base.realistic)
         } else {
-            AnyScenario::Helix(spec.base.ideal)
+            // each sample flies the sweep's method, so the base's tolerances are checked
+            // against it (`--set integrator.rtol=…` applies to an rkmk45 sweep)
+            let mut ideal = spec.base.ideal;
+            ideal.integrator.method = spec.method;
+            AnyScenario::Helix(ideal)
         };
         match crate::config::scenario_over(&base_args, Some(&base)).map_err(invalid)? {
             AnyScenario::Helix(s) => spec.base.ideal = s,
@@ -289,6 +293,15 @@ pub fn sweep(a: &SweepArgs) -> Result<(), RunError> {
         return replay(&spec, index, a);
     }
     let (k, n) = shard_of(&a.shard)?;
+    // a shard with no sample would exit 0 and leave a set that sweep-merge refuses
+    if n > spec.samples {
+        return Err(invalid(format!(
+            "--shard {k}/{n}: the sweep has {} samples, so {n} shards leave some empty; use at \
+             most {} shards (and an array of that size)",
+            spec.samples,
+            spec.samples.max(1)
+        )));
+    }
     crate::output::check_limits(run, None)?;
     let count = spec.shard(k, n).len();
     check_size(count, run)?;
@@ -656,6 +669,25 @@ pub fn merge(a: &MergeArgs) -> Result<(), RunError> {
         .out
         .clone()
         .ok_or_else(|| invalid("sweep-merge needs --out DIR for the merged sweep"))?;
+    // the merged folder replaces --out as a whole: it must be none of the shards, lie inside
+    // none and hold none
+    let resolved = resolved(&out);
+    for shard in &a.shards {
+        let s = resolved_existing(shard);
+        if resolved.starts_with(&s) || s.starts_with(&resolved) {
+            return Err(invalid(format!(
+                "--out {} is or {} the shard {}: the merge would replace its own input; give \
+                 another folder",
+                out.display(),
+                if resolved.starts_with(&s) {
+                    "lies inside"
+                } else {
+                    "holds"
+                },
+                shard.display()
+            )));
+        }
+    }
     let mut parts = a
         .shards
         .iter()
@@ -771,6 +803,34 @@ pub fn horizon_warning(spec: &SweepSpec) -> Option<String> {
             crate::output::seconds(spec.horizon)
         )
     })
+}
+
+/// A path made absolute with its links resolved, as far as it exists.
+fn resolved_existing(p: &Path) -> PathBuf {
+    std::fs::canonicalize(p).unwrap_or_else(|_| std::path::absolute(p).unwrap_or(p.to_path_buf()))
+}
+
+/// [`resolved_existing`] of the deepest existing ancestor, joined with the rest of `p` (an
+/// output folder need not exist yet).
+fn resolved(p: &Path) -> PathBuf {
+    let abs = std::path::absolute(p).unwrap_or(p.to_path_buf());
+    let mut rest = Vec::new();
+    let mut at = abs.as_path();
+    loop {
+        if let Ok(c) = std::fs::canonicalize(at) {
+            return rest
+                .iter()
+                .rev()
+                .fold(c, |acc: PathBuf, part| acc.join(part));
+        }
+        match (at.parent(), at.file_name()) {
+            (Some(parent), Some(name)) => {
+                rest.push(name.to_os_string());
+                at = parent;
+            }
+            _ => return abs,
+        }
+    }
 }
 
 /// A row of `sweep.csv` read back ([`SweepRow::parse`]).

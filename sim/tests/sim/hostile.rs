@@ -1,0 +1,198 @@
+//! Inputs a hostile user tries (issue-style probes): each refused before anything is written,
+//! or honoured, never silently misread.
+
+use super::cli::{Scratch, bin, run, stderr};
+use std::path::Path;
+
+fn refused(o: &std::process::Output, expect: &str) {
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(o));
+    assert!(
+        stderr(o).contains(expect),
+        "{:?} lacks {expect:?}",
+        stderr(o)
+    );
+}
+
+/// More shards than samples would leave empty shards that exit 0 and a set the merge refuses:
+/// refused at the start.
+#[test]
+fn shards_the_sweep_cannot_fill_are_refused() {
+    let s = Scratch::new("shards");
+    for k in 0..5 {
+        let out = s.join(&format!("k{k}"));
+        let o = run(bin()
+            .args([
+                "sweep",
+                "--samples",
+                "3",
+                "--horizon",
+                "1",
+                "--shard",
+                &format!("{k}/5"),
+                "--out",
+            ])
+            .arg(&out));
+        refused(&o, "the sweep has 3 samples, so 5 shards leave some empty");
+        assert!(!out.exists());
+    }
+    let o = run(bin()
+        .args([
+            "sweep",
+            "--samples",
+            "3",
+            "--horizon",
+            "1",
+            "--no-plots",
+            "--shard",
+            "2/3",
+            "--out",
+        ])
+        .arg(s.join("ok")));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// A sweep flies its own method: `--set integrator.rtol` applies to an rkmk45 sweep (the
+/// default), and is refused for an rkmk4 one.
+#[test]
+fn a_sweep_takes_the_tolerances_of_its_method() {
+    let s = Scratch::new("sweep-rtol");
+    let o = run(bin()
+        .args([
+            "sweep",
+            "--samples",
+            "1",
+            "--horizon",
+            "1",
+            "--no-plots",
+            "--set",
+            "integrator.rtol=1e-3",
+            "--out",
+        ])
+        .arg(s.join("a")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let spec = s.file(
+        "rk4.toml",
+        "samples = 1\nhorizon = 1.0\nmethod = \"rkmk4\"\n",
+    );
+    let o = run(bin()
+        .args([
+            "sweep",
+            "--no-plots",
+            "--set",
+            "integrator.rtol=1e-3",
+            "--spec",
+        ])
+        .arg(&spec)
+        .arg("--out")
+        .arg(s.join("b")));
+    refused(&o, "the fixed-step rkmk4 does not use them");
+}
+
+/// `sweep-merge` refuses an `--out` that is one of its shards, lies inside one or holds one,
+/// and leaves the shards as they were.
+#[test]
+fn a_merge_never_replaces_its_own_input() {
+    let s = Scratch::new("merge-into-input");
+    let shard = |k: usize| {
+        let d = s.join(&format!("u/a{k}"));
+        let o = run(bin()
+            .args([
+                "sweep",
+                "--samples",
+                "4",
+                "--horizon",
+                "1",
+                "--no-plots",
+                "--shard",
+                &format!("{k}/2"),
+                "--out",
+            ])
+            .arg(&d));
+        assert!(o.status.success(), "{}", stderr(&o));
+        d
+    };
+    let (a0, a1) = (shard(0), shard(1));
+    let before = std::fs::read(a0.join("sweep.csv")).unwrap();
+    for out in [
+        a0.clone(),
+        a0.join("inner"),
+        s.join("u"),
+        s.join("u/a1/../a0"),
+    ] {
+        let o = run(bin()
+            .arg("sweep-merge")
+            .arg(&a0)
+            .arg(&a1)
+            .arg("--out")
+            .arg(&out));
+        refused(&o, "the merge would replace its own input");
+    }
+    assert_eq!(std::fs::read(a0.join("sweep.csv")).unwrap(), before);
+    let o = run(bin()
+        .arg("sweep-merge")
+        .arg(&a0)
+        .arg(&a1)
+        .args(["--no-plots", "--out"])
+        .arg(s.join("merged")));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// The job file's guards: without SPEC or SHARDS it stops at once, saying which.
+#[test]
+fn the_slurm_job_file_checks_its_variables() {
+    let job = Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/sweep.sbatch");
+    for (env, missing) in [(vec![], "SPEC"), (vec![("SPEC", "x.toml")], "SHARDS")] {
+        let o = std::process::Command::new("bash")
+            .arg(&job)
+            .env_clear()
+            .env("PATH", std::env::var("PATH").unwrap_or_default())
+            .envs(env)
+            .output()
+            .unwrap();
+        assert!(!o.status.success());
+        assert!(
+            stderr(&o).contains(&format!("set {missing} to")),
+            "{}",
+            stderr(&o)
+        );
+    }
+}
+
+/// The planar vessel's damping is validated like the SE(3) one: a negative or
+/// non-dissipative linear damping is refused before the run, naming the field.
+#[test]
+fn the_planar_damping_must_dissipate() {
+    let s = Scratch::new("planar-damping");
+    for damping in [
+        "[[-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]",
+        "[[1.0, 5.0, 0.0], [-5.0, 1.0, 0.0], [0.0, 0.0, -0.5]]",
+    ] {
+        let o = run(bin()
+            .args([
+                "--scenario",
+                "cybership2-figure-eight",
+                "--horizon",
+                "1",
+                "--set",
+            ])
+            .arg(format!("model_terms.linear_damping={damping}"))
+            .arg("--out")
+            .arg(s.join("x")));
+        refused(&o, "model_terms.linear_damping");
+        assert!(!s.join("x").exists());
+    }
+    // a coupling that does not dissipate (a skew part) beside a positive diagonal is accepted
+    let o = run(bin()
+        .args([
+            "--scenario",
+            "cybership2-figure-eight",
+            "--horizon",
+            "1",
+            "--no-plots",
+            "--set",
+        ])
+        .arg("model_terms.linear_damping=[[1.0, 5.0, 0.0], [-5.0, 1.0, 0.0], [0.0, 0.0, 1.0]]")
+        .arg("--out")
+        .arg(s.join("y")));
+    assert!(o.status.success(), "{}", stderr(&o));
+}
