@@ -206,7 +206,11 @@ pub fn large_angle<S: Real>(w: &nalgebra::Vector3<S>) -> (S, nalgebra::Vector3<S
         .fold(S::zero(), |m, x| if x.abs() > m { x.abs() } else { m });
     let scaled = w / m;
     let n = scaled.dot(&scaled).sqrt();
-    (m * n, scaled / n)
+    // beyond the scalar's range (`|ω|` up to `√3` times its largest finite value) the angle is
+    // not representable, and its remainder modulo 2π was lost long before (an ulp there is
+    // about 1e292): the axis is kept exactly and the angle saturates at the largest component
+    let theta = m * n;
+    (if theta.is_finite() { theta } else { m }, scaled / n)
 }
 
 /// `(sin θ, 1 - cos θ)` for the large-angle forms: `1 - cos θ = 2 sin²(θ/2)`, no cancellation.

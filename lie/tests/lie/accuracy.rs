@@ -308,6 +308,26 @@ fn so3_exp_is_a_rotation_at_every_finite_angle() {
     }
 }
 
+/// A rotation vector whose norm exceeds the largest f64 (each component finite) still gives a
+/// rotation about its axis: the angle saturates, the axis is exact.
+#[test]
+fn so3_exp_is_a_rotation_where_the_norm_overflows() {
+    for w in [
+        Vector3::new(f64::MAX, f64::MAX, 0.0),
+        Vector3::new(f64::MAX, -f64::MAX, f64::MAX),
+        Vector3::new(-f64::MAX, 1.0, 0.0),
+    ] {
+        let m = *SO3::exp(&Twist(w)).matrix();
+        assert!(m.iter().all(|x| x.is_finite()), "{w}: {m}");
+        let deviation = (m.transpose() * m - Matrix3::identity()).abs().max();
+        assert!(deviation < 1e-14, "{w}: |RᵀR - I| = {deviation:e}");
+        let axis = w / f64::MAX;
+        let axis = axis / axis.norm();
+        assert!((m * axis - axis).abs().max() < 1e-14, "{w}: the axis moved");
+        assert!(m.determinant() > 0.0);
+    }
+}
+
 /// SE(3): the translation `J_l(ω) v` at large angles tends to the component of `v` along the
 /// axis, `x = (u·v) u + O(|v|/θ)`; checked to that bound, and on both sides of the switch to
 /// round-off of each other.
@@ -403,4 +423,53 @@ fn a_half_turn_logs_to_plus_pi() {
     // just below the negative real axis: the angle is near -π however atan2 rounds it
     assert!(SO2::from_complex(-1.0, -1e-300).unwrap().angle() < 0.0);
     assert!(SO2::from_complex(-1.0f32, -1e-20).unwrap().angle() < 0.0);
+}
+
+/// Where `J_l` is singular (a rotation angle of `2πk`, `k ≠ 0`) the checked inverses refuse;
+/// elsewhere they return the closed form, and it inverts `J`. SO(3), SE(3) and SE(2) alike.
+#[test]
+fn jacobian_inverses_refuse_where_the_jacobian_is_singular() {
+    use kirchhoff_lie::nalgebra::{Vector3 as V3, Vector6};
+    use kirchhoff_lie::{LieError, LieJacobians, SE2, SE3};
+    let tau = 2.0 * std::f64::consts::PI;
+    let singular = |r: Result<(), LieError>| matches!(r, Err(LieError::SingularJacobian { .. }));
+    for k in [1.0, 2.0, -3.0] {
+        let w = oblique() * (k * tau);
+        assert!(
+            singular(SO3::try_left_jacobian_inverse(&Twist(w)).map(|_| ())),
+            "SO3 at {k}·2π"
+        );
+        assert!(singular(
+            SO3::try_right_jacobian_inverse(&Twist(w)).map(|_| ())
+        ));
+        let u6 = Twist(Vector6::new(w[0], w[1], w[2], 0.3, -0.2, 0.1));
+        assert!(
+            singular(SE3::try_left_jacobian_inverse(&u6).map(|_| ())),
+            "SE3 at {k}·2π"
+        );
+        assert!(singular(SE3::try_right_jacobian_inverse(&u6).map(|_| ())));
+        let u3 = Twist(V3::new(k * tau, 0.3, -0.2));
+        assert!(
+            singular(SE2::try_left_jacobian_inverse(&u3).map(|_| ())),
+            "SE2 at {k}·2π"
+        );
+    }
+    for theta in [
+        0.0,
+        1e-8,
+        1.0,
+        3.1,
+        std::f64::consts::PI,
+        4.0,
+        tau - 1e-3,
+        tau + 1e-3,
+    ] {
+        let u = Twist(oblique() * theta);
+        let inv = SO3::try_left_jacobian_inverse(&u).unwrap_or_else(|e| panic!("θ = {theta}: {e}"));
+        assert_eq!(inv, SO3::left_jacobian_inverse(&u));
+        let r = (SO3::left_jacobian(&u) * inv - Matrix3::identity())
+            .abs()
+            .max();
+        assert!(r < 1e-8, "θ = {theta}: {r:e}");
+    }
 }
