@@ -33,15 +33,6 @@ pub enum LieError {
     },
     /// The last row of a homogeneous 4x4 matrix is not `(0, 0, 0, 1)`.
     NotHomogeneous,
-    /// `J(u)` is singular, or too close to singular for its inverse to mean anything in this
-    /// precision (SO(3), SE(3) and SE(2) within about `√ε` of rotation angles `2πk`, `k ≠ 0`).
-    SingularJacobian {
-        /// The condition estimate `N max|J| max|J⁻¹|` of the closed forms (infinite where the
-        /// inverse does not invert `J` to `√ε`, or an entry is not finite).
-        condition: f64,
-        /// The largest accepted, `1/√ε` of the scalar.
-        limit: f64,
-    },
 }
 
 impl fmt::Display for LieError {
@@ -67,11 +58,6 @@ impl fmt::Display for LieError {
                 f,
                 "matrix is too ill-conditioned for a nearest rotation: condition number \
                  {condition:e} > {limit:e}"
-            ),
-            Self::SingularJacobian { condition, limit } => write!(
-                f,
-                "the Jacobian of exp is singular here (a rotation angle of 2πk, k ≠ 0): its \
-                 condition estimate {condition:e} > {limit:e}"
             ),
             Self::NotHomogeneous => {
                 write!(

@@ -6,7 +6,6 @@
 //! `Ad*_X = (Ad_X)ᵀ`, `ad*_u = (ad_u)ᵀ`, so `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩`.
 
 use crate::algebra::{Momentum, Twist};
-use crate::error::LieError;
 use crate::scalar::{Real, Scalar};
 use nalgebra::SMatrix;
 
@@ -112,33 +111,6 @@ pub trait LieGroup<const N: usize>: Copy + core::fmt::Debug {
     }
 }
 
-/// `inv` if `j` is well enough conditioned for it to mean something (a condition estimate
-/// `N max|J| max|J⁻¹|` of at most `1/√ε`, and `inv` inverting `j` to `√ε`), else
-/// [`LieError::SingularJacobian`].
-fn checked_inverse<S: Real, const N: usize>(
-    j: SMatrix<S, N, N>,
-    inv: SMatrix<S, N, N>,
-) -> Result<SMatrix<S, N, N>, LieError> {
-    let limit = 1.0 / libm::sqrt(S::EPSILON);
-    // a NaN (an overflow) counts as infinite, which `f64::max` would skip
-    let largest = |m: &SMatrix<S, N, N>| {
-        m.iter().map(|x| x.to_f64().abs()).fold(0.0f64, |m, a| {
-            if a.is_nan() { f64::INFINITY } else { m.max(a) }
-        })
-    };
-    let residual = largest(&(j * inv - SMatrix::<S, N, N>::identity()));
-    let condition = if residual <= 1.0 / limit {
-        N as f64 * largest(&j) * largest(&inv)
-    } else {
-        f64::INFINITY
-    };
-    if condition <= limit {
-        Ok(inv)
-    } else {
-        Err(LieError::SingularJacobian { condition, limit })
-    }
-}
-
 /// Groups with closed-form Jacobians of `exp` (Solà's `J_r`, `J_l`).
 ///
 /// `exp(u + δ) ≈ exp(u) exp(J_r(u) δ) ≈ exp(J_l(u) δ) exp(u)`; `J_l(u) = Σₖ ad_uᵏ/(k+1)!`,
@@ -165,49 +137,6 @@ pub trait LieJacobians<const N: usize>: LieGroup<N> {
         Self::Scalar: Real,
     {
         Self::left_jacobian_inverse(&-*u)
-    }
-    /// [`left_jacobian_inverse`](Self::left_jacobian_inverse), checked: where `J_l(u)` is
-    /// singular (rotation angles `2πk`, `k ≠ 0`, on SO(3), SE(3) and SE(2)) the closed form
-    /// returns a finite matrix with entries near `1/ε`. This refuses it when the condition
-    /// estimate `N max|J_l| max|J_l⁻¹|` exceeds `1/√ε` (within about `√ε` rad of `2πk`), or
-    /// the inverse does not invert `J_l` to `√ε`.
-    ///
-    /// ```
-    /// use kirchhoff_lie::{LieError, LieJacobians, SO3, Twist};
-    /// use kirchhoff_lie::nalgebra::Vector3;
-    /// let near = Twist(Vector3::new(0.0, 0.0, 1.0));
-    /// assert!(SO3::try_left_jacobian_inverse(&near).is_ok());
-    /// let turn = Twist(Vector3::new(0.0, 0.0, 2.0 * std::f64::consts::PI));
-    /// assert!(matches!(
-    ///     SO3::try_left_jacobian_inverse(&turn),
-    ///     Err(LieError::SingularJacobian { .. })
-    /// ));
-    /// ```
-    ///
-    /// # Errors
-    ///
-    /// [`LieError::SingularJacobian`] where `J_l(u)` is singular to the scalar's precision.
-    fn try_left_jacobian_inverse(
-        u: &Twist<Self::Scalar, N>,
-    ) -> Result<SMatrix<Self::Scalar, N, N>, LieError>
-    where
-        Self::Scalar: Real,
-    {
-        checked_inverse(Self::left_jacobian(u), Self::left_jacobian_inverse(u))
-    }
-    /// [`right_jacobian_inverse`](Self::right_jacobian_inverse), checked as
-    /// [`try_left_jacobian_inverse`](Self::try_left_jacobian_inverse).
-    ///
-    /// # Errors
-    ///
-    /// [`LieError::SingularJacobian`] where `J_r(u)` is singular to the scalar's precision.
-    fn try_right_jacobian_inverse(
-        u: &Twist<Self::Scalar, N>,
-    ) -> Result<SMatrix<Self::Scalar, N, N>, LieError>
-    where
-        Self::Scalar: Real,
-    {
-        checked_inverse(Self::right_jacobian(u), Self::right_jacobian_inverse(u))
     }
 }
 

@@ -202,3 +202,10 @@ def test_indexing_errors() -> None:
     with pytest.raises(TypeError, match="integer or a slice"):
         x["a"]
     assert x[-1].shape == () and x[::2].shape == (2,)
+
+
+def test_exp_is_a_rotation_where_the_norm_of_its_vector_overflows() -> None:
+    big = np.finfo(np.float64).max
+    r = k.SO3.exp(np.array([big, big, 0.0])).as_matrix()
+    assert np.all(np.isfinite(r))
+    assert np.allclose(r @ r.T, np.eye(3), atol=1e-14)

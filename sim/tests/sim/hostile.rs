@@ -1,4 +1,4 @@
-//! Inputs a hostile user tries (issue-style probes): each refused before anything is written,
+//! Inputs a hostile user tries: each refused before anything is written,
 //! or honoured, never silently misread.
 
 use super::cli::{Scratch, bin, run, stderr};
