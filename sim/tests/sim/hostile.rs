@@ -2,16 +2,8 @@
 //! or honoured, never silently misread.
 
 use super::cli::{Scratch, bin, run, stderr};
+use super::trust::refused;
 use std::path::Path;
-
-fn refused(o: &std::process::Output, expect: &str) {
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(o));
-    assert!(
-        stderr(o).contains(expect),
-        "{:?} lacks {expect:?}",
-        stderr(o)
-    );
-}
 
 /// More shards than samples would leave empty shards that exit 0 and a set the merge refuses:
 /// refused at the start.

@@ -30,7 +30,7 @@ fn read(p: &Path) -> String {
 }
 
 /// Refused with exit 2 before anything is written, the message containing `expect`.
-fn refused(o: &Output, expect: &str) {
+pub(crate) fn refused(o: &Output, expect: &str) {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(o));
     assert!(
         stderr(o).contains(expect),
