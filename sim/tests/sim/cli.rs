@@ -225,7 +225,7 @@ fn a_short_run_writes_every_output_and_repeats_from_its_manifest() {
         assert!(m.len() > 100, "{f} is empty");
     }
     // nothing but the outputs: no temporary folder is left beside them
-    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    assert_eq!(names(&s.0), ["out"]);
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
@@ -516,7 +516,7 @@ fn closed_or_full_stdout_is_an_error() {
         stderr(&o)
     );
     assert_eq!(snapshot(&out), before);
-    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    assert_eq!(names(&s.0), ["out"]);
 }
 
 /// Runs whose output would be unreasonably large are refused before they start.
@@ -583,13 +583,13 @@ fn failed_writes_leave_the_previous_results_intact() {
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains("trajectory.csv"), "{}", stderr(&o));
     assert_eq!(snapshot(&out), before);
-    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    assert_eq!(names(&s.0), ["out"]);
     // the CSV fits, a plot does not: the error names the plot
     let o = run_with_file_limit(100, &["--horizon", "0.4"], &out);
     assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     assert!(stderr(&o).contains(".png"), "{}", stderr(&o));
     assert_eq!(snapshot(&out), before);
-    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    assert_eq!(names(&s.0), ["out"]);
     // a complete run without plots replaces the whole set: no old plots beside new data
     let o = run(bin()
         .args(["--horizon", "0.3", "--no-plots", "--out"])
@@ -609,8 +609,12 @@ fn output_folders_are_locked_and_protected() {
         .arg(&out));
     assert!(o.status.success(), "{}", stderr(&o));
     let before = snapshot(&out);
+    // a run removes its lock file when it ends
+    assert_eq!(names(&s.0), ["out"]);
     // another run holds the lock
     let lock = File::options()
+        .create(true)
+        .truncate(false)
         .write(true)
         .open(s.join(".out.lock"))
         .unwrap();

@@ -188,3 +188,122 @@ fn the_planar_damping_must_dissipate() {
         .arg(s.join("y")));
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// Waits until the run writing `out` has created its temporary folder beside it (the run is
+/// under way), or panics after a minute.
+fn wait_for_staging(out: &Path) {
+    let parent = out.parent().unwrap();
+    let prefix = format!(".{}.tmp-", out.file_name().unwrap().to_str().unwrap());
+    let start = std::time::Instant::now();
+    while !std::fs::read_dir(parent)
+        .unwrap()
+        .flatten()
+        .any(|e| e.file_name().to_str().unwrap().starts_with(&prefix))
+    {
+        assert!(start.elapsed().as_secs() < 60, "the run never started");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+}
+
+/// A file or folder put into `--out` while a run is going, whether the folder held a previous
+/// run or did not exist yet, and whether the run is a simulation or a sweep, is never deleted:
+/// the run exits 2 naming it, the folder keeps it (and the previous results), and the new
+/// results are kept beside it.
+#[test]
+fn entries_added_during_a_run_are_never_deleted() {
+    let s = Scratch::new("mid-run");
+    let simulation = ["--horizon", "20", "--step", "1e-4", "--no-plots", "--out"];
+    let sweep = [
+        "sweep",
+        "--samples",
+        "8",
+        "--horizon",
+        "30",
+        "--no-plots",
+        "--out",
+    ];
+    for (k, (args, previous)) in [
+        (&simulation[..], true),
+        (&simulation[..], false),
+        (&sweep[..], true),
+        (&sweep[..], false),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let out = s.join(&format!("out{k}"));
+        if previous {
+            let o = run(bin().args(args).arg(&out));
+            assert!(o.status.success(), "{}", stderr(&o));
+        }
+        let before = if previous {
+            super::cli::snapshot(&out)
+        } else {
+            Vec::new()
+        };
+        let child = bin()
+            .args(args)
+            .arg(&out)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        wait_for_staging(&out);
+        std::fs::create_dir_all(out.join("d")).unwrap();
+        std::fs::write(out.join("notes.txt"), "mine").unwrap();
+        let o = child.wait_with_output().unwrap();
+        refused(&o, "changed while the run was going and was not replaced");
+        // it names what it found: the new folder (no manifest yet) or one of the entries
+        let e = stderr(&o);
+        assert!(
+            e.contains("notes.txt") || e.contains("/d,") || e.contains("no kirchhoff manifest"),
+            "{e}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+            "mine"
+        );
+        assert!(out.join("d").is_dir());
+        std::fs::remove_dir(out.join("d")).unwrap();
+        std::fs::remove_file(out.join("notes.txt")).unwrap();
+        let after = super::cli::snapshot(&out);
+        assert_eq!(after, before, "the previous results changed");
+        let kept = s.join(&format!("out{k}.new-{}", o_pid(&o)));
+        assert!(kept.join("manifest.json").is_file(), "{}", stderr(&o));
+    }
+}
+
+/// The process id in a refusal's "the new results ... are in NAME.new-PID".
+fn o_pid(o: &std::process::Output) -> String {
+    let e = stderr(o);
+    let at = e.rfind(".new-").expect("names where the results are");
+    e[at + 5..]
+        .chars()
+        .take_while(char::is_ascii_digit)
+        .collect()
+}
+
+/// A run killed before it finished leaves its temporary folder `.NAME.tmp-PID`; the next run
+/// into the same folder removes such orphans (it holds the lock, so none belongs to a live run)
+/// and leaves every other entry, and its own lock file, alone.
+#[test]
+fn orphaned_temporary_folders_are_removed_by_the_next_run() {
+    let s = Scratch::new("orphans");
+    for d in [
+        ".out.tmp-4000000",
+        ".out.tmp-77.old",
+        ".out.tmp-x",
+        ".other.tmp-5",
+    ] {
+        std::fs::create_dir(s.join(d)).unwrap();
+        std::fs::write(s.join(d).join("trajectory.csv"), "t\n").unwrap();
+    }
+    let o = run(bin()
+        .args(["--horizon", "0.1", "--no-plots", "--out"])
+        .arg(s.join("out")));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        super::cli::names(&s.0),
+        [".other.tmp-5", ".out.tmp-x", "out"]
+    );
+}

@@ -461,7 +461,7 @@ fn a_file_size_limit_is_a_failed_write() {
     assert_eq!(o.status.code(), Some(3), "{:?} {}", o.status, stderr(&o));
     assert!(stderr(&o).contains("trajectory.csv"), "{}", stderr(&o));
     assert_eq!(snapshot(&out), before);
-    assert_eq!(names(&s.0), [".out.lock", "out"]);
+    assert_eq!(names(&s.0), ["out"]);
     // and a sweep's table
     let o = run_with_file_limit(
         4,
