@@ -242,10 +242,12 @@ pub enum ConfigError {
         /// The system's message.
         message: String,
     },
-    /// The file is larger than [`MAX_CONFIG_BYTES`].
+    /// The file is larger than it may be ([`MAX_CONFIG_BYTES`] for a scenario or sweep file).
     TooLarge {
         /// The file.
         path: String,
+        /// The most bytes it may have.
+        limit: u64,
     },
     /// The extension is neither `.toml` nor `.json`.
     UnknownFormat {
@@ -269,11 +271,9 @@ impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Self::Io { path, message } => write!(f, "cannot read {path}: {message}"),
-            Self::TooLarge { path } => write!(
-                f,
-                "{path} has more than the {MAX_CONFIG_BYTES} bytes a scenario or sweep file may \
-                 have"
-            ),
+            Self::TooLarge { path, limit } => {
+                write!(f, "{path} has more than the {limit} bytes it may have")
+            }
             Self::UnknownFormat { path } => write!(
                 f,
                 "{path}: unknown format; a scenario file ends in .toml (a scenario) or .json (a \
@@ -550,7 +550,7 @@ pub fn parse_table(
             Ok((name, user))
         }
         Format::Json => {
-            let m = serde_json::from_str::<Manifest>(text).map_err(|e| {
+            let m = json_without_duplicates::<Manifest>(text).map_err(|e| {
                 // serde_json's Display appends " at line L column C"; keep only the message
                 let full = e.to_string();
                 let message = match full.rfind(" at line ") {
@@ -602,45 +602,93 @@ fn read(path: &Path) -> Result<String, ConfigError> {
     read_limited(path)
 }
 
-/// Reads a regular file of at most [`MAX_CONFIG_BYTES`] as UTF-8 text. Anything else is refused
-/// before it is read: a device, a FIFO or a socket (following links: a link to `/dev/zero` is a
-/// device), or a file whose first `MAX_CONFIG_BYTES + 1` bytes show it is larger (the length the
-/// file system reports is not trusted; nothing more than that is read).
+impl From<crate::files::FileError> for ConfigError {
+    fn from(e: crate::files::FileError) -> Self {
+        match e {
+            crate::files::FileError::Io { path, message } => Self::Io { path, message },
+            crate::files::FileError::TooLarge { path, limit } => Self::TooLarge { path, limit },
+        }
+    }
+}
+
+/// Parses JSON into `T`, refusing an object that gives a key twice (where `T` holds a
+/// free-form value, `serde_json` would keep the last one silently).
+///
+/// ```
+/// use kirchhoff_sim::config::json_without_duplicates;
+/// let e = json_without_duplicates::<serde_json::Value>(r#"{"a": 1, "a": 2}"#).unwrap_err();
+/// assert!(e.to_string().contains("the key `a` is given twice"));
+/// ```
+///
+/// # Errors
+///
+/// What does not parse as `T`, or a key given twice, with its line and column.
+pub fn json_without_duplicates<T: serde::de::DeserializeOwned>(
+    text: &str,
+) -> Result<T, serde_json::Error> {
+    serde_json::from_str::<NoDuplicates>(text)?;
+    serde_json::from_str(text)
+}
+
+/// Any JSON value, checked for keys given twice in its objects.
+struct NoDuplicates;
+
+impl<'de> serde::Deserialize<'de> for NoDuplicates {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_any(NoDuplicates)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for NoDuplicates {
+    type Value = NoDuplicates;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, _: bool) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_i64<E>(self, _: i64) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_u64<E>(self, _: u64) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_f64<E>(self, _: f64) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_str<E>(self, _: &str) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_unit<E>(self) -> Result<Self, E> {
+        Ok(self)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut a: A) -> Result<Self, A::Error> {
+        while a.next_element::<NoDuplicates>()?.is_some() {}
+        Ok(self)
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut a: A) -> Result<Self, A::Error> {
+        let mut seen = std::collections::BTreeSet::new();
+        while let Some(k) = a.next_key::<String>()? {
+            if !seen.insert(k.clone()) {
+                return Err(serde::de::Error::custom(format!(
+                    "the key `{k}` is given twice"
+                )));
+            }
+            a.next_value::<NoDuplicates>()?;
+        }
+        Ok(self)
+    }
+}
+
+/// Reads a scenario or sweep file: a regular file of at most [`MAX_CONFIG_BYTES`], as UTF-8
+/// text ([`crate::files::Bounded`]).
 ///
 /// # Errors
 ///
 /// [`ConfigError::Io`] when the file cannot be read or is not a regular file,
 /// [`ConfigError::TooLarge`] over the limit.
 pub fn read_limited(path: &Path) -> Result<String, ConfigError> {
-    use std::io::Read as _;
-    let io = |e: std::io::Error| ConfigError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    };
-    let meta = std::fs::metadata(path).map_err(io)?;
-    if !meta.is_file() {
-        return Err(ConfigError::Io {
-            path: path.display().to_string(),
-            message: "not a regular file (a scenario or sweep file is read from a file, not from \
-                      a device, a pipe or a folder)"
-                .into(),
-        });
-    }
-    let mut bytes = Vec::new();
-    std::fs::File::open(path)
-        .map_err(io)?
-        .take(MAX_CONFIG_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > MAX_CONFIG_BYTES {
-        return Err(ConfigError::TooLarge {
-            path: path.display().to_string(),
-        });
-    }
-    String::from_utf8(bytes).map_err(|e| ConfigError::Io {
-        path: path.display().to_string(),
-        message: format!("not UTF-8 text ({e})"),
-    })
+    Ok(crate::files::Bounded::open(path, MAX_CONFIG_BYTES)?.text()?)
 }
 
 fn with_path(e: ConfigError, path: &Path) -> ConfigError {

@@ -51,6 +51,7 @@ mod guides {
 }
 
 pub mod config;
+pub mod files;
 pub mod planar;
 pub mod realistic;
 pub mod record;

@@ -11,5 +11,6 @@ mod sim {
     pub mod sampled;
     pub mod scenario;
     pub mod statistics;
+    pub mod tamper;
     pub mod trust;
 }

@@ -307,3 +307,112 @@ fn orphaned_temporary_folders_are_removed_by_the_next_run() {
         [".other.tmp-5", ".out.tmp-x", "out"]
     );
 }
+
+/// Every file the command reads goes through one bounded reader: a link to `/dev/zero`, a FIFO
+/// and an oversized file or line are refused, for a scenario file (TOML or a JSON manifest), a
+/// sweep file, and a shard's manifest and table given to `sweep-merge`, without hanging or
+/// reading them whole.
+#[test]
+fn every_input_is_read_within_a_limit() {
+    let s = Scratch::new("bounded-inputs");
+    let fifo = |p: &Path| {
+        assert!(
+            std::process::Command::new("mkfifo")
+                .arg(p)
+                .status()
+                .unwrap()
+                .success()
+        );
+    };
+    let zero = |p: &Path| std::os::unix::fs::symlink("/dev/zero", p).unwrap();
+    // a JSON manifest as a scenario file
+    let z = s.join("zero.json");
+    zero(&z);
+    let f = s.join("fifo.json");
+    fifo(&f);
+    let big = s.file(
+        "big.json",
+        &format!("{{\"generator\": \"{}\"}}", "x".repeat(2 << 20)),
+    );
+    for (p, why) in [
+        (&z, "not a regular file"),
+        (&f, "not a regular file"),
+        (&big, "more than the 1048576 bytes"),
+    ] {
+        refused(
+            &run(bin().arg("--config").arg(p).arg("--out").arg(s.join("x"))),
+            why,
+        );
+    }
+    // a shard's manifest and table
+    let shard = |k: usize| {
+        let d = s.join(&format!("s{k}"));
+        let o = run(bin()
+            .args([
+                "sweep",
+                "--samples",
+                "4",
+                "--horizon",
+                "1",
+                "--no-plots",
+                "--shard",
+            ])
+            .arg(format!("{k}/2"))
+            .arg("--out")
+            .arg(&d));
+        assert!(o.status.success(), "{}", stderr(&o));
+        d
+    };
+    let (s0, s1) = (shard(0), shard(1));
+    let merge = |d: &Path| {
+        let start = std::time::Instant::now();
+        let o = run(bin()
+            .arg("sweep-merge")
+            .arg(d)
+            .arg(&s1)
+            .args(["--no-plots", "--out"])
+            .arg(s.join("merged")));
+        assert!(start.elapsed().as_secs() < 20, "the merge took too long");
+        o
+    };
+    let line = |n: usize| "1".repeat(n);
+    for (file, make, why) in [
+        ("manifest.json", 0, "not a regular file"),
+        ("manifest.json", 1, "not a regular file"),
+        ("manifest.json", 2, "more than the 1048576 bytes"),
+        ("sweep.csv", 0, "not a regular file"),
+        ("sweep.csv", 1, "not a regular file"),
+        ("sweep.csv", 2, "bytes it may have"),
+        ("sweep.csv", 3, "bytes it may have"),
+    ] {
+        let d = s.join(&format!("t-{file}-{make}"));
+        std::fs::create_dir_all(&d).unwrap();
+        for (name, bytes) in super::cli::snapshot(&s0) {
+            std::fs::write(d.join(name), bytes).unwrap();
+        }
+        let p = d.join(file);
+        std::fs::remove_file(&p).unwrap();
+        match make {
+            0 => zero(&p),
+            1 => fifo(&p),
+            // far more bytes than the manifest's rows can take (50 MB), in short lines
+            2 => std::fs::write(
+                &p,
+                format!("{}\n", line(100)).repeat(if file == "sweep.csv" {
+                    500_000
+                } else {
+                    20_000
+                }),
+            )
+            .unwrap(),
+            // one 300 MB line would be read whole by an unbounded reader; 20 MB shows it
+            _ => {
+                let header = std::fs::read_to_string(s0.join("sweep.csv")).unwrap();
+                let header = header.lines().next().unwrap().to_string();
+                std::fs::write(&p, format!("{header}\n{}\n", line(20 << 20))).unwrap();
+            }
+        }
+        refused(&merge(&d), why);
+    }
+    assert!(merge(&s0).status.success());
+}

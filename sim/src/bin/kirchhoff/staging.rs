@@ -325,11 +325,11 @@ fn foreign_entry(dir: &Path, shown: &Path) -> Result<(), String> {
 /// The files a kirchhoff manifest (of a run or of a sweep) says its run wrote, the manifest
 /// itself included; `None` when the file is missing, too large or not such a manifest.
 fn written_files(path: &Path) -> Option<Vec<String>> {
-    let meta = std::fs::symlink_metadata(path).ok()?;
-    if !meta.is_file() || meta.len() > kirchhoff_sim::config::MAX_CONFIG_BYTES {
+    if !std::fs::symlink_metadata(path).ok()?.is_file() {
         return None;
     }
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()?;
+    let text = kirchhoff_sim::config::read_limited(path).ok()?;
+    let v: serde_json::Value = kirchhoff_sim::config::json_without_duplicates(&text).ok()?;
     if !v["generator"]
         .as_str()
         .is_some_and(|g| g.starts_with("kirchhoff "))

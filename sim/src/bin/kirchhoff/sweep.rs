@@ -6,14 +6,16 @@ use crate::error::{Code, RunError, io_err, print_stdout};
 use crate::staging::Staging;
 use clap::Args;
 use kirchhoff_sim::config::AnyScenario;
+use kirchhoff_sim::files::Bounded;
 use kirchhoff_sim::stats::fraction_with_interval;
 use kirchhoff_sim::sweep::{ANGLE_BINS, SETTLING_BINS, SampleScenario, Tally, TallyReport};
 use kirchhoff_sim::sweep::{SweepRow, SweepSpec};
 use plotters::prelude::*;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use sha2::Digest as _;
 use std::fs::File;
-use std::io::{BufRead as _, BufReader, BufWriter, IsTerminal as _, Write as _};
+use std::io::{BufWriter, IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -77,6 +79,27 @@ pub struct SweepManifest {
     /// certificate's coverage, the worst samples).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub statistics: Option<TallyReport>,
+    /// The SHA-256 of the sweep's canonical JSON ([`spec_sha256`]): a manifest whose sweep
+    /// was edited no longer matches it.
+    #[serde(default)]
+    pub spec_sha256: Option<String>,
+    /// The SHA-256 of `sweep.csv`, byte for byte: `sweep-merge` joins only rows that are the
+    /// ones this run wrote.
+    #[serde(default)]
+    pub table_sha256: Option<String>,
+}
+
+/// The SHA-256 of a sweep's JSON, in hex.
+fn spec_sha256(spec: &SweepSpec) -> String {
+    hex(&sha2::Sha256::digest(
+        serde_json::to_string(spec)
+            .expect("a sweep serialises")
+            .as_bytes(),
+    ))
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 fn invalid(m: impl Into<String>) -> RunError {
@@ -232,6 +255,7 @@ const MAX_ROW_BYTES: usize = SweepRow::MAX_BYTES;
 struct Table {
     path: PathBuf,
     out: BufWriter<File>,
+    hash: sha2::Sha256,
 }
 
 impl Table {
@@ -241,23 +265,28 @@ impl Table {
         let mut t = Self {
             out: BufWriter::with_capacity(1 << 16, file),
             path,
+            hash: sha2::Sha256::new(),
         };
         t.line(&SweepRow::header())?;
         Ok(t)
     }
     fn line(&mut self, l: &str) -> Result<(), RunError> {
+        self.hash.update(l.as_bytes());
+        self.hash.update(b"\n");
         self.out
             .write_all(l.as_bytes())
             .and_then(|()| self.out.write_all(b"\n"))
             .map_err(|e| io_err("write", &self.path, e))
     }
-    fn finish(self) -> Result<(), RunError> {
+    /// Flushes the table to disk; returns its SHA-256.
+    fn finish(self) -> Result<String, RunError> {
         let path = self.path;
         self.out
             .into_inner()
             .map_err(|e| io_err("write", &path, e.error()))?
             .sync_all()
-            .map_err(|e| io_err("write", &path, e))
+            .map_err(|e| io_err("write", &path, e))?;
+        Ok(hex(&self.hash.finalize()))
     }
 }
 
@@ -360,8 +389,16 @@ pub fn sweep(a: &SweepArgs) -> Result<(), RunError> {
     }
     bar.finish_and_clear();
     let wall = t0.elapsed();
-    table.finish()?;
-    let files = finish(&staging, &spec, (k, n), &tally, n == 1, !run.no_plots)?;
+    let table = table.finish()?;
+    let files = finish(
+        &staging,
+        &spec,
+        (k, n),
+        &tally,
+        &table,
+        n == 1,
+        !run.no_plots,
+    )?;
     publish(
         staging,
         &summary(&spec, (k, n), &tally, Some(wall), &out, &files),
@@ -440,6 +477,7 @@ fn finish(
     spec: &SweepSpec,
     shard: (usize, usize),
     tally: &Tally,
+    table_sha256: &str,
     whole: bool,
     plotted: bool,
 ) -> Result<Vec<String>, RunError> {
@@ -454,6 +492,8 @@ fn finish(
         rows: tally.rows,
         files: files.clone(),
         statistics: Some(tally.report()),
+        spec_sha256: Some(spec_sha256(spec)),
+        table_sha256: Some(table_sha256.to_string()),
     };
     let path = staging.path("manifest.json");
     let text =
@@ -616,45 +656,91 @@ pub struct MergeArgs {
     pub shards: Vec<PathBuf>,
 }
 
-/// One shard being merged: its manifest and its rows, read line by line.
+/// One shard being merged: its manifest and its rows, read line by line (each line within
+/// [`MAX_ROW_BYTES`], the file within its manifest's row count of them), hashed as they are
+/// read, and tallied.
 struct ShardReader {
+    dir: PathBuf,
     manifest: SweepManifest,
     csv: PathBuf,
-    lines: std::io::Lines<BufReader<File>>,
+    file: Bounded,
+    hash: sha2::Sha256,
+    tally: Tally,
 }
 
 impl ShardReader {
     fn open(dir: &Path) -> Result<Self, RunError> {
         let m = dir.join("manifest.json");
         let text = kirchhoff_sim::config::read_limited(&m).map_err(|e| invalid(e.to_string()))?;
-        let manifest: SweepManifest =
-            serde_json::from_str(&text).map_err(|e| invalid(format!("{}: {e}", m.display())))?;
+        let manifest: SweepManifest = kirchhoff_sim::config::json_without_duplicates(&text)
+            .map_err(|e| invalid(format!("{}: {e}", m.display())))?;
         let csv = dir.join("sweep.csv");
-        let file =
-            File::open(&csv).map_err(|e| invalid(format!("cannot read {}: {e}", csv.display())))?;
-        let mut lines = BufReader::new(file).lines();
-        match lines.next() {
-            Some(Ok(h)) if h == SweepRow::header() => {}
-            _ => {
-                return Err(invalid(format!(
-                    "{} does not start with the header of a sweep table",
-                    csv.display()
-                )));
-            }
-        }
-        Ok(Self {
+        let header = SweepRow::header();
+        let limit = (header.len() + 1) as u64
+            + (manifest.rows as u64).saturating_mul(MAX_ROW_BYTES as u64 + 1);
+        let file = Bounded::open(&csv, limit).map_err(|e| invalid(e.to_string()))?;
+        let mut shard = Self {
+            dir: dir.to_path_buf(),
+            tally: Tally::new(&manifest.spec),
             manifest,
             csv,
-            lines,
-        })
-    }
-    /// The next row, or `None` at the end of the table.
-    fn next(&mut self) -> Result<Option<String>, RunError> {
-        match self.lines.next() {
-            None => Ok(None),
-            Some(Ok(l)) => Ok(Some(l)),
-            Some(Err(e)) => Err(invalid(format!("cannot read {}: {e}", self.csv.display()))),
+            file,
+            hash: sha2::Sha256::new(),
+        };
+        if shard.next()?.as_deref() != Some(header.as_str()) {
+            return Err(invalid(format!(
+                "{} does not start with the header of a sweep table",
+                shard.csv.display()
+            )));
         }
+        Ok(shard)
+    }
+    /// The next line, or `None` at the end of the table.
+    fn next(&mut self) -> Result<Option<String>, RunError> {
+        let line = self
+            .file
+            .line(MAX_ROW_BYTES.max(SweepRow::header().len()))
+            .map_err(|e| invalid(e.to_string()))?;
+        if let Some(l) = &line {
+            self.hash.update(l.as_bytes());
+            self.hash.update(b"\n");
+        }
+        Ok(line)
+    }
+    /// Checks, at the end of the table, that the rows are the ones the manifest's run wrote
+    /// (their hash) under the manifest's sweep (its hash), and that the manifest's statistics
+    /// are those of the rows.
+    fn check_bound(&self) -> Result<(), RunError> {
+        let m = &self.manifest;
+        let (Some(spec_hash), Some(table_hash)) = (&m.spec_sha256, &m.table_sha256) else {
+            return Err(invalid(format!(
+                "{}: the manifest has no hashes of its sweep and rows (it was written by an \
+                 older kirchhoff, or edited); run the shard again",
+                self.dir.display()
+            )));
+        };
+        if *spec_hash != spec_sha256(&m.spec) {
+            return Err(invalid(format!(
+                "{}: the manifest's sweep is not the one its run flew (spec_sha256 does not \
+                 match): the manifest was edited",
+                self.dir.display()
+            )));
+        }
+        if *table_hash != hex(&self.hash.clone().finalize()) {
+            return Err(invalid(format!(
+                "{}: the rows are not the ones this shard's run wrote (table_sha256 does not \
+                 match): the table was edited or comes from another run",
+                self.csv.display()
+            )));
+        }
+        let report = |r: &TallyReport| serde_json::to_value(r).ok();
+        if m.statistics.as_ref().map(report) != Some(report(&self.tally.report())) {
+            return Err(invalid(format!(
+                "{}: the manifest's statistics are not those of its rows",
+                self.dir.display()
+            )));
+        }
+        Ok(())
     }
 }
 
@@ -770,6 +856,7 @@ pub fn merge(a: &MergeArgs) -> Result<(), RunError> {
         }
         table.line(&line)?;
         tally.push(&row);
+        p.tally.push(&row);
     }
     for p in &mut parts {
         if p.next()?.is_some() {
@@ -780,9 +867,10 @@ pub fn merge(a: &MergeArgs) -> Result<(), RunError> {
                 spec.samples
             )));
         }
+        p.check_bound()?;
     }
-    table.finish()?;
-    let files = finish(&staging, &spec, (0, 1), &tally, true, !run.no_plots)?;
+    let table = table.finish()?;
+    let files = finish(&staging, &spec, (0, 1), &tally, &table, true, !run.no_plots)?;
     publish(
         staging,
         &summary(&spec, (0, 1), &tally, None, &out, &files),
