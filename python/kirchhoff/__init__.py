@@ -79,8 +79,35 @@ __all__ = [
 ]
 
 
-def _json(config: dict[str, Any] | None) -> str | None:
-    return None if config is None else json.dumps(config, allow_nan=False)
+def _non_finite(value: Any, at: str) -> str | None:
+    """The path of the first NaN or infinity in a config, or None."""
+    if isinstance(value, float) and not np.isfinite(value):
+        return f"{at} = {value}"
+    if isinstance(value, dict):
+        for k, v in value.items():
+            found = _non_finite(v, f"{at}[{k!r}]")
+            if found:
+                return found
+    if isinstance(value, (list, tuple)):
+        for i, v in enumerate(value):
+            found = _non_finite(v, f"{at}[{i}]")
+            if found:
+                return found
+    return None
+
+
+def _json(config: dict[str, Any] | None, what: str = "config") -> str | None:
+    """A config dict as JSON: ``None`` stays ``None``; anything but a dict is a ``TypeError``
+    (a list would be read as the fields in order), a NaN or an infinity a ``ValueError`` naming
+    its key."""
+    if config is None:
+        return None
+    if not isinstance(config, dict):
+        raise TypeError(f"{what}: expected a dict of its fields, got {type(config).__name__} {config!r:.80}")
+    found = _non_finite(config, what)
+    if found:
+        raise ValueError(f"{found}: not a finite number (JSON and the schema take finite numbers only)")
+    return json.dumps(config, allow_nan=False)
 
 
 def scenarios() -> list[tuple[str, str]]:
@@ -123,13 +150,15 @@ class SimulationStopped(RuntimeError):
         self.run = run
 
 
-def simulate(config: dict[str, Any] | None = None) -> Run:
+def simulate(config: dict[str, Any] | None = None, *, max_steps: float = 1e10) -> Run:
     """Runs a scenario: a dict in the CLI's schema (``default_config(name)``, or only the keys
     to change, with ``"scenario"`` naming the base; by default the paper's ``bluerov2-helix``).
 
-    Raises ``ValueError`` for an invalid configuration (nothing run) and
-    :class:`SimulationStopped`, carrying the partial run, when the run stops early."""
-    columns, manifest, summary, stopped = _k.simulate_json(_json(config))
+    Raises ``ValueError`` for an invalid configuration or a run of more than ``max_steps``
+    fixed steps, ``MemoryError`` for one whose rows cannot fit (nothing run), ``KeyboardInterrupt``
+    on Ctrl-C, and :class:`SimulationStopped`, carrying the partial run, when the run stops
+    early."""
+    columns, manifest, summary, stopped = _k.simulate_json(_json(config), max_steps)
     run = Run(columns=dict(columns), manifest=json.loads(manifest), summary=json.loads(summary))
     if stopped is not None:
         raise SimulationStopped(f"the simulation stopped: {stopped}", run)
@@ -143,8 +172,11 @@ def sweep(spec: dict[str, Any] | None = None) -> dict[str, Any]:
     of a run that did not converge, as NaN), ``converged`` and ``certified`` (``L0 < c_star`` with the
     certificate's hypotheses holding) as bools, ``hypotheses`` (``"hold"``,
     ``"unbounded_lever_arm"`` or ``"outside_theorem"``) and ``failure`` as strings (empty when the
-    run did not fail)."""
-    return dict(_k.sweep_json(json.dumps(spec or {}, allow_nan=False)))
+    run did not fail). Ctrl-C stops it (``KeyboardInterrupt``); a sweep whose rows cannot fit
+    is a ``MemoryError`` before it starts."""
+    text = _json({} if spec is None else spec, "spec")
+    assert text is not None
+    return dict(_k.sweep_json(text))
 
 
 @dataclass(frozen=True)

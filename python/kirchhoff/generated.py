@@ -49,10 +49,38 @@ def pack(function: str, **values: Any) -> np.ndarray:
     return np.ascontiguousarray(np.concatenate(flat, axis=-1))
 
 
-def call(function: str, storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, **values: Any) -> tuple[np.ndarray, ...]:
+def _normalized(function: str, storage: Any, values: dict[str, Any]) -> tuple[Any, dict[str, Any]]:
+    """The quaternion fields divided by their norms (a zero quaternion refused)."""
+    spec = fields(function)
+    at = 0
+    if storage is not None:
+        storage = np.array(storage, dtype=np.float64)
+    for name, shape, layout, _ in spec:
+        width = int(np.prod(shape)) if shape else 1
+        if layout.startswith("unit quaternion"):
+            q = storage[..., at : at + width] if storage is not None else np.asarray(values[name], dtype=np.float64)
+            norm = np.linalg.norm(q, axis=-1, keepdims=True)
+            if not np.all(norm > 0):
+                raise ValueError(f"{function}: {name} has a zero quaternion, which has no direction to normalise")
+            if storage is not None:
+                storage[..., at : at + width] = q / norm
+            else:
+                values = {**values, name: q / norm}
+        at += width
+    return storage, values
+
+
+def call(function: str, storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, normalize: bool = False, **values: Any) -> tuple[np.ndarray, ...]:
     """Calls a generated function on packed storage ``(..., LEN)`` or on its fields (each
     ``(..., *field_shape)``, broadcast in Rust: a constant such as the inertia is given once,
-    not per state); returns its outputs (value, then Jacobian or gradient)."""
+    not per state); returns its outputs (value, then Jacobian or gradient).
+
+    Every value is checked against what its field promises (``fields``' docs): a unit
+    quaternion within 1e-6 (``normalize=True`` divides each by its norm first), positive-definite
+    inertia and gain matrices, the gains' signs; a ``ValueError`` names the field and the index.
+    Complex arrays are refused (``TypeError``)."""
+    if normalize:
+        storage, values = _normalized(function, storage, values)
     if storage is not None:
         if values:
             raise ValueError(f"{function}: give either storage or fields, not both")
@@ -68,8 +96,8 @@ def call(function: str, storage: Any = None, *, dtype: Any = np.float64, lanes: 
 
 
 def _one(function: str):  # type: ignore[no-untyped-def]
-    def f(storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, **values: Any) -> Any:
-        out = call(function, storage, dtype=dtype, lanes=lanes, **values)
+    def f(storage: Any = None, *, dtype: Any = np.float64, lanes: int = 0, normalize: bool = False, **values: Any) -> Any:
+        out = call(function, storage, dtype=dtype, lanes=lanes, normalize=normalize, **values)
         return out[0] if len(out) == 1 else out
 
     f.__name__ = function

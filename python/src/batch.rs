@@ -5,15 +5,130 @@
 use numpy::{
     AllowTypeChange, PyArray, PyArrayDyn, PyArrayLikeDyn, PyArrayMethods, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyMemoryError, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Below this many elements a map runs on the calling thread, with the GIL held (releasing it
 /// and waking the pool cost more than the work).
 pub const SERIAL_BELOW: usize = 2048;
 /// Elements per task on the pool.
 const CHUNK: usize = 1024;
+/// From this many elements a map runs on a worker thread while the calling thread checks for
+/// signals (Ctrl-C), in blocks of [`BLOCK`] elements.
+const INTERRUPTIBLE_FROM: usize = 1 << 16;
+/// Elements per block between two looks at the stop flag (a few milliseconds of work).
+const BLOCK: usize = 1 << 16;
+
+/// The product of a shape's axes, or a `MemoryError` when it overflows (numpy's own answer to
+/// an array too large to allocate).
+pub fn count(shape: &[usize], per_element: usize) -> PyResult<usize> {
+    shape
+        .iter()
+        .try_fold(per_element, |acc, &d| acc.checked_mul(d))
+        .ok_or_else(|| {
+            PyMemoryError::new_err(format!(
+                "a batch of shape {shape:?} (with {per_element} entries each) has more entries \
+                 than this machine can address"
+            ))
+        })
+}
+
+/// A shape argument as numpy takes one: `None` (one element), an integer `n` (`(n,)`) or a
+/// sequence of non-negative integers.
+///
+/// # Errors
+///
+/// `TypeError` for anything else, `ValueError` for a negative axis.
+pub fn shape_arg(name: &str, shape: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<usize>> {
+    let Some(s) = shape.filter(|s| !s.is_none()) else {
+        return Ok(Vec::new());
+    };
+    let axes: Vec<i64> = if let Ok(n) = s.extract::<i64>() {
+        vec![n]
+    } else {
+        s.extract().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "{name}: expected an integer or a sequence of integers, got {}",
+                s.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+            ))
+        })?
+    };
+    axes.iter()
+        .map(|&n| {
+            usize::try_from(n).map_err(|_| {
+                PyValueError::new_err(format!("{name}: negative dimensions are not allowed ({n})"))
+            })
+        })
+        .collect()
+}
+
+/// A vector of `n` copies of `value`, or a `MemoryError` when it cannot be allocated (where
+/// `vec!` would abort the interpreter).
+pub fn filled<T: Clone>(n: usize, value: T) -> PyResult<Vec<T>> {
+    let mut v = reserved(n)?;
+    v.resize(n, value);
+    Ok(v)
+}
+
+/// An empty vector with room for `n` items, or a `MemoryError`.
+pub fn reserved<T>(n: usize) -> PyResult<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        PyMemoryError::new_err(format!(
+            "cannot allocate {n} items of {} bytes ({:.3e} bytes)",
+            std::mem::size_of::<T>(),
+            n as f64 * std::mem::size_of::<T>() as f64
+        ))
+    })?;
+    Ok(v)
+}
+
+/// Runs `work` on a worker thread while this one (without the GIL) wakes every 20 ms to check
+/// for signals: a Ctrl-C sets the stop flag `work` watches, waits for it to return, and raises
+/// `KeyboardInterrupt`. A panic in `work` is a `RuntimeError`, never pyo3's `PanicException`.
+///
+/// # Errors
+///
+/// `KeyboardInterrupt` (or what a signal handler raised), or `RuntimeError` for a panic.
+pub fn interruptible<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce(&AtomicBool) -> T + Send,
+) -> PyResult<T> {
+    let stop = AtomicBool::new(false);
+    let caller = std::thread::current();
+    std::thread::scope(|s| {
+        let worker = s.spawn(|| {
+            let r = work(&stop);
+            caller.unpark();
+            r
+        });
+        loop {
+            py.detach(|| std::thread::park_timeout(std::time::Duration::from_millis(20)));
+            if worker.is_finished() {
+                return worker.join().map_err(|p| panicked(&*p));
+            }
+            if let Err(e) = py.check_signals() {
+                stop.store(true, Ordering::Relaxed);
+                let _ = py.detach(|| worker.join());
+                return Err(e);
+            }
+        }
+    })
+}
+
+/// The `RuntimeError` for a panic caught at the boundary.
+pub fn panicked(payload: &(dyn std::any::Any + Send)) -> PyErr {
+    let what = payload
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "no message".into());
+    PyRuntimeError::new_err(format!(
+        "internal error in kirchhoff (a Rust panic: {what}); please report it"
+    ))
+}
 
 /// `arg[i, j]`: an element's index in a batch of the given leading shape.
 pub fn index_name(arg: &str, shape: &[usize], flat: usize) -> String {
@@ -42,6 +157,7 @@ pub struct Input<'py> {
     /// The leading shape.
     pub shape: Vec<usize>,
     name: &'static str,
+    len: usize,
 }
 
 impl<'py> Input<'py> {
@@ -55,15 +171,33 @@ impl<'py> Input<'py> {
                     .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
         };
+        // numpy would drop an imaginary part with only a warning
+        let np = x.py().import("numpy")?;
+        let kind: String = if let Ok(a) = x.cast::<numpy::PyUntypedArray>() {
+            a.dtype().getattr("kind")?.extract()?
+        } else if x.is_instance_of::<pyo3::types::PyComplex>() {
+            "c".into()
+        } else if x.is_instance_of::<pyo3::types::PyList>()
+            || x.is_instance_of::<pyo3::types::PyTuple>()
+        {
+            np.call_method1("asarray", (x,))
+                .and_then(|a| a.getattr("dtype")?.getattr("kind")?.extract())
+                .unwrap_or_default()
+        } else {
+            String::new()
+        };
+        if kind == "c" {
+            return Err(PyTypeError::new_err(format!(
+                "{name}: complex numbers are not accepted (numpy would drop the imaginary part); \
+                 pass the real part (x.real) if that is what you mean"
+            )));
+        }
         let mut array: PyArrayLikeDyn<'py, f64, AllowTypeChange> =
             x.extract().map_err(|_| type_error())?;
         // a strided view is copied once by numpy (ndarray's iterator over dynamic dimensions
         // costs far more per entry)
         if !array.is_c_contiguous() {
-            let copy = x
-                .py()
-                .import("numpy")?
-                .call_method1("ascontiguousarray", (x, "float64"))?;
+            let copy = np.call_method1("ascontiguousarray", (x, "float64"))?;
             array = copy.extract().map_err(|_| type_error())?;
         }
         let dims = array.shape().to_vec();
@@ -79,12 +213,18 @@ impl<'py> Input<'py> {
             )));
         }
         let shape = dims[..dims.len() - tail.len()].to_vec();
-        Ok(Self { array, shape, name })
+        let len = count(&shape, 1)?;
+        Ok(Self {
+            array,
+            shape,
+            name,
+            len,
+        })
     }
 
     /// The number of elements.
     pub fn len(&self) -> usize {
-        self.shape.iter().product()
+        self.len
     }
 
     /// The entries, C-ordered (borrowed when the array is contiguous, copied otherwise).
@@ -128,41 +268,86 @@ pub fn check_finite(
     Err(bad(name, shape, first, rule))
 }
 
-/// `out[k] = f(k)` for every `k < n`, on the pool for large `n`, with the GIL released.
-pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(py: Python<'_>, n: usize, f: F) -> Vec<T> {
+/// `out[k] = f(k)` for every `k < n`, on the pool for large `n`, with the GIL released
+/// (interruptible by Ctrl-C from [`INTERRUPTIBLE_FROM`] elements).
+///
+/// # Errors
+///
+/// `MemoryError` when the output cannot be allocated, `KeyboardInterrupt` on Ctrl-C.
+pub fn map<T: Send, F: Fn(usize) -> T + Sync + Send>(
+    py: Python<'_>,
+    n: usize,
+    f: F,
+) -> PyResult<Vec<T>> {
+    let mut out = reserved(n)?;
+    let serial = rayon::current_num_threads() == 1;
+    let block = |out: &mut Vec<T>, r: std::ops::Range<usize>| {
+        if serial {
+            out.extend(r.map(&f));
+        } else {
+            out.par_extend(r.into_par_iter().with_min_len(CHUNK).map(&f));
+        }
+    };
     if n < SERIAL_BELOW {
-        (0..n).map(f).collect()
-    } else if rayon::current_num_threads() == 1 {
-        py.detach(|| (0..n).map(f).collect())
+        out.extend((0..n).map(&f));
+    } else if n < INTERRUPTIBLE_FROM {
+        py.detach(|| block(&mut out, 0..n));
     } else {
-        py.detach(|| (0..n).into_par_iter().with_min_len(CHUNK).map(f).collect())
+        interruptible(py, |stop| {
+            for start in (0..n).step_by(BLOCK) {
+                if stop.load(Ordering::Relaxed) {
+                    return;
+                }
+                block(&mut out, start..(start + BLOCK).min(n));
+            }
+        })?;
     }
+    Ok(out)
 }
 
-/// Fills `width` outputs per element, `f(k, out)` for every `k < n`.
+/// Fills `width` outputs per element, `f(k, out)` for every `k < n` (as [`map`]).
+///
+/// # Errors
+///
+/// `MemoryError` when the output cannot be allocated, `KeyboardInterrupt` on Ctrl-C.
 pub fn fill<F: Fn(usize, &mut [f64]) + Sync + Send>(
     py: Python<'_>,
     n: usize,
     width: usize,
     f: F,
-) -> Vec<f64> {
-    let mut out = vec![0.0; n * width];
+) -> PyResult<Vec<f64>> {
+    let mut out = filled(count(&[n], width)?, 0.0)?;
     if width == 0 {
-        return out;
+        return Ok(out);
     }
-    if n < SERIAL_BELOW {
-        out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o));
-    } else if rayon::current_num_threads() == 1 {
-        py.detach(|| out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o)));
-    } else {
-        py.detach(|| {
+    let serial = rayon::current_num_threads() == 1;
+    let block = |out: &mut [f64], first: usize| {
+        if serial {
+            out.chunks_mut(width)
+                .enumerate()
+                .for_each(|(k, o)| f(first + k, o));
+        } else {
             out.par_chunks_mut(width)
                 .with_min_len(CHUNK)
                 .enumerate()
-                .for_each(|(k, o)| f(k, o))
-        });
+                .for_each(|(k, o)| f(first + k, o));
+        }
+    };
+    if n < SERIAL_BELOW {
+        out.chunks_mut(width).enumerate().for_each(|(k, o)| f(k, o));
+    } else if n < INTERRUPTIBLE_FROM {
+        py.detach(|| block(&mut out, 0));
+    } else {
+        interruptible(py, |stop| {
+            for (b, part) in out.chunks_mut(BLOCK * width).enumerate() {
+                if stop.load(Ordering::Relaxed) {
+                    return;
+                }
+                block(part, b * BLOCK);
+            }
+        })?;
     }
-    out
+    Ok(out)
 }
 
 /// An array of shape `lead + tail` over `data`, without a copy (and without a second array
@@ -274,6 +459,7 @@ impl Broadcast {
                 }
             })
             .collect();
+        count(&shape, 1)?;
         Ok(Self {
             same: padded.iter().all(|p| *p == shape),
             strides,

@@ -277,7 +277,7 @@ where
             },
         };
         f(&state.items[b.idx(k, 0)], &d, o)
-    });
+    })?;
     check_finite("the result", &b.shape, &out, width, "overflows f64")?;
     array(py, out, &b.shape, tail)
 }
@@ -460,7 +460,7 @@ where
     t.finite(1)?;
     let d = t.data();
     let samples: Vec<(Desired<G, N>, SVector<f64, N>)> =
-        map(py, t.len(), |k| (traj.desired(d[k]), twist(d[k])));
+        map(py, t.len(), |k| (traj.desired(d[k]), twist(d[k])))?;
     let q = Batch {
         items: samples.iter().map(|s| s.0.q).collect(),
         shape: t.shape.clone(),
@@ -573,7 +573,7 @@ impl PyAllocator {
         let a = map(py, w.len(), |k| {
             self.allocator
                 .allocate(&Momentum(SVector::from_column_slice(&d[6 * k..6 * k + 6])))
-        });
+        })?;
         let mut thrusts = Vec::with_capacity(a.len() * 8);
         let mut given = Vec::with_capacity(a.len() * 6);
         for x in &a {

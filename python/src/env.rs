@@ -19,7 +19,7 @@ use kirchhoff_lie::{Cotangent, LieGroup, Momentum, SE3, SE3Cotangent, SO3, Twist
 use kirchhoff_sim::config::AnyScenario;
 use kirchhoff_sim::sweep::SweepSpec;
 use numpy::{PyArray, PyArrayDyn, PyArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 
@@ -62,11 +62,31 @@ pub struct BatchEnv {
     spec: SweepSpec,
     divergence: f64,
     autoreset: bool,
+    /// The number of envs.
+    n: usize,
     /// The seed and the envs.
     state: std::sync::Mutex<(u64, Vec<Vehicle>)>,
 }
 
 impl BatchEnv {
+    /// Runs `f` on the seed and the envs with their lock held and the GIL released. A thread
+    /// that waits for the lock never holds the GIL, so calls from several threads are
+    /// serialised and cannot deadlock (a thread holding the lock and waiting for the GIL while
+    /// another holds the GIL and waits for the lock).
+    fn with_state<T: Send>(
+        &self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut u64, &mut Vec<Vehicle>) -> T + Send,
+    ) -> T {
+        py.detach(|| {
+            let mut g = self
+                .state
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
+            let (seed, st) = &mut *g;
+            f(seed, st)
+        })
+    }
     /// Env `env`'s initial state in episode `episode` of seed `seed`, and its `L_E`.
     fn initial(&self, seed: u64, env: usize, episode: u64) -> (SE3Cotangent<f64>, f64) {
         let spec = SweepSpec { seed, ..self.spec };
@@ -95,6 +115,7 @@ impl BatchEnv {
         obs: &mut [f64],
     ) -> (f64, bool, bool) {
         if v.done {
+            // only with autoreset: without it, `step` refuses an env that ended
             v.episode += 1;
             let (x, l0) = self.initial(seed, env, v.episode);
             *v = Vehicle {
@@ -120,21 +141,25 @@ impl BatchEnv {
             w,
         };
         let h = self.dt / self.substeps as f64;
+        let mut x = v.x;
         for k in 0..self.substeps {
-            v.x = rkmk4_step(&flow, v.t + k as f64 * h, &v.x, h);
+            x = rkmk4_step(&flow, v.t + k as f64 * h, &x, h);
         }
-        v.t += self.dt;
         // one desired sample for both L_E and the observation
-        let d = self.helix.desired(v.t);
-        let l = self.lyapunov(&v.x, &d);
-        observe(&v.x, &d, obs);
+        let d = self.helix.desired(v.t + self.dt);
+        let l = self.lyapunov(&x, &d);
+        observe(&x, &d, obs);
         let finite = l.is_finite() && obs.iter().all(|o| o.is_finite());
+        if finite {
+            v.x = x;
+            v.t += self.dt;
+        } else {
+            // the env keeps its last finite state and time, and is observed there
+            observe(&v.x, &self.helix.desired(v.t), obs);
+        }
         let terminated = !finite || l > self.divergence * v.l0.max(1.0);
         let truncated = !terminated && v.t >= self.horizon - 1e-9 * self.dt;
-        if !finite {
-            obs.iter_mut().for_each(|o| *o = 0.0);
-        }
-        v.done = (terminated || truncated) && self.autoreset;
+        v.done = terminated || truncated;
         (
             if finite { -l } else { -f64::MAX.sqrt() },
             terminated,
@@ -237,28 +262,32 @@ impl BatchEnv {
             spec,
             divergence,
             autoreset,
+            n: num_envs,
             state: std::sync::Mutex::new((seed, vec![])),
         };
-        let init: Vec<Vehicle> = (0..num_envs)
-            .map(|i| {
-                let (x, l0) = env.initial(seed, i, 0);
-                Vehicle {
-                    x,
-                    t: 0.0,
-                    episode: 0,
-                    l0,
-                    done: false,
-                }
-            })
-            .collect();
-        *env.state.lock().expect("env state") = (seed, init);
+        // the envs, and the observations a step returns, must fit
+        crate::batch::reserved::<[f64; 12]>(num_envs)?;
+        let mut init = crate::batch::reserved(num_envs)?;
+        init.extend((0..num_envs).map(|i| {
+            let (x, l0) = env.initial(seed, i, 0);
+            Vehicle {
+                x,
+                t: 0.0,
+                episode: 0,
+                l0,
+                done: false,
+            }
+        }));
+        *env.state
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner) = (seed, init);
         Ok(env)
     }
 
     /// The number of envs.
     #[getter]
     fn num_envs(&self) -> usize {
-        self.state.lock().expect("env state").1.len()
+        self.n
     }
     /// The action's length (6 for a wrench, 8 for thrusts).
     #[getter]
@@ -293,9 +322,7 @@ impl BatchEnv {
         seed: Option<u64>,
         mask: Option<Vec<bool>>,
     ) -> PyResult<Array<'py>> {
-        let mut guard = self.state.lock().expect("env state");
-        let (current, st) = &mut *guard;
-        let n = st.len();
+        let n = self.n;
         if let Some(m) = &mask
             && m.len() != n
         {
@@ -304,31 +331,33 @@ impl BatchEnv {
                 m.len()
             )));
         }
-        if let Some(s) = seed {
-            *current = s;
-        }
-        for (i, v) in st.iter_mut().enumerate() {
-            if mask.as_ref().is_none_or(|m| m[i]) {
-                // a new seed restarts the episodes; otherwise a used env starts its next one
-                let episode = if seed.is_some() {
-                    0
-                } else {
-                    v.episode + u64::from(v.t > 0.0 || v.done)
-                };
-                let (x, l0) = self.initial(*current, i, episode);
-                *v = Vehicle {
-                    x,
-                    t: 0.0,
-                    episode,
-                    l0,
-                    done: false,
-                };
+        let mut obs = crate::batch::filled(n * 12, 0.0)?;
+        self.with_state(py, |current, st| {
+            if let Some(s) = seed {
+                *current = s;
             }
-        }
-        let mut obs = vec![0.0; n * 12];
-        for (v, o) in st.iter().zip(obs.chunks_mut(12)) {
-            observe(&v.x, &self.helix.desired(v.t), o);
-        }
+            for (i, v) in st.iter_mut().enumerate() {
+                if mask.as_ref().is_none_or(|m| m[i]) {
+                    // a new seed restarts the episodes; otherwise a used env starts its next one
+                    let episode = if seed.is_some() {
+                        0
+                    } else {
+                        v.episode + u64::from(v.t > 0.0 || v.done)
+                    };
+                    let (x, l0) = self.initial(*current, i, episode);
+                    *v = Vehicle {
+                        x,
+                        t: 0.0,
+                        episode,
+                        l0,
+                        done: false,
+                    };
+                }
+            }
+            for (v, o) in st.iter().zip(obs.chunks_mut(12)) {
+                observe(&v.x, &self.helix.desired(v.t), o);
+            }
+        });
         array(py, obs, &[n], &[12])
     }
     /// Steps every env with its row of `actions` `(N, action_dim)`: `(observations (N, 12),
@@ -348,10 +377,7 @@ impl BatchEnv {
         let width = self.action_dim();
         let a = Input::read("actions", actions, &[width])?;
         a.finite(width)?;
-        let mut guard = self.state.lock().expect("env state");
-        let (seed, st) = &mut *guard;
-        let seed = *seed;
-        let n = st.len();
+        let n = self.n;
         if a.shape != [n] {
             return Err(PyValueError::new_err(format!(
                 "actions: expected shape ({n}, {width}), got {:?} + ({width},)",
@@ -359,25 +385,39 @@ impl BatchEnv {
             )));
         }
         let d = a.data();
-        let mut obs = vec![0.0; n * 12];
-        let mut out = vec![(0.0, false, false); n];
-        let work =
-            |((i, v), (o, r)): ((usize, &mut Vehicle), (&mut [f64], &mut (f64, bool, bool)))| {
+        let mut obs = crate::batch::filled(n * 12, 0.0)?;
+        let mut out = crate::batch::filled(n, (0.0, false, false))?;
+        let autoreset = self.autoreset;
+        let ended = self.with_state(py, |seed, st| {
+            let seed = *seed;
+            if !autoreset && let Some(i) = st.iter().position(|v| v.done) {
+                return Some((i, st[i].t));
+            }
+            let work = |((i, v), (o, r)): (
+                (usize, &mut Vehicle),
+                (&mut [f64], &mut (f64, bool, bool)),
+            )| {
                 *r = self.step_one(seed, v, i, &d[i * width..(i + 1) * width], o);
             };
-        if n < SERIAL_BELOW / 32 {
-            st.iter_mut()
-                .enumerate()
-                .zip(obs.chunks_mut(12).zip(out.iter_mut()))
-                .for_each(work);
-        } else {
-            py.detach(|| {
+            if n < SERIAL_BELOW / 32 {
+                st.iter_mut()
+                    .enumerate()
+                    .zip(obs.chunks_mut(12).zip(out.iter_mut()))
+                    .for_each(work);
+            } else {
                 st.par_iter_mut()
                     .enumerate()
                     .zip(obs.par_chunks_mut(12).zip(out.par_iter_mut()))
                     .with_min_len(16)
-                    .for_each(work)
-            });
+                    .for_each(work);
+            }
+            None
+        });
+        if let Some((i, t)) = ended {
+            return Err(PyRuntimeError::new_err(format!(
+                "env {i} ended at t = {t} s (terminated or truncated) and autoreset is off: \
+                 reset it first (reset(mask=...)); nothing was stepped"
+            )));
         }
         let rewards: Vec<f64> = out.iter().map(|r| r.0).collect();
         let term: Vec<bool> = out.iter().map(|r| r.1).collect();
@@ -389,38 +429,37 @@ impl BatchEnv {
             PyArray::from_vec(py, trunc).reshape(vec![n])?,
         ))
     }
-    /// The vehicles' states `(Q, P)`.
-    fn state(&self) -> PySE3Cotangent {
-        let guard = self.state.lock().expect("env state");
-        let st = &guard.1;
-        PySE3Cotangent(Batch {
-            items: st.iter().map(|v| v.x).collect(),
-            shape: vec![st.len()],
-        })
+    /// The vehicles' states `(Q, P)` (an env that ended on a non-finite step keeps its last
+    /// finite state).
+    fn state(&self, py: Python<'_>) -> PyResult<PySE3Cotangent> {
+        let mut items = crate::batch::reserved(self.n)?;
+        self.with_state(py, |_, st| items.extend(st.iter().map(|v| v.x)));
+        Ok(PySE3Cotangent(Batch {
+            items,
+            shape: vec![self.n],
+        }))
     }
-    /// Each env's time in its episode (s).
+    /// Each env's time in its episode (s); it stops when an episode ends without autoreset.
     fn time<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-        let guard = self.state.lock().expect("env state");
-        let st = &guard.1;
-        let n = st.len();
-        array(py, st.iter().map(|v| v.t).collect(), &[n], &[])
+        let mut t = crate::batch::reserved(self.n)?;
+        self.with_state(py, |_, st| t.extend(st.iter().map(|v| v.t)));
+        array(py, t, &[self.n], &[])
     }
     /// The scenario's tracker's wrench for each env's state: the paper's law as a baseline
     /// policy, `(N, 6)`.
     fn tracker_wrench<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
-        let guard = self.state.lock().expect("env state");
-        let st = &guard.1;
-        let n = st.len();
-        let mut out = Vec::with_capacity(n * 6);
-        for v in st.iter() {
-            out.extend_from_slice(
-                self.tracker
-                    .wrench(&v.x, &self.helix.desired(v.t))
-                    .0
-                    .as_slice(),
-            );
-        }
-        array(py, out, &[n], &[6])
+        let mut out = crate::batch::reserved(self.n * 6)?;
+        self.with_state(py, |_, st| {
+            for v in st.iter() {
+                out.extend_from_slice(
+                    self.tracker
+                        .wrench(&v.x, &self.helix.desired(v.t))
+                        .0
+                        .as_slice(),
+                );
+            }
+        });
+        array(py, out, &[self.n], &[6])
     }
 }
 

@@ -8,6 +8,7 @@ use kirchhoff_codegen::Arguments;
 use kirchhoff_codegen::kinds::Shape;
 use kirchhoff_generated as gen_;
 use kirchhoff_generated_functions as decl;
+use kirchhoff_generated_functions::promises::{Promise, promise};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use rayon::prelude::*;
@@ -92,9 +93,9 @@ fn rows<T: Copy + Default + Send + Sync>(
     block: usize,
     out: usize,
     f: impl Fn(&[T], &mut [T]) + Sync + Send,
-) -> Vec<T> {
+) -> PyResult<Vec<T>> {
     let blocks = (end - start) / block;
-    let mut o = vec![T::default(); blocks * block * out];
+    let mut o = crate::batch::filled(crate::batch::count(&[blocks, block], out)?, T::default())?;
     // a buffer of `block` rows per task, the shared entries written once
     let buffer = || {
         let mut row = vec![T::default(); block * src.len];
@@ -131,7 +132,7 @@ fn rows<T: Copy + Default + Send + Sync>(
                 .for_each_init(buffer, |row, (i, o)| run(row, i, o))
         });
     }
-    o
+    Ok(o)
 }
 
 macro_rules! flat {
@@ -152,7 +153,7 @@ macro_rules! dispatch {
                 rows(py, d, (0, d.n), 1, $n, |s, $o| {
                     let $a = g::$args::from_storage(s.try_into().expect("storage"));
                     $body
-                })
+                })?
             };
         }
         match $function {
@@ -240,11 +241,11 @@ macro_rules! lanes_of {
                             o[l * 6 + k] = c.0[l];
                         }
                     }
-                });
-                out.extend(rows($py, $d, (full, n), 1, 6, scalar));
+                })?;
+                out.extend(rows($py, $d, (full, n), 1, 6, scalar)?);
                 out
             })*
-            _ => rows($py, $d, (0, n), 1, 6, scalar),
+            _ => rows($py, $d, (0, n), 1, 6, scalar)?,
         }
     }};
 }
@@ -264,6 +265,27 @@ pub fn call<'py>(
 ) -> PyResult<Vec<Bound<'py, PyAny>>> {
     let i = info(function)?;
     let len = i.len();
+    if !matches!(dtype, "float64" | "float32") {
+        return Err(PyValueError::new_err(format!(
+            "dtype: {dtype:?} is neither float64 nor float32"
+        )));
+    }
+    // the lanes forms that exist: 2, 4 and 8 states per call, of control_law only
+    match (function, lanes) {
+        (_, 0 | 1) | ("control_law", 2 | 4 | 8) => {}
+        ("control_law", n) => {
+            return Err(PyValueError::new_err(format!(
+                "lanes: control_law has lanes forms of 2, 4 and 8 states, not {n} (0, the \
+                 default, is the scalar function)"
+            )));
+        }
+        (f, n) => {
+            return Err(PyValueError::new_err(format!(
+                "lanes: {f} has no lanes form (only control_law has, of 2, 4 and 8 states), so \
+                 lanes={n} does not apply"
+            )));
+        }
+    }
     // either the packed storage, or one array per field
     let parts: Vec<(&'static str, usize)> = if args.len() == 1 {
         vec![("storage", len)]
@@ -296,6 +318,27 @@ pub fn call<'py>(
         .collect::<PyResult<Vec<_>>>()?;
     for (x, (_, w)) in inputs.iter().zip(&parts) {
         x.finite(*w)?;
+    }
+    // what each field promises (a unit quaternion, positive-definite gains and inertia),
+    // checked on every element given
+    let mut at = 0;
+    for (k, f) in i.fields.iter().enumerate() {
+        let w = f.shape.len();
+        at += w;
+        let p = promise(i.name, f.name);
+        if p == Promise::Any {
+            continue;
+        }
+        // in the packed storage, or its own array
+        let (x, offset, width) = if inputs.len() == 1 {
+            (&inputs[0], at - w, len)
+        } else {
+            (&inputs[k], 0, w)
+        };
+        for (e, row) in x.data().chunks(width).enumerate() {
+            p.check(&row[offset..offset + w])
+                .map_err(|why| crate::batch::bad(f.name, &x.shape, e, why))?;
+        }
     }
     let names: Vec<&str> = parts.iter().map(|p| p.0).collect();
     let leads: Vec<&[usize]> = inputs.iter().map(|x| x.shape.as_slice()).collect();

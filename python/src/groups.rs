@@ -47,7 +47,7 @@ impl<G: Element> Batch<G> {
         u.finite(G::DOF)?;
         let d = u.data();
         let n = G::DOF;
-        let items = map(py, u.len(), |k| G::exp(&d[k * n..(k + 1) * n]));
+        let items = map(py, u.len(), |k| G::exp(&d[k * n..(k + 1) * n]))?;
         Self {
             items,
             shape: u.shape.clone(),
@@ -60,7 +60,7 @@ impl<G: Element> Batch<G> {
         let x = Input::read("array", a, &[G::PARAMS])?;
         let d = x.data();
         let n = G::PARAMS;
-        let read = map(py, x.len(), |k| G::read(&d[k * n..(k + 1) * n]));
+        let read = map(py, x.len(), |k| G::read(&d[k * n..(k + 1) * n]))?;
         Self::collect(read, "array", &x.shape)
     }
 
@@ -84,7 +84,7 @@ impl<G: Element> Batch<G> {
         f: impl Fn(&G, &mut [f64]) + Sync + Send,
     ) -> PyResult<Array<'py>> {
         let width = tail.iter().product();
-        let out = fill(py, self.items.len(), width, |k, o| f(&self.items[k], o));
+        let out = fill(py, self.items.len(), width, |k, o| f(&self.items[k], o))?;
         array(py, out, &self.shape, tail)
     }
 
@@ -100,7 +100,7 @@ impl<G: Element> Batch<G> {
         let items = map(py, b.len(), |k| {
             let (i, j) = b.at(k);
             f(&self.items[i], &other.items[j])
-        });
+        })?;
         Self {
             items,
             shape: b.shape.clone(),
@@ -127,7 +127,7 @@ impl<G: Element> Batch<G> {
         let out = fill(py, b.len(), w, |k, o| {
             let (i, j) = b.at(k);
             f(&self.items[i], &d[j * width..(j + 1) * width], o)
-        });
+        })?;
         check_finite("the result", &b.shape, &out, w, "overflows f64")?;
         array(py, out, &b.shape, tail)
     }
@@ -183,7 +183,7 @@ pub fn tangent_map<'py>(
     x.finite(width)?;
     let d = x.data();
     let w: usize = tail.iter().product();
-    let out = fill(py, x.len(), w, |k, o| f(&d[k * width..(k + 1) * width], o));
+    let out = fill(py, x.len(), w, |k, o| f(&d[k * width..(k + 1) * width], o))?;
     check_finite("the result", &x.shape, &out, w, "overflows f64")?;
     array(py, out, &x.shape, tail)
 }
@@ -212,7 +212,7 @@ pub fn tangent_map2<'py>(
             &dy[j * width..(j + 1) * width],
             o,
         )
-    });
+    })?;
     check_finite("the result", &b.shape, &out, width, "overflows f64")?;
     array(py, out, &b.shape, &[width])
 }
@@ -236,13 +236,14 @@ macro_rules! group {
             /// The identity, one element or a batch of the given shape.
             #[staticmethod]
             #[pyo3(signature = (shape = None))]
-            fn identity(shape: Option<Vec<usize>>) -> Self {
-                let shape = shape.unwrap_or_default();
-                let n = shape.iter().product();
-                Self(Batch {
-                    items: vec![<$g as Element>::identity(); n],
+            fn identity(shape: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+                let shape = crate::batch::shape_arg("shape", shape)?;
+                let n = crate::batch::count(&shape, <$g as Element>::PARAMS)?
+                    / <$g as Element>::PARAMS.max(1);
+                Ok(Self(Batch {
+                    items: crate::batch::filled(n, <$g as Element>::identity())?,
                     shape,
-                })
+                }))
             }
             /// `exp(u)` of tangent coordinates of shape `(..., DOF)` (rotation first).
             #[staticmethod]
@@ -265,7 +266,7 @@ macro_rules! group {
             }
             /// `X⁻¹`.
             fn inverse(&self, py: Python<'_>) -> PyResult<Self> {
-                let items = map(py, self.0.items.len(), |k| self.0.items[k].inverse());
+                let items = map(py, self.0.items.len(), |k| self.0.items[k].inverse())?;
                 Batch {
                     items,
                     shape: self.0.shape.clone(),
@@ -546,7 +547,7 @@ impl PySO2 {
         let a = Input::read("angle", angle, &[])?;
         a.finite(1)?;
         let d = a.data();
-        let items = map(py, a.len(), |k| SO2::from_angle(d[k]));
+        let items = map(py, a.len(), |k| SO2::from_angle(d[k]))?;
         Ok(Self(Batch {
             items,
             shape: a.shape.clone(),
@@ -563,7 +564,7 @@ impl PySO2 {
                 r[0], r[1], r[2], r[3],
             ))
             .map_err(|e| e.to_string())
-        });
+        })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
     /// The angles in `(-π, π]`.
@@ -585,7 +586,7 @@ fn rotation_translation<G: Element, R: Element, const T: usize>(
     let items = map(py, b.len(), |k| {
         let (i, j) = b.at(k);
         make(&rotation.items[i], &d[j * T..(j + 1) * T])
-    });
+    })?;
     Ok(Batch {
         items,
         shape: b.shape.clone(),
@@ -614,7 +615,7 @@ impl PySE2 {
         let read = map(py, m.len(), |k| {
             let r = Matrix3::from_row_slice(&d[9 * k..9 * k + 9]);
             SE2::try_from(r).map_err(|e| e.to_string())
-        });
+        })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
     /// The rotations.
@@ -643,7 +644,7 @@ impl PySO3 {
             let c = &d[4 * k..4 * k + 4];
             SO3::from_quaternion(&Quaternion::new(c[3], c[0], c[1], c[2]))
                 .map_err(|e| e.to_string())
-        });
+        })?;
         Batch::collect(read, "quat", &q.shape).map(Self)
     }
     /// The unit quaternions `[x, y, z, w]` with `w ≥ 0`, shape `(..., 4)`.
@@ -667,7 +668,7 @@ impl PySO3 {
                 SO3::from_matrix(r)
             }
             .map_err(|e| e.to_string())
-        });
+        })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
     /// Rotations by rotation vectors (`exp`), as scipy's `from_rotvec`.
@@ -699,7 +700,7 @@ impl PySE3 {
         let read = map(py, m.len(), |k| {
             let r = Matrix4::from_row_slice(&d[16 * k..16 * k + 16]);
             SE3::try_from(r).map_err(|e| e.to_string())
-        });
+        })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
     /// The rotations.

@@ -66,14 +66,46 @@ struct Recorded {
     stopped: Option<String>,
 }
 
+/// The most fixed steps a run may take unless `max_steps` says otherwise (the command's
+/// `--max-steps` default).
+const MAX_STEPS: f64 = 1e10;
+
+/// Refuses a run of more than `max_steps` fixed steps, and reserves its rows (`MemoryError`
+/// when they cannot fit), before it starts.
+fn sized<R: Record>(
+    expected_samples: usize,
+    steps: Option<usize>,
+    max_steps: f64,
+) -> PyResult<Vec<f64>> {
+    if !(max_steps.is_finite() && max_steps >= 0.0) {
+        return Err(PyValueError::new_err(format!(
+            "max_steps: {max_steps} is not a finite number, at least 0"
+        )));
+    }
+    if let Some(n) = steps
+        && n as f64 > max_steps
+    {
+        return Err(PyValueError::new_err(format!(
+            "the run would take {:e} steps, more than max_steps = {max_steps:e}; raise it, or \
+             lengthen the step",
+            n as f64
+        )));
+    }
+    crate::batch::reserved(crate::batch::count(&[expected_samples], R::header().len())?)
+}
+
 fn record<R: Record>(
     scenario: &AnyScenario,
+    mut rows: Vec<f64>,
+    stop: &std::sync::atomic::AtomicBool,
     simulate: impl FnOnce(&mut dyn FnMut(&R) -> ControlFlow<()>) -> Result<(), IntegrationError>,
 ) -> Recorded {
     let header = R::header();
-    let mut rows = Vec::new();
     let mut summary = Summary::<R>::new();
     let result = simulate(&mut |s: &R| {
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            return ControlFlow::Break(());
+        }
         s.values(&mut rows);
         summary.push(s);
         ControlFlow::Continue(())
@@ -105,33 +137,56 @@ fn record<R: Record>(
 }
 
 /// Runs a scenario (JSON in the CLI's schema): `(columns, manifest JSON, summary JSON, why it
-/// stopped early or None)`. The columns are those of the command's `trajectory.csv`.
+/// stopped early or None)`. The columns are those of the command's `trajectory.csv`. Refuses a
+/// run of more than `max_steps` fixed steps, raises `MemoryError` before starting a run whose
+/// rows cannot fit, and `KeyboardInterrupt` on Ctrl-C (checked every 20 ms).
 #[pyfunction]
-#[pyo3(signature = (config_json = None))]
+#[pyo3(signature = (config_json = None, max_steps = MAX_STEPS))]
 pub fn simulate_json<'py>(
     py: Python<'py>,
     config_json: Option<&str>,
+    max_steps: f64,
 ) -> PyResult<(Bound<'py, PyDict>, String, String, Option<String>)> {
     let scenario = scenario_of_json(config_json)?;
     let invalid = |e: kirchhoff_dynamics::validation::ParameterError| {
         PyValueError::new_err(format!("invalid configuration: {e}"))
     };
+    let fixed = |run_adaptive: bool, steps: usize| (!run_adaptive).then_some(steps);
     let r = match &scenario {
         AnyScenario::Helix(s) => {
             let run = s.build().map_err(invalid)?;
-            py.detach(|| record(&scenario, |rec| run.simulate(rec).map(|_| ())))
+            let rows = sized::<kirchhoff_sim::scenario::SE3Sample>(
+                run.expected_samples(),
+                fixed(run.adaptive.is_some(), run.settings.steps()),
+                max_steps,
+            )?;
+            crate::batch::interruptible(py, |stop| {
+                record(&scenario, rows, stop, |rec| run.simulate(rec).map(|_| ()))
+            })?
         }
         AnyScenario::Planar(s) => {
             let run = s.build().map_err(invalid)?;
-            py.detach(|| record(&scenario, |rec| run.simulate(rec).map(|_| ())))
+            let rows = sized::<kirchhoff_sim::planar::SE2Sample>(
+                run.expected_samples(),
+                fixed(run.adaptive.is_some(), run.settings.steps()),
+                max_steps,
+            )?;
+            crate::batch::interruptible(py, |stop| {
+                record(&scenario, rows, stop, |rec| run.simulate(rec).map(|_| ()))
+            })?
         }
         AnyScenario::Realistic(s) => {
             let run = s.build().map_err(invalid)?;
-            py.detach(|| {
-                record(&scenario, |rec| {
+            let rows = sized::<kirchhoff_sim::realistic::RealisticSample>(
+                run.expected_samples(),
+                Some(run.samples.saturating_mul(run.settings.substeps)),
+                max_steps,
+            )?;
+            crate::batch::interruptible(py, |stop| {
+                record(&scenario, rows, stop, |rec| {
                     run.simulate(|s| rec(s).is_break()).map(|_| ())
                 })
-            })
+            })?
         }
     };
     let columns = PyDict::new(py);
@@ -148,16 +203,33 @@ pub fn simulate_json<'py>(
 /// (numbers as float arrays, absent values as NaN; `converged` as bools, `failure` as strings).
 #[pyfunction]
 pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, PyDict>> {
-    let spec: SweepSpec =
+    let value: serde_json::Value =
         serde_json::from_str(spec_json).map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
+    if !value.is_object() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "spec: a sweep is a dict of its fields (samples, seed, ...), not {value}"
+        )));
+    }
+    // merged onto the default sweep: any field or table may be left out
+    let user =
+        toml::Table::try_from(value).map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
+    let spec =
+        SweepSpec::over_defaults(user).map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
     spec.check()
         .map_err(|e| PyValueError::new_err(format!("spec: {e}")))?;
-    let rows: Vec<SweepRow> = py.detach(|| {
-        (0..spec.samples)
-            .into_par_iter()
-            .map(|i| spec.sample(i))
-            .collect()
-    });
+    // the rows, and each column as Python receives it, must fit
+    let mut rows: Vec<SweepRow> = crate::batch::reserved(spec.samples)?;
+    crate::batch::reserved::<f64>(crate::batch::count(&[spec.samples], 2)?)?;
+    crate::batch::interruptible(py, |stop| {
+        const BLOCK: usize = 64;
+        for start in (0..spec.samples).step_by(BLOCK) {
+            if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                return;
+            }
+            let end = (start + BLOCK).min(spec.samples);
+            rows.par_extend((start..end).into_par_iter().map(|i| spec.sample(i)));
+        }
+    })?;
     let table = PyDict::new(py);
     for column in SweepRow::COLUMNS {
         let values = rows.iter().map(|r| column.value(r));

@@ -104,4 +104,4 @@ def test_generated_errors() -> None:
     with pytest.raises(ValueError, match=r"k_rd: is not finite"):
         g.control_law(**{**f, "k_rd": np.full((3, 3), np.inf)})
     with pytest.raises(ValueError, match="dtype"):
-        g.control_law(np.zeros(98), dtype=np.int32)
+        g.control_law(g.pack("control_law", **tracking_fields(1, np.random.default_rng(1))), dtype=np.int32)

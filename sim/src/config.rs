@@ -315,7 +315,8 @@ fn shorten(s: &str) -> String {
 }
 
 /// 1-based line and column of a byte offset.
-fn line_col(text: &str, offset: usize) -> (usize, usize) {
+/// The 1-based line and column of a byte offset.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
     let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
@@ -430,68 +431,79 @@ pub fn scenario_of(name: &str, table: toml::Table) -> Result<AnyScenario, Config
         at: None,
         message: shorten(&message),
     };
-    // each table on its own first, so that an error names the table it is in
-    fn section<T: serde::de::DeserializeOwned>(
-        table: &toml::Table,
-        name: &str,
-    ) -> Result<(), String> {
-        match table.get(name) {
-            Some(v) => T::deserialize(v.clone())
-                .map(|_| ())
-                .map_err(|e| format!("[{name}]: {}", e.message())),
-            None => Ok(()),
-        }
-    }
-    use crate::scenario::{IntegratorParams, Perturbation};
-    // the tables of the paper's schema, shared by bluerov2-helix and bluerov2-realistic
-    let paper_sections = |table: &toml::Table| {
-        section::<kirchhoff_dynamics::inertia::Inertia<f64, 6>>(table, "vehicle")
-            .and_then(|()| section::<kirchhoff_dynamics::gains::SE3Gains<f64>>(table, "gains"))
-            .and_then(|()| section::<kirchhoff_dynamics::trajectory::Helix>(table, "helix"))
-            .and_then(|()| section::<Perturbation>(table, "perturbation"))
-            .and_then(|()| section::<IntegratorParams>(table, "integrator"))
-            .and_then(|()| {
-                section::<kirchhoff_dynamics::model::ModelTerms<f64>>(table, "model_terms")
-            })
-    };
-    let whole = toml::Value::Table(table.clone());
+    let whole = toml::Value::Table(table);
     match name {
-        REALISTIC => {
-            use crate::realistic::{AllocationParams, SamplingParams, ThrusterParams};
-            paper_sections(&table)
-                .and_then(|()| section::<ThrusterParams>(&table, "thrusters"))
-                .and_then(|()| section::<AllocationParams>(&table, "allocation"))
-                .and_then(|()| section::<SamplingParams>(&table, "sampling"))
-                .map_err(error)?;
-            RealisticScenario::deserialize(whole)
-                .map(AnyScenario::Realistic)
-                .map_err(|e| error(e.message().to_string()))
-        }
-        HELIX => {
-            paper_sections(&table).map_err(error)?;
-            Scenario::deserialize(whole)
-                .map(AnyScenario::Helix)
-                .map_err(|e| error(e.message().to_string()))
-        }
-        "cybership2-figure-eight" => {
-            use crate::planar::PlanarPerturbation;
-            section::<kirchhoff_dynamics::inertia::Inertia<f64, 3>>(&table, "vessel")
-                .and_then(|()| section::<kirchhoff_dynamics::gains::SE2Gains<f64>>(&table, "gains"))
-                .and_then(|()| {
-                    section::<kirchhoff_dynamics::trajectory::FigureEight>(&table, "figure_eight")
-                })
-                .and_then(|()| section::<PlanarPerturbation>(&table, "perturbation"))
-                .and_then(|()| section::<IntegratorParams>(&table, "integrator"))
-                .and_then(|()| {
-                    section::<kirchhoff_dynamics::model::PlanarTerms<f64>>(&table, "model_terms")
-                })
-                .map_err(error)?;
-            PlanarScenario::deserialize(whole)
-                .map(AnyScenario::Planar)
-                .map_err(|e| error(e.message().to_string()))
-        }
+        REALISTIC => typed(whole)
+            .map(AnyScenario::Realistic)
+            .map_err(|e| error(e.to_string())),
+        HELIX => typed(whole)
+            .map(AnyScenario::Helix)
+            .map_err(|e| error(e.to_string())),
+        "cybership2-figure-eight" => typed(whole)
+            .map(AnyScenario::Planar)
+            .map_err(|e| error(e.to_string())),
         _ => Err(unknown_scenario(name)),
     }
+}
+
+/// Why a value does not fit its type, and at which key.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct KeyError {
+    /// The dotted key where it fails (`helix.radius`), `None` at the top.
+    pub key: Option<String>,
+    /// What is wrong there.
+    pub message: String,
+}
+
+impl fmt::Display for KeyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.key {
+            Some(k) => write!(f, "`{k}`: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
+}
+
+/// Deserialises a TOML value, naming the key where it fails ("`helix.radius`: invalid type:
+/// string \"x\", expected f64"; [`locate`] finds that key's line in a file).
+///
+/// # Errors
+///
+/// The message, with the dotted key when the failure is inside a table.
+pub fn typed<T: serde::de::DeserializeOwned>(value: toml::Value) -> Result<T, KeyError> {
+    serde_path_to_error::deserialize(value).map_err(|e| {
+        let path = e.path().to_string();
+        KeyError {
+            key: (!path.is_empty() && path != ".").then_some(path),
+            message: e.inner().message().to_string(),
+        }
+    })
+}
+
+/// The 1-based line and column of the value of a dotted key in a TOML text, where the text
+/// gives it (`None` for a key that comes from the defaults or from a flag).
+///
+/// ```
+/// use kirchhoff_sim::config::locate;
+/// let text = "samples = 2\n[base.ideal.helix]\nradius = \"x\"\n";
+/// assert_eq!(locate(text, "base.ideal.helix.radius"), Some((3, 10)));
+/// assert_eq!(locate(text, "base.ideal.helix.rate"), None);
+/// ```
+pub fn locate(text: &str, dotted: &str) -> Option<(usize, usize)> {
+    let doc = toml::de::DeTable::parse(text).ok()?;
+    let mut table = doc.get_ref();
+    let keys: Vec<&str> = dotted.split('.').collect();
+    for (i, key) in keys.iter().enumerate() {
+        let value = table.get(*key)?;
+        if i + 1 == keys.len() {
+            return Some(line_col(text, value.span().start));
+        }
+        match value.get_ref() {
+            toml::de::DeValue::Table(t) => table = t,
+            _ => return None,
+        }
+    }
+    None
 }
 
 /// Parses the paper's scenario (TOML, merged onto the default: any table or field may be left

@@ -378,10 +378,11 @@ impl RealisticScenario {
         let run = self.base().build()?;
         let i = &self.integrator;
         if i.method != Method::Rkmk4 {
-            return Err(ParameterError::OutOfRange {
+            // the only other method is rkmk45
+            return Err(ParameterError::Inconsistent {
                 what: "integrator.method",
-                value: f64::NAN,
-                requirement: "rkmk4: the plant is integrated in fixed steps between control samples",
+                reason: "rkmk45 does not apply to the realistic vehicle, whose plant is integrated \
+                         in fixed steps between control samples: use rkmk4 (the default)",
             });
         }
         let s = &self.sampling;

@@ -25,6 +25,7 @@
 
 pub mod embedded;
 pub mod planar;
+pub mod promises;
 
 use kirchhoff_codegen::types::{
     Matrix3, Matrix6, QuatRotation, SE3, SE3Cotangent, SVector, Vector3,

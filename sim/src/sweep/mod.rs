@@ -252,8 +252,58 @@ impl SweepSpec {
         row
     }
 
+    /// A sweep from the tables of a sweep file, merged onto the default sweep: any field or
+    /// table may be left out (`[base.ideal.helix]` with only `radius`).
+    ///
+    /// # Errors
+    ///
+    /// What does not fit the schema, naming its key.
+    pub fn over_defaults(user: toml::Table) -> Result<Self, crate::config::KeyError> {
+        let mut table =
+            toml::Table::try_from(Self::default()).map_err(|e| crate::config::KeyError {
+                key: None,
+                message: e.to_string(),
+            })?;
+        crate::config::merge(&mut table, user);
+        crate::config::typed(toml::Value::Table(table))
+    }
+
+    /// A sweep from the text of a sweep file ([`SweepSpec::over_defaults`]).
+    ///
+    /// ```
+    /// use kirchhoff_sim::sweep::SweepSpec;
+    /// let spec = SweepSpec::from_toml("samples = 2\n[base.ideal.helix]\nradius = 3.0\n").unwrap();
+    /// assert_eq!((spec.samples, spec.base.ideal.helix.radius), (2, 3.0));
+    /// let e = SweepSpec::from_toml("samples = 2\n[base.ideal.helix]\nradius = \"x\"\n").unwrap_err();
+    /// assert!(e.starts_with("line 3, column 10: `base.ideal.helix.radius`: invalid type"), "{e}");
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// What does not parse or fit, with its line and column where the text gives it.
+    pub fn from_toml(text: &str) -> Result<Self, String> {
+        let at = |line_col: Option<(usize, usize)>, m: String| match line_col {
+            Some((l, c)) => format!("line {l}, column {c}: {m}"),
+            None => m,
+        };
+        let user: toml::Table = toml::from_str(text).map_err(|e| {
+            at(
+                e.span().map(|s| crate::config::line_col(text, s.start)),
+                e.message().to_string(),
+            )
+        })?;
+        Self::over_defaults(user).map_err(|e| {
+            at(
+                e.key
+                    .as_deref()
+                    .and_then(|k| crate::config::locate(text, k)),
+                e.to_string(),
+            )
+        })
+    }
+
     /// Checks the spec once: every range finite and non-negative, the largest angle at most π,
-    /// the inertia error below 1, both base scenarios valid, and the one flown valid with the
+    /// the inertia and gain errors below 1, the buoyancy error at most the base's buoyancy, both base scenarios valid, and the one flown valid with the
     /// sweep's horizon and method (at least one step; for the realistic vehicle a whole number
     /// of control periods). A sample's run can still fail, which its row then says.
     ///
@@ -299,11 +349,30 @@ impl SweepSpec {
                 requirement: "at most π (a rotation by more is one by less about the opposite axis)",
             });
         }
-        if self.inertia_error >= 1.0 {
+        for (what, v) in [
+            ("sweep inertia_error", self.inertia_error),
+            ("sweep gain_error", self.gain_error),
+        ] {
+            if v >= 1.0 {
+                return Err(ParameterError::OutOfRange {
+                    what,
+                    value: v,
+                    requirement: "below 1 (the scales stay positive)",
+                });
+            }
+        }
+        // the plant's buoyancy B + dB must stay non-negative for every draw of dB
+        let buoyancy = if self.realistic {
+            self.base.realistic.model_terms.restoring.buoyancy
+        } else {
+            self.base.ideal.model_terms.restoring.buoyancy
+        };
+        if self.net_buoyancy_error > buoyancy {
             return Err(ParameterError::OutOfRange {
-                what: "sweep inertia_error",
-                value: self.inertia_error,
-                requirement: "below 1 (the scales stay positive)",
+                what: "sweep net_buoyancy_error",
+                value: self.net_buoyancy_error,
+                requirement: "at most the base scenario's buoyancy (model_terms.restoring.buoyancy, \
+                              N), so that the plant's buoyancy stays non-negative",
             });
         }
         self.base.ideal.build()?;

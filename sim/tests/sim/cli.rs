@@ -119,7 +119,9 @@ fn bad_configurations_fail_cleanly() {
     fails_without_writing(&["--d", "0,-5,0,5,0,0,0,0,0"], None, 2, "positive definite");
     let unknown = "[helix]\nradius = 2.0\nspeed = 3.0\n";
     fails_without_writing(&[], Some(("u.toml", unknown)), 2, "unknown field");
-    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "[helix]");
+    // the key, and its line in the file
+    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "`helix.speed`");
+    fails_without_writing(&[], Some(("u.toml", unknown)), 2, "at line 3, column 9");
     // a syntax error is located by line
     fails_without_writing(
         &[],
@@ -156,15 +158,24 @@ fn messages_say_what_is_wrong() {
         2,
         "inertia is too ill-conditioned",
     );
-    // which entry is not finite
+    // a flag takes finite numbers only (1e309 overflows to infinity)
+    for (flag, v) in [
+        ("--perturb-rotation", "1,nan,0"),
+        ("--disturbance-force", "0,0,inf"),
+        ("--horizon", "1e309"),
+    ] {
+        fails_without_writing(&[flag, v], None, 2, "is not a finite number");
+    }
+    fails_without_writing(&["--radius", "1e309"], None, 2, "it overflows f64");
+    // which entry is not finite, where a file or --set gives one
     fails_without_writing(
-        &["--perturb-rotation", "1,nan,0"],
+        &["--set", "perturbation.rotation=[1, nan, 0]"],
         None,
         2,
         "perturbation.rotation[1] = NaN",
     );
     fails_without_writing(
-        &["--disturbance-force", "0,0,inf"],
+        &["--set", "model_terms.disturbance_force=[0, 0, inf]"],
         None,
         2,
         "model_terms.disturbance_force[2] = inf",
@@ -1063,10 +1074,14 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
         assert!(stderr(&o).contains(expect), "{expect}: {}", stderr(&o));
         assert!(!s.join("bad").exists());
     }
-    // gains scaled by factors down to -2: those samples' runs are refused, each a row
+    // an uncompensated buoyancy error of up to 50 N against a divergence bound of 1.5 L(0):
+    // the samples that start closest to the helix end above the bound, each a row saying so
     let spec = s.file(
         "spec.toml",
-        "samples = 12\ngain_error = 3.0\nhorizon = 2.0\n",
+        "samples = 12\nhorizon = 5.0\nmax_angle = 1.0\nmax_position = 0.001\n\
+         net_buoyancy_error = 50.0\n[base.ideal.model_terms.restoring]\nweight = 100.0\n\
+         buoyancy = 100.0\n[base.ideal.integrator]\ndivergence_growth = 1.5\n\
+         divergence_floor = 1e-12\n",
     );
     let o = run(bin()
         .arg("sweep")
@@ -1078,7 +1093,7 @@ fn sweeps_are_deterministic_shardable_and_report_failures() {
     let csv = std::fs::read_to_string(s.join("failing").join("sweep.csv")).unwrap();
     let failed = csv.lines().skip(1).filter(|l| !l.ends_with(',')).count();
     assert!(failed > 0 && failed < 12, "{csv}");
-    assert!(csv.contains("gain K^R_p must satisfy"), "{csv}");
+    assert!(csv.contains("diverged at t = "), "{csv}");
     assert!(stdout(&o).contains(&format!("failed runs           {failed}")));
     // a flag of simulate that a sweep would ignore is refused
     let o = run(bin()

@@ -416,3 +416,145 @@ fn every_input_is_read_within_a_limit() {
     }
     assert!(merge(&s0).status.success());
 }
+
+/// `--help` and `--version` into a device that cannot take them exit 3, as a summary does.
+#[test]
+fn help_that_cannot_be_printed_is_a_failure() {
+    for args in [&["--help"][..], &["--version"], &["sweep", "--help"]] {
+        let o = bin()
+            .args(args)
+            .stdout(std::fs::File::create("/dev/full").unwrap())
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(3), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("cannot write to stdout"),
+            "{}",
+            stderr(&o)
+        );
+    }
+    let o = run(bin().arg("--version"));
+    assert!(o.status.success() && super::cli::stdout(&o).starts_with("kirchhoff "));
+}
+
+/// An `--out` ending in `.` or `..` names no folder of its own: refused before the run.
+#[test]
+fn an_out_that_ends_in_a_dot_is_refused_at_the_start() {
+    let s = Scratch::new("out-dot");
+    for out in ["base/.", "base/..", "base/./", "."] {
+        let o = run(bin()
+            .args(["--horizon", "0.1", "--no-plots", "--out"])
+            .arg(s.join(out)));
+        refused(&o, "which names no folder of its own");
+        assert!(
+            super::cli::stdout(&o).is_empty(),
+            "it ran: {}",
+            super::cli::stdout(&o)
+        );
+    }
+}
+
+/// A gain error of 1 or more would make some gains negative: refused like the inertia error.
+#[test]
+fn a_gain_error_of_one_or_more_is_refused() {
+    let s = Scratch::new("gain-error");
+    for (key, v) in [
+        ("gain_error", "1.0"),
+        ("gain_error", "2.5"),
+        ("inertia_error", "1.0"),
+    ] {
+        let spec = s.file(&format!("{key}-{v}.toml"), &format!("{key} = {v}\n"));
+        let o = run(bin()
+            .args(["sweep", "--spec"])
+            .arg(&spec)
+            .arg("--out")
+            .arg(s.join("x")));
+        refused(&o, &format!("sweep {key}"));
+        refused(&o, "below 1 (the scales stay positive)");
+    }
+}
+
+/// Messages that name what is wrong: the key and its line in a sweep file, the method a
+/// scenario does not take, an empty sweep's replay; and what was accepted silently before: a
+/// sweep file of another extension, `--print-spec` with flags of a run, a buoyancy error that
+/// makes the plant's buoyancy negative, a JSON key given twice.
+#[test]
+fn refusals_name_the_key_the_line_and_the_rule() {
+    let s = Scratch::new("messages");
+    let sweep_with = |name: &str, text: &str, extra: &[&str]| {
+        let spec = s.file(name, text);
+        run(bin()
+            .args(["sweep", "--spec"])
+            .arg(&spec)
+            .args(extra)
+            .arg("--out")
+            .arg(s.join("x")))
+    };
+    let o = sweep_with(
+        "t.toml",
+        "samples = 2\n[base.ideal.helix]\nradius = \"x\"\n",
+        &[],
+    );
+    refused(
+        &o,
+        "t.toml: line 3, column 10: `base.ideal.helix.radius`: invalid type",
+    );
+    let o = sweep_with("h.toml", "samples = 2\nhorizon = \"x\"\n", &[]);
+    refused(&o, "line 2, column 11: `horizon`");
+    let o = sweep_with("syntax.toml", "samples = 2\nhorizon = \n", &[]);
+    refused(&o, "line 2");
+    // a table given in part is merged onto the default sweep's
+    let spec = s.file(
+        "partial.toml",
+        "samples = 2\n[base.ideal.helix]\nradius = 3.0\n",
+    );
+    let o = run(bin().args(["sweep", "--print-spec", "--spec"]).arg(&spec));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(super::cli::stdout(&o).contains("radius = 3.0"));
+    assert!(super::cli::stdout(&o).contains("rate = "));
+    let o = sweep_with("spec.txt", "samples = 2\n", &[]);
+    refused(&o, "a sweep file is TOML and its name ends in .toml");
+    for flags in [
+        &["--no-plots"][..],
+        &["--progress"],
+        &["--max-output-mb", "5"],
+        &["--replay", "0"],
+    ] {
+        let o = run(bin().args(["sweep", "--print-spec"]).args(flags));
+        refused(&o, "--print-spec prints the sweep and runs nothing");
+    }
+    let o = run(bin().args(["sweep", "--samples", "0", "--replay", "0"]));
+    refused(&o, "--replay 0: the sweep has no samples");
+    let o = run(bin().args(["sweep", "--samples", "1", "--replay", "3"]));
+    refused(&o, "--replay 3: the sweep has one sample, 0");
+    let o = sweep_with("b.toml", "samples = 2\nnet_buoyancy_error = 0.5\n", &[]);
+    refused(
+        &o,
+        "sweep net_buoyancy_error = 0.5 is invalid: it must be at most the base",
+    );
+    let o = run(bin()
+        .args([
+            "--scenario",
+            "bluerov2-realistic",
+            "--method",
+            "rkmk45",
+            "--out",
+        ])
+        .arg(s.join("x")));
+    refused(
+        &o,
+        "integrator.method: rkmk45 does not apply to the realistic vehicle",
+    );
+    assert!(!stderr(&o).contains("NaN"), "{}", stderr(&o));
+    let json = s.file(
+        "dup.json",
+        r#"{"generator": "kirchhoff 1", "generator": "x"}"#,
+    );
+    let o = run(bin()
+        .arg("--config")
+        .arg(&json)
+        .arg("--out")
+        .arg(s.join("x")));
+    refused(&o, "the key `generator` is given twice");
+    assert!(!s.join("x").exists());
+}

@@ -31,7 +31,7 @@ pub struct BaseArgs {
     #[arg(long, value_name = "PATH=VALUE")]
     pub set: Vec<String>,
     /// Simulated time (s).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub horizon: Option<f64>,
 }
 
@@ -48,7 +48,7 @@ pub struct OutputArgs {
     #[arg(long)]
     pub no_plots: bool,
     /// Refuse to start a run whose CSV would exceed this many megabytes (estimated).
-    #[arg(long, value_name = "MB", default_value_t = 2000.0)]
+    #[arg(long, value_name = "MB", default_value_t = 2000.0, value_parser = number)]
     pub max_output_mb: f64,
 }
 
@@ -71,7 +71,7 @@ pub struct ScenarioArgs {
     #[command(flatten)]
     pub base: BaseArgs,
     /// Integration step (s).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub step: Option<f64>,
     /// Write every n-th step.
     #[arg(long)]
@@ -80,70 +80,70 @@ pub struct ScenarioArgs {
     #[arg(long, value_parser = ["rkmk4", "rkmk45"])]
     pub method: Option<String>,
     /// Relative tolerance of rkmk45.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub rtol: Option<f64>,
     /// Absolute tolerance of rkmk45.
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub atol: Option<f64>,
     /// [bluerov2-helix] Rotational inertia J (kg m²).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub j: Option<Vec<f64>>,
     /// [bluerov2-helix] Coupling D (kg m), 9 numbers.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub d: Option<Vec<f64>>,
     /// [bluerov2-helix] Mass with added mass M (kg).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub m: Option<Vec<f64>>,
     /// [bluerov2-helix] Gain K^R_p.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub k_rp: Option<Vec<f64>>,
     /// [bluerov2-helix] Gain K^R_d.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub k_rd: Option<Vec<f64>>,
     /// [bluerov2-helix] Gain K^x_p.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub k_xp: Option<Vec<f64>>,
     /// [bluerov2-helix] Gain K^x_d.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub k_xd: Option<Vec<f64>>,
     /// [bluerov2-helix] Helix radius (m).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub radius: Option<f64>,
     /// [bluerov2-helix] Helix angular rate (rad/s).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub rate: Option<f64>,
     /// [bluerov2-helix] Helix vertical rate (m/s, z down).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub climb_rate: Option<f64>,
     /// [bluerov2-helix] Heading offset (rad).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number)]
     pub heading_offset: Option<f64>,
     /// [bluerov2-helix] Initial position offset x, y, z (m).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub perturb_position: Option<Vec<f64>>,
     /// [bluerov2-helix] Initial rotation offset (rotation vector, rad), applied on the right.
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub perturb_rotation: Option<Vec<f64>>,
     /// [bluerov2-helix] Initial body momentum π, p (6 numbers).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub initial_momentum: Option<Vec<f64>>,
     /// [bluerov2-helix] Linear damping (6 numbers, rotation first).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub linear_damping: Option<Vec<f64>>,
     /// [bluerov2-helix] Quadratic damping (6 numbers, rotation first).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub quadratic_damping: Option<Vec<f64>>,
     /// [bluerov2-helix] Use Wu's BlueROV2 damping (unknown to the controller).
     #[arg(long)]
     pub wu_damping: bool,
     /// [bluerov2-helix] Inertial current (m/s).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub current: Option<Vec<f64>>,
     /// [bluerov2-helix] Inertial disturbance force (N).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub disturbance_force: Option<Vec<f64>>,
     /// [bluerov2-helix] Inertial disturbance torque (N m).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = number)]
     pub disturbance_torque: Option<Vec<f64>>,
 }
 
@@ -155,7 +155,7 @@ pub struct RunArgs {
     #[command(flatten)]
     pub output: OutputArgs,
     /// Refuse to start a run of more integration steps than this.
-    #[arg(long, value_name = "N", default_value_t = 1e10)]
+    #[arg(long, value_name = "N", default_value_t = 1e10, value_parser = number)]
     pub max_steps: f64,
 }
 
@@ -406,7 +406,14 @@ pub fn scenario_over(
         config::set(&mut table, &path, v).map_err(|e| e.to_string())?;
     }
     let s = config::scenario_of(&name, table).map_err(|e| match &args.base.config {
-        Some(path) => format!("{} (with the flags): {e}", path.display()),
+        Some(path) => {
+            // the key's line, where the file gives it (it may come from a flag)
+            let at = key_of(&e)
+                .zip(config::read_limited(path).ok())
+                .and_then(|(key, text)| config::locate(&text, &key))
+                .map_or(String::new(), |(l, c)| format!(" at line {l}, column {c}"));
+            format!("{}{at} (with the flags): {e}", path.display())
+        }
         None => e.to_string(),
     })?;
     let set_tolerance = a.base.set.iter().any(|s| {
@@ -423,4 +430,31 @@ pub fn scenario_over(
         );
     }
     Ok(s)
+}
+
+/// A number as a flag takes it: finite. `1e309` overflows f64 to infinity, and is refused here
+/// as what it is rather than reported later as an infinite horizon or step.
+pub fn number(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|e| format!("{s:?} is not a number ({e})"))?;
+    if v.is_finite() {
+        return Ok(v);
+    }
+    let written = s.to_ascii_lowercase();
+    Err(if written.contains("inf") || written.contains("nan") {
+        format!("{s} is not a finite number")
+    } else {
+        format!("{s} is not a finite number (it overflows f64, whose largest is 1.8e308)")
+    })
+}
+
+/// The dotted key a scenario error names (its message starts with it, in backticks).
+fn key_of(e: &config::ConfigError) -> Option<String> {
+    let config::ConfigError::Parse { message, .. } = e else {
+        return None;
+    };
+    let rest = message.strip_prefix('`')?;
+    Some(rest[..rest.find('`')?].to_string())
 }

@@ -61,7 +61,22 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // clap prints --help and --version itself and exits 0 even when stdout cannot take them
+    // (a full device, a closed pipe): printed here, a failed write is exit 3
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            let text = e.render().to_string();
+            return match error::print_stdout(&text) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(err) => {
+                    let _ = writeln!(std::io::stderr(), "error: {}", err.message);
+                    ExitCode::from(err.code as u8)
+                }
+            };
+        }
+        Err(e) => e.exit(),
+    };
     // a write past a file-size limit (`ulimit -f`) fails with EFBIG, reported as a failed write
     // (exit 3), instead of SIGXFSZ killing the run and leaving its temporary folder
     let _ = signal_hook::flag::register(

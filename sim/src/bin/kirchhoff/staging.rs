@@ -18,6 +18,25 @@ pub struct Staging {
 impl Staging {
     /// Locks the folder, checks that it may be replaced, and creates the temporary folder.
     pub fn prepare(target: &Path) -> Result<Self, RunError> {
+        // `Path` drops a trailing `.` (`base/.` has the file name `base`, and no parent to
+        // swap it in): refused as it is written
+        let written = target.as_os_str().to_string_lossy();
+        let last = written
+            .trim_end_matches('/')
+            .rsplit('/')
+            .next()
+            .unwrap_or("");
+        if last == "." || last == ".." {
+            return Err(RunError::new(
+                Code::Invalid,
+                format!(
+                    "--out {} ends in {last:?}, which names no folder of its own; name the folder \
+                     (for example {}/out)",
+                    target.display(),
+                    written.trim_end_matches('/')
+                ),
+            ));
+        }
         let name = target
             .file_name()
             .and_then(|n| n.to_str())

@@ -40,7 +40,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// Largest initial attitude error (rad, at most π).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::config::number)]
     pub max_angle: Option<f64>,
     /// Fly the realistic vehicle (thrusters, 100 Hz control, observer) instead of the ideal one.
     #[arg(long)]
@@ -136,8 +136,14 @@ fn replaced(path: &str, realistic: bool) -> bool {
 /// Reads a sweep file: a regular file of at most
 /// [`MAX_CONFIG_BYTES`](kirchhoff_sim::config::MAX_CONFIG_BYTES).
 fn read_spec(p: &Path) -> Result<SweepSpec, RunError> {
+    if p.extension().and_then(|e| e.to_str()) != Some("toml") {
+        return Err(invalid(format!(
+            "{}: a sweep file is TOML and its name ends in .toml",
+            p.display()
+        )));
+    }
     let text = kirchhoff_sim::config::read_limited(p).map_err(|e| invalid(e.to_string()))?;
-    toml::from_str(&text).map_err(|e| invalid(format!("{}: {}", p.display(), e.message())))
+    SweepSpec::from_toml(&text).map_err(|e| invalid(format!("{}: {e}", p.display())))
 }
 
 fn spec_of(a: &SweepArgs) -> Result<SweepSpec, RunError> {
@@ -310,9 +316,17 @@ pub fn sweep(a: &SweepArgs) -> Result<(), RunError> {
     let run = &a.output;
     let spec = spec_of(a)?;
     if a.print_spec {
-        if a.shard.is_some() || run.out.is_some() {
+        let defaults = OutputArgs::default();
+        if a.shard.is_some()
+            || run.out.is_some()
+            || a.replay.is_some()
+            || a.progress
+            || run.no_plots
+            || run.max_output_mb != defaults.max_output_mb
+        {
             return Err(invalid(
-                "--print-spec prints the sweep and runs nothing: --shard and --out do not apply",
+                "--print-spec prints the sweep and runs nothing: --shard, --out, --replay, \
+                 --progress, --no-plots and --max-output-mb do not apply",
             ));
         }
         let text = toml::to_string(&spec).map_err(|e| invalid(e.to_string()))?;
@@ -433,10 +447,11 @@ fn replay(spec: &SweepSpec, index: usize, a: &SweepArgs) -> Result<(), RunError>
         return Err(invalid("--replay runs one sample: --shard does not apply"));
     }
     if index >= spec.samples {
-        return Err(invalid(format!(
-            "--replay {index}: the sweep has samples 0 to {}",
-            spec.samples.saturating_sub(1)
-        )));
+        return Err(invalid(match spec.samples {
+            0 => format!("--replay {index}: the sweep has no samples"),
+            1 => format!("--replay {index}: the sweep has one sample, 0"),
+            n => format!("--replay {index}: the sweep has samples 0 to {}", n - 1),
+        }));
     }
     let row = spec.variation(index);
     let scenario = match spec.scenario_of(&row).map_err(invalid)? {
