@@ -64,6 +64,8 @@ struct Recorded {
     manifest: String,
     summary: serde_json::Value,
     stopped: Option<String>,
+    /// The run never started: its initial state overflows ([`kirchhoff_sim::report::unrepresentable_start`]).
+    unrepresentable: Option<String>,
 }
 
 /// The most fixed steps a run may take unless `max_steps` says otherwise (the command's
@@ -111,6 +113,9 @@ fn record<R: Record>(
         ControlFlow::Continue(())
     });
     let stopped = result.err();
+    let unrepresentable = stopped
+        .as_ref()
+        .and_then(|e| kirchhoff_sim::report::unrepresentable_start(e, summary.samples));
     let status = match &stopped {
         None => Status::Complete,
         Some(e) => Status::Incomplete {
@@ -133,6 +138,7 @@ fn record<R: Record>(
         manifest,
         summary: json,
         stopped: stopped.map(|e| e.to_string()),
+        unrepresentable,
     }
 }
 
@@ -189,6 +195,9 @@ pub fn simulate_json<'py>(
             })?
         }
     };
+    if let Some(why) = r.unrepresentable {
+        return Err(PyValueError::new_err(why));
+    }
     let columns = PyDict::new(py);
     let width = r.header.len();
     let n = r.rows.len() / width;

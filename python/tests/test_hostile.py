@@ -279,3 +279,15 @@ def test_no_rust_panic_reaches_python_at_any_boundary() -> None:
     )
     assert "bad []" in out, out
     assert int(out.split("targets ")[1].split()[0]) > 20, out
+
+
+def test_an_initial_state_that_overflows_is_a_value_error() -> None:
+    with pytest.raises(ValueError, match="the initial state at t = 0 s is not finite in f64"):
+        k.simulate({"helix": {"radius": 1e150}})
+    with pytest.raises(ValueError, match="the desired trajectory at t = 0 s is not finite"):
+        k.simulate({"helix": {"radius": 1e308}})
+
+
+def test_a_sweep_dict_may_give_a_table_in_part() -> None:
+    rows = k.sweep({"samples": 2, "horizon": 1.0, "base": {"ideal": {"helix": {"radius": 3.0}}}})
+    assert len(rows["index"]) == 2

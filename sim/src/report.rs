@@ -110,3 +110,32 @@ impl RunReport {
         }
     }
 }
+
+/// Why a run that stopped before recording any sample never started: its initial state or its
+/// reference is not finite in f64 (its wrench or `L_E` overflows: an initial error, a momentum
+/// or a reference too large to represent). No step would change that, so the command and the Python package
+/// refuse such a run as an invalid input. `None` for any other stop.
+pub fn unrepresentable_start(
+    e: &kirchhoff_dynamics::closed_loop::IntegrationError,
+    samples: usize,
+) -> Option<String> {
+    match e {
+        kirchhoff_dynamics::closed_loop::IntegrationError::NonFinite { t } if samples == 0 => {
+            Some(format!(
+                "the initial state at t = {t} s is not finite in f64: its wrench or L_E \
+                 overflows (an initial error, momentum or reference this large cannot be \
+                 represented); nothing was integrated, so no step would help: make them smaller"
+            ))
+        }
+        kirchhoff_dynamics::closed_loop::IntegrationError::ReferenceNonFinite { t }
+            if samples == 0 =>
+        {
+            Some(format!(
+                "the desired trajectory at t = {t} s is not finite in f64: a parameter of the \
+                 reference (or the inertia it is scaled by) is too large; nothing was \
+                 integrated: make it smaller"
+            ))
+        }
+        _ => None,
+    }
+}

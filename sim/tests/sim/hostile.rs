@@ -558,3 +558,25 @@ fn refusals_name_the_key_the_line_and_the_rule() {
     refused(&o, "the key `generator` is given twice");
     assert!(!s.join("x").exists());
 }
+
+/// An initial state or reference too large for f64 is refused as an input (exit 2, nothing
+/// written), not blamed on the integrator's step as a run that stopped at t = 0.
+#[test]
+fn an_initial_state_that_overflows_is_refused_not_blamed_on_the_step() {
+    let s = Scratch::new("overflow");
+    for (flag, v, why) in [
+        ("--radius", "1e150", "the initial state at t = 0 s is not finite in f64"),
+        ("--initial-momentum", "1e154,0,0,0,0,0", "the initial state at t = 0 s"),
+        ("--perturb-position", "1e154,0,0", "the initial state at t = 0 s"),
+        ("--radius", "1e308", "the desired trajectory at t = 0 s is not finite in f64"),
+    ] {
+        let out = s.join("x");
+        let o = run(bin()
+            .args([flag, v, "--horizon", "1", "--no-plots", "--out"])
+            .arg(&out));
+        refused(&o, why);
+        assert!(!stderr(&o).contains("--step"), "{}", stderr(&o));
+        assert!(!out.exists());
+        assert!(super::cli::stdout(&o).is_empty());
+    }
+}

@@ -543,9 +543,8 @@ fn stop_reasons_say_what_happened() {
             "--out",
         ])
         .arg(s.join("radius")));
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    refused(&o, "the desired trajectory at t = 0 s is not finite in f64");
     let e = stderr(&o);
-    assert!(e.contains("desired trajectory is not finite"), "{e}");
     assert!(!e.contains("the integrator did"), "{e}");
     // an integrator that diverges on the ideal plant: the advice fits the method
     let o = run(bin()

@@ -300,6 +300,15 @@ fn execute<R: Record + plots::Plotted>(
         Ok((_, stats)) => (stats, None),
         Err(e) => (None, Some(e)),
     };
+    // nothing was integrated: the initial state itself overflows f64 (an initial error, a
+    // momentum or a reference too large to represent), which no step would change; refused
+    // like any invalid input, and nothing is written
+    if let Some(why) = stopped
+        .as_ref()
+        .and_then(|e| kirchhoff_sim::report::unrepresentable_start(e, summary.samples))
+    {
+        return Err(RunError::new(Code::Invalid, why));
+    }
 
     let mut files = vec!["trajectory.csv".to_string(), "manifest.json".to_string()];
     let plotted = decimated.finish();
