@@ -17,9 +17,9 @@ pub const SERIAL_BELOW: usize = 2048;
 const CHUNK: usize = 1024;
 /// From this many elements a map runs on a worker thread while the calling thread checks for
 /// signals (Ctrl-C), in blocks of [`BLOCK`] elements.
-const INTERRUPTIBLE_FROM: usize = 1 << 16;
+pub const INTERRUPTIBLE_FROM: usize = 1 << 16;
 /// Elements per block between two looks at the stop flag (a few milliseconds of work).
-const BLOCK: usize = 1 << 16;
+pub const BLOCK: usize = 1 << 16;
 
 /// The product of a shape's axes, or a `MemoryError` when it overflows (numpy's own answer to
 /// an array too large to allocate).
@@ -72,17 +72,43 @@ pub fn filled<T: Clone>(n: usize, value: T) -> PyResult<Vec<T>> {
     Ok(v)
 }
 
-/// An empty vector with room for `n` items, or a `MemoryError`.
+/// An empty vector with room for `n` items, or a `MemoryError`: when the allocator refuses,
+/// and before asking it, when the request exceeds the machine's memory and swap. The
+/// allocator (mimalloc) reserves address space without committing it, so a request of
+/// terabytes would succeed and the process be killed when its pages are touched; numpy,
+/// through the system's allocator, raises `MemoryError` for it.
 pub fn reserved<T>(n: usize) -> PyResult<Vec<T>> {
-    let mut v = Vec::new();
-    v.try_reserve_exact(n).map_err(|_| {
+    let bytes = n as f64 * std::mem::size_of::<T>() as f64;
+    let refuse = || {
         PyMemoryError::new_err(format!(
-            "cannot allocate {n} items of {} bytes ({:.3e} bytes)",
-            std::mem::size_of::<T>(),
-            n as f64 * std::mem::size_of::<T>() as f64
+            "cannot allocate {n} items of {} bytes ({bytes:.3e} bytes)",
+            std::mem::size_of::<T>()
         ))
-    })?;
+    };
+    if machine_memory().is_some_and(|m| bytes > m) {
+        return Err(refuse());
+    }
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| refuse())?;
     Ok(v)
+}
+
+/// The machine's memory and swap in bytes (Linux `/proc/meminfo`), read once; `None` where
+/// the system does not say.
+fn machine_memory() -> Option<f64> {
+    static MEMORY: std::sync::OnceLock<Option<f64>> = std::sync::OnceLock::new();
+    *MEMORY.get_or_init(|| {
+        let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+        let kib = |key: &str| -> Option<f64> {
+            info.lines()
+                .find(|l| l.starts_with(key))?
+                .split_whitespace()
+                .nth(1)?
+                .parse()
+                .ok()
+        };
+        Some((kib("MemTotal:")? + kib("SwapTotal:").unwrap_or(0.0)) * 1024.0)
+    })
 }
 
 /// Runs `work` on a worker thread while this one (without the GIL) wakes every 20 ms to check

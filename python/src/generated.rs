@@ -117,20 +117,34 @@ fn rows<T: Copy + Default + Send + Sync>(
         }
         f(row, o)
     };
-    if blocks * block < SERIAL_BELOW || rayon::current_num_threads() == 1 {
-        py.detach(|| {
+    let serial = blocks * block < SERIAL_BELOW || rayon::current_num_threads() == 1;
+    // calls `run` on the output's rows `first..` of one part of it
+    let part = |o: &mut [T], first: usize| {
+        if serial {
             let mut row = buffer();
             o.chunks_mut(block * out)
                 .enumerate()
-                .for_each(|(i, o)| run(&mut row, i, o))
-        });
-    } else {
-        py.detach(|| {
+                .for_each(|(i, o)| run(&mut row, first + i, o));
+        } else {
             o.par_chunks_mut(block * out)
                 .enumerate()
                 .with_min_len(64)
-                .for_each_init(buffer, |row, (i, o)| run(row, i, o))
-        });
+                .for_each_init(buffer, |row, (i, o)| run(row, first + i, o));
+        }
+    };
+    if blocks * block < crate::batch::INTERRUPTIBLE_FROM {
+        py.detach(|| part(&mut o, 0));
+    } else {
+        // in parts of about BLOCK states, between which a Ctrl-C stops it
+        let per = (crate::batch::BLOCK / block).max(1);
+        crate::batch::interruptible(py, |stop| {
+            for (p, chunk) in o.chunks_mut(per * block * out).enumerate() {
+                if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                    return;
+                }
+                part(chunk, p * per);
+            }
+        })?;
     }
     Ok(o)
 }

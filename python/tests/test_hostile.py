@@ -20,15 +20,15 @@ from kirchhoff import generated
 MEMORY_LIMIT = 6 << 30
 
 
-def child(code: str, timeout: float = 120.0) -> str:
-    """Runs `code` in a fresh interpreter under MEMORY_LIMIT; returns its stdout, failing the
-    test if it aborted, hung or exited non-zero."""
+def child(code: str, timeout: float = 120.0, limit: bool = True) -> str:
+    """Runs `code` in a fresh interpreter, under MEMORY_LIMIT unless `limit` is false; returns
+    its stdout, failing the test if it aborted, was killed, hung or exited non-zero."""
     prelude = textwrap.dedent(
         f"""
         import resource
         resource.setrlimit(resource.RLIMIT_AS, ({MEMORY_LIMIT}, {MEMORY_LIMIT}))
         """
-    )
+    ) if limit else ""
     r = subprocess.run(
         [sys.executable, "-c", prelude + textwrap.dedent(code)],
         capture_output=True,
@@ -39,7 +39,10 @@ def child(code: str, timeout: float = 120.0) -> str:
     return r.stdout
 
 
-def test_huge_sizes_raise_memory_error_under_a_memory_limit() -> None:
+@pytest.mark.parametrize("limit", [True, False], ids=["memory-limit", "no-limit"])
+def test_huge_sizes_raise_memory_error(limit: bool) -> None:
+    # without a limit too: the allocator reserves address space without committing it, so
+    # the package compares a request with the machine's memory before making it
     out = child(
         """
         import kirchhoff as k
@@ -57,7 +60,8 @@ def test_huge_sizes_raise_memory_error_under_a_memory_limit() -> None:
                 print(name, "returned")
             except BaseException as e:
                 print(name, type(e).__name__, isinstance(e, Exception))
-        """
+        """,
+        limit=limit,
     )
     for name in ["identity 1e12", "identity 2**62", "identity wraps", "broadcast", "BatchEnv", "sweep"]:
         assert f"{name} MemoryError True" in out, out
@@ -195,7 +199,8 @@ def test_a_batch_env_used_from_eight_threads_never_deadlocks() -> None:
 @pytest.mark.parametrize(
     ("setup", "call"),
     [
-        ("", "k.simulate({'integrator': {'method': 'rkmk4', 'horizon': 1e4, 'step': 1e-3, 'output_every': 1000}})"),
+        # the body-frame law converges on the climbing helix, so the run lasts (about 5 s)
+        ("", "k.simulate({'controller': {'frame': 'body'}, 'integrator': {'method': 'rkmk4', 'horizon': 1e4, 'step': 1e-3, 'output_every': 1000}})"),
         ("", "k.sweep({'samples': 100000, 'horizon': 30})"),
         # the array is made first (touching its pages takes a second here)
         ("u = np.ones((2 * 10**7, 3))", "k.SO3.exp(u)"),

@@ -565,10 +565,26 @@ fn refusals_name_the_key_the_line_and_the_rule() {
 fn an_initial_state_that_overflows_is_refused_not_blamed_on_the_step() {
     let s = Scratch::new("overflow");
     for (flag, v, why) in [
-        ("--radius", "1e150", "the initial state at t = 0 s is not finite in f64"),
-        ("--initial-momentum", "1e154,0,0,0,0,0", "the initial state at t = 0 s"),
-        ("--perturb-position", "1e154,0,0", "the initial state at t = 0 s"),
-        ("--radius", "1e308", "the desired trajectory at t = 0 s is not finite in f64"),
+        (
+            "--radius",
+            "1e150",
+            "the initial state at t = 0 s is not finite in f64",
+        ),
+        (
+            "--initial-momentum",
+            "1e154,0,0,0,0,0",
+            "the initial state at t = 0 s",
+        ),
+        (
+            "--perturb-position",
+            "1e154,0,0",
+            "the initial state at t = 0 s",
+        ),
+        (
+            "--radius",
+            "1e308",
+            "the desired trajectory at t = 0 s is not finite in f64",
+        ),
     ] {
         let out = s.join("x");
         let o = run(bin()
