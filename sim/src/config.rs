@@ -12,11 +12,11 @@
 //! use kirchhoff_sim::config::{Format, parse};
 //! let s = parse("[helix]\nradius = 3.0\n", Format::Toml).unwrap();
 //! assert_eq!(s.helix.radius, 3.0);
-//! // a syntax error is located by line; a value of the wrong type names its table
+//! // a syntax error is located by line; a value of the wrong type names its key and line
 //! let e = parse("[helix]\nradius = = 3\n", Format::Toml).unwrap_err();
 //! assert!(e.to_string().contains("line 2"), "{e}");
 //! let e = parse("[helix]\nradius = \"big\"\n", Format::Toml).unwrap_err();
-//! assert!(e.to_string().contains("[helix]"), "{e}");
+//! assert!(e.to_string().contains("at line 2, column 10: `helix.radius`"), "{e}");
 //! ```
 
 use crate::planar::PlanarScenario;
@@ -518,7 +518,25 @@ pub fn parse(text: &str, format: Format) -> Result<Scenario, ConfigError> {
     let name = name.unwrap_or_else(default_name);
     let mut table = default_table(&name)?;
     merge(&mut table, user);
-    match scenario_of(&name, table)? {
+    let located = |e: ConfigError| match (format, e.key(), e) {
+        (
+            Format::Toml,
+            Some(key),
+            ConfigError::Parse {
+                path,
+                format,
+                at: None,
+                message,
+            },
+        ) => ConfigError::Parse {
+            path,
+            format,
+            at: locate(text, &key),
+            message,
+        },
+        (_, _, e) => e,
+    };
+    match scenario_of(&name, table).map_err(located)? {
         AnyScenario::Helix(s) => Ok(s),
         other => Err(ConfigError::Parse {
             path: None,
@@ -612,6 +630,17 @@ pub fn load_table(path: &Path) -> Result<(Option<String>, toml::Table), ConfigEr
 fn read(path: &Path) -> Result<String, ConfigError> {
     Format::of_path(path)?;
     read_limited(path)
+}
+
+impl ConfigError {
+    /// The dotted key a schema error names (its message starts with it, in backticks).
+    pub fn key(&self) -> Option<String> {
+        let ConfigError::Parse { message, .. } = self else {
+            return None;
+        };
+        let rest = message.strip_prefix('`')?;
+        Some(rest[..rest.find('`')?].to_string())
+    }
 }
 
 impl From<crate::files::FileError> for ConfigError {

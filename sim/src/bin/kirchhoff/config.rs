@@ -408,7 +408,8 @@ pub fn scenario_over(
     let s = config::scenario_of(&name, table).map_err(|e| match &args.base.config {
         Some(path) => {
             // the key's line, where the file gives it (it may come from a flag)
-            let at = key_of(&e)
+            let at = e
+                .key()
                 .zip(config::read_limited(path).ok())
                 .and_then(|(key, text)| config::locate(&text, &key))
                 .map_or(String::new(), |(l, c)| format!(" at line {l}, column {c}"));
@@ -448,13 +449,4 @@ pub fn number(s: &str) -> Result<f64, String> {
     } else {
         format!("{s} is not a finite number (it overflows f64, whose largest is 1.8e308)")
     })
-}
-
-/// The dotted key a scenario error names (its message starts with it, in backticks).
-fn key_of(e: &config::ConfigError) -> Option<String> {
-    let config::ConfigError::Parse { message, .. } = e else {
-        return None;
-    };
-    let rest = message.strip_prefix('`')?;
-    Some(rest[..rest.find('`')?].to_string())
 }
