@@ -59,6 +59,15 @@ pub(crate) trait Syntax {
     fn binary(&self, a: Self::Out, op: char, b: Self::Out) -> Self::Out;
     /// `-a`.
     fn neg(&self, a: Self::Out) -> Self::Out;
+    /// `f(args)` for one of the math functions `sqrt`, `sin`, `cos`, `atan2`, `fabs`, in the
+    /// language's library for the precision.
+    fn call(&self, f: &str, args: Vec<Self::Out>) -> Self::Out;
+    /// `a < b` or `a <= b`.
+    fn compare(&self, a: Self::Out, op: &str, b: Self::Out) -> Self::Out;
+    /// Whether `a` (an atom) is finite.
+    fn is_finite(&self, a: Self::Out) -> Self::Out;
+    /// `c ? a : b`.
+    fn select(&self, c: Self::Out, a: Self::Out, b: Self::Out) -> Self::Out;
 }
 
 /// Rust tokens; in lanes form a constant is `Lanes::splat(c)`.
@@ -67,6 +76,20 @@ struct RustSyntax(Precision, bool);
 impl Syntax for RustSyntax {
     type Out = TokenStream;
     fn literal(&self, c: f64) -> TokenStream {
+        if !c.is_finite() {
+            // only past a traced condition (see `TraceError`): infinity or NaN
+            let ty = self.0.ty();
+            let lit = if c.is_nan() {
+                quote!(#ty::NAN)
+            } else {
+                quote!(#ty::INFINITY)
+            };
+            return if self.1 {
+                quote!(Lanes::splat(#lit))
+            } else {
+                lit
+            };
+        }
         let lit = match self.0 {
             Precision::F64 => Literal::f64_unsuffixed(c),
             Precision::F32 => Literal::f32_unsuffixed(c as f32),
@@ -95,6 +118,27 @@ impl Syntax for RustSyntax {
     fn neg(&self, a: TokenStream) -> TokenStream {
         quote!(-#a)
     }
+    fn call(&self, f: &str, args: Vec<TokenStream>) -> TokenStream {
+        // the library's own functions, so that the bits are the generic code's
+        let name = ident(&match self.0 {
+            Precision::F64 => f.to_string(),
+            Precision::F32 => format!("{f}f"),
+        });
+        quote!(libm::#name(#(#args),*))
+    }
+    fn compare(&self, a: TokenStream, op: &str, b: TokenStream) -> TokenStream {
+        match op {
+            "<" => quote!(#a < #b),
+            "<=" => quote!(#a <= #b),
+            _ => quote!(#a == #b),
+        }
+    }
+    fn is_finite(&self, a: TokenStream) -> TokenStream {
+        quote!(#a.is_finite())
+    }
+    fn select(&self, c: TokenStream, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote!(if #c { #a } else { #b })
+    }
 }
 
 pub(crate) struct Printer<'a, L: Syntax> {
@@ -110,21 +154,38 @@ impl<L: Syntax> Printer<'_, L> {
     }
 
     fn literal(&self, c: f64) -> L::Out {
+        if c.is_nan() {
+            return self.syntax.literal(c);
+        }
         let lit = self.syntax.literal(c.abs());
-        if c < 0.0 { self.syntax.neg(lit) } else { lit }
+        // a negative zero keeps its sign (only a faithful trace has one)
+        if c.is_sign_negative() {
+            self.syntax.neg(lit)
+        } else {
+            lit
+        }
     }
 
-    /// Precedence of a node as written: 1 for `+ -`, 2 for `* /`, 3 for unary minus, 4 atoms.
+    /// Precedence of a node as written: 0 for a comparison or a selection (parenthesised as
+    /// any operand), 1 for `+ -`, 2 for `* /`, 3 for unary minus, 4 atoms (calls included).
     fn prec(&self, e: Expr) -> u8 {
         if self.bound(e) {
             return 4;
         }
         match self.g.node(e) {
+            Node::Less(..) | Node::LessEq(..) | Node::Equal(..) | Node::Select(..) => 0,
             Node::Add(..) | Node::Sub(..) => 1,
             Node::Mul(..) | Node::Div(..) => 2,
             Node::Neg(..) => 3,
-            Node::Const(b) if f64::from_bits(b) < 0.0 => 3,
-            Node::Const(_) | Node::Input(_) => 4,
+            Node::Const(b) if f64::from_bits(b).is_sign_negative() => 3,
+            Node::Const(_)
+            | Node::Input(_)
+            | Node::Sqrt(_)
+            | Node::Sin(_)
+            | Node::Cos(_)
+            | Node::Atan2(..)
+            | Node::Abs(_)
+            | Node::IsFinite(_) => 4,
         }
     }
 
@@ -159,6 +220,22 @@ impl<L: Syntax> Printer<'_, L> {
             Node::Mul(a, b) => s.binary(self.operand(a, 2, false), '*', self.operand(b, 2, true)),
             Node::Div(a, b) => s.binary(self.operand(a, 2, false), '/', self.operand(b, 2, true)),
             Node::Neg(a) => s.neg(self.operand(a, 3, false)),
+            Node::Sqrt(a) => s.call("sqrt", vec![self.term(a)]),
+            Node::Sin(a) => s.call("sin", vec![self.term(a)]),
+            Node::Cos(a) => s.call("cos", vec![self.term(a)]),
+            Node::Abs(a) => s.call("fabs", vec![self.term(a)]),
+            Node::Atan2(a, b) => s.call("atan2", vec![self.term(a), self.term(b)]),
+            Node::Less(a, b) => {
+                s.compare(self.operand(a, 1, false), "<", self.operand(b, 1, false))
+            }
+            Node::LessEq(a, b) => {
+                s.compare(self.operand(a, 1, false), "<=", self.operand(b, 1, false))
+            }
+            Node::Equal(a, b) => {
+                s.compare(self.operand(a, 1, false), "==", self.operand(b, 1, false))
+            }
+            Node::IsFinite(a) => s.is_finite(self.operand(a, 4, false)),
+            Node::Select(c, a, b) => s.select(self.term(c), self.term(a), self.term(b)),
         }
     }
 }

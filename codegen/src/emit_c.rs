@@ -24,6 +24,14 @@ struct CSyntax(Precision);
 impl Syntax for CSyntax {
     type Out = String;
     fn literal(&self, c: f64) -> String {
+        if !c.is_finite() {
+            // only past a traced condition: math.h's constants
+            return if c.is_nan() {
+                "NAN".into()
+            } else {
+                "INFINITY".into()
+            };
+        }
         // the shortest text that reads back to the same value, made a floating literal
         let mut s = match self.0 {
             Precision::F64 => format!("{c:?}"),
@@ -53,6 +61,19 @@ impl Syntax for CSyntax {
         } else {
             format!("-{a}")
         }
+    }
+    fn call(&self, f: &str, args: Vec<String>) -> String {
+        let suffix = if self.0 == Precision::F32 { "f" } else { "" };
+        format!("{f}{suffix}({})", args.join(", "))
+    }
+    fn compare(&self, a: String, op: &str, b: String) -> String {
+        format!("{a} {op} {b}")
+    }
+    fn is_finite(&self, a: String) -> String {
+        format!("isfinite({a})")
+    }
+    fn select(&self, c: String, a: String, b: String) -> String {
+        format!("({c} ? {a} : {b})")
     }
 }
 
@@ -222,7 +243,8 @@ pub(crate) fn function(t: &Traced, n: &Names) -> String {
         let e = Expr(i as u32);
         if printer.live.live[i] && printer.bound(e) && !matches!(n, Node::Const(_) | Node::Input(_))
         {
-            let _ = writeln!(body, "    const {ty} t{i} = {};", printer.definition(e));
+            let kind = if n.is_condition() { "int" } else { ty };
+            let _ = writeln!(body, "    const {kind} t{i} = {};", printer.definition(e));
         }
     }
     for ((shape, v), name) in t.outputs.iter().zip(output_names(t)) {
@@ -253,10 +275,19 @@ pub fn files(
     let n = Names::of(set, p);
     let stem = set.file_stem(p);
     let guard = format!("{}_H", stem.to_uppercase());
+    // math.h only where a function calls it (square roots, trigonometry, finiteness)
+    let math = functions.iter().any(|t| {
+        let o = t.ops();
+        o.sqrt + o.trig + o.abs + o.cmp > 0
+    });
     let intro = block_comment(
         &set.header_text(
             c_type(p),
-            "C99, no allocation, no globals, no library calls",
+            if math {
+                "C99, no allocation, no globals; math.h's functions (link with -lm)"
+            } else {
+                "C99, no allocation, no globals, no library calls"
+            },
         ),
         "",
     );
@@ -273,7 +304,11 @@ pub fn files(
         let _ = writeln!(h, "{};\n", signature(t, &n));
     }
     h.push_str("#ifdef __cplusplus\n}\n#endif\n\n#endif\n");
-    let mut c = format!("{intro}#include \"{stem}.h\"\n\n");
+    let mut c = format!("{intro}#include \"{stem}.h\"\n");
+    if math {
+        c.push_str("#include <math.h>\n");
+    }
+    c.push('\n');
     for t in functions {
         c.push_str(&function(t, &n));
         c.push('\n');

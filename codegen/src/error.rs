@@ -77,6 +77,15 @@ pub enum Error {
         /// The arguments the compared values depend on.
         arguments: Vec<&'static str>,
     },
+    /// An operation with no generated form (`to_f64` of a traced value).
+    Untraceable {
+        /// The function.
+        function: String,
+        /// The operation.
+        operation: &'static str,
+        /// The arguments its operand depends on.
+        arguments: Vec<&'static str>,
+    },
     /// A division by the constant zero.
     DivisionByZero {
         /// The function.
@@ -179,6 +188,15 @@ impl fmt::Display for Error {
             } => write!(
                 f,
                 "{function}: the body branches on a traced value (`{operation}` of values depending on {}); generated code cannot take a branch decided by its inputs",
+                list(arguments)
+            ),
+            Error::Untraceable {
+                function,
+                operation,
+                arguments,
+            } => write!(
+                f,
+                "{function}: the body calls `{operation}` on a value depending on {}, which the generated code would only know when it runs; keep the value traced (a comparison such as `x < y` is traced as a branch)",
                 list(arguments)
             ),
             Error::DivisionByZero {

@@ -36,6 +36,26 @@ pub(crate) enum Node {
     Div(Expr, Expr),
     /// `-a`.
     Neg(Expr),
+    /// `√a` (correctly rounded, as IEEE 754 requires).
+    Sqrt(Expr),
+    /// `sin a`.
+    Sin(Expr),
+    /// `cos a`.
+    Cos(Expr),
+    /// `atan2(a, b)`: the angle of `(b, a)`.
+    Atan2(Expr, Expr),
+    /// `|a|`.
+    Abs(Expr),
+    /// The condition `a < b` (1 or 0 as a number).
+    Less(Expr, Expr),
+    /// The condition `a <= b`.
+    LessEq(Expr, Expr),
+    /// The condition `a == b`.
+    Equal(Expr, Expr),
+    /// The condition that `a` is finite.
+    IsFinite(Expr),
+    /// `if c { a } else { b }`: the branch a traced comparison became.
+    Select(Expr, Expr, Expr),
 }
 
 impl Node {
@@ -49,7 +69,49 @@ impl Node {
             Node::Mul(a, b) => (4, u64::from(a.0), b.0),
             Node::Div(a, b) => (5, u64::from(a.0), b.0),
             Node::Neg(a) => (6, u64::from(a.0), 0),
+            Node::Sqrt(a) => (7, u64::from(a.0), 0),
+            Node::Sin(a) => (8, u64::from(a.0), 0),
+            Node::Cos(a) => (9, u64::from(a.0), 0),
+            Node::Atan2(a, b) => (10, u64::from(a.0), b.0),
+            Node::Abs(a) => (11, u64::from(a.0), 0),
+            Node::Less(a, b) => (12, u64::from(a.0), b.0),
+            Node::LessEq(a, b) => (13, u64::from(a.0), b.0),
+            Node::IsFinite(a) => (14, u64::from(a.0), 0),
+            Node::Equal(a, b) => (16, u64::from(a.0), b.0),
+            // three operands: the first two packed, the third alone
+            Node::Select(c, a, b) => (15, (u64::from(c.0) << 32) | u64::from(a.0), b.0),
         }
+    }
+
+    /// The node's operands, in order.
+    pub(crate) fn operands(&self) -> impl Iterator<Item = Expr> {
+        let (a, b, c) = match *self {
+            Node::Const(_) | Node::Input(_) => (None, None, None),
+            Node::Add(a, b)
+            | Node::Sub(a, b)
+            | Node::Mul(a, b)
+            | Node::Div(a, b)
+            | Node::Atan2(a, b)
+            | Node::Less(a, b)
+            | Node::LessEq(a, b)
+            | Node::Equal(a, b) => (Some(a), Some(b), None),
+            Node::Neg(a)
+            | Node::Sqrt(a)
+            | Node::Sin(a)
+            | Node::Cos(a)
+            | Node::Abs(a)
+            | Node::IsFinite(a) => (Some(a), None, None),
+            Node::Select(c, a, b) => (Some(c), Some(a), Some(b)),
+        };
+        [a, b, c].into_iter().flatten()
+    }
+
+    /// Whether the node is a condition (a boolean in generated code).
+    pub(crate) fn is_condition(&self) -> bool {
+        matches!(
+            self,
+            Node::Less(..) | Node::LessEq(..) | Node::Equal(..) | Node::IsFinite(_)
+        )
     }
 }
 
@@ -89,6 +151,8 @@ impl PartialEq for Expr {
         }
         match (self.as_constant(), o.as_constant()) {
             (Some(a), Some(b)) => a == b,
+            // a body over `Real` may branch: the comparison is traced
+            _ if faithful() => decide(with(|g| g.condition(Node::Equal(*self, *o)))),
             _ => {
                 record(TraceError::Branch {
                     operation: "==",
@@ -123,6 +187,86 @@ pub enum TraceError {
         /// The value.
         value: f64,
     },
+    /// An operation that has no generated form, such as `to_f64` of a traced value (a number
+    /// the generated code would only know when it runs).
+    Unsupported {
+        /// The operation.
+        operation: &'static str,
+        /// Its operand.
+        operand: Expr,
+    },
+}
+
+/// The decisions of one trace: the outcomes to take (`script`, by the order in which the
+/// conditions are met) and the conditions met with the outcomes taken. See [`explore`].
+#[derive(Default)]
+struct Decisions {
+    script: Vec<bool>,
+    taken: Vec<(Expr, bool)>,
+}
+
+thread_local! {
+    static DECISIONS: RefCell<Decisions> = RefCell::new(Decisions::default());
+}
+
+/// The outcome of a traced condition: a constant decides itself; a condition already met in
+/// this trace takes the same outcome again; a new one takes the script's next outcome (`true`
+/// past its end) and is recorded.
+fn decide(cond: Expr) -> bool {
+    if let Some(c) = Expr::as_constant(cond) {
+        return c != 0.0;
+    }
+    DECISIONS.with(|d| {
+        let mut d = d.borrow_mut();
+        if let Some((_, outcome)) = d.taken.iter().find(|(c, _)| c.0 == cond.0) {
+            return *outcome;
+        }
+        let outcome = d.script.get(d.taken.len()).copied().unwrap_or(true);
+        d.taken.push((cond, outcome));
+        outcome
+    })
+}
+
+/// Traces `f` along every path its traced conditions can take, and joins the paths' outputs
+/// into one: `Select(c, then, else)` at each condition, nested as the conditions are met.
+///
+/// `f` runs once per path and once more per condition (to meet it): a function with `k`
+/// independent conditions on a path runs about `2k` times. A condition met again on the same
+/// path takes the outcome it took first, so contradictory paths are never traced; each path's
+/// operations are those of the generic code on that path, in the same order.
+pub(crate) fn explore(f: &dyn Fn() -> Vec<Expr>) -> Vec<Expr> {
+    fn run(f: &dyn Fn() -> Vec<Expr>, script: &[bool]) -> (Vec<Expr>, Vec<(Expr, bool)>) {
+        let saved = DECISIONS.with(|d| {
+            std::mem::replace(
+                &mut *d.borrow_mut(),
+                Decisions {
+                    script: script.to_vec(),
+                    taken: Vec::new(),
+                },
+            )
+        });
+        let out = f();
+        let taken = DECISIONS.with(|d| std::mem::replace(&mut *d.borrow_mut(), saved).taken);
+        (out, taken)
+    }
+    fn paths(f: &dyn Fn() -> Vec<Expr>, script: &mut Vec<bool>) -> Vec<Expr> {
+        let (out, taken) = run(f, script);
+        if taken.len() <= script.len() {
+            return out;
+        }
+        let cond = taken[script.len()].0;
+        script.push(true);
+        let then = paths(f, script);
+        script.pop();
+        script.push(false);
+        let other = paths(f, script);
+        script.pop();
+        then.iter()
+            .zip(&other)
+            .map(|(a, b)| with(|g| g.select(cond, *a, *b)))
+            .collect()
+    }
+    paths(f, &mut Vec::new())
 }
 
 thread_local! {
@@ -130,6 +274,18 @@ thread_local! {
 }
 
 fn record(e: TraceError) {
+    // past a traced condition, a division by zero or an infinite constant is what the generic
+    // code computes on that path (in IEEE arithmetic), and the path may be one no input takes
+    // (two conditions that exclude each other): it is emitted as it is, not refused
+    let in_branch = DECISIONS.with(|d| !d.borrow().taken.is_empty());
+    if in_branch
+        && matches!(
+            e,
+            TraceError::DivisionByZero { .. } | TraceError::NonFinite { .. }
+        )
+    {
+        return;
+    }
     ERRORS.with(|v| v.borrow_mut().push(e));
 }
 
@@ -149,6 +305,16 @@ pub struct Graph {
 
 thread_local! {
     static GRAPH: RefCell<Graph> = RefCell::new(Graph::default());
+    /// Whether the trace is of a body over `Real` ([`Graph::trace_faithful`]).
+    static FAITHFUL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Whether the current trace must compute exactly what the generic code computes (a body over
+/// `Real`): then no rewrite that could change a result is made, not even the sign of a zero
+/// (`x + 0 → x` would turn the generic code's `-0 + 0 = +0` into `-0`), and comparisons of
+/// traced values are traced conditions rather than errors.
+fn faithful() -> bool {
+    FAITHFUL.with(std::cell::Cell::get)
 }
 
 impl Graph {
@@ -157,6 +323,15 @@ impl Graph {
     pub fn trace<R>(f: impl FnOnce() -> R) -> (R, Graph) {
         let (r, g, _) = Self::trace_checked(f);
         (r, g)
+    }
+
+    /// [`Graph::trace_checked`] of a body over `Real`: comparisons are traced conditions and
+    /// only the rewrites that keep every result to the bit are made (see [`explore`]).
+    pub fn trace_faithful<R>(f: impl FnOnce() -> R) -> (R, Graph, Vec<TraceError>) {
+        let before = FAITHFUL.with(|c| c.replace(true));
+        let r = Self::trace_checked(f);
+        FAITHFUL.with(|c| c.set(before));
+        r
     }
 
     /// [`Graph::trace`], also returning what the traced code did that generated code cannot
@@ -225,8 +400,9 @@ impl Graph {
     }
 
     fn constant(&mut self, c: f64) -> Expr {
-        // one zero: -0.0 and 0.0 are the same constant in generated code
-        let c = if c == 0.0 { 0.0 } else { c };
+        // one zero: -0.0 and 0.0 are the same constant in generated code (but a faithful
+        // trace keeps the sign, which the generic code keeps)
+        let c = if c == 0.0 && !faithful() { 0.0 } else { c };
         if !c.is_finite() {
             record(TraceError::NonFinite { value: c });
         }
@@ -240,21 +416,26 @@ impl Graph {
         if let Some(x) = self.neg_of(a) {
             return x;
         }
-        if let Node::Sub(x, y) = self.node(a) {
+        // -(x - y) is y - x but for the sign of a zero
+        if let Node::Sub(x, y) = self.node(a)
+            && !faithful()
+        {
             return self.sub(y, x);
         }
         self.intern(Node::Neg(a))
     }
 
     fn add(&mut self, a: Expr, b: Expr) -> Expr {
+        let exact = faithful();
         match (self.constant_of(a), self.constant_of(b)) {
             (Some(x), Some(y)) => return self.constant(x + y),
-            (Some(0.0), _) => return b,
-            (_, Some(0.0)) => return a,
+            // x + 0 is x but for x = -0
+            (Some(0.0), _) if !exact => return b,
+            (_, Some(0.0)) if !exact => return a,
             _ => {}
         }
         match (self.neg_of(a), self.neg_of(b)) {
-            (Some(x), Some(y)) => {
+            (Some(x), Some(y)) if !exact => {
                 let s = self.add(x, y);
                 return self.neg(s);
             }
@@ -267,19 +448,25 @@ impl Graph {
     }
 
     fn sub(&mut self, a: Expr, b: Expr) -> Expr {
-        if a.0 == b.0 {
+        let exact = faithful();
+        // x - x is 0 but for an infinite or NaN x
+        if a.0 == b.0 && !exact {
             return self.constant(0.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
             (Some(x), Some(y)) => return self.constant(x - y),
-            (Some(0.0), _) => return self.neg(b),
-            (_, Some(0.0)) => return a,
+            // 0 - x is -x but for x = +0
+            (Some(0.0), _) if !exact => return self.neg(b),
+            // x - (+0) is x; x - (-0) = x + 0 is not, for x = -0
+            (_, Some(z)) if z == 0.0 && (!exact || z.is_sign_positive()) => return a,
             _ => {}
         }
         if let Some(y) = self.neg_of(b) {
             return self.add(a, y);
         }
-        if let Some(x) = self.neg_of(a) {
+        if let Some(x) = self.neg_of(a)
+            && !exact
+        {
             let s = self.add(x, b);
             return self.neg(s);
         }
@@ -289,7 +476,8 @@ impl Graph {
     fn mul(&mut self, a: Expr, b: Expr) -> Expr {
         match (self.constant_of(a), self.constant_of(b)) {
             (Some(x), Some(y)) => return self.constant(x * y),
-            (Some(0.0), _) | (_, Some(0.0)) => return self.constant(0.0),
+            // 0 x is 0 but for the sign, and an infinite or NaN x
+            (Some(0.0), _) | (_, Some(0.0)) if !faithful() => return self.constant(0.0),
             (Some(1.0), _) => return b,
             (_, Some(1.0)) => return a,
             (Some(-1.0), _) => return self.neg(b),
@@ -313,14 +501,15 @@ impl Graph {
     }
 
     fn div(&mut self, a: Expr, b: Expr) -> Expr {
+        let exact = faithful();
         if self.constant_of(b) == Some(0.0) {
             record(TraceError::DivisionByZero { numerator: a });
-        } else if a.0 == b.0 {
+        } else if a.0 == b.0 && !exact {
             return self.constant(1.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
             (Some(x), Some(y)) if y != 0.0 => return self.constant(x / y),
-            (Some(0.0), _) => return self.constant(0.0),
+            (Some(0.0), _) if !exact => return self.constant(0.0),
             (_, Some(1.0)) => return a,
             (_, Some(-1.0)) => return self.neg(a),
             // division by a constant power of two is an exact multiplication
@@ -339,6 +528,70 @@ impl Graph {
             return self.neg(d);
         }
         self.intern(Node::Div(a, b))
+    }
+
+    fn unary(&mut self, n: Node, a: Expr, f: fn(f64) -> f64) -> Expr {
+        match self.constant_of(a) {
+            Some(x) => self.constant(f(x)),
+            None => self.intern(n),
+        }
+    }
+
+    fn sqrt(&mut self, a: Expr) -> Expr {
+        self.unary(Node::Sqrt(a), a, libm::sqrt)
+    }
+    fn sin(&mut self, a: Expr) -> Expr {
+        self.unary(Node::Sin(a), a, libm::sin)
+    }
+    fn cos(&mut self, a: Expr) -> Expr {
+        self.unary(Node::Cos(a), a, libm::cos)
+    }
+    fn abs(&mut self, a: Expr) -> Expr {
+        if let Some(x) = self.neg_of(a) {
+            return self.abs(x);
+        }
+        self.unary(Node::Abs(a), a, libm::fabs)
+    }
+    fn atan2(&mut self, a: Expr, b: Expr) -> Expr {
+        match (self.constant_of(a), self.constant_of(b)) {
+            (Some(y), Some(x)) => self.constant(libm::atan2(y, x)),
+            _ => self.intern(Node::Atan2(a, b)),
+        }
+    }
+    fn condition(&mut self, n: Node) -> Expr {
+        let truth = |c: bool| if c { 1.0 } else { 0.0 };
+        let folded = match n {
+            Node::Less(a, b) if a.0 == b.0 => Some(0.0),
+            Node::LessEq(a, b) | Node::Equal(a, b) if a.0 == b.0 => None, // false for a NaN
+            Node::Equal(a, b) => self
+                .constant_of(a)
+                .zip(self.constant_of(b))
+                .map(|(x, y)| truth(x == y)),
+            Node::Less(a, b) => self
+                .constant_of(a)
+                .zip(self.constant_of(b))
+                .map(|(x, y)| truth(x < y)),
+            Node::LessEq(a, b) => self
+                .constant_of(a)
+                .zip(self.constant_of(b))
+                .map(|(x, y)| truth(x <= y)),
+            Node::IsFinite(a) => self.constant_of(a).map(|x| truth(x.is_finite())),
+            _ => None,
+        };
+        match folded {
+            Some(c) => self.constant(c),
+            None => self.intern(n),
+        }
+    }
+    fn select(&mut self, c: Expr, a: Expr, b: Expr) -> Expr {
+        if a.0 == b.0 {
+            return a;
+        }
+        match self.constant_of(c) {
+            Some(x) if x != 0.0 => a,
+            Some(_) => b,
+            None => self.intern(Node::Select(c, a, b)),
+        }
     }
 
     /// `∂e/∂x` for an input `x`, symbolically (forward accumulation with memoisation, through
@@ -382,6 +635,46 @@ impl Graph {
                 let da = self.diff(a, x, memo);
                 self.neg(da)
             }
+            Node::Sqrt(a) => {
+                // a' / (2 √a)
+                let da = self.diff(a, x, memo);
+                let twice = self.add(e, e);
+                self.div(da, twice)
+            }
+            Node::Sin(a) => {
+                let da = self.diff(a, x, memo);
+                let c = self.cos(a);
+                self.mul(da, c)
+            }
+            Node::Cos(a) => {
+                let da = self.diff(a, x, memo);
+                let s = self.sin(a);
+                let m = self.mul(da, s);
+                self.neg(m)
+            }
+            Node::Atan2(a, b) => {
+                // (b a' - a b') / (b² + a²)
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                let (l, r) = (self.mul(b, da), self.mul(a, db));
+                let n = self.sub(l, r);
+                let (bb, aa) = (self.mul(b, b), self.mul(a, a));
+                let d = self.add(bb, aa);
+                self.div(n, d)
+            }
+            Node::Abs(a) => {
+                let da = self.diff(a, x, memo);
+                let zero = self.constant(0.0);
+                let negative = self.condition(Node::Less(a, zero));
+                let flipped = self.neg(da);
+                self.select(negative, flipped, da)
+            }
+            Node::Less(..) | Node::LessEq(..) | Node::Equal(..) | Node::IsFinite(_) => {
+                self.constant(0.0)
+            }
+            Node::Select(c, a, b) => {
+                let (da, db) = (self.diff(a, x, memo), self.diff(b, x, memo));
+                self.select(c, da, db)
+            }
         };
         memo.insert(e.0, d);
         d
@@ -424,13 +717,8 @@ impl Graph {
             if uses[i] == 0 {
                 continue;
             }
-            match self.nodes[i] {
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
-                    uses[a.0 as usize] += 1;
-                    uses[b.0 as usize] += 1;
-                }
-                Node::Neg(a) => uses[a.0 as usize] += 1,
-                Node::Const(_) | Node::Input(_) => {}
+            for o in self.nodes[i].operands() {
+                uses[o.0 as usize] += 1;
             }
         }
         uses
@@ -533,6 +821,16 @@ impl Graph {
                 Node::Mul(a, b) => g.mul(m(a), m(b)),
                 Node::Div(a, b) => g.div(m(a), m(b)),
                 Node::Neg(a) => g.neg(m(a)),
+                Node::Sqrt(a) => g.sqrt(m(a)),
+                Node::Sin(a) => g.sin(m(a)),
+                Node::Cos(a) => g.cos(m(a)),
+                Node::Abs(a) => g.abs(m(a)),
+                Node::Atan2(a, b) => g.atan2(m(a), m(b)),
+                Node::Less(a, b) => g.condition(Node::Less(m(a), m(b))),
+                Node::LessEq(a, b) => g.condition(Node::LessEq(m(a), m(b))),
+                Node::IsFinite(a) => g.condition(Node::IsFinite(m(a))),
+                Node::Equal(a, b) => g.condition(Node::Equal(m(a), m(b))),
+                Node::Select(c, a, b) => g.select(m(c), m(a), m(b)),
             };
         }
         let roots = roots.iter().map(|r| map[r.0 as usize]).collect();
@@ -580,11 +878,7 @@ impl Graph {
                         return true;
                     }
                 }
-                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) | Node::Div(a, b) => {
-                    stack.push(a);
-                    stack.push(b);
-                }
-                Node::Neg(a) => stack.push(a),
+                n => stack.extend(n.operands()),
             }
         }
         false
@@ -604,6 +898,22 @@ impl Graph {
                 Node::Mul(a, b) => v[a.0 as usize] * v[b.0 as usize],
                 Node::Div(a, b) => v[a.0 as usize] / v[b.0 as usize],
                 Node::Neg(a) => -v[a.0 as usize],
+                Node::Sqrt(a) => libm::sqrt(v[a.0 as usize]),
+                Node::Sin(a) => libm::sin(v[a.0 as usize]),
+                Node::Cos(a) => libm::cos(v[a.0 as usize]),
+                Node::Abs(a) => libm::fabs(v[a.0 as usize]),
+                Node::Atan2(a, b) => libm::atan2(v[a.0 as usize], v[b.0 as usize]),
+                Node::Less(a, b) => f64::from(u8::from(v[a.0 as usize] < v[b.0 as usize])),
+                Node::LessEq(a, b) => f64::from(u8::from(v[a.0 as usize] <= v[b.0 as usize])),
+                Node::IsFinite(a) => f64::from(u8::from(v[a.0 as usize].is_finite())),
+                Node::Equal(a, b) => f64::from(u8::from(v[a.0 as usize] == v[b.0 as usize])),
+                Node::Select(c, a, b) => {
+                    if v[c.0 as usize] != 0.0 {
+                        v[a.0 as usize]
+                    } else {
+                        v[b.0 as usize]
+                    }
+                }
             };
         }
         outputs.iter().map(|e| v[e.0 as usize]).collect()
@@ -673,6 +983,7 @@ impl Zero for Expr {
     fn is_zero(&self) -> bool {
         match self.as_constant() {
             Some(c) => c == 0.0,
+            None if faithful() => *self == Expr::constant(0.0),
             None => {
                 record(TraceError::Branch {
                     operation: "is_zero",
@@ -695,5 +1006,71 @@ impl Scalar for Expr {
     }
     fn from_f64(x: f64) -> Self {
         Expr::constant(x)
+    }
+}
+
+/// Comparisons of traced values are traced conditions ([`explore`]): each is answered as the
+/// path being traced says, and the generator traces both answers.
+impl PartialOrd for Expr {
+    fn partial_cmp(&self, o: &Expr) -> Option<std::cmp::Ordering> {
+        use std::cmp::Ordering;
+        Some(if self.lt(o) {
+            Ordering::Less
+        } else if o.lt(self) {
+            Ordering::Greater
+        } else {
+            Ordering::Equal
+        })
+    }
+    fn lt(&self, o: &Expr) -> bool {
+        decide(with(|g| g.condition(Node::Less(*self, *o))))
+    }
+    fn le(&self, o: &Expr) -> bool {
+        decide(with(|g| g.condition(Node::LessEq(*self, *o))))
+    }
+    fn gt(&self, o: &Expr) -> bool {
+        o.lt(self)
+    }
+    fn ge(&self, o: &Expr) -> bool {
+        o.le(self)
+    }
+}
+
+/// The traced scalar as an `f64`: the library's switch points (`EPS_ROOT`) and tolerances are
+/// `f64`'s, and `sqrt`, `sin`, `cos`, `atan2` and `abs` are nodes that generated code computes
+/// with the library's own `libm` functions.
+impl kirchhoff_lie::Real for Expr {
+    const EPSILON: f64 = <f64 as kirchhoff_lie::Real>::EPSILON;
+    const EPS_ROOT: [f64; 8] = <f64 as kirchhoff_lie::Real>::EPS_ROOT;
+    const ORTHONORMAL_TOL: f64 = <f64 as kirchhoff_lie::Real>::ORTHONORMAL_TOL;
+    fn sqrt(self) -> Self {
+        with(|g| g.sqrt(self))
+    }
+    fn sin(self) -> Self {
+        with(|g| g.sin(self))
+    }
+    fn cos(self) -> Self {
+        with(|g| g.cos(self))
+    }
+    fn atan2(self, x: Self) -> Self {
+        with(|g| g.atan2(self, x))
+    }
+    fn abs(self) -> Self {
+        with(|g| g.abs(self))
+    }
+    fn to_f64(self) -> f64 {
+        match self.as_constant() {
+            Some(c) => c,
+            None => {
+                record(TraceError::Unsupported {
+                    operation: "to_f64",
+                    operand: self,
+                });
+                f64::NAN
+            }
+        }
+    }
+    fn is_finite(self) -> bool {
+        decide(with(|g| g.condition(Node::IsFinite(self))))
     }
 }

@@ -40,11 +40,17 @@
 
 use crate::args::{ArgsInfo, Arguments, PerturbArguments, entry_names, entry_owners, inputs};
 use crate::error::{Error, check_name, check_type_name};
-use crate::expr::{Expr, Graph, Node, TraceError};
+use crate::expr::{Expr, Graph, Node, TraceError, explore};
 use crate::kinds::{Output, Shape};
 use crate::ops::count;
 use crate::trace::Traced;
-use kirchhoff_lie::{Dual, Scalar};
+use kirchhoff_lie::{Dual, Real, Scalar};
+
+/// [`explore`] of a function of dual numbers: the real and dual parts joined alike.
+fn explore_dual(f: &dyn Fn() -> Vec<Dual<Expr>>) -> Vec<Dual<Expr>> {
+    let flat = explore(&|| f().into_iter().flat_map(|d| [d.re, d.du]).collect());
+    flat.chunks(2).map(|p| Dual::new(p[0], p[1])).collect()
+}
 
 /// A function body: generic Rust over the scalar, traced by the generator.
 ///
@@ -77,6 +83,64 @@ pub trait Body {
     type Output<S: Scalar>: Output<S>;
     /// The body.
     fn eval<S: Scalar>(args: &Self::Args<S>) -> Self::Output<S>;
+}
+
+/// A function body over [`Real`]: like [`Body`], and it may also call `sqrt`, `sin`, `cos`,
+/// `atan2`, `abs`, compare values and test finiteness, so it can call the library's `exp`,
+/// `log`, `rplus`, `rminus` and Jacobians of every group. A comparison of traced values is a
+/// branch: the generator traces each side ([`Function::real`]).
+///
+/// ```
+/// use kirchhoff_codegen::{Function, Real, RealBody, arguments};
+/// use kirchhoff_codegen::kirchhoff_lie::nalgebra::Vector3;
+/// use kirchhoff_codegen::kirchhoff_lie::{LieGroup, SO3, Twist};
+/// arguments! {
+///     /// A rotation vector.
+///     pub struct Rotvec {
+///         /// `θ` (rad).
+///         theta: Vector3,
+///     }
+/// }
+/// /// `log(exp(θ))`: the rotation vector of angle at most π.
+/// pub struct Wrap;
+/// impl RealBody for Wrap {
+///     type Args<S: Real> = Rotvec<S>;
+///     type Output<S: Real> = Vector3<S>;
+///     fn eval<S: Real>(a: &Rotvec<S>) -> Vector3<S> {
+///         SO3::exp(&Twist(a.theta)).log().0
+///     }
+/// }
+/// let t = Function::real::<Wrap>("wrap", "`log(exp(θ))`.").trace().unwrap();
+/// assert!(t.ops().cmp > 0 && t.ops().trig > 0, "{}", t.ops());
+/// // each side of each branch computes what the generic code computes, to the bit
+/// for theta in [[0.0, 0.0, 0.0], [1e-9, 0.0, 0.0], [0.3, -0.2, 0.1], [3.0, 0.5, 0.1]] {
+///     let generic = SO3::exp(&Twist(Vector3::from(theta))).log().0;
+///     let traced = t.evaluate(&theta);
+///     assert_eq!(traced[0], generic.as_slice().to_vec());
+/// }
+/// ```
+pub trait RealBody {
+    /// The arguments (an [`arguments!`](crate::arguments) struct).
+    type Args<S: Real>: Arguments<S>;
+    /// The output.
+    type Output<S: Real>: Output<S>;
+    /// The body.
+    fn eval<S: Real>(args: &Self::Args<S>) -> Self::Output<S>;
+}
+
+fn value_of_real<B: RealBody>(e: &[Expr]) -> Vec<Expr> {
+    let mut out = Vec::new();
+    B::eval(&B::Args::<Expr>::read(e)).entries(&mut out);
+    out
+}
+
+fn dual_of_real<B: RealBody>(e: &[Dual<Expr>], k: usize, j: usize) -> Vec<Dual<Expr>>
+where
+    B::Args<Dual<Expr>>: PerturbArguments<Expr>,
+{
+    let mut out = Vec::new();
+    B::eval(&B::Args::<Dual<Expr>>::read(e).perturb(k, j)).entries(&mut out);
+    out
 }
 
 /// A body that is affine in some plain arguments, with a point about which it is cheap to
@@ -148,6 +212,18 @@ where
     }
 }
 
+fn form_real<B: RealBody>() -> Form
+where
+    B::Args<Dual<Expr>>: PerturbArguments<Expr>,
+{
+    Form {
+        info: B::Args::<Expr>::info(),
+        output: <B::Output<Expr> as Output<Expr>>::SHAPE,
+        value: value_of_real::<B>,
+        dual: dual_of_real::<B>,
+    }
+}
+
 /// A function to generate: a body, its name and doc, the Jacobian wanted and per-function
 /// choices. See the [module documentation](self).
 ///
@@ -188,9 +264,32 @@ pub struct Function {
     affine: Option<(Vec<String>, Form, ExpansionFn)>,
     positional: bool,
     lanes: Vec<usize>,
+    /// Whether every output must be the generic code's to the bit: no rewrite that changes a
+    /// rounding (factoring) is made.
+    faithful: bool,
 }
 
 impl Function {
+    /// The function `name` computing `B`'s output, a body over [`Real`]: its branches are
+    /// traced on both sides and joined by selections, and no rewrite that changes a rounding is
+    /// made, so that each path computes exactly what the generic code computes on it.
+    pub fn real<B: RealBody>(name: &str, doc: &str) -> Self
+    where
+        B::Args<Dual<Expr>>: PerturbArguments<Expr>,
+    {
+        Self {
+            name: name.into(),
+            doc: doc.into(),
+            main: form_real::<B>(),
+            jacobian: None,
+            jacobian_form: None,
+            affine: None,
+            positional: false,
+            lanes: Vec::new(),
+            faithful: true,
+        }
+    }
+
     /// The function `name` computing `B`'s output; `doc` says what it computes (the generated
     /// doc adds the arguments, the Jacobian's columns and the operation count).
     pub fn new<B: Body>(name: &str, doc: &str) -> Self
@@ -206,6 +305,7 @@ impl Function {
             affine: None,
             positional: false,
             lanes: Vec::new(),
+            faithful: false,
         }
     }
 
@@ -380,9 +480,14 @@ impl Function {
         let wrt = self.check()?;
         let info = &self.main.info;
         let run = || {
-            Graph::trace_checked(|| {
+            let trace = if self.faithful {
+                Graph::trace_faithful
+            } else {
+                Graph::trace_checked
+            };
+            trace(|| {
                 let inputs = inputs(info);
-                let value = (self.main.value)(&inputs);
+                let value = explore(&|| (self.main.value)(&inputs));
                 let n = value.len();
                 let mut candidates = vec![(ValueForm::Body, value)];
                 let mut jac = None;
@@ -396,7 +501,7 @@ impl Function {
                     let mut owner = Vec::new();
                     for &k in &wrt {
                         for j in 0..info.fields[k].dof {
-                            columns.push(dual(&lifted, k, j));
+                            columns.push(explore_dual(&|| dual(&lifted, k, j)));
                             owner.push((k, j));
                         }
                     }
@@ -421,7 +526,7 @@ impl Function {
                                 state.push(inputs[i]);
                             }
                         }
-                        let f0 = (f.value)(&e0);
+                        let f0 = explore(&|| (f.value)(&e0));
                         candidates.push((
                             ValueForm::Recomposed,
                             (0..n)
@@ -506,7 +611,11 @@ impl Function {
             .iter()
             .flat_map(|(_, v)| v.iter().copied())
             .collect();
-        let (graph, roots) = graph.factor(&roots);
+        let (graph, roots) = if self.faithful {
+            (graph, roots)
+        } else {
+            graph.factor(&roots)
+        };
         let mut roots = roots.into_iter();
         for (_, v) in &mut outputs {
             for e in v.iter_mut() {
@@ -569,6 +678,11 @@ impl Function {
             TraceError::NonFinite { value } => Error::NonFinite {
                 function,
                 value: *value,
+            },
+            TraceError::Unsupported { operation, operand } => Error::Untraceable {
+                function,
+                operation,
+                arguments: args(&[*operand]),
             },
         }
     }

@@ -73,10 +73,10 @@ pub use emit::Precision;
 pub use error::Error;
 pub use export::{export, export_c, generate, ops_table, trace_all};
 pub use expr::{Expr, Graph};
-pub use function::{Affine, Body, Function};
+pub use function::{Affine, Body, Function, RealBody};
 pub use kinds::{Kind, Output, Perturb, QuatRotation, Shape, Store};
 pub use kirchhoff_lie;
-pub use kirchhoff_lie::Scalar;
+pub use kirchhoff_lie::{Real, Scalar};
 pub use ops::OpCount;
 pub use trace::Traced;
 

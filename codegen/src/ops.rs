@@ -14,12 +14,30 @@ pub struct OpCount {
     pub div: usize,
     /// Negations.
     pub neg: usize,
+    /// Square roots.
+    pub sqrt: usize,
+    /// Sines, cosines and arctangents.
+    pub trig: usize,
+    /// Absolute values.
+    pub abs: usize,
+    /// Comparisons and finiteness tests (the conditions of branches).
+    pub cmp: usize,
+    /// Selections between the two sides of a branch.
+    pub select: usize,
 }
 
 impl OpCount {
     /// All operations.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.neg
+        self.add
+            + self.mul
+            + self.div
+            + self.neg
+            + self.sqrt
+            + self.trig
+            + self.abs
+            + self.cmp
+            + self.select
     }
 }
 
@@ -29,13 +47,26 @@ impl core::fmt::Display for OpCount {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "{} ({} additions and subtractions, {} multiplications, {} divisions, {} negations)",
+            "{} ({} additions and subtractions, {} multiplications, {} divisions, {} negations",
             self.total(),
             self.add,
             self.mul,
             self.div,
             self.neg
-        )
+        )?;
+        // the functions and branches, where there are any
+        for (n, what) in [
+            (self.sqrt, "square roots"),
+            (self.trig, "trigonometric functions"),
+            (self.abs, "absolute values"),
+            (self.cmp, "conditions"),
+            (self.select, "selections"),
+        ] {
+            if n > 0 {
+                write!(f, ", {n} {what}")?;
+            }
+        }
+        f.write_str(")")
     }
 }
 
@@ -64,6 +95,11 @@ pub fn count(g: &Graph, roots: &[Expr]) -> OpCount {
             Node::Mul(..) => c.mul += 1,
             Node::Div(..) => c.div += 1,
             Node::Neg(..) => c.neg += 1,
+            Node::Sqrt(_) => c.sqrt += 1,
+            Node::Sin(_) | Node::Cos(_) | Node::Atan2(..) => c.trig += 1,
+            Node::Abs(_) => c.abs += 1,
+            Node::Less(..) | Node::LessEq(..) | Node::Equal(..) | Node::IsFinite(_) => c.cmp += 1,
+            Node::Select(..) => c.select += 1,
             Node::Const(_) | Node::Input(_) => {}
         }
     }
