@@ -398,6 +398,7 @@ pub(crate) fn function(t: &Traced, precision: Precision) -> (TokenStream, OpCoun
 
 /// [`function`], in lanes form when `lanes` is set (every scalar a `Lanes`).
 fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (TokenStream, OpCount) {
+    let t = t.variant(precision);
     let roots: Vec<Expr> = t
         .outputs
         .iter()

@@ -201,6 +201,7 @@ fn comment(t: &Traced, n: &Names) -> String {
 
 /// The C definition of one function in one precision.
 pub(crate) fn function(t: &Traced, n: &Names) -> String {
+    let t = t.variant(n.precision);
     let p = n.precision;
     let roots: Vec<Expr> = t
         .outputs
@@ -277,7 +278,7 @@ pub fn files(
     let guard = format!("{}_H", stem.to_uppercase());
     // math.h only where a function calls it (square roots, trigonometry, finiteness)
     let math = functions.iter().any(|t| {
-        let o = t.ops();
+        let o = t.variant(p).ops();
         o.sqrt + o.trig + o.abs + o.cmp > 0
     });
     let intro = block_comment(

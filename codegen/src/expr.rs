@@ -286,6 +286,12 @@ fn record(e: TraceError) {
     {
         return;
     }
+    // a body over `Real` may hold an infinite constant as the generic code does (the f32
+    // value of `1e200` is infinite, and comparisons with it are what the generic f32 code
+    // makes)
+    if faithful() && matches!(e, TraceError::NonFinite { .. }) {
+        return;
+    }
     ERRORS.with(|v| v.borrow_mut().push(e));
 }
 
@@ -309,6 +315,30 @@ thread_local! {
     static FAITHFUL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
+thread_local! {
+    /// Whether constants are being folded for `f32` code ([`crate::expr32::Expr32`]).
+    static SINGLE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` folding constants in `f32` (the operations of [`crate::expr32::Expr32`]).
+pub(crate) fn single_precision<R>(f: impl FnOnce() -> R) -> R {
+    let before = SINGLE.with(|c| c.replace(true));
+    let r = f();
+    SINGLE.with(|c| c.set(before));
+    r
+}
+
+/// A folded constant as the code's precision computes it: in `f32`, each operand and the
+/// result rounded to `f32` (`f32` arithmetic is correctly rounded, so this is the `f32`
+/// operation), and the math functions `libm`'s `f32` ones.
+fn fold(f64_op: impl Fn(f64, f64) -> f64, f32_op: impl Fn(f32, f32) -> f32, x: f64, y: f64) -> f64 {
+    if SINGLE.with(std::cell::Cell::get) {
+        f64::from(f32_op(x as f32, y as f32))
+    } else {
+        f64_op(x, y)
+    }
+}
+
 /// Whether the current trace must compute exactly what the generic code computes (a body over
 /// `Real`): then no rewrite that could change a result is made, not even the sign of a zero
 /// (`x + 0 → x` would turn the generic code's `-0 + 0 = +0` into `-0`), and comparisons of
@@ -326,7 +356,8 @@ impl Graph {
     }
 
     /// [`Graph::trace_checked`] of a body over `Real`: comparisons are traced conditions and
-    /// only the rewrites that keep every result to the bit are made (see [`explore`]).
+    /// only the rewrites that keep every result to the bit are made (each side of a branch is
+    /// traced, and the two joined by a selection).
     pub fn trace_faithful<R>(f: impl FnOnce() -> R) -> (R, Graph, Vec<TraceError>) {
         let before = FAITHFUL.with(|c| c.replace(true));
         let r = Self::trace_checked(f);
@@ -428,7 +459,7 @@ impl Graph {
     fn add(&mut self, a: Expr, b: Expr) -> Expr {
         let exact = faithful();
         match (self.constant_of(a), self.constant_of(b)) {
-            (Some(x), Some(y)) => return self.constant(x + y),
+            (Some(x), Some(y)) => return self.constant(fold(|a, b| a + b, |a, b| a + b, x, y)),
             // x + 0 is x but for x = -0
             (Some(0.0), _) if !exact => return b,
             (_, Some(0.0)) if !exact => return a,
@@ -454,7 +485,7 @@ impl Graph {
             return self.constant(0.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
-            (Some(x), Some(y)) => return self.constant(x - y),
+            (Some(x), Some(y)) => return self.constant(fold(|a, b| a - b, |a, b| a - b, x, y)),
             // 0 - x is -x but for x = +0
             (Some(0.0), _) if !exact => return self.neg(b),
             // x - (+0) is x; x - (-0) = x + 0 is not, for x = -0
@@ -475,7 +506,7 @@ impl Graph {
 
     fn mul(&mut self, a: Expr, b: Expr) -> Expr {
         match (self.constant_of(a), self.constant_of(b)) {
-            (Some(x), Some(y)) => return self.constant(x * y),
+            (Some(x), Some(y)) => return self.constant(fold(|a, b| a * b, |a, b| a * b, x, y)),
             // 0 x is 0 but for the sign, and an infinite or NaN x
             (Some(0.0), _) | (_, Some(0.0)) if !faithful() => return self.constant(0.0),
             (Some(1.0), _) => return b,
@@ -508,7 +539,9 @@ impl Graph {
             return self.constant(1.0);
         }
         match (self.constant_of(a), self.constant_of(b)) {
-            (Some(x), Some(y)) if y != 0.0 => return self.constant(x / y),
+            (Some(x), Some(y)) if y != 0.0 => {
+                return self.constant(fold(|a, b| a / b, |a, b| a / b, x, y));
+            }
             (Some(0.0), _) if !exact => return self.constant(0.0),
             (_, Some(1.0)) => return a,
             (_, Some(-1.0)) => return self.neg(a),
@@ -538,13 +571,19 @@ impl Graph {
     }
 
     fn sqrt(&mut self, a: Expr) -> Expr {
-        self.unary(Node::Sqrt(a), a, libm::sqrt)
+        self.unary(Node::Sqrt(a), a, |x| {
+            fold(|x, _| libm::sqrt(x), |x, _| libm::sqrtf(x), x, 0.0)
+        })
     }
     fn sin(&mut self, a: Expr) -> Expr {
-        self.unary(Node::Sin(a), a, libm::sin)
+        self.unary(Node::Sin(a), a, |x| {
+            fold(|x, _| libm::sin(x), |x, _| libm::sinf(x), x, 0.0)
+        })
     }
     fn cos(&mut self, a: Expr) -> Expr {
-        self.unary(Node::Cos(a), a, libm::cos)
+        self.unary(Node::Cos(a), a, |x| {
+            fold(|x, _| libm::cos(x), |x, _| libm::cosf(x), x, 0.0)
+        })
     }
     fn abs(&mut self, a: Expr) -> Expr {
         if let Some(x) = self.neg_of(a) {
@@ -554,7 +593,7 @@ impl Graph {
     }
     fn atan2(&mut self, a: Expr, b: Expr) -> Expr {
         match (self.constant_of(a), self.constant_of(b)) {
-            (Some(y), Some(x)) => self.constant(libm::atan2(y, x)),
+            (Some(y), Some(x)) => self.constant(fold(libm::atan2, libm::atan2f, y, x)),
             _ => self.intern(Node::Atan2(a, b)),
         }
     }
@@ -884,6 +923,42 @@ impl Graph {
         false
     }
 
+    /// [`Graph::evaluate`] in `f32` arithmetic and `libm`'s `f32` functions.
+    pub fn evaluate_f32(&self, outputs: &[Expr], inputs: &[f32]) -> Vec<f32> {
+        let mut v = vec![0.0f32; self.nodes.len()];
+        let upto = outputs.iter().map(|e| e.0 as usize + 1).max().unwrap_or(0);
+        let b = |c: bool| if c { 1.0 } else { 0.0 };
+        for (i, n) in self.nodes.iter().enumerate().take(upto) {
+            let x = |e: Expr| v[e.0 as usize];
+            v[i] = match *n {
+                Node::Const(c) => f64::from_bits(c) as f32,
+                Node::Input(k) => inputs[k as usize],
+                Node::Add(a, c) => x(a) + x(c),
+                Node::Sub(a, c) => x(a) - x(c),
+                Node::Mul(a, c) => x(a) * x(c),
+                Node::Div(a, c) => x(a) / x(c),
+                Node::Neg(a) => -x(a),
+                Node::Sqrt(a) => libm::sqrtf(x(a)),
+                Node::Sin(a) => libm::sinf(x(a)),
+                Node::Cos(a) => libm::cosf(x(a)),
+                Node::Abs(a) => libm::fabsf(x(a)),
+                Node::Atan2(a, c) => libm::atan2f(x(a), x(c)),
+                Node::Less(a, c) => b(x(a) < x(c)),
+                Node::LessEq(a, c) => b(x(a) <= x(c)),
+                Node::Equal(a, c) => b(x(a) == x(c)),
+                Node::IsFinite(a) => b(x(a).is_finite()),
+                Node::Select(c, a, d) => {
+                    if x(c) != 0.0 {
+                        x(a)
+                    } else {
+                        x(d)
+                    }
+                }
+            };
+        }
+        outputs.iter().map(|e| v[e.0 as usize]).collect()
+    }
+
     /// Evaluates expressions at given input values (for tests: the trace computes what the
     /// generic code computes).
     pub fn evaluate(&self, outputs: &[Expr], inputs: &[f64]) -> Vec<f64> {
@@ -1009,7 +1084,7 @@ impl Scalar for Expr {
     }
 }
 
-/// Comparisons of traced values are traced conditions ([`explore`]): each is answered as the
+/// Comparisons of traced values are traced conditions: each is answered as the
 /// path being traced says, and the generator traces both answers.
 impl PartialOrd for Expr {
     fn partial_cmp(&self, o: &Expr) -> Option<std::cmp::Ordering> {

@@ -40,7 +40,8 @@
 
 use crate::args::{ArgsInfo, Arguments, PerturbArguments, entry_names, entry_owners, inputs};
 use crate::error::{Error, check_name, check_type_name};
-use crate::expr::{Expr, Graph, Node, TraceError, explore};
+use crate::expr::{Expr, Graph, Node, TraceError, explore, single_precision};
+use crate::expr32::Expr32;
 use crate::kinds::{Output, Shape};
 use crate::ops::count;
 use crate::trace::Traced;
@@ -143,6 +144,28 @@ where
     out
 }
 
+/// [`value_of_real`] traced as `f32` code ([`Expr32`]).
+fn value_of_real32<B: RealBody>(e: &[Expr]) -> Vec<Expr> {
+    let args: Vec<Expr32> = e.iter().map(|x| Expr32(*x)).collect();
+    let mut out = Vec::new();
+    B::eval(&B::Args::<Expr32>::read(&args)).entries(&mut out);
+    out.into_iter().map(|x| x.0).collect()
+}
+
+/// [`dual_of_real`] traced as `f32` code ([`Expr32`]).
+fn dual_of_real32<B: RealBody>(e: &[Dual<Expr>], k: usize, j: usize) -> Vec<Dual<Expr>>
+where
+    B::Args<Dual<Expr32>>: PerturbArguments<Expr32>,
+{
+    let args: Vec<Dual<Expr32>> = e
+        .iter()
+        .map(|d| Dual::new(Expr32(d.re), Expr32(d.du)))
+        .collect();
+    let mut out = Vec::new();
+    B::eval(&B::Args::<Dual<Expr32>>::read(&args).perturb(k, j)).entries(&mut out);
+    out.into_iter().map(|d| Dual::new(d.re.0, d.du.0)).collect()
+}
+
 /// A body that is affine in some plain arguments, with a point about which it is cheap to
 /// evaluate: see [`Function::affine`].
 pub trait Affine: Body {
@@ -198,6 +221,24 @@ struct Form {
     output: Shape,
     value: ValueFn,
     dual: DualFn,
+    /// The body traced as `f32` code, for a body over `Real` (whose switch points are the
+    /// precision's).
+    single: Option<(ValueFn, DualFn)>,
+}
+
+impl Form {
+    fn value(&self, single: bool) -> ValueFn {
+        match (single, self.single) {
+            (true, Some((v, _))) => v,
+            _ => self.value,
+        }
+    }
+    fn dual(&self, single: bool) -> DualFn {
+        match (single, self.single) {
+            (true, Some((_, d))) => d,
+            _ => self.dual,
+        }
+    }
 }
 
 fn form<B: Body>() -> Form
@@ -209,18 +250,21 @@ where
         output: <B::Output<Expr> as Output<Expr>>::SHAPE,
         value: value_of::<B>,
         dual: dual_of::<B>,
+        single: None,
     }
 }
 
 fn form_real<B: RealBody>() -> Form
 where
     B::Args<Dual<Expr>>: PerturbArguments<Expr>,
+    B::Args<Dual<Expr32>>: PerturbArguments<Expr32>,
 {
     Form {
         info: B::Args::<Expr>::info(),
         output: <B::Output<Expr> as Output<Expr>>::SHAPE,
         value: value_of_real::<B>,
         dual: dual_of_real::<B>,
+        single: Some((value_of_real32::<B>, dual_of_real32::<B>)),
     }
 }
 
@@ -276,6 +320,7 @@ impl Function {
     pub fn real<B: RealBody>(name: &str, doc: &str) -> Self
     where
         B::Args<Dual<Expr>>: PerturbArguments<Expr>,
+        B::Args<Dual<Expr32>>: PerturbArguments<Expr32>,
     {
         Self {
             name: name.into(),
@@ -414,6 +459,14 @@ impl Function {
                 });
             }
         }
+        if self.faithful && !self.lanes.is_empty() {
+            return Err(Error::InvalidName {
+                function: self.name.clone(),
+                name: "lanes".into(),
+                reason: "a body over Real branches, and lanes of one vector cannot take different \
+                         branches: it has no lanes form",
+            });
+        }
         if let Some(&w) = self.lanes.iter().find(|w| !(2..=16).contains(*w)) {
             return Err(Error::InvalidName {
                 function: self.name.clone(),
@@ -477,6 +530,15 @@ impl Function {
     ///
     /// Never: a body's panic is caught and returned as [`Error::Panicked`].
     pub fn trace(&self) -> Result<Traced, Error> {
+        let mut t = self.trace_in(false)?;
+        if self.main.single.is_some() {
+            t.single = Some(Box::new(self.trace_in(true)?));
+        }
+        Ok(t)
+    }
+
+    /// [`Function::trace`] in `f64`, or for a body over `Real` as `f32` code (`single`).
+    fn trace_in(&self, single: bool) -> Result<Traced, Error> {
         let wrt = self.check()?;
         let info = &self.main.info;
         let run = || {
@@ -487,7 +549,7 @@ impl Function {
             };
             trace(|| {
                 let inputs = inputs(info);
-                let value = explore(&|| (self.main.value)(&inputs));
+                let value = explore(&|| (self.main.value(single))(&inputs));
                 let n = value.len();
                 let mut candidates = vec![(ValueForm::Body, value)];
                 let mut jac = None;
@@ -495,7 +557,11 @@ impl Function {
                 if !wrt.is_empty() {
                     let lifted: Vec<Dual<Expr>> =
                         inputs.iter().map(|e| Dual::constant(*e)).collect();
-                    let dual = self.jacobian_form.as_ref().unwrap_or(&self.main).dual;
+                    let dual = self
+                        .jacobian_form
+                        .as_ref()
+                        .unwrap_or(&self.main)
+                        .dual(single);
                     // columns[c][r]: ∂ output r / ∂ tangent coordinate c
                     let mut columns: Vec<Vec<Dual<Expr>>> = Vec::new();
                     let mut owner = Vec::new();
@@ -526,7 +592,7 @@ impl Function {
                                 state.push(inputs[i]);
                             }
                         }
-                        let f0 = explore(&|| (f.value)(&e0));
+                        let f0 = explore(&|| (f.value(single))(&e0));
                         candidates.push((
                             ValueForm::Recomposed,
                             (0..n)
@@ -550,6 +616,10 @@ impl Function {
                 }
                 (candidates, jac, affine)
             })
+        };
+        // the f32 trace folds every constant in f32
+        let run = || {
+            if single { single_precision(run) } else { run() }
         };
         let ((candidates, jac, affine), graph, errors) =
             std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(|p| {
@@ -630,6 +700,7 @@ impl Function {
             graph,
             positional: self.positional,
             lanes: self.lanes.clone(),
+            single: None,
         })
     }
 

@@ -62,6 +62,7 @@ pub mod emit_c;
 pub mod error;
 pub mod export;
 pub mod expr;
+pub mod expr32;
 pub mod function;
 pub mod kinds;
 pub mod ops;

@@ -22,9 +22,21 @@ pub struct Traced {
     pub positional: bool,
     /// The lane widths it is also emitted in.
     pub lanes: Vec<usize>,
+    /// For a body over `Real`: its trace as `f32` code, with `f32`'s switch points and
+    /// constants, which the `f32` emitters use.
+    pub single: Option<Box<Traced>>,
 }
 
 impl Traced {
+    /// The trace the code of a precision is emitted from: its own `f32` trace for a body over
+    /// `Real`, this one otherwise.
+    pub fn variant(&self, precision: crate::emit::Precision) -> &Traced {
+        match (precision, &self.single) {
+            (crate::emit::Precision::F32, Some(t)) => t,
+            _ => self,
+        }
+    }
+
     /// The operations of the emitted function.
     pub fn ops(&self) -> OpCount {
         let roots: Vec<Expr> = self
@@ -41,6 +53,16 @@ impl Traced {
         self.outputs
             .iter()
             .map(|(_, v)| self.graph.evaluate(v, entries))
+            .collect()
+    }
+
+    /// [`Traced::evaluate`] in `f32` arithmetic, as the `f32` code computes (of the `f32`
+    /// trace, [`Traced::variant`]).
+    pub fn evaluate_f32(&self, entries: &[f32]) -> Vec<Vec<f32>> {
+        let t = self.variant(crate::emit::Precision::F32);
+        t.outputs
+            .iter()
+            .map(|(_, v)| t.graph.evaluate_f32(v, entries))
             .collect()
     }
 }

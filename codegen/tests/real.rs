@@ -403,3 +403,84 @@ fn to_f64_of_a_traced_value_is_refused_by_name() {
         "{e}"
     );
 }
+
+/// The f32 angles that matter: both sides of f32's switch points, 0, π, 2π.
+fn angles_f32() -> Vec<f32> {
+    let roots = <f32 as Real>::EPS_ROOT;
+    let mut v = vec![0.0f32, 1e-30, 1e-10, 1e-4, 0.3, 1.0, 2.0, 3.0];
+    for switch_sq in [roots[3], roots[5], 1.0, roots[3] * roots[3], roots[1]] {
+        let t = (switch_sq as f32).sqrt();
+        for bits in [
+            t.to_bits() - 2,
+            t.to_bits() - 1,
+            t.to_bits(),
+            t.to_bits() + 1,
+            t.to_bits() + 2,
+        ] {
+            v.push(f32::from_bits(bits));
+        }
+    }
+    let pi = std::f32::consts::PI;
+    v.extend([pi, pi - 1e-6, 2.0 * pi, 4.0 * pi, 10.0, 1e3]);
+    v
+}
+
+fn same_bits_f32(t: &Traced, entries: &[f32], generic: &[f32], at: &str) {
+    let traced = &t.evaluate_f32(entries)[0];
+    for (k, (a, b)) in traced.iter().zip(generic).enumerate() {
+        assert!(
+            a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+            "{} (f32): entry {k} at {at}: traced {a:e}, generic {b:e}",
+            t.name
+        );
+    }
+}
+
+/// The `f32` code is traced with `f32`'s switch points and constants: each path computes what
+/// the generic `f32` code computes, to the bit.
+#[test]
+fn the_f32_code_is_the_generic_f32_code_on_every_path() {
+    let exp = trace(Function::real::<So3Exp>("so3_exp", ""));
+    let log = trace(Function::real::<So3Log>("so3_log", ""));
+    let jl_inv = trace(Function::real::<So3JlInv>("so3_jl_inv", ""));
+    let se3_exp = trace(Function::real::<Se3Exp>("se3_exp", ""));
+    let se2_log = trace(Function::real::<Se2Log>("se2_log", ""));
+    assert!(exp.single.is_some());
+    for theta in angles_f32() {
+        for axis in axes() {
+            let axis = axis.map(|x| x as f32);
+            let w = axis * theta;
+            let at = format!("ω = {theta:e} {axis:?}");
+            let g = SO3::exp(&Twist(w));
+            same_bits_f32(&exp, w.as_slice(), g.matrix().transpose().as_slice(), &at);
+            same_bits_f32(
+                &jl_inv,
+                w.as_slice(),
+                SO3::left_jacobian_inverse(&Twist(w)).transpose().as_slice(),
+                &at,
+            );
+            let q = g.to_quaternion();
+            let stored = [q.coords[0], q.coords[1], q.coords[2], q.coords[3]];
+            let r = <SO3<f32> as Kind<f32>>::read(&stored);
+            same_bits_f32(&log, &stored, r.log().0.as_slice(), &at);
+            let u = kirchhoff_codegen::kirchhoff_lie::nalgebra::Vector6::new(
+                w.x, w.y, w.z, 0.5, -1.0, 2.0,
+            );
+            same_bits_f32(
+                &se3_exp,
+                u.as_slice(),
+                SE3::exp(&Twist(u)).to_homogeneous().transpose().as_slice(),
+                &at,
+            );
+            let p = SE2::exp(&Twist(Vector3::new(w.z, 0.5, -2.0)));
+            let mut stored = Vec::new();
+            <SE2<f32> as kirchhoff_codegen::Store<f32>>::store(&p, &mut stored);
+            same_bits_f32(
+                &se2_log,
+                &stored,
+                <SE2<f32> as Kind<f32>>::read(&stored).log().0.as_slice(),
+                &at,
+            );
+        }
+    }
+}
