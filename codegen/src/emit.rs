@@ -15,30 +15,7 @@ use crate::trace::Traced;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
 
-/// The scalar of an emitted variant.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Precision {
-    /// `f64`.
-    F64,
-    /// `f32`.
-    F32,
-}
-
-impl Precision {
-    fn ty(self) -> TokenStream {
-        match self {
-            Precision::F64 => quote!(f64),
-            Precision::F32 => quote!(f32),
-        }
-    }
-    /// The type's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Precision::F64 => "f64",
-            Precision::F32 => "f32",
-        }
-    }
-}
+pub use crate::precision::Precision;
 
 fn ident(s: &str) -> Ident {
     Ident::new(s, Span::call_site())
@@ -91,6 +68,19 @@ impl Syntax for RustSyntax {
             };
         }
         let lit = match self.0 {
+            // a large constant (the switch point 1e200) in exponent form, not 200 digits
+            _ if c.abs() >= 1e16 => {
+                let text = match self.0 {
+                    Precision::F64 => format!("{c:e}"),
+                    Precision::F32 => format!("{:e}", c as f32),
+                };
+                let text = if text.contains('.') {
+                    text
+                } else {
+                    text.replacen('e', ".0e", 1)
+                };
+                syn::LitFloat::new(&text, Span::call_site()).token()
+            }
             Precision::F64 => Literal::f64_unsuffixed(c),
             Precision::F32 => Literal::f32_unsuffixed(c as f32),
         };

@@ -391,6 +391,11 @@ impl Graph {
         std::array::from_fn(|i| Self::input(format!("{name}[{i}]")))
     }
 
+    /// The number of nodes (dead ones included).
+    pub fn nodes_len(&self) -> usize {
+        self.nodes.len()
+    }
+
     /// The nodes, operands first.
     pub(crate) fn nodes(&self) -> &[Node] {
         &self.nodes
@@ -1147,5 +1152,10 @@ impl kirchhoff_lie::Real for Expr {
     }
     fn is_finite(self) -> bool {
         decide(with(|g| g.condition(Node::IsFinite(self))))
+    }
+    /// Each side of each branch `f` takes, traced and joined here (see the trait).
+    fn branch<const N: usize>(f: impl Fn() -> [Self; N]) -> [Self; N] {
+        let v = explore(&|| f().to_vec());
+        std::array::from_fn(|i| v[i])
     }
 }

@@ -123,4 +123,7 @@ impl Real for Expr32 {
     fn is_finite(self) -> bool {
         self.0.is_finite()
     }
+    fn branch<const N: usize>(f: impl Fn() -> [Self; N]) -> [Self; N] {
+        Expr::branch(|| f().map(|x| x.0)).map(Expr32)
+    }
 }

@@ -649,8 +649,11 @@ impl Function {
             let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
             count(&graph, &roots).total()
         };
+        // a faithful value is the body's own: the primal part of the Jacobian's trace computes
+        // the same function through the perturbed arguments, equal only to rounding
         let (chosen, f) = candidates
             .into_iter()
+            .filter(|(form, _)| !self.faithful || *form == ValueForm::Body)
             .min_by_key(|(_, f)| total(f))
             .unwrap_or((ValueForm::Body, Vec::new()));
         let n = f.len();

@@ -66,6 +66,7 @@ pub mod expr32;
 pub mod function;
 pub mod kinds;
 pub mod ops;
+pub mod precision;
 pub mod trace;
 
 pub use args::{ArgsInfo, Arguments, FieldInfo, PerturbArguments, StoreArguments};

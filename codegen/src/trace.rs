@@ -30,9 +30,9 @@ pub struct Traced {
 impl Traced {
     /// The trace the code of a precision is emitted from: its own `f32` trace for a body over
     /// `Real`, this one otherwise.
-    pub fn variant(&self, precision: crate::emit::Precision) -> &Traced {
+    pub fn variant(&self, precision: crate::precision::Precision) -> &Traced {
         match (precision, &self.single) {
-            (crate::emit::Precision::F32, Some(t)) => t,
+            (crate::precision::Precision::F32, Some(t)) => t,
             _ => self,
         }
     }
@@ -59,7 +59,7 @@ impl Traced {
     /// [`Traced::evaluate`] in `f32` arithmetic, as the `f32` code computes (of the `f32`
     /// trace, [`Traced::variant`]).
     pub fn evaluate_f32(&self, entries: &[f32]) -> Vec<Vec<f32>> {
-        let t = self.variant(crate::emit::Precision::F32);
+        let t = self.variant(crate::precision::Precision::F32);
         t.outputs
             .iter()
             .map(|(_, v)| t.graph.evaluate_f32(v, entries))

@@ -155,4 +155,12 @@ impl<S: Real> Real for Dual<S> {
     fn is_finite(self) -> bool {
         self.re.is_finite() && self.du.is_finite()
     }
+    /// The real and the dual parts, each branched by `S` (the branches are decided by the
+    /// real parts, so both take the same sides).
+    #[inline]
+    fn branch<const N: usize>(f: impl Fn() -> [Self; N]) -> [Self; N] {
+        let re = S::branch(|| f().map(|d| d.re));
+        let du = S::branch(|| f().map(|d| d.du));
+        core::array::from_fn(|i| Self::new(re[i], du[i]))
+    }
 }

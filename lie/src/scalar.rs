@@ -83,6 +83,17 @@ pub trait Real: Scalar + PartialOrd {
     fn to_f64(self) -> f64;
     /// Whether the value (and every derivative part) is finite.
     fn is_finite(self) -> bool;
+
+    /// Evaluates `f`, a computation that branches on values of this scalar, as `N` values.
+    /// For a float it is `f()`. A traced scalar (the code generator's) traces each side of each
+    /// branch `f` takes and joins them here, so that the branches of one computation do not
+    /// multiply with those of the next: the library wraps each of its branching computations
+    /// (the series switch points, the large-angle and finiteness fallbacks, the pivot of a
+    /// quaternion) in one.
+    #[inline(always)]
+    fn branch<const N: usize>(f: impl Fn() -> [Self; N]) -> [Self; N] {
+        f()
+    }
 }
 
 macro_rules! impl_float {

@@ -123,12 +123,16 @@ impl<S: Real> SE2<S> {
     /// no `ω²` overflows.
     #[inline]
     fn v_coefficients(w: S) -> (S, S) {
-        let t2 = w * w;
-        if series::is_large(t2) && w.is_finite() {
-            let (sin, versine) = series::sin_versine(w);
-            return (sin / w, versine / w);
-        }
-        (series::sinc(t2), w * series::one_minus_cos_by_sq(t2))
+        let [a, b] = S::branch(|| {
+            let t2 = w * w;
+            if series::is_large(t2) && w.is_finite() {
+                let (sin, versine) = series::sin_versine(w);
+                [sin / w, versine / w]
+            } else {
+                [series::sinc(t2), w * series::one_minus_cos_by_sq(t2)]
+            }
+        });
+        (a, b)
     }
     /// `V(ω)⁻¹ = (ω/2) cot(ω/2) I - (ω/2) J` as its two coefficients
     /// (`(ω/2) cot(ω/2) = 1 - ω² (1 - (ω/2) cot(ω/2))/ω²`, the stable coefficient of SO(3)'s

@@ -153,16 +153,26 @@ impl<S: Scalar> LieGroup<6> for SE3<S> {
         S: Real,
     {
         let (w, v) = u.split();
-        let t2 = w.dot(&w);
-        let finite = u.0.iter().all(|x| x.is_finite());
-        if finite && series::is_large(t2) {
-            return Self::exp_large(&w, &v);
-        }
-        let g = Self::exp_small(&w, &v, t2);
-        if finite && !g.translation.iter().all(|x| x.is_finite()) {
-            return Self::exp_large(&w, &v);
-        }
-        g
+        let e: [S; 12] = S::branch(|| {
+            let t2 = w.dot(&w);
+            let finite = u.0.iter().all(|x| x.is_finite());
+            let g = if finite && series::is_large(t2) {
+                Self::exp_large(&w, &v)
+            } else {
+                let g = Self::exp_small(&w, &v, t2);
+                if finite && !g.translation.iter().all(|x| x.is_finite()) {
+                    Self::exp_large(&w, &v)
+                } else {
+                    g
+                }
+            };
+            let (r, t) = (g.rotation.matrix(), g.translation);
+            core::array::from_fn(|i| if i < 9 { r[i] } else { t[i - 9] })
+        });
+        Self::new(
+            SO3::from_matrix_unchecked(nalgebra::Matrix3::from_column_slice(&e[..9])),
+            nalgebra::Vector3::new(e[9], e[10], e[11]),
+        )
     }
 
     fn log(&self) -> Twist<S, 6>

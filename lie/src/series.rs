@@ -108,12 +108,15 @@ fn below<S: Real>(theta_sq: S, switch: f64) -> bool {
 /// `sin θ / θ`; series `1 - θ²/6 + θ⁴/120` below `EPS_ROOT[5]`.
 #[inline]
 pub fn sinc<S: Real>(theta_sq: S) -> S {
-    if below(theta_sq, S::EPS_ROOT[5]) {
-        S::one() - theta_sq * (S::one() - theta_sq / S::from_i32(20)) / S::from_i32(6)
-    } else {
-        let t = theta_sq.sqrt();
-        t.sin() / t
-    }
+    let [v] = S::branch(|| {
+        [if below(theta_sq, S::EPS_ROOT[5]) {
+            S::one() - theta_sq * (S::one() - theta_sq / S::from_i32(20)) / S::from_i32(6)
+        } else {
+            let t = theta_sq.sqrt();
+            t.sin() / t
+        }]
+    });
+    v
 }
 
 /// `(1 - cos θ)/θ² = ½ (sin(θ/2)/(θ/2))²`, without cancellation.
@@ -126,61 +129,78 @@ pub fn one_minus_cos_by_sq<S: Real>(theta_sq: S) -> S {
 /// `(θ - sin θ)/θ³` (the `ω^×²` coefficient of the SO(3) left Jacobian).
 #[inline]
 pub fn theta_minus_sin_by_cube<S: Real>(theta_sq: S) -> S {
-    if below(theta_sq, CANCELLATION_SWITCH) {
-        horner(theta_sq, &C_SERIES)
-    } else {
-        let t = theta_sq.sqrt();
-        (t - t.sin()) / (theta_sq * t)
-    }
+    let [v] = S::branch(|| {
+        [if below(theta_sq, CANCELLATION_SWITCH) {
+            horner(theta_sq, &C_SERIES)
+        } else {
+            let t = theta_sq.sqrt();
+            (t - t.sin()) / (theta_sq * t)
+        }]
+    });
+    v
 }
 
 /// `(cos θ - 1 + θ²/2)/θ⁴` (a coefficient of the SE(3) Jacobian's coupling block).
 #[inline]
 pub fn cos_taylor2_by_quartic<S: Real>(theta_sq: S) -> S {
-    if below(theta_sq, CANCELLATION_SWITCH) {
-        horner(theta_sq, &D_SERIES)
-    } else {
-        let h = (theta_sq.sqrt() * S::half()).sin();
-        (S::half() * theta_sq - S::two() * h * h) / (theta_sq * theta_sq)
-    }
+    let [v] = S::branch(|| {
+        [if below(theta_sq, CANCELLATION_SWITCH) {
+            horner(theta_sq, &D_SERIES)
+        } else {
+            let h = (theta_sq.sqrt() * S::half()).sin();
+            (S::half() * theta_sq - S::two() * h * h) / (theta_sq * theta_sq)
+        }]
+    });
+    v
 }
 
 /// `(2θ - 3 sin θ + θ cos θ)/(2θ⁵)` (a coefficient of the SE(3) Jacobian's coupling block).
 #[inline]
 pub fn sin_taylor_by_quintic<S: Real>(theta_sq: S) -> S {
-    if below(theta_sq, CANCELLATION_SWITCH) {
-        horner(theta_sq, &F_SERIES)
-    } else {
-        let t = theta_sq.sqrt();
-        (S::two() * t - S::from_i32(3) * t.sin() + t * t.cos())
-            / (S::two() * theta_sq * theta_sq * t)
-    }
+    let [v] = S::branch(|| {
+        [if below(theta_sq, CANCELLATION_SWITCH) {
+            horner(theta_sq, &F_SERIES)
+        } else {
+            let t = theta_sq.sqrt();
+            (S::two() * t - S::from_i32(3) * t.sin() + t * t.cos())
+                / (S::two() * theta_sq * theta_sq * t)
+        }]
+    });
+    v
 }
 
 /// `(1 - (θ/2) cot(θ/2))/θ²` (the `ω^×²` coefficient of the inverse left Jacobian); finite for
 /// `θ < 2π`.
 #[inline]
 pub fn inv_jacobian_coeff<S: Real>(theta_sq: S) -> S {
-    if below(theta_sq, CANCELLATION_SWITCH) {
-        horner(theta_sq, &E_SERIES)
-    } else {
-        let t = theta_sq.sqrt();
-        let h = t * S::half();
-        (S::one() - h * h.cos() / h.sin()) / theta_sq
-    }
+    let [v] = S::branch(|| {
+        [if below(theta_sq, CANCELLATION_SWITCH) {
+            horner(theta_sq, &E_SERIES)
+        } else {
+            let t = theta_sq.sqrt();
+            let h = t * S::half();
+            (S::one() - h * h.cos() / h.sin()) / theta_sq
+        }]
+    });
+    v
 }
 
 /// `2 atan(n / w) / n` for `w ≥ 0` (the SO(3) log from a quaternion `(w, v)`, `n = |v|`); series in
 /// `n²/w²` below `EPS_ROOT[3]`. At `w = 0` (angle exactly π) this is `π / n`.
 #[inline]
 pub fn two_atan_by<S: Real>(n_sq: S, w: S) -> S {
-    if n_sq < S::from_f64(S::EPS_ROOT[3] * S::EPS_ROOT[3]) * w * w {
-        let r = n_sq / (w * w);
-        S::two() / w * (S::one() - r / S::from_i32(3))
-    } else {
-        let n = n_sq.sqrt();
-        S::two() * n.atan2(w) / n
-    }
+    let [v] = S::branch(|| {
+        [
+            if n_sq < S::from_f64(S::EPS_ROOT[3] * S::EPS_ROOT[3]) * w * w {
+                let r = n_sq / (w * w);
+                S::two() / w * (S::one() - r / S::from_i32(3))
+            } else {
+                let n = n_sq.sqrt();
+                S::two() * n.atan2(w) / n
+            },
+        ]
+    });
+    v
 }
 
 /// `θ²` from which exp switches to its large-angle form ([`large_angle`]): `θ = 1e100`. Below it
@@ -201,16 +221,26 @@ pub fn is_large<S: Real>(theta_sq: S) -> bool {
 /// overflow: `ω` is divided by its largest component before its norm is taken.
 #[inline]
 pub fn large_angle<S: Real>(w: &nalgebra::Vector3<S>) -> (S, nalgebra::Vector3<S>) {
-    let m = w
-        .iter()
-        .fold(S::zero(), |m, x| if x.abs() > m { x.abs() } else { m });
-    let scaled = w / m;
-    let n = scaled.dot(&scaled).sqrt();
-    // beyond the scalar's range (`|ω|` up to `√3` times its largest finite value) the angle is
-    // not representable, and its remainder modulo 2π was lost long before (an ulp there is
-    // about 1e292): the axis is kept exactly and the angle saturates at the largest component
-    let theta = m * n;
-    (if theta.is_finite() { theta } else { m }, scaled / n)
+    let [theta, a, b, c] = S::branch(|| {
+        let m = w
+            .iter()
+            .fold(S::zero(), |m, x| if x.abs() > m { x.abs() } else { m });
+        let scaled = w / m;
+        let n = scaled.dot(&scaled).sqrt();
+        // beyond the scalar's range (`|ω|` up to `√3` times its largest finite value) the angle
+        // is not representable, and its remainder modulo 2π was lost long before (an ulp there
+        // is about 1e292): the axis is kept exactly and the angle saturates at the largest
+        // component
+        let theta = m * n;
+        let axis = scaled / n;
+        [
+            if theta.is_finite() { theta } else { m },
+            axis[0],
+            axis[1],
+            axis[2],
+        ]
+    });
+    (theta, nalgebra::Vector3::new(a, b, c))
 }
 
 /// `(sin θ, 1 - cos θ)` for the large-angle forms: `1 - cos θ = 2 sin²(θ/2)`, no cancellation.

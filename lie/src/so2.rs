@@ -139,14 +139,19 @@ impl<S: Real> SO2<S> {
     /// ```
     #[inline]
     pub fn angle(&self) -> S {
-        let a = self.im.atan2(self.re);
-        // only `im = -0` is the angle π itself: a negative `im` however small is an angle
-        // above -π, which `atan2` may round to -π
-        if self.im == S::zero() && a <= -S::from_f64(core::f64::consts::PI) {
-            a + S::from_f64(2.0 * core::f64::consts::PI)
-        } else {
-            a
-        }
+        let [angle] = S::branch(|| {
+            let a = self.im.atan2(self.re);
+            // only `im = -0` is the angle π itself: a negative `im` however small is an angle
+            // above -π, which `atan2` may round to -π
+            [
+                if self.im == S::zero() && a <= -S::from_f64(core::f64::consts::PI) {
+                    a + S::from_f64(2.0 * core::f64::consts::PI)
+                } else {
+                    a
+                },
+            ]
+        });
+        angle
     }
     /// The rotation of any nonzero finite complex number `re + i im`, normalised (divided by
     /// its larger component first, so that `|z|²` neither overflows nor underflows).

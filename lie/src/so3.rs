@@ -272,49 +272,55 @@ impl<S: Real> SO3<S> {
     /// The unit quaternion `(w, x, y, z)` with `w ≥ 0`, by the largest-pivot (Shepperd) method:
     /// the pivot is the largest of `1 + tr R, 1 + 2Rᵢᵢ - tr R`, so no division by a small number.
     pub fn to_quaternion(&self) -> Quaternion<S> {
-        let m = &self.m;
-        let (m00, m11, m22) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
-        let tr = m00 + m11 + m22;
-        let quarter = S::ratio(1, 4);
-        let q = if tr >= m00 && tr >= m11 && tr >= m22 {
-            let s = (S::one() + tr).sqrt() * S::two(); // s = 4w
-            Quaternion::new(
-                quarter * s,
-                (m[(2, 1)] - m[(1, 2)]) / s,
-                (m[(0, 2)] - m[(2, 0)]) / s,
-                (m[(1, 0)] - m[(0, 1)]) / s,
-            )
-        } else if m00 >= m11 && m00 >= m22 {
-            let s = (S::one() + m00 - m11 - m22).sqrt() * S::two(); // s = 4x
-            Quaternion::new(
-                (m[(2, 1)] - m[(1, 2)]) / s,
-                quarter * s,
-                (m[(0, 1)] + m[(1, 0)]) / s,
-                (m[(0, 2)] + m[(2, 0)]) / s,
-            )
-        } else if m11 >= m22 {
-            let s = (S::one() + m11 - m00 - m22).sqrt() * S::two(); // s = 4y
-            Quaternion::new(
-                (m[(0, 2)] - m[(2, 0)]) / s,
-                (m[(0, 1)] + m[(1, 0)]) / s,
-                quarter * s,
-                (m[(1, 2)] + m[(2, 1)]) / s,
-            )
-        } else {
-            let s = (S::one() + m22 - m00 - m11).sqrt() * S::two(); // s = 4z
-            Quaternion::new(
-                (m[(1, 0)] - m[(0, 1)]) / s,
-                (m[(0, 2)] + m[(2, 0)]) / s,
-                (m[(1, 2)] + m[(2, 1)]) / s,
-                quarter * s,
-            )
-        };
-        let n = q.coords.dot(&q.coords).sqrt();
-        if q.coords[3] < S::zero() {
-            Quaternion::from(-q.coords / n)
-        } else {
-            Quaternion::from(q.coords / n)
-        }
+        let c: [S; 4] = S::branch(|| {
+            let q = {
+                let m = &self.m;
+                let (m00, m11, m22) = (m[(0, 0)], m[(1, 1)], m[(2, 2)]);
+                let tr = m00 + m11 + m22;
+                let quarter = S::ratio(1, 4);
+                let q = if tr >= m00 && tr >= m11 && tr >= m22 {
+                    let s = (S::one() + tr).sqrt() * S::two(); // s = 4w
+                    Quaternion::new(
+                        quarter * s,
+                        (m[(2, 1)] - m[(1, 2)]) / s,
+                        (m[(0, 2)] - m[(2, 0)]) / s,
+                        (m[(1, 0)] - m[(0, 1)]) / s,
+                    )
+                } else if m00 >= m11 && m00 >= m22 {
+                    let s = (S::one() + m00 - m11 - m22).sqrt() * S::two(); // s = 4x
+                    Quaternion::new(
+                        (m[(2, 1)] - m[(1, 2)]) / s,
+                        quarter * s,
+                        (m[(0, 1)] + m[(1, 0)]) / s,
+                        (m[(0, 2)] + m[(2, 0)]) / s,
+                    )
+                } else if m11 >= m22 {
+                    let s = (S::one() + m11 - m00 - m22).sqrt() * S::two(); // s = 4y
+                    Quaternion::new(
+                        (m[(0, 2)] - m[(2, 0)]) / s,
+                        (m[(0, 1)] + m[(1, 0)]) / s,
+                        quarter * s,
+                        (m[(1, 2)] + m[(2, 1)]) / s,
+                    )
+                } else {
+                    let s = (S::one() + m22 - m00 - m11).sqrt() * S::two(); // s = 4z
+                    Quaternion::new(
+                        (m[(1, 0)] - m[(0, 1)]) / s,
+                        (m[(0, 2)] + m[(2, 0)]) / s,
+                        (m[(1, 2)] + m[(2, 1)]) / s,
+                        quarter * s,
+                    )
+                };
+                let n = q.coords.dot(&q.coords).sqrt();
+                if q.coords[3] < S::zero() {
+                    Quaternion::from(-q.coords / n)
+                } else {
+                    Quaternion::from(q.coords / n)
+                }
+            };
+            [q.coords[0], q.coords[1], q.coords[2], q.coords[3]]
+        });
+        Quaternion::from(nalgebra::Vector4::new(c[0], c[1], c[2], c[3]))
     }
 
     /// The rotation by `angle` about the `x` axis.
@@ -400,16 +406,21 @@ impl<S: Scalar> LieGroup<3> for SO3<S> {
         S: Real,
     {
         let w = &u.0;
-        let t2 = w.dot(w);
-        if series::is_large(t2) && w.iter().all(|x| x.is_finite()) {
-            let (theta, axis) = series::large_angle(w);
-            let (sin, versine) = series::sin_versine(theta);
-            let k = skew(&axis);
-            return Self::from_matrix_unchecked(Matrix3::identity() + k * sin + k * k * versine);
-        }
-        let (a, b) = Self::exp_coefficients(t2);
-        let k = skew(w);
-        Self::from_matrix_unchecked(Matrix3::identity() + k * a + k * k * b)
+        let m: [S; 9] = S::branch(|| {
+            let t2 = w.dot(w);
+            let m = if series::is_large(t2) && w.iter().all(|x| x.is_finite()) {
+                let (theta, axis) = series::large_angle(w);
+                let (sin, versine) = series::sin_versine(theta);
+                let k = skew(&axis);
+                Matrix3::identity() + k * sin + k * k * versine
+            } else {
+                let (a, b) = Self::exp_coefficients(t2);
+                let k = skew(w);
+                Matrix3::identity() + k * a + k * k * b
+            };
+            core::array::from_fn(|i| m[i])
+        });
+        Self::from_matrix_unchecked(Matrix3::from_column_slice(&m))
     }
 
     fn log(&self) -> Twist<S, 3>

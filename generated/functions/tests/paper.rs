@@ -127,6 +127,10 @@ fn readme_quotes_the_example_crate() {
             include_str!("../../../codegen/example/build.rs"),
         ),
         (
+            "src/pointing.rs",
+            include_str!("../../../codegen/example/src/pointing.rs"),
+        ),
+        (
             "src/lib.rs",
             include_str!("../../../codegen/example/src/lib.rs"),
         ),
