@@ -296,3 +296,10 @@ def test_an_initial_state_that_overflows_is_a_value_error() -> None:
 def test_a_sweep_dict_may_give_a_table_in_part() -> None:
     rows = k.sweep({"samples": 2, "horizon": 1.0, "base": {"ideal": {"helix": {"radius": 3.0}}}})
     assert len(rows["index"]) == 2
+
+
+def test_a_run_manifest_carries_its_certificate() -> None:
+    run = k.simulate({"integrator": {"horizon": 0.1}})
+    cert = run.manifest["certificate"]
+    assert cert["level"] > 0 and cert["initial"] > 0 and cert["hypotheses"] in (
+        "hold", "unbounded_lever_arm", "outside_theorem")

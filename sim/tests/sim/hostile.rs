@@ -596,3 +596,18 @@ fn an_initial_state_that_overflows_is_refused_not_blamed_on_the_step() {
         assert!(super::cli::stdout(&o).is_empty());
     }
 }
+
+/// A flag a subcommand does not take is refused by the parser, naming it: `default-config`
+/// takes no run limits.
+#[test]
+fn default_config_takes_no_run_flags() {
+    for flag in ["--max-steps", "--out", "--max-output-mb"] {
+        let o = run(bin().args(["default-config", flag, "5"]));
+        assert_eq!(o.status.code(), Some(2), "{flag}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains(&format!("unexpected argument '{flag}' found")),
+            "{}",
+            stderr(&o)
+        );
+    }
+}
