@@ -33,6 +33,14 @@ pub enum LieError {
     },
     /// The last row of a homogeneous 4x4 matrix is not `(0, 0, 0, 1)`.
     NotHomogeneous,
+    /// `J(u)` has no inverse here: the rotation angle is within rounding of `2πk`, `k ≠ 0`
+    /// (SO(3), SE(3), SE(2)), where `J` is singular.
+    SingularJacobian {
+        /// The rotation angle `|ω|`.
+        angle: f64,
+        /// `k`, the number of whole turns it is within rounding of.
+        turns: u64,
+    },
 }
 
 impl fmt::Display for LieError {
@@ -58,6 +66,12 @@ impl fmt::Display for LieError {
                 f,
                 "matrix is too ill-conditioned for a nearest rotation: condition number \
                  {condition:e} > {limit:e}"
+            ),
+            Self::SingularJacobian { angle, turns } => write!(
+                f,
+                "the Jacobian of exp is singular here: the rotation angle {angle:e} is within \
+                 rounding of {turns} whole turn(s) (2π·{turns}), where it has no inverse; an \
+                 inverse computed there would change completely with the last bit of the input"
             ),
             Self::NotHomogeneous => {
                 write!(

@@ -6,6 +6,7 @@
 //! `Ad*_X = (Ad_X)ᵀ`, `ad*_u = (ad_u)ᵀ`, so `⟨Ad*_X P, u⟩ = ⟨P, Ad_X u⟩`.
 
 use crate::algebra::{Momentum, Twist};
+use crate::error::LieError;
 use crate::scalar::{Real, Scalar};
 use nalgebra::SMatrix;
 
@@ -138,6 +139,77 @@ pub trait LieJacobians<const N: usize>: LieGroup<N> {
     {
         Self::left_jacobian_inverse(&-*u)
     }
+    /// The rotation angle of `u`, for a group whose Jacobians are singular at the angles
+    /// `2πk`, `k ≠ 0` (SO(3), SE(3), SE(2)); `None` for one whose Jacobians are never singular
+    /// (the default).
+    fn rotation_angle(u: &Twist<Self::Scalar, N>) -> Option<Self::Scalar>
+    where
+        Self::Scalar: Real,
+    {
+        let _ = u;
+        None
+    }
+    /// [`left_jacobian_inverse`](Self::left_jacobian_inverse), refused where `J_l(u)` is
+    /// singular to the scalar's precision: the rotation angle within 8 ulps of `2πk`, `k ≠ 0`.
+    /// There the closed form returns a finite matrix (entries near `1/ε` at `fl(2π)`) that is
+    /// the exact inverse for the rounded input but changes completely with its last bit.
+    ///
+    /// ```
+    /// use kirchhoff_lie::{LieError, LieJacobians, SO3, Twist};
+    /// use kirchhoff_lie::nalgebra::Vector3;
+    /// let near = Twist(Vector3::new(0.0, 0.0, 6.28));
+    /// assert!(SO3::try_left_jacobian_inverse(&near).is_ok());
+    /// let turn = Twist(Vector3::new(0.0, 0.0, 2.0 * std::f64::consts::PI));
+    /// assert!(matches!(
+    ///     SO3::try_left_jacobian_inverse(&turn),
+    ///     Err(LieError::SingularJacobian { turns: 1, .. })
+    /// ));
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::SingularJacobian`] where `J_l(u)` is singular to the scalar's precision.
+    fn try_left_jacobian_inverse(
+        u: &Twist<Self::Scalar, N>,
+    ) -> Result<SMatrix<Self::Scalar, N, N>, LieError>
+    where
+        Self::Scalar: Real,
+    {
+        check_turns(Self::rotation_angle(u))?;
+        Ok(Self::left_jacobian_inverse(u))
+    }
+    /// [`right_jacobian_inverse`](Self::right_jacobian_inverse), checked as
+    /// [`try_left_jacobian_inverse`](Self::try_left_jacobian_inverse).
+    ///
+    /// # Errors
+    ///
+    /// [`LieError::SingularJacobian`] where `J_r(u)` is singular to the scalar's precision.
+    fn try_right_jacobian_inverse(
+        u: &Twist<Self::Scalar, N>,
+    ) -> Result<SMatrix<Self::Scalar, N, N>, LieError>
+    where
+        Self::Scalar: Real,
+    {
+        check_turns(Self::rotation_angle(u))?;
+        Ok(Self::right_jacobian_inverse(u))
+    }
+}
+
+/// Refuses a rotation angle within 8 ulps of `2πk`, `k ≥ 1` (see
+/// [`LieJacobians::try_left_jacobian_inverse`]).
+fn check_turns<S: Real>(angle: Option<S>) -> Result<(), LieError> {
+    let Some(theta) = angle else {
+        return Ok(());
+    };
+    let t = libm::fabs(theta.to_f64());
+    let turns = libm::round(t / core::f64::consts::TAU);
+    if turns >= 1.0 && libm::fabs(t - turns * core::f64::consts::TAU) <= 8.0 * S::EPSILON * t {
+        return Err(LieError::SingularJacobian {
+            angle: t,
+            turns: turns as u64,
+        });
+    }
+    Ok(())
 }
 
 /// Projects a configuration back onto its group after round-off drift: what the integrators of

@@ -259,6 +259,13 @@ impl<S: Scalar> LieGroup<3> for SE2<S> {
 }
 
 impl<S: Scalar> LieJacobians<3> for SE2<S> {
+    fn rotation_angle(u: &Twist<S, 3>) -> Option<S>
+    where
+        S: Real,
+    {
+        Some(u.0[0].abs())
+    }
+
     /// `J_l(ω, v) = [[1, 0], [W(ω)(-J v), V(ω)]]`.
     fn left_jacobian(u: &Twist<S, 3>) -> Matrix3<S>
     where

@@ -237,6 +237,14 @@ impl<S: Real> SE3<S> {
 }
 
 impl<S: Scalar> LieJacobians<6> for SE3<S> {
+    fn rotation_angle(u: &Twist<S, 6>) -> Option<S>
+    where
+        S: Real,
+    {
+        let (w, _) = u.split();
+        Some(w.dot(&w).sqrt())
+    }
+
     fn left_jacobian(u: &Twist<S, 6>) -> Matrix6<S>
     where
         S: Real,

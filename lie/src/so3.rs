@@ -434,6 +434,13 @@ impl<S: Scalar> LieGroup<3> for SO3<S> {
 }
 
 impl<S: Scalar> LieJacobians<3> for SO3<S> {
+    fn rotation_angle(u: &Twist<S, 3>) -> Option<S>
+    where
+        S: Real,
+    {
+        Some(u.0.dot(&u.0).sqrt())
+    }
+
     /// `J_l(ω) = I + ((1 - cos θ)/θ²) ω^× + ((θ - sin θ)/θ³) ω^×²`.
     fn left_jacobian(u: &Twist<S, 3>) -> Matrix3<S>
     where

@@ -68,6 +68,9 @@ pub trait Element: Copy + Send + Sync + 'static {
 pub trait Jacobians: Element {
     /// The Jacobian, row-major.
     fn jacobian(which: Jacobian, u: &[f64], out: &mut [f64]);
+    /// Why the inverse Jacobian `which` does not exist at `u`, if it does not (the library's
+    /// `try_left_jacobian_inverse`).
+    fn singular(which: Jacobian, u: &[f64]) -> Option<String>;
 }
 
 /// Groups acting on points of `POINT` coordinates, with a matrix form of `MATRIX` x `MATRIX`.
@@ -153,6 +156,19 @@ macro_rules! jacobians {
                     Jacobian::RightInverse => <$t as LieJacobians<$n>>::right_jacobian_inverse(&u),
                 };
                 put(&m, out);
+            }
+            fn singular(which: Jacobian, u: &[f64]) -> Option<String> {
+                let u = Twist(SVector::<f64, $n>::from_column_slice(u));
+                let checked = match which {
+                    Jacobian::LeftInverse => {
+                        <$t as LieJacobians<$n>>::try_left_jacobian_inverse(&u)
+                    }
+                    Jacobian::RightInverse => {
+                        <$t as LieJacobians<$n>>::try_right_jacobian_inverse(&u)
+                    }
+                    Jacobian::Left | Jacobian::Right => return None,
+                };
+                checked.err().map(|e| e.to_string())
             }
         }
     };

@@ -481,6 +481,19 @@ fn jacobian<'py, G: Jacobians>(
     which: Jacobian,
 ) -> PyResult<Array<'py>> {
     let n = G::DOF;
+    if matches!(which, Jacobian::LeftInverse | Jacobian::RightInverse) {
+        // refused, naming the element, where the inverse does not exist
+        let x = Input::read("tangent", tangent, &[n])?;
+        x.finite(n)?;
+        if let Some((k, why)) = x
+            .data()
+            .chunks(n)
+            .enumerate()
+            .find_map(|(k, u)| G::singular(which, u).map(|w| (k, w)))
+        {
+            return Err(crate::batch::bad("tangent", &x.shape, k, why));
+        }
+    }
     tangent_map(py, "tangent", tangent, n, &[n, n], |u, o| {
         G::jacobian(which, u, o)
     })

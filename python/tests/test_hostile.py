@@ -303,3 +303,26 @@ def test_a_run_manifest_carries_its_certificate() -> None:
     cert = run.manifest["certificate"]
     assert cert["level"] > 0 and cert["initial"] > 0 and cert["hypotheses"] in (
         "hold", "unbounded_lever_arm", "outside_theorem")
+
+
+@pytest.mark.parametrize("group", ["SO3", "SE3", "SE2"])
+def test_an_inverse_jacobian_that_does_not_exist_is_refused(group: str) -> None:
+    cls = getattr(k, group)
+    n = cls.DOF
+    for turns in (1, 2):
+        u = np.zeros(n)
+        u[0] = 2 * np.pi * turns  # the rotation's first coordinate (rotation first)
+        for name in ("left_jacobian_inverse", "right_jacobian_inverse"):
+            with pytest.raises(ValueError, match=rf"tangent: .*within rounding of {turns} whole turn"):
+                getattr(cls, name)(u)
+        # a batch names the element; the Jacobian itself exists there
+        batch = np.zeros((3, n))
+        batch[2, 0] = 2 * np.pi * turns
+        with pytest.raises(ValueError, match=r"tangent\[2\]"):
+            cls.left_jacobian_inverse(batch)
+        assert np.all(np.isfinite(cls.left_jacobian(u)))
+    # away from a whole turn the inverse is given, and inverts J
+    u = np.zeros(n)
+    u[0] = 2 * np.pi - 1e-6
+    j, ji = cls.left_jacobian(u), cls.left_jacobian_inverse(u)
+    assert np.allclose(j @ ji, np.eye(n), atol=1e-8)

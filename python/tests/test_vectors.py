@@ -16,7 +16,7 @@ CONFORMANCE = ROOT / "proofs-tests" / "conformance"
 sys.path.insert(0, str(CONFORMANCE))
 
 from adapters.kirchhoff_adapter import functions  # noqa: E402
-from vectors import Quantity, Vector, load  # noqa: E402
+from vectors import Quantity, Skip, Vector, load  # noqa: E402
 
 QUANTITIES = load()
 FUNCTIONS = functions()
@@ -44,7 +44,13 @@ def test_reference_vectors(quantity: Quantity) -> None:
     fn = FUNCTIONS[(quantity.group, quantity.name)]
     failures = []
     for v in quantity.vectors:
-        err = quantity.error_ulps(v, fn(**v.inputs))
+        try:
+            got = fn(**v.inputs)
+        except Skip as e:
+            # only an inverse Jacobian at an angle within rounding of 2πk is refused
+            assert "jacobian_inverse" in quantity.name and "2πk" in str(e), (v.why, e)
+            continue
+        err = quantity.error_ulps(v, got)
         if err > quantity.ulps["f64"]:
             failures.append(f"{v.why}: {err:.1f} ulps")
     assert not failures, "\n".join(failures)

@@ -424,3 +424,40 @@ fn a_half_turn_logs_to_plus_pi() {
     assert!(SO2::from_complex(-1.0, -1e-300).unwrap().angle() < 0.0);
     assert!(SO2::from_complex(-1.0f32, -1e-20).unwrap().angle() < 0.0);
 }
+
+/// The checked inverse Jacobians refuse a rotation angle within rounding of `2πk`, `k ≠ 0`,
+/// where `J` is singular, in every group that has such angles and in both precisions, and
+/// return the closed form elsewhere (bit for bit).
+#[test]
+fn inverse_jacobians_are_refused_where_j_is_singular() {
+    use kirchhoff_lie::nalgebra::{Vector3, Vector6};
+    use kirchhoff_lie::{LieError, LieJacobians, SE2, SE3, SO3, Twist};
+    let tau = core::f64::consts::TAU;
+    for k in 1..=3u64 {
+        let t = tau * k as f64;
+        for theta in [
+            t,
+            f64::from_bits(t.to_bits() + 3),
+            f64::from_bits(t.to_bits() - 3),
+        ] {
+            let refused = |e: Result<_, LieError>| matches!(e, Err(LieError::SingularJacobian { turns, .. }) if turns == k);
+            let w = Twist(Vector3::new(0.0, theta, 0.0));
+            assert!(refused(SO3::try_left_jacobian_inverse(&w).map(|_| ())));
+            assert!(refused(SO3::try_right_jacobian_inverse(&w).map(|_| ())));
+            let u = Twist(Vector6::new(theta, 0.0, 0.0, 1.0, 2.0, 3.0));
+            assert!(refused(SE3::try_left_jacobian_inverse(&u).map(|_| ())));
+            let p = Twist(Vector3::new(-theta, 1.0, 0.0));
+            assert!(refused(SE2::try_right_jacobian_inverse(&p).map(|_| ())));
+            let w32 = Twist(Vector3::new(0.0, theta as f32, 0.0));
+            assert!(refused(SO3::try_left_jacobian_inverse(&w32).map(|_| ())));
+        }
+        // a millionth of a radian away it is given, and is the closed form
+        let w = Twist(Vector3::new(0.0, t - 1e-6, 0.0));
+        assert_eq!(
+            SO3::try_left_jacobian_inverse(&w).unwrap(),
+            SO3::left_jacobian_inverse(&w)
+        );
+    }
+    // at zero J = I
+    assert!(SO3::try_left_jacobian_inverse(&Twist(Vector3::<f64>::zeros())).is_ok());
+}

@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from vectors import Skip
+
 import kirchhoff as k
 
 NAME = "kirchhoff (Python)"
@@ -26,6 +28,17 @@ def base(name, x):
     return BASE[name].from_array(x)
 
 
+def _jacobian(cls, name, u):
+    """A Jacobian; the inverse ones are refused where J is singular to f64's precision (a
+    rotation angle within rounding of 2πk, k ≠ 0): outside what the package defines."""
+    try:
+        return getattr(cls, name)(u).reshape(-1).tolist()
+    except ValueError as e:
+        if "whole turn" in str(e):
+            raise Skip(f"{cls.__name__}.{name} refuses an angle within rounding of 2πk, where J is singular") from e
+        raise
+
+
 def functions():
     f = {}
     for name, cls in BASE.items():
@@ -43,7 +56,7 @@ def functions():
             (name, "bracket"): lambda u, v, cls=cls: cls.bracket(u, v).tolist(),
         })
         for j in ("left_jacobian", "right_jacobian", "left_jacobian_inverse", "right_jacobian_inverse"):
-            f[(name, j)] = lambda u, cls=cls, j=j: getattr(cls, j)(u).reshape(-1).tolist()
+            f[(name, j)] = lambda u, cls=cls, j=j: _jacobian(cls, j, u)
     f[("SO3", "log_from_matrix")] = lambda matrix: k.SO3.from_matrix(np.reshape(matrix, (3, 3))).log().tolist()
     f[("SE3", "log_from_matrix")] = lambda matrix: k.SE3.from_rotation_translation(
         k.SO3.from_matrix(np.reshape(matrix[:9], (3, 3))), matrix[9:]).log().tolist()
