@@ -391,11 +391,6 @@ impl Graph {
         std::array::from_fn(|i| Self::input(format!("{name}[{i}]")))
     }
 
-    /// The number of nodes (dead ones included).
-    pub fn nodes_len(&self) -> usize {
-        self.nodes.len()
-    }
-
     /// The nodes, operands first.
     pub(crate) fn nodes(&self) -> &[Node] {
         &self.nodes
