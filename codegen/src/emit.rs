@@ -10,7 +10,8 @@ use crate::args::{ArgsInfo, FieldInfo, entry_names};
 use crate::error::Error;
 use crate::expr::{Expr, Graph, Node};
 use crate::kinds::Shape;
-use crate::ops::{Live, OpCount, count, liveness};
+use crate::ops::{Live, OpCount, liveness};
+use crate::schedule::{Block, Stmt, schedule};
 use crate::trace::Traced;
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::quote;
@@ -138,9 +139,24 @@ pub(crate) struct Printer<'a, L: Syntax> {
 }
 
 impl<L: Syntax> Printer<'_, L> {
+    /// Whether a node is named (a `let`, or bound by an `if`) rather than written inline: a
+    /// node used more than once, a condition, a branch's result ([`crate::schedule`]).
     pub(crate) fn bound(&self, e: Expr) -> bool {
         let i = e.0 as usize;
-        !matches!(self.g.nodes()[i], Node::Const(_) | Node::Input(_)) && self.live.uses[i] > 1
+        match self.g.nodes()[i] {
+            Node::Const(_) | Node::Input(_) => false,
+            Node::Select(..) => true,
+            n => n.is_condition() || self.live.uses[i] > 1,
+        }
+    }
+
+    /// The name of a bound node: `c12` for a condition, `t12` otherwise.
+    pub(crate) fn name(&self, e: Expr) -> String {
+        if self.g.node(e).is_condition() {
+            format!("c{}", e.0)
+        } else {
+            format!("t{}", e.0)
+        }
     }
 
     fn literal(&self, c: f64) -> L::Out {
@@ -192,7 +208,7 @@ impl<L: Syntax> Printer<'_, L> {
 
     pub(crate) fn term(&self, e: Expr) -> L::Out {
         if self.bound(e) {
-            return self.syntax.var(&format!("t{}", e.0));
+            return self.syntax.var(&self.name(e));
         }
         self.definition(e)
     }
@@ -228,6 +244,46 @@ impl<L: Syntax> Printer<'_, L> {
             Node::Select(c, a, b) => s.select(self.term(c), self.term(a), self.term(b)),
         }
     }
+}
+
+/// The statements of a block: `let t = …;` and, for a branch,
+/// `let (t1, t2) = if c { …; (a1, a2) } else { …; (b1, b2) };`.
+fn rust_block(p: &Printer<'_, RustSyntax>, block: &Block) -> Vec<TokenStream> {
+    block
+        .stmts
+        .iter()
+        .map(|st| match st {
+            Stmt::Let(e) => {
+                let id = ident(&p.name(*e));
+                let def = p.definition(*e);
+                quote!(let #id = #def;)
+            }
+            Stmt::If {
+                cond,
+                selects,
+                then,
+                other,
+            } => {
+                let c = p.term(*cond);
+                let side = |(b, vals): &(Block, Vec<Expr>)| {
+                    let stmts = rust_block(p, b);
+                    let vals: Vec<TokenStream> = vals.iter().map(|v| p.term(*v)).collect();
+                    if vals.len() == 1 {
+                        quote!(#(#stmts)* #(#vals)*)
+                    } else {
+                        quote!(#(#stmts)* (#(#vals),*))
+                    }
+                };
+                let (a, b) = (side(then), side(other));
+                let ids: Vec<Ident> = selects.iter().map(|s| ident(&p.name(*s))).collect();
+                if ids.len() == 1 {
+                    quote!(let #(#ids)* = if #c { #a } else { #b };)
+                } else {
+                    quote!(let (#(#ids),*) = if #c { #a } else { #b };)
+                }
+            }
+        })
+        .collect()
 }
 
 fn shape_type(shape: Shape, ty: &TokenStream) -> TokenStream {
@@ -394,7 +450,8 @@ fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (Token
         .iter()
         .flat_map(|(_, v)| v.iter().copied())
         .collect();
-    let ops = count(&t.graph, &roots);
+    let schedule = schedule(&t.graph, &roots);
+    let ops = schedule.worst();
     let live = liveness(&t.graph, &roots);
     let ty = if lanes.is_some() {
         quote!(Lanes)
@@ -433,16 +490,7 @@ fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (Token
         live,
         syntax: RustSyntax(precision, lanes.is_some()),
     };
-    let mut lets = Vec::new();
-    for (i, n) in t.graph.nodes().iter().enumerate() {
-        let e = Expr(i as u32);
-        if printer.live.live[i] && printer.bound(e) && !matches!(n, Node::Const(_) | Node::Input(_))
-        {
-            let id = ident(&format!("t{i}"));
-            let def = printer.definition(e);
-            lets.push(quote!(let #id = #def;));
-        }
-    }
+    let lets = rust_block(&printer, &schedule.block);
     let mut rets = Vec::new();
     let mut rtys = Vec::new();
     for (shape, v) in &t.outputs {
@@ -458,14 +506,21 @@ fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (Token
     let name = ident(&t.name);
     let args_ty = ident(t.args.name);
     let doc = format!(
-        "{}\n\nArguments: [`{}`].\n\nOperations: {ops}.",
-        t.doc, t.args.name
+        "{}\n\nArguments: [`{}`].\n\nOperations: {}.",
+        t.doc,
+        t.args.name,
+        schedule.paths.describe()
     );
     let d = docs(&doc);
     let attrs = quote! {
         #[inline]
         #[must_use]
-        #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+        #[allow(
+            clippy::similar_names,
+            clippy::unreadable_literal,
+            clippy::too_many_lines,
+            clippy::let_and_return
+        )]
     };
     let doc_lanes = lanes.map(|w| {
         format!(

@@ -16,6 +16,7 @@ use crate::error::Error;
 use crate::expr::{Expr, Node};
 use crate::kinds::Shape;
 use crate::ops::liveness;
+use crate::schedule::{Block, Stmt, schedule};
 use crate::trace::Traced;
 use std::fmt::Write as _;
 
@@ -74,6 +75,49 @@ impl Syntax for CSyntax {
     }
     fn select(&self, c: String, a: String, b: String) -> String {
         format!("({c} ? {a} : {b})")
+    }
+}
+
+/// The statements of a block at an indentation depth: `const double t = …;` and, for a branch,
+/// the results declared, then `if (c) { … t1 = a1; } else { … t1 = b1; }`.
+fn c_block(p: &Printer<'_, CSyntax>, block: &Block, ty: &str, depth: usize, out: &mut String) {
+    let pad = "    ".repeat(depth);
+    for st in &block.stmts {
+        match st {
+            Stmt::Let(e) => {
+                let kind = if p.g.node(*e).is_condition() {
+                    "int"
+                } else {
+                    ty
+                };
+                let _ = writeln!(
+                    out,
+                    "{pad}const {kind} {} = {};",
+                    p.name(*e),
+                    p.definition(*e)
+                );
+            }
+            Stmt::If {
+                cond,
+                selects,
+                then,
+                other,
+            } => {
+                let names: Vec<String> = selects.iter().map(|s| p.name(*s)).collect();
+                let _ = writeln!(out, "{pad}{ty} {};", names.join(", "));
+                let _ = writeln!(out, "{pad}if ({}) {{", p.term(*cond));
+                for (k, (b, vals)) in [then, other].into_iter().enumerate() {
+                    if k == 1 {
+                        let _ = writeln!(out, "{pad}}} else {{");
+                    }
+                    c_block(p, b, ty, depth + 1, out);
+                    for (name, v) in names.iter().zip(vals) {
+                        let _ = writeln!(out, "{pad}    {name} = {};", p.term(*v));
+                    }
+                }
+                let _ = writeln!(out, "{pad}}}");
+            }
+        }
     }
 }
 
@@ -185,7 +229,8 @@ fn signature(t: &Traced, n: &Names) -> String {
 }
 
 fn comment(t: &Traced, n: &Names) -> String {
-    let ops = t.ops();
+    let t = t.variant(n.precision);
+    let ops = t.paths().describe();
     let shape_text = |shape: Shape| match shape {
         Shape::Scalar => "a number".to_string(),
         Shape::Vector(n) => format!("{n} numbers"),
@@ -240,14 +285,13 @@ pub(crate) fn function(t: &Traced, n: &Names) -> String {
         live,
         syntax: CSyntax(p),
     };
-    for (i, n) in t.graph.nodes().iter().enumerate() {
-        let e = Expr(i as u32);
-        if printer.live.live[i] && printer.bound(e) && !matches!(n, Node::Const(_) | Node::Input(_))
-        {
-            let kind = if n.is_condition() { "int" } else { ty };
-            let _ = writeln!(body, "    const {kind} t{i} = {};", printer.definition(e));
-        }
-    }
+    c_block(
+        &printer,
+        &schedule(&t.graph, &roots).block,
+        ty,
+        1,
+        &mut body,
+    );
     for ((shape, v), name) in t.outputs.iter().zip(output_names(t)) {
         for (j, e) in v.iter().enumerate() {
             let dst = match shape {

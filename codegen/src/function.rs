@@ -43,7 +43,7 @@ use crate::error::{Error, check_name, check_type_name};
 use crate::expr::{Expr, Graph, Node, TraceError, explore, single_precision};
 use crate::expr32::Expr32;
 use crate::kinds::{Output, Shape};
-use crate::ops::count;
+use crate::schedule::count;
 use crate::trace::Traced;
 use kirchhoff_lie::{Dual, Real, Scalar};
 

@@ -67,6 +67,7 @@ pub mod function;
 pub mod kinds;
 pub mod ops;
 pub mod precision;
+pub mod schedule;
 pub mod trace;
 
 pub use args::{ArgsInfo, Arguments, FieldInfo, PerturbArguments, StoreArguments};
@@ -80,6 +81,7 @@ pub use kinds::{Kind, Output, Perturb, QuatRotation, Shape, Store};
 pub use kirchhoff_lie;
 pub use kirchhoff_lie::{Real, Scalar};
 pub use ops::OpCount;
+pub use schedule::{Path, Paths};
 pub use trace::Traced;
 
 /// The types an [`arguments!`] struct's fields and a body's output can have, to import with

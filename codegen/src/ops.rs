@@ -1,7 +1,8 @@
 //! Operation counts of a traced graph: what is live from the outputs, and how many of each
-//! operation the emitted code performs (each shared subexpression counted once).
+//! operation the emitted code performs (each shared subexpression counted once, each branch on
+//! its worst side).
 
-use crate::expr::{Expr, Graph, Node};
+use crate::expr::{Expr, Graph};
 
 /// Operations in an emitted function (each shared subexpression counted once).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -22,22 +23,12 @@ pub struct OpCount {
     pub abs: usize,
     /// Comparisons and finiteness tests (the conditions of branches).
     pub cmp: usize,
-    /// Selections between the two sides of a branch.
-    pub select: usize,
 }
 
 impl OpCount {
     /// All operations.
     pub fn total(&self) -> usize {
-        self.add
-            + self.mul
-            + self.div
-            + self.neg
-            + self.sqrt
-            + self.trig
-            + self.abs
-            + self.cmp
-            + self.select
+        self.add + self.mul + self.div + self.neg + self.sqrt + self.trig + self.abs + self.cmp
     }
 }
 
@@ -60,7 +51,6 @@ impl core::fmt::Display for OpCount {
             (self.trig, "trigonometric functions"),
             (self.abs, "absolute values"),
             (self.cmp, "conditions"),
-            (self.select, "selections"),
         ] {
             if n > 0 {
                 write!(f, ", {n} {what}")?;
@@ -80,28 +70,4 @@ pub(crate) fn liveness(g: &Graph, roots: &[Expr]) -> Live {
     let uses = g.uses(roots);
     let live = uses.iter().map(|u| *u > 0).collect();
     Live { uses, live }
-}
-
-/// Counts the operations needed for `roots`.
-pub fn count(g: &Graph, roots: &[Expr]) -> OpCount {
-    let l = liveness(g, roots);
-    let mut c = OpCount::default();
-    for (i, n) in g.nodes().iter().enumerate() {
-        if !l.live[i] {
-            continue;
-        }
-        match n {
-            Node::Add(..) | Node::Sub(..) => c.add += 1,
-            Node::Mul(..) => c.mul += 1,
-            Node::Div(..) => c.div += 1,
-            Node::Neg(..) => c.neg += 1,
-            Node::Sqrt(_) => c.sqrt += 1,
-            Node::Sin(_) | Node::Cos(_) | Node::Atan2(..) => c.trig += 1,
-            Node::Abs(_) => c.abs += 1,
-            Node::Less(..) | Node::LessEq(..) | Node::Equal(..) | Node::IsFinite(_) => c.cmp += 1,
-            Node::Select(..) => c.select += 1,
-            Node::Const(_) | Node::Input(_) => {}
-        }
-    }
-    c
 }

@@ -3,7 +3,8 @@
 use crate::args::ArgsInfo;
 use crate::expr::{Expr, Graph};
 use crate::kinds::Shape;
-use crate::ops::{OpCount, count};
+use crate::ops::OpCount;
+use crate::schedule::count;
 
 /// A traced function: arguments, outputs, and the graph.
 #[derive(Debug)]
@@ -37,14 +38,22 @@ impl Traced {
         }
     }
 
-    /// The operations of the emitted function.
+    /// The operations of the emitted function (on its worst path, where it has branches).
     pub fn ops(&self) -> OpCount {
-        let roots: Vec<Expr> = self
-            .outputs
+        count(&self.graph, &self.roots())
+    }
+
+    /// The paths through the function's branches and their operations (a function without
+    /// branches has one path).
+    pub fn paths(&self) -> crate::schedule::Paths {
+        crate::schedule::schedule(&self.graph, &self.roots()).paths
+    }
+
+    fn roots(&self) -> Vec<Expr> {
+        self.outputs
             .iter()
             .flat_map(|(_, v)| v.iter().copied())
-            .collect();
-        count(&self.graph, &roots)
+            .collect()
     }
 
     /// Evaluates the outputs at stored argument entries (in `f64`, the operations of the graph

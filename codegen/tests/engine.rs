@@ -1,7 +1,7 @@
 //! The symbolic engine: simplification rules, hash-consing, factoring, symbolic derivatives
 //! against dual numbers.
 
-use kirchhoff_codegen::ops::count;
+use kirchhoff_codegen::schedule::count;
 use kirchhoff_codegen::{Expr, Graph};
 use kirchhoff_lie::{Dual, Scalar};
 

@@ -484,3 +484,52 @@ fn the_f32_code_is_the_generic_f32_code_on_every_path() {
         }
     }
 }
+
+/// A branch is an `if`/`else` on a named condition in Rust and in C, each side computing only
+/// what it needs; the count is the worst path's, and every path is counted.
+#[test]
+fn branches_are_if_else_blocks_counted_per_path() {
+    let f = || Function::real::<So3Exp>("so3_exp", "exp of a rotation vector.");
+    let rust = kirchhoff_codegen::generate(&[f()], &[kirchhoff_codegen::emit::Precision::F64])
+        .expect("generates");
+    // the series switch: a named condition, then the two sides, the closed form's `sin` and
+    // `sqrt` only on its own side
+    let cond = rust
+        .lines()
+        .find(|l| l.trim_start().starts_with("let c") && l.contains(" < "))
+        .unwrap_or_else(|| panic!("no named condition in\n{rust}"));
+    let name = cond.trim_start()["let ".len()..].split(' ').next().unwrap();
+    let at = rust.find(&format!("= if {name} {{")).expect("an if on it");
+    let (before, after) = rust.split_at(at);
+    assert!(
+        !before.contains("libm::sin"),
+        "sin computed before the branch:\n{rust}"
+    );
+    assert!(after.contains("} else {") && after.contains("libm::sin"));
+    let t = trace(f());
+    let paths = t.paths();
+    assert_eq!(paths.worst.ops, t.ops(), "the count is the worst path's");
+    assert!(paths.best.ops.total() < paths.worst.ops.total());
+    assert!(paths.count() >= 3, "{paths:?}");
+    assert_eq!(paths.totals.keys().last(), Some(&t.ops().total()));
+    assert_eq!(paths.totals.keys().next(), Some(&paths.best.ops.total()));
+    // the worst path is the closed form (the series is cheaper): it takes the condition's
+    // `false` side
+    assert!(paths.worst.taken.iter().any(|(_, side)| !side));
+    let doc = format!(
+        "{} on the worst path; {} on the cheapest; {} paths",
+        t.ops(),
+        paths.best.ops.total(),
+        paths.count()
+    );
+    assert!(rust.contains(&doc), "{doc}\n{rust}");
+    // C: the results declared, then assigned on each side
+    let set = kirchhoff_codegen::Declarations::new("branchy", vec![f()]);
+    let (_, c) =
+        kirchhoff_codegen::export_c(&set, kirchhoff_codegen::emit::Precision::F64).expect("C");
+    let cname = name.to_string();
+    assert!(c.contains(&format!("const int {cname} = ")), "{c}");
+    assert!(c.contains(&format!("if ({cname}) {{")), "{c}");
+    assert!(c.contains("} else {"));
+    assert!(c.contains(&doc), "{c}");
+}

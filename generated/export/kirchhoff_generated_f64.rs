@@ -853,7 +853,12 @@ pub mod f64 {
     /// [`control_law`] with each field of [`TrackingArgs`] as its own argument, in order.
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     #[allow(clippy::too_many_arguments)]
     pub fn control_law_positional(
         q: &[f64; 4],
@@ -1045,7 +1050,12 @@ pub mod f64 {
     /// [`control_law_jacobian`] with each field of [`TrackingArgs`] as its own argument, in order.
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     #[allow(clippy::too_many_arguments)]
     pub fn control_law_jacobian_positional(
         q: &[f64; 4],
@@ -1536,7 +1546,12 @@ pub mod f64 {
     /// Operations: 202 (100 additions and subtractions, 102 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn lyapunov(args: &LyapunovArgs) -> f64 {
         let LyapunovArgs {
             q: [q_0,
@@ -1705,7 +1720,12 @@ pub mod f64 {
     /// Operations: 632 (297 additions and subtractions, 335 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn lyapunov_gradient(args: &LyapunovArgs) -> (f64, [f64; 12]) {
         let LyapunovArgs {
             q: [q_0,
@@ -2017,7 +2037,12 @@ pub mod f64 {
     /// Operations: 610 (294 additions and subtractions, 316 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn closed_loop(args: &TrackingArgs) -> [f64; 12] {
         let TrackingArgs {
             q: [q_0,
@@ -2312,7 +2337,12 @@ pub mod f64 {
     /// Operations: 1711 (820 additions and subtractions, 876 multiplications, 0 divisions, 15 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn closed_loop_jacobian(args: &TrackingArgs) -> ([f64; 12], [[f64; 12]; 12]) {
         let TrackingArgs {
             q: [q_0,
@@ -3036,7 +3066,12 @@ pub mod f64 {
     /// Operations: 117 (53 additions and subtractions, 64 multiplications, 0 divisions, 0 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn planar_law(args: &PlanarArgs) -> [f64; 3] {
         let PlanarArgs {
             x: [x_0,
@@ -3128,7 +3163,12 @@ pub mod f64 {
     /// Operations: 298 (126 additions and subtractions, 166 multiplications, 0 divisions, 6 negations).
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn planar_law_jacobian(args: &PlanarArgs) -> ([f64; 3], [[f64; 6]; 3]) {
         let PlanarArgs {
             x: [x_0,
@@ -3580,7 +3620,12 @@ pub mod f64x2 {
     /// The lanes form of [`super::f64::control_law`]: 2 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {
             q: [q_0,
@@ -4133,7 +4178,12 @@ pub mod f64x4 {
     /// The lanes form of [`super::f64::control_law`]: 4 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {
             q: [q_0,
@@ -4686,7 +4736,12 @@ pub mod f64x8 {
     /// The lanes form of [`super::f64::control_law`]: 8 states side by side, lane `l` of each output that function of lane `l` of the arguments, bit for bit.
     #[inline]
     #[must_use]
-    #[allow(clippy::similar_names, clippy::unreadable_literal, clippy::too_many_lines)]
+    #[allow(
+        clippy::similar_names,
+        clippy::unreadable_literal,
+        clippy::too_many_lines,
+        clippy::let_and_return
+    )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {
             q: [q_0,
