@@ -519,7 +519,8 @@ fn function_in(t: &Traced, precision: Precision, lanes: Option<usize>) -> (Token
             clippy::similar_names,
             clippy::unreadable_literal,
             clippy::too_many_lines,
-            clippy::let_and_return
+            clippy::let_and_return,
+            clippy::eq_op
         )]
     };
     let doc_lanes = lanes.map(|w| {

@@ -106,7 +106,7 @@ fn c_block(p: &Printer<'_, CSyntax>, block: &Block, ty: &str, depth: usize, out:
                 let names: Vec<String> = selects.iter().map(|s| p.name(*s)).collect();
                 let _ = writeln!(out, "{pad}{ty} {};", names.join(", "));
                 let _ = writeln!(out, "{pad}if ({}) {{", p.term(*cond));
-                for (k, (b, vals)) in [then, other].into_iter().enumerate() {
+                for (k, (b, vals)) in [&**then, &**other].into_iter().enumerate() {
                     if k == 1 {
                         let _ = writeln!(out, "{pad}}} else {{");
                     }

@@ -152,7 +152,7 @@ impl PartialEq for Expr {
         match (self.as_constant(), o.as_constant()) {
             (Some(a), Some(b)) => a == b,
             // a body over `Real` may branch: the comparison is traced
-            _ if faithful() => decide(with(|g| g.condition(Node::Equal(*self, *o)))),
+            _ if branching() => decide(with(|g| g.condition(Node::Equal(*self, *o)))),
             _ => {
                 record(TraceError::Branch {
                     operation: "==",
@@ -289,7 +289,7 @@ fn record(e: TraceError) {
     // a body over `Real` may hold an infinite constant as the generic code does (the f32
     // value of `1e200` is infinite, and comparisons with it are what the generic f32 code
     // makes)
-    if faithful() && matches!(e, TraceError::NonFinite { .. }) {
+    if branching() && matches!(e, TraceError::NonFinite { .. }) {
         return;
     }
     ERRORS.with(|v| v.borrow_mut().push(e));
@@ -313,6 +313,9 @@ thread_local! {
     static GRAPH: RefCell<Graph> = RefCell::new(Graph::default());
     /// Whether the trace is of a body over `Real` ([`Graph::trace_faithful`]).
     static FAITHFUL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    /// Whether the trace is of a body over `Real` with the rewrites exact for finite values
+    /// ([`Graph::trace_finite`]).
+    static FINITE: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
 }
 
 thread_local! {
@@ -347,6 +350,12 @@ fn faithful() -> bool {
     FAITHFUL.with(std::cell::Cell::get)
 }
 
+/// Whether comparisons of traced values are traced conditions (a body over `Real`, faithful or
+/// with finite rewrites).
+fn branching() -> bool {
+    faithful() || FINITE.with(std::cell::Cell::get)
+}
+
 impl Graph {
     /// Runs `f` on a fresh graph and returns its result with the graph. Errors recorded while
     /// tracing (see [`TraceError`]) are dropped: use [`Graph::trace_checked`] to see them.
@@ -362,6 +371,17 @@ impl Graph {
         let before = FAITHFUL.with(|c| c.replace(true));
         let r = Self::trace_checked(f);
         FAITHFUL.with(|c| c.set(before));
+        r
+    }
+
+    /// [`Graph::trace_faithful`] but for the rewrites that are exact for finite values up to
+    /// the sign of a zero: `x · 0 → 0`, `x ± 0 → x`, `x - x → 0`, `-(x - y) → y - x` (not
+    /// `x / x → 1`, wrong at zero). Each path then computes the generic code's bits wherever
+    /// its intermediate values are finite and no result depends on the sign of a zero.
+    pub fn trace_finite<R>(f: impl FnOnce() -> R) -> (R, Graph, Vec<TraceError>) {
+        let before = FINITE.with(|c| c.replace(true));
+        let r = Self::trace_checked(f);
+        FINITE.with(|c| c.set(before));
         r
     }
 
@@ -532,7 +552,8 @@ impl Graph {
     }
 
     fn div(&mut self, a: Expr, b: Expr) -> Expr {
-        let exact = faithful();
+        // `x / x → 1` and `0 / x → 0` are wrong at `x = 0` even for finite values
+        let exact = branching();
         if self.constant_of(b) == Some(0.0) {
             record(TraceError::DivisionByZero { numerator: a });
         } else if a.0 == b.0 && !exact {
@@ -1058,7 +1079,7 @@ impl Zero for Expr {
     fn is_zero(&self) -> bool {
         match self.as_constant() {
             Some(c) => c == 0.0,
-            None if faithful() => *self == Expr::constant(0.0),
+            None if branching() => *self == Expr::constant(0.0),
             None => {
                 record(TraceError::Branch {
                     operation: "is_zero",

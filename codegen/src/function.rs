@@ -176,6 +176,15 @@ pub trait Affine: Body {
 
 type ValueFn = fn(&[Expr]) -> Vec<Expr>;
 type DualFn = fn(&[Dual<Expr>], usize, usize) -> Vec<Dual<Expr>>;
+/// The Jacobian's rows of a column from the output's entries and their derivatives
+/// ([`Output::rows`]).
+type RowsFn = fn(&[Expr], &[Expr]) -> Vec<Expr>;
+
+fn rows_of<O: Output<Expr>>(value: &[Expr], d: &[Expr]) -> Vec<Expr> {
+    let mut out = Vec::new();
+    O::rows(value, d, &mut out);
+    out
+}
 type ExpansionFn = fn(&[Expr]) -> Arguments0;
 
 /// The coordinates of every field at an expansion point (`None` for group fields).
@@ -219,6 +228,7 @@ enum ValueForm {
 struct Form {
     info: ArgsInfo,
     output: Shape,
+    rows: RowsFn,
     value: ValueFn,
     dual: DualFn,
     /// The body traced as `f32` code, for a body over `Real` (whose switch points are the
@@ -248,6 +258,7 @@ where
     Form {
         info: B::Args::<Expr>::info(),
         output: <B::Output<Expr> as Output<Expr>>::SHAPE,
+        rows: rows_of::<B::Output<Expr>>,
         value: value_of::<B>,
         dual: dual_of::<B>,
         single: None,
@@ -262,6 +273,7 @@ where
     Form {
         info: B::Args::<Expr>::info(),
         output: <B::Output<Expr> as Output<Expr>>::SHAPE,
+        rows: rows_of::<B::Output<Expr>>,
         value: value_of_real::<B>,
         dual: dual_of_real::<B>,
         single: Some((value_of_real32::<B>, dual_of_real32::<B>)),
@@ -311,6 +323,9 @@ pub struct Function {
     /// Whether every output must be the generic code's to the bit: no rewrite that changes a
     /// rounding (factoring) is made.
     faithful: bool,
+    /// For a body over `Real`: whether the rewrites exact for finite values are made
+    /// ([`Function::finite`]).
+    finite: bool,
 }
 
 impl Function {
@@ -332,6 +347,7 @@ impl Function {
             positional: false,
             lanes: Vec::new(),
             faithful: true,
+            finite: false,
         }
     }
 
@@ -351,6 +367,7 @@ impl Function {
             positional: false,
             lanes: Vec::new(),
             faithful: false,
+            finite: false,
         }
     }
 
@@ -389,6 +406,19 @@ impl Function {
             form::<B>(),
             expansion_of::<B>,
         ));
+        self
+    }
+
+    /// For a body over [`Real`]: also make the rewrites that are exact for finite values up to
+    /// the sign of a zero (`x · 0 → 0`, `x ± 0 → x`, `x - x → 0`), which the generic code
+    /// cannot make for itself. Every path then returns the generic code's bits wherever its
+    /// intermediate values are finite, but for the sign of a zero result (and what depends on
+    /// it); the code is shorter, above all the Jacobian's, whose perturbed arguments otherwise
+    /// carry their `x · 0` terms through every column. Without it (the default) every bit is
+    /// the generic code's, signed zeros and non-finite values included. A body over `Scalar`
+    /// has these rewrites already.
+    pub fn finite(mut self) -> Self {
+        self.finite = true;
         self
     }
 
@@ -542,7 +572,9 @@ impl Function {
         let wrt = self.check()?;
         let info = &self.main.info;
         let run = || {
-            let trace = if self.faithful {
+            let trace = if self.finite && self.faithful {
+                Graph::trace_finite
+            } else if self.faithful {
                 Graph::trace_faithful
             } else {
                 Graph::trace_checked
@@ -608,9 +640,19 @@ impl Function {
                             .collect();
                         affine = Some((used, state));
                     }
+                    // each column's rows: the entries' derivatives, or a group output's tangent
+                    let rows: Vec<Vec<Expr>> = columns
+                        .iter()
+                        .map(|c| {
+                            let (re, du): (Vec<Expr>, Vec<Expr>) =
+                                c.iter().map(|d| (d.re, d.du)).unzip();
+                            (self.main.rows)(&re, &du)
+                        })
+                        .collect();
+                    let n_rows = rows.first().map_or(0, Vec::len);
                     jac = Some(
-                        (0..n)
-                            .flat_map(|r| columns.iter().map(move |c| c[r].du))
+                        (0..n_rows)
+                            .flat_map(|r| rows.iter().map(move |c| c[r]))
                             .collect::<Vec<Expr>>(),
                     );
                 }
@@ -656,11 +698,11 @@ impl Function {
             .filter(|(form, _)| !self.faithful || *form == ValueForm::Body)
             .min_by_key(|(_, f)| total(f))
             .unwrap_or((ValueForm::Body, Vec::new()));
-        let n = f.len();
         let mut doc = self.doc.clone();
         let mut outputs = vec![(self.main.output, f)];
         if let Some(jac) = jac {
-            let m = jac.len() / n.max(1);
+            let m = wrt.iter().map(|&k| info.fields[k].dof).sum::<usize>();
+            let n_rows = jac.len() / m.max(1);
             doc.push_str(&self.jacobian_doc(&wrt));
             doc.push_str(match chosen {
                 ValueForm::Body => "",
@@ -675,7 +717,7 @@ impl Function {
             let shape = if self.main.output == Shape::Scalar {
                 Shape::Vector(m)
             } else {
-                Shape::Matrix(n, m)
+                Shape::Matrix(n_rows, m)
             };
             outputs.push((shape, jac));
         }

@@ -19,8 +19,10 @@
 //! Every group is perturbed **on the right**, `X ⊕ δ = X exp(δ)` (Solà's convention): the
 //! tangent is the body frame. Group values are read as given, without renormalising: a
 //! quaternion of norm `1 + δ` moves the result by `O(δ)`, as documented on each generated
-//! argument. Outputs ([`Output`]) are scalars, vectors, matrices, twists and momenta (group-valued
-//! outputs are written as their components, for example a rotation matrix as a `Matrix3`).
+//! argument. Outputs ([`Output`]) are scalars, vectors, matrices, twists and momenta, a rotation as
+//! its quaternion ([`QuatRotation`], whose Jacobian rows are its tangent `δθ`), and tuples of
+//! these (one flat vector); other group values are written as their components, for example a
+//! rotation matrix as a `Matrix3`.
 
 use kirchhoff_lie::nalgebra::{Matrix3, Quaternion, SMatrix, Vector2, Vector3};
 use kirchhoff_lie::{
@@ -89,13 +91,65 @@ pub trait Store<S: Real>: Kind<S> {
     fn store(&self, out: &mut Vec<S>);
 }
 
-/// A type a traced body can return: its storage and entries.
+/// A type a traced body can return: its storage and entries, and the rows its Jacobian has.
 pub trait Output<S: Scalar>: Sized {
     /// The storage.
     const SHAPE: Shape;
+    /// The Jacobian's rows: one per entry, or for a group value its tangent coordinates.
+    const ROWS: usize = Self::SHAPE.len();
     /// Appends the entries (row-major).
     fn entries(&self, out: &mut Vec<S>);
+    /// Appends the Jacobian's rows of one column from the entries' `value` and their
+    /// derivative `d` along it: `d` itself, or for a group value the tangent coordinates of the
+    /// motion (for a rotation `R exp(δθ)`, the `δθ` that moves `R` by `d`).
+    fn rows<T: Scalar>(value: &[T], d: &[T], out: &mut Vec<T>) {
+        let _ = value;
+        out.extend_from_slice(d);
+    }
 }
+
+/// Several outputs returned as one, a tuple of up to four: their entries in order, one flat
+/// vector; the Jacobian's rows are each part's rows in order.
+///
+/// ```
+/// # use kirchhoff_codegen::{Output, Outputs, QuatRotation, Shape};
+/// # use kirchhoff_codegen::kirchhoff_lie::nalgebra::{Quaternion, Vector3};
+/// type Step = Outputs<(QuatRotation<f64>, Vector3<f64>)>;
+/// assert_eq!(<Step as Output<f64>>::SHAPE, Shape::Vector(7));
+/// assert_eq!(<Step as Output<f64>>::ROWS, 6);
+/// let step: Step = Outputs((
+///     QuatRotation::from_quaternion_unchecked(Quaternion::identity()),
+///     Vector3::x(),
+/// ));
+/// let mut entries = Vec::new();
+/// step.entries(&mut entries);
+/// assert_eq!(entries, [0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0]);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Outputs<T>(pub T);
+
+macro_rules! tuple_output {
+    ($(($($t:ident $v:ident),*)),*) => {$(
+        impl<S: Scalar, $($t: Output<S>),*> Output<S> for Outputs<($($t,)*)> {
+            const SHAPE: Shape = Shape::Vector(0 $(+ $t::SHAPE.len())*);
+            const ROWS: usize = 0 $(+ $t::ROWS)*;
+            fn entries(&self, out: &mut Vec<S>) {
+                let ($($v,)*) = &self.0;
+                $($v.entries(out);)*
+            }
+            fn rows<T: Scalar>(value: &[T], d: &[T], out: &mut Vec<T>) {
+                let mut at = 0;
+                $(
+                    let n = $t::SHAPE.len();
+                    $t::rows(&value[at..at + n], &d[at..at + n], out);
+                    at += n;
+                )*
+                let _ = at;
+            }
+        }
+    )*};
+}
+tuple_output!((A a, B b), (A a, B b, C c), (A a, B b, C c, D dd));
 
 fn unit<S: Scalar>() -> Dual<S> {
     Dual::new(S::zero(), S::one())
@@ -462,6 +516,39 @@ impl<S: Real> Store<S> for QuatRotation<S> {
             self.q.coords[2],
             self.q.coords[3],
         ]);
+    }
+}
+
+impl<S: Scalar> QuatRotation<S> {
+    /// The rotation of a unit quaternion the caller knows to be unit (a body's result, built
+    /// by the quaternion product and [`kirchhoff_lie::quaternion_exp`]).
+    pub fn from_quaternion_unchecked(q: Quaternion<S>) -> Self {
+        Self {
+            q,
+            r: SO3::from_unit_quaternion_unchecked(&q),
+        }
+    }
+}
+
+/// A rotation returned as its quaternion `[x, y, z, w]`; its Jacobian's rows are the tangent
+/// coordinates `δθ` of `q ⊗ exp(δθ)`: `2 vec(q̄ ⊗ dq)`.
+impl<S: Scalar> Output<S> for QuatRotation<S> {
+    const SHAPE: Shape = Shape::Vector(4);
+    const ROWS: usize = 3;
+    fn entries(&self, out: &mut Vec<S>) {
+        out.extend([
+            self.q.coords[0],
+            self.q.coords[1],
+            self.q.coords[2],
+            self.q.coords[3],
+        ]);
+    }
+    fn rows<T: Scalar>(value: &[T], d: &[T], out: &mut Vec<T>) {
+        // q̄ ⊗ dq = (w dw + v·dv, w dv - dw v - v × dv)
+        let v = Vector3::new(value[0], value[1], value[2]);
+        let dv = Vector3::new(d[0], d[1], d[2]);
+        let r = (dv * value[3] - v * d[3] - v.cross(&dv)) * T::two();
+        out.extend([r[0], r[1], r[2]]);
     }
 }
 

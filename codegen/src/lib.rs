@@ -77,7 +77,7 @@ pub use error::Error;
 pub use export::{export, export_c, generate, ops_table, trace_all};
 pub use expr::{Expr, Graph};
 pub use function::{Affine, Body, Function, RealBody};
-pub use kinds::{Kind, Output, Perturb, QuatRotation, Shape, Store};
+pub use kinds::{Kind, Output, Outputs, Perturb, QuatRotation, Shape, Store};
 pub use kirchhoff_lie;
 pub use kirchhoff_lie::{Real, Scalar};
 pub use ops::OpCount;

@@ -5,9 +5,11 @@
 //! outside every branch: its *eager* nodes, which include the conditions. The selections among
 //! them that share a condition (and that do not depend on one another) become one `if`/`else`
 //! whose sides are regions of their own, binding all those selections at once. A node that two
-//! different branches need is computed once, before both (it is *hoisted*); a node that only the
-//! two sides of one branch need is computed in each side, since a call runs one of them. Every
-//! node computed is pure IEEE arithmetic, so where it is placed changes no bit of any result.
+//! sides need outside their own branches (the two sides of one branch, or sides of two) is
+//! computed once, before them (it is *hoisted*: on every path through one branch it is computed
+//! anyway); a branch both sides contain is hoisted whole, and its own sides scheduled where it
+//! lands; a node only one side needs is computed there. Every node computed is pure IEEE
+//! arithmetic, so where it is placed changes no bit of any result.
 //!
 //! The cost of a call depends on the path it takes: [`Paths`] has the worst and the cheapest
 //! path and how many paths perform each number of operations, and the function's operation
@@ -21,6 +23,31 @@ use std::collections::BTreeMap;
 #[derive(Debug, Default)]
 pub(crate) struct Block {
     pub(crate) stmts: Vec<Stmt>,
+    /// The operations of the block outside its branches.
+    pub(crate) ops: OpCount,
+}
+
+impl Block {
+    /// The path a call takes, deciding each condition by `holds`, and its operations.
+    pub(crate) fn path(&self, holds: &dyn Fn(Expr) -> bool) -> Path {
+        let mut path = Path {
+            taken: Vec::new(),
+            ops: self.ops,
+        };
+        for st in &self.stmts {
+            if let Stmt::If {
+                cond, then, other, ..
+            } = st
+            {
+                let side = holds(*cond);
+                let inner = if side { &then.0 } else { &other.0 }.path(holds);
+                path.taken.push((cond.0, side));
+                path.taken.extend(inner.taken);
+                path.ops = add(path.ops, inner.ops);
+            }
+        }
+        path
+    }
 }
 
 /// One statement of a block.
@@ -32,8 +59,8 @@ pub(crate) enum Stmt {
     If {
         cond: Expr,
         selects: Vec<Expr>,
-        then: (Block, Vec<Expr>),
-        other: (Block, Vec<Expr>),
+        then: Box<(Block, Vec<Expr>)>,
+        other: Box<(Block, Vec<Expr>)>,
     },
 }
 
@@ -165,8 +192,9 @@ impl Schedule {
 struct Ctx<'a> {
     g: &'a Graph,
     uses: Vec<u32>,
-    /// 1 + the largest depth of an operand, counting selections only.
-    depth: Vec<u32>,
+    /// Of each selection, how many selections on its own condition it depends on, through a
+    /// chain (0 for most): selections on one condition at one level are one branch.
+    level: Vec<u32>,
 }
 
 fn cost(n: &Node, c: &mut OpCount) {
@@ -205,15 +233,41 @@ pub fn count(g: &Graph, roots: &[Expr]) -> OpCount {
 /// The schedule of `roots` in `g`.
 pub(crate) fn schedule(g: &Graph, roots: &[Expr]) -> Schedule {
     let nodes = g.nodes();
-    let mut depth = vec![0u32; nodes.len()];
+    // the selections of each condition, then their levels by a pass over the nodes between
+    // the first and the last of them
+    let mut by_condition: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
     for (i, n) in nodes.iter().enumerate() {
-        let d = n.operands().map(|o| depth[o.0 as usize]).max().unwrap_or(0);
-        depth[i] = d + u32::from(matches!(n, Node::Select(..)));
+        if let Node::Select(c, ..) = n {
+            by_condition.entry(c.0).or_default().push(i);
+        }
+    }
+    let mut level = vec![0u32; nodes.len()];
+    for (c, selects) in &by_condition {
+        let (lo, hi) = (selects[0], selects[selects.len() - 1]);
+        if lo == hi {
+            continue;
+        }
+        let mut l = vec![0u32; hi - lo + 1];
+        for i in lo..=hi {
+            let below = nodes[i]
+                .operands()
+                .filter(|o| o.0 as usize >= lo)
+                .map(|o| l[o.0 as usize - lo])
+                .max()
+                .unwrap_or(0);
+            l[i - lo] = match nodes[i] {
+                Node::Select(d, ..) if d.0 == *c => {
+                    level[i] = below;
+                    below + 1
+                }
+                _ => below,
+            };
+        }
     }
     let ctx = Ctx {
         g,
         uses: g.uses(roots),
-        depth,
+        level,
     };
     let mut avail = vec![false; nodes.len()];
     let (block, paths) = ctx.region(roots, &mut avail);
@@ -265,12 +319,12 @@ impl Ctx<'_> {
             let mut eager = vec![false; n];
             let start: Vec<Expr> = roots.iter().chain(&hoisted).copied().collect();
             self.closure(&start, avail, false, &mut eager);
-            // the selections, grouped by condition and depth
+            // the selections, grouped by condition and level
             let mut groups: BTreeMap<(u32, u32), Vec<Expr>> = BTreeMap::new();
             for (i, &m) in eager.iter().enumerate() {
                 if let (true, Node::Select(c, ..)) = (m, self.g.nodes()[i]) {
                     groups
-                        .entry((c.0, self.depth[i]))
+                        .entry((c.0, self.level[i]))
                         .or_default()
                         .push(Expr(i as u32));
                 }
@@ -280,28 +334,43 @@ impl Ctx<'_> {
             let mut seen = vec![u32::MAX; n];
             let mut twice: Vec<Expr> = Vec::new();
             let mut hoist = vec![false; n];
+            // each side of each group (`2k` and `2k + 1`): a node two of them need is hoisted
+            // (both sides of one branch included: every path through it computes the node, so
+            // computing it before the branch costs no path anything)
             for (k, selects) in groups.values().enumerate() {
-                let mut mark = vec![false; n];
-                let sides: Vec<Expr> = selects
-                    .iter()
-                    .flat_map(|s| match self.node(*s) {
-                        Node::Select(_, a, b) => [a, b],
-                        _ => unreachable!("grouped nodes are selections"),
-                    })
-                    .collect();
-                self.closure(&sides, &stop, true, &mut mark);
-                for (i, m) in mark.iter().enumerate() {
-                    if *m {
-                        if seen[i] == u32::MAX {
-                            seen[i] = k as u32;
-                        } else if seen[i] != k as u32 && !hoist[i] {
-                            // (by index: `Expr`'s `==` is a traced comparison)
-                            hoist[i] = true;
-                            twice.push(Expr(i as u32));
+                for side in 0..2 {
+                    let mut mark = vec![false; n];
+                    let roots: Vec<Expr> = selects
+                        .iter()
+                        .map(|s| match self.node(*s) {
+                            Node::Select(_, a, b) => [a, b][side],
+                            _ => unreachable!("grouped nodes are selections"),
+                        })
+                        .collect();
+                    self.closure(&roots, &stop, true, &mut mark);
+                    let id = (2 * k + side) as u32;
+                    for (i, m) in mark.iter().enumerate() {
+                        if *m {
+                            if seen[i] == u32::MAX {
+                                seen[i] = id;
+                            } else if seen[i] != id && !hoist[i] {
+                                // (by index: `Expr`'s `==` is a traced comparison)
+                                hoist[i] = true;
+                                twice.push(Expr(i as u32));
+                            }
                         }
                     }
                 }
             }
+            // a shared branch is hoisted whole, and what its sides compute is scheduled in
+            // them where it lands (the next round hoists what is still shared then)
+            let mut inner = vec![false; n];
+            for x in &twice {
+                if let Node::Select(_, a, b) = self.node(*x) {
+                    self.closure(&[a, b], &stop, true, &mut inner);
+                }
+            }
+            twice.retain(|x| !inner[x.0 as usize]);
             if twice.is_empty() {
                 break (eager, groups);
             }
@@ -351,7 +420,10 @@ impl Ctx<'_> {
         // paths: the base, then each branch's sides in order
         let mut paths = Paths::single(base);
         let mut sides: Vec<Option<_>> = sides.into_iter().map(Some).collect();
-        let mut block = Block::default();
+        let mut block = Block {
+            stmts: Vec::new(),
+            ops: base,
+        };
         for item in order {
             match item {
                 Item::Let(e) => block.stmts.push(Stmt::Let(e)),
@@ -363,8 +435,8 @@ impl Ctx<'_> {
                     block.stmts.push(Stmt::If {
                         cond,
                         selects: groups[k].1.clone(),
-                        then: (tb, ta),
-                        other: (ob, oa),
+                        then: Box::new((tb, ta)),
+                        other: Box::new((ob, oa)),
                     });
                 }
             }

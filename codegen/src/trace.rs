@@ -49,6 +49,14 @@ impl Traced {
         crate::schedule::schedule(&self.graph, &self.roots()).paths
     }
 
+    /// The path a call at stored argument entries takes through the branches, with its
+    /// operations: the count that matters for the inputs a caller has.
+    pub fn path_at(&self, entries: &[f64]) -> crate::schedule::Path {
+        let s = crate::schedule::schedule(&self.graph, &self.roots());
+        s.block
+            .path(&|c| self.graph.evaluate(&[c], entries).first() != Some(&0.0))
+    }
+
     fn roots(&self) -> Vec<Expr> {
         self.outputs
             .iter()

@@ -496,7 +496,7 @@ fn branches_are_if_else_blocks_counted_per_path() {
     // `sqrt` only on its own side
     let cond = rust
         .lines()
-        .find(|l| l.trim_start().starts_with("let c") && l.contains(" < "))
+        .find(|l| l.trim_start().starts_with("let c") && l.contains(" < 0.000006055454452393344"))
         .unwrap_or_else(|| panic!("no named condition in\n{rust}"));
     let name = cond.trim_start()["let ".len()..].split(' ').next().unwrap();
     let at = rust.find(&format!("= if {name} {{")).expect("an if on it");

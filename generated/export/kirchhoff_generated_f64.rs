@@ -857,7 +857,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     #[allow(clippy::too_many_arguments)]
     pub fn control_law_positional(
@@ -1054,7 +1055,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     #[allow(clippy::too_many_arguments)]
     pub fn control_law_jacobian_positional(
@@ -1550,7 +1552,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn lyapunov(args: &LyapunovArgs) -> f64 {
         let LyapunovArgs {
@@ -1724,7 +1727,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn lyapunov_gradient(args: &LyapunovArgs) -> (f64, [f64; 12]) {
         let LyapunovArgs {
@@ -2041,7 +2045,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn closed_loop(args: &TrackingArgs) -> [f64; 12] {
         let TrackingArgs {
@@ -2341,7 +2346,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn closed_loop_jacobian(args: &TrackingArgs) -> ([f64; 12], [[f64; 12]; 12]) {
         let TrackingArgs {
@@ -3070,7 +3076,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn planar_law(args: &PlanarArgs) -> [f64; 3] {
         let PlanarArgs {
@@ -3167,7 +3174,8 @@ pub mod f64 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn planar_law_jacobian(args: &PlanarArgs) -> ([f64; 3], [[f64; 6]; 3]) {
         let PlanarArgs {
@@ -3624,7 +3632,8 @@ pub mod f64x2 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {
@@ -4182,7 +4191,8 @@ pub mod f64x4 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {
@@ -4740,7 +4750,8 @@ pub mod f64x8 {
         clippy::similar_names,
         clippy::unreadable_literal,
         clippy::too_many_lines,
-        clippy::let_and_return
+        clippy::let_and_return,
+        clippy::eq_op
     )]
     pub fn control_law(args: &TrackingArgs) -> [Lanes; 6] {
         let TrackingArgs {

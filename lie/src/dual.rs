@@ -61,8 +61,10 @@ impl<S: Scalar> Div for Dual<S> {
     type Output = Self;
     #[inline]
     fn div(self, o: Self) -> Self {
+        // the real part is the quotient itself (the plain code's bits); the reciprocal is
+        // shared by every direction's dual part
+        let q = self.re / o.re;
         let inv = S::one() / o.re;
-        let q = self.re * inv;
         Self::new(q, (self.du - q * o.du) * inv)
     }
 }
@@ -152,8 +154,11 @@ impl<S: Real> Real for Dual<S> {
         self.re.to_f64()
     }
     #[inline]
+    /// Whether the real part is finite: like every decision on a dual number, this one is
+    /// the real part's, so that the dual parts follow the branch the value takes (and a
+    /// traced Jacobian's branches are its value's).
     fn is_finite(self) -> bool {
-        self.re.is_finite() && self.du.is_finite()
+        self.re.is_finite()
     }
     /// The real and the dual parts, each branched by `S` (the branches are decided by the
     /// real parts, so both take the same sides).

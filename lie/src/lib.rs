@@ -76,4 +76,4 @@ pub use scalar::{Real, Scalar};
 pub use se2::SE2;
 pub use se3::SE3;
 pub use so2::SO2;
-pub use so3::{SO3, quaternion_mul_conj};
+pub use so3::{SO3, quaternion_exp, quaternion_log, quaternion_mul, quaternion_mul_conj};

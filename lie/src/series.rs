@@ -119,6 +119,22 @@ pub fn sinc<S: Real>(theta_sq: S) -> S {
     v
 }
 
+/// `cos θ` from `θ²`: the series `1 - θ²/2 + θ⁴/24 - θ⁶/720` below `EPS_ROOT[7]` (where it
+/// is exact to rounding), `cos √θ²` above; smooth in `θ²` at 0, where `√θ²` is not.
+#[inline]
+pub fn cos_of_sq<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, S::EPS_ROOT[7]) {
+            let x = theta_sq;
+            S::one()
+                - x / S::two() * (S::one() - x / S::from_i32(12) * (S::one() - x / S::from_i32(30)))
+        } else {
+            theta_sq.sqrt().cos()
+        }]
+    });
+    v
+}
+
 /// `(1 - cos θ)/θ² = ½ (sin(θ/2)/(θ/2))²`, without cancellation.
 #[inline]
 pub fn one_minus_cos_by_sq<S: Real>(theta_sq: S) -> S {

@@ -32,6 +32,57 @@ pub fn quaternion_mul_conj<S: Scalar>(a: &Quaternion<S>, b: &Quaternion<S>) -> Q
     )
 }
 
+/// The Hamilton product `a ⊗ b` of two quaternions, over any scalar.
+#[inline]
+pub fn quaternion_mul<S: Scalar>(a: &Quaternion<S>, b: &Quaternion<S>) -> Quaternion<S> {
+    let (aw, ax, ay, az) = (a.coords[3], a.coords[0], a.coords[1], a.coords[2]);
+    let (bw, bx, by, bz) = (b.coords[3], b.coords[0], b.coords[1], b.coords[2]);
+    Quaternion::new(
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+}
+
+/// `exp(ω)` as a unit quaternion: `(cos(θ/2), (sin(θ/2)/θ) ω)`, `θ = |ω|`, the rotation of
+/// [`SO3::exp`] (up to rounding) without forming a matrix. `sin(θ/2)/θ = ½ sinc(θ²/4)` and
+/// `cos(θ/2)` take their series below their switch points (so that the derivative at `ω = 0`
+/// is finite: `cos √x` is smooth in `x`, `√x` is not), and from `θ = 1e100` the unit axis is
+/// used as in [`SO3::exp`], so that every finite `ω` gives a unit quaternion.
+pub fn quaternion_exp<S: Real>(w: &Vector3<S>) -> Quaternion<S> {
+    let [qw, qx, qy, qz] = S::branch(|| {
+        let t2 = w.dot(w);
+        if series::is_large(t2) && w.iter().all(|x| x.is_finite()) {
+            let (theta, axis) = series::large_angle(w);
+            let h = theta * S::half();
+            let s = h.sin();
+            [h.cos(), axis[0] * s, axis[1] * s, axis[2] * s]
+        } else {
+            let h2 = t2 * S::ratio(1, 4);
+            let k = series::sinc(h2) * S::half();
+            [series::cos_of_sq(h2), w[0] * k, w[1] * k, w[2] * k]
+        }
+    });
+    Quaternion::new(qw, qx, qy, qz)
+}
+
+/// `log(q)` of a unit quaternion `(w, v)` as a rotation vector of angle at most π:
+/// `±2 atan2(|v|, |w|) v/|v|` with the sign of `w` (`q` and `-q` are one rotation), the series
+/// of [`series::two_atan_by`] for small `|v|`; the inverse of [`quaternion_exp`] below π.
+pub fn quaternion_log<S: Real>(q: &Quaternion<S>) -> Vector3<S> {
+    let [x, y, z] = S::branch(|| {
+        let (w, v) = (
+            q.coords[3],
+            Vector3::new(q.coords[0], q.coords[1], q.coords[2]),
+        );
+        let (w, v) = if w < S::zero() { (-w, -v) } else { (w, v) };
+        let k = series::two_atan_by(v.dot(&v), w);
+        [v[0] * k, v[1] * k, v[2] * k]
+    });
+    Vector3::new(x, y, z)
+}
+
 impl SO3<f64> {
     /// The rotation in another scalar type: each entry by `T::from_f64`, which is
     /// exactly for the scalars that hold every `f64` (dual numbers as constants, rationals,

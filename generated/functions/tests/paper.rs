@@ -140,6 +140,11 @@ fn readme_quotes_the_example_crate() {
             "docs/generator.md does not quote codegen/example/{file}"
         );
     }
+    let toml = include_str!("../../../codegen/example/Cargo.toml");
+    assert!(
+        readme.contains(&format!("```toml\n{toml}```")),
+        "docs/generator.md does not quote codegen/example/Cargo.toml"
+    );
     let test = include_str!("../../../codegen/example/tests/example.rs");
     let call = test
         .split("    // README: call\n")

@@ -461,3 +461,121 @@ fn inverse_jacobians_are_refused_where_j_is_singular() {
     // at zero J = I
     assert!(SO3::try_left_jacobian_inverse(&Twist(Vector3::<f64>::zeros())).is_ok());
 }
+
+/// The rotation matrix of a unit quaternion `(w, x, y, z)`, written out (the reference for the
+/// quaternion forms).
+fn quaternion_matrix(q: &kirchhoff_lie::nalgebra::Quaternion<f64>) -> Matrix3<f64> {
+    let (w, x, y, z) = (q.coords[3], q.coords[0], q.coords[1], q.coords[2]);
+    Matrix3::new(
+        1.0 - 2.0 * (y * y + z * z),
+        2.0 * (x * y - w * z),
+        2.0 * (x * z + w * y),
+        2.0 * (x * y + w * z),
+        1.0 - 2.0 * (x * x + z * z),
+        2.0 * (y * z - w * x),
+        2.0 * (x * z - w * y),
+        2.0 * (y * z + w * x),
+        1.0 - 2.0 * (x * x + y * y),
+    )
+}
+
+/// `quaternion_exp` is `SO3::exp`'s rotation and a unit quaternion, on both sides of its
+/// switch point, at π and 2π, and for long vectors; `quaternion_log` inverts it up to π and
+/// folds `-q` onto `q`.
+#[test]
+fn quaternion_exp_and_log_are_the_groups() {
+    use kirchhoff_lie::{quaternion_exp, quaternion_log, quaternion_mul, quaternion_mul_conj};
+    let switch = f64::EPS_ROOT[5] * 2.0; // θ²/4 = EPS_ROOT[5]²
+    let mut angles = vec![
+        0.0,
+        1e-300,
+        1e-12,
+        1e-6,
+        0.5,
+        2.0,
+        PI - 1e-9,
+        PI,
+        2.0 * PI,
+        40.0,
+    ];
+    for f in [1.0 - 1e-12, 1.0, 1.0 + 1e-12] {
+        angles.push(switch * f);
+    }
+    for axis in [Vector3::x(), oblique(), -Vector3::z()] {
+        for &t in &angles {
+            let w = axis * t;
+            let q = quaternion_exp(&w);
+            let norm = q.coords.norm();
+            assert!(
+                (norm - 1.0).abs() <= 4.0 * f64::EPSILON,
+                "|q| = {norm} at {t}"
+            );
+            let r = *SO3::exp(&Twist(w)).matrix();
+            let d = (quaternion_matrix(&q) - r).abs().max();
+            assert!(
+                d <= 8.0 * f64::EPSILON * t.max(1.0),
+                "exp at θ = {t}: {d:e}"
+            );
+            if t < PI - 1e-10 {
+                let back = quaternion_log(&q);
+                let e = (back - w).norm();
+                assert!(
+                    e <= 4.0 * f64::EPSILON * t.max(1e-300),
+                    "log at θ = {t}: {e:e}"
+                );
+                // -q is the same rotation
+                let neg = kirchhoff_lie::nalgebra::Quaternion::from(-q.coords);
+                assert_eq!(quaternion_log(&neg), back);
+            }
+        }
+    }
+    // the product: q₁ ⊗ q₂ is R₁ R₂, and a ⊗ b̄ agrees with the conjugate multiplied in
+    let (a, b) = (
+        quaternion_exp(&(oblique() * 0.7)),
+        quaternion_exp(&Vector3::new(0.3, -1.1, 0.2)),
+    );
+    let ab = quaternion_mul(&a, &b);
+    let d = (quaternion_matrix(&ab) - quaternion_matrix(&a) * quaternion_matrix(&b))
+        .abs()
+        .max();
+    assert!(d <= 8.0 * f64::EPSILON, "{d:e}");
+    let conj = kirchhoff_lie::nalgebra::Quaternion::new(
+        b.coords[3],
+        -b.coords[0],
+        -b.coords[1],
+        -b.coords[2],
+    );
+    assert_eq!(quaternion_mul_conj(&a, &b), quaternion_mul(&a, &conj));
+    // a long vector: a unit quaternion, the rotation of its unit axis
+    let q = quaternion_exp(&Vector3::<f64>::new(1e160, -3e159, 2e159));
+    assert!((q.coords.norm() - 1.0).abs() <= 4.0 * f64::EPSILON);
+}
+
+/// `cos_of_sq` is `cos √x` on both sides of its switch point, and `quaternion_exp`'s
+/// derivative at `ω = 0` (through dual numbers) is finite: `(0, e_j / 2)`.
+#[test]
+fn cos_of_sq_and_the_derivative_of_quaternion_exp_at_zero() {
+    use kirchhoff_lie::{Dual, quaternion_exp};
+    let s = f64::EPS_ROOT[7];
+    for x in [
+        0.0,
+        1e-12,
+        s * s * (1.0 - 1e-9),
+        s * s,
+        s * s * (1.0 + 1e-9),
+        0.5,
+        4.0,
+    ] {
+        let (a, b) = (series::cos_of_sq(x), x.sqrt().cos());
+        assert!((a - b).abs() <= f64::EPSILON, "{x}: {a} {b}");
+    }
+    for j in 0..3 {
+        let mut w = Vector3::<Dual<f64>>::zeros();
+        w[j] = Dual::variable(0.0);
+        let q = quaternion_exp(&w);
+        let d: Vec<f64> = q.coords.iter().map(|c| c.du).collect();
+        let mut want = [0.0; 4];
+        want[j] = 0.5;
+        assert_eq!(d, want, "direction {j}");
+    }
+}
