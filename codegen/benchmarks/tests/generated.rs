@@ -91,6 +91,19 @@ fn angles() -> Vec<f64> {
 
 #[test]
 fn quat_interpolation_is_the_generic_code_on_every_path() {
+    // the declarations the build script generated from
+    let names: Vec<String> = functions::functions()
+        .iter()
+        .map(|f| f.name().into())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "quat_interpolation",
+            "imu_integration",
+            "rolling_shutter_camera"
+        ]
+    );
     let axis = Vector3::new(0.6, -0.48, 0.64);
     let q0 = q([0.1, 0.2, -0.3, 0.9]);
     let mut n = 0;
