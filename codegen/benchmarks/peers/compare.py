@@ -20,6 +20,8 @@ import time
 
 import mpmath as mp
 
+from projection import opencv_project
+
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
 EPS = 2.0**-52
@@ -101,13 +103,7 @@ def ref_camera(x):
     rcam = qmul(rrow, ric)
     tcam = [trow[i] + c for i, c in enumerate(mv(qmatrix(rrow), tic))]
     p = mtv(qmatrix(rcam), [pw[i] - tcam[i] for i in range(3)])
-    px, py = p[0] / p[2], p[1] / p[2]
-    fx, fy, cx, cy, k1, k2, k3, p1, p2 = cam
-    r2 = px * px + py * py
-    radial = 1 + k1 * r2 + k2 * r2**2 + k3 * r2**3
-    xd = radial * px + 2 * p1 * px * py + p2 * (r2 + 2 * px * px)
-    yd = radial * py + 2 * p1 * (r2 + 2 * py * py) + p2 * px * py
-    return [("v", [xd * fx + cx, yd * fy + cy])]
+    return [("v", opencv_project(p, cam, lambda u, v: [u, v]))]
 
 
 # each function: its reference, its arguments (name, entries, kind) and those the Jacobian

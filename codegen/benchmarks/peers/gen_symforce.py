@@ -20,6 +20,8 @@ from symforce.jacobian_helpers import (  # noqa: E402
 )
 from symforce.values import Values  # noqa: E402
 
+from projection import opencv_project  # noqa: E402
+
 EPS = 1.0e-16
 
 
@@ -55,16 +57,6 @@ def imu_integration(method):
     return f
 
 
-def opencv_project(p, camera):
-    x, y = p[0] / p[2], p[1] / p[2]
-    fx, fy, cx, cy, k1, k2, k3, p1, p2 = [camera[i] for i in range(9)]
-    r2 = x * x + y * y
-    radial = 1 + k1 * r2 + k2 * (r2 * r2) + k3 * (r2 * r2 * r2)
-    xd = radial * x + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
-    yd = radial * y + 2 * p1 * (r2 + 2 * y * y) + p2 * x * y
-    return geo.V2(xd * fx + cx, yd * fy + cy)
-
-
 def rolling_shutter_camera(method):
     def f(world_R_imu_xyzw: geo.V4, world_t_imu: geo.V3, imu_R_cam_xyzw: geo.V4,
           imu_t_cam: geo.V3, angular_velocity_imu: geo.V3, world_v_imu: geo.V3,
@@ -76,7 +68,7 @@ def rolling_shutter_camera(method):
         r_cam = r_row * r_ic
         t_cam = t_row + r_row.to_rotation_matrix() * imu_t_cam
         p = r_cam.inverse().to_rotation_matrix() * (p_world - t_cam)
-        pix = opencv_project(p, camera)
+        pix = opencv_project(p, camera, geo.V2)
         ins = [r_wi, world_t_imu, r_ic, imu_t_cam, angular_velocity_imu, world_v_imu, p_world]
         return Values(p_image=pix, d=jacobian(pix, ins, method))
     return f

@@ -12,6 +12,8 @@ from wrenfold.code_generation import OutputArg
 from wrenfold.geometry import Quaternion
 from wrenfold.type_annotations import FloatScalar, Vector3, Vector4, Vector9
 
+from projection import opencv_project  # noqa: E402
+
 EPS = 1.0e-16
 
 
@@ -58,16 +60,6 @@ def imu_integration(i_R_j_xyzw: Vector4, i_p_j: Vector3, i_v_j: Vector3, gyro_bi
     )
 
 
-def opencv_project(p, camera):
-    x, y = p[0] / p[2], p[1] / p[2]
-    fx, fy, cx, cy, k1, k2, k3, p1, p2 = [camera[i] for i in range(9)]
-    r2 = x * x + y * y
-    radial = 1 + k1 * r2 + k2 * (r2 * r2) + k3 * (r2 * r2 * r2)
-    xd = radial * x + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
-    yd = radial * y + 2 * p1 * (r2 + 2 * y * y) + p2 * x * y
-    return sym.vector(xd * fx + cx, yd * fy + cy)
-
-
 def rolling_shutter_camera(world_R_imu_xyzw: Vector4, world_t_imu: Vector3,
                            imu_R_cam_xyzw: Vector4, imu_t_cam: Vector3,
                            angular_velocity_imu: Vector3, world_v_imu: Vector3,
@@ -79,7 +71,7 @@ def rolling_shutter_camera(world_R_imu_xyzw: Vector4, world_t_imu: Vector3,
     r_cam = r_row * r_ic
     t_cam = t_row + r_row.to_rotation_matrix() * imu_t_cam
     p = r_cam.to_rotation_matrix().transpose() * (p_world - t_cam)
-    pix = opencv_project(p, camera)
+    pix = opencv_project(p, camera, sym.vector)
     ins = (r_wi, world_t_imu, r_ic, imu_t_cam, angular_velocity_imu, world_v_imu, p_world)
     return (
         OutputArg(pix, name="p_image"),
