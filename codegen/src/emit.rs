@@ -142,12 +142,7 @@ impl<L: Syntax> Printer<'_, L> {
     /// Whether a node is named (a `let`, or bound by an `if`) rather than written inline: a
     /// node used more than once, a condition, a branch's result ([`crate::schedule`]).
     pub(crate) fn bound(&self, e: Expr) -> bool {
-        let i = e.0 as usize;
-        match self.g.nodes()[i] {
-            Node::Const(_) | Node::Input(_) => false,
-            Node::Select(..) => true,
-            n => n.is_condition() || self.live.uses[i] > 1,
-        }
+        crate::schedule::named(&self.g.node(e), self.live.uses[e.0 as usize])
     }
 
     /// The name of a bound node: `c12` for a condition, `t12` otherwise.

@@ -32,6 +32,23 @@ impl OpCount {
     }
 }
 
+impl core::ops::Add for OpCount {
+    type Output = Self;
+    /// The operations of one piece of code followed by another's.
+    fn add(self, o: Self) -> Self {
+        Self {
+            add: self.add + o.add,
+            mul: self.mul + o.mul,
+            div: self.div + o.div,
+            neg: self.neg + o.neg,
+            sqrt: self.sqrt + o.sqrt,
+            trig: self.trig + o.trig,
+            abs: self.abs + o.abs,
+            cmp: self.cmp + o.cmp,
+        }
+    }
+}
+
 /// `470 (226 additions and subtractions, 244 multiplications, 0 divisions, 0 negations)`: what
 /// the generated docs say of a function.
 impl core::fmt::Display for OpCount {

@@ -43,7 +43,7 @@ impl Block {
                 let inner = if side { &then.0 } else { &other.0 }.path(holds);
                 path.taken.push((cond.0, side));
                 path.taken.extend(inner.taken);
-                path.ops = add(path.ops, inner.ops);
+                path.ops = path.ops + inner.ops;
             }
         }
         path
@@ -113,7 +113,7 @@ impl Paths {
             taken.extend(b.taken.iter().copied());
             Path {
                 taken,
-                ops: add(a.ops, b.ops),
+                ops: a.ops + b.ops,
             }
         };
         let mut totals = BTreeMap::new();
@@ -211,16 +211,13 @@ fn cost(n: &Node, c: &mut OpCount) {
     }
 }
 
-fn add(a: OpCount, b: OpCount) -> OpCount {
-    OpCount {
-        add: a.add + b.add,
-        mul: a.mul + b.mul,
-        div: a.div + b.div,
-        neg: a.neg + b.neg,
-        sqrt: a.sqrt + b.sqrt,
-        trig: a.trig + b.trig,
-        abs: a.abs + b.abs,
-        cmp: a.cmp + b.cmp,
+/// Whether a node used `uses` times is named in the code (a `let`, or bound by an `if`) rather
+/// than written inline in its user: a branch's result, a condition, a node used more than once.
+pub(crate) fn named(node: &Node, uses: u32) -> bool {
+    match node {
+        Node::Const(_) | Node::Input(_) => false,
+        Node::Select(..) => true,
+        n => n.is_condition() || uses > 1,
     }
 }
 
@@ -283,9 +280,8 @@ impl Ctx<'_> {
         matches!(self.node(e), Node::Const(_) | Node::Input(_))
     }
 
-    /// Whether a node is written as a `let` (or bound by an `if`) rather than inline.
     fn bound(&self, e: Expr) -> bool {
-        !self.leaf(e) && (self.uses[e.0 as usize] > 1 || self.node(e).is_condition())
+        named(&self.node(e), self.uses[e.0 as usize])
     }
 
     /// The nodes `roots` need that are not in `stop`, marked in `mark`: through the sides of

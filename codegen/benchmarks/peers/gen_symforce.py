@@ -18,6 +18,7 @@ from symforce.jacobian_helpers import (  # noqa: E402
     tangent_jacobians_chain_rule,
     tangent_jacobians_first_order,
 )
+from symforce.type_helpers import symbolic_inputs  # noqa: E402
 from symforce.values import Values  # noqa: E402
 
 from projection import opencv_project  # noqa: E402
@@ -80,8 +81,6 @@ def main(out: pathlib.Path):
         for method in ("chain", "first_order"):
             f = make(method)
             name = f"sf_{make.__name__}_{method}"
-            inputs = codegen.Codegen.function  # (for the linters: the API used below)
-            from symforce.type_helpers import symbolic_inputs
             ins = symbolic_inputs(f)
             cg = codegen.Codegen(ins, outputs=f(**ins), config=codegen.CppConfig(),
                                  name=name, return_key=None)
@@ -89,7 +88,6 @@ def main(out: pathlib.Path):
             src = pathlib.Path(data.generated_files[0])
             (out / f"{name}.h").write_text(src.read_text())
             print(f"symforce: {name}")
-            del inputs
 
 
 if __name__ == "__main__":

@@ -327,7 +327,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int rounds = std::atoi(argv[3]);
-  std::map<std::string, std::vector<std::vector<double>>> cases;  // function -> inputs
   std::map<std::string, size_t> outputs = {
       {"quat_interpolation", 22}, {"imu_integration", 199}, {"rolling_shutter_camera", 44}};
   std::ifstream in(argv[1]);

@@ -1,7 +1,7 @@
 //! The generated benchmark functions (Rust, with the rewrites exact for finite values) return
 //! the generic code's values on both sides of every switch point they pass through (the log's
 //! series and half-turn fold, the exp's series) and at random points, equal as numbers (the
-//! sign of a zero aside); their Jacobians are the dual numbers' on each side.
+//! sign of a zero aside), and so do their Jacobians, against the dual numbers on each side.
 
 #[path = "../src/functions.rs"]
 mod functions;
@@ -49,16 +49,6 @@ fn same(what: &str, at: &str, got: &[f64], want: &[f64]) {
     for (k, (a, b)) in got.iter().zip(want).enumerate() {
         assert!(
             a == b || (a.is_nan() && b.is_nan()),
-            "{what} entry {k} at {at}: {a:e} vs {b:e}"
-        );
-    }
-}
-
-fn close(what: &str, at: &str, got: &[f64], want: &[f64]) {
-    let scale = want.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-300);
-    for (k, (a, b)) in got.iter().zip(want).enumerate() {
-        assert!(
-            ((a - b) / scale).abs() <= 1e-13,
             "{what} entry {k} at {at}: {a:e} vs {b:e}"
         );
     }
@@ -123,7 +113,7 @@ fn quat_interpolation_is_the_generic_code_on_every_path() {
                 g::quat_interpolation(&g::QuatArgs::from_storage(&x.clone().try_into().unwrap()));
             let at = format!("angle {angle:e}, alpha {alpha}");
             same("value", &at, &v, &value);
-            close("jacobian", &at, d.as_flattened(), &jac);
+            same("jacobian", &at, d.as_flattened(), &jac);
             n += 1;
         }
     }
@@ -151,7 +141,7 @@ fn imu_integration_is_the_generic_code_on_every_path() {
         let (v, d) = g::imu_integration(&g::ImuArgs::from_storage(&x.clone().try_into().unwrap()));
         let at = format!("angle {angle:e}");
         same("value", &at, &v, &value);
-        close("jacobian", &at, d.as_flattened(), &jac);
+        same("jacobian", &at, d.as_flattened(), &jac);
     }
 }
 
@@ -178,6 +168,6 @@ fn rolling_shutter_camera_is_the_generic_code_on_every_path() {
             g::rolling_shutter_camera(&g::CameraArgs::from_storage(&x.clone().try_into().unwrap()));
         let at = format!("angle {angle:e}");
         same("value", &at, &v, &value);
-        close("jacobian", &at, d.as_flattened(), &jac);
+        same("jacobian", &at, d.as_flattened(), &jac);
     }
 }
