@@ -84,8 +84,13 @@ pub trait Arguments<S: Scalar>: Sized + Clone {
 
 /// Arguments over dual numbers, perturbed one field and one tangent direction at a time.
 pub trait PerturbArguments<S: Scalar>: Arguments<Dual<S>> {
+    /// Field `k` moved along its tangent direction `j` with the seed `e`, added to the dual
+    /// parts it has (see [`Perturb::perturb_by`](crate::kinds::Perturb::perturb_by)).
+    fn perturb_by(&self, k: usize, j: usize, e: S) -> Self;
     /// Field `k` moved along its tangent direction `j` (see [`Perturb`](crate::kinds::Perturb)).
-    fn perturb(&self, k: usize, j: usize) -> Self;
+    fn perturb(&self, k: usize, j: usize) -> Self {
+        self.perturb_by(k, j, S::one())
+    }
 }
 
 /// Arguments whose values can be stored: how a caller fills a generated struct from library
@@ -219,12 +224,12 @@ macro_rules! arguments {
 
         impl<S: $crate::Scalar> $crate::PerturbArguments<S> for $name<$crate::kirchhoff_lie::Dual<S>> {
             #[allow(unused_assignments)]
-            fn perturb(&self, k: usize, j: usize) -> Self {
+            fn perturb_by(&self, k: usize, j: usize, e: S) -> Self {
                 let mut a = *self;
                 let mut i = 0usize;
                 $(
                     if k == i {
-                        a.$field = $crate::kinds::Perturb::<S>::perturb(&self.$field, j);
+                        a.$field = $crate::kinds::Perturb::<S>::perturb_by(&self.$field, j, e);
                     }
                     i += 1;
                 )*

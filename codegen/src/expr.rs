@@ -18,6 +18,10 @@ use std::collections::HashMap;
 use std::fmt;
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
+/// The sides of selections a term of an adjoint came through: `(condition, outcome)`, by
+/// condition.
+type Guard = Vec<(u32, bool)>;
+
 /// A node of the expression graph. Nodes compare and hash structurally, by the indices of their
 /// operands (hash-consing); [`Expr`]'s own `==` is the traced, user-facing comparison.
 #[derive(Clone, Copy, Debug)]
@@ -416,6 +420,12 @@ impl Graph {
         &self.nodes
     }
 
+    /// Keeps the names of the first `n` inputs: inputs made after them (the seeds of a
+    /// reverse-mode Jacobian) must be dead in what is emitted or evaluated.
+    pub(crate) fn truncate_inputs(&mut self, n: usize) {
+        self.inputs.truncate(n);
+    }
+
     /// The input names, in order.
     pub fn input_names(&self) -> &[String] {
         &self.inputs
@@ -662,6 +672,175 @@ impl Graph {
             let mut memo: HashMap<u32, Expr> = HashMap::new();
             g.diff(e, x, &mut memo)
         })
+    }
+
+    /// Reverse accumulation: the coefficients `∂rᵢ/∂sⱼ` of expressions `roots` that are
+    /// linear in the inputs `seeds` (the dual parts of a forward pass whose directions were
+    /// seeded with symbolic inputs), built through the same simplifying constructors. Each
+    /// root's adjoints are propagated from the root down, through the sums, negations,
+    /// selections, and products and quotients by seed-free factors that a forward pass makes.
+    /// `None` if a root is not of that form (then the caller keeps forward mode).
+    pub(crate) fn transpose(roots: &[Expr], seeds: &[Expr]) -> Option<Vec<Vec<Expr>>> {
+        with(|g| g.transpose_in(roots, seeds))
+    }
+
+    fn transpose_in(&mut self, roots: &[Expr], seeds: &[Expr]) -> Option<Vec<Vec<Expr>>> {
+        let upto = roots.iter().map(|e| e.0 as usize + 1).max().unwrap_or(0);
+        // the nodes that depend on a seed, and the check that each is linear in the seeds
+        let mut linear = vec![false; upto];
+        for s in seeds {
+            if let Some(l) = linear.get_mut(s.0 as usize) {
+                *l = true;
+            }
+        }
+        let zero_or = |linear: &[bool], g: &Graph, e: Expr| {
+            linear[e.0 as usize] || g.constant_of(e) == Some(0.0)
+        };
+        for i in 0..upto {
+            let n = self.nodes[i];
+            if linear[i] || !n.operands().any(|e| linear[e.0 as usize]) {
+                continue;
+            }
+            let ok = match n {
+                Node::Add(a, b) | Node::Sub(a, b) => {
+                    zero_or(&linear, self, a) && zero_or(&linear, self, b)
+                }
+                Node::Mul(a, b) => linear[a.0 as usize] != linear[b.0 as usize],
+                Node::Div(a, b) => !linear[b.0 as usize] && linear[a.0 as usize],
+                Node::Neg(_) => true,
+                Node::Select(c, a, b) => {
+                    !linear[c.0 as usize] && zero_or(&linear, self, a) && zero_or(&linear, self, b)
+                }
+                _ => false,
+            };
+            if !ok {
+                return None;
+            }
+            linear[i] = true;
+        }
+        let zero = self.constant(0.0);
+        let one = self.constant(1.0);
+        let mut out = Vec::with_capacity(roots.len());
+        for r in roots {
+            if !linear[r.0 as usize] {
+                // a constant dual part: zero, or the roots are not linear
+                if self.constant_of(*r) != Some(0.0) {
+                    return None;
+                }
+                out.push(vec![zero; seeds.len()]);
+                continue;
+            }
+            // each node's adjoint as terms, each under the guard (the sides of the selections)
+            // it came through: a side's factors can be infinite or NaN where it is not taken,
+            // so a term is computed only on its side and joined by selections at the seeds
+            let mut adj: Vec<Vec<(Guard, Expr)>> = vec![Vec::new(); r.0 as usize + 1];
+            adj[r.0 as usize].push((Vec::new(), one));
+            for i in (0..=r.0 as usize).rev() {
+                // (a seed keeps its terms: they are the result)
+                if !linear[i] || adj[i].is_empty() || matches!(self.nodes[i], Node::Input(_)) {
+                    continue;
+                }
+                let terms = std::mem::take(&mut adj[i]);
+                let mut acc = |g: &mut Graph, x: Expr, guard: Guard, v: Expr| {
+                    if !linear[x.0 as usize] {
+                        return;
+                    }
+                    let list = &mut adj[x.0 as usize];
+                    match list.iter_mut().find(|(h, _)| *h == guard) {
+                        Some((_, p)) => *p = g.add(*p, v),
+                        None => list.push((guard, v)),
+                    }
+                };
+                for (guard, a) in terms {
+                    match self.nodes[i] {
+                        Node::Add(x, y) => {
+                            acc(self, x, guard.clone(), a);
+                            acc(self, y, guard, a);
+                        }
+                        Node::Sub(x, y) => {
+                            acc(self, x, guard.clone(), a);
+                            let m = self.neg(a);
+                            acc(self, y, guard, m);
+                        }
+                        Node::Neg(x) => {
+                            let m = self.neg(a);
+                            acc(self, x, guard, m);
+                        }
+                        Node::Mul(x, y) => {
+                            let (l, f) = if linear[x.0 as usize] { (x, y) } else { (y, x) };
+                            let m = self.mul(a, f);
+                            acc(self, l, guard, m);
+                        }
+                        Node::Div(x, y) => {
+                            let m = self.div(a, y);
+                            acc(self, x, guard, m);
+                        }
+                        Node::Select(c, x, y) => {
+                            for (side, outcome) in [(x, true), (y, false)] {
+                                match guard.iter().find(|(d, _)| *d == c.0) {
+                                    // a side the guard excludes
+                                    Some((_, o)) if *o != outcome => {}
+                                    Some(_) => acc(self, side, guard.clone(), a),
+                                    None => {
+                                        let mut g = guard.clone();
+                                        let at = g.partition_point(|(d, _)| *d < c.0);
+                                        g.insert(at, (c.0, outcome));
+                                        acc(self, side, g, a);
+                                    }
+                                }
+                            }
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            out.push(
+                seeds
+                    .iter()
+                    .map(|s| {
+                        let terms = adj.get(s.0 as usize).cloned().unwrap_or_default();
+                        self.join_guarded(terms)
+                    })
+                    .collect(),
+            );
+        }
+        Some(out)
+    }
+
+    /// The sum of guarded terms as selections: the unguarded terms added, the others split on
+    /// their first condition into `select(c, then, else)`, each side joined the same way.
+    fn join_guarded(&mut self, terms: Vec<(Guard, Expr)>) -> Expr {
+        let mut sum: Option<Expr> = None;
+        let mut rest: Vec<(Guard, Expr)> = Vec::new();
+        for (g, e) in terms {
+            if g.is_empty() {
+                sum = Some(match sum {
+                    Some(p) => self.add(p, e),
+                    None => e,
+                });
+            } else {
+                rest.push((g, e));
+            }
+        }
+        while let Some(c) = rest.first().map(|(g, _)| g[0].0) {
+            let (mut then, mut other, mut keep) = (Vec::new(), Vec::new(), Vec::new());
+            for (g, e) in rest {
+                if g[0].0 == c {
+                    let side = if g[0].1 { &mut then } else { &mut other };
+                    side.push((g[1..].to_vec(), e));
+                } else {
+                    keep.push((g, e));
+                }
+            }
+            rest = keep;
+            let (t, o) = (self.join_guarded(then), self.join_guarded(other));
+            let s = self.select(Expr(c), t, o);
+            sum = Some(match sum {
+                Some(p) => self.add(p, s),
+                None => s,
+            });
+        }
+        sum.unwrap_or_else(|| self.constant(0.0))
     }
 
     fn diff(&mut self, e: Expr, x: Expr, memo: &mut HashMap<u32, Expr>) -> Expr {
@@ -953,7 +1132,7 @@ impl Graph {
             let x = |e: Expr| v[e.0 as usize];
             v[i] = match *n {
                 Node::Const(c) => f64::from_bits(c) as f32,
-                Node::Input(k) => inputs[k as usize],
+                Node::Input(k) => inputs.get(k as usize).copied().unwrap_or(f32::NAN),
                 Node::Add(a, c) => x(a) + x(c),
                 Node::Sub(a, c) => x(a) - x(c),
                 Node::Mul(a, c) => x(a) * x(c),
@@ -988,7 +1167,7 @@ impl Graph {
         for (i, n) in self.nodes.iter().enumerate().take(upto) {
             v[i] = match *n {
                 Node::Const(b) => f64::from_bits(b),
-                Node::Input(k) => inputs[k as usize],
+                Node::Input(k) => inputs.get(k as usize).copied().unwrap_or(f64::NAN),
                 Node::Add(a, b) => v[a.0 as usize] + v[b.0 as usize],
                 Node::Sub(a, b) => v[a.0 as usize] - v[b.0 as usize],
                 Node::Mul(a, b) => v[a.0 as usize] * v[b.0 as usize],

@@ -46,6 +46,7 @@ use crate::kinds::{Output, Shape};
 use crate::schedule::count;
 use crate::trace::Traced;
 use kirchhoff_lie::{Dual, Real, Scalar};
+use std::cell::Cell;
 
 /// [`explore`] of a function of dual numbers: the real and dual parts joined alike.
 fn explore_dual(f: &dyn Fn() -> Vec<Dual<Expr>>) -> Vec<Dual<Expr>> {
@@ -135,13 +136,20 @@ fn value_of_real<B: RealBody>(e: &[Expr]) -> Vec<Expr> {
     out
 }
 
-fn dual_of_real<B: RealBody>(e: &[Dual<Expr>], k: usize, j: usize) -> Vec<Dual<Expr>>
+fn dual_of_real<B: RealBody>(e: &[Dual<Expr>], seeds: &[Seed]) -> Vec<Dual<Expr>>
 where
     B::Args<Dual<Expr>>: PerturbArguments<Expr>,
 {
     let mut out = Vec::new();
-    B::eval(&B::Args::<Dual<Expr>>::read(e).perturb(k, j)).entries(&mut out);
+    B::eval(&perturbed(B::Args::<Dual<Expr>>::read(e), seeds, |x| x)).entries(&mut out);
     out
+}
+
+/// The arguments moved along every seeded direction `(field, direction, seed)`.
+fn perturbed<S: Scalar, A: PerturbArguments<S>>(a: A, seeds: &[Seed], s: fn(Expr) -> S) -> A {
+    seeds
+        .iter()
+        .fold(a, |a, &(k, j, e)| a.perturb_by(k, j, s(e)))
 }
 
 /// [`value_of_real`] traced as `f32` code ([`Expr32`]).
@@ -153,7 +161,7 @@ fn value_of_real32<B: RealBody>(e: &[Expr]) -> Vec<Expr> {
 }
 
 /// [`dual_of_real`] traced as `f32` code ([`Expr32`]).
-fn dual_of_real32<B: RealBody>(e: &[Dual<Expr>], k: usize, j: usize) -> Vec<Dual<Expr>>
+fn dual_of_real32<B: RealBody>(e: &[Dual<Expr>], seeds: &[Seed]) -> Vec<Dual<Expr>>
 where
     B::Args<Dual<Expr32>>: PerturbArguments<Expr32>,
 {
@@ -162,7 +170,12 @@ where
         .map(|d| Dual::new(Expr32(d.re), Expr32(d.du)))
         .collect();
     let mut out = Vec::new();
-    B::eval(&B::Args::<Dual<Expr32>>::read(&args).perturb(k, j)).entries(&mut out);
+    B::eval(&perturbed(
+        B::Args::<Dual<Expr32>>::read(&args),
+        seeds,
+        Expr32,
+    ))
+    .entries(&mut out);
     out.into_iter().map(|d| Dual::new(d.re.0, d.du.0)).collect()
 }
 
@@ -175,7 +188,11 @@ pub trait Affine: Body {
 }
 
 type ValueFn = fn(&[Expr]) -> Vec<Expr>;
-type DualFn = fn(&[Dual<Expr>], usize, usize) -> Vec<Dual<Expr>>;
+/// A tangent direction `(field, direction)` and its seed: 1 for one column of a forward-mode
+/// Jacobian, a symbolic input for the one pass a reverse-mode Jacobian is read from.
+type Seed = (usize, usize, Expr);
+/// The body over dual numbers at the arguments moved along the seeded directions.
+type DualFn = fn(&[Dual<Expr>], &[Seed]) -> Vec<Dual<Expr>>;
 /// The Jacobian's rows of a column from the output's entries and their derivatives
 /// ([`Output::rows`]).
 type RowsFn = fn(&[Expr], &[Expr]) -> Vec<Expr>;
@@ -196,12 +213,12 @@ fn value_of<B: Body>(e: &[Expr]) -> Vec<Expr> {
     out
 }
 
-fn dual_of<B: Body>(e: &[Dual<Expr>], k: usize, j: usize) -> Vec<Dual<Expr>>
+fn dual_of<B: Body>(e: &[Dual<Expr>], seeds: &[Seed]) -> Vec<Dual<Expr>>
 where
     B::Args<Dual<Expr>>: PerturbArguments<Expr>,
 {
     let mut out = Vec::new();
-    B::eval(&B::Args::<Dual<Expr>>::read(e).perturb(k, j)).entries(&mut out);
+    B::eval(&perturbed(B::Args::<Dual<Expr>>::read(e), seeds, |x| x)).entries(&mut out);
     out
 }
 
@@ -222,6 +239,20 @@ enum ValueForm {
     JacobianPrimal,
     /// Recomposed from the Jacobian about the expansion point ([`Function::affine`]).
     Recomposed,
+}
+
+/// The ways of computing a value, each with its form.
+type Candidates = Vec<(ValueForm, Vec<Expr>)>;
+/// An affine recomposition's check: the derivatives it reads and the arguments they must not
+/// depend on.
+type AffineCheck = (Vec<Expr>, Vec<Expr>);
+
+/// The cheapest way found of emitting a function: its count, its value and its Jacobian.
+struct Choice {
+    total: usize,
+    form: ValueForm,
+    value: Vec<Expr>,
+    jac: Option<Vec<Expr>>,
 }
 
 #[derive(Clone)]
@@ -582,88 +613,115 @@ impl Function {
             trace(|| {
                 let inputs = inputs(info);
                 let value = explore(&|| (self.main.value(single))(&inputs));
-                let n = value.len();
-                let mut candidates = vec![(ValueForm::Body, value)];
-                let mut jac = None;
-                let mut affine = None;
-                if !wrt.is_empty() {
-                    let lifted: Vec<Dual<Expr>> =
-                        inputs.iter().map(|e| Dual::constant(*e)).collect();
-                    let dual = self
-                        .jacobian_form
-                        .as_ref()
-                        .unwrap_or(&self.main)
-                        .dual(single);
-                    // columns[c][r]: ∂ output r / ∂ tangent coordinate c
-                    let mut columns: Vec<Vec<Dual<Expr>>> = Vec::new();
-                    let mut owner = Vec::new();
-                    for &k in &wrt {
-                        for j in 0..info.fields[k].dof {
-                            columns.push(explore_dual(&|| dual(&lifted, k, j)));
-                            owner.push((k, j));
+                if wrt.is_empty() {
+                    return vec![(vec![(ValueForm::Body, value)], None, None)];
+                }
+                let lifted: Vec<Dual<Expr>> = inputs.iter().map(|e| Dual::constant(*e)).collect();
+                let dual = self
+                    .jacobian_form
+                    .as_ref()
+                    .unwrap_or(&self.main)
+                    .dual(single);
+                let owner: Vec<(usize, usize)> = wrt
+                    .iter()
+                    .flat_map(|&k| (0..info.fields[k].dof).map(move |j| (k, j)))
+                    .collect();
+                // forward mode: one pass per column, seeded with 1;
+                // columns[c][r]: ∂ output r / ∂ tangent coordinate c
+                let one = Expr::constant(1.0);
+                let forward: Vec<Vec<Dual<Expr>>> = owner
+                    .iter()
+                    .map(|&(k, j)| explore_dual(&|| dual(&lifted, &[(k, j, one)])))
+                    .collect();
+                // reverse mode: one pass with every direction seeded by a symbolic input, its
+                // dual parts linear in the seeds, read off backwards (cheaper where the
+                // outputs are fewer than the columns)
+                let seeds: Vec<Expr> = (0..owner.len())
+                    .map(|c| Graph::input(format!("seed[{c}]")))
+                    .collect();
+                let seeded: Vec<Seed> = owner
+                    .iter()
+                    .zip(&seeds)
+                    .map(|(&(k, j), &s)| (k, j, s))
+                    .collect();
+                // the primal parts, then the rows by column (`explore` as the forward passes;
+                // the library's branches are selections inside, which `transpose` keeps apart)
+                let plain = Cell::new(true);
+                let linear = Cell::new(true);
+                // a faithful trace keeps `x · 0` terms in the dual parts, which are then not
+                // linear in the seeds: reverse mode is tried where they fold (`.finite()` or
+                // not faithful)
+                let joined = if self.faithful && !self.finite {
+                    linear.set(false);
+                    Vec::new()
+                } else {
+                    explore(&|| {
+                        let pass = dual(&lifted, &seeded);
+                        let (re, du): (Vec<Expr>, Vec<Expr>) =
+                            pass.iter().map(|d| (d.re, d.du)).unzip();
+                        // the Jacobian's rows (a group output's tangent rows), linear in the seeds
+                        let rows = (self.main.rows)(&re, &du);
+                        if rows.len() != du.len() || rows.iter().zip(&du).any(|(a, b)| a.0 != b.0) {
+                            plain.set(false);
                         }
-                    }
-                    candidates.push((
-                        ValueForm::JacobianPrimal,
-                        columns[0].iter().map(|c| c.re).collect(),
-                    ));
-                    if let Some((names, f, at)) = &self.affine {
-                        let a0 = at(&inputs);
-                        let mut e0 = inputs.clone();
-                        let mut dz = Vec::new(); // (column, a - a⁰)
-                        let mut state = Vec::new();
-                        for name in names {
-                            let k = info.field(name).unwrap_or_default();
-                            let r = info.range(k);
-                            let c0 = a0[k].clone().unwrap_or_default();
-                            for (j, i) in r.enumerate() {
-                                let x0 = c0.get(j).copied().unwrap_or(inputs[i]);
-                                e0[i] = x0;
-                                let c = owner.iter().position(|o| *o == (k, j)).unwrap_or(0);
-                                dz.push((c, inputs[i] - x0));
-                                state.push(inputs[i]);
-                            }
-                        }
-                        let f0 = explore(&|| (f.value(single))(&e0));
-                        candidates.push((
-                            ValueForm::Recomposed,
-                            (0..n)
-                                .map(|r| {
-                                    dz.iter()
-                                        .fold(f0[r], |acc, (c, d)| acc + columns[*c][r].du * *d)
-                                })
-                                .collect(),
-                        ));
-                        let used: Vec<Expr> = dz
-                            .iter()
-                            .flat_map(|(c, _)| columns[*c].iter().map(|d| d.du))
-                            .collect();
-                        affine = Some((used, state));
-                    }
-                    // each column's rows: the entries' derivatives, or a group output's tangent
-                    let rows: Vec<Vec<Expr>> = columns
+                        let t = Graph::transpose(&rows, &seeds).unwrap_or_else(|| {
+                            linear.set(false);
+                            vec![vec![Expr::constant(0.0); seeds.len()]; rows.len()]
+                        });
+                        let mut out = re;
+                        out.extend((0..owner.len()).flat_map(|c| t.iter().map(move |row| row[c])));
+                        out
+                    })
+                };
+                let reverse = linear.get().then(|| {
+                    let n = value.len();
+                    let re = joined[..n].to_vec();
+                    let by_column: Vec<Vec<Expr>> = joined[n..]
+                        .chunks((joined.len() - n) / owner.len().max(1))
+                        .map(<[Expr]>::to_vec)
+                        .collect();
+                    // the entries' derivatives are the rows where the output is not a group
+                    let raw = plain.get().then(|| by_column.clone());
+                    (re, raw, by_column)
+                });
+                let forward = {
+                    let raw: Vec<Vec<Expr>> = forward
                         .iter()
-                        .map(|c| {
-                            let (re, du): (Vec<Expr>, Vec<Expr>) =
-                                c.iter().map(|d| (d.re, d.du)).unzip();
-                            (self.main.rows)(&re, &du)
+                        .map(|c| c.iter().map(|d| d.du).collect())
+                        .collect();
+                    let rows = forward
+                        .iter()
+                        .zip(&raw)
+                        .map(|(c, du)| {
+                            let re: Vec<Expr> = c.iter().map(|d| d.re).collect();
+                            (self.main.rows)(&re, du)
                         })
                         .collect();
-                    let n_rows = rows.first().map_or(0, Vec::len);
-                    jac = Some(
-                        (0..n_rows)
-                            .flat_map(|r| rows.iter().map(move |c| c[r]))
-                            .collect::<Vec<Expr>>(),
-                    );
-                }
-                (candidates, jac, affine)
+                    (forward[0].iter().map(|d| d.re).collect(), Some(raw), rows)
+                };
+                [Some(forward), reverse]
+                    .into_iter()
+                    .flatten()
+                    .map(|(re, raw, rows)| {
+                        let (candidates, jac, affine) = self.assemble(
+                            single,
+                            &inputs,
+                            &value,
+                            &owner,
+                            &re,
+                            raw.as_deref(),
+                            &rows,
+                        );
+                        (candidates, Some(jac), affine)
+                    })
+                    .collect()
             })
         };
         // the f32 trace folds every constant in f32
         let run = || {
             if single { single_precision(run) } else { run() }
         };
-        let ((candidates, jac, affine), graph, errors) =
+        let (modes, mut graph, errors) =
             std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)).map_err(|p| {
                 Error::Panicked {
                     function: self.name.clone(),
@@ -677,27 +735,70 @@ impl Function {
         if let Some(e) = errors.first() {
             return Err(self.trace_error(e, &graph));
         }
-        if let Some((columns, state)) = &affine
-            && graph.depends_on(columns, state)
-        {
-            let (names, _, _) = self.affine.as_ref().expect("affine was asked for");
-            return Err(Error::NotAffine {
-                function: self.name.clone(),
-                argument: names.join(", "),
-                reason: "its Jacobian columns depend on it",
-            });
+        // forward and, where its dual parts are linear in the seeds, reverse mode: each with
+        // its ways of computing the value; the cheapest (value and Jacobian counted together)
+        let mut best: Option<Choice> = None;
+        let n_modes = modes.len();
+        for (candidates, jac, affine) in modes {
+            if let Some((columns, state)) = &affine
+                && graph.depends_on(columns, state)
+            {
+                let (names, _, _) = self.affine.as_ref().expect("affine was asked for");
+                return Err(Error::NotAffine {
+                    function: self.name.clone(),
+                    argument: names.join(", "),
+                    reason: "its Jacobian columns depend on it",
+                });
+            }
+            // a faithful value is the body's own: the primal part of the Jacobian's trace
+            // computes the same function through the perturbed arguments, equal only to
+            // rounding
+            // within a mode, the cheapest value form as traced; across the modes, counted as
+            // emitted (after factoring, which can change the order), so that each mode is
+            // factored once
+            let mut mode_best: Option<(usize, ValueForm, Vec<Expr>)> = None;
+            for (form, f) in candidates {
+                if self.faithful && form != ValueForm::Body {
+                    continue;
+                }
+                let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
+                let total = count(&graph, &roots).total();
+                if mode_best.as_ref().is_none_or(|b| total < b.0) {
+                    mode_best = Some((total, form, f));
+                }
+            }
+            let Some((traced, form, f)) = mode_best else {
+                continue;
+            };
+            let total = if self.faithful || n_modes == 1 {
+                traced
+            } else {
+                let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
+                let (g, r) = graph.factor(&roots);
+                count(&g, &r).total()
+            };
+            if best.as_ref().is_none_or(|b| total < b.total) {
+                best = Some(Choice {
+                    total,
+                    form,
+                    value: f,
+                    jac: jac.clone(),
+                });
+            }
         }
-        let total = |f: &Vec<Expr>| {
-            let roots: Vec<Expr> = f.iter().chain(jac.iter().flatten()).copied().collect();
-            count(&graph, &roots).total()
-        };
-        // a faithful value is the body's own: the primal part of the Jacobian's trace computes
-        // the same function through the perturbed arguments, equal only to rounding
-        let (chosen, f) = candidates
-            .into_iter()
-            .filter(|(form, _)| !self.faithful || *form == ValueForm::Body)
-            .min_by_key(|(_, f)| total(f))
-            .unwrap_or((ValueForm::Body, Vec::new()));
+        let Choice {
+            form: chosen,
+            value: f,
+            jac,
+            ..
+        } = best.unwrap_or(Choice {
+            total: 0,
+            form: ValueForm::Body,
+            value: Vec::new(),
+            jac: None,
+        });
+        // the seeds of the reverse pass are not arguments (nothing live reads them)
+        graph.truncate_inputs(info.len());
         let mut doc = self.doc.clone();
         let mut outputs = vec![(self.main.output, f)];
         if let Some(jac) = jac {
@@ -747,6 +848,67 @@ impl Function {
             lanes: self.lanes.clone(),
             single: None,
         })
+    }
+
+    /// The ways of computing the value from one Jacobian: the candidates for the value, the
+    /// row-major Jacobian and, for an affine recomposition, the derivatives it reads and the
+    /// arguments they must not depend on. `re` is the primal part of the dual trace, `raw[c][r]`
+    /// the derivative of output entry `r` along column `c` (whose direction is `owner[c]`;
+    /// needed to recompose, absent where only a group output's rows are known), `rows[c]` the
+    /// column's Jacobian rows.
+    #[allow(clippy::too_many_arguments)]
+    fn assemble(
+        &self,
+        single: bool,
+        inputs: &[Expr],
+        value: &[Expr],
+        owner: &[(usize, usize)],
+        re: &[Expr],
+        raw: Option<&[Vec<Expr>]>,
+        rows: &[Vec<Expr>],
+    ) -> (Candidates, Vec<Expr>, Option<AffineCheck>) {
+        let info = &self.main.info;
+        let n = value.len();
+        let mut candidates = vec![
+            (ValueForm::Body, value.to_vec()),
+            (ValueForm::JacobianPrimal, re.to_vec()),
+        ];
+        let mut affine = None;
+        if let (Some((names, f, at)), Some(raw)) = (&self.affine, raw) {
+            let a0 = at(inputs);
+            let mut e0 = inputs.to_vec();
+            let mut dz = Vec::new(); // (column, a - a⁰)
+            let mut state = Vec::new();
+            for name in names {
+                let k = info.field(name).unwrap_or_default();
+                let r = info.range(k);
+                let c0 = a0[k].clone().unwrap_or_default();
+                for (j, i) in r.enumerate() {
+                    let x0 = c0.get(j).copied().unwrap_or(inputs[i]);
+                    e0[i] = x0;
+                    let c = owner.iter().position(|o| *o == (k, j)).unwrap_or(0);
+                    dz.push((c, inputs[i] - x0));
+                    state.push(inputs[i]);
+                }
+            }
+            let f0 = explore(&|| (f.value(single))(&e0));
+            candidates.push((
+                ValueForm::Recomposed,
+                (0..n)
+                    .map(|r| dz.iter().fold(f0[r], |acc, (c, d)| acc + raw[*c][r] * *d))
+                    .collect(),
+            ));
+            let used: Vec<Expr> = dz
+                .iter()
+                .flat_map(|(c, _)| raw[*c].iter().copied())
+                .collect();
+            affine = Some((used, state));
+        }
+        let n_rows = rows.first().map_or(0, Vec::len);
+        let jac = (0..n_rows)
+            .flat_map(|r| rows.iter().map(move |c| c[r]))
+            .collect();
+        (candidates, jac, affine)
     }
 
     fn jacobian_doc(&self, wrt: &[usize]) -> String {

@@ -79,9 +79,16 @@ pub trait Kind<S: Scalar>: Sized + Clone {
 
 /// A kind whose value can be moved along a tangent direction, for forward-mode Jacobians.
 pub trait Perturb<S: Scalar>: Kind<Dual<S>> {
-    /// `self ⊕ ε e_j` to first order in `ε` (the dual part), for `j < DOF`: the right
-    /// perturbation `X exp(ε e_j)` of a group element, `x + ε e_j` otherwise.
-    fn perturb(&self, j: usize) -> Self;
+    /// `self ⊕ ε e e_j` to first order in `ε` (the dual part), for `j < DOF`: the right
+    /// perturbation `X exp(ε e e_j)` of a group element, `x + ε e e_j` otherwise. It adds to
+    /// the dual part `self` already has, so that perturbations along several directions, each
+    /// with its own seed `e`, compose (what a Jacobian traced in one pass with symbolic seeds,
+    /// then read off backwards, needs).
+    fn perturb_by(&self, j: usize, e: S) -> Self;
+    /// `self ⊕ ε e_j`: [`Perturb::perturb_by`] with the seed 1.
+    fn perturb(&self, j: usize) -> Self {
+        self.perturb_by(j, S::one())
+    }
 }
 
 /// A kind whose value can be written back to storage (with the functions of a [`Real`]
@@ -151,8 +158,9 @@ macro_rules! tuple_output {
 }
 tuple_output!((A a, B b), (A a, B b, C c), (A a, B b, C c, D dd));
 
-fn unit<S: Scalar>() -> Dual<S> {
-    Dual::new(S::zero(), S::one())
+/// `ε e`: the direction `e` as a dual number.
+fn seed<S: Scalar>(e: S) -> Dual<S> {
+    Dual::new(S::zero(), e)
 }
 
 // --- scalars ---------------------------------------------------------------------------------
@@ -170,8 +178,8 @@ impl<S: Scalar> Kind<S> for S {
     }
 }
 impl<S: Scalar> Perturb<S> for Dual<S> {
-    fn perturb(&self, _: usize) -> Self {
-        Dual::new(self.re, S::one())
+    fn perturb_by(&self, _: usize, e: S) -> Self {
+        Dual::new(self.re, self.du + e)
     }
 }
 impl<S: Real> Store<S> for S {
@@ -211,10 +219,10 @@ impl<S: Scalar, const R: usize, const C: usize> Kind<S> for SMatrix<S, R, C> {
     }
 }
 impl<S: Scalar, const R: usize, const C: usize> Perturb<S> for SMatrix<Dual<S>, R, C> {
-    fn perturb(&self, j: usize) -> Self {
+    fn perturb_by(&self, j: usize, e: S) -> Self {
         let mut m = *self;
         if j < R * C {
-            m[(j / C, j % C)].du = S::one();
+            m[(j / C, j % C)].du += e;
         }
         m
     }
@@ -250,8 +258,8 @@ macro_rules! coordinates {
             }
         }
         impl<S: Scalar, const N: usize> Perturb<S> for $t<Dual<S>, N> {
-            fn perturb(&self, j: usize) -> Self {
-                $t(self.0.perturb(j))
+            fn perturb_by(&self, j: usize, e: S) -> Self {
+                $t(self.0.perturb_by(j, e))
             }
         }
         impl<S: Real, const N: usize> Store<S> for $t<S, N> {
@@ -281,18 +289,18 @@ fn store_quaternion<S: Real>(r: &SO3<S>, out: &mut Vec<S>) {
 }
 
 /// `R (I + ε e_j^×)`: the right perturbation of a rotation matrix, exact to first order.
-fn perturb_so3<S: Scalar>(r: &SO3<Dual<S>>, j: usize) -> SO3<Dual<S>> {
+fn perturb_so3<S: Scalar>(r: &SO3<Dual<S>>, j: usize, s: S) -> SO3<Dual<S>> {
     let mut e = Vector3::zeros();
     if j < 3 {
-        e[j] = unit();
+        e[j] = seed(s);
     }
     SO3::from_matrix_unchecked(r.matrix() * (Matrix3::identity() + skew(&e)))
 }
 
-/// `R (1 + ε i)`: the right perturbation of a unit complex number.
-fn perturb_so2<S: Scalar>(r: &SO2<Dual<S>>) -> SO2<Dual<S>> {
+/// `R (1 + ε e i)`: the right perturbation of a unit complex number.
+fn perturb_so2<S: Scalar>(r: &SO2<Dual<S>>, e: S) -> SO2<Dual<S>> {
     let (c, s) = (r.re(), r.im());
-    let e = unit::<S>();
+    let e = seed(e);
     SO2::from_complex_unchecked(c - e * s, s + e * c)
 }
 
@@ -309,8 +317,8 @@ impl<S: Scalar> Kind<S> for SO2<S> {
     }
 }
 impl<S: Scalar> Perturb<S> for SO2<Dual<S>> {
-    fn perturb(&self, j: usize) -> Self {
-        if j == 0 { perturb_so2(self) } else { *self }
+    fn perturb_by(&self, j: usize, e: S) -> Self {
+        if j == 0 { perturb_so2(self, e) } else { *self }
     }
 }
 impl<S: Real> Store<S> for SO2<S> {
@@ -335,14 +343,14 @@ impl<S: Scalar> Kind<S> for SE2<S> {
     }
 }
 impl<S: Scalar> Perturb<S> for SE2<Dual<S>> {
-    fn perturb(&self, j: usize) -> Self {
+    fn perturb_by(&self, j: usize, e: S) -> Self {
         // Q exp(ε e_j) = (R (1 + ε δθ), x + ε R δv) to first order
         let mut q = *self;
         match j {
-            0 => q.rotation = perturb_so2(&self.rotation),
+            0 => q.rotation = perturb_so2(&self.rotation, e),
             1 | 2 => {
                 let mut v = Vector2::zeros();
-                v[j - 1] = unit();
+                v[j - 1] = seed(e);
                 q.translation += self.rotation.act(&v);
             }
             _ => {}
@@ -370,8 +378,8 @@ impl<S: Scalar> Kind<S> for SO3<S> {
     }
 }
 impl<S: Scalar> Perturb<S> for SO3<Dual<S>> {
-    fn perturb(&self, j: usize) -> Self {
-        perturb_so3(self, j)
+    fn perturb_by(&self, j: usize, e: S) -> Self {
+        perturb_so3(self, j, e)
     }
 }
 impl<S: Real> Store<S> for SO3<S> {
@@ -396,14 +404,14 @@ impl<S: Scalar> Kind<S> for SE3<S> {
     }
 }
 impl<S: Scalar> Perturb<S> for SE3<Dual<S>> {
-    fn perturb(&self, j: usize) -> Self {
+    fn perturb_by(&self, j: usize, e: S) -> Self {
         // Q exp(ε e_j) = (R (I + ε δθ^×), x + ε R δv) to first order
         let mut q = *self;
         if j < 3 {
-            q.rotation = perturb_so3(&self.rotation, j);
+            q.rotation = perturb_so3(&self.rotation, j, e);
         } else if j < 6 {
             let mut v = Vector3::zeros();
-            v[j - 3] = unit();
+            v[j - 3] = seed(e);
             q.translation += self.rotation.act(&v);
         }
         q
@@ -434,13 +442,13 @@ macro_rules! cotangent {
             }
         }
         impl<S: Scalar> Perturb<S> for Cotangent<$g<Dual<S>>, $n> {
-            fn perturb(&self, j: usize) -> Self {
+            fn perturb_by(&self, j: usize, e: S) -> Self {
                 let mut x = *self;
                 let k = <$g<Dual<S>> as Kind<Dual<S>>>::DOF;
                 if j < k {
-                    x.q = self.q.perturb(j);
+                    x.q = self.q.perturb_by(j, e);
                 } else {
-                    x.p = self.p.perturb(j - k);
+                    x.p = self.p.perturb_by(j - k, e);
                 }
                 x
             }
@@ -495,16 +503,16 @@ impl<S: Scalar> Kind<S> for QuatRotation<S> {
     }
 }
 impl<S: Scalar> Perturb<S> for QuatRotation<Dual<S>> {
-    fn perturb(&self, j: usize) -> Self {
-        let mut e = Vector3::zeros();
+    fn perturb_by(&self, j: usize, e: S) -> Self {
+        let mut d = Vector3::zeros();
         if j < 3 {
-            e[j] = unit::<S>() * Dual::constant(S::half());
+            d[j] = seed(e) * Dual::constant(S::half());
         }
-        // q ⊗ δq = q ⊗ conj(conj δq), δq = (1, ε e_j / 2)
-        let conj = Quaternion::new(Dual::constant(S::one()), -e[0], -e[1], -e[2]);
+        // q ⊗ δq = q ⊗ conj(conj δq), δq = (1, ε e e_j / 2)
+        let conj = Quaternion::new(Dual::constant(S::one()), -d[0], -d[1], -d[2]);
         Self {
             q: quaternion_mul_conj(&self.q, &conj),
-            r: perturb_so3(&self.r, j),
+            r: perturb_so3(&self.r, j, e),
         }
     }
 }

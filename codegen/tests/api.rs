@@ -482,3 +482,107 @@ fn a_build_script_writes_c() {
     assert!(h.contains("void mine_f32_rotate("), "{h}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+arguments! {
+    /// Eight numbers.
+    pub struct Eight {
+        /// `x`.
+        x: SVector<8>,
+    }
+}
+
+/// `x₀ x₁ ⋯ x₇`: one output, eight columns.
+struct Product;
+impl Body for Product {
+    type Args<S: Scalar> = Eight<S>;
+    type Output<S: Scalar> = S;
+    fn eval<S: Scalar>(a: &Eight<S>) -> S {
+        a.x.iter().fold(S::one(), |p, x| p * *x)
+    }
+}
+
+/// A gradient is read off backwards: one pass with symbolic seeds, transposed, takes the
+/// prefix and suffix products (about 3n operations) where a pass per column repeats the chain
+/// (about n² / 2); the result is the product of the other entries.
+#[test]
+fn a_gradient_is_read_off_backwards() {
+    let t = Function::new::<Product>("product", "The product.")
+        .jacobian(&["x"])
+        .trace()
+        .unwrap();
+    let ops = t.ops().total();
+    // the value (7 products) and the gradient (19 in all, where one pass per column repeats
+    // the products)
+    assert!(ops <= 3 * 8, "{ops} operations");
+    let x = [1.5, -2.0, 0.25, 3.0, -1.0, 0.5, 2.0, 1.25];
+    let roots: Vec<_> = t
+        .outputs
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .collect();
+    let got = t.graph.evaluate(&roots, &x);
+    let all: f64 = x.iter().product();
+    assert_eq!(got[0], all);
+    for j in 0..8 {
+        let others: f64 = (0..8).filter(|&i| i != j).map(|i| x[i]).product();
+        assert!(
+            (got[1 + j] - others).abs() <= 4.0 * f64::EPSILON * others.abs(),
+            "∂/∂x{j}: {} vs {others}",
+            got[1 + j]
+        );
+    }
+}
+
+/// `sinc(x₀) x₀ x₁ ⋯ x₇`, `sinc` by its series near 0: the other side holds `1/x₀`.
+struct SincProduct;
+impl kirchhoff_codegen::RealBody for SincProduct {
+    type Args<S: kirchhoff_codegen::Real> = Eight<S>;
+    type Output<S: kirchhoff_codegen::Real> = S;
+    fn eval<S: kirchhoff_codegen::Real>(a: &Eight<S>) -> S {
+        let x0 = a.x[0];
+        let [s] = S::branch(|| {
+            if x0 * x0 < S::from_f64(1e-30) {
+                [S::one() - x0 * x0 / S::from_i32(6)]
+            } else {
+                [x0.sin() / x0]
+            }
+        });
+        a.x.iter().fold(s, |p, x| p * *x)
+    }
+}
+
+/// Read off backwards through a branch, each side's terms stay on its side: at `x₀ = 0` the
+/// gradient is finite and is the dual numbers', though the other side's `1/x₀` is infinite.
+#[test]
+fn a_gradient_read_off_backwards_keeps_each_side_of_a_branch() {
+    let t = Function::real::<SincProduct>("sinc_product", "The product.")
+        .finite()
+        .jacobian(&["x"])
+        .trace()
+        .unwrap();
+    let roots: Vec<_> = t
+        .outputs
+        .iter()
+        .flat_map(|(_, v)| v.iter().copied())
+        .collect();
+    for x0 in [0.0, 0.5] {
+        let x = [x0, -2.0, 0.25, 3.0, -1.0, 0.5, 2.0, 1.25];
+        let got = t.graph.evaluate(&roots, &x);
+        for j in 0..8 {
+            let lifted: Vec<Dual<f64>> = x
+                .iter()
+                .enumerate()
+                .map(|(i, v)| Dual::new(*v, if i == j { 1.0 } else { 0.0 }))
+                .collect();
+            let want = <SincProduct as kirchhoff_codegen::RealBody>::eval(
+                &Eight::<Dual<f64>>::read(&lifted),
+            )
+            .du;
+            assert!(
+                (got[1 + j] - want).abs() <= 4.0 * f64::EPSILON * want.abs(),
+                "∂/∂x{j} at x₀ = {x0}: {} vs {want}",
+                got[1 + j]
+            );
+        }
+    }
+}

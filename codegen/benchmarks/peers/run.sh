@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Kirchhoff against wrenfold and SymForce on wrenfold's three benchmark functions, in one run:
+# Kirchhoff against wrenfold and SymForce on wrenfold's three benchmark functions, in one run,
+# then the paper's law against CasADi (law.sh):
 #   bash codegen/benchmarks/peers/run.sh [--samples N] [--rounds N]
 # Makes a virtual environment under target/peers with the peers' pip packages, installs Eigen
 # (the peers' generated C++ takes Eigen matrices) with apt-get when it is missing and this is
@@ -21,4 +22,6 @@ if [ ! -x "$work/venv/bin/python" ]; then
     python3 -m venv "$work/venv"
 fi
 "$work/venv/bin/pip" install -q -r "$here/requirements.txt"
-exec "$work/venv/bin/python" "$here/compare.py" --work "$work" "$@"
+"$work/venv/bin/python" "$here/compare.py" --work "$work" "$@"
+# the paper's law against CasADi (its own table: one function, C only)
+PEERS_PYTHON="$work/venv/bin/python" bash "$here/law.sh"

@@ -1,7 +1,10 @@
 //! The generated benchmark functions (Rust, with the rewrites exact for finite values) return
 //! the generic code's values on both sides of every switch point they pass through (the log's
 //! series and half-turn fold, the exp's series) and at random points, equal as numbers (the
-//! sign of a zero aside), and so do their Jacobians, against the dual numbers on each side.
+//! sign of a zero aside), and so do their Jacobians, against the dual numbers on each side: equal
+//! as numbers where the generator differentiates forward, as the dual numbers do, and within a
+//! few ulps of the Jacobian's largest entry where it reads the Jacobian off backwards (reverse
+//! mode, which sums the same terms in another order: the camera's two rows of 21 columns).
 
 #[path = "../src/functions.rs"]
 mod functions;
@@ -50,6 +53,18 @@ fn same(what: &str, at: &str, got: &[f64], want: &[f64]) {
         assert!(
             a == b || (a.is_nan() && b.is_nan()),
             "{what} entry {k} at {at}: {a:e} vs {b:e}"
+        );
+    }
+}
+
+/// Within `8 ε` of the largest entry of `want`, entry by entry.
+fn close(what: &str, at: &str, got: &[f64], want: &[f64]) {
+    assert_eq!(got.len(), want.len());
+    let scale = want.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (k, (a, b)) in got.iter().zip(want).enumerate() {
+        assert!(
+            (a - b).abs() <= 8.0 * f64::EPSILON * scale,
+            "{what} entry {k} at {at}: {a:e} vs {b:e} (scale {scale:e})"
         );
     }
 }
@@ -168,6 +183,6 @@ fn rolling_shutter_camera_is_the_generic_code_on_every_path() {
             g::rolling_shutter_camera(&g::CameraArgs::from_storage(&x.clone().try_into().unwrap()));
         let at = format!("angle {angle:e}");
         same("value", &at, &v, &value);
-        same("jacobian", &at, d.as_flattened(), &jac);
+        close("jacobian", &at, d.as_flattened(), &jac);
     }
 }
