@@ -17,11 +17,17 @@ rule it breaks; no function returns a NaN for finite input.
 
 from __future__ import annotations
 
-import json
-from dataclasses import dataclass
-from typing import Any
+# the modules the package uses are bound under private names, so that the namespace (and
+# `dir(kirchhoff)`) holds only the API of `__all__`
+import abc as _abc
+import json as _json_module
+from dataclasses import dataclass as _dataclass
+import typing as _typing
 
-import numpy as np
+if _typing.TYPE_CHECKING:
+    from typing import Any
+
+import numpy as _np
 
 from kirchhoff import generated
 from kirchhoff._kirchhoff import (
@@ -45,6 +51,35 @@ from kirchhoff._kirchhoff import (
     __version__,
 )
 from kirchhoff import _kirchhoff as _k
+from kirchhoff import _scipy_api
+from kirchhoff._scipy_api import Interpolator
+
+_scipy_api._install()
+
+
+class LieGroup(_abc.ABC):
+    """What every group type is: ``isinstance(x, kirchhoff.LieGroup)`` holds for ``SO2``,
+    ``SE2``, ``SO3``, ``SE3`` and their cotangent groups (registered here; the compiled types
+    share no base class)."""
+
+
+class MatrixLieGroup(LieGroup):
+    """The groups that act on points and have a matrix: ``SO2``, ``SE2``, ``SO3``, ``SE3``."""
+
+
+for _group in (SO2, SE2, SO3, SE3):
+    MatrixLieGroup.register(_group)
+for _cotangent in (SO2Cotangent, SE2Cotangent, SO3Cotangent, SE3Cotangent):
+    LieGroup.register(_cotangent)
+
+try:  # the gymnasium ids, where gymnasium is installed
+    import gymnasium as _gymnasium  # noqa: F401
+except ImportError:
+    pass
+else:
+    from kirchhoff import gym as _gym
+
+    _gym.register()
 
 __all__ = [
     "SO2",
@@ -65,6 +100,9 @@ __all__ = [
     "Allocator",
     "BatchEnv",
     "Desired",
+    "Interpolator",
+    "LieGroup",
+    "MatrixLieGroup",
     "Run",
     "SimulationStopped",
     "scenarios",
@@ -79,9 +117,14 @@ __all__ = [
 ]
 
 
+def __dir__() -> list[str]:
+    """The API: ``dir(kirchhoff)`` lists ``__all__`` (PEP 562)."""
+    return sorted(__all__)
+
+
 def _non_finite(value: Any, at: str) -> str | None:
     """The path of the first NaN or infinity in a config, or None."""
-    if isinstance(value, float) and not np.isfinite(value):
+    if isinstance(value, float) and not _np.isfinite(value):
         return f"{at} = {value}"
     if isinstance(value, dict):
         for k, v in value.items():
@@ -107,7 +150,7 @@ def _json(config: dict[str, Any] | None, what: str = "config") -> str | None:
     found = _non_finite(config, what)
     if found:
         raise ValueError(f"{found}: not a finite number (JSON and the schema take finite numbers only)")
-    return json.dumps(config, allow_nan=False)
+    return _json_module.dumps(config, allow_nan=False)
 
 
 def scenarios() -> list[tuple[str, str]]:
@@ -119,18 +162,18 @@ def default_config(name: str = "bluerov2-helix") -> dict[str, Any]:
     """A scenario's every parameter as a dict, in the schema of the CLI's TOML files
     (``kirchhoff default-config NAME``), with ``"scenario": name``. Change any value and pass
     it to :func:`simulate`; keys left out keep their defaults."""
-    out: dict[str, Any] = json.loads(_k.default_config_json(name))
+    out: dict[str, Any] = _json_module.loads(_k.default_config_json(name))
     return out
 
 
-@dataclass(frozen=True)
+@_dataclass(frozen=True)
 class Run:
     """A simulated run: ``columns`` are those of the CLI's ``trajectory.csv`` (one numpy
     array per column, bit for bit the numbers the CLI writes), ``manifest`` what it writes as
     ``manifest.json`` (every parameter, the status), ``summary`` the numbers its summary
     prints."""
 
-    columns: dict[str, np.ndarray]
+    columns: dict[str, _np.ndarray]
     manifest: dict[str, Any]
     summary: dict[str, Any]
 
@@ -159,7 +202,7 @@ def simulate(config: dict[str, Any] | None = None, *, max_steps: float = 1e10) -
     on Ctrl-C, and :class:`SimulationStopped`, carrying the partial run, when the run stops
     early."""
     columns, manifest, summary, stopped = _k.simulate_json(_json(config), max_steps)
-    run = Run(columns=dict(columns), manifest=json.loads(manifest), summary=json.loads(summary))
+    run = Run(columns=dict(columns), manifest=_json_module.loads(manifest), summary=_json_module.loads(summary))
     if stopped is not None:
         raise SimulationStopped(f"the simulation stopped: {stopped}", run)
     return run
@@ -179,30 +222,54 @@ def sweep(spec: dict[str, Any] | None = None) -> dict[str, Any]:
     return dict(_k.sweep_json(text))
 
 
-@dataclass(frozen=True)
+@_dataclass(frozen=True)
 class Desired:
     """A reference sampled at times: pose ``Q_d``, body twist ``U_d``, momentum ``P_d`` and
     feed-forward wrench ``W_d = Ṗ_d − ad*_{U_d} P_d`` (arrays ``(..., N)``)."""
 
     pose: Any
-    U_d: np.ndarray
-    P_d: np.ndarray
-    W_d: np.ndarray
+    U_d: _np.ndarray
+    P_d: _np.ndarray
+    W_d: _np.ndarray
+
+
+def _taking_desired(name: str, arity: int) -> None:
+    """Lets the trackers' ``name`` take a :class:`Desired` in place of its ``q_d, p_d[, w_d]``."""
+    for cls in (SE3Tracker, SO3Tracker, SE2Tracker):
+        plain = getattr(cls, name)
+
+        def method(self: Any, state: Any, q_d: Any, *rest: Any, _plain: Any = plain) -> Any:
+            if isinstance(q_d, Desired):
+                if rest:
+                    raise TypeError(f"{name}: a Desired carries P_d and W_d; pass nothing after it")
+                return _plain(self, state, *(q_d.pose, q_d.P_d, q_d.W_d)[:arity])
+            return _plain(self, state, q_d, *rest)
+
+        method.__doc__ = plain.__doc__
+        setattr(cls, name, method)
 
 
 def helix(t: Any, config: dict[str, Any] | None = None) -> Desired:
     """The paper's helix (or a helix scenario's, given as a dict) at the times ``t`` (any
     shape)."""
-    q, u, p, w = _k.helix(np.asarray(t, dtype=np.float64), _json(config))
+    q, u, p, w = _k.helix(_np.asarray(t, dtype=_np.float64), _json(config))
     return Desired(q, u, p, w)
 
 
 def figure_eight(t: Any, config: dict[str, Any] | None = None) -> Desired:
     """``cybership2-figure-eight``'s reference (or a planar scenario's) at the times ``t``."""
-    q, u, p, w = _k.figure_eight(np.asarray(t, dtype=np.float64), _json(config))
+    q, u, p, w = _k.figure_eight(_np.asarray(t, dtype=_np.float64), _json(config))
     return Desired(q, u, p, w)
+
+
+_taking_desired("wrench", 3)
+_taking_desired("lyapunov", 2)
+_taking_desired("dissipation", 2)
 
 
 def tracker(config: dict[str, Any] | None = None) -> SE3Tracker:
     """The SE(3) tracker of a scenario: the paper's (``bluerov2-helix``) by default."""
     return SE3Tracker.from_scenario(_json(config))
+
+# the `from __future__` import binds its feature as a name; the API does not include it
+del annotations

@@ -6,7 +6,7 @@ use crate::batch::{Broadcast, Input, array, bad, check_finite, fill, map};
 use crate::groups::{
     Array, Batch, PySE2, PySE2Cotangent, PySE3, PySE3Cotangent, PySO3, PySO3Cotangent,
 };
-use crate::scenarios::scenario_of_json;
+use crate::scenarios::{config_arg, scenario_of_json};
 use kirchhoff_dynamics::allocation::Allocator as _;
 use kirchhoff_dynamics::controller::{Tracker, TrackingGains};
 use kirchhoff_dynamics::gains::{SE2Gains, SE3Gains, SO3Gains};
@@ -401,9 +401,9 @@ impl PySE3Tracker {
     }
     /// The tracker of the paper's scenario (`bluerov2-helix`), or of a scenario given as a dict.
     #[staticmethod]
-    #[pyo3(signature = (config_json = None))]
-    fn from_scenario(config_json: Option<&str>) -> PyResult<Self> {
-        match scenario_of_json(config_json)? {
+    #[pyo3(signature = (config = None))]
+    fn from_scenario(config: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        match scenario_of_json(config_arg(config)?.as_deref())? {
             AnyScenario::Helix(s) => Ok(Self(s.build().map_err(invalid)?.tracker)),
             AnyScenario::Realistic(s) => Ok(Self(s.build().map_err(invalid)?.tracker)),
             AnyScenario::Planar(_) => Err(PyValueError::new_err(
@@ -429,12 +429,10 @@ impl PySE2Tracker {
     }
     /// The tracker of `cybership2-figure-eight`, or of a planar scenario given as a dict.
     #[staticmethod]
-    #[pyo3(signature = (config_json = None))]
-    fn from_scenario(config_json: Option<&str>) -> PyResult<Self> {
-        let json = config_json.map_or_else(
-            || r#"{"scenario": "cybership2-figure-eight"}"#.to_string(),
-            str::to_string,
-        );
+    #[pyo3(signature = (config = None))]
+    fn from_scenario(config: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let json = config_arg(config)?
+            .unwrap_or_else(|| r#"{"scenario": "cybership2-figure-eight"}"#.to_string());
         match scenario_of_json(Some(&json))? {
             AnyScenario::Planar(s) => Ok(Self(s.build().map_err(invalid)?.tracker)),
             _ => Err(PyValueError::new_err(
@@ -485,13 +483,13 @@ where
 
 /// The helix of a scenario (`bluerov2-helix` by default) at times `t`: `(Q_d, U_d, P_d, W_d)`.
 #[pyfunction]
-#[pyo3(signature = (t, config_json = None))]
+#[pyo3(signature = (t, config = None))]
 pub fn helix<'py>(
     py: Python<'py>,
     t: &Bound<'py, PyAny>,
-    config_json: Option<&str>,
+    config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<(PySE3, Array<'py>, Array<'py>, Array<'py>)> {
-    let (helix, inertia) = match scenario_of_json(config_json)? {
+    let (helix, inertia) = match scenario_of_json(config_arg(config)?.as_deref())? {
         AnyScenario::Helix(s) => (s.helix, s.vehicle),
         AnyScenario::Realistic(s) => (s.helix, s.vehicle),
         AnyScenario::Planar(_) => {
@@ -508,16 +506,14 @@ pub fn helix<'py>(
 
 /// The figure-eight of a planar scenario (`cybership2-figure-eight` by default) at times `t`.
 #[pyfunction]
-#[pyo3(signature = (t, config_json = None))]
+#[pyo3(signature = (t, config = None))]
 pub fn figure_eight<'py>(
     py: Python<'py>,
     t: &Bound<'py, PyAny>,
-    config_json: Option<&str>,
+    config: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<(PySE2, Array<'py>, Array<'py>, Array<'py>)> {
-    let json = config_json.map_or_else(
-        || r#"{"scenario": "cybership2-figure-eight"}"#.to_string(),
-        str::to_string,
-    );
+    let json = config_arg(config)?
+        .unwrap_or_else(|| r#"{"scenario": "cybership2-figure-eight"}"#.to_string());
     let AnyScenario::Planar(s) = scenario_of_json(Some(&json))? else {
         return Err(PyValueError::new_err(
             "config: the figure-eight is the planar scenario's",
@@ -540,12 +536,10 @@ pub struct PyAllocator {
 #[pymethods]
 impl PyAllocator {
     #[new]
-    #[pyo3(signature = (config_json = None))]
-    fn new(config_json: Option<&str>) -> PyResult<Self> {
-        let json = config_json.map_or_else(
-            || r#"{"scenario": "bluerov2-realistic"}"#.to_string(),
-            str::to_string,
-        );
+    #[pyo3(signature = (config = None))]
+    fn new(config: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let json = config_arg(config)?
+            .unwrap_or_else(|| r#"{"scenario": "bluerov2-realistic"}"#.to_string());
         let s: RealisticScenario = match scenario_of_json(Some(&json))? {
             AnyScenario::Realistic(s) => s,
             _ => {

@@ -6,7 +6,7 @@
 use crate::batch::{Input, SERIAL_BELOW, array};
 use crate::control::invalid;
 use crate::groups::{Array, Batch, PySE3Cotangent};
-use crate::scenarios::scenario_of_json;
+use crate::scenarios::{config_arg, scenario_of_json};
 use kirchhoff_dynamics::controller::SE3Tracker;
 use kirchhoff_dynamics::integrator::rkmk4_step;
 use kirchhoff_dynamics::model::Kirchhoff;
@@ -175,11 +175,11 @@ impl BatchEnv {
     /// held for `dt` and integrated by `substeps` RKMK4 steps; episodes end at the scenario's
     /// horizon or when `L_E` exceeds `divergence` times its initial value (at least 1).
     #[new]
-    #[pyo3(signature = (num_envs, config_json = None, action = "wrench", dt = 0.01, substeps = 1, seed = 0, max_angle = std::f64::consts::PI, max_position = 1.0, max_momentum = 0.0, divergence = 1e6, autoreset = true))]
+    #[pyo3(signature = (num_envs, config = None, action = "wrench", dt = 0.01, substeps = 1, seed = 0, max_angle = std::f64::consts::PI, max_position = 1.0, max_momentum = 0.0, divergence = 1e6, autoreset = true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         num_envs: usize,
-        config_json: Option<&str>,
+        config: Option<&Bound<'_, PyAny>>,
         action: &str,
         dt: f64,
         substeps: usize,
@@ -190,33 +190,34 @@ impl BatchEnv {
         divergence: f64,
         autoreset: bool,
     ) -> PyResult<Self> {
-        let (plant, tracker, helix, thrusters, horizon) = match scenario_of_json(config_json)? {
-            AnyScenario::Helix(s) => {
-                let r = s.build().map_err(invalid)?;
-                (
-                    r.plant,
-                    r.tracker,
-                    r.helix,
-                    kirchhoff_dynamics::vehicle::bluerov2::thrusters(),
-                    s.integrator.horizon,
-                )
-            }
-            AnyScenario::Realistic(s) => {
-                let r = s.build().map_err(invalid)?;
-                (
-                    r.plant,
-                    r.tracker,
-                    r.helix,
-                    r.thrusters,
-                    s.integrator.horizon,
-                )
-            }
-            AnyScenario::Planar(_) => {
-                return Err(PyValueError::new_err(
-                    "config: the batch env flies the SE(3) vehicle",
-                ));
-            }
-        };
+        let (plant, tracker, helix, thrusters, horizon) =
+            match scenario_of_json(config_arg(config)?.as_deref())? {
+                AnyScenario::Helix(s) => {
+                    let r = s.build().map_err(invalid)?;
+                    (
+                        r.plant,
+                        r.tracker,
+                        r.helix,
+                        kirchhoff_dynamics::vehicle::bluerov2::thrusters(),
+                        s.integrator.horizon,
+                    )
+                }
+                AnyScenario::Realistic(s) => {
+                    let r = s.build().map_err(invalid)?;
+                    (
+                        r.plant,
+                        r.tracker,
+                        r.helix,
+                        r.thrusters,
+                        s.integrator.horizon,
+                    )
+                }
+                AnyScenario::Planar(_) => {
+                    return Err(PyValueError::new_err(
+                        "config: the batch env flies the SE(3) vehicle",
+                    ));
+                }
+            };
         let action = match action {
             "wrench" => Action::Wrench,
             "thrusts" => Action::Thrusts,

@@ -6,7 +6,7 @@ use crate::element::{Acts, Element, Jacobian, Jacobians};
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix4, Quaternion, Vector2, Vector3};
 use kirchhoff_lie::{SE2, SE2Cotangent, SE3, SE3Cotangent, SO2, SO2Cotangent, SO3, SO3Cotangent};
 use numpy::PyArrayDyn;
-use pyo3::exceptions::{PyIndexError, PyTypeError};
+use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PySlice, PyTuple};
 
@@ -164,9 +164,40 @@ impl<G: Element> Batch<G> {
             shape[0] = ind.slicelength;
             return Ok(Self { items, shape });
         }
-        Err(PyTypeError::new_err(
-            "a batch is indexed by an integer or a slice over its first axis",
-        ))
+        // anything else numpy takes on the leading axes (boolean masks, index arrays, tuples):
+        // the positions it selects from the elements' flat numbering
+        let py = index.py();
+        let np = py.import("numpy")?;
+        let positions = np
+            .call_method1("arange", (self.items.len(),))?
+            .call_method1("reshape", (PyTuple::new(py, &self.shape)?,))?;
+        let chosen = np.call_method1("asarray", (positions.get_item(index)?,))?;
+        let shape: Vec<usize> = chosen.getattr("shape")?.extract()?;
+        let flat: Vec<usize> = chosen
+            .call_method0("ravel")?
+            .call_method0("tolist")?
+            .extract()?;
+        Ok(Self {
+            items: flat.iter().map(|&k| self.items[k]).collect(),
+            shape,
+        })
+    }
+}
+
+/// What `X @ y` does with a `y` that is not of `X`'s type: a group acts on points
+/// (`X @ points` is `X.act(points)`, as in jaxlie); a cotangent group has no such action.
+pub trait MatmulOther {
+    /// `X @ other`.
+    ///
+    /// # Errors
+    ///
+    /// A `TypeError` unless the type acts on points.
+    fn matmul_other(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        let _ = py;
+        Err(PyTypeError::new_err(format!(
+            "@ composes two elements of one group, not with {}",
+            other.get_type().name()?
+        )))
     }
 }
 
@@ -280,8 +311,71 @@ macro_rules! group {
                     .zip(py, &other.0, ("self", "other"), |a, b| a.compose(b))
                     .map(Self)
             }
-            fn __matmul__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<Self> {
-                self.compose(py, other)
+            /// `X @ Y` composes; `X @ points` acts on points (the groups, as `act`).
+            fn __matmul__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+                match other.cast::<Self>() {
+                    Ok(o) => Ok(self
+                        .compose(py, o.borrow())?
+                        .into_pyobject(py)?
+                        .into_any()
+                        .unbind()),
+                    Err(_) => MatmulOther::matmul_other(self, py, other),
+                }
+            }
+            /// Exact equality of the stored numbers, element by element (broadcast): a bool for
+            /// one element, a bool array for a batch. Use `approx_equal`-style tolerances for
+            /// computed values.
+            fn __eq__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+                let Ok(o) = other.cast::<Self>() else {
+                    return Ok(py.NotImplemented());
+                };
+                let (a, b) = (self.as_array(py)?, o.borrow().as_array(py)?);
+                let same = a
+                    .rich_compare(&b, pyo3::basic::CompareOp::Eq)?
+                    .call_method1("all", (-1,))?;
+                Ok(
+                    if self.0.shape.is_empty() && o.borrow().0.shape.is_empty() {
+                        same.extract::<bool>()?
+                            .into_pyobject(py)?
+                            .to_owned()
+                            .into_any()
+                            .unbind()
+                    } else {
+                        same.unbind()
+                    },
+                )
+            }
+            fn __ne__(&self, py: Python<'_>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+                let eq = self.__eq__(py, other)?.into_bound(py);
+                if eq.is(py.NotImplemented().bind(py)) {
+                    return Ok(eq.unbind());
+                }
+                match eq.extract::<bool>() {
+                    Ok(b) if eq.is_instance_of::<pyo3::types::PyBool>() => {
+                        Ok((!b).into_pyobject(py)?.to_owned().into_any().unbind())
+                    }
+                    _ => Ok(py
+                        .import("numpy")?
+                        .call_method1("logical_not", (eq,))?
+                        .unbind()),
+                }
+            }
+            /// Pickling: `from_array` of the stored numbers.
+            fn __reduce__<'py>(
+                &self,
+                py: Python<'py>,
+            ) -> PyResult<(Bound<'py, PyAny>, (Array<'py>,))> {
+                Ok((
+                    py.get_type::<Self>().getattr("from_array")?,
+                    (self.as_array(py)?,),
+                ))
+            }
+            /// A copy is the same immutable value.
+            fn __copy__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
+                slf
+            }
+            fn __deepcopy__<'a>(slf: PyRef<'a, Self>, _memo: &Bound<'_, PyAny>) -> PyRef<'a, Self> {
+                slf
             }
             fn __mul__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<Self> {
                 self.compose(py, other)
@@ -301,12 +395,12 @@ macro_rules! group {
                 d.rows(py, &[<$g as Element>::DOF], |g, o| g.log(o))
             }
             /// `Ad_X`, shape `(..., DOF, DOF)`.
-            fn adjoint<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
+            fn adjoint_matrix<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
                 self.0.rows(py, &[n, n], |g, o| g.adjoint(o))
             }
             /// `Ad_X u`, broadcast.
-            fn adjoint_apply<'py>(
+            fn adjoint<'py>(
                 &self,
                 py: Python<'py>,
                 tangent: &Bound<'py, PyAny>,
@@ -318,7 +412,7 @@ macro_rules! group {
                     })
             }
             /// `Ad*_X = Ad_Xᵀ`, shape `(..., DOF, DOF)`.
-            fn coadjoint<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
+            fn coadjoint_matrix<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
                 self.0.rows(py, &[n, n], |g, o| {
                     g.adjoint(o);
@@ -330,7 +424,7 @@ macro_rules! group {
                 })
             }
             /// `Ad*_X P = Ad_Xᵀ P` of momenta or wrenches, broadcast.
-            fn coadjoint_apply<'py>(
+            fn coadjoint<'py>(
                 &self,
                 py: Python<'py>,
                 momentum: &Bound<'py, PyAny>,
@@ -343,13 +437,19 @@ macro_rules! group {
             }
             /// `ad_u`, shape `(..., DOF, DOF)`: `ad_u v = [u, v]`.
             #[staticmethod]
-            fn ad<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn ad_matrix<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
                 tangent_map(py, "tangent", tangent, n, &[n, n], <$g as Element>::ad)
             }
             /// `ad*_u = ad_uᵀ`, shape `(..., DOF, DOF)`.
             #[staticmethod]
-            fn coad<'py>(py: Python<'py>, tangent: &Bound<'py, PyAny>) -> PyResult<Array<'py>> {
+            fn coad_matrix<'py>(
+                py: Python<'py>,
+                tangent: &Bound<'py, PyAny>,
+            ) -> PyResult<Array<'py>> {
                 let n = <$g as Element>::DOF;
                 tangent_map(py, "tangent", tangent, n, &[n, n], |u, o| {
                     <$g as Element>::ad(u, o);
@@ -378,7 +478,7 @@ macro_rules! group {
             }
             /// `ad*_u P`, broadcast (Lie–Poisson: `Ṗ = ad*_U P + W`).
             #[staticmethod]
-            fn coad_apply<'py>(
+            fn coad<'py>(
                 py: Python<'py>,
                 tangent: &Bound<'py, PyAny>,
                 momentum: &Bound<'py, PyAny>,
@@ -470,6 +570,15 @@ macro_rules! jacobian_methods {
             fn as_matrix<'py>(&self, py: Python<'py>) -> PyResult<Array<'py>> {
                 let n = <$g as Acts>::MATRIX;
                 self.0.rows(py, &[n, n], |g, o| <$g as Acts>::matrix(g, o))
+            }
+        }
+        impl MatmulOther for $py {
+            fn matmul_other(
+                &self,
+                py: Python<'_>,
+                other: &Bound<'_, PyAny>,
+            ) -> PyResult<Py<PyAny>> {
+                Ok(self.act(py, other)?.into_any().unbind())
             }
         }
     };
@@ -606,8 +715,85 @@ fn rotation_translation<G: Element, R: Element, const T: usize>(
     })
 }
 
+/// `(ω, v)` joined into tangent coordinates `(..., 1 + N)` or `(..., 3 + N)`, rotation first:
+/// each read as floats with its trailing axis checked (`ω` of SE(2) is a scalar per element),
+/// the leading axes broadcast.
+fn join_coords<'py>(
+    py: Python<'py>,
+    omega: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+    omega_len: Option<usize>,
+    v_len: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let as_float = |x: &Bound<'py, PyAny>| np.call_method1("asarray", (x, "float64"));
+    let mut w = as_float(omega)?;
+    let v = as_float(v)?;
+    let trailing = |a: &Bound<'py, PyAny>| -> PyResult<Option<usize>> {
+        let shape: Vec<usize> = a.getattr("shape")?.extract()?;
+        Ok(shape.last().copied())
+    };
+    match omega_len {
+        Some(n) if trailing(&w)? != Some(n) => {
+            return Err(PyValueError::new_err(format!(
+                "omega: expected shape (..., {n}), got {}",
+                w.getattr("shape")?.repr()?
+            )));
+        }
+        Some(_) => {}
+        // a planar rate: one number per element
+        None => {
+            w = w.call_method1(
+                "__getitem__",
+                ((pyo3::types::PyEllipsis::get(py), py.None()),),
+            )?
+        }
+    }
+    if trailing(&v)? != Some(v_len) {
+        return Err(PyValueError::new_err(format!(
+            "v: expected shape (..., {v_len}), got {}",
+            v.getattr("shape")?.repr()?
+        )));
+    }
+    let lead = |a: &Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
+        a.getattr("shape")?
+            .call_method1("__getitem__", (PySlice::new(py, 0, -1, 1),))
+    };
+    let shape = np.call_method1("broadcast_shapes", (lead(&w)?, lead(&v)?))?;
+    let grow = |a: &Bound<'py, PyAny>, n: usize| -> PyResult<Bound<'py, PyAny>> {
+        let full = shape.call_method1("__add__", (PyTuple::new(py, [n])?,))?;
+        np.call_method1("broadcast_to", (a, full))
+    };
+    let n_w = omega_len.unwrap_or(1);
+    np.call_method1(
+        "concatenate",
+        (PyTuple::new(py, [grow(&w, n_w)?, grow(&v, v_len)?])?, -1),
+    )
+}
+
 #[pymethods]
 impl PySE2 {
+    /// `exp(u)` of `u = (ω, v₁, v₂)` given by its parts, with keywords so that the order is
+    /// never guessed: `omega` of shape `(...)`, `v` of shape `(..., 2)`, broadcast.
+    #[staticmethod]
+    #[pyo3(signature = (*, omega, v))]
+    fn exp_coords(
+        py: Python<'_>,
+        omega: &Bound<'_, PyAny>,
+        v: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let u = join_coords(py, omega, v, None, 2)?;
+        Batch::exp(py, &u).map(Self)
+    }
+    /// `log(Q)` as its parts `(ω, v)`: shapes `(...)` and `(..., 2)`.
+    fn log_coords<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let u = self.log(py)?.into_any();
+        let ellipsis = pyo3::types::PyEllipsis::get(py);
+        Ok((
+            u.get_item((ellipsis, 0))?,
+            u.get_item((ellipsis, PySlice::new(py, 1, 3, 1)))?,
+        ))
+    }
     /// Poses from rotations and translations `(..., 2)`, broadcast.
     #[staticmethod]
     fn from_rotation_translation(
@@ -676,11 +862,16 @@ impl PySO3 {
         let read = map(py, m.len(), |k| {
             let r = Matrix3::from_row_slice(&d[9 * k..9 * k + 9]);
             if normalize {
-                SO3::from_matrix_normalized(r)
+                SO3::from_matrix_normalized(r).map_err(|e| e.to_string())
             } else {
-                SO3::from_matrix(r)
+                SO3::from_matrix(r).map_err(|e| {
+                    format!(
+                        "{e}; pass normalize=True for the nearest rotation (scipy's \
+                         Rotation.from_matrix orthonormalises by default; here a matrix that is \
+                         not a rotation is refused unless asked)"
+                    )
+                })
             }
-            .map_err(|e| e.to_string())
         })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
     }
@@ -693,6 +884,28 @@ impl PySO3 {
 
 #[pymethods]
 impl PySE3 {
+    /// `exp(u)` of `u = (ω, v)` given by its parts, with keywords so that the order is never
+    /// guessed (jaxlie, manif, Sophus and Pinocchio store `(v, ω)`; Kirchhoff, as the paper,
+    /// `(ω, v)`): `omega` and `v` of shape `(..., 3)`, broadcast.
+    #[staticmethod]
+    #[pyo3(signature = (*, omega, v))]
+    fn exp_coords(
+        py: Python<'_>,
+        omega: &Bound<'_, PyAny>,
+        v: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let u = join_coords(py, omega, v, Some(3), 3)?;
+        Batch::exp(py, &u).map(Self)
+    }
+    /// `log(Q)` as its parts `(ω, v)`, each of shape `(..., 3)`.
+    fn log_coords<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let u = self.log(py)?.into_any();
+        let ellipsis = pyo3::types::PyEllipsis::get(py);
+        Ok((
+            u.get_item((ellipsis, PySlice::new(py, 0, 3, 1)))?,
+            u.get_item((ellipsis, PySlice::new(py, 3, 6, 1)))?,
+        ))
+    }
     /// Poses from rotations and translations `(..., 3)`, broadcast.
     #[staticmethod]
     fn from_rotation_translation(
@@ -732,6 +945,7 @@ impl PySE3 {
 
 macro_rules! cotangent_methods {
     ($py:ident, $gpy:ident, $g:ty, $n:literal) => {
+        impl MatmulOther for $py {}
         #[pymethods]
         impl $py {
             /// `(Q, P)` from group elements and momenta `(..., DOF / 2)`, broadcast.

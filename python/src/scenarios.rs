@@ -5,7 +5,7 @@
 use crate::batch::array;
 use kirchhoff_dynamics::closed_loop::IntegrationError;
 use kirchhoff_sim::config::{
-    AnyScenario, Manifest, SCENARIOS, Status, default_table, merge, scenario_of,
+    AnyScenario, ConfigError, Manifest, SCENARIOS, Status, default_table, merge, scenario_of,
 };
 use kirchhoff_sim::record::{Record, Summary};
 use kirchhoff_sim::report::RunReport;
@@ -15,6 +15,34 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use rayon::prelude::*;
 use std::ops::ControlFlow;
+
+/// A configuration argument as JSON text: a dict of the CLI's schema's keys (what
+/// `kirchhoff.default_config(name)` returns, or only the keys to change), checked by the
+/// package's `_json` (a `TypeError` for anything but a dict, a `ValueError` naming the key of a
+/// NaN or an infinity); or that dict's JSON text; `None` for the defaults.
+pub fn config_arg(config: Option<&Bound<'_, PyAny>>) -> PyResult<Option<String>> {
+    match config {
+        None => Ok(None),
+        Some(c) if c.is_none() => Ok(None),
+        Some(c) => match c.extract::<String>() {
+            Ok(text) => Ok(Some(text)),
+            Err(_) => c
+                .py()
+                .import("kirchhoff")?
+                .getattr("_json")?
+                .call1((c,))?
+                .extract(),
+        },
+    }
+}
+
+/// A configuration error as the package states it: the key and what is wrong with it.
+fn config_error(e: &ConfigError) -> PyErr {
+    match e {
+        ConfigError::Parse { message, .. } => PyValueError::new_err(format!("config: {message}")),
+        e => PyValueError::new_err(format!("config: {e}")),
+    }
+}
 
 /// A scenario from a JSON object in the CLI's TOML schema (`scenario` names it, by default
 /// `bluerov2-helix`; every other key is merged onto that scenario's defaults).
@@ -34,10 +62,9 @@ pub fn scenario_of_json(json: Option<&str>) -> PyResult<AnyScenario> {
             )));
         }
     };
-    let mut table =
-        default_table(&name).map_err(|e| PyValueError::new_err(format!("config: {e}")))?;
+    let mut table = default_table(&name).map_err(|e| config_error(&e))?;
     merge(&mut table, user);
-    scenario_of(&name, table).map_err(|e| PyValueError::new_err(format!("config: {e}")))
+    scenario_of(&name, table).map_err(|e| config_error(&e))
 }
 
 /// The scenarios' names and the groups their vehicles move on.
@@ -230,13 +257,20 @@ pub fn sweep_json<'py>(py: Python<'py>, spec_json: &str) -> PyResult<Bound<'py, 
     let mut rows: Vec<SweepRow> = crate::batch::reserved(spec.samples)?;
     crate::batch::reserved::<f64>(crate::batch::count(&[spec.samples], 2)?)?;
     crate::batch::interruptible(py, |stop| {
-        const BLOCK: usize = 64;
-        for start in (0..spec.samples).step_by(BLOCK) {
-            if stop.load(std::sync::atomic::Ordering::Relaxed) {
+        // a few samples per thread at a time, each starting only if Ctrl-C has not come: the
+        // call stops within about one sample's time (a 30 s horizon takes tens of ms)
+        let block = 4 * rayon::current_num_threads();
+        let stopped = || stop.load(std::sync::atomic::Ordering::Relaxed);
+        for start in (0..spec.samples).step_by(block) {
+            let end = (start + block).min(spec.samples);
+            let part: Vec<Option<SweepRow>> = (start..end)
+                .into_par_iter()
+                .map(|i| (!stopped()).then(|| spec.sample(i)))
+                .collect();
+            if part.iter().any(Option::is_none) {
                 return;
             }
-            let end = (start + BLOCK).min(spec.samples);
-            rows.par_extend((start..end).into_par_iter().map(|i| spec.sample(i)));
+            rows.extend(part.into_iter().flatten());
         }
     })?;
     let table = PyDict::new(py);

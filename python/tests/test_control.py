@@ -36,7 +36,7 @@ def test_lyapunov_decreases_at_the_rate_of_the_dissipation() -> None:
     d = k.helix(np.zeros(n))
     x = k.SE3Cotangent.from_parts(d.pose.rplus(rng.normal(size=(n, 6)) * 0.5), d.P_d + rng.normal(size=(n, 6)))
     u = tr.inertia.velocity(x.p())
-    pdot = k.SE3.coad_apply(u, x.p()) + tr.wrench(x, d.pose, d.P_d, d.W_d)
+    pdot = k.SE3.coad(u, x.p()) + tr.wrench(x, d.pose, d.P_d, d.W_d)
 
     def lyapunov_at(h: float) -> np.ndarray:
         moved = k.SE3Cotangent.from_parts(x.q().rplus(u * h), x.p() + pdot * h)
@@ -100,3 +100,39 @@ def test_figure_eight_and_allocation() -> None:
 def test_control_errors(call, message) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ValueError, match=message):
         call()
+
+
+def test_every_configuration_takes_a_dict() -> None:
+    """The classes and functions that take a scenario take it as a dict of the CLI's keys (or
+    only those to change); the errors name the key, not the file format."""
+    planar = {"scenario": "cybership2-figure-eight"}
+    realistic = k.default_config("bluerov2-realistic")
+    helix = {"helix": {"radius": 3.5}}
+    t = k.SE3Tracker.from_scenario(helix)
+    assert np.allclose(t.inertia.matrix(), k.SE3Tracker.from_scenario().inertia.matrix())
+    assert isinstance(k.SE2Tracker.from_scenario(planar), k.SE2Tracker)
+    assert k.Allocator(realistic).matrix().shape == (6, 8)
+    assert k.BatchEnv(2, realistic).reset().shape == (2, 12)
+    wide = k.helix(np.array([1.0]), helix)
+    narrow = k.helix(np.array([1.0]))
+    assert not np.allclose(wide.pose.translation(), narrow.pose.translation())
+    with pytest.raises(ValueError) as e:
+        k.SE3Tracker.from_scenario({"gains": {"k_rp": "x"}})
+    assert "gains.k_rp" in str(e.value) and "TOML" not in str(e.value)
+    with pytest.raises(ValueError, match="foo"):
+        k.Allocator({"scenario": "bluerov2-realistic", "foo": 1})
+    with pytest.raises(ValueError, match=r"config\['helix'\]\['radius'\]"):
+        k.BatchEnv(2, {"helix": {"radius": float("nan")}})
+    with pytest.raises(TypeError, match="expected a dict"):
+        k.SE2Tracker.from_scenario([1, 2])  # type: ignore[arg-type]
+
+
+def test_the_trackers_take_a_desired() -> None:
+    d = k.helix(np.linspace(0.0, 3.0, 4))
+    x = k.SE3Cotangent.from_parts(d.pose, d.P_d + 0.1)
+    tr = k.tracker()
+    assert np.array_equal(tr.wrench(x, d), tr.wrench(x, d.pose, d.P_d, d.W_d))
+    assert np.array_equal(tr.lyapunov(x, d), tr.lyapunov(x, d.pose, d.P_d))
+    assert np.array_equal(tr.dissipation(x, d), tr.dissipation(x, d.pose, d.P_d))
+    with pytest.raises(TypeError, match="Desired"):
+        tr.wrench(x, d, d.P_d)

@@ -57,9 +57,9 @@ def test_values_are_the_rust_crates_bit_for_bit(group: type, rust_values) -> Non
         "log": x.log(),
         "compose": (x @ y).as_array(),
         "inverse": x.inverse().as_array(),
-        "adjoint": x.adjoint().reshape(len(us), n * n),
-        "adjoint_apply": x.adjoint_apply(v),
-        "ad": group.ad(u).reshape(len(us), n * n),
+        "adjoint": x.adjoint_matrix().reshape(len(us), n * n),
+        "adjoint_apply": x.adjoint(v),
+        "ad": group.ad_matrix(u).reshape(len(us), n * n),
         "bracket": group.bracket(u, v),
         "left_jacobian": group.left_jacobian(u).reshape(len(us), n * n),
         "right_jacobian": group.right_jacobian(u).reshape(len(us), n * n),
@@ -79,12 +79,12 @@ def test_batched_equals_one_at_a_time(group: type) -> None:
     u = rng.normal(size=(3000, n))
     v = rng.normal(size=(3000, n))
     x, y = group.exp(u), group.exp(v)
-    xy, logs, ad = (x @ y).as_array(), x.log(), x.adjoint()
+    xy, logs, ad = (x @ y).as_array(), x.log(), x.adjoint_matrix()
     for i in [0, 1, 1234, 2999]:
         xi, yi = group.exp(u[i]), group.exp(v[i])
         assert np.array_equal(bits((xi @ yi).as_array()), bits(xy[i]))
         assert np.array_equal(bits(xi.log()), bits(logs[i]))
-        assert np.array_equal(bits(xi.adjoint()), bits(ad[i]))
+        assert np.array_equal(bits(xi.adjoint_matrix()), bits(ad[i]))
         assert np.array_equal(bits(x[i].as_array()), bits(xi.as_array()))
     # one against many, and (2, 1) against (3,)
     many = (x[0] @ y).as_array()
@@ -108,12 +108,12 @@ def test_group_axioms(group: type, data: st.DataObject) -> None:
     assert close(a @ a.inverse(), e)
     assert close(group.exp(a.log()), a)
     # Ad is a homomorphism, and Ad* its dual
-    assert np.allclose((a @ b).adjoint(), a.adjoint() @ b.adjoint(), atol=1e-8)
+    assert np.allclose((a @ b).adjoint_matrix(), a.adjoint_matrix() @ b.adjoint_matrix(), atol=1e-8)
     u, p = data.draw(tangent(n)), data.draw(tangent(n))
-    assert np.isclose(a.coadjoint_apply(p) @ u, p @ a.adjoint_apply(u), atol=1e-8)
-    assert np.allclose(a.coadjoint(), a.adjoint().T)
+    assert np.isclose(a.coadjoint(p) @ u, p @ a.adjoint(u), atol=1e-8)
+    assert np.allclose(a.coadjoint_matrix(), a.adjoint_matrix().T)
     # ad*_u P is the dual of the bracket
-    assert np.isclose(group.coad_apply(u, p) @ p, p @ group.bracket(u, p), atol=1e-8)
+    assert np.isclose(group.coad(u, p) @ p, p @ group.bracket(u, p), atol=1e-8)
 
 
 @pytest.mark.parametrize("group", GROUPS, ids=lambda g: g.__name__)
@@ -152,7 +152,7 @@ def test_constructors_and_conversions() -> None:
     assert np.array_equal(m.as_matrix(), s.as_matrix())
     # a matrix that drifted is refused, or projected when asked
     drifted = s.as_matrix()[0] + 1e-6
-    with pytest.raises(ValueError, match="not orthonormal"):
+    with pytest.raises(ValueError, match="not orthonormal.*normalize=True"):
         k.SO3.from_matrix(drifted)
     assert np.allclose(k.SO3.from_matrix(drifted, normalize=True).as_matrix(), s.as_matrix()[0], atol=1e-5)
     # SO(2), SE(2), SE(3) from parts and matrices
@@ -166,7 +166,12 @@ def test_constructors_and_conversions() -> None:
     x = k.SE3Cotangent.from_parts(t, rng.normal(size=6))
     assert np.array_equal(x.q().as_array(), t.as_array()) and x.p().shape == (50, 6)
     assert np.array_equal(k.SE3.from_array(t.as_array()).as_array(), t.as_array())
-    assert "SO3" in repr(r[0]) and "batch" in repr(r)
+    # numpy's style: the stored numbers, which evaluate back to the same elements exactly when
+    # small, numpy's summary when large
+    for g in (r[0], r[:3], t[:2], x[:2]):
+        back = eval(repr(g), {"SO3": k.SO3, "SE3": k.SE3, "SE3Cotangent": k.SE3Cotangent})
+        assert np.all(back == g)
+    assert repr(r).startswith("SO3.from_array([[") and "..." not in repr(r[:3]) and "..." in repr(k.SO3.identity(5000))
 
 
 @pytest.mark.parametrize(
@@ -199,7 +204,7 @@ def test_indexing_errors() -> None:
         x[4]
     with pytest.raises(TypeError, match="single element"):
         len(x[0])
-    with pytest.raises(TypeError, match="integer or a slice"):
+    with pytest.raises(IndexError, match="valid indices"):
         x["a"]
     assert x[-1].shape == () and x[::2].shape == (2,)
 
@@ -209,3 +214,72 @@ def test_exp_is_a_rotation_where_the_norm_of_its_vector_overflows() -> None:
     r = k.SO3.exp(np.array([big, big, 0.0])).as_matrix()
     assert np.all(np.isfinite(r))
     assert np.allclose(r @ r.T, np.eye(3), atol=1e-14)
+
+
+@pytest.mark.parametrize("group", [k.SO2, k.SE2, k.SO3, k.SE3])
+def test_equality_indexing_pickling_and_action_by_matmul(group) -> None:  # type: ignore[no-untyped-def]
+    """`==` is exact equality of the stored numbers (a bool for one element, an array for a
+    batch); a batch takes numpy's indices on its leading axes; pickling and copying keep the
+    value; `X @ points` acts on points."""
+    import copy
+    import pickle
+
+    rng = np.random.default_rng(7)
+    x = group.exp(rng.normal(size=(6, group.DOF)))
+    assert x[0] == x[0] and not (x[0] != x[0])
+    assert (x[0] == x[1]) is False
+    assert (x == x[2]).tolist() == [False, False, True, False, False, False]
+    assert (x != x[2]).tolist() == [True, True, False, True, True, True]
+    assert x.__eq__(3) is NotImplemented
+    mask = np.array([True, False, True, False, False, True])
+    assert np.array_equal(x[mask].as_array(), x.as_array()[mask])
+    assert np.array_equal(x[[4, 0, 4]].as_array(), x.as_array()[[4, 0, 4]])
+    grid = group.exp(rng.normal(size=(2, 3, group.DOF)))
+    assert grid[1, 2] == group.from_array(grid.as_array()[1, 2])
+    assert grid[:, 1].shape == (2,)
+    assert grid[grid.as_array()[..., 0] > 0].shape == ((grid.as_array()[..., 0] > 0).sum(),)
+    with pytest.raises(IndexError):
+        x[np.array([9])]
+    for y in (x, x[3], pickle.loads(pickle.dumps(x)), copy.deepcopy(x), copy.copy(x)):
+        assert np.all(pickle.loads(pickle.dumps(y)) == y)
+    n = x.act(np.ones(3 if group in (k.SO3, k.SE3) else 2)).shape[-1]
+    points = rng.normal(size=(6, n))
+    assert np.array_equal(x @ points, x.act(points))
+    assert group.identity(3).shape == (3,)
+    with pytest.raises(TypeError):
+        k.SE3Cotangent.identity() @ np.zeros(6)  # type: ignore[operator]
+
+
+def test_keyword_coordinates_name_the_tangent_order() -> None:
+    """`exp_coords(omega=, v=)` and `log_coords()` name the parts of `(ω, v)`, so that a user
+    of the `(v, ω)` order (jaxlie, manif, Sophus, Pinocchio) cannot swap them silently."""
+    rng = np.random.default_rng(3)
+    w, v = 0.5 * rng.normal(size=(5, 3)), rng.normal(size=(5, 3))
+    q = k.SE3.exp_coords(omega=w, v=v)
+    assert np.array_equal(q.as_array(), k.SE3.exp(np.concatenate([w, v], axis=-1)).as_array())
+    w2, v2 = q.log_coords()
+    assert np.allclose(w2, w, atol=1e-12) and np.allclose(v2, v, atol=1e-12)
+    # broadcast: one rotation rate against five velocities
+    assert k.SE3.exp_coords(omega=w[0], v=v).shape == (5,)
+    planar = k.SE2.exp_coords(omega=np.array([0.3, -1.0]), v=np.array([[1.0, 2.0], [0.0, 1.0]]))
+    assert np.array_equal(planar.as_array(), k.SE2.exp(np.array([[0.3, 1.0, 2.0], [-1.0, 0.0, 1.0]])).as_array())
+    t, u = planar.log_coords()
+    assert t.shape == (2,) and u.shape == (2, 2)
+    with pytest.raises(ValueError, match=r"omega: expected shape \(\.\.\., 3\)"):
+        k.SE3.exp_coords(omega=np.zeros(2), v=np.zeros(3))
+    with pytest.raises(TypeError):
+        k.SE3.exp_coords(np.zeros(3), np.zeros(3))  # type: ignore[misc]
+
+
+def test_jaxlie_names_are_aliases() -> None:
+    assert k.SE3.from_rotation_and_translation(k.SO3.identity(), np.zeros(3)) == k.SE3.identity()
+    assert k.SE2.from_rotation_and_translation(k.SO2.identity(), np.zeros(2)) == k.SE2.identity()
+    assert k.SO3.sample_uniform(3, rng=0).shape == (3,)
+
+
+def test_a_real_base_class() -> None:
+    for g in (k.SO2, k.SE2, k.SO3, k.SE3):
+        assert isinstance(g.identity(), k.LieGroup) and isinstance(g.identity(), k.MatrixLieGroup)
+    for c in (k.SO2Cotangent, k.SE2Cotangent, k.SO3Cotangent, k.SE3Cotangent):
+        assert isinstance(c.identity(), k.LieGroup) and not isinstance(c.identity(), k.MatrixLieGroup)
+    assert not isinstance(np.eye(3), k.LieGroup)

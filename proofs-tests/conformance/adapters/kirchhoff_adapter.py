@@ -49,10 +49,10 @@ def functions():
             (name, "compose"): lambda x, y, el=el: (el(x) @ el(y)).as_array().tolist(),
             (name, "inverse"): lambda x, el=el: el(x).inverse().as_array().tolist(),
             (name, "act"): lambda x, point, el=el: el(x).act(point).tolist(),
-            (name, "adjoint"): lambda x, el=el: el(x).adjoint().reshape(-1).tolist(),
-            (name, "coadjoint"): lambda x, el=el: el(x).coadjoint().reshape(-1).tolist(),
-            (name, "ad"): lambda u, cls=cls: cls.ad(u).reshape(-1).tolist(),
-            (name, "coad"): lambda u, cls=cls: cls.coad(u).reshape(-1).tolist(),
+            (name, "adjoint"): lambda x, el=el: el(x).adjoint_matrix().reshape(-1).tolist(),
+            (name, "coadjoint"): lambda x, el=el: el(x).coadjoint_matrix().reshape(-1).tolist(),
+            (name, "ad"): lambda u, cls=cls: cls.ad_matrix(u).reshape(-1).tolist(),
+            (name, "coad"): lambda u, cls=cls: cls.coad_matrix(u).reshape(-1).tolist(),
             (name, "bracket"): lambda u, v, cls=cls: cls.bracket(u, v).tolist(),
         })
         for j in ("left_jacobian", "right_jacobian", "left_jacobian_inverse", "right_jacobian_inverse"):
@@ -69,10 +69,10 @@ def functions():
             (c, "log"): lambda x, el=el: el(x).log().tolist(),
             (c, "compose"): lambda x, y, el=el: (el(x) @ el(y)).as_array().tolist(),
             (c, "inverse"): lambda x, el=el: el(x).inverse().as_array().tolist(),
-            (c, "adjoint"): lambda x, el=el: el(x).adjoint().reshape(-1).tolist(),
-            (c, "coadjoint"): lambda x, el=el: el(x).coadjoint().reshape(-1).tolist(),
-            (c, "ad"): lambda u, cls=cls: cls.ad(u).reshape(-1).tolist(),
-            (c, "coad"): lambda u, cls=cls: cls.coad(u).reshape(-1).tolist(),
+            (c, "adjoint"): lambda x, el=el: el(x).adjoint_matrix().reshape(-1).tolist(),
+            (c, "coadjoint"): lambda x, el=el: el(x).coadjoint_matrix().reshape(-1).tolist(),
+            (c, "ad"): lambda u, cls=cls: cls.ad_matrix(u).reshape(-1).tolist(),
+            (c, "coad"): lambda u, cls=cls: cls.coad_matrix(u).reshape(-1).tolist(),
             (c, "bracket"): lambda u, v, cls=cls: cls.bracket(u, v).tolist(),
         })
     f.update(trackers())
