@@ -1,6 +1,6 @@
 """Speed of the Python package against its peers, measured side by side in one run.
 
-    RAYON_NUM_THREADS=1 python python/benchmarks/bench.py [--n 1000000] [--rust]
+    RAYON_NUM_THREADS=1 python python/benchmarks/bench.py [--n 10000 1000000] [--rust]
 
 Best of 5 per entry, in ns per element on arrays of N elements (float64). Peers: scipy's
 ``Rotation`` and jaxlie (jit, CPU, float64), when installed. With ``--rust``, the Rust lanes
@@ -38,29 +38,156 @@ def best(f: Callable[[], Any], repeat: int = 5) -> float:
     return min(times)
 
 
-def row(name: str, n: int, ours: float, peers: dict[str, float | None]) -> None:
-    per = lambda s: f"{s / n * 1e9:9.1f}"  # noqa: E731
-    cells = "".join(f" {per(v) if v is not None else '        -'} |" for v in peers.values())
+def ratio_cell(ours: float, peers: dict[str, float | None]) -> str:
     best_peer = min((v for v in peers.values() if v is not None), default=None)
-    ratio = f"{ours / best_peer:6.2f}" if best_peer else "     -"
-    print(f"| {name:<22} | {per(ours)} |{cells} {ratio} |")
+    return f"{ours / best_peer:.2f}" if best_peer else "-"
+
+
+def operations(n: int, rng: np.random.Generator, Rotation: Any, RigidTransform: Any, jax: Any, jaxlie: Any) -> dict[str, dict[str, Callable[[], Any] | None]]:
+    """Each batched group operation of N elements, as ``{name: {implementation: call}}``, on
+    the same inputs for every implementation (``None`` where the peer has no such operation)."""
+    w = rng.normal(size=(n, 3))
+    xi = rng.normal(size=(n, 6))
+    pts = rng.normal(size=(n, 3))
+    angles = rng.uniform(-3.0, 3.0, size=(n, 3)) * np.array([1.0, 0.5, 1.0])
+    r, s = k.SO3.exp(w), k.SO3.exp(w[::-1].copy())
+    q, m = r.as_quat(), r.as_matrix()
+    pose, pose2 = k.SE3.exp(xi), k.SE3.exp(xi[::-1].copy())
+    ops: dict[str, dict[str, Callable[[], Any] | None]] = {
+        "SO3 exp": {"kirchhoff": lambda: k.SO3.exp(w)},
+        "SO3 log": {"kirchhoff": lambda: r.log()},
+        "SO3 compose": {"kirchhoff": lambda: r @ s},
+        "SO3 act": {"kirchhoff": lambda: r.act(pts)},
+        "SO3 inverse": {"kirchhoff": lambda: r.inverse()},
+        "SO3 from_quat": {"kirchhoff": lambda: k.SO3.from_quat(q)},
+        "SO3 as_quat": {"kirchhoff": lambda: r.as_quat()},
+        "SO3 from_matrix": {"kirchhoff": lambda: k.SO3.from_matrix(m)},
+        "SO3 as_matrix": {"kirchhoff": lambda: r.as_matrix()},
+        "SO3 from_rotvec": {"kirchhoff": lambda: k.SO3.from_rotvec(w)},
+        "SO3 as_rotvec": {"kirchhoff": lambda: r.as_rotvec()},
+        "SO3 from_euler xyz": {"kirchhoff": lambda: k.SO3.from_euler("xyz", angles)},
+        "SO3 as_euler xyz": {"kirchhoff": lambda: r.as_euler("xyz")},
+        "SE3 exp": {"kirchhoff": lambda: k.SE3.exp(xi)},
+        "SE3 log": {"kirchhoff": lambda: pose.log()},
+        "SE3 compose": {"kirchhoff": lambda: pose @ pose2},
+    }
+    if Rotation is not None:
+        sr, ss = Rotation.from_rotvec(w), Rotation.from_rotvec(w[::-1].copy())
+        calls = {
+            "SO3 exp": lambda: Rotation.from_rotvec(w),
+            "SO3 log": lambda: sr.as_rotvec(),
+            "SO3 compose": lambda: sr * ss,
+            "SO3 act": lambda: sr.apply(pts),
+            "SO3 inverse": lambda: sr.inv(),
+            "SO3 from_quat": lambda: Rotation.from_quat(q),
+            "SO3 as_quat": lambda: sr.as_quat(),
+            "SO3 from_matrix": lambda: Rotation.from_matrix(m),
+            "SO3 as_matrix": lambda: sr.as_matrix(),
+            "SO3 from_rotvec": lambda: Rotation.from_rotvec(w),
+            "SO3 as_rotvec": lambda: sr.as_rotvec(),
+            "SO3 from_euler xyz": lambda: Rotation.from_euler("xyz", angles),
+            "SO3 as_euler xyz": lambda: sr.as_euler("xyz"),
+        }
+        if RigidTransform is not None:
+            # scipy's exponential coordinates are rotation first, as Kirchhoff's
+            st, st2 = RigidTransform.from_exp_coords(xi), RigidTransform.from_exp_coords(xi[::-1].copy())
+            calls["SE3 exp"] = lambda: RigidTransform.from_exp_coords(xi)
+            calls["SE3 log"] = lambda: st.as_exp_coords()
+            calls["SE3 compose"] = lambda: st * st2
+        for name in ops:
+            ops[name]["scipy"] = calls.get(name)
+    if jax is not None:
+        jnp = jax.numpy
+        jw, jpts, jq, jm, ja = (jnp.asarray(a) for a in (w, pts, q, m, angles))
+        # jaxlie's tangent is (v, ω): the same inputs, reordered
+        jxi = jnp.asarray(np.concatenate([xi[:, 3:], xi[:, :3]], axis=1))
+        exp3 = jax.jit(jax.vmap(jaxlie.SO3.exp))
+        exp6 = jax.jit(jax.vmap(jaxlie.SE3.exp))
+        jr, js = exp3(jw), exp3(jw[::-1])
+        jp, jp2 = exp6(jxi), exp6(jxi[::-1])
+        v = lambda f: jax.jit(jax.vmap(f))  # noqa: E731
+        log, mul, act, inv = v(lambda x: x.log()), v(lambda x, y: x @ y), v(lambda x, p: x @ p), v(lambda x: x.inverse())
+        fq, aq = v(jaxlie.SO3.from_quaternion_xyzw), v(lambda x: x.as_quaternion_xyzw())
+        fm, am = v(jaxlie.SO3.from_matrix), v(lambda x: x.as_matrix())
+        # jaxlie's roll, pitch, yaw is R_z(yaw) R_y(pitch) R_x(roll): scipy's extrinsic "xyz"
+        fe = v(lambda a: jaxlie.SO3.from_rpy_radians(a[0], a[1], a[2]))
+        ae = v(lambda x: jnp.stack(tuple(x.as_rpy_radians())))
+        b = jax.block_until_ready
+        calls = {
+            "SO3 exp": lambda: b(exp3(jw).wxyz),
+            "SO3 log": lambda: b(log(jr)),
+            "SO3 compose": lambda: b(mul(jr, js).wxyz),
+            "SO3 act": lambda: b(act(jr, jpts)),
+            "SO3 inverse": lambda: b(inv(jr).wxyz),
+            "SO3 from_quat": lambda: b(fq(jq).wxyz),
+            "SO3 as_quat": lambda: b(aq(jr)),
+            "SO3 from_matrix": lambda: b(fm(jm).wxyz),
+            "SO3 as_matrix": lambda: b(am(jr)),
+            "SO3 from_rotvec": lambda: b(exp3(jw).wxyz),
+            "SO3 as_rotvec": lambda: b(log(jr)),
+            "SO3 from_euler xyz": lambda: b(fe(ja).wxyz),
+            "SO3 as_euler xyz": lambda: b(ae(jr)),
+            "SE3 exp": lambda: b(exp6(jxi).wxyz_xyz),
+            "SE3 log": lambda: b(log(jp)),
+            "SE3 compose": lambda: b(mul(jp, jp2).wxyz_xyz),
+        }
+        for name in ops:
+            ops[name]["jaxlie"] = calls.get(name)
+    return ops
+
+
+def groups_table(n: int, rng: np.random.Generator, *peers: Any) -> None:
+    """The batched group operations on N elements, ns per element, best of 5."""
+    ops = operations(n, rng, *peers)
+    names = [p for p in ("scipy", "jaxlie") if any(p in o for o in ops.values())]
+    threads = os.environ.get("RAYON_NUM_THREADS", "all")
+    print(f"\nN = {n}, threads = {threads}, ns per element, best of 5\n")
+    print(f"| operation | kirchhoff |{''.join(f' {p} |' for p in names)} ratio to the best peer |")
+    print(f"| --- | ---: |{' ---: |' * len(names)} ---: |")
+    for name, calls in ops.items():
+        t = {impl: (best(f) if f is not None else None) for impl, f in calls.items()}
+        ours = t.pop("kirchhoff")
+        assert ours is not None
+        cells = "".join(f" {t[p] / n * 1e9:.1f} |" if t.get(p) is not None else " - |" for p in names)
+        print(f"| {name} | {ours / n * 1e9:.1f} |{cells} {ratio_cell(ours, t)} |", flush=True)
+
+
+def single_calls(rng: np.random.Generator, *peers: Any) -> None:
+    """The cost of one call on one element (the call overhead), ns per call, best of 3 runs of
+    2000 calls."""
+    ops = operations(1, rng, *peers)
+    names = [p for p in ("scipy", "jaxlie") if any(p in o for o in ops.values())]
+    reps = 2000
+    print("\none element per call, ns per call, best of 3\n")
+    print(f"| operation | kirchhoff |{''.join(f' {p} |' for p in names)} ratio to the best peer |")
+    print(f"| --- | ---: |{' ---: |' * len(names)} ---: |")
+    for name, calls in ops.items():
+        t = {}
+        for impl, f in calls.items():
+            t[impl] = best(lambda f=f: [f() for _ in range(reps)], repeat=3) / reps if f is not None else None
+        ours = t.pop("kirchhoff")
+        assert ours is not None
+        cells = "".join(f" {t[p] * 1e9:.0f} |" if t.get(p) is not None else " - |" for p in names)
+        print(f"| {name} | {ours * 1e9:.0f} |{cells} {ratio_cell(ours, t)} |", flush=True)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--n", type=int, default=1_000_000)
+    ap.add_argument("--n", type=int, nargs="+", default=[10_000, 1_000_000], help="batch sizes")
     ap.add_argument("--rust", action="store_true", help="also run the Rust lanes benchmark")
     a = ap.parse_args()
-    n = a.n
+    sizes = a.n
     rng = np.random.default_rng(0)
-    w = rng.normal(size=(n, 3))
-    xi = rng.normal(size=(n, 6))
-    pts = rng.normal(size=(n, 3))
 
     try:
         from scipy.spatial.transform import Rotation
     except ImportError:
         Rotation = None  # type: ignore[assignment,misc]
+    try:
+        from scipy.spatial.transform import RigidTransform
+    except ImportError:
+        RigidTransform = None  # type: ignore[assignment,misc]
+    jaxlie: Any = None
     try:
         import jax
 
@@ -70,63 +197,11 @@ def main() -> None:
     except ImportError:
         jax = None  # type: ignore[assignment]
 
-    r, s = k.SO3.exp(w), k.SO3.exp(w[::-1].copy())
-    pose, pose2 = k.SE3.exp(xi), k.SE3.exp(xi[::-1].copy())
-    peers: dict[str, dict[str, float | None]] = {}
-    if Rotation is not None:
-        sr, ss = Rotation.from_rotvec(w), Rotation.from_rotvec(w[::-1].copy())
-        peers["scipy"] = {
-            "SO3 exp": best(lambda: Rotation.from_rotvec(w)),
-            "SO3 log": best(lambda: sr.as_rotvec()),
-            "SO3 compose": best(lambda: sr * ss),
-            "SO3 act": best(lambda: sr.apply(pts)),
-            "SE3 exp": None,
-            "SE3 compose": None,
-        }
-    if jax is not None:
-        jw, jxi, jpts = jax.numpy.asarray(w), jax.numpy.asarray(xi), jax.numpy.asarray(pts)
-        exp3 = jax.jit(jax.vmap(jaxlie.SO3.exp))
-        exp6 = jax.jit(jax.vmap(jaxlie.SE3.exp))
-        jr, js = exp3(jw), exp3(jw[::-1])
-        jp, jq = exp6(jxi), exp6(jxi[::-1])
-        log3 = jax.jit(jax.vmap(lambda x: x.log()))
-        mul3 = jax.jit(jax.vmap(lambda x, y: x @ y))
-        act3 = jax.jit(jax.vmap(lambda x, p: x @ p))
-        mul6 = jax.jit(jax.vmap(lambda x, y: x @ y))
-        block = lambda x: jax.block_until_ready(x)  # noqa: E731
-        peers["jaxlie"] = {
-            "SO3 exp": best(lambda: block(exp3(jw))),
-            "SO3 log": best(lambda: block(log3(jr))),
-            "SO3 compose": best(lambda: block(mul3(jr, js).wxyz)),
-            "SO3 act": best(lambda: block(act3(jr, jpts))),
-            "SE3 exp": best(lambda: block(exp6(jxi).wxyz_xyz)),
-            "SE3 compose": best(lambda: block(mul6(jp, jq).wxyz_xyz)),
-        }
-    ours = {
-        "SO3 exp": best(lambda: k.SO3.exp(w)),
-        "SO3 log": best(lambda: r.log()),
-        "SO3 compose": best(lambda: r @ s),
-        "SO3 act": best(lambda: r.act(pts)),
-        "SE3 exp": best(lambda: k.SE3.exp(xi)),
-        "SE3 compose": best(lambda: pose @ pose2),
-    }
-    threads = os.environ.get("RAYON_NUM_THREADS", "all")
-    names = list(peers)
-    print(f"N = {n}, threads = {threads}, ns per element, best of 5\n")
-    print(f"| operation              | kirchhoff |{''.join(f' {p:>8} |' for p in names)} ratio to the best peer |")
-    print(f"| --- | ---: |{' ---: |' * len(names)} ---: |")
-    for op, t in ours.items():
-        row(op, n, t, {p: peers[p][op] for p in names})
+    for n_ops in sizes:
+        groups_table(n_ops, rng, Rotation, RigidTransform, jax, jaxlie)
+    single_calls(rng, Rotation, RigidTransform, jax, jaxlie)
 
-    # the call overhead: one element per call
-    one = w[0]
-    reps = 20000
-    t = best(lambda: [k.SO3.exp(one) for _ in range(reps)], repeat=3)
-    r0 = r[0]
-    t_log = best(lambda: [r0.log() for _ in range(reps)], repeat=3)
-    t_mul = best(lambda: [r0 @ r0 for _ in range(reps)], repeat=3)
-    print(f"\nper call, one element: SO3.exp {t / reps * 1e9:.0f} ns, X.log() {t_log / reps * 1e9:.0f} ns, X @ X {t_mul / reps * 1e9:.0f} ns")
-
+    n = sizes[-1]
     # the batched controller (generated: the scalar function, the default, and lanes of 4) on N
     # states, the constants given once
     tr = k.tracker()

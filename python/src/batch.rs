@@ -197,9 +197,12 @@ impl<'py> Input<'py> {
                     .map_or_else(|_| "?".into(), |n| n.to_string())
             ))
         };
-        // numpy would drop an imaginary part with only a warning
+        // numpy would drop an imaginary part with only a warning (an f64 array, the common
+        // case, is told apart first without asking numpy: the call overhead of one element)
         let np = x.py().import("numpy")?;
-        let kind: String = if let Ok(a) = x.cast::<numpy::PyUntypedArray>() {
+        let kind: String = if x.cast::<numpy::PyArrayDyn<f64>>().is_ok() {
+            "f".into()
+        } else if let Ok(a) = x.cast::<numpy::PyUntypedArray>() {
             a.dtype().getattr("kind")?.extract()?
         } else if x.is_instance_of::<pyo3::types::PyComplex>() {
             "c".into()
