@@ -47,6 +47,7 @@ pub mod convert;
 pub mod cotangent;
 pub mod dual;
 pub mod error;
+pub mod euler;
 pub mod group;
 pub mod lanes;
 pub mod scalar;
@@ -69,6 +70,7 @@ pub use cotangent::{
 };
 pub use dual::Dual;
 pub use error::LieError;
+pub use euler::{EulerSequence, EulerSequenceError};
 pub use group::{LieGroup, LieJacobians, Renormalize};
 pub use lanes::{Lanes, Pack};
 pub use nalgebra;

@@ -30,19 +30,6 @@ def _sequence(seq: str) -> tuple[list[int], bool]:
     return [_AXIS[c.lower()] for c in seq], intrinsic
 
 
-def _about(axis: int, angle: np.ndarray) -> np.ndarray:
-    """The rotation matrices by ``angle`` about a coordinate axis, ``(..., 3, 3)``."""
-    c, s = np.cos(angle), np.sin(angle)
-    m = np.zeros(angle.shape + (3, 3))
-    i, j = (axis + 1) % 3, (axis + 2) % 3
-    m[..., axis, axis] = 1.0
-    m[..., i, i] = c
-    m[..., j, j] = c
-    m[..., j, i] = s
-    m[..., i, j] = -s
-    return m
-
-
 def from_euler(seq: str, angles: Any, degrees: bool = False) -> Any:
     """Rotations from Euler angles, as ``scipy``'s ``Rotation.from_euler``: ``seq`` of one to
     three axes, lower case for rotations about the fixed frame's axes (extrinsic), upper case
@@ -65,17 +52,14 @@ def from_euler(seq: str, angles: Any, degrees: bool = False) -> Any:
         a = a[..., None]
     if a.ndim == 0 or a.shape[-1] != len(axes):
         raise ValueError(f"angles: expected shape (..., {len(axes)}) for {seq!r}, got {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError("angles: not finite")
     if degrees:
         a = np.deg2rad(a)
-    m = np.broadcast_to(np.eye(3), a.shape[:-1] + (3, 3))
-    for n, axis in enumerate(axes):
-        e = _about(axis, a[..., n])
-        # intrinsic: each rotation about the axis as already turned, R = E₁ E₂ E₃; extrinsic:
-        # about the fixed axes, R = E₃ E₂ E₁
-        m = m @ e if intrinsic else e @ m
-    return _k.SO3.from_matrix(m, normalize=True)
+    # one or two axes: padded to three with a zero angle about an axis that differs from the
+    # last (kirchhoff_lie's EulerSequence has three)
+    while len(axes) < 3:
+        axes.append(3 - axes[-1] - axes[-2] if len(axes) == 2 else (axes[-1] + 1) % 3)
+        a = np.concatenate([a, np.zeros(a.shape[:-1] + (1,))], axis=-1)
+    return _k.SO3._from_euler(axes, intrinsic, a)
 
 
 def as_euler(self: Any, seq: str, degrees: bool = False) -> np.ndarray:
@@ -92,56 +76,18 @@ def as_euler(self: Any, seq: str, degrees: bool = False) -> np.ndarray:
     axes, intrinsic = _sequence(seq)
     if len(axes) != 3:
         raise ValueError(f"seq: as_euler takes three axes, got {seq!r}")
-    if intrinsic:
-        axes = axes[::-1]
-    i, j, k = axes
-    symmetric = i == k
-    if symmetric:
-        k = 3 - i - j
-    sign = (i - j) * (j - k) * (k - i) // 2
-    q = _as_quat(self)
-    w, qi, qj, qk = q[..., 3], q[..., i], q[..., j], sign * q[..., k]
-    if symmetric:
-        a, b, c, d = w, qi, qj, qk
-    else:
-        a, b, c, d = w - qj, qi + qk, qj + w, qk - qi
-    middle = 2.0 * np.arctan2(np.hypot(c, d), np.hypot(a, b))
-    half_sum = np.arctan2(b, a)
-    half_diff = np.arctan2(d, c)
-    eps = 1e-7
-    at_zero = np.abs(middle) <= eps
-    at_pi = np.abs(middle - np.pi) <= eps
-    first = half_sum - half_diff
-    third = half_sum + half_diff
-    locked = at_zero | at_pi
-    if np.any(locked):
+    # kirchhoff_lie::SO3::to_euler: Bernardes and Viollet's quaternion form, every angle
+    # from an atan2; the flag says whether any element is at gimbal lock
+    out, locked = self._as_euler(axes, intrinsic)
+    if locked:
         warnings.warn(
             "Gimbal lock detected. Setting third angle to zero since it is not possible to "
             "uniquely determine all angles.",
             UserWarning,
             stacklevel=2,
         )
-        # the angle that is left: the sum at zero, the difference at π (which the extrinsic
-        # first angle turns the other way)
-        lone = np.where(at_zero, 2.0 * half_sum, (1.0 if intrinsic else -1.0) * 2.0 * half_diff)
-        if intrinsic:
-            # the third intrinsic angle is the first extrinsic one
-            first = np.where(locked, 0.0, first)
-            third = np.where(locked, lone, third)
-        else:
-            first = np.where(locked, lone, first)
-            third = np.where(locked, 0.0, third)
-    if not symmetric:
-        third = third * sign
-        middle = middle - np.pi / 2
-    # the outer angles into [-π, π] (π stays π); the middle one is in its range already
-    def wrap(x: np.ndarray) -> np.ndarray:
-        return np.where(x > np.pi, x - 2 * np.pi, np.where(x < -np.pi, x + 2 * np.pi, x))
-
-    out = np.stack([wrap(first), middle, wrap(third)], axis=-1)
-    if intrinsic:
-        out = out[..., ::-1]
-    return np.rad2deg(out) if degrees else out
+    angles: np.ndarray = np.rad2deg(out) if degrees else out
+    return angles
 
 
 def random(num: int | None = None, rng: Any = None) -> Any:

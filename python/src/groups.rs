@@ -4,7 +4,9 @@
 use crate::batch::{Broadcast, Input, array, bad, check_finite, fill, map};
 use crate::element::{Acts, Element, Jacobian, Jacobians};
 use kirchhoff_lie::nalgebra::{Matrix3, Matrix4, Quaternion, Vector2, Vector3};
-use kirchhoff_lie::{SE2, SE2Cotangent, SE3, SE3Cotangent, SO2, SO2Cotangent, SO3, SO3Cotangent};
+use kirchhoff_lie::{
+    EulerSequence, SE2, SE2Cotangent, SE3, SE3Cotangent, SO2, SO2Cotangent, SO3, SO3Cotangent,
+};
 use numpy::PyArrayDyn;
 use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -874,6 +876,50 @@ impl PySO3 {
             }
         })?;
         Batch::collect(read, "matrix", &m.shape).map(Self)
+    }
+    /// The rotations of Euler angles `(..., 3)` (radians, finite) about `axes` (each 0, 1 or
+    /// 2), intrinsic or extrinsic: `kirchhoff_lie::SO3::from_euler`. The package's
+    /// `SO3.from_euler(seq, angles, degrees)` reads scipy's sequence text and calls this.
+    #[staticmethod]
+    fn _from_euler(
+        py: Python<'_>,
+        axes: [usize; 3],
+        intrinsic: bool,
+        angles: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let seq = EulerSequence::new(axes, intrinsic)
+            .map_err(|e| PyValueError::new_err(format!("seq: {e}")))?;
+        let a = Input::read("angles", angles, &[3])?;
+        a.finite(3)?;
+        let d = a.data();
+        let items = map(py, a.len(), |k| {
+            SO3::from_euler(seq, [d[3 * k], d[3 * k + 1], d[3 * k + 2]])
+        })?;
+        Ok(Self(Batch {
+            items,
+            shape: a.shape.clone(),
+        }))
+    }
+    /// The Euler angles `(..., 3)` of the rotations about `axes`, intrinsic or extrinsic, and
+    /// whether any is at gimbal lock: `kirchhoff_lie::SO3::to_euler` (the package's
+    /// `as_euler` warns on the flag, as scipy does).
+    fn _as_euler<'py>(
+        &self,
+        py: Python<'py>,
+        axes: [usize; 3],
+        intrinsic: bool,
+    ) -> PyResult<(Array<'py>, bool)> {
+        let seq = EulerSequence::new(axes, intrinsic)
+            .map_err(|e| PyValueError::new_err(format!("seq: {e}")))?;
+        let locked = std::sync::atomic::AtomicBool::new(false);
+        let out = self.0.rows(py, &[3], |g, o| {
+            let (angles, lock) = g.to_euler(seq);
+            if lock {
+                locked.store(true, std::sync::atomic::Ordering::Relaxed);
+            }
+            o.copy_from_slice(&angles);
+        })?;
+        Ok((out, locked.into_inner()))
     }
     /// Rotations by rotation vectors (`exp`), as scipy's `from_rotvec`.
     #[staticmethod]
