@@ -223,7 +223,7 @@ impl<S: Real> SO3<S> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::LieGroup;
+    use crate::group::LieGroup;
 
     const SEQUENCES: [&str; 24] = [
         "xyz", "xzy", "yxz", "yzx", "zxy", "zyx", "xyx", "xzx", "yxy", "yzy", "zxz", "zyz", "XYZ",
