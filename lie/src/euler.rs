@@ -277,7 +277,8 @@ mod tests {
             let (angles, locked) = r.to_euler(seq);
             assert!(locked && angles[2] == 0.0, "{text}: {angles:?}");
             let again = SO3::from_euler(seq, angles);
-            assert!((again.matrix() - r.matrix()).abs().max() < 1e-7, "{text}");
+            // (the lock is exact here, so the lone angle carries the whole rotation, to rounding)
+            assert!((again.matrix() - r.matrix()).abs().max() < 1e-14, "{text}");
         }
     }
 
