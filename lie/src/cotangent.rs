@@ -19,15 +19,28 @@
 //! (`exp`: the one-parameter subgroup solves `Ṗ = ad*_ξ P + η`, `P(0) = 0`, so
 //! `P(1) = ∫₀¹ exp(s ad_ξ)ᵀ ds η = J_l(ξ)ᵀ η`.) The right-invariant error of the paper,
 //! `(Q, P)(Q_d, P_d)⁻¹` (`eq:err_def`), is [`Cotangent::right_error`].
+//!
+//! Its Jacobians, for every `G` with [`JacobianDerivative`] (`docs/math.md`, "The cotangent
+//! group's Jacobians"), are block lower triangular:
+//!
+//! ```text
+//! J_l(ξ, η) = [[J_l(ξ), 0], [X, J_r(ξ)ᵀ]],   X δ = C_{J_r(ξ)ᵀ η} J_l(ξ) δ - (DJ_l(-ξ)[δ])ᵀ η
+//! J_r(ξ, η) = J_l(-ξ, -η)
+//! J_l⁻¹     = [[J_l(ξ)⁻¹, 0], [-J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹, J_r(ξ)⁻ᵀ]]
+//! ```
+//!
+//! with `C_P ξ = ad*_ξ P`: from `exp(u + δ) = exp(u) exp(J_r(u) δ)` to first order, using
+//! `(Q, P)(exp a, b) = (Q exp a, P + ad*_a P + b)` for small `(a, b)`.
 
 use crate::algebra::{Momentum, Twist};
-use crate::group::{LieGroup, LieJacobians};
+use crate::group::{JacobianDerivative, LieGroup, LieJacobians};
 use crate::scalar::Real;
 use crate::se2::SE2;
 use crate::se3::SE3;
 use crate::so2::SO2;
 use crate::so3::SO3;
 use nalgebra::{SMatrix, SVector};
+use num_traits::{One, Zero};
 
 /// An element `(Q, P)` of `G ⋉ g*` for an `N`-dimensional group `G`. It is a Lie group of
 /// dimension `2N` (`LieGroup<2N>`, for `N` from 1 to 16, [`TwiceDim`]): its dimension is never
@@ -194,5 +207,70 @@ where
         let xi = self.q.log();
         let eta: SVector<G::Scalar, N> = G::left_jacobian_inverse(&xi).tr_mul(&self.p.0);
         Self::join(&xi, &Momentum(eta))
+    }
+}
+
+/// The lower-left block `X` of the left Jacobian (the module's documentation).
+fn cotangent_coupling<G, const N: usize>(
+    xi: &Twist<G::Scalar, N>,
+    eta: &Momentum<G::Scalar, N>,
+    jl: &SMatrix<G::Scalar, N, N>,
+) -> SMatrix<G::Scalar, N, N>
+where
+    G: JacobianDerivative<N>,
+    G::Scalar: Real,
+{
+    let p = Momentum(G::right_jacobian(xi).tr_mul(&eta.0));
+    let minus = -*xi;
+    let mut d = SMatrix::<G::Scalar, N, N>::zeros();
+    for j in 0..N {
+        let e = Twist::from_fn(|i| {
+            if i == j {
+                G::Scalar::one()
+            } else {
+                G::Scalar::zero()
+            }
+        });
+        d.set_column(j, &G::left_jacobian_derivative(&minus, &e).tr_mul(&eta.0));
+    }
+    G::coad_by_momentum_matrix(&p) * jl - d
+}
+
+impl<G, const N: usize, const M: usize> LieJacobians<M> for Cotangent<G, N>
+where
+    G: JacobianDerivative<N>,
+    Dim<N>: TwiceDim<M>,
+{
+    fn rotation_angle(u: &Twist<G::Scalar, M>) -> Option<G::Scalar>
+    where
+        G::Scalar: Real,
+    {
+        G::rotation_angle(&Self::split(u).0)
+    }
+    /// `[[J_l(ξ), 0], [X, J_r(ξ)ᵀ]]` (the module's documentation).
+    fn left_jacobian(u: &Twist<G::Scalar, M>) -> SMatrix<G::Scalar, M, M>
+    where
+        G::Scalar: Real,
+    {
+        let (xi, eta) = Self::split(u);
+        let jl = G::left_jacobian(&xi);
+        let x = cotangent_coupling::<G, N>(&xi, &eta, &jl);
+        block2(
+            &jl,
+            &SMatrix::zeros(),
+            &x,
+            &G::right_jacobian(&xi).transpose(),
+        )
+    }
+    /// `[[J_l(ξ)⁻¹, 0], [-J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹, J_r(ξ)⁻ᵀ]]`.
+    fn left_jacobian_inverse(u: &Twist<G::Scalar, M>) -> SMatrix<G::Scalar, M, M>
+    where
+        G::Scalar: Real,
+    {
+        let (xi, eta) = Self::split(u);
+        let jli = G::left_jacobian_inverse(&xi);
+        let jrit = G::right_jacobian_inverse(&xi).transpose();
+        let x = cotangent_coupling::<G, N>(&xi, &eta, &G::left_jacobian(&xi));
+        block2(&jli, &SMatrix::zeros(), &(-(jrit * x * jli)), &jrit)
     }
 }

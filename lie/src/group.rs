@@ -195,6 +195,31 @@ pub trait LieJacobians<const N: usize>: LieGroup<N> {
     }
 }
 
+/// The derivative of the left Jacobian, `DJ_l(u)[δ] = d/dt J_l(u + t δ)` at `t = 0`, in closed
+/// form with stable coefficients. The cotangent group `G ⋉ g*` has Jacobians
+/// ([`LieJacobians`] on [`Cotangent`](crate::Cotangent)) for every `G` that implements it: their
+/// momentum rows hold `(DJ_l(ξ)[δ])ᵀ η` (`docs/math.md`, "The cotangent group's Jacobians").
+///
+/// ```
+/// use kirchhoff_lie::nalgebra::Vector3;
+/// use kirchhoff_lie::{Dual, JacobianDerivative, LieJacobians, SO3, Twist};
+///
+/// let (u, d) = (Vector3::new(0.3, -1.2, 0.4), Vector3::new(0.5, 0.1, -0.2));
+/// let exact = SO3::<f64>::left_jacobian_derivative(&Twist(u), &Twist(d));
+/// // against the dual numbers: J_l at u + ε δ
+/// let dual = SO3::left_jacobian(&Twist(u.zip_map(&d, Dual::new)));
+/// assert!((exact - dual.map(|x| x.du)).norm() < 1e-15);
+/// ```
+pub trait JacobianDerivative<const N: usize>: LieJacobians<N> {
+    /// `DJ_l(u)[δ]`.
+    fn left_jacobian_derivative(
+        u: &Twist<Self::Scalar, N>,
+        delta: &Twist<Self::Scalar, N>,
+    ) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real;
+}
+
 /// Refuses a rotation angle within 8 ulps of `2πk`, `k ≥ 1` (see
 /// [`LieJacobians::try_left_jacobian_inverse`]).
 fn check_turns<S: Real>(angle: Option<S>) -> Result<(), LieError> {

@@ -8,7 +8,9 @@
 //!   symbolic scalars). Group operations used by controllers are branch-free and need only
 //!   [`Scalar`].
 //! * [`LieGroup`], [`LieJacobians`]: the group interface (compose, inverse, exp, log, hat, vee,
-//!   Ad, ad, Ad\*, ad\*, Jacobians), named after Solà et al., "A micro Lie theory".
+//!   Ad, ad, Ad\*, ad\*, Jacobians), named after Solà et al., "A micro Lie theory";
+//!   [`JacobianDerivative`], the derivative of `J_l`, from which the cotangent groups' Jacobians
+//!   are built.
 //! * [`Twist`] and [`Momentum`]/[`Wrench`]: algebra and dual-algebra elements, distinct types
 //!   with the pairing [`Momentum::pair`].
 //! * [`SO2`], [`SE2`], [`SO3`], [`SE3`], and [`Cotangent`] of each ([`SO2Cotangent`],
@@ -71,7 +73,7 @@ pub use cotangent::{
 pub use dual::Dual;
 pub use error::LieError;
 pub use euler::{EulerSequence, EulerSequenceError};
-pub use group::{LieGroup, LieJacobians, Renormalize};
+pub use group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 pub use lanes::{Lanes, Pack};
 pub use nalgebra;
 pub use scalar::{Real, Scalar};

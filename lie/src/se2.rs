@@ -29,7 +29,7 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist};
-use crate::group::{LieGroup, LieJacobians, Renormalize};
+use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use crate::so2::SO2;
@@ -287,6 +287,43 @@ impl<S: Scalar> LieJacobians<3> for SE2<S> {
         let (wa, wb) = Self::w_coefficients(w);
         let c = -ab_times(ia, ib, &ab_times(wa, wb, &-perp(&v)));
         blocks(c, ab_matrix(ia, ib))
+    }
+}
+
+/// `DJ_l(ω, v)[(δω, δv)] = [[0, 0], [W'(ω) δω (-J v) + W(ω)(-J δv), V'(ω) δω]]`, with the
+/// coefficients' derivatives: `V = a I + b J`, `a = sin ω/ω`, `b = ω (1 - cos ω)/ω²`;
+/// `W = c I + d J`, `c = (1 - cos ω)/ω²`, `d = ω (ω - sin ω)/ω³`; each derivative in `ω` from
+/// the derivative in `ω²` ([`series`]'s `_derivative` functions).
+impl<S: Scalar> JacobianDerivative<3> for SE2<S> {
+    fn left_jacobian_derivative(u: &Twist<S, 3>, delta: &Twist<S, 3>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let (w, v) = Self::parts(u);
+        let (dw, dv) = Self::parts(delta);
+        let t2 = w * w;
+        let two_w = S::two() * w;
+        let h = series::one_minus_cos_by_sq(t2);
+        let dh = series::one_minus_cos_by_sq_derivative(t2);
+        let da = two_w * series::sinc_derivative(t2);
+        let db = h + two_w * w * dh;
+        let dc = two_w * dh;
+        let dd = series::theta_minus_sin_by_cube(t2)
+            + two_w * w * series::theta_minus_sin_by_cube_derivative(t2);
+        let (c, d) = Self::w_coefficients(w);
+        let col = ab_times(dc * dw, dd * dw, &-perp(&v)) + ab_times(c, d, &-perp(&dv));
+        let m = ab_matrix(da * dw, db * dw);
+        Matrix3::new(
+            S::zero(),
+            S::zero(),
+            S::zero(),
+            col[0],
+            m[(0, 0)],
+            m[(0, 1)],
+            col[1],
+            m[(1, 0)],
+            m[(1, 1)],
+        )
     }
 }
 

@@ -19,7 +19,7 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist, skew};
-use crate::group::{LieGroup, LieJacobians, Renormalize};
+use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use crate::so3::SO3;
@@ -233,6 +233,68 @@ impl<S: Real> SE3<S> {
             + (wv + vw + wvw) * series::theta_minus_sin_by_cube(t2)
             + (wwv + vww - wvw * S::from_i32(3)) * series::cos_taylor2_by_quartic(t2)
             + (wvww + wwvw) * series::sin_taylor_by_quintic(t2)
+    }
+}
+
+impl<S: Scalar> SE3<S> {
+    /// `∂Q(ω, v)/∂ω [δ]`, the derivative of [`SE3::jacobian_coupling`] in `ω` along `δ`: each
+    /// coefficient's derivative in `θ²` ([`series`]'s `_derivative` functions) times
+    /// `d θ² = 2 ω·δ`, plus each coefficient times the derivative of its matrix product.
+    fn jacobian_coupling_derivative(w: &Vector3<S>, v: &Vector3<S>, d: &Vector3<S>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let t2 = w.dot(w);
+        let dt2 = S::two() * w.dot(d);
+        let (wx, vx, dx) = (skew(w), skew(v), skew(d));
+        let (wv, vw) = (wx * vx, vx * wx);
+        let wvw = wv * wx;
+        // the products of the coupling block and their derivatives along δ (ω^× → δ^×)
+        let p1 = wv + vw + wvw;
+        let d1 = dx * vx + vx * dx + dx * vw + wv * dx;
+        let p2 = wx * wv + vw * wx - wvw * S::from_i32(3);
+        let d2 =
+            dx * wv + wx * dx * vx + vx * dx * wx + vw * dx - (dx * vw + wv * dx) * S::from_i32(3);
+        let p3 = wvw * wx + wx * wvw;
+        let d3 = dx * vw * wx + wv * dx * wx + wvw * dx + dx * wvw + wx * dx * vw + wx * wv * dx;
+        let (c1, c2, c3) = (
+            series::theta_minus_sin_by_cube(t2),
+            series::cos_taylor2_by_quartic(t2),
+            series::sin_taylor_by_quintic(t2),
+        );
+        let (e1, e2, e3) = (
+            series::theta_minus_sin_by_cube_derivative(t2),
+            series::cos_taylor2_by_quartic_derivative(t2),
+            series::sin_taylor_by_quintic_derivative(t2),
+        );
+        p1 * (e1 * dt2) + d1 * c1 + p2 * (e2 * dt2) + d2 * c2 + p3 * (e3 * dt2) + d3 * c3
+    }
+}
+
+/// SO(3)'s `DJ_l(ω)[δ]` is SE(3)'s coupling block `Q(ω, δ)`: SE(3)'s `ad_(ω,v)` is
+/// `[[ω^×, 0], [v^×, ω^×]]`, so its `J_l = f(ad)` has the derivative of `f(ω^×) = J_l(ω)` along
+/// `v^×` below the diagonal.
+impl<S: Scalar> JacobianDerivative<3> for SO3<S> {
+    fn left_jacobian_derivative(u: &Twist<S, 3>, delta: &Twist<S, 3>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        SE3::jacobian_coupling(&Twist::join(u.0, delta.0))
+    }
+}
+
+/// `DJ_l(ω, v)[(δω, δv)] = [[Q(ω, δω), 0], [∂Q(ω, v)/∂ω [δω] + Q(ω, δv), Q(ω, δω)]]`.
+impl<S: Scalar> JacobianDerivative<6> for SE3<S> {
+    fn left_jacobian_derivative(u: &Twist<S, 6>, delta: &Twist<S, 6>) -> Matrix6<S>
+    where
+        S: Real,
+    {
+        let (w, v) = u.split();
+        let (dw, dv) = delta.split();
+        let q = Self::jacobian_coupling(&Twist::join(w, dw));
+        let lower = Self::jacobian_coupling_derivative(&w, &v, &dw)
+            + Self::jacobian_coupling(&Twist::join(w, dv));
+        blocks(&q, &Matrix3::zeros(), &lower, &q)
     }
 }
 

@@ -92,6 +92,44 @@ const E_SERIES: [f64; 13] = {
     c
 };
 
+/// The derivatives in `θ²` of the cancelling coefficient functions (for the derivative of the
+/// left Jacobian, [`crate::JacobianDerivative`]) switch at this angle: their closed forms cancel
+/// more than the functions' own (`d/dθ² (2θ - 3 sin θ + θ cos θ)/(2θ⁵)` loses four digits at
+/// `θ = 1`, two at `θ = 2`), so their series, with 16 terms, run up to `θ = 2`, where the first
+/// neglected term is below `1e-21` of the value.
+pub const DERIVATIVE_SWITCH: f64 = 2.0;
+
+/// `Σₖ (-1)ᵏ mₖ θ²ᵏ/(2k + n)!` for `k < 17`, `mₖ = k + 1` if `weighted`, else 1: the series of
+/// `sin θ/θ` (`n = 1`), `(1 - cos θ)/θ²` (2), `(θ - sin θ)/θ³` (3), `(cos θ - 1 + θ²/2)/θ⁴`
+/// (4) and, weighted, `(2θ - 3 sin θ + θ cos θ)/(2θ⁵)` (5).
+const fn alternating(n: u32, weighted: bool) -> [f64; 17] {
+    let mut c = [0.0; 17];
+    let mut k = 0;
+    while k < 17 {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let m = if weighted { k as f64 + 1.0 } else { 1.0 };
+        c[k] = s * m * inv_factorial(2 * k as u32 + n);
+        k += 1;
+    }
+    c
+}
+
+/// The series of the derivative in `θ²`: `c'ⱼ = (j + 1) cⱼ₊₁`.
+const fn derivative(c: [f64; 17]) -> [f64; 16] {
+    let mut d = [0.0; 16];
+    let mut j = 0;
+    while j < 16 {
+        d[j] = (j as f64 + 1.0) * c[j + 1];
+        j += 1;
+    }
+    d
+}
+
+const SINC_DERIVATIVE: [f64; 16] = derivative(alternating(1, false));
+const VERSINE_DERIVATIVE: [f64; 16] = derivative(alternating(2, false));
+const D_DERIVATIVE: [f64; 16] = derivative(alternating(4, false));
+const F_DERIVATIVE: [f64; 16] = derivative(alternating(5, true));
+
 /// `Σ cᵢ xⁱ` by Horner's rule.
 #[inline]
 fn horner<S: Real>(x: S, c: &[f64]) -> S {
@@ -264,4 +302,73 @@ pub fn large_angle<S: Real>(w: &nalgebra::Vector3<S>) -> (S, nalgebra::Vector3<S
 pub fn sin_versine<S: Real>(theta: S) -> (S, S) {
     let h = (theta * S::half()).sin();
     (theta.sin(), S::two() * h * h)
+}
+
+/// `d/dθ² (sin θ/θ) = (θ cos θ - sin θ)/(2θ³)`.
+#[inline]
+pub fn sinc_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, DERIVATIVE_SWITCH) {
+            horner(theta_sq, &SINC_DERIVATIVE)
+        } else {
+            let t = theta_sq.sqrt();
+            (t * t.cos() - t.sin()) / (S::two() * theta_sq * t)
+        }]
+    });
+    v
+}
+
+/// `d/dθ² ((1 - cos θ)/θ²) = (θ sin θ - 2(1 - cos θ))/(2θ⁴)`.
+#[inline]
+pub fn one_minus_cos_by_sq_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, DERIVATIVE_SWITCH) {
+            horner(theta_sq, &VERSINE_DERIVATIVE)
+        } else {
+            let t = theta_sq.sqrt();
+            let h = (t * S::half()).sin();
+            (t * t.sin() - S::from_i32(4) * h * h) / (S::two() * theta_sq * theta_sq)
+        }]
+    });
+    v
+}
+
+/// `d/dθ² ((θ - sin θ)/θ³) = -(2θ - 3 sin θ + θ cos θ)/(2θ⁵)`, minus
+/// [`sin_taylor_by_quintic`] (the two series agree term by term).
+#[inline]
+pub fn theta_minus_sin_by_cube_derivative<S: Real>(theta_sq: S) -> S {
+    -sin_taylor_by_quintic(theta_sq)
+}
+
+/// `d/dθ² ((cos θ - 1 + θ²/2)/θ⁴) = (θ(θ - sin θ) - 4(cos θ - 1 + θ²/2))/(2θ⁶)`.
+#[inline]
+pub fn cos_taylor2_by_quartic_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, DERIVATIVE_SWITCH) {
+            horner(theta_sq, &D_DERIVATIVE)
+        } else {
+            let t = theta_sq.sqrt();
+            let h = (t * S::half()).sin();
+            let taylor2 = S::half() * theta_sq - S::two() * h * h;
+            (t * (t - t.sin()) - S::from_i32(4) * taylor2)
+                / (S::two() * theta_sq * theta_sq * theta_sq)
+        }]
+    });
+    v
+}
+
+/// `d/dθ² ((2θ - 3 sin θ + θ cos θ)/(2θ⁵)) = (15 sin θ - 8θ - 7θ cos θ - θ² sin θ)/(4θ⁷)`.
+#[inline]
+pub fn sin_taylor_by_quintic_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, DERIVATIVE_SWITCH) {
+            horner(theta_sq, &F_DERIVATIVE)
+        } else {
+            let t = theta_sq.sqrt();
+            let (sin, cos) = (t.sin(), t.cos());
+            (S::from_i32(15) * sin - S::from_i32(8) * t - S::from_i32(7) * t * cos - theta_sq * sin)
+                / (S::from_i32(4) * theta_sq * theta_sq * theta_sq * t)
+        }]
+    });
+    v
 }

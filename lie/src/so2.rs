@@ -22,7 +22,7 @@
 
 use crate::algebra::{Momentum, Twist};
 use crate::error::LieError;
-use crate::group::{LieGroup, LieJacobians, Renormalize};
+use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use nalgebra::{Matrix1, Matrix2, Vector2};
 
@@ -292,6 +292,16 @@ impl<S: Scalar> LieJacobians<1> for SO2<S> {
         S: Real,
     {
         Matrix1::identity()
+    }
+}
+
+/// `DJ_l = 0`: `J_l` is constant.
+impl<S: Scalar> JacobianDerivative<1> for SO2<S> {
+    fn left_jacobian_derivative(_: &Twist<S, 1>, _: &Twist<S, 1>) -> Matrix1<S>
+    where
+        S: Real,
+    {
+        Matrix1::zeros()
     }
 }
 

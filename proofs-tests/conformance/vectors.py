@@ -30,6 +30,8 @@ class Vector:
     expected: list[list[Fraction]]  # the expected value, then any alternatives
     scale: list[float]
     scale_f32: list[float]
+    angle: float | None = None  # a scan point's rotation angle (`scan.py`)
+    expected_f32: list[list[Fraction]] = field(default_factory=list)  # also correct in f32
 
     def applies(self, precision: str) -> bool:
         """In f32 every nonzero input must be a normal f32 number."""
@@ -51,9 +53,17 @@ class Quantity:
     def error_ulps(self, v: Vector, got, precision: str = "f64") -> float:
         """The largest error of `got` in ulps of its block's scale, against the nearest correct
         value; infinite for a wrong length or a non-finite entry."""
+        return self.errors(v, got, precision)[0]
+
+    def errors(self, v: Vector, got, precision: str = "f64") -> tuple[float, float, float]:
+        """`(ulps, relative, absolute)` against the correct value nearest in ulps: the rule's
+        error in ulps of each block's scale; the largest error in a block over the block's
+        largest exact magnitude (the whole output's where the block is exactly zero), the
+        largest over the blocks; the largest absolute error of an entry. Infinite for a wrong
+        length or a non-finite entry."""
         got = [float(x) for x in got]
         if len(got) != len(self.block_of) or not all(math.isfinite(x) for x in got):
-            return math.inf
+            return math.inf, math.inf, math.inf
         # a zero scale (an output that is exactly zero) asks for exactly zero
         scale = v.scale if precision == "f64" else v.scale_f32
         ulp = [Fraction(2) ** (math.frexp(s)[1] - 1 - MANTISSA[precision]) if s > 0 else None for s in scale]
@@ -64,7 +74,23 @@ class Quantity:
                 return 0.0 if d == 0 else math.inf
             return float(d / ulp[b])
 
-        return min(max(err(g, x, b) for g, x, b in zip(got, e, self.block_of)) for e in v.expected)
+        def ratio(d, m):
+            return float(d / m) if m else (0.0 if d == 0 else math.inf)
+
+        best = None
+        for e in v.expected + (v.expected_f32 if precision == "f32" else []):
+            ulps = max(err(g, x, b) for g, x, b in zip(got, e, self.block_of))
+            if best is None or ulps < best[0]:
+                best = (ulps, e)
+        ulps, e = best
+        diff = [abs(Fraction(g) - x) for g, x in zip(got, e)]
+        whole = max(abs(x) for x in e)
+        size, worst = {}, {}
+        for d, x, b in zip(diff, e, self.block_of):
+            size[b] = max(size.get(b, Fraction(0)), abs(x))
+            worst[b] = max(worst.get(b, Fraction(0)), d)
+        rel = max(ratio(worst[b], size[b] or whole) for b in size)
+        return ulps, rel, float(max(diff))
 
     def passes(self, v: Vector, got, precision: str = "f64") -> bool:
         return self.error_ulps(v, got, precision) <= self.ulps[precision]
@@ -94,6 +120,8 @@ def load(folder: Path = FOLDER) -> list[Quantity]:
                         expected=[[Fraction(x) for x in e] for e in [v["expected"], *v.get("alternatives", [])]],
                         scale=v["scale"],
                         scale_f32=v["scale_f32"],
+                        angle=v.get("angle"),
+                        expected_f32=[[Fraction(x) for x in e] for e in v.get("alternatives_f32", [])],
                     )
                 )
             out.append(quantity)

@@ -76,6 +76,9 @@ pub struct Vector {
     pub inputs: BTreeMap<String, Vec<f64>>,
     /// The expected value, and any other correct one, exactly as decimals.
     pub expected: Vec<Vec<BigRational>>,
+    /// Values also correct in f32 (`alternatives_f32`: a log on the other side of a half turn
+    /// that f32 cannot tell apart).
+    pub expected_f32: Vec<Vec<BigRational>>,
     /// The scale of each block in f64.
     pub scale: Vec<f64>,
     /// The scale of each block in f32 (larger only where a second-order effect of the inputs'
@@ -152,9 +155,14 @@ impl Quantity {
             .iter()
             .map(|&s| (s > 0.0).then(|| power_of_two_below(s) / pow2(p.mantissa_bits())))
             .collect();
+        let extra: &[Vec<BigRational>] = match p {
+            Precision::F64 => &[],
+            Precision::F32 => &v.expected_f32,
+        };
         let best = v
             .expected
             .iter()
+            .chain(extra)
             .map(|e| {
                 got.iter()
                     .zip(e)
@@ -198,9 +206,81 @@ pub fn decimal(s: &str) -> Option<BigRational> {
     Some(if neg { -v } else { v })
 }
 
-/// The folder the vectors are in.
+/// The environment variable naming another folder of vector files to check instead of the
+/// repository's (the conformance scan, `proofs-tests/conformance/scan.py`, sets it).
+pub const FOLDER_VARIABLE: &str = "KIRCHHOFF_VECTORS";
+
+/// The environment variable naming a folder where each check also writes the values it was given
+/// ([`Record`]), for the scan's report.
+pub const RECORD_VARIABLE: &str = "KIRCHHOFF_VECTORS_RECORD";
+
+/// The folder the vectors are in: `proofs-tests/vectors`, or [`FOLDER_VARIABLE`]'s folder.
 pub fn folder() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("vectors")
+    match std::env::var_os(FOLDER_VARIABLE) {
+        Some(f) if !f.is_empty() => PathBuf::from(f),
+        _ => Path::new(env!("CARGO_MANIFEST_DIR")).join("vectors"),
+    }
+}
+
+/// Whether [`load`] reads the repository's own vectors (and so the counts a test may assert
+/// about them hold).
+pub fn is_the_repository_set() -> bool {
+    folder() == Path::new(env!("CARGO_MANIFEST_DIR")).join("vectors")
+}
+
+/// The values one implementation gave, written as JSON lines to
+/// `$KIRCHHOFF_VECTORS_RECORD/<implementation>.jsonl` when that variable is set (and nowhere
+/// otherwise): `{"group", "quantity", "why", "got"}` per vector, `got` as the f64 numbers
+/// (shortest round-trip form, `null` for a non-finite entry).
+pub struct Record {
+    out: Option<std::sync::Mutex<std::io::BufWriter<std::fs::File>>>,
+}
+
+impl Record {
+    /// The record of `implementation` (`"crates-f64"`, …); inert without [`RECORD_VARIABLE`].
+    ///
+    /// # Panics
+    ///
+    /// When the variable is set and the file cannot be created.
+    pub fn new(implementation: &str) -> Self {
+        let out = std::env::var_os(RECORD_VARIABLE)
+            .filter(|d| !d.is_empty())
+            .map(|d| {
+                let d = PathBuf::from(d);
+                std::fs::create_dir_all(&d).expect("the record folder");
+                let f = std::fs::File::create(d.join(format!("{implementation}.jsonl")))
+                    .expect("the record file");
+                std::sync::Mutex::new(std::io::BufWriter::new(f))
+            });
+        Self { out }
+    }
+
+    /// Writes one vector's values.
+    ///
+    /// # Panics
+    ///
+    /// When the file cannot be written.
+    pub fn write(&self, group: &str, quantity: &str, why: &str, got: &[f64]) {
+        use std::io::Write;
+        if let Some(out) = &self.out {
+            let line = serde_json::json!({
+                "group": group, "quantity": quantity, "why": why, "got": got,
+            });
+            let mut out = out.lock().expect("the record");
+            writeln!(out, "{line}").expect("the record is written");
+        }
+    }
+}
+
+impl Drop for Record {
+    fn drop(&mut self) {
+        use std::io::Write;
+        if let Some(out) = &self.out
+            && let Ok(mut out) = out.lock()
+        {
+            let _ = out.flush();
+        }
+    }
 }
 
 /// Every file, sorted by path.
@@ -270,8 +350,15 @@ fn read(path: &Path) -> Result<File, String> {
                     expected.push(decs(a)?);
                 }
             }
+            let mut expected_f32 = Vec::new();
+            if let Some(alts) = vec["alternatives_f32"].as_array() {
+                for a in alts {
+                    expected_f32.push(decs(a)?);
+                }
+            }
             vectors.push(Vector {
                 why: s(&vec["why"])?,
+                expected_f32,
                 inputs: inputs
                     .iter()
                     .map(|k| Ok((k.clone(), nums(&vec[k])?)))

@@ -536,11 +536,14 @@ def sensitivity(fn, vals, n_out):
     """`(Σⱼ |∂fᵢ/∂xⱼ| |xⱼ|, Σⱼ |∂²fᵢ/∂xⱼ²| xⱼ²/2)`, so that `κᵢ = first + ε second` is what a
     one-ulp relative change `ε` of each input does to the output, to first order and, where
     that vanishes (a minimum such as L_E at the desired state), to second; by central
-    differences in the inputs' logarithms (zeros do not move)."""
+    differences in the inputs' logarithms (zeros do not move). Where the value has alternatives
+    (a log at exactly π), each perturbed value is differenced against the correct value nearest
+    to it, so that κ is the sensitivity of each branch rather than the jump between them."""
     first_order, second_order = [mpf(0)] * n_out, [mpf(0)] * n_out
     with mp.workdps(30 + extra_digits([x for a in vals for x in a])):
         h = mpf(10) ** -12
-        base = fn(*[[mpf(c) for c in arg] for arg in vals])[0]
+        base, alts = fn(*[[mpf(c) for c in arg] for arg in vals])
+        correct = [base, *alts]
         for ai, a in enumerate(vals):
             for j, x in enumerate(a):
                 if x == 0:
@@ -550,9 +553,18 @@ def sensitivity(fn, vals, n_out):
                     b = [[mpf(c) for c in arg] for arg in vals]
                     b[ai][j] = mpf(x) * (1 + s * h)
                     outs.append(fn(*b)[0])
+                if not alts:
+                    for i in range(n_out):
+                        first_order[i] += abs(outs[0][i] - outs[1][i]) / (2 * h)
+                        second_order[i] += abs(outs[0][i] + outs[1][i] - 2 * base[i]) / (2 * h * h)
+                    continue
+                dev = []
+                for o in outs:
+                    c = min(correct, key=lambda c: max(abs(p - q) for p, q in zip(o, c)))
+                    dev.append([p - q for p, q in zip(o, c)])
                 for i in range(n_out):
-                    first_order[i] += abs(outs[0][i] - outs[1][i]) / (2 * h)
-                    second_order[i] += abs(outs[0][i] + outs[1][i] - 2 * base[i]) / (2 * h * h)
+                    first_order[i] += abs(dev[0][i] - dev[1][i]) / (2 * h)
+                    second_order[i] += abs(dev[0][i] + dev[1][i]) / (2 * h * h)
     return first_order, second_order
 
 
@@ -585,10 +597,13 @@ def sensitivity_by_blocks(fn, vals, blocks, n_out):
 class Quantity:
     """One quantity of a file: its inputs, output layout, blocks, tolerance and vectors."""
 
-    def __init__(self, name, description, inputs, output, block_of, fn, ulps, ulps32, kappa=True):
+    def __init__(self, name, description, inputs, output, block_of, fn, ulps, ulps32, kappa=True, f32_flip=None):
         self.name, self.description = name, description
         self.inputs, self.output, self.block_of = inputs, output, block_of
         self.fn, self.ulps, self.ulps32, self.kappa = fn, ulps, ulps32, kappa
+        # inputs -> the same inputs with the rotation inverted, where f32 cannot tell the two
+        # sides of a half turn apart (`half_turn_flip`), else None
+        self.f32_flip = f32_flip
         self.vectors = []
 
     def add(self, why, *args):
@@ -599,9 +614,10 @@ class Quantity:
         with mp.workdps(dps + 20):
             check, _ = self.fn(*[[mpf(x) for x in v] for v in vals])
         assert len(value) == len(self.block_of), (self.name, len(value))
-        if isinstance(self.kappa, list) and not alts:
+        if isinstance(self.kappa, list):
+            assert not alts, self.name
             first, second = sensitivity_by_blocks(self.fn, vals, self.kappa, len(value))
-        elif self.kappa and not alts:
+        elif self.kappa:
             first, second = sensitivity(self.fn, vals, len(value))
         else:
             first, second = [mpf(0)] * len(value), [mpf(0)] * len(value)
@@ -620,6 +636,13 @@ class Quantity:
                 [written(v, c, sc[b]) for v, c, b in zip(a, ac, self.block_of)]
                 for a, ac in zip(alts, alts_check)
             ]
+        flipped = self.f32_flip(vals) if self.f32_flip and not alts else None
+        if flipped is not None:
+            with mp.workdps(dps):
+                other, _ = self.fn(*[[mpf(x) for x in v] for v in flipped])
+            with mp.workdps(dps + 20):
+                other_check, _ = self.fn(*[[mpf(x) for x in v] for v in flipped])
+            vec["alternatives_f32"] = [[written(v, c, sc32[b]) for v, c, b in zip(other, other_check, self.block_of)]]
         vec["scale"] = [fscale(s) for s in sc]
         vec["scale_f32"] = [fscale(s) for s in sc32]
         self.vectors.append(vec)
@@ -821,6 +844,32 @@ def momenta(g, k):
     return [s * RNG.uniform(-1, 1) for _ in range(g.dim)], f"momentum scale {s:g}"
 
 
+# f32 cannot tell the sides of a half turn apart within this many radians of it: 16 f32 ulps of
+# a quaternion's entries (the maps' tolerance) move its rotation by up to 2·16·2⁻²³ = 2⁻¹⁸
+HALF_TURN_F32 = 2.0**-18
+
+
+def half_turn_flip(layout):
+    """For a log whose input's rotation is within `HALF_TURN_F32` of a half turn (the generator
+    asks only where the value has no alternatives: exactly at one, it has both): the same inputs with the rotation inverted (a
+    quaternion conjugated, a matrix transposed; exact in f32 too), whose log is the value on
+    the other side of the half turn, a correct value in f32. `layout` is "quaternion" or
+    "matrix"; the entries after the rotation (translation, momentum) are kept."""
+    def flip(vals):
+        (x,) = vals
+        if layout == "quaternion":
+            v, w = x[:3], x[3]
+            angle = 2 * math.atan2(math.sqrt(sum(a * a for a in v)), abs(w))
+            out = [-a for a in v] + [w] + list(x[4:])
+        else:
+            angle = math.acos(max(-1.0, min(1.0, (x[0] + x[4] + x[8] - 1) / 2)))
+            out = [x[3 * (i % 3) + i // 3] for i in range(9)] + list(x[9:])
+        if PI - angle >= HALF_TURN_F32:
+            return None
+        return [out]
+    return flip
+
+
 def group_files(g):
     """The four families of a base group."""
     tb = vector_blocks(g.blocks)
@@ -834,14 +883,15 @@ def group_files(g):
     maps = [
         Quantity("exp", "exp(u)", {"u": twist}, elout, eb, single(lambda u: g.out(g.exp(u))), 16, 16),
         Quantity("log", "log(X), the twist with rotation angle in [0, π]", {"x": elin}, twist, tb,
-                 lambda x: g.log(g.element(x)), 16, 16),
+                 lambda x: g.log(g.element(x)), 16, 16,
+                 f32_flip=half_turn_flip("quaternion") if g.name in ("SO3", "SE3") else None),
     ]
     if hasattr(g, "from_matrix"):
         maps.append(Quantity(
             "log_from_matrix",
             "log(X) of an element given by its matrix: the log of the matrix's orthogonal polar factor",
             {"matrix": "rotation matrix row-major" + (", then the translation" if g.name == "SE3" else "")},
-            twist, tb, lambda m: g.log(g.from_matrix(m)), 16, 16))
+            twist, tb, lambda m: g.log(g.from_matrix(m)), 16, 16, f32_flip=half_turn_flip("matrix")))
     ops = [
         Quantity("compose", "X Y", {"x": elin, "y": elin}, elout, eb,
                  single(lambda x, y: g.out(g.compose(g.element(x), g.element(y)))), 8, 8),
@@ -931,7 +981,8 @@ def cotangent_files(c):
         Quantity("exp", "exp(ξ, η) = (exp ξ, J_l(ξ)ᵀ η)", {"u": twist}, c.element_out, eb,
                  single(lambda u: c.out(c.exp(u))), 16, 16),
         Quantity("log", "log(Q, P) = (log Q, J_l(log Q)⁻ᵀ P)", {"x": c.element_in}, twist, tb,
-                 lambda x: c.log(c.element(x)), 16, 16),
+                 lambda x: c.log(c.element(x)), 16, 16,
+                 f32_flip=half_turn_flip("quaternion") if g.name in ("SO3", "SE3") else None),
     ]
     ops = [
         Quantity("compose", "(Q₁, P₁)(Q₂, P₂) = (Q₁Q₂, Ad*_{Q₂} P₁ + P₂)", {"x": c.element_in, "y": c.element_in},
@@ -1096,6 +1147,17 @@ TRACKER_INPUTS = {
 
 
 def tracker_file(g):
+    names = TRACKER_INPUTS[g.name]
+    qs = tracker_quantities(g)
+    for why, args in tracker_cases(g):
+        vals = [args[k] for k in names]
+        for q in qs:
+            q.add(why, *vals)
+    return qs
+
+
+def tracker_quantities(g):
+    """The four quantities of a tracker's file, without vectors."""
     n = g.dim
     names = TRACKER_INPUTS[g.name]
     desc = {
@@ -1121,10 +1183,6 @@ def tracker_file(g):
                  f"{2 * n} numbers", vector_blocks(g.blocks + g.blocks),
                  single(lambda *a: tracker_all(g, a)[3]), 256, 256),
     ]
-    for why, args in tracker_cases(g):
-        vals = [args[k] for k in names]
-        for q in qs:
-            q.add(why, *vals)
     return qs
 
 
@@ -1212,11 +1270,14 @@ CONVENTIONS = {
 RULE = (
     "A vector passes when every output entry i has |got_i - expected_i| <= ulps * "
     "ulp(scale[block_of[i]]), with ulp(s) = 2^(floor(log2 s) - 52) in f64 and "
-    "2^(floor(log2 s) - 23) in f32, for expected or for one of the alternatives. Each block's "
+    "2^(floor(log2 s) - 23) in f32, for expected or for one of the alternatives (in f32 also "
+    "for one of 'alternatives_f32': the log on the other side of a half turn, for a rotation "
+    "within 2^-18 rad of one, which 16 f32 ulps of its input can cross). Each block's "
     "scale is the largest magnitude in it of the expected value and of its sensitivity "
     "κ_i = Σ_j (|∂f_i/∂x_j| |x_j| + ε |∂²f_i/∂x_j²| x_j²/2), ε the precision's ulp of 1 "
     "(so 'scale' is f64's, 'scale_f32' f32's): what one ulp of each input can change, to first "
-    "order and, where that vanishes (L_E at its minimum), to second (for the Jacobians, each block of u is scaled as a whole instead of each entry); "
+    "order and, where that vanishes (L_E at its minimum), to second (for the Jacobians, each block of u is scaled as a whole instead of each entry; "
+    "where there are alternatives, each perturbed value against the correct value nearest to it); "
     "an algorithm exact on inputs already rounded cannot be asked for more. A block that is "
     "zero uses the whole output's scale, and a zero scale asks for exactly zero. In f32, "
     "inputs are rounded to f32 first, and vectors with an input that is nonzero below f32's "

@@ -317,3 +317,7 @@ cotangent!(SO2Cotangent<f64>, SO2<f64>, 1, 2);
 cotangent!(SE2Cotangent<f64>, SE2<f64>, 3, 6);
 cotangent!(SO3Cotangent<f64>, SO3<f64>, 3, 6);
 cotangent!(SE3Cotangent<f64>, SE3<f64>, 6, 12);
+jacobians!(SO2Cotangent<f64>, 2);
+jacobians!(SE2Cotangent<f64>, 6);
+jacobians!(SO3Cotangent<f64>, 6);
+jacobians!(SE3Cotangent<f64>, 12);

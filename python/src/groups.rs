@@ -521,6 +521,7 @@ macro_rules! group {
     };
 }
 
+/// The four Jacobians of `exp` as static methods, for a group and for its cotangent group.
 macro_rules! jacobian_methods {
     ($py:ident, $g:ty) => {
         #[pymethods]
@@ -557,6 +558,15 @@ macro_rules! jacobian_methods {
             ) -> PyResult<Array<'py>> {
                 jacobian::<$g>(py, tangent, Jacobian::RightInverse)
             }
+        }
+    };
+}
+
+/// Points and matrices, for a group acting on points.
+macro_rules! action_methods {
+    ($py:ident, $g:ty) => {
+        #[pymethods]
+        impl $py {
             /// `X p` of points of shape `(..., POINT)`, broadcast.
             fn act<'py>(
                 &self,
@@ -662,6 +672,14 @@ jacobian_methods!(PySO2, SO2<f64>);
 jacobian_methods!(PySE2, SE2<f64>);
 jacobian_methods!(PySO3, SO3<f64>);
 jacobian_methods!(PySE3, SE3<f64>);
+jacobian_methods!(PySO2Cotangent, SO2Cotangent<f64>);
+jacobian_methods!(PySE2Cotangent, SE2Cotangent<f64>);
+jacobian_methods!(PySO3Cotangent, SO3Cotangent<f64>);
+jacobian_methods!(PySE3Cotangent, SE3Cotangent<f64>);
+action_methods!(PySO2, SO2<f64>);
+action_methods!(PySE2, SE2<f64>);
+action_methods!(PySO3, SO3<f64>);
+action_methods!(PySE3, SE3<f64>);
 
 #[pymethods]
 impl PySO2 {

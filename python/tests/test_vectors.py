@@ -20,13 +20,8 @@ from vectors import Quantity, Skip, Vector, load  # noqa: E402
 
 QUANTITIES = load()
 FUNCTIONS = functions()
-# what the package does not have: the cotangent groups' Jacobians (nor has the Rust crate) and
-# the closed-loop vector field (the crates' only)
-NOT_PROVIDED = {
-    (q.group, q.name)
-    for q in QUANTITIES
-    if (q.group.endswith("Cotangent") and "jacobian" in q.name) or q.name == "closed_loop"
-}
+# what the package does not have: the closed-loop vector field (the crates' only)
+NOT_PROVIDED = {(q.group, q.name) for q in QUANTITIES if q.name == "closed_loop"}
 
 
 def test_the_package_provides_every_quantity_but_the_listed_ones() -> None:

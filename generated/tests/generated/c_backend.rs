@@ -347,7 +347,7 @@ fn vector_quantity(function: &str) -> (&'static str, &'static str) {
 #[test]
 fn c_functions_pass_the_tracker_vectors() {
     use super::vectors::{se2_storage, se3_storage, tracker_files};
-    use kirchhoff_proofs::vectors::Precision as P;
+    use kirchhoff_proofs::vectors::{Precision as P, Record, is_the_repository_set};
     let (se3, se2) = tracker_files();
     let cases: Vec<_> = se3.quantities["wrench"]
         .vectors
@@ -364,6 +364,7 @@ fn c_functions_pass_the_tracker_vectors() {
     let mut failures = Vec::new();
     let mut checked = 0;
     for (p, rule) in [(Precision::F64, P::F64), (Precision::F32, P::F32)] {
+        let record = Record::new(&format!("generated-c-{}", p.name()));
         let exe = compile(&dir, p);
         let mut input = format!("{}\n", cases.len());
         for (_, v, j) in &cases {
@@ -390,6 +391,7 @@ fn c_functions_pass_the_tracker_vectors() {
                 let v = &q.vectors[if group == "SE3" { *i } else { *j }];
                 let first = t.outputs[0].0.len();
                 if v.applies(rule) {
+                    record.write(group, name, &v.why, &c[at..at + first]);
                     let o = q.check(v, &c[at..at + first], rule);
                     checked += 1;
                     if !o.pass {
@@ -409,6 +411,6 @@ fn c_functions_pass_the_tracker_vectors() {
     }
     let _ = std::fs::remove_dir_all(&dir);
     println!("{checked} vector checks of the C functions");
-    assert!(checked >= 150, "only {checked}");
+    assert!(checked >= 150 || !is_the_repository_set(), "only {checked}");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

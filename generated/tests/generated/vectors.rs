@@ -7,7 +7,9 @@ use super::common::Args;
 use kirchhoff_codegen::StoreArguments;
 use kirchhoff_generated::{f32 as g32, f64 as g64};
 use kirchhoff_generated_functions::{lyapunov_args, tracking_args};
-use kirchhoff_proofs::vectors::{File, Precision, Quantity, Vector, load, tracker};
+use kirchhoff_proofs::vectors::{
+    File, Precision, Record, Vector, is_the_repository_set, load, tracker,
+};
 
 /// The tracker files of SE(3) and SE(2).
 pub fn tracker_files() -> (File, File) {
@@ -51,16 +53,22 @@ pub fn se2_storage(v: &Vector) -> Vec<f64> {
     .to_vec()
 }
 
-/// Checks `got` for each applicable vector; the failures as text.
+/// Checks `got` for each applicable vector of a quantity of `file` and writes what it gave to
+/// `record`; the failures as text.
 pub fn check(
-    q: &Quantity,
+    file: &File,
+    quantity: &str,
     p: Precision,
     got: impl Fn(&Vector) -> Vec<f64>,
     failures: &mut Vec<String>,
+    record: &Record,
 ) -> usize {
+    let q = &file.quantities[quantity];
     let mut n = 0;
     for v in q.vectors.iter().filter(|v| v.applies(p)) {
-        let o = q.check(v, &got(v), p);
+        let got = got(v);
+        record.write(&file.group, quantity, &v.why, &got);
+        let o = q.check(v, &got, p);
         n += 1;
         if !o.pass {
             failures.push(format!(
@@ -76,97 +84,95 @@ fn f32s(s: &[f64]) -> Vec<f32> {
     s.iter().map(|&x| x as f32).collect()
 }
 
+/// A generated function's value at a vector, as f64.
+type Value<'a> = Box<dyn Fn(&Vector) -> Vec<f64> + 'a>;
+
 #[test]
 fn generated_functions_pass_the_tracker_vectors() {
     let (se3, se2) = tracker_files();
     let mut failures = Vec::new();
     let mut n = 0;
-    let q = |f: &File, k: &str| f.quantities[k].clone();
-    n += check(
-        &q(&se3, "wrench"),
-        Precision::F64,
-        |v| {
-            g64::control_law(&g64::TrackingArgs::from_storage(
-                &se3_storage(v).0.try_into().unwrap(),
-            ))
-            .to_vec()
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se3, "lyapunov"),
-        Precision::F64,
-        |v| {
-            vec![g64::lyapunov(&g64::LyapunovArgs::from_storage(
-                &se3_storage(v).1.try_into().unwrap(),
-            ))]
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se3, "closed_loop"),
-        Precision::F64,
-        |v| {
-            g64::closed_loop(&g64::TrackingArgs::from_storage(
-                &se3_storage(v).0.try_into().unwrap(),
-            ))
-            .to_vec()
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se2, "wrench"),
-        Precision::F64,
-        |v| {
-            g64::planar_law(&g64::PlanarArgs::from_storage(
-                &se2_storage(v).try_into().unwrap(),
-            ))
-            .to_vec()
-        },
-        &mut failures,
-    );
     let w = |a: &[f32]| a.iter().map(|&x| x as f64).collect::<Vec<f64>>();
-    n += check(
-        &q(&se3, "wrench"),
-        Precision::F32,
-        |v| {
-            w(&g32::control_law(&g32::TrackingArgs::from_storage(
-                &f32s(&se3_storage(v).0).try_into().unwrap(),
-            )))
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se3, "lyapunov"),
-        Precision::F32,
-        |v| {
-            vec![g32::lyapunov(&g32::LyapunovArgs::from_storage(
-                &f32s(&se3_storage(v).1).try_into().unwrap(),
-            )) as f64]
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se3, "closed_loop"),
-        Precision::F32,
-        |v| {
-            w(&g32::closed_loop(&g32::TrackingArgs::from_storage(
-                &f32s(&se3_storage(v).0).try_into().unwrap(),
-            )))
-        },
-        &mut failures,
-    );
-    n += check(
-        &q(&se2, "wrench"),
-        Precision::F32,
-        |v| {
-            w(&g32::planar_law(&g32::PlanarArgs::from_storage(
-                &f32s(&se2_storage(v)).try_into().unwrap(),
-            )))
-        },
-        &mut failures,
-    );
+    let tracking64 =
+        |v: &Vector| g64::TrackingArgs::from_storage(&se3_storage(v).0.try_into().unwrap());
+    let tracking32 =
+        |v: &Vector| g32::TrackingArgs::from_storage(&f32s(&se3_storage(v).0).try_into().unwrap());
+    let functions: [(&File, &str, Precision, Value); 8] = [
+        (
+            &se3,
+            "wrench",
+            Precision::F64,
+            Box::new(|v| g64::control_law(&tracking64(v)).to_vec()),
+        ),
+        (
+            &se3,
+            "lyapunov",
+            Precision::F64,
+            Box::new(|v| {
+                vec![g64::lyapunov(&g64::LyapunovArgs::from_storage(
+                    &se3_storage(v).1.try_into().unwrap(),
+                ))]
+            }),
+        ),
+        (
+            &se3,
+            "closed_loop",
+            Precision::F64,
+            Box::new(|v| g64::closed_loop(&tracking64(v)).to_vec()),
+        ),
+        (
+            &se2,
+            "wrench",
+            Precision::F64,
+            Box::new(|v| {
+                g64::planar_law(&g64::PlanarArgs::from_storage(
+                    &se2_storage(v).try_into().unwrap(),
+                ))
+                .to_vec()
+            }),
+        ),
+        (
+            &se3,
+            "wrench",
+            Precision::F32,
+            Box::new(|v| w(&g32::control_law(&tracking32(v)))),
+        ),
+        (
+            &se3,
+            "lyapunov",
+            Precision::F32,
+            Box::new(|v| {
+                vec![g32::lyapunov(&g32::LyapunovArgs::from_storage(
+                    &f32s(&se3_storage(v).1).try_into().unwrap(),
+                )) as f64]
+            }),
+        ),
+        (
+            &se3,
+            "closed_loop",
+            Precision::F32,
+            Box::new(|v| w(&g32::closed_loop(&tracking32(v)))),
+        ),
+        (
+            &se2,
+            "wrench",
+            Precision::F32,
+            Box::new(|v| {
+                w(&g32::planar_law(&g32::PlanarArgs::from_storage(
+                    &f32s(&se2_storage(v)).try_into().unwrap(),
+                )))
+            }),
+        ),
+    ];
+    let records = [
+        Record::new("generated-rust-f64"),
+        Record::new("generated-rust-f32"),
+    ];
+    for (file, quantity, p, value) in &functions {
+        let record = &records[usize::from(*p == Precision::F32)];
+        n += check(file, quantity, *p, value, &mut failures, record);
+    }
     println!("{n} tracker vectors checked against the generated Rust functions");
-    assert!(n >= 80, "only {n} vectors");
+    assert!(n >= 80 || !is_the_repository_set(), "only {n} vectors");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -140,3 +140,74 @@ fn a_wrong_jacobian_fails_the_perturbation_check() {
         "the swapped Jacobian was not detected: {e:e}"
     );
 }
+
+/// `DJ_l(u)[δ]` against the dual numbers' derivative of `J_l` at `u + ε δ`, relative to the
+/// largest entry. The dual numbers differentiate the closed forms too, which cancel where the
+/// derivative's series is used ([`kirchhoff_lie::series::DERIVATIVE_SWITCH`]): the angles are
+/// where the coefficients' own series or well-conditioned closed forms apply.
+fn derivative_against_dual<G, D, const N: usize>(u: &[f64; N], d: &[f64; N], tol: f64)
+where
+    G: kirchhoff_lie::JacobianDerivative<N, Scalar = f64>,
+    D: LieJacobians<N, Scalar = Dual<f64>>,
+{
+    let got = G::left_jacobian_derivative(&twist(u), &twist(d));
+    let dual = D::left_jacobian(&Twist::from_fn(|i| Dual::new(u[i], d[i])));
+    let want: Vec<f64> = dual.iter().map(|x| x.du).collect();
+    let e = max_diff(&mat(&got), &want);
+    assert!(e <= tol * (1.0 + max_abs(&want)), "DJ_l at {u:?}: {e:e}");
+}
+
+#[test]
+fn the_jacobian_derivative_is_the_dual_numbers_derivative() {
+    use kirchhoff_lie::{SE2, SO2};
+    let s = kirchhoff_lie::series::DERIVATIVE_SWITCH;
+    let angles = [
+        0.0,
+        1e-9,
+        1e-3,
+        0.7,
+        1.5,
+        s * (1.0 - 1e-12),
+        s * (1.0 + 1e-12),
+        3.0,
+        5.5,
+    ];
+    let (a, d3, d6) = (
+        [0.48, -0.6, 0.64],
+        [0.3, -1.1, 0.7],
+        [0.2, 0.9, -0.4, 1.3, -0.8, 0.5],
+    );
+    for t in angles {
+        let w = [a[0] * t, a[1] * t, a[2] * t];
+        derivative_against_dual::<SO3<f64>, SO3<Dual<f64>>, 3>(&w, &d3, 1e-13);
+        let u = [w[0], w[1], w[2], 1.5, -0.7, 2.0];
+        derivative_against_dual::<SE3<f64>, SE3<Dual<f64>>, 6>(&u, &d6, 1e-13);
+        derivative_against_dual::<SE2<f64>, SE2<Dual<f64>>, 3>(&[t, 0.8, -1.4], &d3, 1e-13);
+        derivative_against_dual::<SO2<f64>, SO2<Dual<f64>>, 1>(&[t], &[1.0], 0.0);
+    }
+}
+
+/// The cotangent groups' Jacobians: against the series of their `ad` (small and moderate angles)
+/// and by perturbation.
+#[test]
+fn cotangent_jacobians_against_the_series_and_by_perturbation() {
+    use kirchhoff_lie::{SE2Cotangent, SE3Cotangent, SO3Cotangent};
+    let d12 = [
+        0.3, -0.2, 0.5, 0.1, 0.4, -0.6, 1.0, -0.5, 0.2, 0.7, -0.3, 0.9,
+    ];
+    for t in [1e-9, 1e-4, 0.3, 1.2, 2.5] {
+        let w = [0.48 * t, -0.6 * t, 0.64 * t];
+        let u12 = [
+            w[0], w[1], w[2], 1.5, -0.7, 2.0, 0.4, -2.0, 1.1, 3.0, 0.6, -1.5,
+        ];
+        let u6 = [w[0], w[1], w[2], 0.4, -2.0, 1.1];
+        let u6p = [t, 0.8, -1.4, 0.3, 2.0, -0.5];
+        against_series::<SE3Cotangent<f64>, 12>(&twist(&u12), 1e-13);
+        against_series::<SO3Cotangent<f64>, 6>(&twist(&u6), 1e-13);
+        against_series::<SE2Cotangent<f64>, 6>(&twist(&u6p), 1e-13);
+        perturbation::<SE3Cotangent<f64>, 12>(&twist(&u12), &small(&d12, 1e-5), 5000.0);
+        let d6: [f64; 6] = core::array::from_fn(|i| d12[i]);
+        perturbation::<SO3Cotangent<f64>, 6>(&twist(&u6), &small(&d6, 1e-5), 500.0);
+        perturbation::<SE2Cotangent<f64>, 6>(&twist(&u6p), &small(&d6, 1e-5), 500.0);
+    }
+}

@@ -56,13 +56,15 @@ def quat_wxyz(q):
     return [q[3], q[0], q[1], q[2]]
 
 
-def log_domain(u):
-    """For a quantity an adapter can only form through `log(exp u)`: that is `u` only when the
-    rotation angle is below π."""
+def log_domain(u, rotation):
+    """For a quantity an adapter can only form through `log(exp u)`, such as `J_r(u)⁻¹` from a
+    library's `jlog(exp u)`: `u`, whose first `rotation` entries are the rotation part, when its
+    angle is below π − 1e-6. At π and beyond, `log(exp u)` is not `u`; within 1e-6 of π, an
+    element rounded to f64 fixes the rotation's axis only to about ε/(π − θ), so the log of the
+    library's own `exp u` is not `u` to f64's precision either."""
     from vectors import Skip
 
     u = np.asarray(u, dtype=float)
-    k = 3 if len(u) == 6 else (1 if len(u) in (1, 3) else 3)
-    if np.linalg.norm(u[:k]) >= np.pi:
-        raise Skip("rotation angle ≥ π, where log(exp u) ≠ u")
+    if np.linalg.norm(u[:rotation]) >= np.pi - 1e-6:
+        raise Skip("rotation angle within 1e-6 of π or above, where log(exp u) ≠ u to f64's precision")
     return u

@@ -36,6 +36,10 @@ def a(x):
     return jnp.asarray(np.asarray(x, dtype=float))
 
 
+# the rotation part's length in each group's rotation-first tangent
+ROTATION = {"SO2": 1, "SE2": 1, "SO3": 3, "SE3": 3}
+
+
 def functions():
     SO2, SE2, SO3, SE3 = jaxlie.SO2, jaxlie.SE2, jaxlie.SO3, jaxlie.SE3
 
@@ -68,6 +72,7 @@ def functions():
             (name, "inverse"): lambda x, el=el, out=out: out(el(x).inverse()),
             (name, "act"): lambda x, point, el=el: np.asarray(el(x).apply(a(point))).tolist(),
             (name, "adjoint"): lambda x, el=el, mo=mat_out: mo(np.asarray(el(x).adjoint())),
-            (name, "right_jacobian_inverse"): lambda u, cls=cls, ti=tangent_in, mo=mat_out: mo(np.asarray(cls.exp(ti(log_domain(u))).jlog())),
+            (name, "right_jacobian_inverse"): lambda u, cls=cls, ti=tangent_in, mo=mat_out, k=ROTATION[name]: mo(
+                np.asarray(cls.exp(ti(log_domain(u, k))).jlog())),
         })
     return f

@@ -75,6 +75,8 @@ def functions():
             (c, "coad"): lambda u, cls=cls: cls.coad_matrix(u).reshape(-1).tolist(),
             (c, "bracket"): lambda u, v, cls=cls: cls.bracket(u, v).tolist(),
         })
+        for j in ("left_jacobian", "right_jacobian", "left_jacobian_inverse", "right_jacobian_inverse"):
+            f[(c, j)] = lambda u, cls=cls, j=j: _jacobian(cls, j, u)
     f.update(trackers())
     return f
 

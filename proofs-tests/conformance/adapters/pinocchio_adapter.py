@@ -39,7 +39,7 @@ def functions():
         ("SO3", "inverse"): lambda x: rows(rot(x).T),
         ("SO3", "act"): lambda x, point: (rot(x) @ np.asarray(point)).tolist(),
         ("SO3", "right_jacobian"): lambda u: rows(pin.Jexp3(np.asarray(u, dtype=float))),
-        ("SO3", "right_jacobian_inverse"): lambda u: rows(pin.Jlog3(pin.exp3(log_domain(u)))),
+        ("SO3", "right_jacobian_inverse"): lambda u: rows(pin.Jlog3(pin.exp3(log_domain(u, 3)))),
         ("SE3", "exp"): lambda u: se3_out(pin.exp6(motion(u)).homogeneous),
         ("SE3", "log"): lambda x: to_rotation_first(pin.log6(se3(x)).vector),
         ("SE3", "log_from_matrix"): lambda matrix: to_rotation_first(
@@ -52,5 +52,5 @@ def functions():
         ("SE3", "ad"): lambda u: matrix_to_rotation_first(motion(u).action),
         ("SE3", "bracket"): lambda u, v: to_rotation_first(motion(u).cross(motion(v)).vector),
         ("SE3", "right_jacobian"): lambda u: matrix_to_rotation_first(pin.Jexp6(motion(u))),
-        ("SE3", "right_jacobian_inverse"): lambda u: matrix_to_rotation_first(pin.Jlog6(pin.exp6(motion(log_domain(u))))),
+        ("SE3", "right_jacobian_inverse"): lambda u: matrix_to_rotation_first(pin.Jlog6(pin.exp6(motion(log_domain(u, 3))))),
     }

@@ -10,7 +10,9 @@ use kirchhoff_lie::nalgebra::{Matrix3, SMatrix, SVector, Vector2, Vector3};
 use kirchhoff_lie::{
     Cotangent, Dim, LieGroup, LieJacobians, Momentum, Real, SE2, SE3, SO2, SO3, TwiceDim, Twist,
 };
-use kirchhoff_proofs::vectors::{File, Precision, Vector, load, tracker};
+use kirchhoff_proofs::vectors::{
+    File, Precision, Record, Vector, is_the_repository_set, load, tracker,
+};
 
 /// A group as the files lay it out.
 trait Layout<const N: usize>: LieGroup<N> {
@@ -281,58 +283,30 @@ fn value(file: &File, q: &str, v: &Vector, p: Precision) -> Option<Vec<f64>> {
         "SE2" => both!(jacobian_value, SE2, 3),
         "SO3" => both!(jacobian_value, SO3, 3),
         "SE3" => both!(jacobian_value, SE3, 6),
-        "SO2Cotangent" => both!(group_value, cotangent SO2, 2),
-        "SE2Cotangent" => both!(group_value, cotangent SE2, 6),
-        "SO3Cotangent" => both!(group_value, cotangent SO3, 6),
-        "SE3Cotangent" => both!(group_value, cotangent SE3, 12),
+        "SO2Cotangent" => both!(jacobian_value, cotangent SO2, 2),
+        "SE2Cotangent" => both!(jacobian_value, cotangent SE2, 6),
+        "SO3Cotangent" => both!(jacobian_value, cotangent SO3, 6),
+        "SE3Cotangent" => both!(jacobian_value, cotangent SE3, 12),
         _ => None,
     }
 }
 
-/// What `kirchhoff-lie` does not provide: the cotangent groups' Jacobians.
-const NOT_PROVIDED: &[(&str, &str)] = &[
-    ("SE2Cotangent", "jacobians"),
-    ("SE3Cotangent", "jacobians"),
-    ("SO2Cotangent", "jacobians"),
-    ("SO3Cotangent", "jacobians"),
-];
+/// What `kirchhoff-lie` does not provide, as `(group, family)`: nothing.
+const NOT_PROVIDED: &[(&str, &str)] = &[];
 
-/// Whether a log vector's rotation is within `2⁻²⁰` rad of a half turn. In f32 the crate's
-/// SO(3), stored as a matrix, cannot tell such a rotation from one just past π (its entries
-/// carry `2⁻²⁴`), so its log may have the opposite axis: the one class of f32 failure allowed.
-fn near_half_turn(group: &str, q: &str, v: &Vector) -> bool {
-    if !group.starts_with("SO3") && !group.starts_with("SE3") || !q.starts_with("log") {
-        return false;
-    }
-    let angle = if let Some(m) = v.inputs.get("matrix") {
-        ((m[0] + m[4] + m[8] - 1.0) / 2.0).clamp(-1.0, 1.0).acos()
-    } else {
-        let x = &v.inputs["x"];
-        2.0 * (x[0].hypot(x[1]).hypot(x[2])).atan2(x[3].abs())
-    };
-    std::f64::consts::PI - angle < 2f64.powi(-20)
-}
-
-/// Whether a log's rotation part is the expected one's negation (the other side of the half
-/// turn) to f32's resolution of the matrix, `2⁻²⁰` rad.
-fn opposite_axis(v: &Vector, got: &[f64]) -> bool {
-    use num_traits::ToPrimitive;
-    v.expected[0][..3]
-        .iter()
-        .zip(got)
-        .all(|(e, g)| (g + e.to_f64().unwrap_or(f64::NAN)).abs() < 2f64.powi(-20))
-}
-
-/// Checks every vector in a precision; returns `(vectors checked, failures as text)`; in f32 the
-/// failures [`near_half_turn`] allows are counted apart.
+/// Checks every vector in a precision; returns `(vectors checked, failures as text)`.
 fn run(p: Precision) -> (usize, Vec<String>) {
     let files = load().expect("the vectors load");
-    assert_eq!(files.len(), 35, "the vector files");
+    if is_the_repository_set() {
+        assert_eq!(files.len(), 35, "the vector files");
+    }
+    let record = Record::new(match p {
+        Precision::F64 => "crates-f64",
+        Precision::F32 => "crates-f32",
+    });
     let mut checked = 0;
     let mut failures = Vec::new();
     let mut missing = Vec::new();
-    let mut allowed = 0;
-    let mut at_pi = 0;
     for file in &files {
         for (name, q) in &file.quantities {
             let mut worst = 0.0f64;
@@ -341,22 +315,11 @@ fn run(p: Precision) -> (usize, Vec<String>) {
                     missing.push((file.group.clone(), file.family.clone()));
                     break;
                 };
+                record.write(&file.group, name, &v.why, &got);
                 let o = q.check(v, &got, p);
                 worst = worst.max(o.ulps);
                 checked += 1;
-                if !o.pass
-                    && p == Precision::F32
-                    && near_half_turn(&file.group, name, v)
-                    && (opposite_axis(v, &got) || v.expected.len() > 1)
-                {
-                    // a log at exactly π (two correct values) has a scale without the inputs'
-                    // sensitivity (the generator skips it there), so it is counted apart
-                    if v.expected.len() > 1 {
-                        at_pi += 1;
-                    } else {
-                        allowed += 1;
-                    }
-                } else if !o.pass {
+                if !o.pass {
                     failures.push(format!(
                         "{} {} {name} [{}]: {:.1} ulps > {} ({p:?})",
                         file.group,
@@ -374,16 +337,16 @@ fn run(p: Precision) -> (usize, Vec<String>) {
         }
     }
     missing.dedup();
+    // (of the files there are: a scan has only some families)
     let expected: Vec<(String, String)> = NOT_PROVIDED
         .iter()
         .map(|(g, f)| (g.to_string(), f.to_string()))
+        .filter(|(g, f)| files.iter().any(|x| &x.group == g && &x.family == f))
         .collect();
     assert_eq!(
         missing, expected,
         "the quantities Kirchhoff does not provide"
     );
-    println!("{p:?}: {allowed} logs within 2^-20 of a half turn have the opposite axis");
-    println!("{p:?}: {at_pi} logs of exactly a half turn are outside the tolerance");
     (checked, failures)
 }
 
@@ -391,7 +354,7 @@ fn run(p: Precision) -> (usize, Vec<String>) {
 fn reference_vectors_f64() {
     let (n, failures) = run(Precision::F64);
     println!("{n} vectors checked in f64");
-    assert!(n > 2000, "only {n} vectors");
+    assert!(n > 2000 || !is_the_repository_set(), "only {n} vectors");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
