@@ -28,41 +28,26 @@ const fn inv_factorial(n: u32) -> f64 {
     1.0 / f
 }
 
-/// `(θ - sin θ)/θ³ = Σₖ (-1)ᵏ θ²ᵏ/(2k+3)!`.
-const C_SERIES: [f64; 10] = {
-    let mut c = [0.0; 10];
-    let mut k = 0;
-    while k < 10 {
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
-        c[k] = s * inv_factorial(2 * k as u32 + 3);
-        k += 1;
-    }
-    c
-};
+/// `(θ - sin θ)/θ³ = Σₖ (-1)ᵏ θ²ᵏ/(2k+3)!`, ten terms.
+const C_SERIES: [f64; 10] = first_ten(alternating(3, false));
 
-/// `(cos θ - 1 + θ²/2)/θ⁴ = Σₖ (-1)ᵏ θ²ᵏ/(2k+4)!`.
-const D_SERIES: [f64; 10] = {
-    let mut c = [0.0; 10];
-    let mut k = 0;
-    while k < 10 {
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
-        c[k] = s * inv_factorial(2 * k as u32 + 4);
-        k += 1;
-    }
-    c
-};
+/// `(cos θ - 1 + θ²/2)/θ⁴ = Σₖ (-1)ᵏ θ²ᵏ/(2k+4)!`, ten terms.
+const D_SERIES: [f64; 10] = first_ten(alternating(4, false));
 
-/// `(2θ - 3 sin θ + θ cos θ)/(2θ⁵) = Σⱼ (-1)ʲ (j+1) θ²ʲ/(2j+5)!`.
-const F_SERIES: [f64; 10] = {
-    let mut c = [0.0; 10];
+/// `(2θ - 3 sin θ + θ cos θ)/(2θ⁵) = Σⱼ (-1)ʲ (j+1) θ²ʲ/(2j+5)!`, ten terms.
+const F_SERIES: [f64; 10] = first_ten(alternating(5, true));
+
+/// The first ten terms of a series (those the coefficient functions sum below
+/// [`CANCELLATION_SWITCH`]).
+const fn first_ten(c: [f64; 17]) -> [f64; 10] {
+    let mut d = [0.0; 10];
     let mut k = 0;
     while k < 10 {
-        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
-        c[k] = s * (k as f64 + 1.0) * inv_factorial(2 * k as u32 + 5);
+        d[k] = c[k];
         k += 1;
     }
-    c
-};
+    d
+}
 
 /// `(1 - (θ/2) cot(θ/2))/θ² = Σₙ |B₂ₙ| θ²⁽ⁿ⁻¹⁾/(2n)!` (`n ≥ 1`, Bernoulli numbers `B₂ₙ`);
 /// radius of convergence `2π`, terms shrink by about `(θ/2π)²`.
