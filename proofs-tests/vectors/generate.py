@@ -23,6 +23,7 @@ import random
 import sys
 import time
 import zlib
+from decimal import ROUND_HALF_EVEN, Context, Decimal
 from pathlib import Path
 
 import mpmath
@@ -491,8 +492,18 @@ def extra_digits(values):
     return max(0, int(-5 * math.log10(lo))) if lo < 1 else 0
 
 
-def fmt(x):
-    return mpmath.nstr(x, DIGITS, min_fixed=1, max_fixed=0, strip_zeros=False) if x != 0 else "0"
+def fmt(x, digits=DIGITS):
+    """`x` to `digits` significant digits, correctly rounded from its exact binary value, ties to
+    even (IEEE's rule), as `d.ddd…e±N` (no exponent when it is 0). Written here rather than by
+    `mpmath.nstr`, whose rounding of ties changed between mpmath 1.3 and 1.4: the files must not
+    depend on the version installed."""
+    if x == 0:
+        return "0"
+    sign, man, exp, _ = x._mpf_
+    exact = Decimal(man << exp) if exp >= 0 else Decimal(man * 5**-exp).scaleb(exp, Context(prec=10**6))
+    rounded = Context(prec=digits, rounding=ROUND_HALF_EVEN).plus(exact.copy_negate() if sign else exact)
+    mantissa, power = format(rounded, f".{digits - 1}e").split("e")
+    return mantissa if int(power) == 0 else f"{mantissa}e{int(power):+d}"
 
 
 def written(v, c, block_scale):
@@ -507,7 +518,7 @@ def written(v, c, block_scale):
 
 
 def fscale(x):
-    return float(mpmath.nstr(x, 3)) if x != 0 else 0.0
+    return float(fmt(x, 3))
 
 
 
