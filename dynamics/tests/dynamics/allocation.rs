@@ -82,7 +82,12 @@ proptest! {
         let w = wrench(std::array::from_fn(|k| v[k] * WRENCH_LIMITS[k]));
         let a = BoxLeastSquares::attitude_first(th);
         let ours = a.allocate(&w).thrusts;
-        let theirs = super::clarabel::solve(&a, &w, (&lo, &hi), Some(1e-12));
+        // clarabel at 1e-12, or at 1e-10 where it stops short of 1e-12 (in deep saturation its
+        // status can be AlmostSolved with an objective 1e-5 relative above the optimum)
+        let theirs = super::clarabel::solve(&a, &w, (&lo, &hi), Some(1e-12))
+            .or_else(|_| super::clarabel::solve(&a, &w, (&lo, &hi), Some(1e-10)));
+        prop_assert!(theirs.is_ok(), "clarabel: {theirs:?}");
+        let theirs = theirs.unwrap();
         let (fo, ft) = (a.objective(&w, &ours), a.objective(&w, &theirs));
         prop_assert!(fo <= ft + 1e-8 * ft.abs().max(1.0), "ours {fo} > clarabel's {ft}");
         let (wo, wt) = (th.wrench(&ours), th.wrench(&theirs));

@@ -3,19 +3,22 @@
 //! (which includes this file with `#[path]`).
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT};
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+};
 use kirchhoff_dynamics::allocation::BoxLeastSquares;
 use kirchhoff_lie::Wrench;
 
 /// `min ½ tᵀ H t + gᵀ t` over `lo ≤ t ≤ hi`, the problem of [`BoxLeastSquares::problem`]: set up
 /// and solved (as a per-call allocator would), at clarabel's default tolerances or, given
-/// `tolerance`, with its gap and feasibility tolerances set to it.
+/// `tolerance`, with its gap and feasibility tolerances set to it. The solution, or clarabel's
+/// status where it is not `Solved`.
 pub fn solve(
     a: &BoxLeastSquares<8>,
     w: &Wrench<f64, 6>,
     (lo, hi): (&[f64; 8], &[f64; 8]),
     tolerance: Option<f64>,
-) -> [f64; 8] {
+) -> Result<[f64; 8], SolverStatus> {
     let (h, g) = a.problem(w);
     let upper: Vec<[f64; 8]> = (0..8)
         .map(|i| std::array::from_fn(|j| if j >= i { h[(i, j)] } else { 0.0 }))
@@ -50,5 +53,8 @@ pub fn solve(
     )
     .expect("a well-posed problem");
     s.solve();
-    std::array::from_fn(|i| s.solution.x[i])
+    match s.solution.status {
+        SolverStatus::Solved => Ok(std::array::from_fn(|i| s.solution.x[i])),
+        other => Err(other),
+    }
 }
