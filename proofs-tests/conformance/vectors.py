@@ -58,8 +58,9 @@ class Quantity:
     def errors(self, v: Vector, got, precision: str = "f64") -> tuple[float, float, float]:
         """`(ulps, relative, absolute)` against the correct value nearest in ulps: the rule's
         error in ulps of each block's scale; the largest error in a block over the block's
-        largest exact magnitude (the whole output's where the block is exactly zero), the
-        largest over the blocks; the largest absolute error of an entry. Infinite for a wrong
+        largest exact magnitude (the whole output's where the block is exactly zero, and the
+        block's scale where the whole output is: `L_E` at zero error), the largest over the
+        blocks; the largest absolute error of an entry. Infinite for a wrong
         length or a non-finite entry."""
         got = [float(x) for x in got]
         if len(got) != len(self.block_of) or not all(math.isfinite(x) for x in got):
@@ -89,7 +90,7 @@ class Quantity:
         for d, x, b in zip(diff, e, self.block_of):
             size[b] = max(size.get(b, Fraction(0)), abs(x))
             worst[b] = max(worst.get(b, Fraction(0)), d)
-        rel = max(ratio(worst[b], size[b] or whole) for b in size)
+        rel = max(ratio(worst[b], size[b] or whole or Fraction(scale[b])) for b in size)
         return ulps, rel, float(max(diff))
 
     def passes(self, v: Vector, got, precision: str = "f64") -> bool:
