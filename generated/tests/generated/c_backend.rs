@@ -349,13 +349,15 @@ fn c_functions_pass_the_tracker_vectors() {
     use super::vectors::{se2_storage, se3_storage, tracker_files};
     use kirchhoff_proofs::vectors::{Precision as P, Record, is_the_repository_set};
     let (se3, se2) = tracker_files();
-    let cases: Vec<_> = se3.quantities["wrench"]
-        .vectors
-        .iter()
-        .enumerate()
-        .map(|(i, v)| {
-            let planar = &se2.quantities["wrench"].vectors;
-            (i, v.clone(), i % planar.len())
+    // every vector of both files at least once: the shorter file's are taken again in turn
+    let (spatial, planar) = (
+        &se3.quantities["wrench"].vectors,
+        &se2.quantities["wrench"].vectors,
+    );
+    let cases: Vec<_> = (0..spatial.len().max(planar.len()))
+        .map(|k| {
+            let i = k % spatial.len();
+            (i, spatial[i].clone(), k % planar.len())
         })
         .collect();
     let dir = std::env::temp_dir().join(format!("kirchhoff-c-vectors-{}", std::process::id()));
