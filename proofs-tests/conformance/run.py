@@ -77,7 +77,7 @@ def measure(quantities, value_of, precision="f64", crashed=()):
             continue
         row = {"group": q.group, "quantity": q.name, "checked": 0, "failed": 0, "worst": 0.0, "first": "",
                "tolerance": q.ulps[precision], "rel": 0.0, "rel_at": "", "abs": 0.0, "abs_at": "",
-               "over": 0, "over_regions": [], "skipped": 0, "why_skipped": ""}
+               "over": 0, "over_regions": [], "skipped": 0, "why_skipped": "", "precision": precision}
         marks = []  # (angle, relative error ≥ PRACTICAL) of each scan point
         for v in (v for v in q.vectors if v.applies(precision)):
             if (q.group, q.name, v.why) in crashed:
@@ -100,10 +100,12 @@ def measure(quantities, value_of, precision="f64", crashed=()):
                 row["rel"], row["rel_at"] = rel, where(v)
             if ab > row["abs"] or not row["abs_at"]:
                 row["abs"], row["abs_at"] = ab, where(v)
-            if rel >= PRACTICAL:
+            # the practical threshold is an f64 one: an f32 result is 1e-7 relative at best
+            over = precision == "f64" and rel >= PRACTICAL
+            if over:
                 row["over"] += 1
             if v.angle is not None:
-                marks.append((v.angle, rel >= PRACTICAL))
+                marks.append((v.angle, over))
             if err > q.ulps[precision]:
                 row["failed"] += 1
                 if not row["first"]:
@@ -161,6 +163,8 @@ def fmt_err(x: float) -> str:
 def over_range(row) -> str:
     """Where the relative error is at least `PRACTICAL`: its regions of angles (each listed when
     there are at most three, else their span and number) and the count of points."""
+    if row.get("precision") == "f32":
+        return "not judged (an f64 threshold)"
     if not row["over"]:
         return "nowhere"
     spans = row["over_regions"]
