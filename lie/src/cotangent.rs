@@ -29,6 +29,11 @@
 //! J_l⁻¹     = [[J_l(ξ)⁻¹, 0], [-J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹, J_r(ξ)⁻ᵀ]]
 //! ```
 //!
+//! Where `g` has an invariant form `K` (`ad_ξᵀ K = -K ad_ξ`: `I` on `so(3)`, the Klein form on
+//! `se(3)`), `g*` is the adjoint representation in disguise: `-ad_ξᵀ = K ad_ξ K⁻¹` and
+//! `C_η = K ad_{K⁻¹η}`, so the lower-left blocks of `J_l = Σ ad_uᵏ/(k+1)!` and of its inverse are
+//! `X = K DJ_l(ξ)[K⁻¹η]` and `K D(J_l⁻¹)(ξ)[K⁻¹η]`, with no product to cancel.
+//!
 //! with `C_P ξ = ad*_ξ P`: from `exp(u + δ) = exp(u) exp(J_r(u) δ)` to first order, using
 //! `(Q, P)(exp a, b) = (Q exp a, P + ad*_a P + b)` for small `(a, b)`.
 
@@ -210,16 +215,20 @@ where
     }
 }
 
-/// The lower-left block `X` of the left Jacobian (the module's documentation).
-fn cotangent_coupling<G, const N: usize>(
+/// The lower-left blocks `(X, -J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹)` of the cotangent group's `J_l` and
+/// `J_l⁻¹` by the module's products, `X δ = C_{J_r(ξ)ᵀη} J_l(ξ) δ - (DJ_l(-ξ)[δ])ᵀ η`: the
+/// default of [`JacobianDerivative::cotangent_blocks`] for a group without an invariant form.
+/// They hold for every `G`, but their terms cancel where `J_l⁻¹` is large (`θ` near `2πk` or
+/// large) or where the translation dominates, which the closed forms do not.
+pub fn cotangent_blocks_by_products<G, const N: usize>(
     xi: &Twist<G::Scalar, N>,
     eta: &Momentum<G::Scalar, N>,
-    jl: &SMatrix<G::Scalar, N, N>,
-) -> SMatrix<G::Scalar, N, N>
+) -> (SMatrix<G::Scalar, N, N>, SMatrix<G::Scalar, N, N>)
 where
     G: JacobianDerivative<N>,
     G::Scalar: Real,
 {
+    let jl = G::left_jacobian(xi);
     let p = Momentum(G::right_jacobian(xi).tr_mul(&eta.0));
     let minus = -*xi;
     let mut d = SMatrix::<G::Scalar, N, N>::zeros();
@@ -233,7 +242,11 @@ where
         });
         d.set_column(j, &G::left_jacobian_derivative(&minus, &e).tr_mul(&eta.0));
     }
-    G::coad_by_momentum_matrix(&p) * jl - d
+    let x = G::coad_by_momentum_matrix(&p) * jl - d;
+    let jli = G::left_jacobian_inverse(xi);
+    let jrit = G::right_jacobian_inverse(xi).transpose();
+    let y = -(jrit * x * jli);
+    (x, y)
 }
 
 impl<G, const N: usize, const M: usize> LieJacobians<M> for Cotangent<G, N>
@@ -247,14 +260,15 @@ where
     {
         G::rotation_angle(&Self::split(u).0)
     }
-    /// `[[J_l(ξ), 0], [X, J_r(ξ)ᵀ]]` (the module's documentation).
+    /// `[[J_l(ξ), 0], [X, J_r(ξ)ᵀ]]` (the module's documentation); `X` from
+    /// [`JacobianDerivative::cotangent_blocks`].
     fn left_jacobian(u: &Twist<G::Scalar, M>) -> SMatrix<G::Scalar, M, M>
     where
         G::Scalar: Real,
     {
         let (xi, eta) = Self::split(u);
         let jl = G::left_jacobian(&xi);
-        let x = cotangent_coupling::<G, N>(&xi, &eta, &jl);
+        let (x, _) = G::cotangent_blocks(&xi, &eta);
         block2(
             &jl,
             &SMatrix::zeros(),
@@ -262,7 +276,9 @@ where
             &G::right_jacobian(&xi).transpose(),
         )
     }
-    /// `[[J_l(ξ)⁻¹, 0], [-J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹, J_r(ξ)⁻ᵀ]]`.
+    /// `[[J_l(ξ)⁻¹, 0], [-J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹, J_r(ξ)⁻ᵀ]]`; with an invariant form `K` the
+    /// lower-left block is `K D(J_l⁻¹)(ξ)[K⁻¹η]`, which does not cancel as the product does
+    /// at large angles.
     fn left_jacobian_inverse(u: &Twist<G::Scalar, M>) -> SMatrix<G::Scalar, M, M>
     where
         G::Scalar: Real,
@@ -270,7 +286,7 @@ where
         let (xi, eta) = Self::split(u);
         let jli = G::left_jacobian_inverse(&xi);
         let jrit = G::right_jacobian_inverse(&xi).transpose();
-        let x = cotangent_coupling::<G, N>(&xi, &eta, &G::left_jacobian(&xi));
-        block2(&jli, &SMatrix::zeros(), &(-(jrit * x * jli)), &jrit)
+        let (_, lower) = G::cotangent_blocks(&xi, &eta);
+        block2(&jli, &SMatrix::zeros(), &lower, &jrit)
     }
 }

@@ -218,6 +218,87 @@ pub trait JacobianDerivative<const N: usize>: LieJacobians<N> {
     ) -> SMatrix<Self::Scalar, N, N>
     where
         Self::Scalar: Real;
+
+    /// `D(J_l⁻¹)(u)[δ] = -J_l(u)⁻¹ DJ_l(u)[δ] J_l(u)⁻¹`, by that product unless a group gives
+    /// a closed form (SO(3) and SE(3) do: the product cancels at large angles, where `J_l⁻¹`
+    /// grows like `θ` and its derivative does not).
+    fn left_jacobian_inverse_derivative(
+        u: &Twist<Self::Scalar, N>,
+        delta: &Twist<Self::Scalar, N>,
+    ) -> SMatrix<Self::Scalar, N, N>
+    where
+        Self::Scalar: Real,
+    {
+        let ji = Self::left_jacobian_inverse(u);
+        -(ji * Self::left_jacobian_derivative(u, delta) * ji)
+    }
+
+    /// An invariant form of the Lie algebra, `K` with `ad_uᵀ K = -K ad_u` for every `u`,
+    /// symmetric and invertible, with its inverse, or `None` where there is none
+    /// (`se(2)`). With it `g* ≅ g` as representations, and the cotangent group's Jacobians take
+    /// the closed forms `X = K DJ_l(ξ)[K⁻¹η]` ([`Cotangent`](crate::Cotangent), `docs/math.md`).
+    fn invariant_form() -> Option<InvariantForm<Self::Scalar, N>> {
+        None
+    }
+
+    /// The lower-left blocks `(X, Y)` of the cotangent group's `J_l(ξ, η)` and `J_l(ξ, η)⁻¹`
+    /// ([`Cotangent`](crate::Cotangent)'s Jacobians): with an invariant form `K`,
+    /// `(K DJ_l(ξ)[K⁻¹η], K D(J_l⁻¹)(ξ)[K⁻¹η])`; without one, by products
+    /// ([`cotangent_blocks_by_products`](crate::cotangent::cotangent_blocks_by_products)),
+    /// which a group overrides where they cancel (SE(2) takes SE(3)'s).
+    ///
+    /// ```
+    /// use kirchhoff_lie::nalgebra::{Vector3, Vector6};
+    /// use kirchhoff_lie::{JacobianDerivative, LieJacobians, Momentum, SO3, SO3Cotangent, Twist};
+    ///
+    /// // a large turn, where the products -J_r⁻ᵀ X J_l⁻¹ would cancel
+    /// let (xi, eta) = (Twist(Vector3::new(3e4, -5e4, 2e4)), Momentum(Vector3::new(0.5, 1.0, -2.0)));
+    /// let (x, y) = SO3::<f64>::cotangent_blocks(&xi, &eta);
+    /// let u = Twist(Vector6::new(3e4, -5e4, 2e4, 0.5, 1.0, -2.0));
+    /// let (jl, jli) = (SO3Cotangent::left_jacobian(&u), SO3Cotangent::left_jacobian_inverse(&u));
+    /// assert_eq!(jl.fixed_view::<3, 3>(3, 0), x);
+    /// assert_eq!(jli.fixed_view::<3, 3>(3, 0), y);
+    /// // the two are inverse
+    /// assert!((jl * jli - kirchhoff_lie::nalgebra::Matrix6::identity()).norm() < 1e-9);
+    /// ```
+    fn cotangent_blocks(
+        xi: &Twist<Self::Scalar, N>,
+        eta: &Momentum<Self::Scalar, N>,
+    ) -> (SMatrix<Self::Scalar, N, N>, SMatrix<Self::Scalar, N, N>)
+    where
+        Self::Scalar: Real,
+    {
+        match Self::invariant_form() {
+            Some(InvariantForm { form, inverse }) => {
+                let mu = Twist(inverse * eta.0);
+                (
+                    form * Self::left_jacobian_derivative(xi, &mu),
+                    form * Self::left_jacobian_inverse_derivative(xi, &mu),
+                )
+            }
+            None => crate::cotangent::cotangent_blocks_by_products::<Self, N>(xi, eta),
+        }
+    }
+}
+
+/// An invariant form `K` of a Lie algebra and its inverse
+/// ([`JacobianDerivative::invariant_form`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InvariantForm<S: Scalar, const N: usize> {
+    /// `K`, symmetric, with `ad_uᵀ K = -K ad_u`.
+    pub form: SMatrix<S, N, N>,
+    /// `K⁻¹`.
+    pub inverse: SMatrix<S, N, N>,
+}
+
+impl<S: Scalar, const N: usize> InvariantForm<S, N> {
+    /// A form that is its own inverse (`I`, the Klein form).
+    pub fn involution(form: SMatrix<S, N, N>) -> Self {
+        Self {
+            form,
+            inverse: form,
+        }
+    }
 }
 
 /// Refuses a rotation angle within 8 ulps of `2πk`, `k ≥ 1` (see

@@ -73,7 +73,7 @@ pub use cotangent::{
 pub use dual::Dual;
 pub use error::LieError;
 pub use euler::{EulerSequence, EulerSequenceError};
-pub use group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
+pub use group::{InvariantForm, JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 pub use lanes::{Lanes, Pack};
 pub use nalgebra;
 pub use scalar::{Real, Scalar};

@@ -29,11 +29,13 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist};
+use crate::cotangent::cotangent_blocks_by_products;
 use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
+use crate::se3::SE3;
 use crate::series;
 use crate::so2::SO2;
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Matrix6, Vector2, Vector3, Vector6};
 
 /// A planar rigid motion `(R, x) ∈ SE(2)`: `p ↦ R p + x`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -324,6 +326,37 @@ impl<S: Scalar> JacobianDerivative<3> for SE2<S> {
             m[(1, 0)],
             m[(1, 1)],
         )
+    }
+    /// SE(3)'s blocks, restricted, except `X` from one radian up, which is by the products
+    /// ([`cotangent_blocks_by_products`]).
+    ///
+    /// `se(2)` has no invariant form, and the products cancel where the translation or the
+    /// momentum dominates a small turn. But `se(2) ⊂ se(3)` (a turn about `z`, a translation in
+    /// the plane) and `se(2)* = se(3)*/ann(se(2))` is a quotient of SE(3)'s coadjoint
+    /// representation (`ad*` of `se(2)` keeps the annihilator), so both blocks are SE(3)'s at
+    /// the embedded twist and the momentum lifted by zeros, on the rows and columns
+    /// `(ω_z, v_x, v_y)`. SE(3)'s `X` there holds `Q(ω, δv)` with `δv ∥ ω`, whose terms cancel
+    /// at large angles (they are `O(1)` for a value `O(1/θ)`), where the products do not.
+    fn cotangent_blocks(xi: &Twist<S, 3>, eta: &Momentum<S, 3>) -> (Matrix3<S>, Matrix3<S>)
+    where
+        S: Real,
+    {
+        const PLANE: [usize; 3] = [2, 3, 4];
+        let z = S::zero();
+        let u = Twist(Vector6::new(z, z, xi.0[0], xi.0[1], xi.0[2], z));
+        let m = Momentum(Vector6::new(z, z, eta.0[0], eta.0[1], eta.0[2], z));
+        let (x3, y3) = SE3::cotangent_blocks(&u, &m);
+        let plane = |a: &Matrix6<S>| Matrix3::from_fn(|r, c| a[(PLANE[r], PLANE[c])]);
+        let w = xi.0[0];
+        let x: [S; 9] = S::branch(|| {
+            let x = if w * w < S::one() {
+                plane(&x3)
+            } else {
+                cotangent_blocks_by_products::<Self, 3>(xi, eta).0
+            };
+            core::array::from_fn(|k| x[k])
+        });
+        (Matrix3::from_column_slice(&x), plane(&y3))
     }
 }
 

@@ -19,7 +19,7 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist, skew};
-use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
+use crate::group::{InvariantForm, JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use crate::series;
 use crate::so3::SO3;
@@ -271,6 +271,48 @@ impl<S: Scalar> SE3<S> {
     }
 }
 
+impl<S: Scalar> SO3<S> {
+    /// `D(J_l⁻¹)(ω)[δ] = -½ δ^× + c (ω^×δ^× + δ^×ω^×) + 2 (ω·δ) c' ω^×²`, from
+    /// `J_l(ω)⁻¹ = I - ½ ω^× + c ω^×²` with `c = (1 - (θ/2) cot(θ/2))/θ²` and its derivative `c'`
+    /// in `θ²` ([`series::inv_jacobian_coeff_derivative`]). It is SE(3)'s lower-left block of
+    /// `J_l⁻¹` (as `Q` is of `J_l`), and cancels nowhere: at `θ = 1e5` the product
+    /// `-J⁻¹ Q J⁻¹` forms entries near `θ²` for a block near `θ`.
+    fn jacobian_inverse_derivative(w: &Vector3<S>, d: &Vector3<S>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let t2 = w.dot(w);
+        let (wx, dx) = (skew(w), skew(d));
+        dx * -S::half()
+            + (wx * dx + dx * wx) * series::inv_jacobian_coeff(t2)
+            + wx * wx * (S::two() * w.dot(d) * series::inv_jacobian_coeff_derivative(t2))
+    }
+
+    /// The derivative of [`SO3::jacobian_inverse_derivative`] `(ω, v)` in `ω` along `d`:
+    /// `2(ω·d) c' (ω^×v^× + v^×ω^×) + c (d^×v^× + v^×d^×) + 2 (d·v) c' ω^×²
+    /// + 4 (ω·v)(ω·d) c'' ω^×² + 2 (ω·v) c' (d^×ω^× + ω^×d^×)`.
+    fn jacobian_inverse_second_derivative(
+        w: &Vector3<S>,
+        v: &Vector3<S>,
+        d: &Vector3<S>,
+    ) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        let t2 = w.dot(w);
+        let (wx, vx, dx) = (skew(w), skew(v), skew(d));
+        let c = series::inv_jacobian_coeff(t2);
+        let c1 = series::inv_jacobian_coeff_derivative(t2);
+        let c2 = series::inv_jacobian_coeff_second_derivative(t2);
+        let (wv, wd) = (w.dot(v), w.dot(d));
+        let two = S::two();
+        (wx * vx + vx * wx) * (two * wd * c1)
+            + (dx * vx + vx * dx) * c
+            + wx * wx * (two * d.dot(v) * c1 + S::from_i32(4) * wv * wd * c2)
+            + (dx * wx + wx * dx) * (two * wv * c1)
+    }
+}
+
 /// SO(3)'s `DJ_l(ω)[δ]` is SE(3)'s coupling block `Q(ω, δ)`: SE(3)'s `ad_(ω,v)` is
 /// `[[ω^×, 0], [v^×, ω^×]]`, so its `J_l = f(ad)` has the derivative of `f(ω^×) = J_l(ω)` along
 /// `v^×` below the diagonal.
@@ -280,6 +322,17 @@ impl<S: Scalar> JacobianDerivative<3> for SO3<S> {
         S: Real,
     {
         SE3::jacobian_coupling(&Twist::join(u.0, delta.0))
+    }
+    /// In closed form ([`SO3::jacobian_inverse_derivative`]).
+    fn left_jacobian_inverse_derivative(u: &Twist<S, 3>, delta: &Twist<S, 3>) -> Matrix3<S>
+    where
+        S: Real,
+    {
+        SO3::jacobian_inverse_derivative(&u.0, &delta.0)
+    }
+    /// `K = I`: `ad_ω = ω^×` is antisymmetric.
+    fn invariant_form() -> Option<InvariantForm<S, 3>> {
+        Some(InvariantForm::involution(Matrix3::identity()))
     }
 }
 
@@ -295,6 +348,29 @@ impl<S: Scalar> JacobianDerivative<6> for SE3<S> {
         let lower = Self::jacobian_coupling_derivative(&w, &v, &dw)
             + Self::jacobian_coupling(&Twist::join(w, dv));
         blocks(&q, &Matrix3::zeros(), &lower, &q)
+    }
+    /// `[[D(J⁻¹)(ω)[δω], 0], [∂_ω D(J⁻¹)(ω)[v] [δω] + D(J⁻¹)(ω)[δv], D(J⁻¹)(ω)[δω]]]`, in closed
+    /// form ([`SO3`]'s `D(J⁻¹)` and its derivative).
+    fn left_jacobian_inverse_derivative(u: &Twist<S, 6>, delta: &Twist<S, 6>) -> Matrix6<S>
+    where
+        S: Real,
+    {
+        let (w, v) = u.split();
+        let (dw, dv) = delta.split();
+        let diag = SO3::jacobian_inverse_derivative(&w, &dw);
+        let lower = SO3::jacobian_inverse_second_derivative(&w, &v, &dw)
+            + SO3::jacobian_inverse_derivative(&w, &dv);
+        blocks(&diag, &Matrix3::zeros(), &lower, &diag)
+    }
+    /// The Klein form `⟨(ω, v), (ω', v')⟩ = ω·v' + v·ω'`: `K = [[0, I], [I, 0]] = K⁻¹`.
+    fn invariant_form() -> Option<InvariantForm<S, 6>> {
+        let i = Matrix3::identity();
+        Some(InvariantForm::involution(blocks(
+            &Matrix3::zeros(),
+            &i,
+            &i,
+            &Matrix3::zeros(),
+        )))
     }
 }
 
@@ -315,15 +391,17 @@ impl<S: Scalar> LieJacobians<6> for SE3<S> {
         let j = SO3::left_jacobian(&Twist(w));
         blocks(&j, &Matrix3::zeros(), &Self::jacobian_coupling(u), &j)
     }
-    /// `J_l⁻¹ = [[J⁻¹, 0], [-J⁻¹ Q J⁻¹, J⁻¹]]`.
+    /// `J_l⁻¹ = [[J⁻¹, 0], [-J⁻¹ Q J⁻¹, J⁻¹]]`, the lower-left block in the closed form
+    /// `-J⁻¹ Q(ω, v) J⁻¹ = D(J⁻¹)(ω)[v]` (since `Q(ω, v) = DJ_l(ω)[v]`), which does not cancel at
+    /// large angles as the product does.
     fn left_jacobian_inverse(u: &Twist<S, 6>) -> Matrix6<S>
     where
         S: Real,
     {
-        let (w, _) = u.split();
+        let (w, v) = u.split();
         let ji = SO3::left_jacobian_inverse(&Twist(w));
-        let q = Self::jacobian_coupling(u);
-        blocks(&ji, &Matrix3::zeros(), &(-(ji * q * ji)), &ji)
+        let lower = SO3::jacobian_inverse_derivative(&w, &v);
+        blocks(&ji, &Matrix3::zeros(), &lower, &ji)
     }
 }
 

@@ -77,6 +77,62 @@ const E_SERIES: [f64; 13] = {
     c
 };
 
+/// The series of [`inv_jacobian_coeff`] taken further, for its derivatives: `|B₂ₙ|/(2n)!` for
+/// `n = 1..=40`, the first 13 from [`E_SERIES`] and the rest as `2 ζ(2n)/(2π)²ⁿ` (Euler's
+/// formula; `ζ(2n)` from its first ten terms, exact to round-off from `n = 14`).
+const E_LONG: [f64; 40] = {
+    let mut c = [0.0; 40];
+    let mut n = 0;
+    while n < 40 {
+        c[n] = if n < 13 {
+            E_SERIES[n]
+        } else {
+            let m = 2 * (n + 1);
+            let mut zeta = 0.0;
+            let mut k = 1;
+            while k <= 10 {
+                let mut p = 1.0;
+                let mut i = 0;
+                while i < m {
+                    p /= k as f64;
+                    i += 1;
+                }
+                zeta += p;
+                k += 1;
+            }
+            let mut tau = 1.0;
+            let mut i = 0;
+            while i < m {
+                tau *= core::f64::consts::TAU;
+                i += 1;
+            }
+            2.0 * zeta / tau
+        };
+        n += 1;
+    }
+    c
+};
+
+/// The first and second derivatives in `θ²` of [`inv_jacobian_coeff`] switch at `θ = π`: their
+/// closed forms cancel below it (the second loses four digits at `θ = 1`, two at `θ = 2`, and
+/// keeps a relative error below 1e-15 from `π`; tested). Their series, 38 terms with ratio
+/// `(θ/2π)²`, leave a first neglected term below `1e-20` of the value there.
+pub const INV_DERIVATIVE_SWITCH: f64 = core::f64::consts::PI;
+
+/// `c'ⱼ = (j + 1) eⱼ₊₁` and `c''ⱼ = (j + 1)(j + 2) eⱼ₊₂` of the series `Σ eₙ θ²ⁿ` of
+/// [`inv_jacobian_coeff`] ([`E_LONG`]), 38 terms each.
+const E_DERIVATIVE: [[f64; 38]; 2] = {
+    let mut d = [[0.0; 38]; 2];
+    let mut j = 0;
+    while j < 38 {
+        let k = j as f64;
+        d[0][j] = (k + 1.0) * E_LONG[j + 1];
+        d[1][j] = (k + 1.0) * (k + 2.0) * E_LONG[j + 2];
+        j += 1;
+    }
+    d
+};
+
 /// The derivatives in `θ²` of the cancelling coefficient functions (for the derivative of the
 /// left Jacobian, [`crate::JacobianDerivative`]) switch at this angle: their closed forms cancel
 /// more than the functions' own (`d/dθ² (2θ - 3 sin θ + θ cos θ)/(2θ⁵)` loses four digits at
@@ -219,6 +275,46 @@ pub fn inv_jacobian_coeff<S: Real>(theta_sq: S) -> S {
             let t = theta_sq.sqrt();
             let h = t * S::half();
             (S::one() - h * h.cos() / h.sin()) / theta_sq
+        }]
+    });
+    v
+}
+
+/// `d/dθ² c(θ²)` of [`inv_jacobian_coeff`] `c`: with `h = θ/2`,
+/// `(1/sin²h + cot h/h - 2/h²)/(8θ²)`; series below [`INV_DERIVATIVE_SWITCH`].
+#[inline]
+pub fn inv_jacobian_coeff_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, INV_DERIVATIVE_SWITCH) {
+            horner(theta_sq, &E_DERIVATIVE[0])
+        } else {
+            let h = theta_sq.sqrt() * S::half();
+            let (sin, cos) = (h.sin(), h.cos());
+            (S::one() / (sin * sin) + cos / (sin * h) - S::two() / (h * h))
+                / (S::from_i32(8) * theta_sq)
+        }]
+    });
+    v
+}
+
+/// `d²/d(θ²)² c(θ²)` of [`inv_jacobian_coeff`] `c`: with `h = θ/2` and
+/// `N(h) = 1/sin²h + cot h/h - 2/h²` (so that `c' = N/(8θ²)`),
+/// `(N'(h)/(8h) - N(h)/(4h²))/(32h²)`,
+/// `N'(h) = -2 cos h/sin³h - 1/(h sin²h) - cot h/h² + 4/h³`; series below
+/// [`INV_DERIVATIVE_SWITCH`].
+#[inline]
+pub fn inv_jacobian_coeff_second_derivative<S: Real>(theta_sq: S) -> S {
+    let [v] = S::branch(|| {
+        [if below(theta_sq, INV_DERIVATIVE_SWITCH) {
+            horner(theta_sq, &E_DERIVATIVE[1])
+        } else {
+            let h = theta_sq.sqrt() * S::half();
+            let (sin, cos) = (h.sin(), h.cos());
+            let (s2, h2) = (sin * sin, h * h);
+            let n = S::one() / s2 + cos / (sin * h) - S::two() / h2;
+            let dn = -(S::two() * cos) / (s2 * sin) - S::one() / (h * s2) - cos / (sin * h2)
+                + S::from_i32(4) / (h2 * h);
+            (dn / (S::from_i32(8) * h) - n / (S::from_i32(4) * h2)) / (S::from_i32(32) * h2)
         }]
     });
     v

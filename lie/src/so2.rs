@@ -22,7 +22,7 @@
 
 use crate::algebra::{Momentum, Twist};
 use crate::error::LieError;
-use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
+use crate::group::{InvariantForm, JacobianDerivative, LieGroup, LieJacobians, Renormalize};
 use crate::scalar::{Real, Scalar};
 use nalgebra::{Matrix1, Matrix2, Vector2};
 
@@ -302,6 +302,10 @@ impl<S: Scalar> JacobianDerivative<1> for SO2<S> {
         S: Real,
     {
         Matrix1::zeros()
+    }
+    /// `K = 1` (`ad = 0`).
+    fn invariant_form() -> Option<InvariantForm<S, 1>> {
+        Some(InvariantForm::involution(Matrix1::identity()))
     }
 }
 

@@ -580,28 +580,33 @@ def sensitivity(fn, vals, n_out):
 
 
 def sensitivity_by_blocks(fn, vals, blocks, n_out):
-    """κ as [`sensitivity`], but with each block of the one input (a twist's rotation and
-    translation parts, …) scaled as a whole rather than each entry apart: the Jacobians' series
-    is too slow to differentiate entry by entry, and their conditioning is that of the angle
-    and of the translation's size."""
+    """κ as [`sensitivity`], but with the first block of the one input (a twist's rotation part)
+    scaled as a whole rather than entry by entry: the Jacobians' series is too slow to
+    differentiate entry by entry, and their conditioning in it is that of the angle. The
+    Jacobians are affine in each later block (a translation, a momentum), so each of those
+    entries' first-order term is exact: `|x_j ∂f/∂x_j| = |f(x) - f(x with x_j = 0)|`, which sees
+    a cancellation between entries (`η·v` where its terms are much larger than it) that scaling
+    the block as a whole hides."""
     first_order, second_order = [mpf(0)] * n_out, [mpf(0)] * n_out
     (u,) = vals
     with mp.workdps(30 + extra_digits(u)):
         h = mpf(10) ** -12
         base = fn([mpf(c) for c in u])[0]
-        start = 0
-        for n in blocks:
-            if all(x == 0 for x in u[start:start + n]):
-                start += n
-                continue
+        n = blocks[0]
+        if any(x != 0 for x in u[:n]):
             outs = []
             for s in (1, -1):
-                b = [mpf(c) * (1 + s * h) if start <= k < start + n else mpf(c) for k, c in enumerate(u)]
+                b = [mpf(c) * (1 + s * h) if k < n else mpf(c) for k, c in enumerate(u)]
                 outs.append(fn(b)[0])
             for i in range(n_out):
                 first_order[i] += abs(outs[0][i] - outs[1][i]) / (2 * h)
                 second_order[i] += abs(outs[0][i] + outs[1][i] - 2 * base[i]) / (2 * h * h)
-            start += n
+        for j in range(n, len(u)):
+            if u[j] == 0:
+                continue
+            zeroed = fn([mpf(0) if k == j else mpf(c) for k, c in enumerate(u)])[0]
+            for i in range(n_out):
+                first_order[i] += abs(base[i] - zeroed[i])
     return first_order, second_order
 
 

@@ -167,6 +167,49 @@ fn inverse_jacobian_coefficient_against_cot() {
     }
 }
 
+#[test]
+fn inverse_jacobian_coefficient_derivatives_against_mpmath() {
+    // (θ, c'(θ²), c''(θ²)) for c = (1 - (θ/2)cot(θ/2))/θ², by mpmath at 80 digits (numerical
+    // differentiation of the closed form), rounded to f64: both sides of the switch at π, the
+    // series' range, and the closed form's up to 1e5.
+    let table: [(f64, f64, f64); 11] = [
+        (1e-08, 0.001388888888888889, 6.613756613756614e-05),
+        (0.001, 0.0013888889550264575, 6.613757109788385e-05),
+        (0.5, 0.0014055796055409077, 6.739346978361557e-05),
+        (1.0, 0.0014575928456183325, 7.135938927175873e-05),
+        (2.0, 0.0016992357303663318, 9.078316894333242e-05),
+        (3.0, 0.0022696748489168823, 0.00014261166235483532),
+        (
+            PI * (1.0 - 1e-9),
+            0.002399165697539401,
+            0.00015545127352968404,
+        ),
+        (
+            PI * (1.0 + 1e-9),
+            0.0023991657036763715,
+            0.00015545127414709942,
+        ),
+        (4.0, 0.0037548567178351173, 0.0003105936369473412),
+        (10.0, 0.0011854283723617927, 2.8247061538655783e-06),
+        (100000.0, 1.250400069071999e-11, -1.1197399531275067e-18),
+    ];
+    for (t, d1, d2) in table {
+        // from π the closed forms carry the conditioning of cot(θ/2) at the rounded θ² (about
+        // θ ε relative at 1e5), below it the series is exact to round-off
+        let tol = 8.0 * f64::EPSILON * t.max(1.0);
+        let g1: f64 = series::inv_jacobian_coeff_derivative(t * t);
+        let g2: f64 = series::inv_jacobian_coeff_second_derivative(t * t);
+        assert!(
+            (g1 - d1).abs() <= tol * d1.abs(),
+            "c' at θ = {t}: {g1} against {d1}"
+        );
+        assert!(
+            (g2 - d2).abs() <= tol * d2.abs(),
+            "c'' at θ = {t}: {g2} against {d2}"
+        );
+    }
+}
+
 proptest! {
     /// exp agrees with the reference matrix exponential of the hat matrix within 1e-14.
     #[test]

@@ -187,6 +187,86 @@ fn the_jacobian_derivative_is_the_dual_numbers_derivative() {
     }
 }
 
+/// `D(J_l⁻¹)(u)[δ]` against the dual numbers' derivative of `J_l⁻¹` at `u + ε δ` (SO(3) and
+/// SE(3) in closed form, SE(2) and SO(2) by the trait's product), on both sides of the closed
+/// forms' switch at π ([`kirchhoff_lie::series::INV_DERIVATIVE_SWITCH`]) and at large angles.
+#[test]
+fn the_inverse_jacobian_derivative_is_the_dual_numbers_derivative() {
+    use kirchhoff_lie::{JacobianDerivative, SE2, SO2};
+    fn check<G, D, const N: usize>(u: &[f64; N], d: &[f64; N], tol: f64)
+    where
+        G: JacobianDerivative<N, Scalar = f64>,
+        D: LieJacobians<N, Scalar = Dual<f64>>,
+    {
+        let got = G::left_jacobian_inverse_derivative(&twist(u), &twist(d));
+        let dual = D::left_jacobian_inverse(&Twist::from_fn(|i| Dual::new(u[i], d[i])));
+        let want: Vec<f64> = dual.iter().map(|x| x.du).collect();
+        let e = max_diff(&mat(&got), &want);
+        assert!(
+            e <= tol * (1.0 + max_abs(&want)),
+            "D(J_l⁻¹) at {u:?}: {e:e}"
+        );
+    }
+    let s = kirchhoff_lie::series::INV_DERIVATIVE_SWITCH;
+    let (a, d3, d6) = (
+        [0.48, -0.6, 0.64],
+        [0.3, -1.1, 0.7],
+        [0.2, 0.9, -0.4, 1.3, -0.8, 0.5],
+    );
+    // the dual numbers differentiate J_l⁻¹'s closed form (1 - (θ/2)cot(θ/2))/θ², which
+    // cancels below one radian: there they are checked to what that form keeps
+    for (t, tol) in [
+        (0.0, 1e-15),
+        (1e-9, 1e-15),
+        (1e-3, 1e-15),
+        (0.7, 1e-13),
+        (2.0, 1e-13),
+        (s * (1.0 - 1e-12), 1e-13),
+        (s * (1.0 + 1e-12), 1e-13),
+        (4.0, 1e-13),
+        (10.0, 1e-13),
+        (1e3, 1e-12),
+    ] {
+        let w = [a[0] * t, a[1] * t, a[2] * t];
+        check::<SO3<f64>, SO3<Dual<f64>>, 3>(&w, &d3, tol);
+        let u = [w[0], w[1], w[2], 1.5, -0.7, 2.0];
+        check::<SE3<f64>, SE3<Dual<f64>>, 6>(&u, &d6, tol);
+        check::<SE2<f64>, SE2<Dual<f64>>, 3>(&[t, 0.8, -1.4], &d3, tol);
+        check::<SO2<f64>, SO2<Dual<f64>>, 1>(&[t], &[1.0], 0.0);
+    }
+}
+
+/// The closed forms of the cotangent groups' coupling blocks (by the invariant form on SO(3)
+/// and SE(3), by SE(3)'s restricted on SE(2), on both sides of its switch at one radian) equal
+/// the products they replace ([`kirchhoff_lie::cotangent::cotangent_blocks_by_products`]) where
+/// the products do not cancel.
+#[test]
+fn the_cotangent_blocks_equal_their_products() {
+    use kirchhoff_lie::cotangent::cotangent_blocks_by_products;
+    use kirchhoff_lie::{JacobianDerivative, Momentum, SE2, SO2};
+    fn check<G: JacobianDerivative<N, Scalar = f64>, const N: usize>(u: &[f64; N], p: &[f64; N]) {
+        let (xi, eta) = (twist(u), Momentum::from_fn(|i| p[i]));
+        let (x, y) = G::cotangent_blocks(&xi, &eta);
+        let (xp, yp) = cotangent_blocks_by_products::<G, N>(&xi, &eta);
+        for (got, want, what) in [(x, xp, "X"), (y, yp, "Y")] {
+            let e = max_diff(&mat(&got), &mat(&want));
+            let scale = 1.0 + max_abs(&mat(&want));
+            assert!(e <= 1e-13 * scale, "{what} at {u:?}, {p:?}: {e:e}");
+        }
+    }
+    let a = [0.48, -0.6, 0.64];
+    for t in [0.0, 1e-6, 0.3, 1.0 - 1e-12, 1.0 + 1e-12, 1.7, 2.9, 4.0] {
+        let w = [a[0] * t, a[1] * t, a[2] * t];
+        check::<SO3<f64>, 3>(&w, &[0.4, -1.3, 0.8]);
+        check::<SE3<f64>, 6>(
+            &[w[0], w[1], w[2], 1.5, -0.7, 2.0],
+            &[0.4, -1.3, 0.8, -0.2, 0.9, 0.6],
+        );
+        check::<SE2<f64>, 3>(&[t, 0.8, -1.4], &[0.4, -1.3, 0.8]);
+        check::<SO2<f64>, 1>(&[t], &[0.7]);
+    }
+}
+
 /// The cotangent groups' Jacobians: against the series of their `ad` (small and moderate angles)
 /// and by perturbation.
 #[test]
