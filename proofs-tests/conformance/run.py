@@ -265,7 +265,16 @@ def run_rust(folder: Path, quantities) -> list:
                 return None
             # the recorded value of the vector with these inputs
             by_inputs = {json.dumps(v.inputs, sort_keys=True): v.why for v in q.vectors}
-            return lambda **inputs: got[(q.group, q.name, by_inputs[json.dumps(inputs, sort_keys=True)])]
+
+            def recorded(**inputs):
+                key = (q.group, q.name, by_inputs[json.dumps(inputs, sort_keys=True)])
+                if key not in got:
+                    # the cargo test never reached this vector (a test that stopped early, or
+                    # one that samples): counted as failing, and said so
+                    raise LookupError("not recorded by the cargo test")
+                return got[key]
+
+            return recorded
 
         results.append((name, version, measure(quantities, value_of, precision)))
     return results
