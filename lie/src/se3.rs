@@ -323,7 +323,7 @@ impl<S: Scalar> JacobianDerivative<3> for SO3<S> {
     {
         SE3::jacobian_coupling(&Twist::join(u.0, delta.0))
     }
-    /// In closed form ([`SO3::jacobian_inverse_derivative`]).
+    /// In closed form: `-½ δ^× + c (ω^×δ^× + δ^×ω^×) + 2 (ω·δ) c' ω^×²` (`docs/math.md`).
     fn left_jacobian_inverse_derivative(u: &Twist<S, 3>, delta: &Twist<S, 3>) -> Matrix3<S>
     where
         S: Real,
