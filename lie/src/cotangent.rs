@@ -38,6 +38,7 @@
 //! `(Q, P)(exp a, b) = (Q exp a, P + ad*_a P + b)` for small `(a, b)`.
 
 use crate::algebra::{Momentum, Twist};
+pub use crate::group::cotangent_blocks_by_products;
 use crate::group::{JacobianDerivative, LieGroup, LieJacobians};
 use crate::scalar::Real;
 use crate::se2::SE2;
@@ -45,7 +46,6 @@ use crate::se3::SE3;
 use crate::so2::SO2;
 use crate::so3::SO3;
 use nalgebra::{SMatrix, SVector};
-use num_traits::{One, Zero};
 
 /// An element `(Q, P)` of `G ⋉ g*` for an `N`-dimensional group `G`. It is a Lie group of
 /// dimension `2N` (`LieGroup<2N>`, for `N` from 1 to 16, [`TwiceDim`]): its dimension is never
@@ -213,40 +213,6 @@ where
         let eta: SVector<G::Scalar, N> = G::left_jacobian_inverse(&xi).tr_mul(&self.p.0);
         Self::join(&xi, &Momentum(eta))
     }
-}
-
-/// The lower-left blocks `(X, -J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹)` of the cotangent group's `J_l` and
-/// `J_l⁻¹` by the module's products, `X δ = C_{J_r(ξ)ᵀη} J_l(ξ) δ - (DJ_l(-ξ)[δ])ᵀ η`: the
-/// default of [`JacobianDerivative::cotangent_blocks`] for a group without an invariant form.
-/// They hold for every `G`, but their terms cancel where `J_l⁻¹` is large (`θ` near `2πk` or
-/// large) or where the translation dominates, which the closed forms do not.
-pub fn cotangent_blocks_by_products<G, const N: usize>(
-    xi: &Twist<G::Scalar, N>,
-    eta: &Momentum<G::Scalar, N>,
-) -> (SMatrix<G::Scalar, N, N>, SMatrix<G::Scalar, N, N>)
-where
-    G: JacobianDerivative<N>,
-    G::Scalar: Real,
-{
-    let jl = G::left_jacobian(xi);
-    let p = Momentum(G::right_jacobian(xi).tr_mul(&eta.0));
-    let minus = -*xi;
-    let mut d = SMatrix::<G::Scalar, N, N>::zeros();
-    for j in 0..N {
-        let e = Twist::from_fn(|i| {
-            if i == j {
-                G::Scalar::one()
-            } else {
-                G::Scalar::zero()
-            }
-        });
-        d.set_column(j, &G::left_jacobian_derivative(&minus, &e).tr_mul(&eta.0));
-    }
-    let x = G::coad_by_momentum_matrix(&p) * jl - d;
-    let jli = G::left_jacobian_inverse(xi);
-    let jrit = G::right_jacobian_inverse(xi).transpose();
-    let y = -(jrit * x * jli);
-    (x, y)
 }
 
 impl<G, const N: usize, const M: usize> LieJacobians<M> for Cotangent<G, N>

@@ -244,7 +244,7 @@ pub trait JacobianDerivative<const N: usize>: LieJacobians<N> {
     /// The lower-left blocks `(X, Y)` of the cotangent group's `J_l(ξ, η)` and `J_l(ξ, η)⁻¹`
     /// ([`Cotangent`](crate::Cotangent)'s Jacobians): with an invariant form `K`,
     /// `(K DJ_l(ξ)[K⁻¹η], K D(J_l⁻¹)(ξ)[K⁻¹η])`; without one, by products
-    /// ([`cotangent_blocks_by_products`](crate::cotangent::cotangent_blocks_by_products)),
+    /// ([`cotangent_blocks_by_products`]),
     /// which a group overrides where they cancel (SE(2) takes SE(3)'s).
     ///
     /// ```
@@ -276,9 +276,37 @@ pub trait JacobianDerivative<const N: usize>: LieJacobians<N> {
                     form * Self::left_jacobian_inverse_derivative(xi, &mu),
                 )
             }
-            None => crate::cotangent::cotangent_blocks_by_products::<Self, N>(xi, eta),
+            None => cotangent_blocks_by_products::<Self, N>(xi, eta),
         }
     }
+}
+
+/// The lower-left blocks `(X, -J_r(ξ)⁻ᵀ X J_l(ξ)⁻¹)` of the cotangent group's `J_l` and
+/// `J_l⁻¹` by the module's products, `X δ = C_{J_r(ξ)ᵀη} J_l(ξ) δ - (DJ_l(-ξ)[δ])ᵀ η`: the
+/// default of [`JacobianDerivative::cotangent_blocks`] for a group without an invariant form.
+/// They hold for every `G`, but their terms cancel where `J_l⁻¹` is large (`θ` near `2πk` or
+/// large) or where the translation dominates, which the closed forms do not.
+pub fn cotangent_blocks_by_products<G, const N: usize>(
+    xi: &Twist<G::Scalar, N>,
+    eta: &Momentum<G::Scalar, N>,
+) -> (SMatrix<G::Scalar, N, N>, SMatrix<G::Scalar, N, N>)
+where
+    G: JacobianDerivative<N>,
+    G::Scalar: Real,
+{
+    let jl = G::left_jacobian(xi);
+    let p = Momentum(G::right_jacobian(xi).tr_mul(&eta.0));
+    let minus = -*xi;
+    let mut d = SMatrix::<G::Scalar, N, N>::zeros();
+    for j in 0..N {
+        let e = Twist::basis(j);
+        d.set_column(j, &G::left_jacobian_derivative(&minus, &e).tr_mul(&eta.0));
+    }
+    let x = G::coad_by_momentum_matrix(&p) * jl - d;
+    let jli = G::left_jacobian_inverse(xi);
+    let jrit = G::right_jacobian_inverse(xi).transpose();
+    let y = -(jrit * x * jli);
+    (x, y)
 }
 
 /// An invariant form `K` of a Lie algebra and its inverse

@@ -29,8 +29,9 @@
 //! ```
 
 use crate::algebra::{Momentum, Twist};
-use crate::cotangent::cotangent_blocks_by_products;
-use crate::group::{JacobianDerivative, LieGroup, LieJacobians, Renormalize};
+use crate::group::{
+    JacobianDerivative, LieGroup, LieJacobians, Renormalize, cotangent_blocks_by_products,
+};
 use crate::scalar::{Real, Scalar};
 use crate::se3::SE3;
 use crate::series;
